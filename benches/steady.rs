@@ -1,0 +1,35 @@
+//! Criterion benchmarks of the steady pipeline: influence-matrix assembly and the solve.
+use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
+
+use bemrom::config::{Config, MeshSpec};
+use bemrom::geometry::wing::WingSpec;
+use bemrom::geometry::Vec3;
+use bemrom::influence::assemble;
+use bemrom::steady::SteadySolver;
+
+fn config(chordwise: usize, spanwise: usize) -> Config {
+    Config { mesh: MeshSpec::Custom { chordwise, spanwise }, ..Config::default() }
+}
+
+fn bench(c: &mut Criterion) {
+    let mut group = c.benchmark_group("steady");
+    group.sample_size(10);
+    for (nc, ns) in [(8, 10), (16, 50)] {
+        let mesh = WingSpec::from_config(&config(nc, ns)).expect("valid mesh").mesh();
+        let label = format!("{}x{}", nc, ns);
+        let m = assemble(&mesh);
+        group.throughput(Throughput::Elements(m.evaluations));
+        group.bench_with_input(BenchmarkId::new("assemble", &label), &mesh, |b, mesh| b.iter(|| assemble(mesh)));
+        group.throughput(Throughput::Elements(1));
+        group.bench_with_input(BenchmarkId::new("factorise+solve", &label), &mesh, |b, mesh| {
+            b.iter(|| {
+                let s = SteadySolver::new(mesh, &m).expect("factorises");
+                s.solve(mesh, &m, &[Vec3::x(), Vec3::z()]).expect("solves")
+            })
+        });
+    }
+    group.finish();
+}
+
+criterion_group!(benches, bench);
+criterion_main!(benches);

@@ -1,0 +1,231 @@
+//! The one configuration shared by the CLI, the web page and the JS API.
+//!
+//! It is plain data (serde, JSON) with documented fields and the paper's defaults
+//! (Table 1, DESIGN.md §2 and §6). [`Config::validate`] checks every field and returns an
+//! [`Error::InvalidParameter`] that names the field and its valid range.
+//!
+//! Units: the structure is dimensionless as in Table 1 (semichord b = 1, ρ = 1,
+//! ω_θ = 1); lengths of the geometry are in chords, so the chord is c = 2b = 2.
+
+use serde::{Deserialize, Serialize};
+
+use crate::error::{Error, Result};
+
+/// Largest memory the dense influence matrices may take, in bytes. A browser tab often
+/// has well under 2 GiB for a wasm module; refusing early beats an out-of-memory abort.
+pub const MATRIX_MEMORY_LIMIT: u64 = 1536 * 1024 * 1024;
+
+/// A named mesh resolution (panels per surface, chordwise × spanwise).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum MeshPreset {
+    /// 8 × 10 per surface: the default, fast enough for the browser in well under a second.
+    Coarse,
+    /// 12 × 24 per surface.
+    Medium,
+    /// 16 × 50 per surface: the paper's mesh (§V).
+    Paper,
+}
+
+impl MeshPreset {
+    /// Panels per surface (chordwise, spanwise).
+    pub fn panels(self) -> (usize, usize) {
+        match self {
+            MeshPreset::Coarse => (8, 10),
+            MeshPreset::Medium => (12, 24),
+            MeshPreset::Paper => (16, 50),
+        }
+    }
+
+    /// Parses `coarse`, `medium` or `paper`.
+    pub fn parse(name: &str) -> Result<Self> {
+        match name {
+            "coarse" => Ok(MeshPreset::Coarse),
+            "medium" => Ok(MeshPreset::Medium),
+            "paper" => Ok(MeshPreset::Paper),
+            other => Err(Error::invalid("mesh", format!("{other:?}"), "one of \"coarse\", \"medium\", \"paper\"")),
+        }
+    }
+}
+
+/// The wing mesh: a preset name, or explicit panel counts per surface.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(untagged)]
+pub enum MeshSpec {
+    /// `"coarse"`, `"medium"` or `"paper"`.
+    Preset(MeshPreset),
+    /// `{"chordwise": 16, "spanwise": 50}`: panels on each of the upper and lower surfaces.
+    Custom {
+        /// Chordwise panels on each surface (full-cosine spacing).
+        chordwise: usize,
+        /// Spanwise panels (strips) from root to tip.
+        spanwise: usize,
+    },
+}
+
+impl MeshSpec {
+    /// Panels per surface (chordwise, spanwise).
+    pub fn panels(&self) -> (usize, usize) {
+        match *self {
+            MeshSpec::Preset(p) => p.panels(),
+            MeshSpec::Custom { chordwise, spanwise } => (chordwise, spanwise),
+        }
+    }
+}
+
+/// How the spanwise strip edges are placed between root and tip.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum SpanwiseSpacing {
+    /// Equal strips.
+    Uniform,
+    /// Half-cosine, y_j = s·sin(πj/2n): fine at the tip, where the loading falls to zero.
+    TipCosine,
+}
+
+/// The full input of an analysis. Missing JSON fields take the defaults below.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct Config {
+    /// σ = ω_h/ω_θ, uncoupled bending–torsion frequency ratio (Table 1: 0.4).
+    pub sigma: f64,
+    /// a, elastic axis position: x_ea = (1 + a)·b aft of the leading edge (Table 1: −0.2).
+    pub a: f64,
+    /// x_α, static unbalance: c.g. x_α·b aft of the elastic axis (Table 1: 0.1).
+    pub x_alpha: f64,
+    /// μ̃ = m/(πρb²), mass ratio (Table 1: 20).
+    pub mass_ratio: f64,
+    /// r_α, radius of gyration about the elastic axis in semichords (Table 1: 0.5).
+    pub r_alpha: f64,
+    /// Exposed semispan over chord, s = AR·c: the paper's aspect ratio of a wall-mounted
+    /// half wing (DESIGN.md §2). The mirrored full wing has aspect ratio 2·AR.
+    pub aspect_ratio: f64,
+    /// Body diameter over chord; 0 is the wing alone on a reflection plane.
+    pub body_diameter_ratio: f64,
+    /// Thickness over chord of the NACA 00xx section (0.12 for NACA 0012).
+    pub thickness_ratio: f64,
+    /// Wing panels per surface: a preset or explicit counts.
+    pub mesh: MeshSpec,
+    /// Spanwise placement of the strip edges.
+    pub spanwise_spacing: SpanwiseSpacing,
+    /// Wake length in chords (paper: 10).
+    pub wake_length: f64,
+    /// Wake rows along the stream (paper: 40, so δ = c/4).
+    pub wake_rows: usize,
+    /// Length of the first wake row as a fraction of δ (DESIGN.md §2: 0.25; the paper: 1).
+    pub wake_first_row: f64,
+}
+
+impl Default for Config {
+    fn default() -> Self {
+        Config {
+            sigma: 0.4,
+            a: -0.2,
+            x_alpha: 0.1,
+            mass_ratio: 20.0,
+            r_alpha: 0.5,
+            aspect_ratio: 2.0,
+            body_diameter_ratio: 0.0,
+            thickness_ratio: 0.12,
+            mesh: MeshSpec::Preset(MeshPreset::Coarse),
+            spanwise_spacing: SpanwiseSpacing::TipCosine,
+            wake_length: 10.0,
+            wake_rows: 40,
+            wake_first_row: 0.25,
+        }
+    }
+}
+
+/// Checks that `value` is finite and lies in `[lo, hi]` (or the open ends asked for).
+fn check_range(name: &'static str, value: f64, lo: f64, hi: f64, open_lo: bool, open_hi: bool) -> Result<()> {
+    let lo_ok = if open_lo { value > lo } else { value >= lo };
+    let hi_ok = if open_hi { value < hi } else { value <= hi };
+    if value.is_finite() && lo_ok && hi_ok {
+        Ok(())
+    } else {
+        let expected = format!(
+            "a finite number in {}{lo}, {hi}{}",
+            if open_lo { "(" } else { "[" },
+            if open_hi { ")" } else { "]" }
+        );
+        Err(Error::invalid(name, value, expected))
+    }
+}
+
+fn check_count(name: &'static str, value: usize, lo: usize, hi: usize) -> Result<()> {
+    if (lo..=hi).contains(&value) {
+        Ok(())
+    } else {
+        Err(Error::invalid(name, value, format!("an integer in [{lo}, {hi}]")))
+    }
+}
+
+impl Config {
+    /// Parses a JSON configuration; absent fields take their defaults.
+    pub fn from_json(text: &str) -> Result<Self> {
+        serde_json::from_str(text).map_err(|e| Error::Parse { message: e.to_string() })
+    }
+
+    /// The configuration as pretty JSON.
+    pub fn to_json(&self) -> String {
+        serde_json::to_string_pretty(self).expect("a Config always serialises")
+    }
+
+    /// Chordwise panels per surface and spanwise strips.
+    pub fn panels(&self) -> (usize, usize) {
+        self.mesh.panels()
+    }
+
+    /// Checks every field; the error names the first field out of range.
+    pub fn validate(&self) -> Result<()> {
+        check_range("sigma", self.sigma, 0.0, 5.0, true, false)?;
+        check_range("a", self.a, -1.0, 1.0, true, true)?;
+        check_range("x_alpha", self.x_alpha, -1.0, 1.0, true, true)?;
+        check_range("mass_ratio", self.mass_ratio, 0.0, 1.0e5, true, false)?;
+        check_range("r_alpha", self.r_alpha, 0.0, 2.0, true, false)?;
+        if self.r_alpha * self.r_alpha <= self.x_alpha * self.x_alpha {
+            return Err(Error::invalid(
+                "r_alpha",
+                self.r_alpha,
+                format!("r_alpha > |x_alpha| = {} (a section's inertia about its c.g. is positive)", self.x_alpha.abs()),
+            ));
+        }
+        check_range("aspect_ratio", self.aspect_ratio, 0.1, 200.0, false, false)?;
+        check_range("body_diameter_ratio", self.body_diameter_ratio, 0.0, 2.0, false, false)?;
+        check_range("thickness_ratio", self.thickness_ratio, 0.01, 0.4, false, false)?;
+        let (nc, ns) = self.panels();
+        check_count("mesh.chordwise", nc, 2, 200)?;
+        check_count("mesh.spanwise", ns, 1, 500)?;
+        check_range("wake_length", self.wake_length, 0.0, 5000.0, true, false)?;
+        check_count("wake_rows", self.wake_rows, 1, 2000)?;
+        check_range("wake_first_row", self.wake_first_row, 0.0, 1.0, true, false)?;
+        check_memory(self.body_panels(), self.wake_panels())
+    }
+
+    /// Body panels of the wing mesh: upper and lower surfaces plus the tip cap.
+    pub fn body_panels(&self) -> usize {
+        let (nc, ns) = self.panels();
+        2 * nc * ns + nc
+    }
+
+    /// Wake panels: one strip per spanwise wing strip, `wake_rows` rows.
+    pub fn wake_panels(&self) -> usize {
+        self.panels().1 * self.wake_rows
+    }
+}
+
+/// Bytes the dense influence matrices take for a mesh: C and B_σ (n_B²), the factorised
+/// copy (n_B²) and the wake influence D (n_B·n_W), all f64.
+pub fn matrix_bytes(body_panels: usize, wake_panels: usize) -> u64 {
+    let nb = body_panels as u64;
+    8 * nb * (3 * nb + wake_panels as u64)
+}
+
+/// Refuses a mesh whose dense matrices exceed [`MATRIX_MEMORY_LIMIT`].
+pub fn check_memory(body_panels: usize, wake_panels: usize) -> Result<()> {
+    let bytes = matrix_bytes(body_panels, wake_panels);
+    if bytes > MATRIX_MEMORY_LIMIT {
+        return Err(Error::MeshTooLarge { body_panels, wake_panels, bytes, limit: MATRIX_MEMORY_LIMIT });
+    }
+    Ok(())
+}

@@ -1,0 +1,210 @@
+//! Surface meshes: flat quadrilateral panels, the wing and body meshers, and the wake.
+//!
+//! Conventions (DESIGN.md §2): x downstream, y spanwise from the symmetry plane y = 0,
+//! z up. Each panel's corners follow the right-hand rule about its normal, and the
+//! normal points into the fluid. A triangle is a quadrilateral with two equal corners.
+//! The collocation point is the area centroid of the flat panel.
+
+pub mod body;
+pub mod naca;
+pub mod wake;
+pub mod wing;
+
+use nalgebra::Vector3;
+
+/// A 3-D point or vector.
+pub type Vec3 = Vector3<f64>;
+
+/// Mirror image in the symmetry plane y = 0.
+pub fn mirror(p: &Vec3) -> Vec3 {
+    Vec3::new(p.x, -p.y, p.z)
+}
+
+/// A flat quadrilateral panel with its local frame.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Panel {
+    /// Corners, counter-clockwise seen from the fluid side (right-hand rule about `normal`).
+    pub corners: [Vec3; 4],
+    /// Area centroid of the flat panel: the collocation point.
+    pub centroid: Vec3,
+    /// Unit normal, into the fluid.
+    pub normal: Vec3,
+    /// First in-plane unit vector of the local frame (along corner 1 → corner 2, projected).
+    pub l: Vec3,
+    /// Second in-plane unit vector, m = n × l.
+    pub m: Vec3,
+    /// Area.
+    pub area: f64,
+    /// Largest distance between two corners: the panel's size for the far-field switch.
+    pub diameter: f64,
+    /// Corners projected on the panel plane, in the local frame (l, m) about the centroid.
+    pub local: [[f64; 2]; 4],
+}
+
+impl Panel {
+    /// Builds a panel from four corners (two may coincide). The normal comes from the
+    /// diagonals, n ∝ (c₃ − c₁) × (c₄ − c₂), which is exact for planar quadrilaterals and
+    /// for triangles given with a repeated corner.
+    pub fn new(corners: [Vec3; 4]) -> Self {
+        let d1 = corners[2] - corners[0];
+        let d2 = corners[3] - corners[1];
+        let cross = d1.cross(&d2);
+        let area = 0.5 * cross.norm();
+        let normal = cross / cross.norm();
+        // Mean plane through the corner average; project the corners on it.
+        let mean = (corners[0] + corners[1] + corners[2] + corners[3]) / 4.0;
+        let proj: Vec<Vec3> = corners.iter().map(|c| c - normal * (c - mean).dot(&normal)).collect();
+        // Local frame: l along the first non-degenerate edge.
+        let mut edge = proj[1] - proj[0];
+        if edge.norm() < 1e-12 * d1.norm().max(d2.norm()) {
+            edge = proj[2] - proj[1];
+        }
+        let l = (edge - normal * edge.dot(&normal)).normalize();
+        let m = normal.cross(&l);
+        // Area centroid from the two triangles (0,1,2) and (0,2,3).
+        let tri = |a: &Vec3, b: &Vec3, c: &Vec3| -> (f64, Vec3) {
+            (0.5 * (b - a).cross(&(c - a)).dot(&normal), (a + b + c) / 3.0)
+        };
+        let (a1, g1) = tri(&proj[0], &proj[1], &proj[2]);
+        let (a2, g2) = tri(&proj[0], &proj[2], &proj[3]);
+        let centroid = (g1 * a1 + g2 * a2) / (a1 + a2);
+        let mut local = [[0.0; 2]; 4];
+        for (k, p) in proj.iter().enumerate() {
+            let r = p - centroid;
+            local[k] = [r.dot(&l), r.dot(&m)];
+        }
+        let mut diameter: f64 = 0.0;
+        for i in 0..4 {
+            for j in i + 1..4 {
+                diameter = diameter.max((corners[i] - corners[j]).norm());
+            }
+        }
+        Panel { corners, centroid, normal, l, m, area, diameter, local }
+    }
+
+    /// The same panel reflected in y = 0, corners reordered so that the normal is the
+    /// mirror of this one's (reflection reverses orientation).
+    pub fn mirrored(&self) -> Self {
+        let c = &self.corners;
+        Panel::new([mirror(&c[0]), mirror(&c[3]), mirror(&c[2]), mirror(&c[1])])
+    }
+}
+
+/// A neighbour in a gradient stencil: a panel index, possibly its mirror image.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Neighbour {
+    /// Index of the body panel.
+    pub panel: usize,
+    /// The neighbour is the mirror image (y → −y) of that panel; in the symmetric flow
+    /// of a half model it carries the same potential.
+    pub mirrored: bool,
+}
+
+impl Neighbour {
+    /// The panel itself, not mirrored.
+    pub fn direct(panel: usize) -> Self {
+        Neighbour { panel, mirrored: false }
+    }
+}
+
+/// One grid line through a panel: up to two neighbours on each side, nearest first.
+#[derive(Debug, Clone, Default, PartialEq, Eq)]
+pub struct GridLine {
+    /// Neighbours before the panel along the line.
+    pub before: Vec<Neighbour>,
+    /// Neighbours after the panel along the line.
+    pub after: Vec<Neighbour>,
+}
+
+/// The two grid lines through a panel (the structured-grid directions), used by the
+/// surface gradient.
+#[derive(Debug, Clone, Default, PartialEq, Eq)]
+pub struct Stencil {
+    /// The two grid directions.
+    pub lines: [GridLine; 2],
+}
+
+/// Which part of the configuration a body panel belongs to.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Component {
+    /// Upper or lower wing surface.
+    Wing,
+    /// The flat cap closing the wing tip.
+    TipCap,
+    /// A body (fuselage, sphere, ellipsoid).
+    Body,
+}
+
+/// The Kutta condition's panels of one wake strip (DESIGN.md §3.2): the first wake row
+/// of the strip holds φ_upper − φ_lower of these two trailing-edge panels.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct TrailingEdge {
+    /// The upper-surface trailing-edge panel.
+    pub upper: usize,
+    /// The lower-surface trailing-edge panel.
+    pub lower: usize,
+}
+
+/// A complete surface mesh: body panels with their stencils, and the wake.
+#[derive(Debug, Clone)]
+pub struct Mesh {
+    /// Body panels (unknown potentials φ).
+    pub panels: Vec<Panel>,
+    /// What each body panel belongs to.
+    pub components: Vec<Component>,
+    /// The gradient stencil of each body panel.
+    pub stencils: Vec<Stencil>,
+    /// Wake panels, row-major: index = row · strips + strip, row 0 at the trailing edge.
+    pub wake: Vec<Panel>,
+    /// Trailing-edge panels of each wake strip (empty for a non-lifting body).
+    pub trailing_edges: Vec<TrailingEdge>,
+    /// Wake rows (0 without a wake).
+    pub wake_rows: usize,
+    /// The plane y = 0 is a plane of symmetry: every influence adds the mirror image.
+    pub symmetric: bool,
+    /// Reference area for force coefficients (planform area of the half wing; for a
+    /// closed body, its frontal area).
+    pub reference_area: f64,
+    /// Reference chord.
+    pub chord: f64,
+    /// Spanwise strip edges y_j (for a wing), root to tip.
+    pub strip_edges: Vec<f64>,
+    /// Body panels of each spanwise strip's wing section, around the section from the
+    /// lower trailing edge (empty for a body).
+    pub sections: Vec<Vec<usize>>,
+}
+
+impl Mesh {
+    /// Number of body panels n_B.
+    pub fn body_panels(&self) -> usize {
+        self.panels.len()
+    }
+
+    /// Number of wake panels n_W.
+    pub fn wake_panels(&self) -> usize {
+        self.wake.len()
+    }
+
+    /// Number of wake strips n_s.
+    pub fn strips(&self) -> usize {
+        self.trailing_edges.len()
+    }
+
+    /// Σ s_k n_k over the closed surface (with the mirror image for a half model): zero
+    /// for a closed surface (DESIGN.md §5.1).
+    pub fn closure(&self) -> Vec3 {
+        let mut sum = Vec3::zeros();
+        for p in &self.panels {
+            sum += p.normal * p.area;
+            if self.symmetric {
+                sum += mirror(&p.normal) * p.area;
+            }
+        }
+        sum
+    }
+
+    /// Total wetted area of the body panels (one side of the symmetry plane).
+    pub fn wetted_area(&self) -> f64 {
+        self.panels.iter().map(|p| p.area).sum()
+    }
+}

@@ -1,0 +1,193 @@
+//! The rectangular NACA 00xx wing on the symmetry plane, with its tip cap and wake.
+//!
+//! Lengths in semichords (b = 1, chord c = 2). The half wing runs from the root y = 0
+//! (the reflection plane) to the tip y = s = AR·c (DESIGN.md §2). Panel (i, j) of the
+//! surface has index j·2n_c + i: i counts around the section from the lower trailing
+//! edge (i = 0) past the leading edge (i = n_c) to the upper trailing edge
+//! (i = 2n_c − 1); j counts strips from the root. The n_c cap panels follow.
+
+use std::f64::consts::PI;
+
+use super::naca::{cosine_stations, section_contour};
+use super::wake::{flat_wake, WakeLayout};
+use super::{Component, GridLine, Mesh, Neighbour, Panel, Stencil, TrailingEdge, Vec3};
+use crate::config::{Config, SpanwiseSpacing};
+use crate::error::{Error, Result};
+
+/// Chord in the mesh's length unit (semichord b = 1).
+pub const CHORD: f64 = 2.0;
+
+/// Geometry of a wing mesh, independent of the structural parameters.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct WingSpec {
+    /// Semispan over chord.
+    pub aspect_ratio: f64,
+    /// Thickness over chord.
+    pub thickness_ratio: f64,
+    /// Chordwise panels per surface.
+    pub chordwise: usize,
+    /// Spanwise strips.
+    pub spanwise: usize,
+    /// Strip edge placement.
+    pub spacing: SpanwiseSpacing,
+    /// Wake length in chords.
+    pub wake_length: f64,
+    /// Wake rows.
+    pub wake_rows: usize,
+    /// First wake row length over δ.
+    pub wake_first_row: f64,
+}
+
+impl WingSpec {
+    /// The wing described by a (validated) configuration.
+    pub fn from_config(cfg: &Config) -> Result<Self> {
+        cfg.validate()?;
+        if cfg.body_diameter_ratio > 0.0 {
+            return Err(Error::Unsupported {
+                feature: format!(
+                    "body_diameter_ratio = {} (wing-body meshes come with the fuselage mesher; use 0 for the wing alone)",
+                    cfg.body_diameter_ratio
+                ),
+            });
+        }
+        let (chordwise, spanwise) = cfg.panels();
+        Ok(WingSpec {
+            aspect_ratio: cfg.aspect_ratio,
+            thickness_ratio: cfg.thickness_ratio,
+            chordwise,
+            spanwise,
+            spacing: cfg.spanwise_spacing,
+            wake_length: cfg.wake_length,
+            wake_rows: cfg.wake_rows,
+            wake_first_row: cfg.wake_first_row,
+        })
+    }
+
+    /// Semispan s = AR·c.
+    pub fn semispan(&self) -> f64 {
+        self.aspect_ratio * CHORD
+    }
+
+    /// The wake's row layout (δ = wake length / rows).
+    pub fn wake_layout(&self) -> WakeLayout {
+        WakeLayout { delta: self.wake_length * CHORD / self.wake_rows as f64, first_row: self.wake_first_row, rows: self.wake_rows }
+    }
+
+    /// Strip edges y_0 = 0 … y_n = s.
+    pub fn strip_edges(&self) -> Vec<f64> {
+        let s = self.semispan();
+        let n = self.spanwise;
+        (0..=n)
+            .map(|j| {
+                let f = j as f64 / n as f64;
+                match self.spacing {
+                    SpanwiseSpacing::Uniform => s * f,
+                    SpanwiseSpacing::TipCosine => s * (0.5 * PI * f).sin(),
+                }
+            })
+            .collect()
+    }
+
+    /// Index of surface panel (i, j).
+    pub fn surface_index(&self, i: usize, j: usize) -> usize {
+        j * 2 * self.chordwise + i
+    }
+
+    /// Index of cap panel k (between chord stations k and k + 1).
+    pub fn cap_index(&self, k: usize) -> usize {
+        2 * self.chordwise * self.spanwise + k
+    }
+
+    /// Builds the mesh: surface, tip cap, wake, stencils and trailing-edge pairs.
+    pub fn mesh(&self) -> Mesh {
+        let nc = self.chordwise;
+        let ns = self.spanwise;
+        let contour = section_contour(nc, self.thickness_ratio);
+        let ys = self.strip_edges();
+        let s = self.semispan();
+        let point = |p: [f64; 2], y: f64| Vec3::new(p[0] * CHORD, y, p[1] * CHORD);
+
+        let mut panels = Vec::with_capacity(2 * nc * ns + nc);
+        let mut components = Vec::with_capacity(2 * nc * ns + nc);
+        for j in 0..ns {
+            for i in 0..2 * nc {
+                // Corner order gives n ∝ (P_{i+1} − P_i) × ŷ: outward on both surfaces.
+                panels.push(Panel::new([
+                    point(contour[i], ys[j]),
+                    point(contour[i + 1], ys[j]),
+                    point(contour[i + 1], ys[j + 1]),
+                    point(contour[i], ys[j + 1]),
+                ]));
+                components.push(Component::Wing);
+            }
+        }
+        // Flat tip cap at y = s, normal +y; cap k spans chord stations k..k+1.
+        let xs = cosine_stations(nc);
+        for k in 0..nc {
+            let lower = |m: usize| Vec3::new(xs[m] * CHORD, s, contour[nc - m][1] * CHORD);
+            let upper = |m: usize| Vec3::new(xs[m] * CHORD, s, contour[nc + m][1] * CHORD);
+            panels.push(Panel::new([lower(k), upper(k), upper(k + 1), lower(k + 1)]));
+            components.push(Component::TipCap);
+        }
+
+        let stencils = self.stencils();
+        let trailing_edges =
+            (0..ns).map(|j| TrailingEdge { upper: self.surface_index(2 * nc - 1, j), lower: self.surface_index(0, j) }).collect();
+        let wake = flat_wake(CHORD, &ys, &self.wake_layout());
+        Mesh {
+            panels,
+            components,
+            stencils,
+            wake,
+            trailing_edges,
+            wake_rows: self.wake_rows,
+            symmetric: true,
+            reference_area: CHORD * s,
+            chord: CHORD,
+            strip_edges: ys,
+            sections: (0..ns).map(|j| (0..2 * nc).map(|i| self.surface_index(i, j)).collect()).collect(),
+        }
+    }
+
+    /// Gradient stencils: chordwise lines that wrap round the leading edge but stop at
+    /// the trailing edge (the potential jumps there), spanwise lines that continue into
+    /// the mirror image at the root and stop at the tip. Cap panels: chordwise along the
+    /// cap, and across it from the lower to the upper tip panel.
+    fn stencils(&self) -> Vec<Stencil> {
+        let nc = self.chordwise;
+        let ns = self.spanwise;
+        let mut out = Vec::with_capacity(2 * nc * ns + nc);
+        let d = Neighbour::direct;
+        for j in 0..ns {
+            for i in 0..2 * nc {
+                let idx = |i: usize, j: usize| self.surface_index(i, j);
+                let chord = GridLine {
+                    before: (1..=2).filter(|&k| i >= k).map(|k| d(idx(i - k, j))).collect(),
+                    after: (1..=2).filter(|&k| i + k < 2 * nc).map(|k| d(idx(i + k, j))).collect(),
+                };
+                let mut before: Vec<Neighbour> = (1..=2).filter(|&k| j >= k).map(|k| d(idx(i, j - k))).collect();
+                // Across the root: the images of strips 0, 1, … continue the line.
+                let mut m = 0;
+                while before.len() < 2 && m < ns {
+                    before.push(Neighbour { panel: idx(i, m), mirrored: true });
+                    m += 1;
+                }
+                let span = GridLine { before, after: (1..=2).filter(|&k| j + k < ns).map(|k| d(idx(i, j + k))).collect() };
+                out.push(Stencil { lines: [chord, span] });
+            }
+        }
+        for k in 0..nc {
+            let cap = |m: usize| d(self.cap_index(m));
+            let along = GridLine {
+                before: (1..=2).filter(|&q| k >= q).map(|q| cap(k - q)).collect(),
+                after: (1..=2).filter(|&q| k + q < nc).map(|q| cap(k + q)).collect(),
+            };
+            let across = GridLine {
+                before: vec![d(self.surface_index(nc - 1 - k, ns - 1))],
+                after: vec![d(self.surface_index(nc + k, ns - 1))],
+            };
+            out.push(Stencil { lines: [along, across] });
+        }
+        out
+    }
+}

@@ -1,0 +1,11 @@
+//! Boundary-element influence coefficients (DESIGN.md §3.2, Eqs. 4–5).
+//!
+//! [`kernels`] has the potential of one constant-strength source or doublet panel at a
+//! point; [`assembly`] fills the dense influence matrices of a mesh, adding the mirror
+//! image of every panel for a half model.
+
+pub mod assembly;
+pub mod kernels;
+
+pub use assembly::{assemble, InfluenceMatrices};
+pub use kernels::{far_field, near_field, panel_influence, Influence, FAR_FIELD_FACTOR};

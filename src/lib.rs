@@ -1,0 +1,33 @@
+//! # bemrom
+//!
+//! A reduced-order aeroelastic model of thick wings and wing-body combinations in
+//! incompressible flow: a boundary element (panel) method, its aerodynamic eigenmodes,
+//! a beam finite-element structure and a continuous-time state space whose eigenvalues,
+//! swept over the flight speed, give the flutter speed. The design, with the paper's
+//! equations and conventions, is in `DESIGN.md` (shared with the repository).
+//!
+//! The modules follow the data flow:
+//!
+//! * [`config`]: the one configuration, validated with typed [`Error`]s;
+//! * [`geometry`]: NACA 00xx wings, bodies of revolution, the wake;
+//! * [`influence`]: source and doublet panel kernels and the dense influence matrices;
+//! * [`kutta`]: the Kutta condition's jump operator;
+//! * [`steady`]: the steady panel problem (Eq. 10);
+//! * [`surface_gradient`]: ∇_s φ on the panel grid;
+//! * [`pressure`]: surface velocity, C_p, forces and lift slopes;
+//! * [`analysis`]: the pipelines the CLI and the page run, stage by stage;
+//! * [`reference`]: analytic and independently computed reference values.
+
+pub mod analysis;
+pub mod config;
+pub mod error;
+pub mod geometry;
+pub mod influence;
+pub mod kutta;
+pub mod pressure;
+pub mod reference;
+pub mod steady;
+pub mod surface_gradient;
+
+pub use config::{Config, MeshPreset, MeshSpec};
+pub use error::{Error, Result};

@@ -1,0 +1,37 @@
+//! Analytic and independently computed reference values (DESIGN.md §7).
+//!
+//! Tests and the validation table compare against these; nothing in the solver uses them.
+
+/// Surface perturbation potential of an ellipsoid of revolution in axial flow, per unit
+/// U x: φ = k U x on the surface with k = α₀/(2 − α₀),
+/// α₀ = 2(1 − e²)/e³ · (½ ln((1 + e)/(1 − e)) − e), e² = 1 − (b/a)² (Lamb, §373).
+/// The sphere's limit is k = ½.
+pub fn ellipsoid_potential_factor(semi_axis: f64, radius: f64) -> f64 {
+    let e2 = 1.0 - (radius / semi_axis).powi(2);
+    if e2 < 1e-6 {
+        // Series about the sphere: α₀ = 2/3 − (4/15)e² + O(e⁴).
+        let alpha0 = 2.0 / 3.0 - 4.0 / 15.0 * e2;
+        return alpha0 / (2.0 - alpha0);
+    }
+    let e = e2.sqrt();
+    let alpha0 = 2.0 * (1.0 - e2) / (e2 * e) * (0.5 * ((1.0 + e) / (1.0 - e)).ln() - e);
+    alpha0 / (2.0 - alpha0)
+}
+
+/// C_p on an ellipsoid of revolution in axial flow at a point with unit normal n: the
+/// surface velocity is (1 + k) U times the tangential part of x̂, so
+/// C_p = 1 − (1 + k)²(1 − n_x²). For the sphere, 1 − (9/4) sin²θ.
+pub fn ellipsoid_cp(k: f64, normal_x: f64) -> f64 {
+    1.0 - (1.0 + k).powi(2) * (1.0 - normal_x * normal_x)
+}
+
+/// 2-D NACA 0012 (closed trailing edge) lift-curve slope per radian, Morino panels
+/// extrapolated in panel count (DESIGN.md §7).
+pub const NACA0012_CL_ALPHA_2D: f64 = 6.92;
+
+/// 2-D NACA 0012 minimum pressure coefficient at α = 0 (at x/c ≈ 0.12).
+pub const NACA0012_CP_MIN_2D: f64 = -0.414;
+
+/// Thin rectangular wings, lifting-surface C_Lα per radian, by our aspect ratio
+/// (semispan/chord): 1 → 2.473, 3.5 → 4.418 (DESIGN.md §7).
+pub const THIN_WING_CL_ALPHA: [(f64, f64); 2] = [(1.0, 2.473), (3.5, 4.418)];
