@@ -19,9 +19,11 @@ pub const MATRIX_MEMORY_LIMIT: u64 = 1536 * 1024 * 1024;
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
 pub enum MeshPreset {
-    /// 8 × 10 per surface: the default, fast enough for the browser in well under a second.
+    /// 16 × 10 per surface: the default, fast enough for the browser in well under a
+    /// second. Fewer than 16 chordwise panels resolve the leading-edge suction poorly
+    /// (8 panels overestimate the pressure-integrated lift slope by 14 %).
     Coarse,
-    /// 12 × 24 per surface.
+    /// 16 × 24 per surface.
     Medium,
     /// 16 × 50 per surface: the paper's mesh (§V).
     Paper,
@@ -31,8 +33,8 @@ impl MeshPreset {
     /// Panels per surface (chordwise, spanwise).
     pub fn panels(self) -> (usize, usize) {
         match self {
-            MeshPreset::Coarse => (8, 10),
-            MeshPreset::Medium => (12, 24),
+            MeshPreset::Coarse => (16, 10),
+            MeshPreset::Medium => (16, 24),
             MeshPreset::Paper => (16, 50),
         }
     }

@@ -16,7 +16,8 @@
 //! * [`surface_gradient`]: ∇_s φ on the panel grid;
 //! * [`pressure`]: surface velocity, C_p, forces and lift slopes;
 //! * [`analysis`]: the pipelines the CLI and the page run, stage by stage;
-//! * [`reference`]: analytic and independently computed reference values.
+//! * [`reference`]: analytic and independently computed reference values;
+//! * [`validation`]: the validation table of the README.
 
 pub mod analysis;
 pub mod config;
@@ -28,6 +29,7 @@ pub mod pressure;
 pub mod reference;
 pub mod steady;
 pub mod surface_gradient;
+pub mod validation;
 
 pub use config::{Config, MeshPreset, MeshSpec};
 pub use error::{Error, Result};

@@ -1,1 +1,243 @@
-fn main() {}
+//! `bemrom`: the command-line flutter calculator.
+//!
+//! Every subcommand reads the same configuration as the web page (`--config FILE`, JSON;
+//! absent fields take the paper's defaults), then applies the flags on top of it.
+
+use std::process::ExitCode;
+use std::time::Instant;
+
+use clap::{Args, Parser, Subcommand, ValueEnum};
+use serde_json::json;
+
+use bemrom::analysis::steady_wing;
+use bemrom::config::{Config, MeshPreset, MeshSpec, SpanwiseSpacing};
+use bemrom::validation::{markdown, steady_table};
+use bemrom::Error;
+
+#[derive(Parser)]
+#[command(name = "bemrom", version, about = "Panel-method flutter calculator for thick wings and wing-body combinations")]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Steady lift of the wing: C_L at an angle of attack and the lift-curve slope.
+    Steady {
+        #[command(flatten)]
+        common: Common,
+        /// Angle of attack in degrees.
+        #[arg(long, default_value_t = 5.0, allow_negative_numbers = true)]
+        alpha_deg: f64,
+    },
+    /// Prints the configuration (defaults, the file, and the flags applied) as JSON.
+    Config {
+        #[command(flatten)]
+        common: Common,
+    },
+    /// Computes the validation table (analytic and reference values beside ours).
+    Validate {
+        /// Output format.
+        #[arg(long, value_enum, default_value_t = TableFormat::Markdown)]
+        format: TableFormat,
+    },
+}
+
+#[derive(Clone, Copy, ValueEnum)]
+enum Format {
+    Text,
+    Json,
+}
+
+#[derive(Clone, Copy, ValueEnum)]
+enum TableFormat {
+    Markdown,
+    Json,
+}
+
+/// Flags shared by every analysis: they override the configuration file.
+#[derive(Args)]
+struct Common {
+    /// JSON configuration file (fields as in `bemrom config`).
+    #[arg(long)]
+    config: Option<String>,
+    /// Exposed semispan over chord (the paper's aspect ratio).
+    #[arg(long, allow_negative_numbers = true)]
+    aspect_ratio: Option<f64>,
+    /// Body diameter over chord (0 = wing alone).
+    #[arg(long, allow_negative_numbers = true)]
+    body_diameter_ratio: Option<f64>,
+    /// Thickness over chord of the NACA 00xx section.
+    #[arg(long, allow_negative_numbers = true)]
+    thickness: Option<f64>,
+    /// Mesh preset: coarse, medium or paper.
+    #[arg(long)]
+    mesh: Option<String>,
+    /// Chordwise panels per surface (overrides the preset).
+    #[arg(long)]
+    chordwise: Option<usize>,
+    /// Spanwise panels (overrides the preset).
+    #[arg(long)]
+    spanwise: Option<usize>,
+    /// Spanwise spacing: uniform or tip-cosine.
+    #[arg(long)]
+    spanwise_spacing: Option<String>,
+    /// Wake length in chords.
+    #[arg(long, allow_negative_numbers = true)]
+    wake_length: Option<f64>,
+    /// Wake rows.
+    #[arg(long)]
+    wake_rows: Option<usize>,
+    /// First wake row over δ.
+    #[arg(long, allow_negative_numbers = true)]
+    wake_first_row: Option<f64>,
+    /// Output format.
+    #[arg(long, value_enum, default_value_t = Format::Text)]
+    format: Format,
+}
+
+impl Common {
+    fn config(&self) -> Result<Config, Error> {
+        let mut cfg = match &self.config {
+            Some(path) => {
+                let text = std::fs::read_to_string(path).map_err(|e| Error::Io { message: format!("{path}: {e}") })?;
+                Config::from_json(&text)?
+            }
+            None => Config::default(),
+        };
+        if let Some(v) = self.aspect_ratio {
+            cfg.aspect_ratio = v;
+        }
+        if let Some(v) = self.body_diameter_ratio {
+            cfg.body_diameter_ratio = v;
+        }
+        if let Some(v) = self.thickness {
+            cfg.thickness_ratio = v;
+        }
+        if let Some(name) = &self.mesh {
+            cfg.mesh = MeshSpec::Preset(MeshPreset::parse(name)?);
+        }
+        if self.chordwise.is_some() || self.spanwise.is_some() {
+            let (nc, ns) = cfg.panels();
+            cfg.mesh = MeshSpec::Custom { chordwise: self.chordwise.unwrap_or(nc), spanwise: self.spanwise.unwrap_or(ns) };
+        }
+        if let Some(s) = &self.spanwise_spacing {
+            cfg.spanwise_spacing = match s.as_str() {
+                "uniform" => SpanwiseSpacing::Uniform,
+                "tip-cosine" => SpanwiseSpacing::TipCosine,
+                other => {
+                    return Err(Error::invalid("spanwise_spacing", format!("{other:?}"), "\"uniform\" or \"tip-cosine\""))
+                }
+            };
+        }
+        if let Some(v) = self.wake_length {
+            cfg.wake_length = v;
+        }
+        if let Some(v) = self.wake_rows {
+            cfg.wake_rows = v;
+        }
+        if let Some(v) = self.wake_first_row {
+            cfg.wake_first_row = v;
+        }
+        cfg.validate()?;
+        Ok(cfg)
+    }
+}
+
+/// Records the wall time of each stage as the pipeline announces it.
+struct StageTimer {
+    start: Instant,
+    marks: Vec<(String, Instant)>,
+}
+
+impl StageTimer {
+    fn new() -> Self {
+        StageTimer { start: Instant::now(), marks: Vec::new() }
+    }
+    fn stage(&mut self, name: &str) {
+        self.marks.push((name.to_string(), Instant::now()));
+    }
+    fn finish(&self) -> Vec<(String, f64)> {
+        let end = Instant::now();
+        let mut out: Vec<(String, f64)> = self
+            .marks
+            .iter()
+            .enumerate()
+            .map(|(k, (name, t))| {
+                let next = self.marks.get(k + 1).map(|m| m.1).unwrap_or(end);
+                (name.clone(), (next - *t).as_secs_f64())
+            })
+            .collect();
+        out.push(("total".into(), (end - self.start).as_secs_f64()));
+        out
+    }
+}
+
+fn run(cli: Cli) -> Result<(), Error> {
+    match cli.command {
+        Command::Steady { common, alpha_deg } => {
+            let cfg = common.config()?;
+            let mut timer = StageTimer::new();
+            let r = steady_wing(&cfg, alpha_deg, &mut |s| timer.stage(s))?;
+            let timings = timer.finish();
+            let (nc, ns) = cfg.panels();
+            let total = timings.last().map(|t| t.1).unwrap_or(0.0);
+            let assembly = timings.iter().find(|t| t.0 == "influence").map(|t| t.1).unwrap_or(f64::NAN);
+            match common.format {
+                Format::Json => {
+                    let t: serde_json::Map<String, serde_json::Value> =
+                        timings.iter().map(|(k, v)| (k.clone(), json!(v))).collect();
+                    let out = json!({
+                        "alpha_deg": alpha_deg,
+                        "cl": r.cl,
+                        "cl_alpha": r.slope.wing,
+                        "cl_alpha_circulation": r.slope.circulation,
+                        "panels": {
+                            "body": r.mesh.body_panels(),
+                            "wake": r.mesh.wake_panels(),
+                            "chordwise": nc,
+                            "spanwise": ns,
+                        },
+                        "kernel_evaluations": r.evaluations,
+                        "timings": t,
+                        "config": cfg,
+                    });
+                    println!("{}", serde_json::to_string_pretty(&out).expect("JSON value serialises"));
+                }
+                Format::Text => {
+                    println!("bemrom steady: NACA 00{:02.0} wing, aspect ratio {} (semispan/chord)", 100.0 * cfg.thickness_ratio, cfg.aspect_ratio);
+                    println!("  panels     {} body ({} × {} per surface + {} tip cap), {} wake", r.mesh.body_panels(), nc, ns, nc, r.mesh.wake_panels());
+                    println!("  alpha      {alpha_deg} deg");
+                    println!("  C_L        {:.5}", r.cl);
+                    println!("  C_L_alpha  {:.5} per rad (pressure integration)", r.slope.wing);
+                    println!("             {:.5} per rad (wake circulation)", r.slope.circulation);
+                    println!("  timings   {}", timings.iter().map(|(k, v)| format!(" {k} {:.3} s", v)).collect::<String>());
+                    println!("  assembly   {:.2e} panel-pair evaluations per second", r.evaluations as f64 / assembly);
+                    let _ = total;
+                }
+            }
+        }
+        Command::Config { common } => {
+            println!("{}", common.config()?.to_json());
+        }
+        Command::Validate { format } => {
+            let rows = steady_table()?;
+            match format {
+                TableFormat::Markdown => print!("{}", markdown(&rows)),
+                TableFormat::Json => println!("{}", serde_json::to_string_pretty(&rows).expect("rows serialise")),
+            }
+        }
+    }
+    Ok(())
+}
+
+fn main() -> ExitCode {
+    match run(Cli::parse()) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("error: {e}");
+            ExitCode::from(2)
+        }
+    }
+}

@@ -1,0 +1,195 @@
+//! The validation table: our numbers beside the analytic and independent references.
+//!
+//! `bemrom validate` prints it (the README's table is its output) and the tests assert
+//! its key rows, so the table cannot drift from what the code computes.
+
+use serde::Serialize;
+
+use crate::analysis::steady_wing;
+use crate::config::{Config, MeshSpec};
+use crate::error::Result;
+use crate::geometry::body::BodySpec;
+use crate::geometry::{Mesh, Vec3};
+use crate::influence::assemble;
+use crate::pressure::{pressure_coefficient, surface_velocity};
+use crate::reference::{ellipsoid_cp, ellipsoid_potential_factor, NACA0012_CL_ALPHA_2D, NACA0012_CP_MIN_2D, THIN_WING_CL_ALPHA};
+use crate::steady::SteadySolver;
+use crate::surface_gradient::SurfaceGradient;
+
+/// One row of the validation table.
+#[derive(Debug, Clone, Serialize)]
+pub struct Row {
+    /// Short key for tests, e.g. `sphere.cp_error.fine`.
+    pub key: String,
+    /// What is compared.
+    pub quantity: String,
+    /// Our value.
+    pub ours: f64,
+    /// The reference value (NaN where the row is an error measure against a field).
+    pub reference: Option<f64>,
+    /// Where the reference comes from.
+    pub source: String,
+}
+
+/// Errors of a body-of-revolution solution against the analytic ellipsoid flow.
+#[derive(Debug, Clone, Copy)]
+pub struct BodyErrors {
+    /// Largest |φ − kx| / (k·a) over the panels.
+    pub potential: f64,
+    /// Largest |C_p − C_p,exact| over panels away from the poles (|n_x| < 0.9).
+    pub cp: f64,
+    /// Least-squares fit of φ = k x over the panels.
+    pub k_fit: f64,
+    /// Minimum C_p over the panels.
+    pub cp_min: f64,
+}
+
+/// Solves axial flow past an ellipsoid mesh and measures it against the exact solution.
+pub fn body_errors(spec: &BodySpec) -> Result<BodyErrors> {
+    let mesh: Mesh = spec.mesh()?;
+    let m = assemble(&mesh);
+    let sol = SteadySolver::new(&mesh, &m)?.solve(&mesh, &m, &[Vec3::x()])?.remove(0);
+    let grad = SurfaceGradient::new(&mesh);
+    let cp = pressure_coefficient(&surface_velocity(&mesh, &grad, &sol), &Vec3::x());
+    let k = ellipsoid_potential_factor(spec.semi_axis, spec.radius);
+    let (mut potential, mut cp_err, mut num, mut den, mut cp_min) = (0.0f64, 0.0f64, 0.0, 0.0, f64::INFINITY);
+    for (i, p) in mesh.panels.iter().enumerate() {
+        let x = p.centroid.x;
+        potential = potential.max((sol.phi[i] - k * x).abs() / (k * spec.semi_axis));
+        if p.normal.x.abs() < 0.9 {
+            cp_err = cp_err.max((cp[i] - ellipsoid_cp(k, p.normal.x)).abs());
+        }
+        num += sol.phi[i] * x;
+        den += x * x;
+        cp_min = cp_min.min(cp[i]);
+    }
+    Ok(BodyErrors { potential, cp: cp_err, k_fit: num / den, cp_min })
+}
+
+/// The thick 2-D limit: the root-section lift slope of long wings, extrapolated in
+/// 1/AR (lifting-line: the induced loss at mid-span falls as 1/AR), and C_p,min at α = 0.
+#[derive(Debug, Clone, Copy, Serialize)]
+pub struct TwoDimensionalLimit {
+    /// Root-section dc_l/dα at the two aspect ratios.
+    pub cl_alpha: [f64; 2],
+    /// The aspect ratios used.
+    pub aspect_ratios: [f64; 2],
+    /// Extrapolated to 1/AR → 0.
+    pub extrapolated: f64,
+    /// Minimum C_p on the root section at α = 0 (longer wing).
+    pub cp_min: f64,
+    /// x/c of that minimum.
+    pub x_cp_min: f64,
+}
+
+/// Root-section lift slope and C_p,min of long wings with `chordwise` panels a surface.
+pub fn two_dimensional_limit(chordwise: usize) -> Result<TwoDimensionalLimit> {
+    let ars = [40.0, 80.0];
+    let mut cla = [0.0; 2];
+    let (mut cp_min, mut x_min) = (0.0, 0.0);
+    for (n, &ar) in ars.iter().enumerate() {
+        // A wake 10 spans long in one row: the steady wake needs no rows, and a short one
+        // would cut off the far wake's lift.
+        let cfg = Config {
+            aspect_ratio: ar,
+            mesh: MeshSpec::Custom { chordwise, spanwise: 16 },
+            wake_length: 20.0 * ar,
+            wake_rows: 1,
+            wake_first_row: 1.0,
+            ..Config::default()
+        };
+        let r = steady_wing(&cfg, 0.0, &mut |_| {})?;
+        cla[n] = r.slope.sections[0];
+        let root = &r.mesh.sections[0];
+        let k = *root.iter().min_by(|a, b| r.cp0[**a].total_cmp(&r.cp0[**b])).expect("a section has panels");
+        cp_min = r.cp0[k];
+        x_min = r.mesh.panels[k].centroid.x / r.mesh.chord;
+    }
+    // c(AR) = c∞ − K/AR through the two points.
+    let (i1, i2) = (1.0 / ars[0], 1.0 / ars[1]);
+    let extrapolated = (cla[1] * i1 - cla[0] * i2) / (i1 - i2);
+    Ok(TwoDimensionalLimit { cl_alpha: cla, aspect_ratios: ars, extrapolated, cp_min, x_cp_min: x_min })
+}
+
+/// C_Lα (pressure integration and circulation) of a wing with the default wake.
+pub fn wing_lift_slope(aspect_ratio: f64, chordwise: usize, spanwise: usize) -> Result<(f64, f64)> {
+    let cfg = Config { aspect_ratio, mesh: MeshSpec::Custom { chordwise, spanwise }, ..Config::default() };
+    let r = steady_wing(&cfg, 0.0, &mut |_| {})?;
+    Ok((r.slope.wing, r.slope.circulation))
+}
+
+/// Wing meshes of the convergence study (chordwise × spanwise per surface).
+pub const WING_MESHES: [(usize, usize); 3] = [(8, 10), (16, 20), (24, 30)];
+
+/// All rows of the steady validation table.
+pub fn steady_table() -> Result<Vec<Row>> {
+    let mut rows = Vec::new();
+    let mut push = |key: String, quantity: String, ours: f64, reference: Option<f64>, source: &str| {
+        rows.push(Row { key, quantity, ours, reference, source: source.to_string() })
+    };
+    for (name, n) in [("coarse", 12usize), ("fine", 24)] {
+        let e = body_errors(&BodySpec::sphere(1.0, n, n, true))?;
+        push(
+            format!("sphere.potential_error.{name}"),
+            format!("sphere, {n}×{n} half mesh: max |φ − ½Ux|/(½Ua)"),
+            e.potential,
+            Some(0.0),
+            "analytic",
+        );
+        push(
+            format!("sphere.cp_error.{name}"),
+            format!("sphere, {n}×{n} half mesh: max |C_p − (1 − 9/4 sin²θ)|, |n_x| < 0.9"),
+            e.cp,
+            Some(0.0),
+            "analytic",
+        );
+    }
+    let e = body_errors(&BodySpec { semi_axis: 2.0, radius: 1.0, axial: 24, azimuthal: 24, half: true })?;
+    push("ellipsoid.k".into(), "prolate ellipsoid 2:1:1, 24×24: surface φ/(Ux)".into(), e.k_fit, Some(0.21002), "analytic (Lamb)");
+    push("ellipsoid.cp_min".into(), "prolate ellipsoid 2:1:1, 24×24: C_p,min".into(), e.cp_min, Some(-0.46414), "analytic (Lamb)");
+    for nc in [24usize, 48] {
+        let l = two_dimensional_limit(nc)?;
+        push(
+            format!("naca0012.2d.cl_alpha.{nc}"),
+            format!("NACA 0012 2-D limit, {nc} panels/surface: c_lα per rad (AR 40, 80 → ∞)"),
+            l.extrapolated,
+            Some(NACA0012_CL_ALPHA_2D),
+            "2-D Morino panels, extrapolated",
+        );
+        push(
+            format!("naca0012.2d.cp_min.{nc}"),
+            format!("NACA 0012 2-D limit, {nc} panels/surface: C_p,min at α = 0 (x/c = {:.3})", l.x_cp_min),
+            l.cp_min,
+            Some(NACA0012_CP_MIN_2D),
+            "2-D Morino panels, extrapolated",
+        );
+    }
+    for ar in [1.0, 2.0, 3.5, 7.0] {
+        let reference = THIN_WING_CL_ALPHA.iter().find(|(a, _)| *a == ar).map(|r| r.1);
+        for &(nc, ns) in &WING_MESHES {
+            let (p, c) = wing_lift_slope(ar, nc, ns)?;
+            push(
+                format!("wing.cl_alpha.ar{ar}.{nc}x{ns}"),
+                format!("NACA 0012 wing AR {ar}, {nc}×{ns}: C_Lα per rad (pressure; circulation {c:.3})"),
+                p,
+                reference,
+                if reference.is_some() { "thin-wing lifting surface" } else { "—" },
+            );
+        }
+    }
+    Ok(rows)
+}
+
+/// The rows as a Markdown table.
+pub fn markdown(rows: &[Row]) -> String {
+    let mut s = String::from("| quantity | bemrom | reference | difference | reference from |\n|---|---|---|---|---|\n");
+    for r in rows {
+        let (reference, diff) = match r.reference {
+            Some(v) if v != 0.0 => (format!("{v:.4}"), format!("{:+.1} %", 100.0 * (r.ours - v) / v.abs())),
+            Some(v) => (format!("{v}"), "—".to_string()),
+            None => ("—".to_string(), "—".to_string()),
+        };
+        s.push_str(&format!("| {} | {:.4} | {} | {} | {} |\n", r.quantity, r.ours, reference, diff, r.source));
+    }
+    s
+}

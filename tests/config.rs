@@ -1,0 +1,67 @@
+//! Configuration defaults, JSON round trip and validation errors.
+
+use bemrom::config::{Config, MeshPreset, MeshSpec};
+use bemrom::Error;
+
+#[test]
+fn defaults_are_the_papers() {
+    let c = Config::default();
+    assert_eq!((c.sigma, c.a, c.x_alpha, c.mass_ratio, c.r_alpha), (0.4, -0.2, 0.1, 20.0, 0.5));
+    assert_eq!((c.aspect_ratio, c.body_diameter_ratio, c.thickness_ratio), (2.0, 0.0, 0.12));
+    assert_eq!((c.wake_length, c.wake_rows, c.wake_first_row), (10.0, 40, 0.25));
+    assert_eq!(c.mesh, MeshSpec::Preset(MeshPreset::Coarse));
+    c.validate().unwrap();
+}
+
+#[test]
+fn json_round_trip_and_partial_input() {
+    let c = Config { aspect_ratio: 3.5, mesh: MeshSpec::Custom { chordwise: 12, spanwise: 7 }, ..Config::default() };
+    let back = Config::from_json(&c.to_json()).unwrap();
+    assert_eq!(c, back);
+    let partial = Config::from_json(r#"{"aspect_ratio": 1, "mesh": "paper"}"#).unwrap();
+    assert_eq!(partial.aspect_ratio, 1.0);
+    assert_eq!(partial.panels(), (16, 50));
+    assert_eq!(partial.sigma, 0.4);
+    // A typo is an error, not a silently ignored field.
+    assert!(matches!(Config::from_json(r#"{"aspect_ration": 1}"#), Err(Error::Parse { .. })));
+}
+
+fn field_of(c: Config) -> Option<&'static str> {
+    c.validate().err().and_then(|e| e.parameter())
+}
+
+#[test]
+fn bad_input_names_the_parameter() {
+    let d = Config::default;
+    assert_eq!(field_of(Config { aspect_ratio: -1.0, ..d() }), Some("aspect_ratio"));
+    assert_eq!(field_of(Config { aspect_ratio: f64::NAN, ..d() }), Some("aspect_ratio"));
+    assert_eq!(field_of(Config { aspect_ratio: f64::INFINITY, ..d() }), Some("aspect_ratio"));
+    assert_eq!(field_of(Config { sigma: 0.0, ..d() }), Some("sigma"));
+    assert_eq!(field_of(Config { mass_ratio: -3.0, ..d() }), Some("mass_ratio"));
+    assert_eq!(field_of(Config { r_alpha: 0.05, ..d() }), Some("r_alpha"));
+    assert_eq!(field_of(Config { thickness_ratio: 0.0, ..d() }), Some("thickness_ratio"));
+    assert_eq!(field_of(Config { mesh: MeshSpec::Custom { chordwise: 0, spanwise: 10 }, ..d() }), Some("mesh.chordwise"));
+    assert_eq!(field_of(Config { mesh: MeshSpec::Custom { chordwise: 8, spanwise: 0 }, ..d() }), Some("mesh.spanwise"));
+    assert_eq!(field_of(Config { wake_rows: 0, ..d() }), Some("wake_rows"));
+    assert_eq!(field_of(Config { wake_length: f64::NAN, ..d() }), Some("wake_length"));
+    let msg = Config { aspect_ratio: -1.0, ..d() }.validate().unwrap_err().to_string();
+    assert!(msg.contains("aspect_ratio") && msg.contains("[0.1, 200]"), "{msg}");
+}
+
+#[test]
+fn too_large_a_mesh_is_refused_before_allocation() {
+    let c = Config { mesh: MeshSpec::Custom { chordwise: 200, spanwise: 500 }, ..Config::default() };
+    let e = c.validate().unwrap_err();
+    assert!(matches!(e, Error::MeshTooLarge { .. }), "{e}");
+    assert_eq!(e.parameter(), Some("mesh"));
+    // The pipeline refuses it too, without a panic.
+    assert!(bemrom::analysis::steady_wing(&c, 0.0, &mut |_| {}).is_err());
+    assert!(bemrom::analysis::steady_wing(&Config::default(), f64::NAN, &mut |_| {}).is_err());
+}
+
+#[test]
+fn wing_body_is_reported_as_not_yet_supported() {
+    let c = Config { body_diameter_ratio: 0.4, ..Config::default() };
+    let e = bemrom::analysis::steady_wing(&c, 0.0, &mut |_| {}).unwrap_err();
+    assert!(matches!(e, Error::Unsupported { .. }), "{e}");
+}

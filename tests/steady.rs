@@ -1,0 +1,106 @@
+//! Steady flow against analytic solutions and reference values (DESIGN.md §5.3, §7).
+
+use bemrom::config::{Config, MeshSpec};
+use bemrom::geometry::body::BodySpec;
+use bemrom::reference::{ellipsoid_potential_factor, NACA0012_CL_ALPHA_2D, NACA0012_CP_MIN_2D, THIN_WING_CL_ALPHA};
+use bemrom::validation::{body_errors, two_dimensional_limit, wing_lift_slope};
+
+#[test]
+fn sphere_potential_and_pressure_converge() {
+    // Half sphere on the symmetry plane (tests the mirror images too).
+    let coarse = body_errors(&BodySpec::sphere(1.0, 12, 12, true)).unwrap();
+    let fine = body_errors(&BodySpec::sphere(1.0, 24, 24, true)).unwrap();
+    // The issue's bounds: φ within 1 % of ½Ux, C_p within 0.02 away from the poles.
+    assert!(coarse.potential < 0.01, "coarse potential error {}", coarse.potential);
+    assert!(coarse.cp < 0.02, "coarse C_p error {}", coarse.cp);
+    assert!(fine.potential < 0.01 && fine.cp < 0.02, "{fine:?}");
+    // Constant-strength panels converge at second order in the panel size; demand at
+    // least a factor 2 when the panel size halves.
+    assert!(fine.potential < 0.5 * coarse.potential, "{coarse:?} → {fine:?}");
+    assert!(fine.cp < 0.5 * coarse.cp, "{coarse:?} → {fine:?}");
+}
+
+#[test]
+fn full_sphere_matches_half_sphere_with_mirror() {
+    // The symmetry plane must reproduce the full body exactly (to round-off).
+    let full = body_errors(&BodySpec::sphere(1.0, 12, 24, false)).unwrap();
+    let half = body_errors(&BodySpec::sphere(1.0, 12, 12, true)).unwrap();
+    assert!((full.potential - half.potential).abs() < 1e-9, "{full:?} vs {half:?}");
+    assert!((full.cp - half.cp).abs() < 1e-9, "{full:?} vs {half:?}");
+}
+
+#[test]
+fn prolate_ellipsoid_against_analytic_flow() {
+    let k = ellipsoid_potential_factor(2.0, 1.0);
+    // DESIGN.md §7 gives 0.21002 and C_p,min = −0.46414 (1 − (1 + k)²).
+    assert!((k - 0.21002).abs() < 2e-5, "k = {k}");
+    assert!((1.0 - (1.0 + k).powi(2) - -0.46414).abs() < 1e-4);
+    let e = body_errors(&BodySpec { semi_axis: 2.0, radius: 1.0, axial: 24, azimuthal: 24, half: true }).unwrap();
+    // Surface potential within 1 % of k U x, and the fitted factor within 0.5 %.
+    assert!(e.potential < 0.01, "{e:?}");
+    assert!((e.k_fit - k).abs() / k < 0.005, "{e:?}");
+    assert!((e.cp_min - -0.46414).abs() < 0.02, "{e:?}");
+}
+
+#[test]
+fn thick_two_dimensional_limit() {
+    // Root section of wings of aspect ratio 40 and 80, extrapolated in 1/AR; 48 panels a
+    // surface. The issue asks for 2 % of the 2-D reference values.
+    let l = two_dimensional_limit(48).unwrap();
+    let err = (l.extrapolated - NACA0012_CL_ALPHA_2D).abs() / NACA0012_CL_ALPHA_2D;
+    assert!(err < 0.02, "c_lα {} vs {NACA0012_CL_ALPHA_2D}: {l:?}", l.extrapolated);
+    let err = (l.cp_min - NACA0012_CP_MIN_2D).abs() / NACA0012_CP_MIN_2D.abs();
+    assert!(err < 0.02, "C_p,min {} vs {NACA0012_CP_MIN_2D}", l.cp_min);
+    assert!((l.x_cp_min - 0.12).abs() < 0.02, "C_p,min at x/c {}", l.x_cp_min);
+    // The induced loss falls with the aspect ratio: the longer wing is closer to 2-D.
+    assert!(l.cl_alpha[1] > l.cl_alpha[0], "{l:?}");
+}
+
+#[test]
+fn thick_wings_above_thin_wing_theory_and_converging() {
+    for (ar, thin) in THIN_WING_CL_ALPHA {
+        let meshes = [(16, 20), (24, 30), (32, 40)];
+        let v: Vec<(f64, f64)> = meshes.iter().map(|&(nc, ns)| wing_lift_slope(ar, nc, ns).unwrap()).collect();
+        let (p, c) = v[2];
+        // A 12 % thick section lifts more than the thin plate: 2-D says +10 %
+        // (6.92 vs 2π); in 3-D it is a few per cent. Bound it to (0, 10 %].
+        for x in [p, c] {
+            let ratio = x / thin;
+            assert!(ratio > 1.0 && ratio < 1.10, "AR {ar}: C_Lα {x} vs thin {thin}");
+        }
+        // Pressure integration and the wake circulation (Kutta–Joukowski strip by strip)
+        // agree within 2.5 % on the finest mesh: K–J per strip is exact only in 2-D, and
+        // at AR 1 the spanwise flow of a thick wing makes up ~1.5 % (measured: 2.615 vs
+        // 2.650 at 32 × 40).
+        assert!((p - c).abs() / c < 0.025, "AR {ar}: pressure {p} vs circulation {c}");
+        // Mesh convergence of the pressure-integrated slope: successive changes shrink.
+        let d1 = (v[1].0 - v[0].0).abs();
+        let d2 = (v[2].0 - v[1].0).abs();
+        assert!(d2 < d1, "AR {ar}: changes {d1} then {d2}: {v:?}");
+    }
+}
+
+#[test]
+fn thin_section_limit_approaches_lifting_surface() {
+    // As t → 0 the thick-wing panel method must approach thin-wing theory: with t = 1 %
+    // the circulation lift slope is within 3 % of the lifting-surface value (the thick
+    // part is ~ +0.8 t·c_lα, the rest discretisation).
+    for (ar, thin) in THIN_WING_CL_ALPHA {
+        let cfg = Config { aspect_ratio: ar, thickness_ratio: 0.01, mesh: MeshSpec::Custom { chordwise: 32, spanwise: 30 }, ..Config::default() };
+        let r = bemrom::analysis::steady_wing(&cfg, 0.0, &mut |_| {}).unwrap();
+        let err = (r.slope.circulation - thin).abs() / thin;
+        assert!(err < 0.03, "AR {ar}, t = 0.01: {} vs {thin}", r.slope.circulation);
+    }
+}
+
+#[test]
+fn lift_is_linear_and_odd_in_alpha() {
+    let cfg = Config::default();
+    let r5 = bemrom::analysis::steady_wing(&cfg, 2.0, &mut |_| {}).unwrap();
+    let rm = bemrom::analysis::steady_wing(&cfg, -2.0, &mut |_| {}).unwrap();
+    // Symmetric section: C_L(−α) = −C_L(α) to round-off.
+    assert!((r5.cl + rm.cl).abs() < 1e-10, "{} vs {}", r5.cl, rm.cl);
+    // Small α: C_L ≈ C_Lα α within the quadratic Bernoulli term (< 1 % at 2°).
+    let lin = r5.slope.wing * 2f64.to_radians();
+    assert!((r5.cl - lin).abs() / lin < 0.01, "{} vs {lin}", r5.cl);
+}
