@@ -8,7 +8,9 @@ use crate::error::Result;
 use crate::geometry::wing::WingSpec;
 use crate::geometry::{Mesh, Vec3};
 use crate::influence::{assemble, InfluenceMatrices};
-use crate::pressure::{force_coefficient, lift_direction, lift_slope, pressure_coefficient, surface_velocity, LiftSlope};
+use crate::pressure::{
+    force_coefficient, lift_direction, lift_slope, pressure_coefficient, surface_velocity, LiftSlope,
+};
 use crate::steady::SteadySolver;
 use crate::surface_gradient::SurfaceGradient;
 
@@ -48,7 +50,12 @@ pub fn steady_wing(cfg: &Config, alpha_deg: f64, on_stage: &mut dyn FnMut(&str))
 }
 
 /// The steady analysis on a mesh whose influence matrices are assembled.
-pub fn steady_on_mesh(mesh: Mesh, matrices: &InfluenceMatrices, alpha_deg: f64, on_stage: &mut dyn FnMut(&str)) -> Result<SteadyResult> {
+pub fn steady_on_mesh(
+    mesh: Mesh,
+    matrices: &InfluenceMatrices,
+    alpha_deg: f64,
+    on_stage: &mut dyn FnMut(&str),
+) -> Result<SteadyResult> {
     on_stage("factorise");
     let solver = SteadySolver::new(&mesh, matrices)?;
     on_stage("solve");

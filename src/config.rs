@@ -189,7 +189,10 @@ impl Config {
             return Err(Error::invalid(
                 "r_alpha",
                 self.r_alpha,
-                format!("r_alpha > |x_alpha| = {} (a section's inertia about its c.g. is positive)", self.x_alpha.abs()),
+                format!(
+                    "r_alpha > |x_alpha| = {} (a section's inertia about its c.g. is positive)",
+                    self.x_alpha.abs()
+                ),
             ));
         }
         check_range("aspect_ratio", self.aspect_ratio, 0.1, 200.0, false, false)?;

@@ -60,8 +60,14 @@ pub struct LiftSlope {
 }
 
 /// dC_L/dα at α = 0 of a wing mesh; `x` and `z` are the steady solutions for V∞ = x̂ and ẑ.
-pub fn lift_slope(mesh: &Mesh, velocity_x: &[Vec3], velocity_z: &[Vec3], x: &SteadySolution, z: &SteadySolution) -> LiftSlope {
-    let dcp: Vec<f64> = velocity_x.iter().zip(velocity_z).map(|(a, b)| -2.0 * a.dot(b)) .collect();
+pub fn lift_slope(
+    mesh: &Mesh,
+    velocity_x: &[Vec3],
+    velocity_z: &[Vec3],
+    x: &SteadySolution,
+    z: &SteadySolution,
+) -> LiftSlope {
+    let dcp: Vec<f64> = velocity_x.iter().zip(velocity_z).map(|(a, b)| -2.0 * a.dot(b)).collect();
     let cp0 = pressure_coefficient(velocity_x, &x.freestream);
     let fx0 = force_coefficient(mesh, &cp0, None, mesh.reference_area).x;
     let wing = force_coefficient(mesh, &dcp, None, mesh.reference_area).z - fx0;

@@ -64,7 +64,12 @@ impl SteadySolver {
     }
 
     /// Solves (C + D_Σ K) φ = B_σ σ for each freestream.
-    pub fn solve(&self, mesh: &Mesh, matrices: &InfluenceMatrices, freestreams: &[Vec3]) -> Result<Vec<SteadySolution>> {
+    pub fn solve(
+        &self,
+        mesh: &Mesh,
+        matrices: &InfluenceMatrices,
+        freestreams: &[Vec3],
+    ) -> Result<Vec<SteadySolution>> {
         let nb = mesh.body_panels();
         let sigmas: Vec<Vec<f64>> =
             freestreams.iter().map(|v| mesh.panels.iter().map(|p| -v.dot(&p.normal)).collect()).collect();

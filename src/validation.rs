@@ -12,7 +12,9 @@ use crate::geometry::body::BodySpec;
 use crate::geometry::{Mesh, Vec3};
 use crate::influence::assemble;
 use crate::pressure::{pressure_coefficient, surface_velocity};
-use crate::reference::{ellipsoid_cp, ellipsoid_potential_factor, NACA0012_CL_ALPHA_2D, NACA0012_CP_MIN_2D, THIN_WING_CL_ALPHA};
+use crate::reference::{
+    ellipsoid_cp, ellipsoid_potential_factor, NACA0012_CL_ALPHA_2D, NACA0012_CP_MIN_2D, THIN_WING_CL_ALPHA,
+};
 use crate::steady::SteadySolver;
 use crate::surface_gradient::SurfaceGradient;
 
@@ -119,7 +121,7 @@ pub fn wing_lift_slope(aspect_ratio: f64, chordwise: usize, spanwise: usize) -> 
 }
 
 /// Wing meshes of the convergence study (chordwise × spanwise per surface).
-pub const WING_MESHES: [(usize, usize); 3] = [(8, 10), (16, 20), (24, 30)];
+pub const WING_MESHES: [(usize, usize); 4] = [(16, 10), (16, 20), (24, 30), (32, 40)];
 
 /// All rows of the steady validation table.
 pub fn steady_table() -> Result<Vec<Row>> {
@@ -131,22 +133,34 @@ pub fn steady_table() -> Result<Vec<Row>> {
         let e = body_errors(&BodySpec::sphere(1.0, n, n, true))?;
         push(
             format!("sphere.potential_error.{name}"),
-            format!("sphere, {n}×{n} half mesh: max |φ − ½Ux|/(½Ua)"),
+            format!("sphere, {n}×{n} half mesh: max error of φ = ½Ux, over ½Ua"),
             e.potential,
             Some(0.0),
             "analytic",
         );
         push(
             format!("sphere.cp_error.{name}"),
-            format!("sphere, {n}×{n} half mesh: max |C_p − (1 − 9/4 sin²θ)|, |n_x| < 0.9"),
+            format!("sphere, {n}×{n} half mesh: max error of C_p = 1 − (9/4) sin²θ, off the poles"),
             e.cp,
             Some(0.0),
             "analytic",
         );
     }
     let e = body_errors(&BodySpec { semi_axis: 2.0, radius: 1.0, axial: 24, azimuthal: 24, half: true })?;
-    push("ellipsoid.k".into(), "prolate ellipsoid 2:1:1, 24×24: surface φ/(Ux)".into(), e.k_fit, Some(0.21002), "analytic (Lamb)");
-    push("ellipsoid.cp_min".into(), "prolate ellipsoid 2:1:1, 24×24: C_p,min".into(), e.cp_min, Some(-0.46414), "analytic (Lamb)");
+    push(
+        "ellipsoid.k".into(),
+        "prolate ellipsoid 2:1:1, 24×24: surface φ/(Ux)".into(),
+        e.k_fit,
+        Some(0.21002),
+        "analytic (Lamb)",
+    );
+    push(
+        "ellipsoid.cp_min".into(),
+        "prolate ellipsoid 2:1:1, 24×24: C_p,min".into(),
+        e.cp_min,
+        Some(-0.46414),
+        "analytic (Lamb)",
+    );
     for nc in [24usize, 48] {
         let l = two_dimensional_limit(nc)?;
         push(
@@ -177,12 +191,29 @@ pub fn steady_table() -> Result<Vec<Row>> {
             );
         }
     }
+    for (ar, thin) in THIN_WING_CL_ALPHA {
+        let cfg = Config {
+            aspect_ratio: ar,
+            thickness_ratio: 0.01,
+            mesh: MeshSpec::Custom { chordwise: 32, spanwise: 30 },
+            ..Config::default()
+        };
+        let r = steady_wing(&cfg, 0.0, &mut |_| {})?;
+        push(
+            format!("wing.thin_limit.ar{ar}"),
+            format!("NACA 0001 (t = 1 %) wing AR {ar}, 32×30: C_Lα per rad (circulation)"),
+            r.slope.circulation,
+            Some(thin),
+            "thin-wing lifting surface",
+        );
+    }
     Ok(rows)
 }
 
 /// The rows as a Markdown table.
 pub fn markdown(rows: &[Row]) -> String {
-    let mut s = String::from("| quantity | bemrom | reference | difference | reference from |\n|---|---|---|---|---|\n");
+    let mut s =
+        String::from("| quantity | bemrom | reference | difference | reference from |\n|---|---|---|---|---|\n");
     for r in rows {
         let (reference, diff) = match r.reference {
             Some(v) if v != 0.0 => (format!("{v:.4}"), format!("{:+.1} %", 100.0 * (r.ours - v) / v.abs())),

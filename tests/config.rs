@@ -40,7 +40,10 @@ fn bad_input_names_the_parameter() {
     assert_eq!(field_of(Config { mass_ratio: -3.0, ..d() }), Some("mass_ratio"));
     assert_eq!(field_of(Config { r_alpha: 0.05, ..d() }), Some("r_alpha"));
     assert_eq!(field_of(Config { thickness_ratio: 0.0, ..d() }), Some("thickness_ratio"));
-    assert_eq!(field_of(Config { mesh: MeshSpec::Custom { chordwise: 0, spanwise: 10 }, ..d() }), Some("mesh.chordwise"));
+    assert_eq!(
+        field_of(Config { mesh: MeshSpec::Custom { chordwise: 0, spanwise: 10 }, ..d() }),
+        Some("mesh.chordwise")
+    );
     assert_eq!(field_of(Config { mesh: MeshSpec::Custom { chordwise: 8, spanwise: 0 }, ..d() }), Some("mesh.spanwise"));
     assert_eq!(field_of(Config { wake_rows: 0, ..d() }), Some("wake_rows"));
     assert_eq!(field_of(Config { wake_length: f64::NAN, ..d() }), Some("wake_length"));

@@ -86,7 +86,12 @@ fn thin_section_limit_approaches_lifting_surface() {
     // the circulation lift slope is within 3 % of the lifting-surface value (the thick
     // part is ~ +0.8 t·c_lα, the rest discretisation).
     for (ar, thin) in THIN_WING_CL_ALPHA {
-        let cfg = Config { aspect_ratio: ar, thickness_ratio: 0.01, mesh: MeshSpec::Custom { chordwise: 32, spanwise: 30 }, ..Config::default() };
+        let cfg = Config {
+            aspect_ratio: ar,
+            thickness_ratio: 0.01,
+            mesh: MeshSpec::Custom { chordwise: 32, spanwise: 30 },
+            ..Config::default()
+        };
         let r = bemrom::analysis::steady_wing(&cfg, 0.0, &mut |_| {}).unwrap();
         let err = (r.slope.circulation - thin).abs() / thin;
         assert!(err < 0.03, "AR {ar}, t = 0.01: {} vs {thin}", r.slope.circulation);

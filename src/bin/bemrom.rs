@@ -15,7 +15,11 @@ use bemrom::validation::{markdown, steady_table};
 use bemrom::Error;
 
 #[derive(Parser)]
-#[command(name = "bemrom", version, about = "Panel-method flutter calculator for thick wings and wing-body combinations")]
+#[command(
+    name = "bemrom",
+    version,
+    about = "Panel-method flutter calculator for thick wings and wing-body combinations"
+)]
 struct Cli {
     #[command(subcommand)]
     command: Command,
@@ -120,14 +124,19 @@ impl Common {
         }
         if self.chordwise.is_some() || self.spanwise.is_some() {
             let (nc, ns) = cfg.panels();
-            cfg.mesh = MeshSpec::Custom { chordwise: self.chordwise.unwrap_or(nc), spanwise: self.spanwise.unwrap_or(ns) };
+            cfg.mesh =
+                MeshSpec::Custom { chordwise: self.chordwise.unwrap_or(nc), spanwise: self.spanwise.unwrap_or(ns) };
         }
         if let Some(s) = &self.spanwise_spacing {
             cfg.spanwise_spacing = match s.as_str() {
                 "uniform" => SpanwiseSpacing::Uniform,
                 "tip-cosine" => SpanwiseSpacing::TipCosine,
                 other => {
-                    return Err(Error::invalid("spanwise_spacing", format!("{other:?}"), "\"uniform\" or \"tip-cosine\""))
+                    return Err(Error::invalid(
+                        "spanwise_spacing",
+                        format!("{other:?}"),
+                        "\"uniform\" or \"tip-cosine\"",
+                    ))
                 }
             };
         }
@@ -206,13 +215,27 @@ fn run(cli: Cli) -> Result<(), Error> {
                     println!("{}", serde_json::to_string_pretty(&out).expect("JSON value serialises"));
                 }
                 Format::Text => {
-                    println!("bemrom steady: NACA 00{:02.0} wing, aspect ratio {} (semispan/chord)", 100.0 * cfg.thickness_ratio, cfg.aspect_ratio);
-                    println!("  panels     {} body ({} × {} per surface + {} tip cap), {} wake", r.mesh.body_panels(), nc, ns, nc, r.mesh.wake_panels());
+                    println!(
+                        "bemrom steady: NACA 00{:02.0} wing, aspect ratio {} (semispan/chord)",
+                        100.0 * cfg.thickness_ratio,
+                        cfg.aspect_ratio
+                    );
+                    println!(
+                        "  panels     {} body ({} × {} per surface + {} tip cap), {} wake",
+                        r.mesh.body_panels(),
+                        nc,
+                        ns,
+                        nc,
+                        r.mesh.wake_panels()
+                    );
                     println!("  alpha      {alpha_deg} deg");
                     println!("  C_L        {:.5}", r.cl);
                     println!("  C_L_alpha  {:.5} per rad (pressure integration)", r.slope.wing);
                     println!("             {:.5} per rad (wake circulation)", r.slope.circulation);
-                    println!("  timings   {}", timings.iter().map(|(k, v)| format!(" {k} {:.3} s", v)).collect::<String>());
+                    println!(
+                        "  timings   {}",
+                        timings.iter().map(|(k, v)| format!(" {k} {:.3} s", v)).collect::<String>()
+                    );
                     println!("  assembly   {:.2e} panel-pair evaluations per second", r.evaluations as f64 / assembly);
                     let _ = total;
                 }

@@ -79,7 +79,12 @@ impl BodySpec {
             for l in 0..nl {
                 let l1 = if !self.half && l + 1 == nl { 0 } else { l + 1 };
                 // Order (t, ψ) → (t, ψ+) → (t+, ψ+) → (t+, ψ): n ∝ ∂ψ × ∂t points outward.
-                panels.push(Panel::new([self.point(k, l), self.point(k, l1), self.point(k + 1, l1), self.point(k + 1, l)]));
+                panels.push(Panel::new([
+                    self.point(k, l),
+                    self.point(k, l1),
+                    self.point(k + 1, l1),
+                    self.point(k + 1, l),
+                ]));
             }
         }
         let stencils = (0..nk * nl).map(|i| self.stencil(i / nl, i % nl)).collect();

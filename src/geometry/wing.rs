@@ -70,7 +70,11 @@ impl WingSpec {
 
     /// The wake's row layout (δ = wake length / rows).
     pub fn wake_layout(&self) -> WakeLayout {
-        WakeLayout { delta: self.wake_length * CHORD / self.wake_rows as f64, first_row: self.wake_first_row, rows: self.wake_rows }
+        WakeLayout {
+            delta: self.wake_length * CHORD / self.wake_rows as f64,
+            first_row: self.wake_first_row,
+            rows: self.wake_rows,
+        }
     }
 
     /// Strip edges y_0 = 0 … y_n = s.
@@ -131,8 +135,9 @@ impl WingSpec {
         }
 
         let stencils = self.stencils();
-        let trailing_edges =
-            (0..ns).map(|j| TrailingEdge { upper: self.surface_index(2 * nc - 1, j), lower: self.surface_index(0, j) }).collect();
+        let trailing_edges = (0..ns)
+            .map(|j| TrailingEdge { upper: self.surface_index(2 * nc - 1, j), lower: self.surface_index(0, j) })
+            .collect();
         let wake = flat_wake(CHORD, &ys, &self.wake_layout());
         Mesh {
             panels,
@@ -172,7 +177,8 @@ impl WingSpec {
                     before.push(Neighbour { panel: idx(i, m), mirrored: true });
                     m += 1;
                 }
-                let span = GridLine { before, after: (1..=2).filter(|&k| j + k < ns).map(|k| d(idx(i, j + k))).collect() };
+                let span =
+                    GridLine { before, after: (1..=2).filter(|&k| j + k < ns).map(|k| d(idx(i, j + k))).collect() };
                 out.push(Stencil { lines: [chord, span] });
             }
         }
