@@ -73,3 +73,101 @@ pub fn steady_on_mesh(
     let cl = force_coefficient(&mesh, &cp, None, mesh.reference_area).dot(&lift_direction(alpha));
     Ok(SteadyResult { alpha_deg, cl, slope, cp, cp0, evaluations: matrices.evaluations, mesh })
 }
+
+/// Options of the unsteady aerodynamic model beyond the configuration.
+#[derive(Debug, Clone, Copy)]
+pub struct AeroOptions {
+    /// How the wake eigenvalues are found.
+    pub method: crate::aero_modes::EigenMethod,
+}
+
+impl Default for AeroOptions {
+    fn default() -> Self {
+        AeroOptions { method: crate::aero_modes::EigenMethod::Auto }
+    }
+}
+
+/// Everything of the aerodynamics that does not depend on the speed: the mesh, the
+/// influence matrices, the steady operator T, the wake pencil, the kept modes, the ROM
+/// and the pressure operator O.
+pub struct AeroModel {
+    /// The configuration it was built from.
+    pub config: Config,
+    /// The mesh.
+    pub mesh: Mesh,
+    /// C, B_σ, D.
+    pub matrices: InfluenceMatrices,
+    /// LU of C + D_Σ K (applies T).
+    pub steady: SteadySolver,
+    /// LU of C.
+    pub lu_c: faer::linalg::solvers::PartialPivLu<f64>,
+    /// The block-companion wake matrix.
+    pub pencil: crate::wake_pencil::WakePencil,
+    /// The kept modes (complex).
+    pub modes: Vec<crate::aero_modes::WakeMode>,
+    /// The reduced-order model.
+    pub rom: crate::rom::Rom,
+    /// Surface gradient.
+    pub gradient: SurfaceGradient,
+    /// Steady surface velocity per unit U at α = 0.
+    pub steady_velocity: Vec<Vec3>,
+    /// The pressure operator O.
+    pub pressure: crate::unsteady_loads::PressureOperator,
+    /// Wake row length δ in semichords.
+    pub delta: f64,
+}
+
+/// The stages of the aerodynamic model, in order.
+pub const AERO_STAGES: [&str; 5] = ["mesh", "influence", "factorise", "eigenanalysis", "rom"];
+
+impl AeroModel {
+    /// Builds the model of `cfg`, announcing each stage.
+    pub fn build(cfg: &Config, options: AeroOptions, on_stage: &mut dyn FnMut(&str)) -> Result<Self> {
+        on_stage("mesh");
+        let spec = WingSpec::from_config(cfg)?;
+        let mesh = spec.mesh();
+        let max_modes = mesh.wake_panels() - mesh.strips();
+        if cfg.aero_modes > max_modes {
+            return Err(crate::Error::invalid(
+                "aero_modes",
+                cfg.aero_modes,
+                format!(
+                    "at most {max_modes} for this wake ({} rows × {} strips, less one z = 0 mode a strip)",
+                    mesh.wake_rows,
+                    mesh.strips()
+                ),
+            ));
+        }
+        on_stage("influence");
+        let matrices = assemble(&mesh);
+        on_stage("factorise");
+        let steady = SteadySolver::new(&mesh, &matrices)?;
+        let lu_c = matrices.doublet.partial_piv_lu();
+        on_stage("eigenanalysis");
+        let kutta = crate::kutta::KuttaJump::new(&mesh.trailing_edges, mesh.body_panels());
+        let pencil = crate::wake_pencil::WakePencil::new(&lu_c, &matrices.wake, &kutta, mesh.wake_rows);
+        let modes = crate::aero_modes::compute_modes(&pencil, cfg.aero_modes, options.method)?;
+        on_stage("rom");
+        let delta = spec.wake_layout().delta;
+        let rom = crate::rom::Rom::new(&mesh, &matrices, &lu_c, &steady, &modes, delta);
+        let gradient = SurfaceGradient::new(&mesh);
+        let sol = steady.solve(&mesh, &matrices, &[Vec3::x()])?.remove(0);
+        let steady_velocity = surface_velocity(&mesh, &gradient, &sol);
+        let pressure =
+            crate::unsteady_loads::PressureOperator::new(&gradient, &steady_velocity, cfg.pressure_linearisation);
+        Ok(AeroModel {
+            config: cfg.clone(),
+            mesh,
+            matrices,
+            steady,
+            lu_c,
+            pencil,
+            modes,
+            rom,
+            gradient,
+            steady_velocity,
+            pressure,
+            delta,
+        })
+    }
+}

@@ -116,6 +116,21 @@ pub struct Config {
     pub wake_rows: usize,
     /// Length of the first wake row as a fraction of δ (DESIGN.md §2: 0.25; the paper: 1).
     pub wake_first_row: f64,
+    /// Aerodynamic modes n_a kept in the reduced-order model (paper: 20); a complex pair
+    /// split by the cut is kept whole, so one more may be kept.
+    pub aero_modes: usize,
+    /// What the unsteady pressure is linearised about (DESIGN.md §3.6).
+    pub pressure_linearisation: Linearisation,
+}
+
+/// The flow the unsteady pressure C_p = −(2/U²)(U O μ + μ̇) is linearised about.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Linearisation {
+    /// O = (V_s/U)·∇_s with the local steady surface velocity V_s (DESIGN.md §3.6).
+    Steady,
+    /// O = x̂·∇_s, the paper's choice: loses ~13 % of a 12 % thick section's lift.
+    Freestream,
 }
 
 impl Default for Config {
@@ -134,6 +149,8 @@ impl Default for Config {
             wake_length: 10.0,
             wake_rows: 40,
             wake_first_row: 0.25,
+            aero_modes: 20,
+            pressure_linearisation: Linearisation::Steady,
         }
     }
 }
@@ -204,6 +221,9 @@ impl Config {
         check_range("wake_length", self.wake_length, 0.0, 5000.0, true, false)?;
         check_count("wake_rows", self.wake_rows, 1, 2000)?;
         check_range("wake_first_row", self.wake_first_row, 0.0, 1.0, true, false)?;
+        // The mesh's own limit (one mode per wake panel, less the z = 0 ones) is checked
+        // where the modes are computed.
+        check_count("aero_modes", self.aero_modes, 1, 4000)?;
         check_memory(self.body_panels(), self.wake_panels())
     }
 

@@ -33,3 +33,9 @@ pub mod validation;
 
 pub use config::{Config, MeshPreset, MeshSpec};
 pub use error::{Error, Result};
+pub mod aero_modes;
+pub mod discrete;
+pub mod motion;
+pub mod rom;
+pub mod unsteady_loads;
+pub mod wake_pencil;

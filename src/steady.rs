@@ -88,6 +88,18 @@ impl SteadySolver {
         Ok(out)
     }
 
+    /// T w = (C + D_Σ K)⁻¹ B_σ w for the columns of w (n_B × m): the steady potentials of
+    /// the downwash distributions w.
+    pub fn apply_t(&self, matrices: &InfluenceMatrices, w: &Mat<f64>) -> Mat<f64> {
+        self.lu.solve(&(&matrices.source * w))
+    }
+
+    /// L T = (B_σᵀ (C + D_Σ K)⁻ᵀ Lᵀ)ᵀ for the rows of L (m × n_B), without forming T.
+    pub fn left_apply_t(&self, matrices: &InfluenceMatrices, l: &Mat<f64>) -> Mat<f64> {
+        let v = self.lu.solve_transpose(&l.transpose().to_owned());
+        (matrices.source.transpose() * &v).transpose().to_owned()
+    }
+
     /// The Kutta jump operator used.
     pub fn kutta(&self) -> &KuttaJump {
         &self.kutta

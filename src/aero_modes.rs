@@ -1,0 +1,218 @@
+//! Aerodynamic eigenmodes (DESIGN.md §3.3, Eq. 8).
+//!
+//! The eigenvalues z of the wake matrix G ([`crate::wake_pencil`]) are the nonzero
+//! eigenvalues of A X Z + B X = 0. For a small wake they come from a dense eigensolver;
+//! for a large one, shift-invert Arnoldi about z = 1 finds the wanted ones (the largest
+//! |1/(z − 1)|) with O(R n_s²) solves. Either way each kept eigenvalue is then refined by
+//! two-sided inverse iteration, which also gives its right eigenvector γ (the wake part
+//! of x) and left eigenvector u of G, normalised so that uᵀγ = 1 (this is Yᵀ A X = I).
+//!
+//! Selection: the n_a eigenvalues with the smallest |1 − z|, both members of every
+//! complex-conjugate pair, none of the z = 0 modes.
+
+use faer::{c64, Mat};
+
+use crate::error::{Error, Result};
+use crate::wake_pencil::WakePencil;
+
+/// Largest wake (n_W) for which the eigenvalues come from the dense solver by default.
+pub const DENSE_LIMIT: usize = 1200;
+
+/// How the eigenvalues are found.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum EigenMethod {
+    /// Dense eigenvalues of G (O(n_W³)).
+    Dense,
+    /// Shift-invert Arnoldi about z = 1.
+    Arnoldi,
+    /// Dense up to [`DENSE_LIMIT`], Arnoldi beyond.
+    Auto,
+}
+
+/// One aerodynamic eigenmode of the wake.
+#[derive(Debug, Clone)]
+pub struct WakeMode {
+    /// Eigenvalue z (per time step Δt = δ/U).
+    pub z: c64,
+    /// Right eigenvector γ of G (wake potentials), ‖γ‖ = 1.
+    pub right: Vec<c64>,
+    /// Left eigenvector u of G, uᵀγ = 1.
+    pub left: Vec<c64>,
+    /// ‖Gγ − zγ‖ / ‖γ‖.
+    pub residual: f64,
+}
+
+/// Distance |1 − z| used for the selection.
+fn distance(z: &c64) -> f64 {
+    (c64::new(1.0, 0.0) - z).norm()
+}
+
+/// All eigenvalues of G by the dense solver.
+pub fn dense_eigenvalues(pencil: &WakePencil) -> Result<Vec<c64>> {
+    pencil.dense().eigenvalues().map_err(|e| Error::Numerical { what: format!("wake eigenvalues: {e:?}") })
+}
+
+/// Deterministic pseudo-random start vector (xorshift), so that runs repeat exactly.
+fn start_vector(n: usize, seed: u64) -> Vec<f64> {
+    let mut s = seed.max(1);
+    (0..n)
+        .map(|_| {
+            s ^= s << 13;
+            s ^= s >> 7;
+            s ^= s << 17;
+            (s >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+        })
+        .collect()
+}
+
+/// The `count` eigenvalues of G nearest z = 1 by shift-invert Arnoldi with a Krylov
+/// space of dimension `krylov`.
+pub fn arnoldi_eigenvalues(pencil: &WakePencil, count: usize, krylov: usize) -> Result<Vec<c64>> {
+    let n = pencil.dim();
+    let m = krylov.min(n);
+    let solver = pencil.shifted(c64::new(1.0, 0.0));
+    let op = |x: &[f64]| -> Vec<f64> {
+        let xc: Vec<c64> = x.iter().map(|&v| c64::new(v, 0.0)).collect();
+        solver.solve(&xc).into_iter().map(|v| v.re).collect()
+    };
+    let mut basis: Vec<Vec<f64>> = Vec::with_capacity(m + 1);
+    let mut h = Mat::<f64>::zeros(m + 1, m);
+    let mut v = start_vector(n, 0x9E37_79B9_7F4A_7C15);
+    let norm = v.iter().map(|x| x * x).sum::<f64>().sqrt();
+    v.iter_mut().for_each(|x| *x /= norm);
+    basis.push(v);
+    let mut dim = m;
+    for j in 0..m {
+        let mut w = op(&basis[j]);
+        // Modified Gram–Schmidt, twice (re-orthogonalisation keeps the basis orthonormal).
+        for _ in 0..2 {
+            for (i, b) in basis.iter().enumerate() {
+                let c: f64 = w.iter().zip(b).map(|(a, b)| a * b).sum();
+                h[(i, j)] += c;
+                w.iter_mut().zip(b).for_each(|(a, b)| *a -= c * b);
+            }
+        }
+        let beta = w.iter().map(|x| x * x).sum::<f64>().sqrt();
+        h[(j + 1, j)] = beta;
+        if beta < 1e-14 {
+            dim = j + 1; // invariant subspace found
+            break;
+        }
+        w.iter_mut().for_each(|x| *x /= beta);
+        basis.push(w);
+    }
+    let hm = h.submatrix(0, 0, dim, dim).to_owned();
+    let theta = hm.eigenvalues().map_err(|e| Error::Numerical { what: format!("Arnoldi Ritz values: {e:?}") })?;
+    let mut z: Vec<c64> =
+        theta.iter().filter(|t| t.norm() > 1e-300).map(|t| c64::new(1.0, 0.0) + c64::new(1.0, 0.0) / t).collect();
+    z.sort_by(|a, b| distance(a).total_cmp(&distance(b)));
+    z.truncate(count.min(z.len()));
+    Ok(z)
+}
+
+/// Picks the n_a eigenvalues nearest z = 1, completing conjugate pairs, dropping z = 0.
+/// Returns them sorted by |1 − z|, each pair as (Im > 0, Im < 0).
+pub fn select(eigenvalues: &[c64], n_a: usize) -> Vec<c64> {
+    let tol = 1e-9;
+    let mut z: Vec<c64> = eigenvalues.iter().copied().filter(|z| z.norm() > 1e-8).collect();
+    z.sort_by(|a, b| distance(a).total_cmp(&distance(b)));
+    let mut out: Vec<c64> = Vec::new();
+    for v in z {
+        if out.len() >= n_a {
+            break;
+        }
+        if v.im.abs() <= tol * v.norm().max(1.0) {
+            out.push(c64::new(v.re, 0.0));
+        } else if v.im > 0.0 {
+            out.push(v);
+            out.push(v.conj());
+        }
+        // Members with Im < 0 come in with their partner.
+    }
+    out
+}
+
+fn norm(v: &[c64]) -> f64 {
+    v.iter().map(|x| x.norm_sqr()).sum::<f64>().sqrt()
+}
+
+fn dot(a: &[c64], b: &[c64]) -> c64 {
+    a.iter().zip(b).fold(c64::new(0.0, 0.0), |s, (x, y)| s + x * y)
+}
+
+/// Refines an eigenvalue by two-sided inverse iteration and returns the mode.
+pub fn refine(pencil: &WakePencil, z0: c64) -> WakeMode {
+    let n = pencil.dim();
+    let start: Vec<c64> = start_vector(n, 0x2545_F491_4F6C_DD1D).into_iter().map(|v| c64::new(v, 0.0)).collect();
+    let mut x = start.clone();
+    let mut u = start;
+    let mut z = z0;
+    for it in 0..3 {
+        // A shift a hair off the eigenvalue keeps the Schur complement invertible; a
+        // real eigenvalue keeps a real shift, so that its vectors stay real.
+        let s = if z.im == 0.0 { z * (1.0 + 1e-13) } else { z * c64::new(1.0 + 1e-13, 1e-13) };
+        let solver = pencil.shifted(s);
+        for _ in 0..if it == 0 { 2 } else { 1 } {
+            x = solver.solve(&x);
+            let nx = norm(&x);
+            x.iter_mut().for_each(|v| *v /= nx);
+            u = solver.solve_transpose(&u);
+            let nu = norm(&u);
+            u.iter_mut().for_each(|v| *v /= nu);
+        }
+        // Two-sided Rayleigh quotient uᵀ G x / uᵀ x.
+        let gx = pencil.apply(&x);
+        z = dot(&u, &gx) / dot(&u, &x);
+    }
+    let gx = pencil.apply(&x);
+    let residual = norm(&gx.iter().zip(&x).map(|(g, v)| g - z * v).collect::<Vec<_>>()) / norm(&x);
+    let scale = dot(&u, &x);
+    u.iter_mut().for_each(|v| *v /= scale);
+    WakeMode { z, right: x, left: u, residual }
+}
+
+/// The kept aerodynamic modes: selection, then refinement. Conjugate partners get the
+/// conjugate vectors (exactly, so that the real form is exact).
+pub fn compute_modes(pencil: &WakePencil, n_a: usize, method: EigenMethod) -> Result<Vec<WakeMode>> {
+    let n = pencil.dim();
+    let dense = match method {
+        EigenMethod::Dense => true,
+        EigenMethod::Arnoldi => false,
+        EigenMethod::Auto => n <= DENSE_LIMIT,
+    };
+    let wanted = n_a + 2;
+    let candidates = if dense {
+        dense_eigenvalues(pencil)?
+    } else {
+        // The Ritz values of a Krylov space a few times larger than the count converge
+        // first for the wanted (largest |1/(z−1)|) end of the spectrum.
+        arnoldi_eigenvalues(pencil, wanted, (4 * wanted + 40).min(n))?
+    };
+    let chosen = select(&candidates, n_a);
+    let mut modes: Vec<WakeMode> = Vec::with_capacity(chosen.len());
+    for z in chosen {
+        if z.im < 0.0 {
+            let partner = modes.last().expect("a pair's first member precedes it");
+            modes.push(WakeMode {
+                z: partner.z.conj(),
+                right: partner.right.iter().map(|v| v.conj()).collect(),
+                left: partner.left.iter().map(|v| v.conj()).collect(),
+                residual: partner.residual,
+            });
+        } else {
+            let mut m = refine(pencil, z);
+            if z.im == 0.0 {
+                // A real eigenvalue has real eigenvectors: drop round-off imaginary parts.
+                m.z = c64::new(m.z.re, 0.0);
+                m.right.iter_mut().chain(m.left.iter_mut()).for_each(|v| v.im = 0.0);
+            }
+            modes.push(m);
+        }
+    }
+    for m in &modes {
+        if !(m.z.norm() < 1.0) || !m.residual.is_finite() {
+            return Err(Error::Numerical { what: format!("aerodynamic mode z = {} is not stable", m.z) });
+        }
+    }
+    Ok(modes)
+}

@@ -1,0 +1,191 @@
+//! The continuous-time reduced-order aerodynamic model (DESIGN.md §3.4, Eqs. 9–15).
+//!
+//! With μ = μ_s + X c (Eq. 9), μ_s the quasi-static (steady) potentials of the current
+//! downwash (Eq. 10) and X the kept aerodynamic modes, the corrected Eq. 12 is
+//! (c^{n+1} − c^n) + (I − Z) c^n = Ŷ B̂ T̂ (w^{n+1} − w^n); divided by Δt = δ/U it gives
+//!
+//!   ċ + U K̂ c = Ŷ B̂ T̂ ẇ,   K̂ = δ⁻¹ (I − Z)   (Eqs. 14–15),
+//!
+//! and the body potentials μ̄ = T w + X̄ c (Eq. 23). Here Ŷ B̂ T̂ = −Z Vᵀ T̂ with V the
+//! left eigenvectors of G, and T̂ has every wake row equal to K T, so row i is
+//! −z_i (Σ_r u_{i,r})ᵀ K T, computed as a transposed solve with the steady matrix; the
+//! body parts x̄_i = −C⁻¹ D γ_i. At k = 0 the response is exactly the steady one (the
+//! static correction).
+//!
+//! The real form: each conjugate pair (c, c̄) becomes (Re c, Im c), so K̂ has 2 × 2
+//! blocks [[κ_r, −κ_i], [κ_i, κ_r]], the input rows are (Re q, Im q) and the output
+//! columns (2 Re x̄, −2 Im x̄).
+
+use faer::linalg::solvers::{PartialPivLu, Solve};
+use faer::{c64, Mat};
+
+use crate::aero_modes::WakeMode;
+use crate::geometry::Mesh;
+use crate::influence::InfluenceMatrices;
+use crate::kutta::KuttaJump;
+use crate::steady::SteadySolver;
+
+/// The reduced-order model in real form.
+#[derive(Debug, Clone)]
+pub struct Rom {
+    /// Wake row length δ (time step Δt = δ/U), in semichords.
+    pub delta: f64,
+    /// Discrete-time eigenvalues of the kept modes.
+    pub z: Vec<c64>,
+    /// K̂ in real form (n_a × n_a).
+    pub k_hat: Mat<f64>,
+    /// Ŷ B̂ T̂ in real form (n_a × n_B).
+    pub input: Mat<f64>,
+    /// X̄ in real form (n_B × n_a).
+    pub x_bar: Mat<f64>,
+    /// Discrete-time Z in real form (I − δ K̂).
+    pub z_real: Mat<f64>,
+}
+
+impl Rom {
+    /// Builds the ROM from the kept modes (ordered as [`crate::aero_modes::select`] gives
+    /// them: real modes alone, conjugate pairs with Im z > 0 first).
+    pub fn new(
+        mesh: &Mesh,
+        matrices: &InfluenceMatrices,
+        lu_c: &PartialPivLu<f64>,
+        steady: &SteadySolver,
+        modes: &[WakeMode],
+        delta: f64,
+    ) -> Self {
+        let nb = mesh.body_panels();
+        let ns = mesh.strips();
+        let rows = mesh.wake_rows;
+        let kutta = KuttaJump::new(&mesh.trailing_edges, nb);
+        let na = modes.len();
+        // Kept columns: for a pair, only the Im > 0 member carries the data.
+        let reps: Vec<usize> = (0..na).filter(|&i| modes[i].z.im >= 0.0).collect();
+        // Rows L_i = (Σ_r u_{i,r})ᵀ K as real and imaginary parts, then L T by one
+        // transposed solve.
+        let mut l = Mat::<f64>::zeros(2 * reps.len(), nb);
+        for (q, &i) in reps.iter().enumerate() {
+            for j in 0..ns {
+                let mut ubar = c64::new(0.0, 0.0);
+                for r in 0..rows {
+                    ubar += modes[i].left[r * ns + j];
+                }
+                let e = kutta.edges()[j];
+                l[(2 * q, e.upper)] += ubar.re;
+                l[(2 * q, e.lower)] -= ubar.re;
+                l[(2 * q + 1, e.upper)] += ubar.im;
+                l[(2 * q + 1, e.lower)] -= ubar.im;
+            }
+        }
+        let lt = steady.left_apply_t(matrices, &l);
+        // X̄ = −C⁻¹ D γ for the representatives, real and imaginary parts.
+        let nw = mesh.wake_panels();
+        let g = Mat::from_fn(nw, 2 * reps.len(), |w, c| {
+            let v = modes[reps[c / 2]].right[w];
+            if c % 2 == 0 {
+                v.re
+            } else {
+                v.im
+            }
+        });
+        let xb = -lu_c.solve(&(&matrices.wake * &g));
+
+        let mut k_hat = Mat::<f64>::zeros(na, na);
+        let mut input = Mat::<f64>::zeros(na, nb);
+        let mut x_bar = Mat::<f64>::zeros(nb, na);
+        let mut col = 0;
+        for (q, &i) in reps.iter().enumerate() {
+            let z = modes[i].z;
+            let kappa = (c64::new(1.0, 0.0) - z) / delta;
+            // Row of Ŷ B̂ T̂: −z (L T).
+            let row = |k: usize| -z * c64::new(lt[(2 * q, k)], lt[(2 * q + 1, k)]);
+            let xv = |k: usize| c64::new(xb[(k, 2 * q)], xb[(k, 2 * q + 1)]);
+            if z.im == 0.0 {
+                k_hat[(col, col)] = kappa.re;
+                for k in 0..nb {
+                    input[(col, k)] = row(k).re;
+                    x_bar[(k, col)] = xv(k).re;
+                }
+                col += 1;
+            } else {
+                k_hat[(col, col)] = kappa.re;
+                k_hat[(col, col + 1)] = -kappa.im;
+                k_hat[(col + 1, col)] = kappa.im;
+                k_hat[(col + 1, col + 1)] = kappa.re;
+                for k in 0..nb {
+                    let r = row(k);
+                    input[(col, k)] = r.re;
+                    input[(col + 1, k)] = r.im;
+                    let x = xv(k);
+                    x_bar[(k, col)] = 2.0 * x.re;
+                    x_bar[(k, col + 1)] = -2.0 * x.im;
+                }
+                col += 2;
+            }
+        }
+        let mut z_real = Mat::<f64>::identity(na, na);
+        for i in 0..na {
+            for j in 0..na {
+                z_real[(i, j)] -= delta * k_hat[(i, j)];
+            }
+        }
+        Rom { delta, z: modes.iter().map(|m| m.z).collect(), k_hat, input, x_bar, z_real }
+    }
+
+    /// Number of aerodynamic states n_a.
+    pub fn states(&self) -> usize {
+        self.k_hat.nrows()
+    }
+
+    /// Harmonic aerodynamic states for a downwash amplitude ŵ (per unit U) at reduced
+    /// frequency k = ωb/U, b = 1: (i k I + K̂) ĉ = i k Ŷ B̂ T̂ ŵ. `discrete` uses the
+    /// exact discrete-time relation (z₀ I − Z) ĉ = (z₀ − 1) Ŷ B̂ T̂ ŵ, z₀ = e^{i k δ}.
+    pub fn harmonic_states(&self, w: &[c64], k: f64, discrete: bool) -> Vec<c64> {
+        let na = self.states();
+        let nb = w.len();
+        let wr = Mat::from_fn(nb, 2, |i, c| if c == 0 { w[i].re } else { w[i].im });
+        let qw = &self.input * &wr;
+        let (scale, a) = if discrete {
+            let z0 = c64::new(0.0, k * self.delta).exp();
+            let a = Mat::<c64>::from_fn(na, na, |i, j| {
+                let d = if i == j { z0 } else { c64::new(0.0, 0.0) };
+                d - c64::new(self.z_real[(i, j)], 0.0)
+            });
+            (z0 - 1.0, a)
+        } else {
+            let ik = c64::new(0.0, k);
+            let a = Mat::<c64>::from_fn(na, na, |i, j| {
+                let d = if i == j { ik } else { c64::new(0.0, 0.0) };
+                d + c64::new(self.k_hat[(i, j)], 0.0)
+            });
+            (ik, a)
+        };
+        let rhs = Mat::from_fn(na, 1, |i, _| scale * c64::new(qw[(i, 0)], qw[(i, 1)]));
+        let c = a.partial_piv_lu().solve(&rhs);
+        (0..na).map(|i| c[(i, 0)]).collect()
+    }
+
+    /// μ̄ = T ŵ + X̄ ĉ for a harmonic downwash.
+    pub fn harmonic_potential(
+        &self,
+        matrices: &InfluenceMatrices,
+        steady: &SteadySolver,
+        w: &[c64],
+        k: f64,
+        discrete: bool,
+    ) -> Vec<c64> {
+        let nb = w.len();
+        let c = self.harmonic_states(w, k, discrete);
+        let wr = Mat::from_fn(nb, 2, |i, col| if col == 0 { w[i].re } else { w[i].im });
+        let tw = steady.apply_t(matrices, &wr);
+        let na = self.states();
+        (0..nb)
+            .map(|i| {
+                let mut v = c64::new(tw[(i, 0)], tw[(i, 1)]);
+                for j in 0..na {
+                    v += c[j] * self.x_bar[(i, j)];
+                }
+                v
+            })
+            .collect()
+    }
+}

@@ -1,0 +1,76 @@
+//! Linearised unsteady pressure and the loads it integrates to (DESIGN.md §3.6, Eq. 25).
+//!
+//! C_p = −(2/U²)(U O μ̄ + μ̄̇), with the factor 2 on both terms (Eq. 25 drops it), and
+//! O φ′ = (V_s/U)·∇_s φ′: the surface derivative of the perturbation potential along the
+//! local steady surface velocity V_s (or along x̂ when linearised about the freestream,
+//! the paper's choice). In the frequency domain with U = 1 and b = 1 the potentials are
+//! per unit U and μ̄̇ = i k μ̄, so Ĉ_p = −2 (O μ̂ + i k μ̂).
+
+use faer::c64;
+
+use crate::config::Linearisation;
+use crate::geometry::{Mesh, Vec3};
+use crate::surface_gradient::SurfaceGradient;
+
+/// The pressure operator O as a sparse n_B × n_B matrix.
+#[derive(Debug, Clone)]
+pub struct PressureOperator {
+    rows: Vec<Vec<(usize, f64)>>,
+}
+
+impl PressureOperator {
+    /// O from the surface gradient and the steady surface velocity per unit U at α = 0
+    /// (`steady_velocity`, used for [`Linearisation::Steady`]).
+    pub fn new(gradient: &SurfaceGradient, steady_velocity: &[Vec3], linearisation: Linearisation) -> Self {
+        let rows = (0..steady_velocity.len())
+            .map(|i| {
+                let v = match linearisation {
+                    Linearisation::Steady => steady_velocity[i],
+                    Linearisation::Freestream => Vec3::x(),
+                };
+                gradient.row(i).iter().map(|(k, w)| (*k, v.dot(w))).collect()
+            })
+            .collect();
+        PressureOperator { rows }
+    }
+
+    /// O μ for a real vector.
+    pub fn apply(&self, mu: &[f64]) -> Vec<f64> {
+        self.rows.iter().map(|r| r.iter().map(|&(k, w)| w * mu[k]).sum()).collect()
+    }
+
+    /// O μ for a complex vector.
+    pub fn apply_complex(&self, mu: &[c64]) -> Vec<c64> {
+        self.rows.iter().map(|r| r.iter().fold(c64::new(0.0, 0.0), |s, &(k, w)| s + mu[k] * w)).collect()
+    }
+
+    /// The rows of O: (column, weight).
+    pub fn rows(&self) -> &[Vec<(usize, f64)>] {
+        &self.rows
+    }
+}
+
+/// Ĉ_p = −2 (O μ̂ + i k μ̂) for harmonic potentials per unit U (U = 1, b = 1).
+pub fn harmonic_cp(o: &PressureOperator, mu: &[c64], k: f64) -> Vec<c64> {
+    let om = o.apply_complex(mu);
+    om.iter().zip(mu).map(|(a, m)| (a + m * c64::new(0.0, k)) * -2.0).collect()
+}
+
+/// Complex lift and pitching-moment coefficients of a C_p distribution over `panels`
+/// (all when `None`): C_L = Σ −C_p n_z A / S, C_M = Σ −C_p (Δz n_x − Δx n_z) A / (S c)
+/// about x = `x_ref`, nose-up positive. S is `area`, c the mesh chord.
+pub fn lift_and_moment(mesh: &Mesh, cp: &[c64], panels: Option<&[usize]>, area: f64, x_ref: f64) -> (c64, c64) {
+    let mut cl = c64::new(0.0, 0.0);
+    let mut cm = c64::new(0.0, 0.0);
+    let mut add = |k: usize| {
+        let p = &mesh.panels[k];
+        let f = -cp[k] * p.area;
+        cl += f * p.normal.z;
+        cm += f * (p.centroid.z * p.normal.x - (p.centroid.x - x_ref) * p.normal.z);
+    };
+    match panels {
+        Some(list) => list.iter().for_each(|&k| add(k)),
+        None => (0..mesh.body_panels()).for_each(&mut add),
+    }
+    (cl / area, cm / (area * mesh.chord))
+}
