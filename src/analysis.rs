@@ -171,3 +171,69 @@ impl AeroModel {
         })
     }
 }
+
+/// Which aerodynamic model answers a harmonic-response question.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum AeroSolver {
+    /// The full-order discrete-time model (the reference).
+    FullOrder,
+    /// The continuous-time ROM (Eq. 14), as the flutter model uses it.
+    Rom,
+    /// The ROM in its exact discrete-time form.
+    RomDiscrete,
+}
+
+/// Harmonic loads per unit modal amplitude (U = 1, b = 1).
+#[derive(Debug, Clone)]
+pub struct HarmonicLoads {
+    /// Reduced frequency k = ωb/U.
+    pub k: f64,
+    /// Wing lift coefficient (reference area of the half wing).
+    pub cl: faer::c64,
+    /// Wing pitching-moment coefficient about the reference axis, nose-up.
+    pub cm: faer::c64,
+    /// Lift coefficient of each spanwise strip (its own chord × width).
+    pub section_cl: Vec<faer::c64>,
+    /// Pitching moment of each strip about the reference axis.
+    pub section_cm: Vec<faer::c64>,
+    /// Ĉ_p on the body panels.
+    pub cp: Vec<faer::c64>,
+}
+
+impl AeroModel {
+    /// Loads of a harmonic motion q = e^{ikt} (per unit amplitude) at reduced frequency
+    /// k, moments about x = `x_ref` (mesh units: the leading edge is x = 0, the chord 2).
+    pub fn harmonic_response(&self, motion: &crate::motion::Motion, x_ref: f64, k: f64, solver: AeroSolver) -> HarmonicLoads {
+        use faer::c64;
+        let (e, f) = crate::motion::downwash(&self.mesh, motion);
+        // ŵ/U = E q̂ + i k F q̂ (Eq. 22 with b = 1).
+        let w: Vec<c64> = e.iter().zip(&f).map(|(e, f)| c64::new(*e, k * f)).collect();
+        let mu = match solver {
+            AeroSolver::FullOrder => {
+                let z0 = c64::new(0.0, k * self.delta).exp();
+                crate::discrete::DiscreteModel::new(&self.mesh, &self.matrices).harmonic(z0, &w)
+            }
+            AeroSolver::Rom => self.rom.harmonic_potential(&self.matrices, &self.steady, &w, k, false),
+            AeroSolver::RomDiscrete => self.rom.harmonic_potential(&self.matrices, &self.steady, &w, k, true),
+        };
+        let mut cp = crate::unsteady_loads::harmonic_cp(&self.pressure, &mu, k);
+        let dcp = crate::unsteady_loads::motion_cp(
+            &self.steady_velocity,
+            &motion.displacement,
+            &motion.rotation,
+            k,
+            self.config.pressure_linearisation,
+        );
+        cp.iter_mut().zip(&dcp).for_each(|(a, b)| *a += b);
+        let (cl, cm) = crate::unsteady_loads::lift_and_moment(&self.mesh, &cp, None, self.mesh.reference_area, x_ref);
+        let mut section_cl = Vec::new();
+        let mut section_cm = Vec::new();
+        for (j, list) in self.mesh.sections.iter().enumerate() {
+            let area = self.mesh.chord * (self.mesh.strip_edges[j + 1] - self.mesh.strip_edges[j]);
+            let (l, m) = crate::unsteady_loads::lift_and_moment(&self.mesh, &cp, Some(list), area, x_ref);
+            section_cl.push(l);
+            section_cm.push(m);
+        }
+        HarmonicLoads { k, cl, cm, section_cl, section_cm, cp }
+    }
+}

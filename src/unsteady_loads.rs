@@ -74,3 +74,35 @@ pub fn lift_and_moment(mesh: &Mesh, cp: &[c64], panels: Option<&[usize]>, area: 
     }
     (cl / area, cm / (area * mesh.chord))
 }
+
+/// The pressure of the section's own motion through the steady flow, per unit modal
+/// amplitude and U = 1, b = 1, at reduced frequency k:
+///
+///   ΔĈ_p = 2 V̂_s·(e_θ × x̂) + 2 i k (V̂_s − x̂)·e_r.
+///
+/// Why: the downwash of Eq. 22 (with V∞ in the normal-rotation term) is the boundary
+/// condition of the perturbation seen from the moving section. The perturbation
+/// potential of the fixed frame, whose boundary condition has V_s in place of V∞ and a
+/// curvature term, differs from it, for a locally rigid motion, by the convected steady
+/// perturbation φ_extra = −e_r·∇φ_s, which has no circulation and so no wake. Carried
+/// into the pressure at the moving surface point, the quasi-steady part of that
+/// difference (with the displacement term e_r·∇C_p,s) is −(2/U) V_s·(relative
+/// freestream change) = 2 V̂_s·(e_θ × x̂), and its time derivative gives
+/// −2 ∂φ_extra/∂t/U² = 2 ė_r·∇φ_s/U². Both vanish with the freestream linearisation
+/// (V_s → U x̂), which is why Eq. 25 has no such term; linearised about the steady flow
+/// of a thick section they are what makes a rigid pitch θ give the steady lift of
+/// α = θ and a plunge velocity that of α = −ḣ/U (DESIGN.md §3.6 omits them; its 2-D
+/// check's 6.83–6.86 instead of 6.92 is of their size).
+pub fn motion_cp(steady_velocity: &[Vec3], displacement: &[Vec3], rotation: &[Vec3], k: f64, linearisation: Linearisation) -> Vec<c64> {
+    steady_velocity
+        .iter()
+        .zip(displacement.iter().zip(rotation))
+        .map(|(v, (d, r))| {
+            let v = match linearisation {
+                Linearisation::Steady => *v,
+                Linearisation::Freestream => Vec3::x(),
+            };
+            c64::new(2.0 * v.dot(&r.cross(&Vec3::x())), 2.0 * k * (v - Vec3::x()).dot(d))
+        })
+        .collect()
+}
