@@ -4,7 +4,7 @@ use bemrom::motion::*;
 use bemrom::unsteady_loads::*;
 use faer::c64;
 fn main() {
-    let cfg = Config { aspect_ratio: 2.0, mesh: MeshSpec::Custom{chordwise: 16, spanwise: 10}, ..Config::default() };
+    let cfg = Config { aspect_ratio: 2.0, mesh: MeshSpec::Custom { chordwise: 16, spanwise: 10 }, ..Config::default() };
     let m = AeroModel::build(&cfg, AeroOptions::default(), &mut |_| {}).unwrap();
     let st = steady_wing(&cfg, 0.0, &mut |_| {}).unwrap();
     println!("steady CLa {:.5}", st.slope.wing);

@@ -16,7 +16,7 @@ use crate::error::{Error, Result};
 use crate::wake_pencil::WakePencil;
 
 /// Largest wake (n_W) for which the eigenvalues come from the dense solver by default.
-pub const DENSE_LIMIT: usize = 1200;
+pub const DENSE_LIMIT: usize = 1500;
 
 /// How the eigenvalues are found.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

@@ -203,7 +203,13 @@ pub struct HarmonicLoads {
 impl AeroModel {
     /// Loads of a harmonic motion q = e^{ikt} (per unit amplitude) at reduced frequency
     /// k, moments about x = `x_ref` (mesh units: the leading edge is x = 0, the chord 2).
-    pub fn harmonic_response(&self, motion: &crate::motion::Motion, x_ref: f64, k: f64, solver: AeroSolver) -> HarmonicLoads {
+    pub fn harmonic_response(
+        &self,
+        motion: &crate::motion::Motion,
+        x_ref: f64,
+        k: f64,
+        solver: AeroSolver,
+    ) -> HarmonicLoads {
         use faer::c64;
         let (e, f) = crate::motion::downwash(&self.mesh, motion);
         // ŵ/U = E q̂ + i k F q̂ (Eq. 22 with b = 1).

@@ -10,6 +10,7 @@
 use serde::{Deserialize, Serialize};
 
 use crate::error::{Error, Result};
+pub use crate::geometry::wake::WakeModel;
 
 /// Largest memory the dense influence matrices may take, in bytes. A browser tab often
 /// has well under 2 GiB for a wasm module; refusing early beats an out-of-memory abort.
@@ -116,6 +117,9 @@ pub struct Config {
     pub wake_rows: usize,
     /// Length of the first wake row as a fraction of δ (DESIGN.md §2: 0.25; the paper: 1).
     pub wake_first_row: f64,
+    /// How the wake values are spread along a strip: `"constant"` rows with the short
+    /// first row (DESIGN.md §2) or `"linear"` between nodes δ apart.
+    pub wake_model: WakeModel,
     /// Aerodynamic modes n_a kept in the reduced-order model (paper: 20); a complex pair
     /// split by the cut is kept whole, so one more may be kept.
     pub aero_modes: usize,
@@ -149,6 +153,7 @@ impl Default for Config {
             wake_length: 10.0,
             wake_rows: 40,
             wake_first_row: 0.25,
+            wake_model: WakeModel::Constant,
             aero_modes: 20,
             pressure_linearisation: Linearisation::Steady,
         }

@@ -93,7 +93,13 @@ pub fn lift_and_moment(mesh: &Mesh, cp: &[c64], panels: Option<&[usize]>, area: 
 /// of a thick section they are what makes a rigid pitch θ give the steady lift of
 /// α = θ and a plunge velocity that of α = −ḣ/U (DESIGN.md §3.6 omits them; its 2-D
 /// check's 6.83–6.86 instead of 6.92 is of their size).
-pub fn motion_cp(steady_velocity: &[Vec3], displacement: &[Vec3], rotation: &[Vec3], k: f64, linearisation: Linearisation) -> Vec<c64> {
+pub fn motion_cp(
+    steady_velocity: &[Vec3],
+    displacement: &[Vec3],
+    rotation: &[Vec3],
+    k: f64,
+    linearisation: Linearisation,
+) -> Vec<c64> {
     steady_velocity
         .iter()
         .zip(displacement.iter().zip(rotation))

@@ -93,6 +93,7 @@ impl BodySpec {
             panels,
             stencils,
             wake: Vec::new(),
+            wake_elements: Vec::new(),
             trailing_edges: Vec::new(),
             wake_rows: 0,
             symmetric: self.half,

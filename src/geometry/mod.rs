@@ -154,8 +154,11 @@ pub struct Mesh {
     pub components: Vec<Component>,
     /// The gradient stencil of each body panel.
     pub stencils: Vec<Stencil>,
-    /// Wake panels, row-major: index = row · strips + strip, row 0 at the trailing edge.
+    /// Wake panels, row-major: index = row · strips + strip, row 0 at the trailing edge
+    /// (one per wake unknown; for display and geometry checks).
     pub wake: Vec<Panel>,
+    /// The constant-strength elements whose influence makes up the wake columns of D.
+    pub wake_elements: Vec<wake::WakeElement>,
     /// Trailing-edge panels of each wake strip (empty for a non-lifting body).
     pub trailing_edges: Vec<TrailingEdge>,
     /// Wake rows (0 without a wake).

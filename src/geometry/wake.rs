@@ -1,25 +1,64 @@
 //! The flat wake behind the trailing edge (DESIGN.md §2).
 //!
-//! One strip per spanwise wing strip, in the wing plane z = 0, `rows` rows downstream.
-//! Rows 1.. are δ long (δ = wake length / rows, the convective step Δt·U of the
-//! discrete-time model); row 0, the one the Kutta condition feeds, is `first_row`·δ long
-//! (Katz & Plotkin's 0.2–0.3 UΔt rule for the latest shed panel).
+//! One strip per spanwise wing strip, in the wing plane z = 0, `rows` values of Δφ per
+//! strip (the unknowns of the discrete-time model), δ = wake length / rows apart. How
+//! the values are spread along the strip is the wake model:
+//!
+//! * [`WakeModel::Constant`]: row r is a constant-strength panel; rows 1.. are δ long,
+//!   row 0 (the one the Kutta condition feeds) is `first_row`·δ long (Katz & Plotkin's
+//!   0.2–0.3 UΔt rule for the latest shed panel). This is DESIGN.md §2's wake.
+//! * [`WakeModel::Linear`]: Δφ varies linearly between nodes at x = rδ behind the
+//!   trailing edge (node 0 is the Kutta value at the edge) and falls linearly to zero
+//!   over the last δ. The shed vorticity is then a sheet of piecewise-constant strength
+//!   instead of point vortices δ apart, so trailing-edge panels much smaller than δ do
+//!   not see the discreteness of the wake. It is realised with constant-strength
+//!   sub-panels, graded from the trailing-edge panel's size near the edge, each
+//!   weighting the two nodes of its interval by the hat functions at its midpoint.
+//!
+//! Either way the influence of value r is a column of D, so the algebra of the
+//! discrete-time model is the same.
+
+use serde::{Deserialize, Serialize};
 
 use super::{Panel, Vec3};
+
+/// How the wake values are spread along a strip.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum WakeModel {
+    /// Constant-strength rows with a short first row.
+    Constant,
+    /// Piecewise-linear Δφ between nodes δ apart.
+    Linear,
+}
 
 /// Geometry of the wake rows.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct WakeLayout {
-    /// Row length δ of rows 1.., in the mesh's length unit.
+    /// Spacing δ of the values (UΔt of the discrete-time model), in mesh units.
     pub delta: f64,
-    /// Length of row 0 as a fraction of δ.
+    /// Length of row 0 as a fraction of δ (constant model).
     pub first_row: f64,
-    /// Number of rows.
+    /// Number of values per strip.
     pub rows: usize,
+    /// The wake model.
+    pub model: WakeModel,
+    /// Chordwise size of the trailing-edge panels: the first sub-panel of the linear
+    /// model is no larger.
+    pub edge_size: f64,
+}
+
+/// One constant-strength panel of the wake and the values it carries.
+#[derive(Debug, Clone, PartialEq)]
+pub struct WakeElement {
+    /// The panel.
+    pub panel: Panel,
+    /// (wake unknown index, weight): the panel's strength is Σ weight·Δφ.
+    pub weights: Vec<(usize, f64)>,
 }
 
 impl WakeLayout {
-    /// Streamwise offsets of the row edges from the trailing edge: 0, first·δ, first·δ + δ, …
+    /// Streamwise offsets of the row edges of the constant model: 0, first·δ, …
     pub fn row_edges(&self) -> Vec<f64> {
         let mut edges = Vec::with_capacity(self.rows + 1);
         edges.push(0.0);
@@ -29,26 +68,78 @@ impl WakeLayout {
         }
         edges
     }
+
+    /// Sub-panel edges of the linear model within interval r ([rδ, (r+1)δ]), as
+    /// fractions of the interval: sizes grow from the trailing-edge panel's by ~30 %
+    /// per panel up to δ/2, and one panel per interval beyond two chords (2c = 4b).
+    fn linear_subdivision(&self, r: usize) -> usize {
+        let x = r as f64 * self.delta;
+        if x > 4.0 {
+            return 1;
+        }
+        let h = (self.edge_size + 0.3 * x).min(0.5 * self.delta).max(1e-9);
+        (self.delta / h).ceil().max(2.0) as usize
+    }
 }
 
-/// Wake panels, row-major (index = row · strips + strip), behind a straight trailing
-/// edge at x = `x_te`, z = 0 with strip edges `strip_edges` (root to tip). Normals +z,
-/// so a panel's doublet strength is the jump φ(above) − φ(below).
+/// The wake row panels (row-major: index = row · strips + strip) behind a straight
+/// trailing edge at x = `x_te`, z = 0; with the constant model these are the elements.
 pub fn flat_wake(x_te: f64, strip_edges: &[f64], layout: &WakeLayout) -> Vec<Panel> {
     let strips = strip_edges.len() - 1;
-    let xs = layout.row_edges();
+    let xs: Vec<f64> = match layout.model {
+        WakeModel::Constant => layout.row_edges(),
+        // Display panels centred on the nodes (row 0 from the edge to δ/2).
+        WakeModel::Linear => {
+            let mut e = vec![0.0];
+            e.extend((0..layout.rows).map(|r| (r as f64 + 0.5) * layout.delta));
+            e
+        }
+    };
     let mut panels = Vec::with_capacity(strips * layout.rows);
     for r in 0..layout.rows {
-        let (x0, x1) = (x_te + xs[r], x_te + xs[r + 1]);
         for j in 0..strips {
-            let (y0, y1) = (strip_edges[j], strip_edges[j + 1]);
-            panels.push(Panel::new([
-                Vec3::new(x0, y0, 0.0),
-                Vec3::new(x1, y0, 0.0),
-                Vec3::new(x1, y1, 0.0),
-                Vec3::new(x0, y1, 0.0),
-            ]));
+            panels.push(strip_panel(x_te + xs[r], x_te + xs[r + 1], strip_edges[j], strip_edges[j + 1]));
         }
     }
     panels
+}
+
+fn strip_panel(x0: f64, x1: f64, y0: f64, y1: f64) -> Panel {
+    // Normal +z: a panel's doublet strength is the jump φ(above) − φ(below).
+    Panel::new([Vec3::new(x0, y0, 0.0), Vec3::new(x1, y0, 0.0), Vec3::new(x1, y1, 0.0), Vec3::new(x0, y1, 0.0)])
+}
+
+/// The constant-strength elements that make up the wake, with their weights.
+pub fn wake_elements(x_te: f64, strip_edges: &[f64], layout: &WakeLayout) -> Vec<WakeElement> {
+    let strips = strip_edges.len() - 1;
+    match layout.model {
+        WakeModel::Constant => flat_wake(x_te, strip_edges, layout)
+            .into_iter()
+            .enumerate()
+            .map(|(i, panel)| WakeElement { panel, weights: vec![(i, 1.0)] })
+            .collect(),
+        WakeModel::Linear => {
+            let d = layout.delta;
+            let mut out = Vec::new();
+            for r in 0..layout.rows {
+                let m = layout.linear_subdivision(r);
+                for q in 0..m {
+                    let (s0, s1) = (q as f64 / m as f64, (q + 1) as f64 / m as f64);
+                    let s = 0.5 * (s0 + s1);
+                    let (x0, x1) = (x_te + (r as f64 + s0) * d, x_te + (r as f64 + s1) * d);
+                    for j in 0..strips {
+                        let mut weights = vec![(r * strips + j, 1.0 - s)];
+                        if r + 1 < layout.rows {
+                            weights.push(((r + 1) * strips + j, s));
+                        }
+                        out.push(WakeElement {
+                            panel: strip_panel(x0, x1, strip_edges[j], strip_edges[j + 1]),
+                            weights,
+                        });
+                    }
+                }
+            }
+            out
+        }
+    }
 }

@@ -9,7 +9,7 @@
 use std::f64::consts::PI;
 
 use super::naca::{cosine_stations, section_contour};
-use super::wake::{flat_wake, WakeLayout};
+use super::wake::{flat_wake, wake_elements, WakeLayout, WakeModel};
 use super::{Component, GridLine, Mesh, Neighbour, Panel, Stencil, TrailingEdge, Vec3};
 use crate::config::{Config, SpanwiseSpacing};
 use crate::error::{Error, Result};
@@ -36,6 +36,8 @@ pub struct WingSpec {
     pub wake_rows: usize,
     /// First wake row length over δ.
     pub wake_first_row: f64,
+    /// How the wake values are spread along a strip.
+    pub wake_model: WakeModel,
 }
 
 impl WingSpec {
@@ -60,6 +62,7 @@ impl WingSpec {
             wake_length: cfg.wake_length,
             wake_rows: cfg.wake_rows,
             wake_first_row: cfg.wake_first_row,
+            wake_model: cfg.wake_model,
         })
     }
 
@@ -70,10 +73,13 @@ impl WingSpec {
 
     /// The wake's row layout (δ = wake length / rows).
     pub fn wake_layout(&self) -> WakeLayout {
+        let xs = cosine_stations(self.chordwise);
         WakeLayout {
             delta: self.wake_length * CHORD / self.wake_rows as f64,
             first_row: self.wake_first_row,
             rows: self.wake_rows,
+            model: self.wake_model,
+            edge_size: (xs[self.chordwise] - xs[self.chordwise - 1]) * CHORD,
         }
     }
 
@@ -138,12 +144,15 @@ impl WingSpec {
         let trailing_edges = (0..ns)
             .map(|j| TrailingEdge { upper: self.surface_index(2 * nc - 1, j), lower: self.surface_index(0, j) })
             .collect();
-        let wake = flat_wake(CHORD, &ys, &self.wake_layout());
+        let layout = self.wake_layout();
+        let wake = flat_wake(CHORD, &ys, &layout);
+        let wake_elements = wake_elements(CHORD, &ys, &layout);
         Mesh {
             panels,
             components,
             stencils,
             wake,
+            wake_elements,
             trailing_edges,
             wake_rows: self.wake_rows,
             symmetric: true,

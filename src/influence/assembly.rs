@@ -110,17 +110,26 @@ pub fn assemble(mesh: &Mesh) -> InfluenceMatrices {
             col_b[i] = inf.source;
         }
     });
-    let (d, _) = fill_columns(nb, nw, false, |w, col_d, _| {
-        let panel = &mesh.wake[w];
+    // Each wake element's doublet column, then D = Σ weight · column per wake unknown.
+    let ne = mesh.wake_elements.len();
+    let (de, _) = fill_columns(nb, ne, false, |w, col_d, _| {
+        let panel = &mesh.wake_elements[w].panel;
         for i in 0..nb {
             col_d[i] = coefficient(panel, &points[i], &images[i], sym).doublet;
         }
     });
+    let mut d = vec![0.0; nb * nw];
+    for (w, el) in mesh.wake_elements.iter().enumerate() {
+        let src = &de[w * nb..(w + 1) * nb];
+        for &(col, weight) in &el.weights {
+            d[col * nb..(col + 1) * nb].iter_mut().zip(src).for_each(|(a, b)| *a += weight * b);
+        }
+    }
     let per_pair = if sym { 2 } else { 1 };
     InfluenceMatrices {
         doublet: MatRef::from_column_major_slice(&c, nb, nb).to_owned(),
         source: MatRef::from_column_major_slice(&b, nb, nb).to_owned(),
         wake: MatRef::from_column_major_slice(&d, nb, nw).to_owned(),
-        evaluations: per_pair * (nb * (nb + nw)) as u64,
+        evaluations: per_pair * (nb * (nb + ne)) as u64,
     }
 }
