@@ -147,7 +147,14 @@ pub fn refine(pencil: &WakePencil, z0: c64) -> WakeMode {
     let mut x = start.clone();
     let mut u = start;
     let mut z = z0;
-    for it in 0..3 {
+    let residual_of = |x: &[c64], z: c64| {
+        let gx = pencil.apply(x);
+        norm(&gx.iter().zip(x).map(|(g, v)| g - z * v).collect::<Vec<_>>()) / norm(x)
+    };
+    let mut residual = f64::INFINITY;
+    // Two-sided Rayleigh-quotient iteration converges cubically; stop when the
+    // residual stops falling (a few steps from a good start).
+    for it in 0..8 {
         // A shift a hair off the eigenvalue keeps the Schur complement invertible; a
         // real eigenvalue keeps a real shift, so that its vectors stay real.
         let s = if z.im == 0.0 { z * (1.0 + 1e-13) } else { z * c64::new(1.0 + 1e-13, 1e-13) };
@@ -162,10 +169,15 @@ pub fn refine(pencil: &WakePencil, z0: c64) -> WakeMode {
         }
         // Two-sided Rayleigh quotient uᵀ G x / uᵀ x.
         let gx = pencil.apply(&x);
-        z = dot(&u, &gx) / dot(&u, &x);
+        let z_new = dot(&u, &gx) / dot(&u, &x);
+        let r = residual_of(&x, z_new);
+        z = z_new;
+        if it >= 2 && r >= 0.5 * residual {
+            residual = residual.min(r);
+            break;
+        }
+        residual = r;
     }
-    let gx = pencil.apply(&x);
-    let residual = norm(&gx.iter().zip(&x).map(|(g, v)| g - z * v).collect::<Vec<_>>()) / norm(&x);
     let scale = dot(&u, &x);
     u.iter_mut().for_each(|v| *v /= scale);
     WakeMode { z, right: x, left: u, residual }
@@ -186,7 +198,7 @@ pub fn compute_modes(pencil: &WakePencil, n_a: usize, method: EigenMethod) -> Re
     } else {
         // The Ritz values of a Krylov space a few times larger than the count converge
         // first for the wanted (largest |1/(z−1)|) end of the spectrum.
-        arnoldi_eigenvalues(pencil, wanted, (4 * wanted + 40).min(n))?
+        arnoldi_eigenvalues(pencil, wanted, (6 * wanted + 60).min(n))?
     };
     let chosen = select(&candidates, n_a);
     let mut modes: Vec<WakeMode> = Vec::with_capacity(chosen.len());

@@ -243,3 +243,44 @@ impl AeroModel {
         HarmonicLoads { k, cl, cm, section_cl, section_cm, cp }
     }
 }
+
+/// Section and wing lift after a unit step of a motion at s = 0 (from rest), marched
+/// with the full-order discrete-time model: s = Ut/b at each step, C_L of the wing and
+/// of each strip. The pressure's time derivative is the backward difference, so the
+/// impulsive apparent-mass spike of the step itself (at s = 0) is not represented.
+pub fn step_response(model: &AeroModel, motion: &crate::motion::Motion, steps: usize) -> Vec<(f64, f64, Vec<f64>)> {
+    let mesh = &model.mesh;
+    let disc = crate::discrete::DiscreteModel::new(mesh, &model.matrices);
+    let (e, _) = crate::motion::downwash(mesh, motion);
+    // A step in the amplitude: w = U E q (q̇ = 0 after the step), U = 1.
+    let dcp = crate::unsteady_loads::motion_cp(
+        &model.steady_velocity,
+        &motion.displacement,
+        &motion.rotation,
+        0.0,
+        model.config.pressure_linearisation,
+    );
+    let mut state = disc.zero_state();
+    let mut out = Vec::with_capacity(steps);
+    let dt = model.delta;
+    for n in 0..steps {
+        let next = disc.step(&state, &e);
+        let om = model.pressure.apply(&next.phi);
+        let cp: Vec<faer::c64> = (0..mesh.body_panels())
+            .map(|i| faer::c64::new(-2.0 * (om[i] + (next.phi[i] - state.phi[i]) / dt) + dcp[i].re, 0.0))
+            .collect();
+        let (cl, _) = crate::unsteady_loads::lift_and_moment(mesh, &cp, None, mesh.reference_area, 0.0);
+        let sections = mesh
+            .sections
+            .iter()
+            .enumerate()
+            .map(|(j, list)| {
+                let area = mesh.chord * (mesh.strip_edges[j + 1] - mesh.strip_edges[j]);
+                crate::unsteady_loads::lift_and_moment(mesh, &cp, Some(list), area, 0.0).0.re
+            })
+            .collect();
+        out.push(((n + 1) as f64 * dt, cl.re, sections));
+        state = next;
+    }
+    out
+}

@@ -115,10 +115,14 @@ pub struct Config {
     pub wake_length: f64,
     /// Wake rows along the stream (paper: 40, so δ = c/4).
     pub wake_rows: usize,
-    /// Length of the first wake row as a fraction of δ (DESIGN.md §2: 0.25; the paper: 1).
+    /// Length of the first wake row as a fraction of δ, for the constant wake model
+    /// (DESIGN.md §2: 0.25; the paper: 1).
     pub wake_first_row: f64,
-    /// How the wake values are spread along a strip: `"constant"` rows with the short
-    /// first row (DESIGN.md §2) or `"linear"` between nodes δ apart.
+    /// How the wake values are spread along a strip: `"linear"` between nodes δ apart
+    /// (default), or `"constant"` rows with a short first row (DESIGN.md §2; with
+    /// `wake_first_row = 1` the paper's wake). The constant wake's unsteady lift depends
+    /// on the first-row length even as δ → 0 once the trailing-edge panels are smaller
+    /// than δ; the linear one converges (README, "Unsteady validation").
     pub wake_model: WakeModel,
     /// Aerodynamic modes n_a kept in the reduced-order model (paper: 20); a complex pair
     /// split by the cut is kept whole, so one more may be kept.
@@ -153,7 +157,7 @@ impl Default for Config {
             wake_length: 10.0,
             wake_rows: 40,
             wake_first_row: 0.25,
-            wake_model: WakeModel::Constant,
+            wake_model: WakeModel::Linear,
             aero_modes: 20,
             pressure_linearisation: Linearisation::Steady,
         }

@@ -35,3 +35,16 @@ pub const NACA0012_CP_MIN_2D: f64 = -0.414;
 /// Thin rectangular wings, lifting-surface C_Lα per radian, by our aspect ratio
 /// (semispan/chord): 1 → 2.473, 3.5 → 4.418 (DESIGN.md §7).
 pub const THIN_WING_CL_ALPHA: [(f64, f64); 2] = [(1.0, 2.473), (3.5, 4.418)];
+
+/// Theodorsen's C(k) = F + iG at k = 0.05, 0.1, 0.2, 0.5, 1 (DESIGN.md §7): (k, F, G).
+pub const THEODORSEN: [(f64, f64, f64); 5] = [
+    (0.05, 0.909009, -0.130644),
+    (0.1, 0.831924, -0.172302),
+    (0.2, 0.727580, -0.188624),
+    (0.5, 0.597936, -0.150710),
+    (1.0, 0.539435, -0.100273),
+];
+
+/// Wagner's φ(s), s = Ut/b (DESIGN.md §7): (s, φ).
+pub const WAGNER: [(f64, f64); 7] =
+    [(0.0, 0.5), (1.0, 0.6006), (2.0, 0.6693), (5.0, 0.7882), (10.0, 0.8750), (20.0, 0.9366), (50.0, 0.9768)];

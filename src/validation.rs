@@ -98,6 +98,7 @@ pub fn two_dimensional_limit(chordwise: usize) -> Result<TwoDimensionalLimit> {
             wake_length: 20.0 * ar,
             wake_rows: 1,
             wake_first_row: 1.0,
+            wake_model: crate::config::WakeModel::Constant,
             ..Config::default()
         };
         let r = steady_wing(&cfg, 0.0, &mut |_| {})?;
@@ -223,4 +224,71 @@ pub fn markdown(rows: &[Row]) -> String {
         s.push_str(&format!("| {} | {:.4} | {} | {} | {} |\n", r.quantity, r.ours, reference, diff, r.source));
     }
     s
+}
+
+/// The lift deficiency of the root section of a wing, extracted from its harmonic
+/// plunge and pitch (about mid-chord) with Theodorsen's non-circulatory terms and the
+/// section's own steady lift slope a₀ (b = 1, U = 1, h up, θ nose-up):
+///
+///   plunge: c_l = π k² h − i k a₀ C(k) h,
+///   pitch:  c_l = i π k θ + a₀ C(k) (1 + i k/2) θ.
+#[derive(Debug, Clone, Copy, Serialize)]
+pub struct LiftDeficiency {
+    /// Reduced frequency.
+    pub k: f64,
+    /// C(k) from plunge (re, im).
+    pub plunge: [f64; 2],
+    /// C(k) from pitch (re, im).
+    pub pitch: [f64; 2],
+    /// |C_plunge − C_Theodorsen| / |C_Theodorsen|.
+    pub plunge_error: f64,
+    /// |C_pitch − C_Theodorsen| / |C_Theodorsen|.
+    pub pitch_error: f64,
+}
+
+/// C(k) of the root section at Theodorsen's tabulated k, by the chosen model.
+pub fn lift_deficiency(model: &crate::analysis::AeroModel, solver: crate::analysis::AeroSolver) -> Vec<LiftDeficiency> {
+    use crate::analysis::AeroSolver;
+    use crate::motion::{pitch, plunge};
+    use faer::c64;
+    use std::f64::consts::PI;
+    let mid = 0.5 * model.mesh.chord;
+    let (pl, pi) = (plunge(&model.mesh), pitch(&model.mesh, mid));
+    let a0 = model.harmonic_response(&pi, mid, 0.0, AeroSolver::FullOrder).section_cl[0].re;
+    crate::reference::THEODORSEN
+        .iter()
+        .map(|&(k, f, g)| {
+            let ct = c64::new(f, g);
+            let lp = model.harmonic_response(&pl, mid, k, solver).section_cl[0];
+            let lq = model.harmonic_response(&pi, mid, k, solver).section_cl[0];
+            let cp = (lp - PI * k * k) / (c64::new(0.0, -k) * a0);
+            let cq = (lq - c64::new(0.0, PI * k)) / (a0 * c64::new(1.0, 0.5 * k));
+            LiftDeficiency {
+                k,
+                plunge: [cp.re, cp.im],
+                pitch: [cq.re, cq.im],
+                plunge_error: (cp - ct).norm() / ct.norm(),
+                pitch_error: (cq - ct).norm() / ct.norm(),
+            }
+        })
+        .collect()
+}
+
+/// The long wing of the unsteady checks: aspect ratio 100, 24 chordwise panels a
+/// surface, 4 strips, with the given wake.
+pub fn long_wing(
+    wake_length: f64,
+    wake_rows: usize,
+    wake_model: crate::config::WakeModel,
+    aero_modes: usize,
+) -> Config {
+    Config {
+        aspect_ratio: 100.0,
+        mesh: MeshSpec::Custom { chordwise: 24, spanwise: 4 },
+        wake_length,
+        wake_rows,
+        wake_model,
+        aero_modes,
+        ..Config::default()
+    }
 }

@@ -70,15 +70,28 @@ impl WakeLayout {
     }
 
     /// Sub-panel edges of the linear model within interval r ([rδ, (r+1)δ]), as
-    /// fractions of the interval: sizes grow from the trailing-edge panel's by ~30 %
-    /// per panel up to δ/2, and one panel per interval beyond two chords (2c = 4b).
-    fn linear_subdivision(&self, r: usize) -> usize {
-        let x = r as f64 * self.delta;
-        if x > 4.0 {
-            return 1;
+    /// fractions of the interval. The local size is h(x) = min(h_TE + 0.3 x, δ/2): it
+    /// starts at the trailing-edge panel's size and grows by ~30 % per sub-panel, so the
+    /// count is logarithmic in δ/h_TE; beyond two chords (x > 4b) an interval is one
+    /// sub-panel.
+    fn linear_subdivision(&self, r: usize) -> Vec<f64> {
+        let d = self.delta;
+        let x0 = r as f64 * d;
+        if x0 > 4.0 {
+            return vec![0.0, 1.0];
         }
-        let h = (self.edge_size + 0.3 * x).min(0.5 * self.delta).max(1e-9);
-        (self.delta / h).ceil().max(2.0) as usize
+        let mut edges = vec![0.0];
+        let mut x = x0;
+        loop {
+            let h = (self.edge_size + 0.3 * x).min(0.5 * d).max(1e-6 * d);
+            // Merge a remainder shorter than half a step into the last sub-panel.
+            if x + 1.5 * h >= x0 + d {
+                edges.push(1.0);
+                return edges;
+            }
+            x += h;
+            edges.push((x - x0) / d);
+        }
     }
 }
 
@@ -122,9 +135,9 @@ pub fn wake_elements(x_te: f64, strip_edges: &[f64], layout: &WakeLayout) -> Vec
             let d = layout.delta;
             let mut out = Vec::new();
             for r in 0..layout.rows {
-                let m = layout.linear_subdivision(r);
-                for q in 0..m {
-                    let (s0, s1) = (q as f64 / m as f64, (q + 1) as f64 / m as f64);
+                let edges = layout.linear_subdivision(r);
+                for q in 0..edges.len() - 1 {
+                    let (s0, s1) = (edges[q], edges[q + 1]);
                     let s = 0.5 * (s0 + s1);
                     let (x0, x1) = (x_te + (r as f64 + s0) * d, x_te + (r as f64 + s1) * d);
                     for j in 0..strips {
@@ -132,10 +145,7 @@ pub fn wake_elements(x_te: f64, strip_edges: &[f64], layout: &WakeLayout) -> Vec
                         if r + 1 < layout.rows {
                             weights.push(((r + 1) * strips + j, s));
                         }
-                        out.push(WakeElement {
-                            panel: strip_panel(x0, x1, strip_edges[j], strip_edges[j + 1]),
-                            weights,
-                        });
+                        out.push(WakeElement { panel: strip_panel(x0, x1, strip_edges[j], strip_edges[j + 1]), weights });
                     }
                 }
             }

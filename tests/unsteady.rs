@@ -1,0 +1,256 @@
+//! The unsteady panel model and its reduced-order model (DESIGN.md §3.2–§3.4, §5.4–§5.5).
+
+use bemrom::aero_modes::{arnoldi_eigenvalues, compute_modes, dense_eigenvalues, select, EigenMethod};
+use bemrom::analysis::{steady_wing, step_response, AeroModel, AeroOptions, AeroSolver};
+use bemrom::config::{Config, MeshSpec, WakeModel};
+use bemrom::motion::{pitch, plunge};
+use bemrom::reference::WAGNER;
+use bemrom::validation::{lift_deficiency, long_wing};
+use faer::c64;
+
+fn build(cfg: &Config) -> AeroModel {
+    AeroModel::build(cfg, AeroOptions::default(), &mut |_| {}).expect("model builds")
+}
+
+/// Relative difference of two complex numbers.
+fn rel(a: c64, b: c64) -> f64 {
+    (a - b).norm() / b.norm()
+}
+
+#[test]
+fn kept_modes_are_stable_eigenpairs_of_the_pencil() {
+    let m = build(&Config::default());
+    let mesh = &m.mesh;
+    let (nb, ns) = (mesh.body_panels(), mesh.strips());
+    assert!(m.modes.len() >= 20 && m.modes.len() <= 21, "{} modes", m.modes.len());
+    // ‖A‖ (Frobenius) for the relative residual of (zA + B)x.
+    let mut a_norm2 = 0.0;
+    for j in 0..nb {
+        for i in 0..nb {
+            a_norm2 += m.matrices.doublet[(i, j)].powi(2);
+        }
+    }
+    for j in 0..mesh.wake_panels() {
+        for i in 0..nb {
+            a_norm2 += m.matrices.wake[(i, j)].powi(2);
+        }
+    }
+    let a_norm = (a_norm2 + mesh.wake_panels() as f64 + 2.0 * ns as f64).sqrt();
+    for (q, mode) in m.modes.iter().enumerate() {
+        assert!(mode.z.norm() < 1.0, "mode {q}: |z| = {}", mode.z.norm());
+        assert!(mode.residual < 1e-10, "mode {q}: residual {}", mode.residual);
+        // Full pencil: x = [x̄; γ] with x̄ = −C⁻¹ D γ. Body rows: z (C x̄ + D γ); wake
+        // rows: z (γ − K̃ x̄) − Sh γ.
+        let g = &mode.right;
+        let dre = faer::Mat::from_fn(mesh.wake_panels(), 2, |w, c| if c == 0 { g[w].re } else { g[w].im });
+        let dg = &m.matrices.wake * &dre;
+        let xb = faer::linalg::solvers::Solve::solve(&m.lu_c, &dg);
+        let xbar: Vec<c64> = (0..nb).map(|i| -c64::new(xb[(i, 0)], xb[(i, 1)])).collect();
+        let mut r2 = 0.0;
+        for i in 0..nb {
+            let mut s = c64::new(dg[(i, 0)], dg[(i, 1)]);
+            for k in 0..nb {
+                s += xbar[k] * m.matrices.doublet[(i, k)];
+            }
+            r2 += (mode.z * s).norm_sqr();
+        }
+        for (j, e) in mesh.trailing_edges.iter().enumerate() {
+            r2 += (mode.z * (g[j] - (xbar[e.upper] - xbar[e.lower]))).norm_sqr();
+        }
+        for w in ns..mesh.wake_panels() {
+            r2 += (mode.z * g[w] - g[w - ns]).norm_sqr();
+        }
+        let x_norm = (xbar.iter().chain(g).map(|v| v.norm_sqr()).sum::<f64>()).sqrt();
+        let rel_res = r2.sqrt() / (a_norm * x_norm);
+        assert!(rel_res < 1e-10, "mode {q}: ‖(zA + B)x‖/(‖A‖‖x‖) = {rel_res:e}");
+        // Biorthonormality uᵀγ = δ (Yᵀ A X = I), relative to ‖u‖‖γ‖ (‖γ‖ = 1; ‖u‖ is
+        // the mode's condition number, up to ~10³ here).
+        let u_norm = mode.left.iter().map(|v| v.norm_sqr()).sum::<f64>().sqrt();
+        for (p, other) in m.modes.iter().enumerate() {
+            let s: c64 = mode.left.iter().zip(&other.right).map(|(a, b)| a * b).sum();
+            let expect = if p == q { 1.0 } else { 0.0 };
+            assert!((s - expect).norm() < 1e-10 * u_norm.max(1.0), "u_{q}ᵀγ_{p} = {s}, ‖u‖ = {u_norm}");
+        }
+    }
+}
+
+#[test]
+fn conjugate_pairs_are_kept_together_and_zero_modes_dropped() {
+    let z = [
+        c64::new(0.9, 0.1),
+        c64::new(0.9, -0.1),
+        c64::new(0.95, 0.0),
+        c64::new(0.0, 0.0),
+        c64::new(0.5, 0.3),
+        c64::new(0.5, -0.3),
+    ];
+    let s = select(&z, 2);
+    // 0.95 is nearest 1, then the pair at 0.9 ± 0.1i: both members, so three.
+    assert_eq!(s.len(), 3);
+    assert_eq!(s[0], c64::new(0.95, 0.0));
+    assert_eq!((s[1], s[2]), (c64::new(0.9, 0.1), c64::new(0.9, -0.1)));
+    assert!(select(&z, 10).iter().all(|v| v.norm() > 0.0), "z = 0 is dropped");
+}
+
+#[test]
+fn arnoldi_finds_the_dense_solvers_modes() {
+    let cfg = Config { mesh: MeshSpec::Custom { chordwise: 8, spanwise: 8 }, ..Config::default() };
+    let m = build(&cfg);
+    // Raw Ritz values of a 160-vector Krylov space: the wanted end converges first.
+    let dense = select(&dense_eigenvalues(&m.pencil).unwrap(), 20);
+    let arnoldi = select(&arnoldi_eigenvalues(&m.pencil, 24, 160).unwrap(), 20);
+    assert_eq!(dense.len(), arnoldi.len());
+    for (a, b) in dense.iter().zip(&arnoldi) {
+        assert!((a - b).norm() < 1e-4, "dense {a} vs Arnoldi {b}");
+    }
+    // After the inverse-iteration refinement both paths give the same modes.
+    let by_arnoldi = compute_modes(&m.pencil, 20, EigenMethod::Arnoldi).unwrap();
+    let by_dense = compute_modes(&m.pencil, 20, EigenMethod::Dense).unwrap();
+    assert_eq!(by_arnoldi.len(), by_dense.len());
+    for (a, b) in by_arnoldi.iter().zip(&by_dense) {
+        assert!((a.z - b.z).norm() < 1e-9, "{} vs {}", a.z, b.z); // condition number ~1e3 × round-off
+        assert!(a.residual < 1e-10 && b.residual < 1e-10, "residuals {} {}", a.residual, b.residual);
+    }
+}
+
+#[test]
+fn rom_with_all_modes_is_the_discrete_model() {
+    // Two strips and eight rows: every nonzero mode is well conditioned, so the ROM in
+    // its exact discrete form must reproduce the full-order model to round-off, and the
+    // continuous form (Eq. 14) to O(kδ).
+    for model in [WakeModel::Linear, WakeModel::Constant] {
+        let cfg = Config {
+            mesh: MeshSpec::Custom { chordwise: 8, spanwise: 2 },
+            wake_rows: 8,
+            wake_length: 2.0,
+            wake_model: model,
+            aero_modes: 14,
+            ..Config::default()
+        };
+        let m = build(&cfg);
+        assert_eq!(m.modes.len(), 14);
+        let mo = pitch(&m.mesh, 1.0);
+        for k in [0.0, 0.05, 0.2, 1.0] {
+            let full = m.harmonic_response(&mo, 1.0, k, AeroSolver::FullOrder).cl;
+            let disc = m.harmonic_response(&mo, 1.0, k, AeroSolver::RomDiscrete).cl;
+            let cont = m.harmonic_response(&mo, 1.0, k, AeroSolver::Rom).cl;
+            assert!(rel(disc, full) < 1e-9, "{model:?} k = {k}: discrete ROM {disc} vs full {full}");
+            // Continuous vs discrete time: (e^{ikδ} − 1)/δ = ik (1 + ikδ/2 + …); δ = 0.5 b.
+            let bound = if k == 0.0 { 1e-12 } else { 0.5 * k * 0.5 + 0.002 };
+            assert!(rel(cont, full) < bound, "{model:?} k = {k}: ROM {cont} vs full {full}");
+        }
+    }
+}
+
+#[test]
+fn rom_with_twenty_modes_against_the_full_order_model() {
+    // The default case (aspect ratio 2, coarse mesh, 10-chord wake in 40 rows).
+    let m = build(&Config::default());
+    for (name, mo) in [("pitch", pitch(&m.mesh, 0.8)), ("plunge", plunge(&m.mesh))] {
+        let mut errors = Vec::new();
+        // (A plunge displacement without velocity lifts nothing: k = 0 only for pitch.)
+        let ks: &[f64] = if name == "pitch" { &[0.0, 0.05, 0.1, 0.2, 0.5, 1.0] } else { &[0.05, 0.1, 0.2, 0.5, 1.0] };
+        for &k in ks {
+            let full = m.harmonic_response(&mo, 0.8, k, AeroSolver::FullOrder).cl;
+            let rom = m.harmonic_response(&mo, 0.8, k, AeroSolver::Rom).cl;
+            errors.push((k, rel(rom, full)));
+        }
+        println!("{name}: ROM (n_a = {}) vs full order: {errors:?}", m.modes.len());
+        // k = 0 is exact (the static correction); the rest as measured (README), with
+        // headroom for rounding: < 1 % at k ≤ 0.1, < 3 % at k ≤ 0.5, < 8 % at k = 1.
+        for (k, e) in errors {
+            let bound = match k {
+                k if k == 0.0 => 1e-12,
+                k if k <= 0.1 => 0.01,
+                k if k <= 0.5 => 0.03,
+                _ => 0.08,
+            };
+            assert!(e < bound, "{name} k = {k}: error {e}");
+        }
+    }
+}
+
+#[test]
+fn unsteady_lift_at_zero_frequency_is_the_steady_lift() {
+    let cfg = Config::default();
+    let steady = steady_wing(&cfg, 0.0, &mut |_| {}).unwrap().slope.wing;
+    let m = build(&cfg);
+    let k = 1e-5;
+    // A rigid pitch θ is α = θ; a plunge velocity ḣ is α = −ḣ/U.
+    let cl_pitch = m.harmonic_response(&pitch(&m.mesh, 0.8), 0.8, k, AeroSolver::Rom).cl;
+    let cl_plunge = m.harmonic_response(&plunge(&m.mesh), 0.8, k, AeroSolver::Rom).cl / c64::new(0.0, -k);
+    for (name, v) in [("pitch", cl_pitch), ("plunge", cl_plunge)] {
+        // 0.1 %: the only differences are O(k) and the steady solver's −C_F,x(0) term.
+        assert!((v.re - steady).abs() / steady < 1e-3, "{name}: {v} vs steady C_Lα {steady}");
+    }
+}
+
+#[test]
+fn long_wing_section_follows_theodorsen() {
+    // Aspect ratio 100, 24 × 4 panels, linear wake 15 chords long in 360 rows
+    // (δ = c/24), 700 aerodynamic modes. Both models within 5 % of C(k) for k ≤ 1.
+    let m = build(&long_wing(15.0, 360, WakeModel::Linear, 700));
+    for solver in [AeroSolver::FullOrder, AeroSolver::Rom] {
+        for row in lift_deficiency(&m, solver) {
+            println!("{solver:?} {row:?}");
+            assert!(row.plunge_error < 0.05 && row.pitch_error < 0.05, "{solver:?}: {row:?}");
+        }
+    }
+}
+
+#[test]
+fn thin_long_wing_section_converges_to_theodorsen() {
+    // Theodorsen's theory is for the flat plate: a 4 % thick section with 96 panels a
+    // surface and a 50-chord linear wake in 400 rows is within 3 % for k ≤ 1 (the 12 %
+    // section converges to within 6 %: thickness changes the lift deficiency).
+    let cfg = Config {
+        thickness_ratio: 0.04,
+        mesh: MeshSpec::Custom { chordwise: 96, spanwise: 4 },
+        aero_modes: 4,
+        ..long_wing(50.0, 400, WakeModel::Linear, 4)
+    };
+    let m = build(&cfg);
+    for row in lift_deficiency(&m, AeroSolver::FullOrder) {
+        assert!(row.plunge_error < 0.03 && row.pitch_error < 0.03, "{row:?}");
+    }
+}
+
+#[test]
+fn step_response_follows_wagner() {
+    // Aspect ratio 100, linear wake 30 chords in 480 rows: the starting vortex stays in
+    // the wake up to s = 60. Normalised by the steady lift with a 2000-chord wake.
+    let cfg = long_wing(30.0, 480, WakeModel::Linear, 4);
+    let m = build(&cfg);
+    let steady_cfg = Config {
+        wake_length: 2000.0,
+        wake_rows: 1,
+        wake_first_row: 1.0,
+        wake_model: WakeModel::Constant,
+        ..cfg.clone()
+    };
+    let a0 = steady_wing(&steady_cfg, 0.0, &mut |_| {}).unwrap().slope.sections[0];
+    let r = step_response(&m, &pitch(&m.mesh, 1.0), (55.0 / m.delta) as usize);
+    for &(s, phi) in WAGNER.iter().skip(1) {
+        let (_, _, sec) = r.iter().min_by(|x, y| (x.0 - s).abs().total_cmp(&(y.0 - s).abs())).unwrap();
+        let ours = sec[0] / a0;
+        // 3 %: measured 1.6 % at worst (s = 2), from the discrete start.
+        assert!((ours - phi).abs() / phi < 0.03, "s = {s}: {ours} vs Wagner {phi}");
+    }
+}
+
+#[test]
+fn lower_aspect_ratios_lift_less_and_lag_less() {
+    // Plunge at k = 0.2: the circulatory lift per unit −ikh falls with the aspect ratio
+    // (3-D relief), and its phase lag shrinks (the trailing vortices dominate the wake).
+    let mut last: Option<(f64, f64)> = None;
+    for ar in [1.0, 2.0, 7.0] {
+        let m = build(&Config { aspect_ratio: ar, aero_modes: 4, ..Config::default() });
+        let l = m.harmonic_response(&plunge(&m.mesh), 1.0, 0.2, AeroSolver::FullOrder).cl / c64::new(0.0, -0.2);
+        let (amp, lag) = (l.norm(), -l.arg());
+        if let Some((a, g)) = last {
+            assert!(amp > a, "AR {ar}: |C_L| {amp} not above {a}");
+            assert!(lag > g, "AR {ar}: lag {lag} not above {g}");
+        }
+        last = Some((amp, lag));
+    }
+}
