@@ -10,7 +10,8 @@ use clap::{Args, Parser, Subcommand, ValueEnum};
 use serde_json::json;
 
 use bemrom::analysis::steady_wing;
-use bemrom::config::{Config, MeshPreset, MeshSpec, SpanwiseSpacing};
+use bemrom::analysis::{AeroModel, AeroOptions, AeroSolver};
+use bemrom::config::{Config, Linearisation, MeshPreset, MeshSpec, SpanwiseSpacing, WakeModel};
 use bemrom::validation::{markdown, steady_table};
 use bemrom::Error;
 
@@ -35,6 +36,32 @@ enum Command {
         #[arg(long, default_value_t = 5.0, allow_negative_numbers = true)]
         alpha_deg: f64,
     },
+    /// Aerodynamic eigenmodes: the discrete-time eigenvalues z nearest 1 and their
+    /// continuous-time values, with the kept ones marked.
+    AeroModes {
+        #[command(flatten)]
+        common: Common,
+        /// Also list this many rejected eigenvalues beyond the kept ones.
+        #[arg(long, default_value_t = 10)]
+        extra: usize,
+    },
+    /// Harmonic response to a rigid motion: complex lift and moment coefficients.
+    Response {
+        #[command(flatten)]
+        common: Common,
+        /// The motion: pitch (nose-up, about --axis) or plunge (up).
+        #[arg(long, value_enum, default_value_t = MotionKind::Pitch)]
+        motion: MotionKind,
+        /// Reduced frequency k = ωb/U.
+        #[arg(long, default_value_t = 0.1, allow_negative_numbers = true)]
+        reduced_frequency: f64,
+        /// Pitch axis and moment reference, as a fraction of the chord from the leading edge.
+        #[arg(long, default_value_t = 0.4, allow_negative_numbers = true)]
+        axis: f64,
+        /// Which model answers: the ROM (as in flutter), its discrete-time form, or the full-order model.
+        #[arg(long, value_enum, default_value_t = SolverKind::Rom)]
+        solver: SolverKind,
+    },
     /// Prints the configuration (defaults, the file, and the flags applied) as JSON.
     Config {
         #[command(flatten)]
@@ -52,6 +79,19 @@ enum Command {
 enum Format {
     Text,
     Json,
+}
+
+#[derive(Clone, Copy, PartialEq, Eq, ValueEnum)]
+enum MotionKind {
+    Pitch,
+    Plunge,
+}
+
+#[derive(Clone, Copy, ValueEnum)]
+enum SolverKind {
+    Rom,
+    RomDiscrete,
+    Full,
 }
 
 #[derive(Clone, Copy, ValueEnum)]
@@ -96,6 +136,15 @@ struct Common {
     /// First wake row over δ.
     #[arg(long, allow_negative_numbers = true)]
     wake_first_row: Option<f64>,
+    /// Aerodynamic modes kept in the ROM.
+    #[arg(long)]
+    aero_modes: Option<usize>,
+    /// Wake model: linear or constant.
+    #[arg(long)]
+    wake_model: Option<String>,
+    /// Pressure linearised about the steady flow or the freestream.
+    #[arg(long)]
+    linearisation: Option<String>,
     /// Output format.
     #[arg(long, value_enum, default_value_t = Format::Text)]
     format: Format,
@@ -148,6 +197,25 @@ impl Common {
         }
         if let Some(v) = self.wake_first_row {
             cfg.wake_first_row = v;
+        }
+        if let Some(v) = self.aero_modes {
+            cfg.aero_modes = v;
+        }
+        if let Some(s) = &self.wake_model {
+            cfg.wake_model = match s.as_str() {
+                "linear" => WakeModel::Linear,
+                "constant" => WakeModel::Constant,
+                other => return Err(Error::invalid("wake_model", format!("{other:?}"), "\"linear\" or \"constant\"")),
+            };
+        }
+        if let Some(s) = &self.linearisation {
+            cfg.pressure_linearisation = match s.as_str() {
+                "steady" => Linearisation::Steady,
+                "freestream" => Linearisation::Freestream,
+                other => {
+                    return Err(Error::invalid("pressure_linearisation", format!("{other:?}"), "\"steady\" or \"freestream\""))
+                }
+            };
         }
         cfg.validate()?;
         Ok(cfg)
@@ -238,6 +306,100 @@ fn run(cli: Cli) -> Result<(), Error> {
                     );
                     println!("  assembly   {:.2e} panel-pair evaluations per second", r.evaluations as f64 / assembly);
                     let _ = total;
+                }
+            }
+        }
+        Command::AeroModes { common, extra } => {
+            let cfg = common.config()?;
+            let mut timer = StageTimer::new();
+            let model = AeroModel::build(&cfg, AeroOptions::default(), &mut |s| timer.stage(s))?;
+            let timings = timer.finish();
+            let delta = model.delta;
+            let kept: Vec<faer::c64> = model.modes.iter().map(|m| m.z).collect();
+            // The next candidates beyond the cut, for context.
+            let more = bemrom::aero_modes::arnoldi_eigenvalues(&model.pencil, kept.len() + extra, (6 * (kept.len() + extra) + 60).min(model.pencil.dim()))?;
+            let rejected: Vec<faer::c64> = more.into_iter().filter(|z| kept.iter().all(|k| (k - z).norm() > 1e-6)).take(extra).collect();
+            let row = |z: &faer::c64, kept: bool, residual: Option<f64>| {
+                let lam = z.ln() / delta; // continuous time, per b/U
+                json!({"z": [z.re, z.im], "abs_z": z.norm(), "lambda": [lam.re, lam.im], "kappa": [(1.0 - z.re) / delta, -z.im / delta], "kept": kept, "residual": residual})
+            };
+            let rows: Vec<serde_json::Value> = model
+                .modes
+                .iter()
+                .map(|m| row(&m.z, true, Some(m.residual)))
+                .chain(rejected.iter().map(|z| row(z, false, None)))
+                .collect();
+            match common.format {
+                Format::Json => {
+                    let t: serde_json::Map<String, serde_json::Value> = timings.iter().map(|(k, v)| (k.clone(), json!(v))).collect();
+                    let out = json!({
+                        "delta": delta,
+                        "wake_panels": model.mesh.wake_panels(),
+                        "body_panels": model.mesh.body_panels(),
+                        "modes": rows,
+                        "timings": t,
+                    });
+                    println!("{}", serde_json::to_string_pretty(&out).expect("JSON value serialises"));
+                }
+                Format::Text => {
+                    println!("bemrom aero-modes: {} body, {} wake panels, δ = {} b, {} modes kept", model.mesh.body_panels(), model.mesh.wake_panels(), delta, kept.len());
+                    println!("  {:>4} {:>22} {:>8} {:>24} {:>9}", "", "z", "|z|", "λ b/U = ln z / δ", "residual");
+                    for (i, r) in rows.iter().enumerate() {
+                        let z = &r["z"];
+                        let l = &r["lambda"];
+                        println!(
+                            "  {:>4} {:>10.6} {:+10.6}i {:>8.5} {:>10.5} {:+10.5}i {:>9} {}",
+                            i + 1,
+                            z[0].as_f64().unwrap_or(f64::NAN),
+                            z[1].as_f64().unwrap_or(f64::NAN),
+                            r["abs_z"].as_f64().unwrap_or(f64::NAN),
+                            l[0].as_f64().unwrap_or(f64::NAN),
+                            l[1].as_f64().unwrap_or(f64::NAN),
+                            r["residual"].as_f64().map(|v| format!("{v:.1e}")).unwrap_or_default(),
+                            if r["kept"].as_bool() == Some(true) { "kept" } else { "" }
+                        );
+                    }
+                    println!("  timings   {}", timings.iter().map(|(k, v)| format!(" {k} {:.3} s", v)).collect::<String>());
+                }
+            }
+        }
+        Command::Response { common, motion, reduced_frequency, axis, solver } => {
+            let cfg = common.config()?;
+            if !(reduced_frequency.is_finite() && (0.0..=10.0).contains(&reduced_frequency)) {
+                return Err(Error::invalid("reduced_frequency", reduced_frequency, "a finite number in [0, 10]"));
+            }
+            if !(axis.is_finite() && (-1.0..=2.0).contains(&axis)) {
+                return Err(Error::invalid("axis", axis, "a chord fraction in [-1, 2]"));
+            }
+            let model = AeroModel::build(&cfg, AeroOptions::default(), &mut |_| {})?;
+            let x = axis * model.mesh.chord;
+            let m = match motion {
+                MotionKind::Pitch => bemrom::motion::pitch(&model.mesh, x),
+                MotionKind::Plunge => bemrom::motion::plunge(&model.mesh),
+            };
+            let which = match solver {
+                SolverKind::Rom => AeroSolver::Rom,
+                SolverKind::RomDiscrete => AeroSolver::RomDiscrete,
+                SolverKind::Full => AeroSolver::FullOrder,
+            };
+            let r = model.harmonic_response(&m, x, reduced_frequency, which);
+            match common.format {
+                Format::Json => {
+                    let out = json!({
+                        "motion": if motion == MotionKind::Pitch { "pitch" } else { "plunge" },
+                        "reduced_frequency": reduced_frequency,
+                        "axis": axis,
+                        "cl": [r.cl.re, r.cl.im],
+                        "cm": [r.cm.re, r.cm.im],
+                        "section_cl": r.section_cl.iter().map(|c| [c.re, c.im]).collect::<Vec<_>>(),
+                        "aero_modes": model.modes.len(),
+                    });
+                    println!("{}", serde_json::to_string_pretty(&out).expect("JSON value serialises"));
+                }
+                Format::Text => {
+                    println!("bemrom response: unit {} at k = {reduced_frequency}, axis at {axis} c", if motion == MotionKind::Pitch { "pitch (rad, nose-up)" } else { "plunge (b, up)" });
+                    println!("  C_L = {:+.5} {:+.5}i   (|C_L| {:.5}, phase {:+.2} deg)", r.cl.re, r.cl.im, r.cl.norm(), r.cl.arg().to_degrees());
+                    println!("  C_M = {:+.5} {:+.5}i   about the axis, nose-up", r.cm.re, r.cm.im);
                 }
             }
         }

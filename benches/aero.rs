@@ -1,0 +1,34 @@
+//! Criterion benchmarks of the unsteady aerodynamic model: the wake pencil, the
+//! eigenanalysis and the whole build up to the ROM, for the coarse default and the
+//! paper's mesh (16 × 50 a surface, 40 wake rows).
+use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
+
+use bemrom::aero_modes::{compute_modes, EigenMethod};
+use bemrom::analysis::{AeroModel, AeroOptions};
+use bemrom::config::{Config, MeshPreset, MeshSpec};
+use bemrom::kutta::KuttaJump;
+use bemrom::wake_pencil::WakePencil;
+
+fn bench(c: &mut Criterion) {
+    let mut group = c.benchmark_group("aero");
+    group.sample_size(10);
+    for preset in [MeshPreset::Coarse, MeshPreset::Paper] {
+        let cfg = Config { mesh: MeshSpec::Preset(preset), ..Config::default() };
+        let label = format!("{preset:?}").to_lowercase();
+        let model = AeroModel::build(&cfg, AeroOptions::default(), &mut |_| {}).expect("builds");
+        let kutta = KuttaJump::new(&model.mesh.trailing_edges, model.mesh.body_panels());
+        group.bench_function(BenchmarkId::new("wake_pencil", &label), |b| {
+            b.iter(|| WakePencil::new(&model.lu_c, &model.matrices.wake, &kutta, model.mesh.wake_rows))
+        });
+        group.bench_function(BenchmarkId::new("eigenmodes", &label), |b| {
+            b.iter(|| compute_modes(&model.pencil, cfg.aero_modes, EigenMethod::Auto).expect("modes"))
+        });
+        group.bench_function(BenchmarkId::new("build_to_rom", &label), |b| {
+            b.iter(|| AeroModel::build(&cfg, AeroOptions::default(), &mut |_| {}).expect("builds"))
+        });
+    }
+    group.finish();
+}
+
+criterion_group!(benches, bench);
+criterion_main!(benches);
