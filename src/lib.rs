@@ -29,6 +29,8 @@ pub mod pressure;
 pub mod reference;
 pub mod steady;
 pub mod surface_gradient;
+pub mod theodorsen;
+pub mod typical_section;
 pub mod validation;
 
 pub use config::{Config, MeshPreset, MeshSpec};

@@ -1,0 +1,1 @@
+//! The 2-D plunge–pitch typical section (to be written).
