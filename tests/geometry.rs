@@ -483,8 +483,10 @@ fn wake_strips_line_up_with_the_trailing_edge() {
 
 /// The linear wake model (src/geometry/wake.rs): per strip, the constant-strength
 /// sub-panels tile [c, c + rows·δ] without gaps, starting at the trailing-edge edge, the
-/// first no longer than the trailing-edge panels' chordwise size and none longer than
-/// δ/2 within two chords of the edge; the hat weights interpolate the nodal values
+/// first no longer than the trailing-edge panels' chordwise size, each inside one node
+/// interval [rδ, (r+1)δ], and within two chords of the edge none longer than 1.5·δ/2
+/// (the local size is capped at δ/2, and a remainder shorter than half a step is merged
+/// into the last sub-panel of an interval); the hat weights interpolate the nodal values
 /// linearly (nodes at rδ: Δφ_r = 1 gives strength 1 and Δφ_r = rδ gives the element's
 /// midpoint x − c, except over the last δ, where Δφ falls linearly to zero), and the
 /// display panels of `mesh.wake` are centred on the nodes. Exact up to 1e-12.
@@ -544,8 +546,14 @@ fn linear_wake_elements_tile_the_strips() {
                     assert!(hi - lo <= edge_size * (1.0 + 1e-12), "first element {} > TE panel {edge_size}", hi - lo);
                 }
                 if lo <= 4.0 {
-                    assert!(hi - lo <= 0.5 * delta * (1.0 + 1e-12), "element at {lo}: length {}", hi - lo);
+                    assert!(hi - lo <= 0.75 * delta * (1.0 + 1e-12), "element at {lo}: length {}", hi - lo);
                 }
+                // Inside the interval of its first node.
+                let r0 = el.weights.iter().map(|&(idx, _)| idx / ns).min().unwrap();
+                assert!(
+                    lo >= r0 as f64 * delta - 1e-12 && hi <= (r0 + 1) as f64 * delta + 1e-12,
+                    "element [{lo}, {hi}] outside interval {r0}"
+                );
                 // Hat weights on the nodes of this strip.
                 let mid = 0.5 * (lo + hi);
                 let (mut one, mut lin) = (0.0, 0.0);
