@@ -7,7 +7,7 @@
 //! two-sided inverse iteration, which also gives its right eigenvector γ (the wake part
 //! of x) and left eigenvector u of G, normalised so that uᵀγ = 1 (this is Yᵀ A X = I).
 //!
-//! Selection: the n_a eigenvalues with the smallest |1 − z|, both members of every
+//! Selection: the n_a eigenvalues with the smallest |ln z| (≈ |1 − z|), both members of every
 //! complex-conjugate pair, none of the z = 0 modes.
 
 use faer::{c64, Mat};
@@ -42,9 +42,17 @@ pub struct WakeMode {
     pub residual: f64,
 }
 
-/// Distance |1 − z| used for the selection.
+/// The selection's distance of a mode from steady flow: |ln z| = |λ| Δt, the mode's
+/// continuous-time eigenvalue in units of 1/Δt. Near z = 1 it is |1 − z| (DESIGN.md
+/// §3.3's criterion); farther out it ranks a strongly damped mode (the cluster of nearly
+/// defective modes at |z| ≈ 0.4, ln z ≈ −0.9) behind a weakly damped oscillating one of
+/// the same |1 − z|, which is what a response at moderate k needs.
 fn distance(z: &c64) -> f64 {
-    (c64::new(1.0, 0.0) - z).norm()
+    if z.norm() == 0.0 {
+        f64::INFINITY
+    } else {
+        z.ln().norm()
+    }
 }
 
 /// All eigenvalues of G by the dense solver.
@@ -110,8 +118,8 @@ pub fn arnoldi_eigenvalues(pencil: &WakePencil, count: usize, krylov: usize) -> 
     Ok(z)
 }
 
-/// Picks the n_a eigenvalues nearest z = 1, completing conjugate pairs, dropping z = 0.
-/// Returns them sorted by |1 − z|, each pair as (Im > 0, Im < 0).
+/// Picks the n_a eigenvalues nearest z = 1 (by |ln z|), completing conjugate pairs,
+/// dropping z = 0. Returns them sorted, each pair as (Im > 0, Im < 0).
 pub fn select(eigenvalues: &[c64], n_a: usize) -> Vec<c64> {
     let tol = 1e-9;
     let mut z: Vec<c64> = eigenvalues.iter().copied().filter(|z| z.norm() > 1e-8).collect();
@@ -186,6 +194,33 @@ pub fn refine(pencil: &WakePencil, z0: c64) -> WakeMode {
 /// The kept aerodynamic modes: selection, then refinement. Conjugate partners get the
 /// conjugate vectors (exactly, so that the real form is exact).
 pub fn compute_modes(pencil: &WakePencil, n_a: usize, method: EigenMethod) -> Result<Vec<WakeMode>> {
+    compute_modes_conditioned(pencil, n_a, method, f64::INFINITY)
+}
+
+/// The condition number of a mode, ‖u‖‖γ‖ with uᵀγ = 1: how much its eigenvalue and its
+/// contribution to a response are amplified by round-off.
+pub fn condition(mode: &WakeMode) -> f64 {
+    norm(&mode.left) * norm(&mode.right)
+}
+
+/// Like [`compute_modes`], skipping modes whose condition number exceeds `max_condition`
+/// and taking the next ones by |ln z| instead. With the Arnoldi path the candidates are
+/// the Ritz values of one Krylov space of 8(n_a + 2) ≥ 200 vectors; when fewer than n_a
+/// well-conditioned modes are among them, those found are kept (the count is reported).
+///
+/// Why: wake patterns that barely reach the wing (high spanwise wavenumber, far rows)
+/// make G nearly nilpotent on them; their computed eigenvalues form clusters of nearly
+/// defective modes with condition numbers up to 10¹¹, whose modal contributions cancel
+/// only as a whole. Keeping part of a cluster adds error instead of removing it (the
+/// generalised forces of the elastic modes got worse with n_a: 75 % at n_a = 20, 520 %
+/// at n_a = 120 for the default case). Left out, their effect stays in the static
+/// correction, exact at k = 0.
+pub fn compute_modes_conditioned(
+    pencil: &WakePencil,
+    n_a: usize,
+    method: EigenMethod,
+    max_condition: f64,
+) -> Result<Vec<WakeMode>> {
     let n = pencil.dim();
     let dense = match method {
         EigenMethod::Dense => true,
@@ -193,38 +228,55 @@ pub fn compute_modes(pencil: &WakePencil, n_a: usize, method: EigenMethod) -> Re
         EigenMethod::Auto => n <= DENSE_LIMIT,
     };
     let wanted = n_a + 2;
-    let candidates = if dense {
-        dense_eigenvalues(pencil)?
-    } else {
-        // The Ritz values of a Krylov space a few times larger than the count converge
-        // first for the wanted (largest |1/(z−1)|) end of the spectrum.
-        arnoldi_eigenvalues(pencil, wanted, (6 * wanted + 60).min(n))?
-    };
-    let chosen = select(&candidates, n_a);
-    let mut modes: Vec<WakeMode> = Vec::with_capacity(chosen.len());
-    for z in chosen {
-        if z.im < 0.0 {
-            let partner = modes.last().expect("a pair's first member precedes it");
-            modes.push(WakeMode {
-                z: partner.z.conj(),
-                right: partner.right.iter().map(|v| v.conj()).collect(),
-                left: partner.left.iter().map(|v| v.conj()).collect(),
-                residual: partner.residual,
-            });
+    {
+        let candidates = if dense {
+            dense_eigenvalues(pencil)?
         } else {
+            // The Ritz values of a Krylov space a few times larger than the count converge
+            // first for the wanted (largest |1/(z−1)|) end of the spectrum.
+            arnoldi_eigenvalues(pencil, 4 * wanted, (8 * wanted).max(200).min(n))?
+        };
+        let ordered = select(&candidates, candidates.len());
+        let mut modes: Vec<WakeMode> = Vec::with_capacity(n_a + 1);
+        let mut skip_partner = false;
+        for z in ordered {
+            if z.im < 0.0 {
+                if skip_partner {
+                    skip_partner = false;
+                    continue;
+                }
+                let partner = modes.last().expect("a pair's first member precedes it");
+                modes.push(WakeMode {
+                    z: partner.z.conj(),
+                    right: partner.right.iter().map(|v| v.conj()).collect(),
+                    left: partner.left.iter().map(|v| v.conj()).collect(),
+                    residual: partner.residual,
+                });
+                continue;
+            }
+            if modes.len() >= n_a {
+                break;
+            }
             let mut m = refine(pencil, z);
             if z.im == 0.0 {
                 // A real eigenvalue has real eigenvectors: drop round-off imaginary parts.
                 m.z = c64::new(m.z.re, 0.0);
                 m.right.iter_mut().chain(m.left.iter_mut()).for_each(|v| v.im = 0.0);
             }
+            if !(condition(&m) <= max_condition) || !(m.z.norm() < 1.0) {
+                skip_partner = z.im > 0.0;
+                continue;
+            }
             modes.push(m);
         }
-    }
-    for m in &modes {
-        if !(m.z.norm() < 1.0) || !m.residual.is_finite() {
-            return Err(Error::Numerical { what: format!("aerodynamic mode z = {} is not stable", m.z) });
+        for m in &modes {
+            if !(m.z.norm() < 1.0) || !m.residual.is_finite() {
+                return Err(Error::Numerical { what: format!("aerodynamic mode z = {} is not stable", m.z) });
+            }
         }
+        if modes.is_empty() {
+            return Err(Error::Numerical { what: "no well-conditioned aerodynamic mode was found".into() });
+        }
+        Ok(modes)
     }
-    Ok(modes)
 }

@@ -79,11 +79,16 @@ pub fn steady_on_mesh(
 pub struct AeroOptions {
     /// How the wake eigenvalues are found.
     pub method: crate::aero_modes::EigenMethod,
+    /// Largest condition number ‖u‖‖γ‖ of a kept mode ([`crate::aero_modes::compute_modes_conditioned`]).
+    pub max_condition: f64,
 }
+
+/// Default largest condition number of a kept aerodynamic mode.
+pub const MAX_MODE_CONDITION: f64 = 1e6;
 
 impl Default for AeroOptions {
     fn default() -> Self {
-        AeroOptions { method: crate::aero_modes::EigenMethod::Auto }
+        AeroOptions { method: crate::aero_modes::EigenMethod::Auto, max_condition: MAX_MODE_CONDITION }
     }
 }
 
@@ -146,7 +151,12 @@ impl AeroModel {
         on_stage("eigenanalysis");
         let kutta = crate::kutta::KuttaJump::new(&mesh.trailing_edges, mesh.body_panels());
         let pencil = crate::wake_pencil::WakePencil::new(&lu_c, &matrices.wake, &kutta, mesh.wake_rows);
-        let modes = crate::aero_modes::compute_modes(&pencil, cfg.aero_modes, options.method)?;
+        let modes = crate::aero_modes::compute_modes_conditioned(
+            &pencil,
+            cfg.aero_modes,
+            options.method,
+            options.max_condition,
+        )?;
         on_stage("rom");
         let delta = spec.wake_layout().delta;
         let rom = crate::rom::Rom::new(&mesh, &matrices, &lu_c, &steady, &modes, delta);
@@ -283,4 +293,66 @@ pub fn step_response(model: &AeroModel, motion: &crate::motion::Motion, steps: u
         state = next;
     }
     out
+}
+
+/// The stages of the flutter pipeline, in order.
+pub const FLUTTER_STAGES: [&str; 8] =
+    ["mesh", "influence", "factorise", "eigenanalysis", "rom", "structure", "coupling", "sweep"];
+
+/// Everything a flutter analysis produces.
+#[derive(Debug, Clone)]
+pub struct FlutterResult {
+    /// In-vacuo frequencies ω_i/ω_θ.
+    pub frequencies: Vec<f64>,
+    /// The sweep: branches, flutter point, crossings.
+    pub sweep: crate::flutter::Sweep,
+    /// Divergence speed, if the static stiffness vanishes at some speed.
+    pub divergence: Option<f64>,
+    /// Body and wake panels.
+    pub panels: (usize, usize),
+    /// Aerodynamic states n_a.
+    pub aero_states: usize,
+}
+
+/// The beam of a configuration: clamped at the wing root (y = 0 for the wing alone),
+/// along the exposed semispan, elastic axis at x = (1 + a) b.
+pub fn beam_of(cfg: &Config) -> crate::beam::Beam {
+    let length = cfg.aspect_ratio * crate::geometry::wing::CHORD;
+    crate::beam::Beam {
+        section: crate::beam::Section::from_table1(cfg, length),
+        root: 0.0,
+        length,
+        elements: cfg.beam_elements,
+    }
+}
+
+/// The aeroelastic model of a configuration on an aerodynamic model built for it.
+pub fn aeroelastic_model(
+    aero: &AeroModel,
+    on_stage: &mut dyn FnMut(&str),
+) -> Result<(crate::beam::StructuralModes, crate::aeroelastic::AeroelasticModel)> {
+    let cfg = &aero.config;
+    on_stage("structure");
+    let modes = beam_of(cfg).modes(cfg.struct_modes)?;
+    on_stage("coupling");
+    let x_ea = 1.0 + cfg.a;
+    let coupling = crate::coupling::Coupling::new(&aero.mesh, &modes, x_ea);
+    let damping = vec![cfg.structural_damping; modes.count()];
+    let model = crate::aeroelastic::AeroelasticModel::new(aero, &modes, &coupling, &damping, 1.0);
+    Ok((modes, model))
+}
+
+/// The whole analysis: aerodynamic ROM, beam, coupling and the stability sweep.
+pub fn flutter(cfg: &Config, keep_roots: bool, on_stage: &mut dyn FnMut(&str)) -> Result<FlutterResult> {
+    let aero = AeroModel::build(cfg, AeroOptions::default(), on_stage)?;
+    let (modes, model) = aeroelastic_model(&aero, on_stage)?;
+    on_stage("sweep");
+    let sweep = crate::flutter::sweep(&model, &cfg.speeds.values(), keep_roots)?;
+    Ok(FlutterResult {
+        frequencies: modes.frequencies.clone(),
+        sweep,
+        divergence: model.divergence_speed(),
+        panels: (aero.mesh.body_panels(), aero.mesh.wake_panels()),
+        aero_states: model.na(),
+    })
 }

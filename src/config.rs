@@ -129,6 +129,47 @@ pub struct Config {
     pub aero_modes: usize,
     /// What the unsteady pressure is linearised about (DESIGN.md §3.6).
     pub pressure_linearisation: Linearisation,
+    /// Structural modes n_q (paper: 4).
+    pub struct_modes: usize,
+    /// Finite elements of the beam.
+    pub beam_elements: usize,
+    /// Modal critical-damping ratio γ of every structural mode (Eq. 2).
+    pub structural_damping: f64,
+    /// The speeds U/(bω_θ) of the sweep.
+    pub speeds: SpeedRange,
+}
+
+/// Evenly spaced speeds of the stability sweep, U/(bω_θ).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SpeedRange {
+    /// Lowest speed (> 0).
+    pub min: f64,
+    /// Highest speed (> min).
+    pub max: f64,
+    /// Number of speeds (≥ 2).
+    pub count: usize,
+}
+
+impl SpeedRange {
+    /// The speeds.
+    pub fn values(&self) -> Vec<f64> {
+        let n = self.count.max(2);
+        (0..n).map(|i| self.min + (self.max - self.min) * i as f64 / (n - 1) as f64).collect()
+    }
+
+    /// Parses `MIN:MAX:N`.
+    pub fn parse(text: &str) -> Result<Self> {
+        let parts: Vec<&str> = text.split(':').collect();
+        let bad = || Error::invalid("speeds", format!("{text:?}"), "MIN:MAX:N, e.g. 0.5:5:60");
+        if parts.len() != 3 {
+            return Err(bad());
+        }
+        let min = parts[0].trim().parse::<f64>().map_err(|_| bad())?;
+        let max = parts[1].trim().parse::<f64>().map_err(|_| bad())?;
+        let count = parts[2].trim().parse::<usize>().map_err(|_| bad())?;
+        Ok(SpeedRange { min, max, count })
+    }
 }
 
 /// The flow the unsteady pressure C_p = −(2/U²)(U O μ + μ̇) is linearised about.
@@ -160,6 +201,10 @@ impl Default for Config {
             wake_model: WakeModel::Linear,
             aero_modes: 20,
             pressure_linearisation: Linearisation::Steady,
+            struct_modes: 4,
+            beam_elements: 50,
+            structural_damping: 0.0,
+            speeds: SpeedRange { min: 0.1, max: 5.0, count: 50 },
         }
     }
 }
@@ -233,6 +278,18 @@ impl Config {
         // The mesh's own limit (one mode per wake panel, less the z = 0 ones) is checked
         // where the modes are computed.
         check_count("aero_modes", self.aero_modes, 1, 4000)?;
+        check_count("beam_elements", self.beam_elements, 2, 1000)?;
+        check_count("struct_modes", self.struct_modes, 1, (3 * self.beam_elements).min(50))?;
+        check_range("structural_damping", self.structural_damping, 0.0, 1.0, false, true)?;
+        check_range("speeds.min", self.speeds.min, 0.0, 1e3, true, false)?;
+        if !(self.speeds.max.is_finite() && self.speeds.max > self.speeds.min && self.speeds.max <= 1e3) {
+            return Err(Error::invalid(
+                "speeds.max",
+                self.speeds.max,
+                format!("a finite speed in ({}, 1000]: the range must increase", self.speeds.min),
+            ));
+        }
+        check_count("speeds.count", self.speeds.count, 2, 5000)?;
         check_memory(self.body_panels(), self.wake_panels())
     }
 

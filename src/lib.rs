@@ -20,8 +20,10 @@
 //! * [`validation`]: the validation table of the README.
 
 pub mod analysis;
+pub mod beam;
 pub mod config;
 pub mod error;
+pub mod flutter;
 pub mod geometry;
 pub mod influence;
 pub mod kutta;
@@ -36,6 +38,8 @@ pub mod validation;
 pub use config::{Config, MeshPreset, MeshSpec};
 pub use error::{Error, Result};
 pub mod aero_modes;
+pub mod aeroelastic;
+pub mod coupling;
 pub mod discrete;
 pub mod motion;
 pub mod rom;

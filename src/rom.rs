@@ -42,6 +42,38 @@ pub struct Rom {
     pub z_real: Mat<f64>,
 }
 
+/// Rescales each mode's coordinate (a conjugate pair's two coordinates alike, so that
+/// the 2 × 2 blocks of K̂ are unchanged) so that its input row and output column have
+/// equal norms. An eigenvector's scale is free, and the normalisation uᵀγ = 1 leaves the
+/// modes whose wake pattern barely reaches the wing (high spanwise wavenumber, far rows)
+/// with input rows ~10¹⁰ and output columns ~10⁻¹⁰; balanced, the state matrix of the
+/// flutter problem has entries of one scale and its eigenvalues are accurate.
+fn balance(input: &mut Mat<f64>, x_bar: &mut Mat<f64>, z: &[c64]) {
+    let (na, nb) = (input.nrows(), input.ncols());
+    let mut col = 0;
+    while col < na {
+        let width = if z[col].im != 0.0 { 2 } else { 1 };
+        let mut row_n = 0.0;
+        let mut col_n = 0.0;
+        for c in col..col + width {
+            for k in 0..nb {
+                row_n += input[(c, k)].powi(2);
+                col_n += x_bar[(k, c)].powi(2);
+            }
+        }
+        if row_n > 0.0 && col_n > 0.0 {
+            let s = (row_n.sqrt() / col_n.sqrt()).sqrt();
+            for c in col..col + width {
+                for k in 0..nb {
+                    input[(c, k)] /= s;
+                    x_bar[(k, c)] *= s;
+                }
+            }
+        }
+        col += width;
+    }
+}
+
 impl Rom {
     /// Builds the ROM from the kept modes (ordered as [`crate::aero_modes::select`] gives
     /// them: real modes alone, conjugate pairs with Im z > 0 first).
@@ -122,6 +154,7 @@ impl Rom {
                 col += 2;
             }
         }
+        balance(&mut input, &mut x_bar, &modes.iter().map(|m| m.z).collect::<Vec<_>>());
         let mut z_real = Mat::<f64>::identity(na, na);
         for i in 0..na {
             for j in 0..na {

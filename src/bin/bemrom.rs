@@ -213,7 +213,11 @@ impl Common {
                 "steady" => Linearisation::Steady,
                 "freestream" => Linearisation::Freestream,
                 other => {
-                    return Err(Error::invalid("pressure_linearisation", format!("{other:?}"), "\"steady\" or \"freestream\""))
+                    return Err(Error::invalid(
+                        "pressure_linearisation",
+                        format!("{other:?}"),
+                        "\"steady\" or \"freestream\"",
+                    ))
                 }
             };
         }
@@ -317,8 +321,13 @@ fn run(cli: Cli) -> Result<(), Error> {
             let delta = model.delta;
             let kept: Vec<faer::c64> = model.modes.iter().map(|m| m.z).collect();
             // The next candidates beyond the cut, for context.
-            let more = bemrom::aero_modes::arnoldi_eigenvalues(&model.pencil, kept.len() + extra, (6 * (kept.len() + extra) + 60).min(model.pencil.dim()))?;
-            let rejected: Vec<faer::c64> = more.into_iter().filter(|z| kept.iter().all(|k| (k - z).norm() > 1e-6)).take(extra).collect();
+            let more = bemrom::aero_modes::arnoldi_eigenvalues(
+                &model.pencil,
+                kept.len() + extra,
+                (6 * (kept.len() + extra) + 60).min(model.pencil.dim()),
+            )?;
+            let rejected: Vec<faer::c64> =
+                more.into_iter().filter(|z| kept.iter().all(|k| (k - z).norm() > 1e-6)).take(extra).collect();
             let row = |z: &faer::c64, kept: bool, residual: Option<f64>| {
                 let lam = z.ln() / delta; // continuous time, per b/U
                 json!({"z": [z.re, z.im], "abs_z": z.norm(), "lambda": [lam.re, lam.im], "kappa": [(1.0 - z.re) / delta, -z.im / delta], "kept": kept, "residual": residual})
@@ -331,7 +340,8 @@ fn run(cli: Cli) -> Result<(), Error> {
                 .collect();
             match common.format {
                 Format::Json => {
-                    let t: serde_json::Map<String, serde_json::Value> = timings.iter().map(|(k, v)| (k.clone(), json!(v))).collect();
+                    let t: serde_json::Map<String, serde_json::Value> =
+                        timings.iter().map(|(k, v)| (k.clone(), json!(v))).collect();
                     let out = json!({
                         "delta": delta,
                         "wake_panels": model.mesh.wake_panels(),
@@ -342,7 +352,13 @@ fn run(cli: Cli) -> Result<(), Error> {
                     println!("{}", serde_json::to_string_pretty(&out).expect("JSON value serialises"));
                 }
                 Format::Text => {
-                    println!("bemrom aero-modes: {} body, {} wake panels, δ = {} b, {} modes kept", model.mesh.body_panels(), model.mesh.wake_panels(), delta, kept.len());
+                    println!(
+                        "bemrom aero-modes: {} body, {} wake panels, δ = {} b, {} modes kept",
+                        model.mesh.body_panels(),
+                        model.mesh.wake_panels(),
+                        delta,
+                        kept.len()
+                    );
                     println!("  {:>4} {:>22} {:>8} {:>24} {:>9}", "", "z", "|z|", "λ b/U = ln z / δ", "residual");
                     for (i, r) in rows.iter().enumerate() {
                         let z = &r["z"];
@@ -359,7 +375,10 @@ fn run(cli: Cli) -> Result<(), Error> {
                             if r["kept"].as_bool() == Some(true) { "kept" } else { "" }
                         );
                     }
-                    println!("  timings   {}", timings.iter().map(|(k, v)| format!(" {k} {:.3} s", v)).collect::<String>());
+                    println!(
+                        "  timings   {}",
+                        timings.iter().map(|(k, v)| format!(" {k} {:.3} s", v)).collect::<String>()
+                    );
                 }
             }
         }
@@ -397,8 +416,17 @@ fn run(cli: Cli) -> Result<(), Error> {
                     println!("{}", serde_json::to_string_pretty(&out).expect("JSON value serialises"));
                 }
                 Format::Text => {
-                    println!("bemrom response: unit {} at k = {reduced_frequency}, axis at {axis} c", if motion == MotionKind::Pitch { "pitch (rad, nose-up)" } else { "plunge (b, up)" });
-                    println!("  C_L = {:+.5} {:+.5}i   (|C_L| {:.5}, phase {:+.2} deg)", r.cl.re, r.cl.im, r.cl.norm(), r.cl.arg().to_degrees());
+                    println!(
+                        "bemrom response: unit {} at k = {reduced_frequency}, axis at {axis} c",
+                        if motion == MotionKind::Pitch { "pitch (rad, nose-up)" } else { "plunge (b, up)" }
+                    );
+                    println!(
+                        "  C_L = {:+.5} {:+.5}i   (|C_L| {:.5}, phase {:+.2} deg)",
+                        r.cl.re,
+                        r.cl.im,
+                        r.cl.norm(),
+                        r.cl.arg().to_degrees()
+                    );
                     println!("  C_M = {:+.5} {:+.5}i   about the axis, nose-up", r.cm.re, r.cm.im);
                 }
             }

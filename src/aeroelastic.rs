@@ -1,0 +1,211 @@
+//! The aeroelastic state space (DESIGN.md §3.6–§3.7, Eqs. 28–33).
+//!
+//! Generalised loads Ξ = q∞ S C_p with C_p = −(2/U²)(U O μ̄ + μ̄̇) + ΔC_p, the body
+//! potentials μ̄ = T w + X̄ c (Eq. 23) and w = U w₀ + U E q + F q̇ (Eq. 22):
+//!
+//!   Ξ = −ρ [M_a q̈ + U C_a q̇ + C̄_a ċ + U² K_a q + U K̄_a c + U² f]
+//!
+//! with (Eq. 29's labels corrected) M_a = S T F, C_a = S O T F + S T E − S Q_m,
+//! C̄_a = S X̄, K_a = S O T E − S P_m, K̄_a = S O X̄, f = S O T w₀. P_m and Q_m are the
+//! section-motion pressure of [`crate::unsteady_loads::motion_cp`]:
+//! ΔC_p = 2 V̂_s·(e_θ × x̂) q + (2/U)(V̂_s − x̂)·e_r q̇, so Ξ gains ρU² S P_m q + ρU S Q_m q̇.
+//! The ROM (Eq. 30): M̂ q̈ + U Ĉ q̇ + ċ + U K̂ c = 0 with M̂ = −ŶB̂T̂ F, Ĉ = −ŶB̂T̂ E.
+//! With q̄ = [q̇; q; c], P q̄̇ + R q̄ = Q (Eq. 33):
+//!
+//! ```text
+//! P = [[M_s + ρM_a, C_s + ρU C_a, ρC̄_a], [M̂, UĈ, I], [0, I, 0]]
+//! R = [[0, K_s + ρU²K_a, ρU K̄_a], [0, 0, U K̂], [−I, 0, 0]]
+//! ```
+//!
+//! All real (the ROM is in real form). Stability: the eigenvalues of −P⁻¹R.
+
+use faer::linalg::solvers::Solve;
+use faer::Mat;
+
+use crate::analysis::AeroModel;
+use crate::beam::StructuralModes;
+use crate::config::Linearisation;
+use crate::coupling::Coupling;
+use crate::geometry::Vec3;
+
+/// The speed-independent matrices of the aeroelastic model.
+#[derive(Debug, Clone)]
+pub struct AeroelasticModel {
+    /// Air density ρ.
+    pub rho: f64,
+    /// Diagonal M_s, C_s, K_s (Eq. 2).
+    pub ms: Vec<f64>,
+    /// C_s diagonal.
+    pub cs: Vec<f64>,
+    /// K_s diagonal.
+    pub ks: Vec<f64>,
+    /// M_a (n_q × n_q).
+    pub ma: Mat<f64>,
+    /// C_a.
+    pub ca: Mat<f64>,
+    /// C̄_a (n_q × n_a).
+    pub cbar: Mat<f64>,
+    /// K_a.
+    pub ka: Mat<f64>,
+    /// K̄_a (n_q × n_a).
+    pub kbar: Mat<f64>,
+    /// f (n_q).
+    pub f: Vec<f64>,
+    /// M̂ (n_a × n_q).
+    pub m_hat: Mat<f64>,
+    /// Ĉ (n_a × n_q).
+    pub c_hat: Mat<f64>,
+    /// K̂ (n_a × n_a), real form.
+    pub k_hat: Mat<f64>,
+    /// In-vacuo frequencies ω_i.
+    pub frequencies: Vec<f64>,
+}
+
+fn apply_rows(o: &crate::unsteady_loads::PressureOperator, x: &Mat<f64>) -> Mat<f64> {
+    let mut out = Mat::zeros(x.nrows(), x.ncols());
+    for c in 0..x.ncols() {
+        let col: Vec<f64> = (0..x.nrows()).map(|i| x[(i, c)]).collect();
+        let ox = o.apply(&col);
+        for i in 0..x.nrows() {
+            out[(i, c)] = ox[i];
+        }
+    }
+    out
+}
+
+impl AeroelasticModel {
+    /// Assembles the model from the aerodynamics, the structural modes (with modal
+    /// damping ratios γ_i) and their coupling.
+    pub fn new(aero: &AeroModel, modes: &StructuralModes, coupling: &Coupling, damping: &[f64], rho: f64) -> Self {
+        let nq = modes.count();
+        let nb = aero.mesh.body_panels();
+        let s = &coupling.s;
+        let tf = aero.steady.apply_t(&aero.matrices, &coupling.f);
+        let te = aero.steady.apply_t(&aero.matrices, &coupling.e);
+        let w0 = Mat::from_fn(nb, 1, |i, _| coupling.w0[i]);
+        let tw0 = aero.steady.apply_t(&aero.matrices, &w0);
+        let o = &aero.pressure;
+        // Section-motion pressure (per unit q and q̇/U), zero with the freestream
+        // linearisation.
+        let lin = aero.config.pressure_linearisation;
+        let mut pm = Mat::<f64>::zeros(nb, nq);
+        let mut qm = Mat::<f64>::zeros(nb, nq);
+        if lin == Linearisation::Steady {
+            for (j, m) in coupling.motions.iter().enumerate() {
+                for i in 0..nb {
+                    let v = aero.steady_velocity[i];
+                    pm[(i, j)] = v.dot(&m.rotation[i].cross(&Vec3::x()));
+                    qm[(i, j)] = (v - Vec3::x()).dot(&m.displacement[i]);
+                }
+            }
+        }
+        let ma = s * &tf;
+        let ca = s * &apply_rows(o, &tf) + s * &te - s * &qm;
+        let ka = s * &apply_rows(o, &te) - s * &pm;
+        let cbar = s * &aero.rom.x_bar;
+        let kbar = s * &apply_rows(o, &aero.rom.x_bar);
+        let fv = s * &apply_rows(o, &tw0);
+        let m_hat = -(&aero.rom.input * &coupling.f);
+        let c_hat = -(&aero.rom.input * &coupling.e);
+        let w = &modes.frequencies;
+        AeroelasticModel {
+            rho,
+            ms: modes.modal_mass.clone(),
+            cs: (0..nq).map(|i| 2.0 * damping.get(i).copied().unwrap_or(0.0) * w[i] * modes.modal_mass[i]).collect(),
+            ks: (0..nq).map(|i| modes.modal_mass[i] * w[i] * w[i]).collect(),
+            ma,
+            ca,
+            cbar,
+            ka,
+            kbar,
+            f: (0..nq).map(|i| fv[(i, 0)]).collect(),
+            m_hat,
+            c_hat,
+            k_hat: aero.rom.k_hat.clone(),
+            frequencies: w.clone(),
+        }
+    }
+
+    /// Structural modes n_q.
+    pub fn nq(&self) -> usize {
+        self.ms.len()
+    }
+
+    /// Aerodynamic states n_a.
+    pub fn na(&self) -> usize {
+        self.k_hat.nrows()
+    }
+
+    /// P and R of Eq. 33 at speed U.
+    pub fn p_r(&self, u: f64) -> (Mat<f64>, Mat<f64>) {
+        let (nq, na) = (self.nq(), self.na());
+        let n = 2 * nq + na;
+        let rho = self.rho;
+        let mut p = Mat::<f64>::zeros(n, n);
+        let mut r = Mat::<f64>::zeros(n, n);
+        for i in 0..nq {
+            for j in 0..nq {
+                let d = if i == j { 1.0 } else { 0.0 };
+                p[(i, j)] = d * self.ms[i] + rho * self.ma[(i, j)];
+                p[(i, nq + j)] = d * self.cs[i] + rho * u * self.ca[(i, j)];
+                r[(i, nq + j)] = d * self.ks[i] + rho * u * u * self.ka[(i, j)];
+            }
+            for j in 0..na {
+                p[(i, 2 * nq + j)] = rho * self.cbar[(i, j)];
+                r[(i, 2 * nq + j)] = rho * u * self.kbar[(i, j)];
+            }
+            // Third block row: q̇ = q̇.
+            p[(nq + i, nq + i)] = 1.0;
+            r[(nq + i, i)] = -1.0;
+        }
+        for a in 0..na {
+            for j in 0..nq {
+                p[(2 * nq + a, j)] = self.m_hat[(a, j)];
+                p[(2 * nq + a, nq + j)] = u * self.c_hat[(a, j)];
+            }
+            p[(2 * nq + a, 2 * nq + a)] = 1.0;
+            for b in 0..na {
+                r[(2 * nq + a, 2 * nq + b)] = u * self.k_hat[(a, b)];
+            }
+        }
+        // Reorder the rows so that block row 2 (aerodynamics) follows the structure and
+        // the identity row comes last, as in Eq. 33: rows are [struct; aero; q̇ = q̇].
+        let mut perm: Vec<usize> = (0..nq).collect();
+        perm.extend(2 * nq..n);
+        perm.extend(nq..2 * nq);
+        let pp = Mat::from_fn(n, n, |i, j| p[(perm[i], j)]);
+        let rr = Mat::from_fn(n, n, |i, j| r[(perm[i], j)]);
+        (pp, rr)
+    }
+
+    /// The state matrix A(U) = −P⁻¹R, so that q̄̇ = A q̄.
+    pub fn state_matrix(&self, u: f64) -> Mat<f64> {
+        let (p, r) = self.p_r(u);
+        -p.partial_piv_lu().solve(&r)
+    }
+
+    /// Divergence speed: the lowest U with K_s + ρU²K_a singular (the static problem;
+    /// at rest the aerodynamic states vanish, c = 0), or `None`.
+    pub fn divergence_speed(&self) -> Option<f64> {
+        let nq = self.nq();
+        // K_s⁻¹ K_a μ: K_s + ρU²K_a singular ⇔ μ = −1/(ρU²) is an eigenvalue.
+        let a = Mat::from_fn(nq, nq, |i, j| self.ka[(i, j)] / self.ks[i]);
+        let ev = a.eigenvalues().ok()?;
+        ev.iter()
+            .filter(|m| m.im.abs() <= 1e-9 * m.norm().max(1e-300) && m.re < 0.0)
+            .map(|m| (-1.0 / (self.rho * m.re)).sqrt())
+            .min_by(|a, b| a.total_cmp(b))
+    }
+}
+
+impl crate::flutter::StateSystem for AeroelasticModel {
+    fn state_matrix(&self, u: f64) -> Mat<f64> {
+        AeroelasticModel::state_matrix(self, u)
+    }
+    fn structural_entries(&self) -> Vec<usize> {
+        (0..2 * self.nq()).collect()
+    }
+    fn vacuum_frequencies(&self) -> Vec<f64> {
+        self.frequencies.clone()
+    }
+}

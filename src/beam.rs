@@ -1,0 +1,258 @@
+//! The structure: a uniform clamped–free beam along the elastic axis (DESIGN.md §3.1,
+//! Eqs. 1–2).
+//!
+//! Degrees of freedom per node: bending deflection w (z, up), its slope w′ = dw/dy and
+//! torsion θ (nose-up about +y). Bending uses Hermite cubics, torsion linear elements;
+//! the consistent mass couples them through the static unbalance: the kinetic energy per
+//! unit span is ½(m ẇ² − 2 S_α ẇ θ̇ + I_α θ̇²), because a point Δx aft of the elastic axis
+//! moves by w − θ Δx. The element integrals are exact (4-point Gauss).
+//!
+//! The n_q lowest modes of K v = ω² M v, normalised to unit modal mass, give the
+//! diagonal M_s = I, C_s = 2γ_i ω_i, K_s = ω_i² of Eq. 2. Table 1's dimensionless
+//! parameters set the section properties (b = 1, ρ = 1, ω_θ = 1): m = μ̃π, I_α = m r_α²,
+//! S_α = m x_α, GJ = I_α (2Lω_θ/π)², EI = m (σ ω_θ L²/1.875104²)², so that the first
+//! uncoupled torsion and bending frequencies are ω_θ and σ ω_θ.
+
+use faer::{Mat, Side};
+
+use crate::config::Config;
+use crate::error::{Error, Result};
+
+/// First root of 1 + cos β cosh β = 0: the clamped–free bending constant.
+pub const BETA1: f64 = 1.875_104_068_711_961;
+
+/// Section properties per unit span, uniform along the beam.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Section {
+    /// Mass per length m.
+    pub mass: f64,
+    /// Mass moment of inertia about the elastic axis per length, I_α.
+    pub inertia: f64,
+    /// Static unbalance per length S_α = m x_cg (c.g. aft of the elastic axis > 0).
+    pub unbalance: f64,
+    /// Bending stiffness EI.
+    pub ei: f64,
+    /// Torsional stiffness GJ.
+    pub gj: f64,
+}
+
+/// A uniform beam clamped at y = `root`, free at y = `root + length`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Beam {
+    /// Section properties.
+    pub section: Section,
+    /// y of the clamped root.
+    pub root: f64,
+    /// Length L.
+    pub length: f64,
+    /// Number of finite elements.
+    pub elements: usize,
+}
+
+/// Gauss–Legendre 4-point rule on [0, 1].
+const GAUSS4: [(f64, f64); 4] = [
+    (0.069_431_844_202_973_71, 0.173_927_422_568_726_93),
+    (0.330_009_478_207_571_9, 0.326_072_577_431_273_07),
+    (0.669_990_521_792_428_1, 0.326_072_577_431_273_07),
+    (0.930_568_155_797_026_3, 0.173_927_422_568_726_93),
+];
+
+/// Hermite shape functions for [w₁, w′₁, w₂, w′₂] at ξ ∈ [0, 1] on an element of length
+/// h: values, first and second derivatives with respect to y.
+fn hermite(xi: f64, h: f64) -> ([f64; 4], [f64; 4], [f64; 4]) {
+    let (x2, x3) = (xi * xi, xi * xi * xi);
+    let n = [1.0 - 3.0 * x2 + 2.0 * x3, h * (xi - 2.0 * x2 + x3), 3.0 * x2 - 2.0 * x3, h * (-x2 + x3)];
+    let d = [(-6.0 * xi + 6.0 * x2) / h, 1.0 - 4.0 * xi + 3.0 * x2, (6.0 * xi - 6.0 * x2) / h, -2.0 * xi + 3.0 * x2];
+    let dd = [(-6.0 + 12.0 * xi) / (h * h), (-4.0 + 6.0 * xi) / h, (6.0 - 12.0 * xi) / (h * h), (-2.0 + 6.0 * xi) / h];
+    (n, d, dd)
+}
+
+impl Section {
+    /// Table 1 properties for a beam of length `length` (DESIGN.md §2).
+    pub fn from_table1(cfg: &Config, length: f64) -> Self {
+        let mass = cfg.mass_ratio * std::f64::consts::PI;
+        let inertia = mass * cfg.r_alpha * cfg.r_alpha;
+        let gj = inertia * (2.0 * length / std::f64::consts::PI).powi(2);
+        let ei = mass * (cfg.sigma * length * length / (BETA1 * BETA1)).powi(2);
+        Section { mass, inertia, unbalance: mass * cfg.x_alpha, ei, gj }
+    }
+}
+
+/// Structural modes of a beam: frequencies, unit modal masses and shapes.
+#[derive(Debug, Clone)]
+pub struct StructuralModes {
+    /// The beam.
+    pub beam: Beam,
+    /// Natural frequencies ω_i, ascending.
+    pub frequencies: Vec<f64>,
+    /// Generalised masses m_i (1: the shapes are mass-normalised).
+    pub modal_mass: Vec<f64>,
+    /// Mode shapes at the free degrees of freedom (3 per node, nodes 1..=n), one column
+    /// per mode.
+    pub shapes: Mat<f64>,
+}
+
+/// Displacements of the beam section at one station: w, w′ and θ.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct SectionMotion {
+    /// Deflection w (up).
+    pub w: f64,
+    /// Slope dw/dy.
+    pub slope: f64,
+    /// Torsion θ (nose-up).
+    pub theta: f64,
+}
+
+impl Beam {
+    /// Checks the sizes.
+    pub fn validate(&self) -> Result<()> {
+        let s = &self.section;
+        for (name, v) in [
+            ("beam.mass", s.mass),
+            ("beam.inertia", s.inertia),
+            ("beam.ei", s.ei),
+            ("beam.gj", s.gj),
+            ("beam.length", self.length),
+        ] {
+            if !(v.is_finite() && v > 0.0) {
+                return Err(Error::invalid(name, v, "a finite number > 0"));
+            }
+        }
+        if !(s.unbalance.is_finite() && s.unbalance * s.unbalance < s.mass * s.inertia) {
+            return Err(Error::invalid(
+                "beam.unbalance",
+                s.unbalance,
+                "|S_α| < √(m I_α): a positive inertia about the c.g.",
+            ));
+        }
+        if !(1..=1000).contains(&self.elements) {
+            return Err(Error::invalid("beam.elements", self.elements, "an integer in [1, 1000]"));
+        }
+        Ok(())
+    }
+
+    /// Element length.
+    fn h(&self) -> f64 {
+        self.length / self.elements as f64
+    }
+
+    /// Global mass and stiffness matrices at the free degrees of freedom (the root node
+    /// is clamped): 3 per node, [w, w′, θ].
+    pub fn matrices(&self) -> (Mat<f64>, Mat<f64>) {
+        let n = 3 * self.elements;
+        let mut m = Mat::<f64>::zeros(n, n);
+        let mut k = Mat::<f64>::zeros(n, n);
+        let h = self.h();
+        let s = &self.section;
+        for e in 0..self.elements {
+            // Element dofs [w₁, w′₁, θ₁, w₂, w′₂, θ₂] → global index (node·3 + local) − 3.
+            let dofs = [3 * e, 3 * e + 1, 3 * e + 2, 3 * e + 3, 3 * e + 4, 3 * e + 5];
+            let mut me = [[0.0; 6]; 6];
+            let mut ke = [[0.0; 6]; 6];
+            for &(xi, wt) in &GAUSS4 {
+                let (nw, _, ddw) = hermite(xi, h);
+                let nt = [1.0 - xi, xi];
+                let dnt = [-1.0 / h, 1.0 / h];
+                // Interpolation vectors over the 6 element dofs.
+                let w = [nw[0], nw[1], 0.0, nw[2], nw[3], 0.0];
+                let wdd = [ddw[0], ddw[1], 0.0, ddw[2], ddw[3], 0.0];
+                let t = [0.0, 0.0, nt[0], 0.0, 0.0, nt[1]];
+                let dt = [0.0, 0.0, dnt[0], 0.0, 0.0, dnt[1]];
+                for i in 0..6 {
+                    for j in 0..6 {
+                        me[i][j] += wt
+                            * h
+                            * (s.mass * w[i] * w[j] - s.unbalance * (w[i] * t[j] + t[i] * w[j])
+                                + s.inertia * t[i] * t[j]);
+                        ke[i][j] += wt * h * (s.ei * wdd[i] * wdd[j] + s.gj * dt[i] * dt[j]);
+                    }
+                }
+            }
+            for i in 0..6 {
+                for j in 0..6 {
+                    // The root node's dofs (global 0..3) are clamped: skip them.
+                    if dofs[i] < 3 || dofs[j] < 3 {
+                        continue;
+                    }
+                    m[(dofs[i] - 3, dofs[j] - 3)] += me[i][j];
+                    k[(dofs[i] - 3, dofs[j] - 3)] += ke[i][j];
+                }
+            }
+        }
+        (m, k)
+    }
+
+    /// The `count` lowest modes, mass-normalised.
+    pub fn modes(&self, count: usize) -> Result<StructuralModes> {
+        self.validate()?;
+        let n = 3 * self.elements;
+        if count == 0 || count > n {
+            return Err(Error::invalid(
+                "struct_modes",
+                count,
+                format!("an integer in [1, {n}] for {} beam elements", self.elements),
+            ));
+        }
+        let (m, k) = self.matrices();
+        // K v = ω² M v  ⇔  (L⁻¹ K L⁻ᵀ) u = ω² u with M = L Lᵀ, v = L⁻ᵀ u.
+        let llt = m.llt(Side::Lower).map_err(|e| Error::Numerical { what: format!("beam mass matrix: {e:?}") })?;
+        let l = llt.L().to_owned();
+        let mut linv = Mat::<f64>::identity(n, n);
+        faer::linalg::triangular_solve::solve_lower_triangular_in_place(l.as_ref(), linv.as_mut(), faer::Par::Seq);
+        let a = &linv * &k * linv.transpose();
+        let sym = Mat::from_fn(n, n, |i, j| 0.5 * (a[(i, j)] + a[(j, i)]));
+        let eig =
+            sym.self_adjoint_eigen(Side::Lower).map_err(|e| Error::Numerical { what: format!("beam modes: {e:?}") })?;
+        let s = eig.S().column_vector();
+        let u = eig.U();
+        let mut frequencies = Vec::with_capacity(count);
+        let mut shapes = Mat::<f64>::zeros(n, count);
+        let vt = linv.transpose() * u.subcols(0, count);
+        for c in 0..count {
+            frequencies.push(s[c].max(0.0).sqrt());
+            // Sign: positive tip deflection, or positive tip twist for a torsion mode.
+            let (tw, tt) = (vt[(n - 3, c)], vt[(n - 1, c)]);
+            let sign = if tw.abs() > 1e-8 * tt.abs() { tw.signum() } else { tt.signum() };
+            for r in 0..n {
+                shapes[(r, c)] = sign * vt[(r, c)];
+            }
+        }
+        Ok(StructuralModes { beam: self.clone(), frequencies, modal_mass: vec![1.0; count], shapes })
+    }
+}
+
+impl StructuralModes {
+    /// Number of modes n_q.
+    pub fn count(&self) -> usize {
+        self.frequencies.len()
+    }
+
+    /// w, w′ and θ of `mode` at span station y, from the element shape functions (this is
+    /// G of Eq. 21). Outside the beam (y below the root) the section does not move; beyond
+    /// the tip it moves with the tip section.
+    pub fn at(&self, mode: usize, y: f64) -> SectionMotion {
+        let b = &self.beam;
+        let t = (y - b.root) / b.length;
+        if t <= 0.0 {
+            return SectionMotion::default();
+        }
+        let h = b.length / b.elements as f64;
+        let e = ((t * b.elements as f64).floor() as usize).min(b.elements - 1);
+        let xi = ((y - b.root) / h - e as f64).min(1.0);
+        let (nw, dw, _) = hermite(xi, h);
+        let dof = |node: usize, local: usize| -> f64 {
+            if node == 0 {
+                0.0
+            } else {
+                self.shapes[(3 * (node - 1) + local, mode)]
+            }
+        };
+        let (w1, s1, t1) = (dof(e, 0), dof(e, 1), dof(e, 2));
+        let (w2, s2, t2) = (dof(e + 1, 0), dof(e + 1, 1), dof(e + 1, 2));
+        SectionMotion {
+            w: nw[0] * w1 + nw[1] * s1 + nw[2] * w2 + nw[3] * s2,
+            slope: dw[0] * w1 + dw[1] * s1 + dw[2] * w2 + dw[3] * s2,
+            theta: (1.0 - xi) * t1 + xi * t2,
+        }
+    }
+}

@@ -1,0 +1,291 @@
+//! The stability sweep: P-method eigenvalues over the speed, branch tracking, and the
+//! flutter crossing (DESIGN.md §3.8).
+//!
+//! At each speed U the eigenvalues of the real state matrix A(U) = −P⁻¹R are the true
+//! (P-method) roots: no frequency matching. The structural branches start at ±iω_i near
+//! U → 0 and are followed by continuity of the eigenvector (the modal assurance criterion
+//! on the structural part of the state) and of the eigenvalue (against a linear
+//! prediction), never by sorting; where the match is ambiguous the step is halved.
+//! Flutter is a structural branch's Re λ crossing zero upward, refined by bisection on U
+//! along the tracked branch. The U-g and U-ω graphs are Re λ/ω_θ and Im λ/ω_θ (ω_θ = 1).
+
+use faer::{c64, Mat};
+use serde::Serialize;
+
+use crate::error::{Error, Result};
+
+/// One eigenvalue with the structural part of its eigenvector.
+#[derive(Debug, Clone)]
+struct Root {
+    lambda: c64,
+    shape: Vec<c64>,
+}
+
+/// A structural branch over the speeds of the sweep.
+#[derive(Debug, Clone, Serialize)]
+pub struct Branch {
+    /// The in-vacuo mode the branch starts from (0-based).
+    pub mode: usize,
+    /// Speeds U/(bω_θ).
+    pub speed: Vec<f64>,
+    /// Re λ/ω_θ (the U-g graph).
+    pub damping: Vec<f64>,
+    /// Im λ/ω_θ (the U-ω graph).
+    pub frequency: Vec<f64>,
+}
+
+/// A crossing of the imaginary axis.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct FlutterPoint {
+    /// U_F/(bω_θ).
+    pub speed: f64,
+    /// ω_F/ω_θ.
+    pub frequency: f64,
+    /// k_F = ω_F b / U_F.
+    pub reduced_frequency: f64,
+    /// The branch (its in-vacuo mode, 0-based).
+    pub branch: usize,
+}
+
+/// The result of a sweep.
+#[derive(Debug, Clone, Serialize)]
+pub struct Sweep {
+    /// Structural branches.
+    pub branches: Vec<Branch>,
+    /// The lowest-speed flutter crossing in the range, if any.
+    pub flutter: Option<FlutterPoint>,
+    /// Every upward crossing found, by speed.
+    pub crossings: Vec<FlutterPoint>,
+    /// Every root at every speed of the grid (re, im), when asked for.
+    pub roots: Option<Vec<Vec<[f64; 2]>>>,
+}
+
+/// The system to sweep: its state matrix at a speed and where its structural
+/// coordinates sit in the state vector.
+pub trait StateSystem {
+    /// A(U), real square.
+    fn state_matrix(&self, u: f64) -> Mat<f64>;
+    /// Indices of the entries of the state vector used to compare eigenvectors (the
+    /// structural displacements and velocities).
+    fn structural_entries(&self) -> Vec<usize>;
+    /// The in-vacuo frequencies the branches start from.
+    fn vacuum_frequencies(&self) -> Vec<f64>;
+}
+
+fn roots_at(system: &dyn StateSystem, u: f64, entries: &[usize]) -> Result<Vec<Root>> {
+    let a = system.state_matrix(u);
+    if a.nrows() > 0 && (0..a.nrows()).any(|i| !a[(i, i)].is_finite()) {
+        return Err(Error::Numerical { what: format!("the state matrix at U = {u} is not finite") });
+    }
+    let e = a.eigen().map_err(|e| Error::Numerical { what: format!("eigenvalues at U = {u}: {e:?}") })?;
+    let s = e.S().column_vector();
+    let v = e.U();
+    let mut out = Vec::new();
+    for j in 0..a.nrows() {
+        let lambda = s[j];
+        if lambda.im < -1e-12 * lambda.norm().max(1.0) {
+            continue; // the conjugate of an upper-half-plane root
+        }
+        let shape: Vec<c64> = entries.iter().map(|&i| v[(i, j)]).collect();
+        out.push(Root { lambda, shape });
+    }
+    Ok(out)
+}
+
+/// |aᴴb|² / (|a|²|b|²).
+fn mac(a: &[c64], b: &[c64]) -> f64 {
+    let dot = a.iter().zip(b).fold(c64::new(0.0, 0.0), |s, (x, y)| s + x.conj() * y);
+    let na: f64 = a.iter().map(|x| x.norm_sqr()).sum();
+    let nb: f64 = b.iter().map(|x| x.norm_sqr()).sum();
+    if na == 0.0 || nb == 0.0 {
+        0.0
+    } else {
+        dot.norm_sqr() / (na * nb)
+    }
+}
+
+/// Matches each tracked root to a candidate: highest MAC among candidates near the
+/// predicted eigenvalue. Returns None when a match is ambiguous or poor.
+fn assign(prev: &[Root], predicted: &[c64], cands: &[Root]) -> Option<Vec<usize>> {
+    let mut taken = vec![false; cands.len()];
+    let mut out = Vec::with_capacity(prev.len());
+    for (b, root) in prev.iter().enumerate() {
+        let scale = root.lambda.norm() + 0.05;
+        let mut best: Option<(usize, f64)> = None;
+        for (j, c) in cands.iter().enumerate() {
+            if taken[j] {
+                continue;
+            }
+            let d = (c.lambda - predicted[b]).norm() / scale;
+            if d > 0.3 {
+                continue;
+            }
+            let score = mac(&root.shape, &c.shape) - d;
+            if best.is_none_or(|(_, s)| score > s) {
+                best = Some((j, score));
+            }
+        }
+        let (j, score) = best?;
+        if score < 0.8 {
+            return None;
+        }
+        taken[j] = true;
+        out.push(j);
+    }
+    Some(out)
+}
+
+/// Follows the branches from speed `u0` (roots `at0`, previous eigenvalues `before` for
+/// the prediction) to `u1`, halving the step where the match is not clear.
+fn advance(
+    system: &dyn StateSystem,
+    entries: &[usize],
+    u0: f64,
+    at0: &[Root],
+    before: Option<(f64, &[c64])>,
+    u1: f64,
+    depth: usize,
+) -> Result<Vec<Root>> {
+    let cands = roots_at(system, u1, entries)?;
+    let predicted: Vec<c64> = match before {
+        Some((ub, lb)) if (u0 - ub).abs() > 0.0 => {
+            let t = (u1 - u0) / (u0 - ub);
+            at0.iter().zip(lb).map(|(r, l)| r.lambda + (r.lambda - l) * t).collect()
+        }
+        _ => at0.iter().map(|r| r.lambda).collect(),
+    };
+    if let Some(idx) = assign(at0, &predicted, &cands) {
+        return Ok(idx.into_iter().map(|j| cands[j].clone()).collect());
+    }
+    if depth >= 12 {
+        return Err(Error::Numerical {
+            what: format!("could not follow the structural branches between U = {u0} and U = {u1} (roots too close)"),
+        });
+    }
+    let um = 0.5 * (u0 + u1);
+    let mid = advance(system, entries, u0, at0, before, um, depth + 1)?;
+    let lam0: Vec<c64> = at0.iter().map(|r| r.lambda).collect();
+    advance(system, entries, um, &mid, Some((u0, &lam0)), u1, depth + 1)
+}
+
+/// The branches at the first speed: for each in-vacuo mode, the upper-half-plane root
+/// whose structural displacement is most that mode (and nearest its frequency).
+fn identify(roots: &[Root], frequencies: &[f64]) -> Result<Vec<Root>> {
+    let nq = frequencies.len();
+    let mut taken = vec![false; roots.len()];
+    let mut out = Vec::with_capacity(nq);
+    for (i, &w) in frequencies.iter().enumerate() {
+        let mut best: Option<(usize, f64)> = None;
+        for (j, r) in roots.iter().enumerate() {
+            if taken[j] || r.lambda.im <= 0.0 {
+                continue;
+            }
+            // Displacement entries are the second half of the structural shape [q̇; q].
+            let q = &r.shape[nq..2 * nq];
+            let total: f64 = q.iter().map(|x| x.norm_sqr()).sum();
+            let part = if total > 0.0 { q[i].norm_sqr() / total } else { 0.0 };
+            let score = part - (r.lambda.im - w).abs() / w.max(1e-6);
+            if best.is_none_or(|(_, s)| score > s) {
+                best = Some((j, score));
+            }
+        }
+        let (j, _) =
+            best.ok_or_else(|| Error::Numerical { what: format!("no root near structural mode {}", i + 1) })?;
+        taken[j] = true;
+        out.push(roots[j].clone());
+    }
+    Ok(out)
+}
+
+/// Checks a speed grid: finite, positive, strictly increasing, at least two points.
+pub fn check_speeds(speeds: &[f64]) -> Result<()> {
+    if speeds.len() < 2 {
+        return Err(Error::invalid("speeds", speeds.len(), "at least two speeds"));
+    }
+    if speeds.iter().any(|u| !u.is_finite() || *u <= 0.0) {
+        return Err(Error::invalid("speeds", format!("{speeds:?}"), "finite speeds > 0"));
+    }
+    if speeds.windows(2).any(|w| w[1] <= w[0]) {
+        return Err(Error::invalid(
+            "speeds",
+            format!("{} … {}", speeds[0], speeds[speeds.len() - 1]),
+            "a strictly increasing range (min < max)",
+        ));
+    }
+    Ok(())
+}
+
+/// Sweeps the system over `speeds` (strictly increasing) and finds the flutter crossing.
+pub fn sweep(system: &dyn StateSystem, speeds: &[f64], keep_roots: bool) -> Result<Sweep> {
+    check_speeds(speeds)?;
+    let entries = system.structural_entries();
+    let freqs = system.vacuum_frequencies();
+    let nq = freqs.len();
+    // Start near U = 0, where the structural roots are the in-vacuo modes, and march to
+    // the first speed of the grid.
+    let u_start = (0.01 * freqs.iter().cloned().fold(f64::INFINITY, f64::min)).min(0.5 * speeds[0]);
+    let mut current = identify(&roots_at(system, u_start, &entries)?, &freqs)?;
+    let mut u_prev = u_start;
+    let mut before: Option<(f64, Vec<c64>)> = None;
+    let mut branches: Vec<Branch> =
+        (0..nq).map(|i| Branch { mode: i, speed: Vec::new(), damping: Vec::new(), frequency: Vec::new() }).collect();
+    let mut crossings = Vec::new();
+    let mut roots = keep_roots.then(Vec::new);
+    for &u in speeds {
+        let next =
+            advance(system, &entries, u_prev, &current, before.as_ref().map(|(ub, l)| (*ub, l.as_slice())), u, 0)?;
+        for b in 0..nq {
+            let (l0, l1) = (current[b].lambda, next[b].lambda);
+            if l0.re < 0.0 && l1.re >= 0.0 {
+                crossings.push(refine_crossing(system, &entries, b, u_prev, &current, u, l1)?);
+            }
+        }
+        for (b, r) in next.iter().enumerate() {
+            branches[b].speed.push(u);
+            branches[b].damping.push(r.lambda.re);
+            branches[b].frequency.push(r.lambda.im);
+        }
+        if let Some(all) = roots.as_mut() {
+            let a = system.state_matrix(u);
+            let ev = a.eigenvalues().map_err(|e| Error::Numerical { what: format!("{e:?}") })?;
+            all.push(ev.iter().map(|z| [z.re, z.im]).collect());
+        }
+        before = Some((u_prev, current.iter().map(|r| r.lambda).collect()));
+        current = next;
+        u_prev = u;
+    }
+    crossings.sort_by(|a, b| a.speed.total_cmp(&b.speed));
+    Ok(Sweep { branches, flutter: crossings.first().copied(), crossings, roots })
+}
+
+/// Bisection on U along branch `b` between a stable speed `ua` and an unstable `ub`.
+fn refine_crossing(
+    system: &dyn StateSystem,
+    entries: &[usize],
+    b: usize,
+    ua: f64,
+    at_a: &[Root],
+    ub: f64,
+    lambda_b: c64,
+) -> Result<FlutterPoint> {
+    let (mut lo, mut hi) = (ua, ub);
+    let mut root_lo = at_a.to_vec();
+    let mut lam = lambda_b;
+    for _ in 0..60 {
+        if hi - lo <= 1e-10 * hi {
+            break;
+        }
+        let mid = 0.5 * (lo + hi);
+        let at_mid = advance(system, entries, lo, &root_lo, None, mid, 0)?;
+        if at_mid[b].lambda.re < 0.0 {
+            lo = mid;
+            root_lo = at_mid;
+        } else {
+            hi = mid;
+            lam = at_mid[b].lambda;
+        }
+    }
+    let speed = 0.5 * (lo + hi);
+    let frequency = 0.5 * (lam.im + root_lo[b].lambda.im);
+    Ok(FlutterPoint { speed, frequency, reduced_frequency: frequency / speed, branch: b })
+}
