@@ -145,7 +145,10 @@ pub fn wake_elements(x_te: f64, strip_edges: &[f64], layout: &WakeLayout) -> Vec
                         if r + 1 < layout.rows {
                             weights.push(((r + 1) * strips + j, s));
                         }
-                        out.push(WakeElement { panel: strip_panel(x0, x1, strip_edges[j], strip_edges[j + 1]), weights });
+                        out.push(WakeElement {
+                            panel: strip_panel(x0, x1, strip_edges[j], strip_edges[j + 1]),
+                            weights,
+                        });
                     }
                 }
             }
