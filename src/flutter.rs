@@ -24,7 +24,7 @@ struct Root {
 /// A structural branch over the speeds of the sweep.
 #[derive(Debug, Clone, Serialize)]
 pub struct Branch {
-    /// The in-vacuo mode the branch starts from (0-based).
+    /// The in-vacuo mode the branch starts from (1 = the lowest).
     pub mode: usize,
     /// Speeds U/(bω_θ).
     pub speed: Vec<f64>,
@@ -43,7 +43,7 @@ pub struct FlutterPoint {
     pub frequency: f64,
     /// k_F = ω_F b / U_F.
     pub reduced_frequency: f64,
-    /// The branch (its in-vacuo mode, 0-based).
+    /// The branch (its in-vacuo mode, 1 = the lowest).
     pub branch: usize,
 }
 
@@ -227,8 +227,9 @@ pub fn sweep(system: &dyn StateSystem, speeds: &[f64], keep_roots: bool) -> Resu
     let mut current = identify(&roots_at(system, u_start, &entries)?, &freqs)?;
     let mut u_prev = u_start;
     let mut before: Option<(f64, Vec<c64>)> = None;
-    let mut branches: Vec<Branch> =
-        (0..nq).map(|i| Branch { mode: i, speed: Vec::new(), damping: Vec::new(), frequency: Vec::new() }).collect();
+    let mut branches: Vec<Branch> = (0..nq)
+        .map(|i| Branch { mode: i + 1, speed: Vec::new(), damping: Vec::new(), frequency: Vec::new() })
+        .collect();
     let mut crossings = Vec::new();
     let mut roots = keep_roots.then(Vec::new);
     for &u in speeds {
@@ -287,5 +288,5 @@ fn refine_crossing(
     }
     let speed = 0.5 * (lo + hi);
     let frequency = 0.5 * (lam.im + root_lo[b].lambda.im);
-    Ok(FlutterPoint { speed, frequency, reduced_frequency: frequency / speed, branch: b })
+    Ok(FlutterPoint { speed, frequency, reduced_frequency: frequency / speed, branch: b + 1 })
 }

@@ -11,7 +11,7 @@ use serde_json::json;
 
 use bemrom::analysis::steady_wing;
 use bemrom::analysis::{AeroModel, AeroOptions, AeroSolver};
-use bemrom::config::{Config, Linearisation, MeshPreset, MeshSpec, SpanwiseSpacing, WakeModel};
+use bemrom::config::{Config, Linearisation, MeshPreset, MeshSpec, SpanwiseSpacing, SpeedRange, WakeModel};
 use bemrom::validation::{markdown, steady_table};
 use bemrom::Error;
 
@@ -62,6 +62,14 @@ enum Command {
         #[arg(long, value_enum, default_value_t = SolverKind::Rom)]
         solver: SolverKind,
     },
+    /// Flutter analysis: the P-method sweep of the aeroelastic ROM over the speed.
+    Flutter {
+        #[command(flatten)]
+        common: Common,
+        /// Include every root at every speed in the JSON output.
+        #[arg(long)]
+        all_roots: bool,
+    },
     /// Prints the configuration (defaults, the file, and the flags applied) as JSON.
     Config {
         #[command(flatten)]
@@ -73,12 +81,6 @@ enum Command {
         #[arg(long, value_enum, default_value_t = TableFormat::Markdown)]
         format: TableFormat,
     },
-}
-
-#[derive(Clone, Copy, ValueEnum)]
-enum Format {
-    Text,
-    Json,
 }
 
 #[derive(Clone, Copy, PartialEq, Eq, ValueEnum)]
@@ -145,9 +147,30 @@ struct Common {
     /// Pressure linearised about the steady flow or the freestream.
     #[arg(long)]
     linearisation: Option<String>,
-    /// Output format.
-    #[arg(long, value_enum, default_value_t = Format::Text)]
-    format: Format,
+    /// σ = ω_h/ω_θ.
+    #[arg(long, allow_negative_numbers = true)]
+    sigma: Option<f64>,
+    /// Elastic axis parameter a.
+    #[arg(long, allow_negative_numbers = true)]
+    a: Option<f64>,
+    /// Static unbalance x_α.
+    #[arg(long, allow_negative_numbers = true)]
+    x_alpha: Option<f64>,
+    /// Mass ratio μ̃.
+    #[arg(long, allow_negative_numbers = true)]
+    mass_ratio: Option<f64>,
+    /// Radius of gyration r_α.
+    #[arg(long, allow_negative_numbers = true)]
+    r_alpha: Option<f64>,
+    /// Structural modes n_q.
+    #[arg(long)]
+    struct_modes: Option<usize>,
+    /// Speeds of the sweep, MIN:MAX:N (U/(bω_θ)).
+    #[arg(long)]
+    speeds: Option<String>,
+    /// Output format: text or json (flutter also csv).
+    #[arg(long, default_value = "text")]
+    format: String,
 }
 
 impl Common {
@@ -221,8 +244,38 @@ impl Common {
                 }
             };
         }
+        if let Some(v) = self.sigma {
+            cfg.sigma = v;
+        }
+        if let Some(v) = self.a {
+            cfg.a = v;
+        }
+        if let Some(v) = self.x_alpha {
+            cfg.x_alpha = v;
+        }
+        if let Some(v) = self.mass_ratio {
+            cfg.mass_ratio = v;
+        }
+        if let Some(v) = self.r_alpha {
+            cfg.r_alpha = v;
+        }
+        if let Some(v) = self.struct_modes {
+            cfg.struct_modes = v;
+        }
+        if let Some(s) = &self.speeds {
+            cfg.speeds = SpeedRange::parse(s)?;
+        }
         cfg.validate()?;
         Ok(cfg)
+    }
+
+    /// The output format, one of `allowed`.
+    fn output(&self, allowed: &[&str]) -> Result<String, Error> {
+        if allowed.contains(&self.format.as_str()) {
+            Ok(self.format.clone())
+        } else {
+            Err(Error::invalid("format", format!("{:?}", self.format), format!("one of {allowed:?}")))
+        }
     }
 }
 
@@ -265,8 +318,8 @@ fn run(cli: Cli) -> Result<(), Error> {
             let (nc, ns) = cfg.panels();
             let total = timings.last().map(|t| t.1).unwrap_or(0.0);
             let assembly = timings.iter().find(|t| t.0 == "influence").map(|t| t.1).unwrap_or(f64::NAN);
-            match common.format {
-                Format::Json => {
+            match common.output(&["text", "json"])?.as_str() {
+                "json" => {
                     let t: serde_json::Map<String, serde_json::Value> =
                         timings.iter().map(|(k, v)| (k.clone(), json!(v))).collect();
                     let out = json!({
@@ -286,7 +339,7 @@ fn run(cli: Cli) -> Result<(), Error> {
                     });
                     println!("{}", serde_json::to_string_pretty(&out).expect("JSON value serialises"));
                 }
-                Format::Text => {
+                _ => {
                     println!(
                         "bemrom steady: NACA 00{:02.0} wing, aspect ratio {} (semispan/chord)",
                         100.0 * cfg.thickness_ratio,
@@ -338,8 +391,8 @@ fn run(cli: Cli) -> Result<(), Error> {
                 .map(|m| row(&m.z, true, Some(m.residual)))
                 .chain(rejected.iter().map(|z| row(z, false, None)))
                 .collect();
-            match common.format {
-                Format::Json => {
+            match common.output(&["text", "json"])?.as_str() {
+                "json" => {
                     let t: serde_json::Map<String, serde_json::Value> =
                         timings.iter().map(|(k, v)| (k.clone(), json!(v))).collect();
                     let out = json!({
@@ -351,7 +404,7 @@ fn run(cli: Cli) -> Result<(), Error> {
                     });
                     println!("{}", serde_json::to_string_pretty(&out).expect("JSON value serialises"));
                 }
-                Format::Text => {
+                _ => {
                     println!(
                         "bemrom aero-modes: {} body, {} wake panels, δ = {} b, {} modes kept",
                         model.mesh.body_panels(),
@@ -402,8 +455,8 @@ fn run(cli: Cli) -> Result<(), Error> {
                 SolverKind::Full => AeroSolver::FullOrder,
             };
             let r = model.harmonic_response(&m, x, reduced_frequency, which);
-            match common.format {
-                Format::Json => {
+            match common.output(&["text", "json"])?.as_str() {
+                "json" => {
                     let out = json!({
                         "motion": if motion == MotionKind::Pitch { "pitch" } else { "plunge" },
                         "reduced_frequency": reduced_frequency,
@@ -415,7 +468,7 @@ fn run(cli: Cli) -> Result<(), Error> {
                     });
                     println!("{}", serde_json::to_string_pretty(&out).expect("JSON value serialises"));
                 }
-                Format::Text => {
+                _ => {
                     println!(
                         "bemrom response: unit {} at k = {reduced_frequency}, axis at {axis} c",
                         if motion == MotionKind::Pitch { "pitch (rad, nose-up)" } else { "plunge (b, up)" }
@@ -428,6 +481,66 @@ fn run(cli: Cli) -> Result<(), Error> {
                         r.cl.arg().to_degrees()
                     );
                     println!("  C_M = {:+.5} {:+.5}i   about the axis, nose-up", r.cm.re, r.cm.im);
+                }
+            }
+        }
+        Command::Flutter { common, all_roots } => {
+            let format = common.output(&["text", "json", "csv"])?;
+            let cfg = common.config()?;
+            let mut timer = StageTimer::new();
+            let r = bemrom::analysis::flutter(&cfg, all_roots, &mut |s| timer.stage(s))?;
+            let timings = timer.finish();
+            let (nc, ns) = cfg.panels();
+            match format.as_str() {
+                "json" => {
+                    let t: serde_json::Map<String, serde_json::Value> =
+                        timings.iter().map(|(k, v)| (k.clone(), json!(v))).collect();
+                    let out = json!({
+                        "flutter": r.sweep.flutter,
+                        "divergence": r.divergence,
+                        "frequencies": r.frequencies,
+                        "branches": r.sweep.branches,
+                        "crossings": r.sweep.crossings,
+                        "roots": r.sweep.roots,
+                        "aero_states": r.aero_states,
+                        "mesh": {"body": r.panels.0, "wake": r.panels.1, "chordwise": nc, "spanwise": ns},
+                        "timings": t,
+                        "config": cfg,
+                    });
+                    println!("{}", serde_json::to_string_pretty(&out).expect("JSON value serialises"));
+                }
+                "csv" => {
+                    println!("branch,speed,damping,frequency");
+                    for b in &r.sweep.branches {
+                        for i in 0..b.speed.len() {
+                            println!("{},{},{},{}", b.mode, b.speed[i], b.damping[i], b.frequency[i]);
+                        }
+                    }
+                }
+                _ => {
+                    println!(
+                        "bemrom flutter: NACA 00{:02.0} wing, aspect ratio {}, {} × {} panels a surface ({} body, {} wake), {} aerodynamic states",
+                        100.0 * cfg.thickness_ratio, cfg.aspect_ratio, nc, ns, r.panels.0, r.panels.1, r.aero_states
+                    );
+                    println!(
+                        "  in-vacuo frequencies ω/ω_θ: {}",
+                        r.frequencies.iter().map(|w| format!("{w:.5}")).collect::<Vec<_>>().join(", ")
+                    );
+                    match &r.sweep.flutter {
+                        Some(f) => println!(
+                            "  flutter    U_F = {:.4} bω_θ, ω_F = {:.4} ω_θ, k_F = {:.4}, branch {}",
+                            f.speed, f.frequency, f.reduced_frequency, f.branch
+                        ),
+                        None => println!("  flutter    none in U = {} … {}", cfg.speeds.min, cfg.speeds.max),
+                    }
+                    match r.divergence {
+                        Some(u) => println!("  divergence U_D = {u:.4} bω_θ"),
+                        None => println!("  divergence none"),
+                    }
+                    println!(
+                        "  timings   {}",
+                        timings.iter().map(|(k, v)| format!(" {k} {:.3} s", v)).collect::<String>()
+                    );
                 }
             }
         }

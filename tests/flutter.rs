@@ -1,0 +1,138 @@
+//! The aeroelastic model: signs of the coupling, flutter and divergence (DESIGN.md §5.7).
+
+use bemrom::aeroelastic::AeroelasticModel;
+use bemrom::analysis::{beam_of, flutter, steady_wing, AeroModel, AeroOptions};
+use bemrom::config::{Config, MeshSpec, SpeedRange};
+use bemrom::coupling::Coupling;
+use bemrom::motion::{downwash, freestream_downwash, pitch, plunge};
+use bemrom::Error;
+use faer::Mat;
+
+/// Strip theory on the Table 1 cantilever: the infinitely long wing (DESIGN.md §7).
+const STRIP_THEORY: f64 = 2.2635;
+
+fn speed(cfg: &Config) -> f64 {
+    flutter(cfg, false, &mut |_| {}).unwrap().sweep.flutter.expect("flutter in range").speed
+}
+
+#[test]
+fn rigid_pitch_and_plunge_give_the_steady_lift() {
+    // Two rigid "modes", plunge (up) and pitch (nose-up about x = 0.8 b), put through
+    // the same coupling and load matrices as the beam modes. Generalised force of the
+    // plunge mode = lift: Ξ₀ = q∞ S C_L. So a pitch θ must give −ρU²K_a[0][1] θ =
+    // ½ρU² S C_Lα θ and a plunge velocity −ρU C_a[0][0] ḣ = ½ρU² S C_Lα (−ḣ/U).
+    let cfg = Config::default();
+    let aero = AeroModel::build(&cfg, AeroOptions::default(), &mut |_| {}).unwrap();
+    let mesh = &aero.mesh;
+    let motions = vec![plunge(mesh), pitch(mesh, 0.8)];
+    let nb = mesh.body_panels();
+    let mut e = Mat::zeros(nb, 2);
+    let mut f = Mat::zeros(nb, 2);
+    let mut s = Mat::zeros(2, nb);
+    for (i, m) in motions.iter().enumerate() {
+        let (ei, fi) = downwash(mesh, m);
+        for k in 0..nb {
+            e[(k, i)] = ei[k];
+            f[(k, i)] = fi[k];
+            s[(i, k)] = -mesh.panels[k].area * mesh.panels[k].normal.dot(&m.displacement[k]);
+        }
+    }
+    let coupling = Coupling { motions, e, f, s, w0: freestream_downwash(mesh) };
+    let modes = beam_of(&cfg).modes(2).unwrap();
+    let model = AeroelasticModel::new(&aero, &modes, &coupling, &[0.0, 0.0], 1.0);
+    let cla = steady_wing(&cfg, 0.0, &mut |_| {}).unwrap().slope.wing;
+    let expect = 0.5 * mesh.reference_area * cla;
+    // 0.1 %: the steady solver's −C_F,x(0) term is the only difference.
+    assert!((-model.ka[(0, 1)] - expect).abs() / expect < 1e-3, "pitch: {} vs {expect}", -model.ka[(0, 1)]);
+    assert!((model.ca[(0, 0)] - expect).abs() / expect < 1e-3, "plunge: {} vs {expect}", model.ca[(0, 0)]);
+    // A symmetric section at zero incidence carries no steady load.
+    assert!(model.f[0].abs() < 1e-10, "f = {:?}", model.f);
+}
+
+#[test]
+fn flutter_speed_falls_toward_strip_theory_as_the_span_grows() {
+    let speeds: Vec<f64> = [1.0, 2.0, 7.0, 20.0]
+        .iter()
+        .map(|&ar| {
+            speed(&Config {
+                aspect_ratio: ar,
+                speeds: SpeedRange { min: 0.5, max: 5.0, count: 46 },
+                ..Config::default()
+            })
+        })
+        .collect();
+    println!("flutter speed at AR 1, 2, 7, 20: {speeds:?}");
+    for w in speeds.windows(2) {
+        assert!(w[0] > w[1], "{speeds:?}");
+    }
+    assert!(speeds.iter().all(|&u| u > STRIP_THEORY), "{speeds:?}");
+    // Aspect ratio 20 is within 3 % of the infinitely long wing.
+    assert!((speeds[3] - STRIP_THEORY) / STRIP_THEORY < 0.03, "{speeds:?}");
+}
+
+#[test]
+fn thin_section_limit_matches_the_doublet_lattice_reference() {
+    // DESIGN.md §2: an independent doublet-lattice + P-K computation (flat plate) gives
+    // 2.83 for AR 2 and 3.29 for AR 1. A 4 % thick section (48 chordwise panels to
+    // resolve its leading edge) must come within 3 % of it; measured −0.3 % and −2.5 %.
+    for (ar, dlm) in [(2.0, 2.83), (1.0, 3.29)] {
+        let cfg = Config {
+            aspect_ratio: ar,
+            thickness_ratio: 0.04,
+            mesh: MeshSpec::Custom { chordwise: 48, spanwise: 10 },
+            ..Config::default()
+        };
+        let u = speed(&cfg);
+        assert!((u - dlm).abs() / dlm < 0.03, "AR {ar}: {u} vs DLM {dlm}");
+    }
+}
+
+#[test]
+fn flutter_speed_is_converged_in_modes_and_mesh() {
+    let base = Config::default();
+    let u20 = speed(&base);
+    let u40 = speed(&Config { aero_modes: 40, ..base.clone() });
+    // 1 % between 20 and 40 aerodynamic modes (measured 0.7 %).
+    assert!((u20 - u40).abs() / u40 < 0.01, "{u20} vs {u40}");
+    // Spanwise: 10 → 24 strips within 0.5 %.
+    let u_span = speed(&Config { mesh: MeshSpec::Custom { chordwise: 16, spanwise: 24 }, ..base.clone() });
+    assert!((u20 - u_span).abs() / u_span < 0.005, "{u20} vs {u_span}");
+    // Chordwise: 16 → 24 → 32, the changes shrink.
+    let u24 = speed(&Config { mesh: MeshSpec::Custom { chordwise: 24, spanwise: 10 }, ..base.clone() });
+    let u32 = speed(&Config { mesh: MeshSpec::Custom { chordwise: 32, spanwise: 10 }, ..base.clone() });
+    assert!((u32 - u24).abs() < (u24 - u20).abs(), "{u20} {u24} {u32}");
+}
+
+#[test]
+fn divergence_approaches_the_two_dimensional_value() {
+    // Strip theory on the uniform cantilever diverges at the typical section's
+    // r_α √(μ̃/(1 + 2a)) = 2.8868; a finite wing later, the more so the shorter.
+    let d: Vec<f64> = [2.0, 20.0]
+        .iter()
+        .map(|&ar| {
+            flutter(&Config { aspect_ratio: ar, ..Config::default() }, false, &mut |_| {}).unwrap().divergence.unwrap()
+        })
+        .collect();
+    assert!(d[0] > d[1] && d[1] > 2.8868, "{d:?}");
+    assert!((d[1] - 2.8868) / 2.8868 < 0.05, "{d:?}");
+}
+
+#[test]
+fn bad_configurations_give_clear_errors() {
+    let base = Config::default();
+    let e =
+        flutter(&Config { speeds: SpeedRange { min: 3.0, max: 1.0, count: 10 }, ..base.clone() }, false, &mut |_| {})
+            .unwrap_err();
+    assert_eq!(e.parameter(), Some("speeds.max"), "{e}");
+    let e = flutter(&Config { aero_modes: 100_000, ..base.clone() }, false, &mut |_| {}).unwrap_err();
+    assert_eq!(e.parameter(), Some("aero_modes"), "{e}");
+    let e = flutter(&Config { struct_modes: 0, ..base.clone() }, false, &mut |_| {}).unwrap_err();
+    assert_eq!(e.parameter(), Some("struct_modes"), "{e}");
+    assert!(matches!(e, Error::InvalidParameter { .. }));
+    // No flutter below 2: a clean None, not an error.
+    let r =
+        flutter(&Config { speeds: SpeedRange { min: 0.2, max: 2.0, count: 10 }, ..base }, false, &mut |_| {}).unwrap();
+    assert!(r.sweep.flutter.is_none());
+    assert_eq!(r.sweep.branches.len(), 4);
+    assert!(r.sweep.branches.iter().all(|b| b.speed.len() == 10 && b.damping.iter().all(|g| *g < 0.0)));
+}

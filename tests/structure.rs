@@ -1,0 +1,117 @@
+//! The beam finite-element model (DESIGN.md §3.1, §5.6, §7).
+
+use bemrom::analysis::beam_of;
+use bemrom::beam::{Beam, Section, BETA1};
+use bemrom::config::Config;
+
+fn beam(cfg: &Config, elements: usize) -> Beam {
+    Beam { elements, ..beam_of(cfg) }
+}
+
+#[test]
+fn uncoupled_cantilever_frequencies() {
+    // x_α = 0 decouples bending and torsion. Bending: β_n² √(EI/mL⁴) with β L = 1.8751,
+    // 4.6941, 7.8548; torsion: (2n − 1)π/2 · √(GJ/(I_α L²)). Within 0.1 % (the issue's
+    // bound) with the default 50 elements: Hermite bending converges as h⁴, linear
+    // torsion as h² (measured 0.1 % at the third torsion mode, less below).
+    let cfg = Config { x_alpha: 0.0, ..Config::default() };
+    let b = beam_of(&cfg);
+    let s = b.section;
+    let l = b.length;
+    let bend = |beta: f64| beta * beta * (s.ei / (s.mass * l.powi(4))).sqrt();
+    let tors = |n: f64| (2.0 * n - 1.0) * std::f64::consts::PI / 2.0 * (s.gj / (s.inertia * l * l)).sqrt();
+    let mut expected =
+        vec![bend(BETA1), bend(4.694_091_132_974_175), bend(7.854_757_438_237_613), tors(1.0), tors(2.0)];
+    expected.sort_by(|a, b| a.total_cmp(b));
+    let modes = b.modes(6).unwrap();
+    let mut matched = 0;
+    for w in &expected {
+        let got = modes.frequencies.iter().map(|f| (f - w).abs() / w).fold(f64::INFINITY, f64::min);
+        assert!(got < 1e-3, "frequency {w}: nearest computed off by {got}; {:?}", modes.frequencies);
+        matched += 1;
+    }
+    assert_eq!(matched, 5);
+    // The parameters are set so that ω_h = σ ω_θ and ω_θ = 1 (DESIGN.md §2).
+    assert!((bend(BETA1) - cfg.sigma).abs() < 1e-12);
+    assert!((tors(1.0) - 1.0).abs() < 1e-12);
+}
+
+#[test]
+fn coupled_table1_frequencies() {
+    // DESIGN.md §7: 0.398607, 1.02210, 2.43949, 3.13416 ω_θ, within 0.2 %.
+    let reference = [0.398607, 1.02210, 2.43949, 3.13416];
+    for ar in [1.0, 2.0, 7.0] {
+        // The dimensionless frequencies do not depend on the length.
+        let modes = beam_of(&Config { aspect_ratio: ar, ..Config::default() }).modes(4).unwrap();
+        for (w, r) in modes.frequencies.iter().zip(reference) {
+            assert!((w - r).abs() / r < 2e-3, "AR {ar}: {w} vs {r}");
+        }
+    }
+}
+
+#[test]
+fn frequencies_converge_from_above_with_elements() {
+    // A consistent-mass Rayleigh–Ritz model overestimates every frequency and
+    // converges monotonically from above.
+    let cfg = Config::default();
+    let coarse = beam(&cfg, 10).modes(4).unwrap().frequencies;
+    let fine = beam(&cfg, 40).modes(4).unwrap().frequencies;
+    let finer = beam(&cfg, 160).modes(4).unwrap().frequencies;
+    for i in 0..4 {
+        assert!(coarse[i] >= fine[i] - 1e-12 && fine[i] >= finer[i] - 1e-12, "mode {i}: {coarse:?} {fine:?} {finer:?}");
+    }
+}
+
+#[test]
+fn modes_are_mass_orthonormal() {
+    let b = beam_of(&Config::default());
+    let (m, k) = b.matrices();
+    let modes = b.modes(4).unwrap();
+    let v = &modes.shapes;
+    let mm = v.transpose() * &m * v;
+    let kk = v.transpose() * &k * v;
+    for i in 0..4 {
+        for j in 0..4 {
+            let d = if i == j { 1.0 } else { 0.0 };
+            assert!((mm[(i, j)] - d).abs() < 1e-10, "M[{i},{j}] = {}", mm[(i, j)]);
+            let kd = if i == j { modes.frequencies[i].powi(2) } else { 0.0 };
+            // K's entries are ~EI/h³ ~ 10⁶ times the modal stiffness: round-off ~1e-9.
+            let scale = 1.0 + modes.frequencies[i] * modes.frequencies[j];
+            assert!((kk[(i, j)] - kd).abs() < 1e-8 * scale, "K[{i},{j}] = {}", kk[(i, j)]);
+        }
+    }
+}
+
+#[test]
+fn shape_interpolation_is_continuous_and_clamped() {
+    let b = beam_of(&Config::default());
+    let modes = b.modes(4).unwrap();
+    for mode in 0..4 {
+        let root = modes.at(mode, 0.0);
+        assert_eq!((root.w, root.slope, root.theta), (0.0, 0.0, 0.0));
+        // Continuity across an element boundary.
+        let h = b.length / b.elements as f64;
+        let (l, r) = (modes.at(mode, 5.0 * h - 1e-9), modes.at(mode, 5.0 * h + 1e-9));
+        assert!((l.w - r.w).abs() < 1e-8 && (l.slope - r.slope).abs() < 1e-6 && (l.theta - r.theta).abs() < 1e-6);
+        // The slope is the derivative of the deflection.
+        let y = 0.37 * b.length;
+        let d = 1e-6;
+        let fd = (modes.at(mode, y + d).w - modes.at(mode, y - d).w) / (2.0 * d);
+        assert!(
+            (fd - modes.at(mode, y).slope).abs() < 1e-6 * (1.0 + fd.abs()),
+            "mode {mode}: {fd} vs {}",
+            modes.at(mode, y).slope
+        );
+    }
+}
+
+#[test]
+fn bad_structures_are_refused() {
+    let good = beam_of(&Config::default());
+    let bad = Beam { section: Section { unbalance: 1e6, ..good.section }, ..good.clone() };
+    assert!(bad.modes(4).is_err());
+    assert!(good.modes(0).is_err());
+    assert!(good.modes(10_000).is_err());
+    let e = Config { r_alpha: 0.05, ..Config::default() }.validate().unwrap_err();
+    assert_eq!(e.parameter(), Some("r_alpha"));
+}
