@@ -292,3 +292,135 @@ pub fn long_wing(
         ..Config::default()
     }
 }
+
+/// The paper's wing-alone flutter cases (DESIGN.md §6): (aspect ratio, case, paper's
+/// ROM, NASTRAN, independent doublet lattice where known).
+pub const PAPER_WING_CASES: [(f64, &str, f64, f64, Option<f64>); 3] = [
+    (2.0, "B", 2.93, 2.91, Some(2.83)),
+    (1.0, "C", 3.38, 3.38, Some(3.29)),
+    (7.0, "A (wing alone)", 2.23, 2.23, Some(2.4)),
+];
+
+/// Flutter speed of a configuration (None when no flutter in its speed range).
+pub fn flutter_speed(cfg: &Config) -> Result<Option<f64>> {
+    Ok(crate::analysis::flutter(cfg, false, &mut |_| {})?.sweep.flutter.map(|f| f.speed))
+}
+
+/// The flutter rows of the validation table.
+pub fn flutter_table() -> Result<Vec<Row>> {
+    let mut rows = Vec::new();
+    let speed = |cfg: &Config| -> Result<f64> { Ok(flutter_speed(cfg)?.unwrap_or(f64::NAN)) };
+    for &(ar, case, paper, nastran, dlm) in &PAPER_WING_CASES {
+        let base = Config { aspect_ratio: ar, ..Config::default() };
+        for (label, cfg) in [
+            ("16×10 (coarse, default)", base.clone()),
+            ("24×20", Config { mesh: MeshSpec::Custom { chordwise: 24, spanwise: 20 }, ..base.clone() }),
+            ("16×10, 40 modes", Config { aero_modes: 40, ..base.clone() }),
+            (
+                "16×10, freestream C_p (paper's)",
+                Config { pressure_linearisation: crate::config::Linearisation::Freestream, ..base.clone() },
+            ),
+        ] {
+            rows.push(Row {
+                key: format!("flutter.ar{ar}.{label}"),
+                quantity: format!("case {case}: AR {ar} wing, {label}: U_F/(bω_θ)"),
+                ours: speed(&cfg)?,
+                reference: Some(paper),
+                source: format!("paper's ROM (NASTRAN {nastran})"),
+            });
+        }
+        if let Some(d) = dlm {
+            let thin = Config {
+                thickness_ratio: 0.04,
+                mesh: MeshSpec::Custom { chordwise: 48, spanwise: 10 },
+                ..base.clone()
+            };
+            rows.push(Row {
+                key: format!("flutter.ar{ar}.thin"),
+                quantity: format!("case {case}: AR {ar}, 4 % thick (flat-plate limit), 48×10: U_F/(bω_θ)"),
+                ours: speed(&thin)?,
+                reference: Some(d),
+                source: "independent doublet lattice + P-K (DESIGN.md §2)".into(),
+            });
+        }
+    }
+    let long = Config { aspect_ratio: 20.0, ..Config::default() };
+    rows.push(Row {
+        key: "flutter.ar20".into(),
+        quantity: "AR 20 wing, 16×10: U_F/(bω_θ)".into(),
+        ours: speed(&long)?,
+        reference: Some(2.2635),
+        source: "strip theory with Theodorsen (AR → ∞)".into(),
+    });
+    Ok(rows)
+}
+
+/// The unsteady rows of the validation table.
+pub fn unsteady_table() -> Result<Vec<Row>> {
+    use crate::analysis::{AeroModel, AeroOptions, AeroSolver};
+    use crate::config::WakeModel;
+    let mut rows = Vec::new();
+    let build = |cfg: &Config| AeroModel::build(cfg, AeroOptions::default(), &mut |_| {});
+    for (label, cfg) in [
+        ("linear wake 15c/360 rows", long_wing(15.0, 360, WakeModel::Linear, 700)),
+        ("default wake 10c/40 rows", long_wing(10.0, 40, WakeModel::Linear, 20)),
+        ("constant wake 10c/40 rows, first row ¼δ", long_wing(10.0, 40, WakeModel::Constant, 20)),
+    ] {
+        let m = build(&cfg)?;
+        for (solver, name) in [(AeroSolver::FullOrder, "full order"), (AeroSolver::Rom, "ROM")] {
+            let d = lift_deficiency(&m, solver);
+            let worst = d.iter().map(|r| r.plunge_error.max(r.pitch_error)).fold(0.0, f64::max);
+            let at1 = d.last().map(|r| r.plunge_error.max(r.pitch_error)).unwrap_or(f64::NAN);
+            rows.push(Row {
+                key: format!("theodorsen.{label}.{name}"),
+                quantity: format!(
+                    "AR 100 section, {label}, {name}: max error of C(k), k ≤ 1 (at k = 1: {:.1} %)",
+                    100.0 * at1
+                ),
+                ours: worst,
+                reference: Some(0.0),
+                source: "Theodorsen".into(),
+            });
+        }
+    }
+    Ok(rows)
+}
+
+/// The typical-section rows (DESIGN.md §7, Table 1).
+pub fn typical_section_table() -> Result<Vec<Row>> {
+    use crate::typical_section::{analyze, SectionAero};
+    let cfg = Config::default();
+    let speeds = cfg.speeds.values();
+    let mut rows = Vec::new();
+    for (aero, name, u, w) in [
+        (SectionAero::Theodorsen, "Theodorsen (p-k, exact)", 2.2162, 0.6540),
+        (SectionAero::Jones, "R.T. Jones two-lag, P-method", 2.2025, 0.6495),
+        (SectionAero::Steady, "steady, P-method", 1.8791, 0.5567),
+    ] {
+        let r = analyze(&cfg, aero, &speeds)?;
+        let f = r.flutter.ok_or_else(|| crate::Error::Numerical { what: format!("no {name} flutter") })?;
+        rows.push(Row {
+            key: format!("section.{name}.speed"),
+            quantity: format!("typical section, {name}: U_F/(bω_θ)"),
+            ours: f.speed,
+            reference: Some(u),
+            source: "DESIGN.md §7".into(),
+        });
+        rows.push(Row {
+            key: format!("section.{name}.frequency"),
+            quantity: format!("typical section, {name}: ω_F/ω_θ"),
+            ours: f.frequency,
+            reference: Some(w),
+            source: "DESIGN.md §7".into(),
+        });
+    }
+    let d = analyze(&cfg, SectionAero::Steady, &speeds)?.divergence.unwrap_or(f64::NAN);
+    rows.push(Row {
+        key: "section.divergence".into(),
+        quantity: "typical section: divergence r_α √(μ̃/(1 + 2a))".into(),
+        ours: d,
+        reference: Some(2.8868),
+        source: "DESIGN.md §7".into(),
+    });
+    Ok(rows)
+}

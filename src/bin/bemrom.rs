@@ -12,7 +12,7 @@ use serde_json::json;
 use bemrom::analysis::steady_wing;
 use bemrom::analysis::{AeroModel, AeroOptions, AeroSolver};
 use bemrom::config::{Config, Linearisation, MeshPreset, MeshSpec, SpanwiseSpacing, SpeedRange, WakeModel};
-use bemrom::validation::{markdown, steady_table};
+use bemrom::validation::{flutter_table, markdown, steady_table, typical_section_table, unsteady_table};
 use bemrom::Error;
 
 #[derive(Parser)]
@@ -69,6 +69,15 @@ enum Command {
         /// Include every root at every speed in the JSON output.
         #[arg(long)]
         all_roots: bool,
+    },
+    /// The 2-D plunge–pitch typical section of the same Table 1 parameters: the
+    /// reference the 3-D results approach as the span grows.
+    TypicalSection {
+        #[command(flatten)]
+        common: Common,
+        /// Aerodynamics: theodorsen (exact, p-k), jones (two-lag, P-method) or steady.
+        #[arg(long, default_value = "theodorsen")]
+        aero: String,
     },
     /// Prints the configuration (defaults, the file, and the flags applied) as JSON.
     Config {
@@ -544,11 +553,48 @@ fn run(cli: Cli) -> Result<(), Error> {
                 }
             }
         }
+        Command::TypicalSection { common, aero } => {
+            let format = common.output(&["text", "json"])?;
+            let cfg = common.config()?;
+            let kind = bemrom::typical_section::SectionAero::parse(&aero)?;
+            let r = bemrom::typical_section::analyze(&cfg, kind, &cfg.speeds.values())?;
+            if format == "json" {
+                let branches: Vec<serde_json::Value> = r
+                    .branches
+                    .iter()
+                    .map(|b| json!({"speed": b.speed, "damping": b.damping, "frequency": b.frequency}))
+                    .collect();
+                let flutter = r.flutter.as_ref().map(|f| {
+                    json!({"speed": f.speed, "frequency": f.frequency, "reduced_frequency": f.reduced_frequency, "branch": f.branch + 1})
+                });
+                let out = json!({"aero": aero, "flutter": flutter, "divergence": r.divergence, "branches": branches});
+                println!("{}", serde_json::to_string_pretty(&out).expect("JSON value serialises"));
+            } else {
+                println!(
+                    "bemrom typical-section: {aero} aerodynamics, σ {} a {} x_α {} μ̃ {} r_α {}",
+                    cfg.sigma, cfg.a, cfg.x_alpha, cfg.mass_ratio, cfg.r_alpha
+                );
+                match &r.flutter {
+                    Some(f) => println!(
+                        "  flutter    U_F = {:.4} bω_θ, ω_F = {:.4} ω_θ, k_F = {:.4}",
+                        f.speed, f.frequency, f.reduced_frequency
+                    ),
+                    None => println!("  flutter    none up to U = {}", cfg.speeds.max),
+                }
+                match r.divergence {
+                    Some(u) => println!("  divergence U_D = {u:.4} bω_θ"),
+                    None => println!("  divergence none"),
+                }
+            }
+        }
         Command::Config { common } => {
             println!("{}", common.config()?.to_json());
         }
         Command::Validate { format } => {
-            let rows = steady_table()?;
+            let mut rows = steady_table()?;
+            rows.extend(unsteady_table()?);
+            rows.extend(typical_section_table()?);
+            rows.extend(flutter_table()?);
             match format {
                 TableFormat::Markdown => print!("{}", markdown(&rows)),
                 TableFormat::Json => println!("{}", serde_json::to_string_pretty(&rows).expect("rows serialise")),
