@@ -115,3 +115,33 @@ fn bad_structures_are_refused() {
     let e = Config { r_alpha: 0.05, ..Config::default() }.validate().unwrap_err();
     assert_eq!(e.parameter(), Some("r_alpha"));
 }
+
+#[test]
+fn dimensional_input_converts_to_table1() {
+    use bemrom::config::Dimensional;
+    // A 0.3 m chord, ω_θ = 60 rad/s, sea-level air: built from Table 1 and back.
+    let table1 = Config::default();
+    let d = Dimensional::from_config(&table1, 0.3, 60.0, 1.225);
+    let (cfg, scales) = d.apply(&Config::default()).unwrap();
+    for (a, b) in [
+        (cfg.sigma, table1.sigma),
+        (cfg.a, table1.a),
+        (cfg.x_alpha, table1.x_alpha),
+        (cfg.mass_ratio, table1.mass_ratio),
+        (cfg.r_alpha, table1.r_alpha),
+        (cfg.aspect_ratio, table1.aspect_ratio),
+    ] {
+        assert!((a - b).abs() < 1e-12 * (1.0 + b.abs()), "{a} vs {b}");
+    }
+    assert!((scales.omega_theta - 60.0).abs() < 1e-9 && (scales.speed - 9.0).abs() < 1e-9);
+    // The same beam: identical dimensionless frequencies.
+    let f1 = beam_of(&cfg).modes(4).unwrap().frequencies;
+    let f2 = beam_of(&table1).modes(4).unwrap().frequencies;
+    for (a, b) in f1.iter().zip(&f2) {
+        // The dense eigensolver is accurate to ε·λ_max ≈ 1e-16 × 10⁸ on ω²: 1e-6 relative.
+        assert!((a - b).abs() < 1e-6 * b, "{a} vs {b}");
+    }
+    // Bad physical input names the field.
+    let bad = Dimensional { gj: -1.0, ..d };
+    assert_eq!(bad.apply(&Config::default()).unwrap_err().parameter(), Some("structure.gj"));
+}

@@ -11,7 +11,9 @@ use serde_json::json;
 
 use bemrom::analysis::steady_wing;
 use bemrom::analysis::{AeroModel, AeroOptions, AeroSolver};
-use bemrom::config::{Config, Linearisation, MeshPreset, MeshSpec, SpanwiseSpacing, SpeedRange, WakeModel};
+use bemrom::config::{
+    Config, Dimensional, Linearisation, MeshPreset, MeshSpec, Scales, SpanwiseSpacing, SpeedRange, WakeModel,
+};
 use bemrom::validation::{flutter_table, markdown, steady_table, typical_section_table, unsteady_table};
 use bemrom::Error;
 
@@ -177,6 +179,11 @@ struct Common {
     /// Speeds of the sweep, MIN:MAX:N (U/(bω_θ)).
     #[arg(long)]
     speeds: Option<String>,
+    /// A structure in SI units (JSON: ei, gj, mass, inertia, elastic_axis,
+    /// centre_of_gravity, chord, semispan, density); it replaces the Table 1 parameters
+    /// and the aspect ratio, and results are also printed in m/s and Hz.
+    #[arg(long)]
+    structure: Option<String>,
     /// Output format: text or json (flutter also csv).
     #[arg(long, default_value = "text")]
     format: String,
@@ -274,8 +281,21 @@ impl Common {
         if let Some(s) = &self.speeds {
             cfg.speeds = SpeedRange::parse(s)?;
         }
+        if let Some((d, _)) = self.dimensional()? {
+            cfg = d.apply(&cfg)?.0;
+        }
         cfg.validate()?;
         Ok(cfg)
+    }
+
+    /// The `--structure` file, with its scales.
+    fn dimensional(&self) -> Result<Option<(Dimensional, Scales)>, Error> {
+        let Some(path) = &self.structure else { return Ok(None) };
+        let text = std::fs::read_to_string(path).map_err(|e| Error::Io { message: format!("{path}: {e}") })?;
+        let d: Dimensional =
+            serde_json::from_str(&text).map_err(|e| Error::Parse { message: format!("{path}: {e}") })?;
+        let scales = d.apply(&Config::default())?.1;
+        Ok(Some((d, scales)))
     }
 
     /// The output format, one of `allowed`.
@@ -545,6 +565,15 @@ fn run(cli: Cli) -> Result<(), Error> {
                     match r.divergence {
                         Some(u) => println!("  divergence U_D = {u:.4} bω_θ"),
                         None => println!("  divergence none"),
+                    }
+                    if let (Some((_, sc)), Some(f)) = (common.dimensional()?, &r.sweep.flutter) {
+                        println!(
+                            "  in SI      U_F = {:.2} m/s, f_F = {:.3} Hz (b = {} m, ω_θ = {:.3} rad/s)",
+                            f.speed * sc.speed,
+                            f.frequency * sc.omega_theta / (2.0 * std::f64::consts::PI),
+                            sc.semichord,
+                            sc.omega_theta
+                        );
                     }
                     println!(
                         "  timings   {}",
