@@ -13,4 +13,5 @@ awk -v table="$table" '
 ' README.md > README.md.new
 mv README.md.new README.md
 rm -f "$table"
+./target/release/bemrom flutter --svg docs/flutter-default.svg > /dev/null
 echo "README.md validation table updated"

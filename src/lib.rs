@@ -31,6 +31,7 @@ pub mod pressure;
 pub mod reference;
 pub mod steady;
 pub mod surface_gradient;
+pub mod svg;
 pub mod theodorsen;
 pub mod typical_section;
 pub mod validation;

@@ -71,6 +71,9 @@ enum Command {
         /// Include every root at every speed in the JSON output.
         #[arg(long)]
         all_roots: bool,
+        /// Also write the U-g and U-ω graphs to this SVG file.
+        #[arg(long)]
+        svg: Option<String>,
     },
     /// The 2-D plunge–pitch typical section of the same Table 1 parameters: the
     /// reference the 3-D results approach as the span grows.
@@ -513,13 +516,24 @@ fn run(cli: Cli) -> Result<(), Error> {
                 }
             }
         }
-        Command::Flutter { common, all_roots } => {
+        Command::Flutter { common, all_roots, svg } => {
             let format = common.output(&["text", "json", "csv"])?;
             let cfg = common.config()?;
             let mut timer = StageTimer::new();
             let r = bemrom::analysis::flutter(&cfg, all_roots, &mut |s| timer.stage(s))?;
             let timings = timer.finish();
             let (nc, ns) = cfg.panels();
+            if let Some(path) = &svg {
+                let title = format!(
+                    "NACA 00{:02.0} wing, aspect ratio {}, {} × {} panels",
+                    100.0 * cfg.thickness_ratio,
+                    cfg.aspect_ratio,
+                    nc,
+                    ns
+                );
+                let doc = bemrom::svg::ug_uw(&r.sweep.branches, r.sweep.flutter.as_ref(), &title);
+                std::fs::write(path, doc).map_err(|e| Error::Io { message: format!("{path}: {e}") })?;
+            }
             match format.as_str() {
                 "json" => {
                     let t: serde_json::Map<String, serde_json::Value> =
