@@ -222,3 +222,37 @@ impl Rom {
             .collect()
     }
 }
+
+impl Rom {
+    /// Time response of the ROM in its discrete-time form, c^{n+1} = Z c^n +
+    /// ŶB̂T̂ (w^{n+1} − w^n) (the corrected Eq. 12), from rest (w⁰ = 0, c⁰ = 0): the body
+    /// potentials μ̄^n = T w^n + X̄ c^n at each step n = 1, 2, … for the downwash
+    /// sequence `w` (per unit U, one vector per step, Δt = δ/U).
+    pub fn march(&self, matrices: &InfluenceMatrices, steady: &SteadySolver, w: &[Vec<f64>]) -> Vec<Vec<f64>> {
+        let na = self.states();
+        let Some(first) = w.first() else { return Vec::new() };
+        let nb = first.len();
+        let wm = Mat::from_fn(nb, w.len(), |i, n| w[n][i]);
+        let tw = steady.apply_t(matrices, &wm);
+        let qw = &self.input * &wm; // n_a × steps
+        let mut c = vec![0.0; na];
+        let mut prev_q = vec![0.0; na];
+        let mut out = Vec::with_capacity(w.len());
+        for n in 0..w.len() {
+            let mut next = vec![0.0; na];
+            for i in 0..na {
+                let mut s = qw[(i, n)] - prev_q[i];
+                for j in 0..na {
+                    s += self.z_real[(i, j)] * c[j];
+                }
+                next[i] = s;
+            }
+            for i in 0..na {
+                prev_q[i] = qw[(i, n)];
+            }
+            c = next;
+            out.push((0..nb).map(|k| tw[(k, n)] + (0..na).map(|j| self.x_bar[(k, j)] * c[j]).sum::<f64>()).collect());
+        }
+        out
+    }
+}

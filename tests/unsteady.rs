@@ -254,3 +254,46 @@ fn lower_aspect_ratios_lift_less_and_lag_less() {
         last = Some((amp, lag));
     }
 }
+
+#[test]
+fn rom_time_response_follows_the_full_order_march() {
+    // A step in pitch from rest on the default wing: the ROM's discrete-time march
+    // against the full-order model, lift from the same pressure operator. At the first
+    // steps both carry the impulsive start and the ROM, missing the fast modes it
+    // truncated, oscillates about the full response (measured 19 % at step 1); from
+    // s = 4 (step 8) on they agree within 1.5 % of the final lift (measured 0.7 %), and
+    // exactly at the steady state.
+    let m = build(&Config::default());
+    let mo = pitch(&m.mesh, 0.8);
+    let (e, _) = bemrom::motion::downwash(&m.mesh, &mo);
+    let steps = 200;
+    let full = step_response(&m, &mo, steps);
+    let mus = m.rom.march(&m.matrices, &m.steady, &vec![e.clone(); steps]);
+    let dcp = bemrom::unsteady_loads::motion_cp(
+        &m.steady_velocity,
+        &mo.displacement,
+        &mo.rotation,
+        0.0,
+        m.config.pressure_linearisation,
+    );
+    let dt = m.delta;
+    let mut prev = vec![0.0; m.mesh.body_panels()];
+    let final_lift = full.last().unwrap().1;
+    for (n, mu) in mus.iter().enumerate() {
+        let om = m.pressure.apply(mu);
+        let cp: Vec<c64> =
+            (0..mu.len()).map(|i| c64::new(-2.0 * (om[i] + (mu[i] - prev[i]) / dt) + dcp[i].re, 0.0)).collect();
+        let (cl, _) = bemrom::unsteady_loads::lift_and_moment(&m.mesh, &cp, None, m.mesh.reference_area, 0.0);
+        if n >= 1 {
+            // The truncated fast modes (z ≈ 0.4–0.5) have decayed after ~8 steps (s = 4).
+            let bound = if n >= 8 { 0.015 } else { 0.25 };
+            assert!((cl.re - full[n].1).abs() < bound * final_lift, "step {n}: ROM {} vs full {}", cl.re, full[n].1);
+        }
+        prev = mu.clone();
+    }
+    let last = mus.last().unwrap();
+    let steady = m.steady.apply_t(&m.matrices, &faer::Mat::from_fn(e.len(), 1, |i, _| e[i]));
+    let worst = (0..last.len()).map(|i| (last[i] - steady[(i, 0)]).abs()).fold(0.0, f64::max);
+    let scale = (0..last.len()).map(|i| steady[(i, 0)].abs()).fold(0.0, f64::max);
+    assert!(worst < 1e-6 * scale, "steady state: {worst} vs {scale}");
+}
