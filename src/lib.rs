@@ -35,6 +35,8 @@ pub mod svg;
 pub mod theodorsen;
 pub mod typical_section;
 pub mod validation;
+#[cfg(target_arch = "wasm32")]
+pub mod wasm;
 
 pub use config::{Config, MeshPreset, MeshSpec};
 pub use error::{Error, Result};

@@ -1,0 +1,118 @@
+//! The WebAssembly binding: a thin layer over the pure core for the page and for
+//! documentation pages that embed bemrom as a JavaScript module.
+//!
+//! Configurations and results cross the boundary as plain JavaScript objects
+//! (serde-wasm-bindgen); every [`crate::Error`] becomes a `js_sys::Error` whose message
+//! names the parameter and whose `parameter` property holds the field's name, so that
+//! the page can mark it. Nothing here panics on bad input.
+
+use serde::Serialize;
+use wasm_bindgen::prelude::*;
+
+use crate::analysis::flutter;
+use crate::config::Config;
+use crate::flutter::{Branch, FlutterPoint};
+use crate::Error;
+
+/// Converts a core error to a JavaScript `Error` with a `parameter` property.
+fn js_error(e: Error) -> JsValue {
+    let err = js_sys::Error::new(&e.to_string());
+    if let Some(p) = e.parameter() {
+        let _ = js_sys::Reflect::set(&err, &JsValue::from_str("parameter"), &JsValue::from_str(p));
+    }
+    err.into()
+}
+
+fn to_js<T: Serialize>(value: &T) -> Result<JsValue, JsValue> {
+    value
+        .serialize(&serde_wasm_bindgen::Serializer::json_compatible())
+        .map_err(|e| js_error(Error::Parse { message: e.to_string() }))
+}
+
+fn from_js(config: JsValue) -> Result<Config, JsValue> {
+    if config.is_undefined() || config.is_null() {
+        return Ok(Config::default());
+    }
+    serde_wasm_bindgen::from_value(config).map_err(|e| js_error(Error::Parse { message: e.to_string() }))
+}
+
+/// The default configuration: the paper's case B, wing alone, aspect ratio 2, coarse mesh.
+#[wasm_bindgen(js_name = defaultConfig)]
+pub fn default_config() -> Result<JsValue, JsValue> {
+    to_js(&Config::default())
+}
+
+/// Validates a (possibly partial) configuration and returns it completed with the
+/// defaults; throws an `Error` naming the first invalid field.
+#[wasm_bindgen(js_name = validateConfig)]
+pub fn validate_config(config: JsValue) -> Result<JsValue, JsValue> {
+    let cfg = from_js(config)?;
+    cfg.validate().map_err(js_error)?;
+    to_js(&cfg)
+}
+
+/// What `analyze` returns.
+#[derive(Serialize)]
+struct Analysis {
+    flutter: Option<FlutterPoint>,
+    divergence: Option<f64>,
+    frequencies: Vec<f64>,
+    branches: Vec<Branch>,
+    crossings: Vec<FlutterPoint>,
+    mesh: MeshSummary,
+    aero_states: usize,
+    timings: Vec<(String, f64)>,
+}
+
+#[derive(Serialize)]
+struct MeshSummary {
+    body: usize,
+    wake: usize,
+    chordwise: usize,
+    spanwise: usize,
+}
+
+/// The whole flutter analysis of a configuration. `on_progress(stage)` is called as
+/// each stage starts (mesh, influence, factorise, eigenanalysis, rom, structure,
+/// coupling, sweep); `timings` are milliseconds per stage from `performance.now()`
+/// where available.
+#[wasm_bindgen]
+pub fn analyze(config: JsValue, on_progress: Option<js_sys::Function>) -> Result<JsValue, JsValue> {
+    let cfg = from_js(config)?;
+    let now = || js_sys::Date::now();
+    let mut marks: Vec<(String, f64)> = Vec::new();
+    let r = flutter(&cfg, false, &mut |stage| {
+        marks.push((stage.to_string(), now()));
+        if let Some(f) = &on_progress {
+            let _ = f.call1(&JsValue::NULL, &JsValue::from_str(stage));
+        }
+    })
+    .map_err(js_error)?;
+    let end = now();
+    let timings = marks
+        .iter()
+        .enumerate()
+        .map(|(i, (name, t))| (name.clone(), marks.get(i + 1).map(|m| m.1).unwrap_or(end) - t))
+        .collect();
+    let (chordwise, spanwise) = cfg.panels();
+    to_js(&Analysis {
+        flutter: r.sweep.flutter,
+        divergence: r.divergence,
+        frequencies: r.frequencies,
+        branches: r.sweep.branches,
+        crossings: r.sweep.crossings,
+        mesh: MeshSummary { body: r.panels.0, wake: r.panels.1, chordwise, spanwise },
+        aero_states: r.aero_states,
+        timings,
+    })
+}
+
+/// The 2-D typical section of the same Table 1 parameters (`aero`: "theodorsen",
+/// "jones" or "steady"), for the page's overlay.
+#[wasm_bindgen(js_name = typicalSection)]
+pub fn typical_section(config: JsValue, aero: &str) -> Result<JsValue, JsValue> {
+    let cfg = from_js(config)?;
+    let kind = crate::typical_section::SectionAero::parse(aero).map_err(js_error)?;
+    let r = crate::typical_section::analyze(&cfg, kind, &cfg.speeds.values()).map_err(js_error)?;
+    to_js(&r)
+}
