@@ -1,6 +1,21 @@
 #!/usr/bin/env bash
 # Installs what a fresh machine lacks for building and testing bemrom. Idempotent.
 set -euo pipefail
+cd "$(dirname "$0")/.."
 if ! rustup target list --installed | grep -qx wasm32-unknown-unknown; then
   rustup target add wasm32-unknown-unknown
+fi
+# wasm-pack drives the wasm tests; its own downloads (wasm-bindgen, wasm-opt) are not
+# reachable here, so wasm-bindgen-cli is installed at exactly Cargo.lock's version.
+if ! command -v wasm-pack >/dev/null 2>&1; then
+  cargo install wasm-pack --locked
+fi
+wbg=$(awk '/^name = "wasm-bindgen"$/ { getline; gsub(/"/, "", $3); print $3 }' Cargo.lock)
+if [ -z "$wbg" ]; then
+  echo "setup: no wasm-bindgen version in Cargo.lock" >&2
+  exit 1
+fi
+if ! wasm-bindgen --version 2>/dev/null | grep -q " $wbg\$"; then
+  # (its --locked fails here for want of one pinned dependency)
+  cargo install wasm-bindgen-cli --version "$wbg" --force
 fi

@@ -29,11 +29,15 @@ fn to_js<T: Serialize>(value: &T) -> Result<JsValue, JsValue> {
         .map_err(|e| js_error(Error::Parse { message: e.to_string() }))
 }
 
+/// Reads a configuration object through JSON, so that unknown fields (typos) are refused
+/// exactly as in a configuration file (serde-wasm-bindgen reads only the known fields).
 fn from_js(config: JsValue) -> Result<Config, JsValue> {
     if config.is_undefined() || config.is_null() {
         return Ok(Config::default());
     }
-    serde_wasm_bindgen::from_value(config).map_err(|e| js_error(Error::Parse { message: e.to_string() }))
+    let text = js_sys::JSON::stringify(&config)
+        .map_err(|_| js_error(Error::Parse { message: "the configuration is not a JSON-compatible object".into() }))?;
+    Config::from_json(&String::from(text)).map_err(js_error)
 }
 
 /// The default configuration: the paper's case B, wing alone, aspect ratio 2, coarse mesh.

@@ -1,0 +1,79 @@
+//! The WebAssembly binding under `wasm-pack test --node`: the same default analysis as
+//! natively, the configuration round trip and the errors. `tests/data/default_flutter.json`
+//! holds the native run's numbers; `native_reference_is_current` (native) fails when
+//! the code no longer reproduces them, so the wasm comparison is against the live code.
+
+const REFERENCE: &str = include_str!("data/default_flutter.json");
+
+fn reference(key: &str) -> f64 {
+    let v: serde_json::Value = serde_json::from_str(REFERENCE).expect("reference JSON");
+    v[key].as_f64().expect("a number")
+}
+
+#[cfg(not(target_arch = "wasm32"))]
+#[test]
+fn native_reference_is_current() {
+    let r = bemrom::analysis::flutter(&bemrom::Config::default(), false, &mut |_| {}).unwrap();
+    let f = r.sweep.flutter.unwrap();
+    // Regenerate with: bemrom flutter --format json (keys flutter.speed, flutter.frequency,
+    // divergence) if the model changes on purpose.
+    assert!((f.speed - reference("speed")).abs() < 1e-9 * f.speed, "{} vs {}", f.speed, reference("speed"));
+    assert!((f.frequency - reference("frequency")).abs() < 1e-9, "{}", f.frequency);
+    assert!((r.divergence.unwrap() - reference("divergence")).abs() < 1e-9 * reference("divergence"));
+}
+
+#[cfg(target_arch = "wasm32")]
+mod wasm {
+    use super::reference;
+    use bemrom::wasm::{analyze, default_config, typical_section, validate_config};
+    use wasm_bindgen::JsValue;
+    use wasm_bindgen_test::wasm_bindgen_test;
+
+    fn get(obj: &JsValue, path: &[&str]) -> JsValue {
+        let mut v = obj.clone();
+        for p in path {
+            v = js_sys::Reflect::get(&v, &JsValue::from_str(p)).expect("property");
+        }
+        v
+    }
+
+    #[wasm_bindgen_test]
+    fn config_round_trip() {
+        let d = default_config().unwrap();
+        let back = validate_config(d.clone()).unwrap();
+        assert_eq!(js_sys::JSON::stringify(&d).unwrap(), js_sys::JSON::stringify(&back).unwrap());
+        assert_eq!(get(&d, &["aspect_ratio"]).as_f64(), Some(2.0));
+        assert_eq!(get(&d, &["mesh"]).as_string().as_deref(), Some("coarse"));
+    }
+
+    #[wasm_bindgen_test]
+    fn invalid_input_names_the_parameter() {
+        let cfg = js_sys::JSON::parse(r#"{"aspect_ratio": -1}"#).unwrap();
+        let e = validate_config(cfg).unwrap_err();
+        assert_eq!(get(&e, &["parameter"]).as_string().as_deref(), Some("aspect_ratio"));
+        let msg = get(&e, &["message"]).as_string().unwrap();
+        assert!(msg.contains("[0.1, 200]"), "{msg}");
+        let typo = js_sys::JSON::parse(r#"{"aspect_ration": 1}"#).unwrap();
+        assert!(validate_config(typo).is_err());
+    }
+
+    #[wasm_bindgen_test]
+    fn default_analysis_agrees_with_native() {
+        let r = analyze(JsValue::UNDEFINED, None).unwrap();
+        let speed = get(&r, &["flutter", "speed"]).as_f64().unwrap();
+        let freq = get(&r, &["flutter", "frequency"]).as_f64().unwrap();
+        // Native and wasm round differently (different libm, no FMA): 1e-6 relative.
+        assert!((speed - reference("speed")).abs() < 1e-6 * speed, "{speed} vs {}", reference("speed"));
+        assert!((freq - reference("frequency")).abs() < 1e-6, "{freq}");
+        let branches = js_sys::Array::from(&get(&r, &["branches"]));
+        assert_eq!(branches.length(), 4);
+    }
+
+    #[wasm_bindgen_test]
+    fn typical_section_overlay() {
+        let r = typical_section(JsValue::UNDEFINED, "theodorsen").unwrap();
+        let u = get(&r, &["flutter", "speed"]).as_f64().unwrap();
+        assert!((u - 2.2162).abs() / 2.2162 < 5e-3, "{u}");
+        assert!(typical_section(JsValue::UNDEFINED, "nope").is_err());
+    }
+}
