@@ -9,4 +9,11 @@ cargo fmt --check
 cargo test --release --all-targets
 cargo build --release --lib --target wasm32-unknown-unknown
 wasm-pack test --node --release -- --test wasm
+# The committed pkg/ must be what the sources build.
+bash scripts/build-pkg.sh
+if [ -d .git ] && [ -n "$(git status --porcelain -- pkg)" ]; then
+  git status --short -- pkg
+  echo "pkg/ is stale: run bash scripts/build-pkg.sh and commit it" >&2
+  exit 1
+fi
 echo "all tests passed"

@@ -15,8 +15,10 @@ use faer::{c64, Mat};
 use crate::error::{Error, Result};
 use crate::wake_pencil::WakePencil;
 
-/// Largest wake (n_W) for which the eigenvalues come from the dense solver by default.
-pub const DENSE_LIMIT: usize = 1500;
+/// Largest wake (n_W) for which the eigenvalues come from the dense solver by default
+/// (beyond it the dense solver is still used when the Krylov space would be over half
+/// of n_W). The coarse default (n_W = 400) takes 45 ms by Arnoldi against 100 ms dense.
+pub const DENSE_LIMIT: usize = 300;
 
 /// How the eigenvalues are found.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -25,7 +27,7 @@ pub enum EigenMethod {
     Dense,
     /// Shift-invert Arnoldi about z = 1.
     Arnoldi,
-    /// Dense up to [`DENSE_LIMIT`], Arnoldi beyond.
+    /// Dense up to [`DENSE_LIMIT`] (or when the Krylov space would exceed n_W/2), Arnoldi beyond.
     Auto,
 }
 
@@ -222,12 +224,12 @@ pub fn compute_modes_conditioned(
     max_condition: f64,
 ) -> Result<Vec<WakeMode>> {
     let n = pencil.dim();
+    let wanted = n_a + 2;
     let dense = match method {
         EigenMethod::Dense => true,
         EigenMethod::Arnoldi => false,
-        EigenMethod::Auto => n <= DENSE_LIMIT,
+        EigenMethod::Auto => n <= DENSE_LIMIT || 16 * wanted >= n,
     };
-    let wanted = n_a + 2;
     {
         let candidates = if dense {
             dense_eigenvalues(pencil)?

@@ -1,0 +1,30 @@
+// Node benchmark of the wasm build (pkg/): wall time of the whole flutter analysis
+// (mesh → ROM → beam → sweep), median over repeated runs, for the default case and the
+// paper's mesh. Run: node bench/wasm-bench.mjs [runs]
+import { readFileSync } from 'node:fs';
+import { initSync, analyze, defaultConfig } from '../pkg/bemrom.js';
+
+initSync({ module: readFileSync(new URL('../pkg/bemrom_bg.wasm', import.meta.url)) });
+
+const median = (xs) => {
+  const s = [...xs].sort((a, b) => a - b);
+  const m = s.length >> 1;
+  return s.length % 2 ? s[m] : 0.5 * (s[m - 1] + s[m]);
+};
+
+const runs = Number(process.argv[2] ?? 11);
+const cases = [
+  ['default (coarse 16x10)', defaultConfig(), runs],
+  ['paper mesh (16x50)', { ...defaultConfig(), mesh: 'paper' }, 3],
+];
+for (const [name, cfg, n] of cases) {
+  const times = [];
+  let r;
+  for (let i = 0; i < n; i++) {
+    const t0 = performance.now();
+    r = analyze(cfg);
+    times.push(performance.now() - t0);
+  }
+  const stages = Object.fromEntries(r.timings.map(([k, v]) => [k, Math.round(v)]));
+  console.log(`${name}: median ${median(times).toFixed(0)} ms over ${n} runs (min ${Math.min(...times).toFixed(0)}); U_F = ${r.flutter.speed.toFixed(6)}; stages ms ${JSON.stringify(stages)}`);
+}
