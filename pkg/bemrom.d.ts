@@ -1,18 +1,44 @@
 /* tslint:disable */
 /* eslint-disable */
 
+/** Panels per surface: a preset or explicit counts. */
+export type BemromMesh = "coarse" | "medium" | "paper" | { chordwise: number; spanwise: number };
+/** The configuration (every field optional on input; see the README's parameter table). */
+export interface BemromConfig {
+    sigma?: number; a?: number; x_alpha?: number; mass_ratio?: number; r_alpha?: number;
+    aspect_ratio?: number; body_diameter_ratio?: number; thickness_ratio?: number;
+    mesh?: BemromMesh; spanwise_spacing?: "uniform" | "tip-cosine";
+    wake_length?: number; wake_rows?: number; wake_first_row?: number; wake_model?: "linear" | "constant";
+    aero_modes?: number; pressure_linearisation?: "steady" | "freestream";
+    struct_modes?: number; beam_elements?: number; structural_damping?: number;
+    speeds?: { min: number; max: number; count: number };
+}
+/** A flutter crossing: U_F/(bω_θ), ω_F/ω_θ, k_F and the branch (1 = lowest mode). */
+export interface BemromFlutterPoint { speed: number; frequency: number; reduced_frequency: number; branch: number }
+/** One structural branch: the U-g (damping = Re λ/ω_θ) and U-ω (frequency = Im λ/ω_θ) data. */
+export interface BemromBranch { mode: number; speed: number[]; damping: number[]; frequency: number[] }
+/** What analyze returns; timings are [stage, milliseconds] pairs. */
+export interface BemromAnalysis {
+    flutter: BemromFlutterPoint | null; divergence: number | null; frequencies: number[];
+    branches: BemromBranch[]; crossings: BemromFlutterPoint[];
+    mesh: { body: number; wake: number; chordwise: number; spanwise: number };
+    aero_states: number; timings: [string, number][];
+}
+
+
+
 /**
  * The whole flutter analysis of a configuration. `on_progress(stage)` is called as
  * each stage starts (mesh, influence, factorise, eigenanalysis, rom, structure,
  * coupling, sweep); `timings` are milliseconds per stage from `performance.now()`
  * where available.
  */
-export function analyze(config: any, on_progress?: Function | null): any;
+export function analyze(config: BemromConfig | undefined, on_progress: ((stage: string) => void) | undefined): BemromAnalysis;
 
 /**
  * The default configuration: the paper's case B, wing alone, aspect ratio 2, coarse mesh.
  */
-export function defaultConfig(): any;
+export function defaultConfig(): BemromConfig;
 
 /**
  * The 2-D typical section of the same Table 1 parameters (`aero`: "theodorsen",
@@ -24,7 +50,7 @@ export function typicalSection(config: any, aero: string): any;
  * Validates a (possibly partial) configuration and returns it completed with the
  * defaults; throws an `Error` naming the first invalid field.
  */
-export function validateConfig(config: any): any;
+export function validateConfig(config: BemromConfig): BemromConfig;
 
 export type InitInput = RequestInfo | URL | Response | BufferSource | WebAssembly.Module;
 

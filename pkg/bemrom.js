@@ -5,9 +5,9 @@
  * each stage starts (mesh, influence, factorise, eigenanalysis, rom, structure,
  * coupling, sweep); `timings` are milliseconds per stage from `performance.now()`
  * where available.
- * @param {any} config
- * @param {Function | null} [on_progress]
- * @returns {any}
+ * @param {BemromConfig | undefined} config
+ * @param {((stage: string) => void) | undefined} on_progress
+ * @returns {BemromAnalysis}
  */
 export function analyze(config, on_progress) {
     const ret = wasm.analyze(config, isLikeNone(on_progress) ? 0 : addToExternrefTable0(on_progress));
@@ -19,7 +19,7 @@ export function analyze(config, on_progress) {
 
 /**
  * The default configuration: the paper's case B, wing alone, aspect ratio 2, coarse mesh.
- * @returns {any}
+ * @returns {BemromConfig}
  */
 export function defaultConfig() {
     const ret = wasm.defaultConfig();
@@ -49,8 +49,8 @@ export function typicalSection(config, aero) {
 /**
  * Validates a (possibly partial) configuration and returns it completed with the
  * defaults; throws an `Error` naming the first invalid field.
- * @param {any} config
- * @returns {any}
+ * @param {BemromConfig} config
+ * @returns {BemromConfig}
  */
 export function validateConfig(config) {
     const ret = wasm.validateConfig(config);

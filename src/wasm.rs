@@ -14,6 +14,33 @@ use crate::config::Config;
 use crate::flutter::{Branch, FlutterPoint};
 use crate::Error;
 
+#[wasm_bindgen(typescript_custom_section)]
+const TYPES: &'static str = r#"
+/** Panels per surface: a preset or explicit counts. */
+export type BemromMesh = "coarse" | "medium" | "paper" | { chordwise: number; spanwise: number };
+/** The configuration (every field optional on input; see the README's parameter table). */
+export interface BemromConfig {
+  sigma?: number; a?: number; x_alpha?: number; mass_ratio?: number; r_alpha?: number;
+  aspect_ratio?: number; body_diameter_ratio?: number; thickness_ratio?: number;
+  mesh?: BemromMesh; spanwise_spacing?: "uniform" | "tip-cosine";
+  wake_length?: number; wake_rows?: number; wake_first_row?: number; wake_model?: "linear" | "constant";
+  aero_modes?: number; pressure_linearisation?: "steady" | "freestream";
+  struct_modes?: number; beam_elements?: number; structural_damping?: number;
+  speeds?: { min: number; max: number; count: number };
+}
+/** A flutter crossing: U_F/(bω_θ), ω_F/ω_θ, k_F and the branch (1 = lowest mode). */
+export interface BemromFlutterPoint { speed: number; frequency: number; reduced_frequency: number; branch: number }
+/** One structural branch: the U-g (damping = Re λ/ω_θ) and U-ω (frequency = Im λ/ω_θ) data. */
+export interface BemromBranch { mode: number; speed: number[]; damping: number[]; frequency: number[] }
+/** What analyze returns; timings are [stage, milliseconds] pairs. */
+export interface BemromAnalysis {
+  flutter: BemromFlutterPoint | null; divergence: number | null; frequencies: number[];
+  branches: BemromBranch[]; crossings: BemromFlutterPoint[];
+  mesh: { body: number; wake: number; chordwise: number; spanwise: number };
+  aero_states: number; timings: [string, number][];
+}
+"#;
+
 /// Converts a core error to a JavaScript `Error` with a `parameter` property.
 fn js_error(e: Error) -> JsValue {
     let err = js_sys::Error::new(&e.to_string());
@@ -41,15 +68,17 @@ fn from_js(config: JsValue) -> Result<Config, JsValue> {
 }
 
 /// The default configuration: the paper's case B, wing alone, aspect ratio 2, coarse mesh.
-#[wasm_bindgen(js_name = defaultConfig)]
+#[wasm_bindgen(js_name = defaultConfig, unchecked_return_type = "BemromConfig")]
 pub fn default_config() -> Result<JsValue, JsValue> {
     to_js(&Config::default())
 }
 
 /// Validates a (possibly partial) configuration and returns it completed with the
 /// defaults; throws an `Error` naming the first invalid field.
-#[wasm_bindgen(js_name = validateConfig)]
-pub fn validate_config(config: JsValue) -> Result<JsValue, JsValue> {
+#[wasm_bindgen(js_name = validateConfig, unchecked_return_type = "BemromConfig")]
+pub fn validate_config(
+    #[wasm_bindgen(unchecked_param_type = "BemromConfig")] config: JsValue,
+) -> Result<JsValue, JsValue> {
     let cfg = from_js(config)?;
     cfg.validate().map_err(js_error)?;
     to_js(&cfg)
@@ -80,8 +109,13 @@ struct MeshSummary {
 /// each stage starts (mesh, influence, factorise, eigenanalysis, rom, structure,
 /// coupling, sweep); `timings` are milliseconds per stage from `performance.now()`
 /// where available.
-#[wasm_bindgen]
-pub fn analyze(config: JsValue, on_progress: Option<js_sys::Function>) -> Result<JsValue, JsValue> {
+#[wasm_bindgen(unchecked_return_type = "BemromAnalysis")]
+pub fn analyze(
+    #[wasm_bindgen(unchecked_param_type = "BemromConfig | undefined")] config: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "((stage: string) => void) | undefined")] on_progress: Option<
+        js_sys::Function,
+    >,
+) -> Result<JsValue, JsValue> {
     let cfg = from_js(config)?;
     let now = || js_sys::Date::now();
     let mut marks: Vec<(String, f64)> = Vec::new();
