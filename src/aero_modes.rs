@@ -17,8 +17,10 @@ use crate::wake_pencil::WakePencil;
 
 /// Largest wake (n_W) for which the eigenvalues come from the dense solver by default
 /// (beyond it the dense solver is still used when the Krylov space would be over half
-/// of n_W). The coarse default (n_W = 400) takes 45 ms by Arnoldi against 100 ms dense.
-pub const DENSE_LIMIT: usize = 300;
+/// of n_W). Arnoldi would be faster for the coarse default (45 ms against 100 ms for
+/// n_W = 400), but its Krylov space of 8(n_a + 2) vectors does not reach all the
+/// well-conditioned modes there (13 of the 21 at aspect ratio 1, U_F +0.5 %).
+pub const DENSE_LIMIT: usize = 1500;
 
 /// How the eigenvalues are found.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
