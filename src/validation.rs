@@ -121,6 +121,18 @@ pub fn wing_lift_slope(aspect_ratio: f64, chordwise: usize, spanwise: usize) -> 
     Ok((r.slope.wing, r.slope.circulation))
 }
 
+/// C_Lα from the wake circulation of a 1 % thick (NACA 0001) wing, 32 × 30 panels: the
+/// thin-section limit the lifting-surface values are compared with.
+pub fn thin_section_lift_slope(aspect_ratio: f64) -> Result<f64> {
+    let cfg = Config {
+        aspect_ratio,
+        thickness_ratio: 0.01,
+        mesh: MeshSpec::Custom { chordwise: 32, spanwise: 30 },
+        ..Config::default()
+    };
+    Ok(steady_wing(&cfg, 0.0, &mut |_| {})?.slope.circulation)
+}
+
 /// Wing meshes of the convergence study (chordwise × spanwise per surface).
 pub const WING_MESHES: [(usize, usize); 4] = [(16, 10), (16, 20), (24, 30), (32, 40)];
 
@@ -193,17 +205,11 @@ pub fn steady_table() -> Result<Vec<Row>> {
         }
     }
     for (ar, thin) in THIN_WING_CL_ALPHA {
-        let cfg = Config {
-            aspect_ratio: ar,
-            thickness_ratio: 0.01,
-            mesh: MeshSpec::Custom { chordwise: 32, spanwise: 30 },
-            ..Config::default()
-        };
-        let r = steady_wing(&cfg, 0.0, &mut |_| {})?;
+        let slope = thin_section_lift_slope(ar)?;
         push(
             format!("wing.thin_limit.ar{ar}"),
             format!("NACA 0001 (t = 1 %) wing AR {ar}, 32×30: C_Lα per rad (circulation)"),
-            r.slope.circulation,
+            slope,
             Some(thin),
             "thin-wing lifting surface",
         );

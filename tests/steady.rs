@@ -1,9 +1,9 @@
 //! Steady flow against analytic solutions and reference values (DESIGN.md §5.3, §7).
 
-use bemrom::config::{Config, MeshSpec};
+use bemrom::config::Config;
 use bemrom::geometry::body::BodySpec;
 use bemrom::reference::{ellipsoid_potential_factor, NACA0012_CL_ALPHA_2D, NACA0012_CP_MIN_2D, THIN_WING_CL_ALPHA};
-use bemrom::validation::{body_errors, two_dimensional_limit, wing_lift_slope};
+use bemrom::validation::{body_errors, thin_section_lift_slope, two_dimensional_limit, wing_lift_slope};
 
 #[test]
 fn sphere_potential_and_pressure_converge() {
@@ -86,15 +86,9 @@ fn thin_section_limit_approaches_lifting_surface() {
     // the circulation lift slope is within 3 % of the lifting-surface value (the thick
     // part is ~ +0.8 t·c_lα, the rest discretisation).
     for (ar, thin) in THIN_WING_CL_ALPHA {
-        let cfg = Config {
-            aspect_ratio: ar,
-            thickness_ratio: 0.01,
-            mesh: MeshSpec::Custom { chordwise: 32, spanwise: 30 },
-            ..Config::default()
-        };
-        let r = bemrom::analysis::steady_wing(&cfg, 0.0, &mut |_| {}).unwrap();
-        let err = (r.slope.circulation - thin).abs() / thin;
-        assert!(err < 0.03, "AR {ar}, t = 0.01: {} vs {thin}", r.slope.circulation);
+        let slope = thin_section_lift_slope(ar).unwrap();
+        let err = (slope - thin).abs() / thin;
+        assert!(err < 0.03, "AR {ar}, t = 0.01: {slope} vs {thin}");
     }
 }
 
