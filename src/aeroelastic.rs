@@ -61,18 +61,6 @@ pub struct AeroelasticModel {
     pub frequencies: Vec<f64>,
 }
 
-fn apply_rows(o: &crate::unsteady_loads::PressureOperator, x: &Mat<f64>) -> Mat<f64> {
-    let mut out = Mat::zeros(x.nrows(), x.ncols());
-    for c in 0..x.ncols() {
-        let col: Vec<f64> = (0..x.nrows()).map(|i| x[(i, c)]).collect();
-        let ox = o.apply(&col);
-        for i in 0..x.nrows() {
-            out[(i, c)] = ox[i];
-        }
-    }
-    out
-}
-
 impl AeroelasticModel {
     /// Assembles the model from the aerodynamics, the structural modes (with modal
     /// damping ratios γ_i) and their coupling.
@@ -100,11 +88,11 @@ impl AeroelasticModel {
             }
         }
         let ma = s * &tf;
-        let ca = s * &apply_rows(o, &tf) + s * &te - s * &qm;
-        let ka = s * &apply_rows(o, &te) - s * &pm;
+        let ca = s * &o.apply_columns(&tf) + s * &te - s * &qm;
+        let ka = s * &o.apply_columns(&te) - s * &pm;
         let cbar = s * &aero.rom.x_bar;
-        let kbar = s * &apply_rows(o, &aero.rom.x_bar);
-        let fv = s * &apply_rows(o, &tw0);
+        let kbar = s * &o.apply_columns(&aero.rom.x_bar);
+        let fv = s * &o.apply_columns(&tw0);
         let m_hat = -(&aero.rom.input * &coupling.f);
         let c_hat = -(&aero.rom.input * &coupling.e);
         let w = &modes.frequencies;

@@ -242,14 +242,7 @@ impl AeroModel {
         );
         cp.iter_mut().zip(&dcp).for_each(|(a, b)| *a += b);
         let (cl, cm) = crate::unsteady_loads::lift_and_moment(&self.mesh, &cp, None, self.mesh.reference_area, x_ref);
-        let mut section_cl = Vec::new();
-        let mut section_cm = Vec::new();
-        for (j, list) in self.mesh.sections.iter().enumerate() {
-            let area = self.mesh.chord * (self.mesh.strip_edges[j + 1] - self.mesh.strip_edges[j]);
-            let (l, m) = crate::unsteady_loads::lift_and_moment(&self.mesh, &cp, Some(list), area, x_ref);
-            section_cl.push(l);
-            section_cm.push(m);
-        }
+        let (section_cl, section_cm) = crate::unsteady_loads::strip_loads(&self.mesh, &cp, x_ref).into_iter().unzip();
         HarmonicLoads { k, cl, cm, section_cl, section_cm, cp }
     }
 }
@@ -275,20 +268,9 @@ pub fn step_response(model: &AeroModel, motion: &crate::motion::Motion, steps: u
     let dt = model.delta;
     for n in 0..steps {
         let next = disc.step(&state, &e);
-        let om = model.pressure.apply(&next.phi);
-        let cp: Vec<faer::c64> = (0..mesh.body_panels())
-            .map(|i| faer::c64::new(-2.0 * (om[i] + (next.phi[i] - state.phi[i]) / dt) + dcp[i].re, 0.0))
-            .collect();
+        let cp = crate::unsteady_loads::marched_cp(&model.pressure, &next.phi, &state.phi, dt, &dcp);
         let (cl, _) = crate::unsteady_loads::lift_and_moment(mesh, &cp, None, mesh.reference_area, 0.0);
-        let sections = mesh
-            .sections
-            .iter()
-            .enumerate()
-            .map(|(j, list)| {
-                let area = mesh.chord * (mesh.strip_edges[j + 1] - mesh.strip_edges[j]);
-                crate::unsteady_loads::lift_and_moment(mesh, &cp, Some(list), area, 0.0).0.re
-            })
-            .collect();
+        let sections = crate::unsteady_loads::strip_loads(mesh, &cp, 0.0).iter().map(|l| l.0.re).collect();
         out.push(((n + 1) as f64 * dt, cl.re, sections));
         state = next;
     }

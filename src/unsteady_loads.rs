@@ -39,6 +39,17 @@ impl PressureOperator {
         self.rows.iter().map(|r| r.iter().map(|&(k, w)| w * mu[k]).sum()).collect()
     }
 
+    /// O X for every column of X (n_B × m).
+    pub fn apply_columns(&self, x: &faer::Mat<f64>) -> faer::Mat<f64> {
+        let mut out = faer::Mat::zeros(x.nrows(), x.ncols());
+        for (i, row) in self.rows.iter().enumerate() {
+            for c in 0..x.ncols() {
+                out[(i, c)] = row.iter().map(|&(k, w)| w * x[(k, c)]).sum();
+            }
+        }
+        out
+    }
+
     /// O μ for a complex vector.
     pub fn apply_complex(&self, mu: &[c64]) -> Vec<c64> {
         self.rows.iter().map(|r| r.iter().fold(c64::new(0.0, 0.0), |s, &(k, w)| s + mu[k] * w)).collect()
@@ -73,6 +84,26 @@ pub fn lift_and_moment(mesh: &Mesh, cp: &[c64], panels: Option<&[usize]>, area: 
         None => (0..mesh.body_panels()).for_each(&mut add),
     }
     (cl / area, cm / (area * mesh.chord))
+}
+
+/// Lift and moment coefficients of each spanwise strip (its own chord × width), about
+/// x = `x_ref`.
+pub fn strip_loads(mesh: &Mesh, cp: &[c64], x_ref: f64) -> Vec<(c64, c64)> {
+    mesh.sections
+        .iter()
+        .enumerate()
+        .map(|(j, list)| {
+            let area = mesh.chord * (mesh.strip_edges[j + 1] - mesh.strip_edges[j]);
+            lift_and_moment(mesh, cp, Some(list), area, x_ref)
+        })
+        .collect()
+}
+
+/// C_p of one step of a time march (U = 1, b = 1): −2 (O μⁿ + (μⁿ − μⁿ⁻¹)/Δt) plus the
+/// section-motion pressure `motion` (real part: the motion is held after a step).
+pub fn marched_cp(o: &PressureOperator, mu: &[f64], previous: &[f64], dt: f64, motion: &[c64]) -> Vec<c64> {
+    let om = o.apply(mu);
+    (0..mu.len()).map(|i| c64::new(-2.0 * (om[i] + (mu[i] - previous[i]) / dt) + motion[i].re, 0.0)).collect()
 }
 
 /// The pressure of the section's own motion through the steady flow, per unit modal

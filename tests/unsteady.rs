@@ -280,9 +280,7 @@ fn rom_time_response_follows_the_full_order_march() {
     let mut prev = vec![0.0; m.mesh.body_panels()];
     let final_lift = full.last().unwrap().1;
     for (n, mu) in mus.iter().enumerate() {
-        let om = m.pressure.apply(mu);
-        let cp: Vec<c64> =
-            (0..mu.len()).map(|i| c64::new(-2.0 * (om[i] + (mu[i] - prev[i]) / dt) + dcp[i].re, 0.0)).collect();
+        let cp = bemrom::unsteady_loads::marched_cp(&m.pressure, mu, &prev, dt, &dcp);
         let (cl, _) = bemrom::unsteady_loads::lift_and_moment(&m.mesh, &cp, None, m.mesh.reference_area, 0.0);
         if n >= 1 {
             // The truncated fast modes (z ≈ 0.4–0.5) have decayed after ~8 steps (s = 4).
