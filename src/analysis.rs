@@ -296,13 +296,15 @@ pub struct FlutterResult {
     pub aero_states: usize,
 }
 
-/// The beam of a configuration: clamped at the wing root (y = 0 for the wing alone),
-/// along the exposed semispan, elastic axis at x = (1 + a) b.
+/// The beam of a configuration: clamped at the wing root (y = 0 for the wing alone, the
+/// fuselage side y = R = D/2 on a body), along the exposed semispan, elastic axis at
+/// x = (1 + a) b.
 pub fn beam_of(cfg: &Config) -> crate::beam::Beam {
-    let length = cfg.aspect_ratio * crate::geometry::wing::CHORD;
+    let chord = crate::geometry::wing::CHORD;
+    let length = cfg.aspect_ratio * chord;
     crate::beam::Beam {
         section: crate::beam::Section::from_table1(cfg, length),
-        root: 0.0,
+        root: 0.5 * cfg.body_diameter_ratio * chord,
         length,
         elements: cfg.beam_elements,
     }

@@ -103,8 +103,12 @@ pub struct Config {
     /// Exposed semispan over chord, s = AR·c: the paper's aspect ratio of a wall-mounted
     /// half wing (DESIGN.md §2). The mirrored full wing has aspect ratio 2·AR.
     pub aspect_ratio: f64,
-    /// Body diameter over chord; 0 is the wing alone on a reflection plane.
+    /// Body diameter over chord, D/c; 0 is the wing alone on a reflection plane. With
+    /// D > 0 the wing sits at mid-height on the side of a half body of revolution
+    /// ([`Fuselage`]) and `aspect_ratio` is the exposed semispan over chord.
     pub body_diameter_ratio: f64,
+    /// Shape of the fuselage and the wing's place on it (used when D > 0).
+    pub fuselage: Fuselage,
     /// Thickness over chord of the NACA 00xx section (0.12 for NACA 0012).
     pub thickness_ratio: f64,
     /// Wing panels per surface: a preset or explicit counts.
@@ -137,6 +141,57 @@ pub struct Config {
     pub structural_damping: f64,
     /// The speeds U/(bω_θ) of the sweep.
     pub speeds: SpeedRange,
+}
+
+/// The fuselage: a body of revolution of diameter D = `body_diameter_ratio`·c with an
+/// ellipsoidal nose, a cylindrical middle that carries the whole root chord, and an
+/// ellipsoidal tail. Lengths in chords, measured from the nose.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct Fuselage {
+    /// Overall length L/c (default 6).
+    pub length: f64,
+    /// Distance of the wing's root leading edge behind the nose, x_LE/c (default 2.5).
+    pub wing_position: f64,
+    /// Length of the ellipsoidal nose, l_n/c (default 1); the cylinder starts there.
+    pub nose_length: f64,
+    /// Length of the ellipsoidal tail, l_t/c (default 1.5); the cylinder ends there.
+    pub tail_length: f64,
+}
+
+impl Default for Fuselage {
+    fn default() -> Self {
+        Fuselage { length: 6.0, wing_position: 2.5, nose_length: 1.0, tail_length: 1.5 }
+    }
+}
+
+impl Fuselage {
+    /// Checks the lengths: the root chord must lie on the cylinder, between the nose and
+    /// the tail.
+    pub fn validate(&self) -> Result<()> {
+        check_range("fuselage.length", self.length, 0.0, 100.0, true, false)?;
+        check_range("fuselage.nose_length", self.nose_length, 0.0, self.length, true, true)?;
+        check_range("fuselage.tail_length", self.tail_length, 0.0, self.length - self.nose_length, true, true)?;
+        let lo = self.nose_length;
+        let hi = self.length - self.tail_length - 1.0;
+        if !(self.wing_position.is_finite() && self.wing_position >= lo && self.wing_position <= hi) {
+            return Err(Error::invalid(
+                "fuselage.wing_position",
+                self.wing_position,
+                if hi >= lo {
+                    format!(
+                        "a position in [{lo}, {hi}] chords: the root chord must lie on the cylinder, behind the nose and ahead of the tail"
+                    )
+                } else {
+                    format!(
+                        "no position fits: the cylinder (length − nose − tail = {} chords) is shorter than the root chord",
+                        self.length - self.nose_length - self.tail_length
+                    )
+                },
+            ));
+        }
+        Ok(())
+    }
 }
 
 /// Evenly spaced speeds of the stability sweep, U/(bω_θ).
@@ -192,6 +247,7 @@ impl Default for Config {
             r_alpha: 0.5,
             aspect_ratio: 2.0,
             body_diameter_ratio: 0.0,
+            fuselage: Fuselage::default(),
             thickness_ratio: 0.12,
             mesh: MeshSpec::Preset(MeshPreset::Coarse),
             spanwise_spacing: SpanwiseSpacing::TipCosine,
@@ -269,6 +325,9 @@ impl Config {
         check_range("aspect_ratio", self.aspect_ratio, 0.1, 200.0, false, false)?;
         check_range("body_diameter_ratio", self.body_diameter_ratio, 0.0, 2.0, false, false)?;
         check_range("thickness_ratio", self.thickness_ratio, 0.01, 0.4, false, false)?;
+        if self.body_diameter_ratio > 0.0 {
+            self.check_body()?;
+        }
         let (nc, ns) = self.panels();
         check_count("mesh.chordwise", nc, 2, 200)?;
         check_count("mesh.spanwise", ns, 1, 500)?;
@@ -293,10 +352,48 @@ impl Config {
         check_memory(self.body_panels(), self.wake_panels())
     }
 
-    /// Body panels of the wing mesh: upper and lower surfaces plus the tip cap.
+    /// The wing-body geometry: the fuselage's lengths, a body that the root section
+    /// fits on and that is not wider than the wing.
+    fn check_body(&self) -> Result<()> {
+        self.fuselage.validate()?;
+        // The root section meets the cylinder at ψ = asin(z/R); beyond ~50° the junction
+        // panels degenerate, so t/2 ≤ 0.8·R, i.e. D/c ≥ 1.25·t/c.
+        let min_d = 1.25 * self.thickness_ratio;
+        if self.body_diameter_ratio < min_d {
+            return Err(Error::invalid(
+                "body_diameter_ratio",
+                self.body_diameter_ratio,
+                format!(
+                    "0 (wing alone) or a diameter in [{min_d}, {}]: the root section (t/c = {}) must fit on the body's side with room to spare",
+                    (2.0 * self.aspect_ratio).min(2.0),
+                    self.thickness_ratio
+                ),
+            ));
+        }
+        // A body wider than the span of the exposed wings is a body with fins, not a wing-body.
+        if self.body_diameter_ratio > 2.0 * self.aspect_ratio {
+            return Err(Error::invalid(
+                "body_diameter_ratio",
+                self.body_diameter_ratio,
+                format!(
+                    "at most 2 × aspect_ratio = {}: the body may not be wider than the two exposed wings together",
+                    2.0 * self.aspect_ratio
+                ),
+            ));
+        }
+        Ok(())
+    }
+
+    /// Body panels: upper and lower wing surfaces, the tip cap and, with a body, the
+    /// fuselage panels.
     pub fn body_panels(&self) -> usize {
         let (nc, ns) = self.panels();
-        2 * nc * ns + nc
+        let fuselage = if self.body_diameter_ratio > 0.0 {
+            crate::geometry::fuselage::FuselageSpec::from_config(self).panel_count()
+        } else {
+            0
+        };
+        2 * nc * ns + nc + fuselage
     }
 
     /// Wake panels: one strip per spanwise wing strip, `wake_rows` rows.

@@ -48,16 +48,21 @@ pub struct BodyErrors {
 
 /// Solves axial flow past an ellipsoid mesh and measures it against the exact solution.
 pub fn body_errors(spec: &BodySpec) -> Result<BodyErrors> {
-    let mesh: Mesh = spec.mesh()?;
-    let m = assemble(&mesh);
-    let sol = SteadySolver::new(&mesh, &m)?.solve(&mesh, &m, &[Vec3::x()])?.remove(0);
-    let grad = SurfaceGradient::new(&mesh);
-    let cp = pressure_coefficient(&surface_velocity(&mesh, &grad, &sol), &Vec3::x());
-    let k = ellipsoid_potential_factor(spec.semi_axis, spec.radius);
+    ellipsoid_errors(&spec.mesh()?, spec.semi_axis, spec.radius)
+}
+
+/// Axial flow past any mesh of the ellipsoid with semi-axes `semi_axis` (along x,
+/// centred at x = 0) and `radius`, against the exact solution.
+pub fn ellipsoid_errors(mesh: &Mesh, semi_axis: f64, radius: f64) -> Result<BodyErrors> {
+    let m = assemble(mesh);
+    let sol = SteadySolver::new(mesh, &m)?.solve(mesh, &m, &[Vec3::x()])?.remove(0);
+    let grad = SurfaceGradient::new(mesh);
+    let cp = pressure_coefficient(&surface_velocity(mesh, &grad, &sol), &Vec3::x());
+    let k = ellipsoid_potential_factor(semi_axis, radius);
     let (mut potential, mut cp_err, mut num, mut den, mut cp_min) = (0.0f64, 0.0f64, 0.0, 0.0, f64::INFINITY);
     for (i, p) in mesh.panels.iter().enumerate() {
         let x = p.centroid.x;
-        potential = potential.max((sol.phi[i] - k * x).abs() / (k * spec.semi_axis));
+        potential = potential.max((sol.phi[i] - k * x).abs() / (k * semi_axis));
         if p.normal.x.abs() < 0.9 {
             cp_err = cp_err.max((cp[i] - ellipsoid_cp(k, p.normal.x)).abs());
         }

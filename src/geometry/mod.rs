@@ -6,6 +6,7 @@
 //! The collocation point is the area centroid of the flat panel.
 
 pub mod body;
+pub mod fuselage;
 pub mod naca;
 pub mod wake;
 pub mod wing;

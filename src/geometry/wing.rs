@@ -8,17 +8,18 @@
 
 use std::f64::consts::PI;
 
+use super::fuselage::FuselageSpec;
 use super::naca::{cosine_stations, section_contour};
 use super::wake::{flat_wake, wake_elements, WakeLayout, WakeModel};
 use super::{Component, GridLine, Mesh, Neighbour, Panel, Stencil, TrailingEdge, Vec3};
 use crate::config::{Config, SpanwiseSpacing};
-use crate::error::{Error, Result};
+use crate::error::Result;
 
 /// Chord in the mesh's length unit (semichord b = 1).
 pub const CHORD: f64 = 2.0;
 
 /// Geometry of a wing mesh, independent of the structural parameters.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct WingSpec {
     /// Semispan over chord.
     pub aspect_ratio: f64,
@@ -38,20 +39,15 @@ pub struct WingSpec {
     pub wake_first_row: f64,
     /// How the wake values are spread along a strip.
     pub wake_model: WakeModel,
+    /// The fuselage the wing is attached to, or `None` for the wing alone on the
+    /// reflection plane y = 0.
+    pub body: Option<FuselageSpec>,
 }
 
 impl WingSpec {
     /// The wing described by a (validated) configuration.
     pub fn from_config(cfg: &Config) -> Result<Self> {
         cfg.validate()?;
-        if cfg.body_diameter_ratio > 0.0 {
-            return Err(Error::Unsupported {
-                feature: format!(
-                    "body_diameter_ratio = {} (wing-body meshes come with the fuselage mesher; use 0 for the wing alone)",
-                    cfg.body_diameter_ratio
-                ),
-            });
-        }
         let (chordwise, spanwise) = cfg.panels();
         Ok(WingSpec {
             aspect_ratio: cfg.aspect_ratio,
@@ -63,7 +59,13 @@ impl WingSpec {
             wake_rows: cfg.wake_rows,
             wake_first_row: cfg.wake_first_row,
             wake_model: cfg.wake_model,
+            body: (cfg.body_diameter_ratio > 0.0).then(|| FuselageSpec::from_config(cfg)),
         })
+    }
+
+    /// y of the wing root: the body's radius R, or 0 on the reflection plane.
+    pub fn root_y(&self) -> f64 {
+        self.body.as_ref().map_or(0.0, |b| b.radius)
     }
 
     /// Semispan s = AR·c.
@@ -83,14 +85,15 @@ impl WingSpec {
         }
     }
 
-    /// Strip edges y_0 = 0 … y_n = s.
+    /// Strip edges y_0 = R … y_n = R + s (R = 0 for the wing alone): the exposed span.
     pub fn strip_edges(&self) -> Vec<f64> {
         let s = self.semispan();
+        let r = self.root_y();
         let n = self.spanwise;
         (0..=n)
             .map(|j| {
                 let f = j as f64 / n as f64;
-                match self.spacing {
+                r + match self.spacing {
                     SpanwiseSpacing::Uniform => s * f,
                     SpanwiseSpacing::TipCosine => s * (0.5 * PI * f).sin(),
                 }
@@ -108,14 +111,20 @@ impl WingSpec {
         2 * self.chordwise * self.spanwise + k
     }
 
-    /// Builds the mesh: surface, tip cap, wake, stencils and trailing-edge pairs.
+    /// Builds the mesh: surface, tip cap, wake, stencils and trailing-edge pairs, and the
+    /// fuselage with the wing's root on it.
     pub fn mesh(&self) -> Mesh {
         let nc = self.chordwise;
         let ns = self.spanwise;
         let contour = section_contour(nc, self.thickness_ratio);
         let ys = self.strip_edges();
-        let s = self.semispan();
-        let point = |p: [f64; 2], y: f64| Vec3::new(p[0] * CHORD, y, p[1] * CHORD);
+        let s = ys[ns];
+        // On a body the root nodes are where the surface meets the cylinder, computed by
+        // the body's own expression so that the junction conforms exactly.
+        let point = |p: [f64; 2], j: usize| match (&self.body, j) {
+            (Some(b), 0) => b.side_point(p[0] * CHORD, p[1] * CHORD),
+            _ => Vec3::new(p[0] * CHORD, ys[j], p[1] * CHORD),
+        };
 
         let mut panels = Vec::with_capacity(2 * nc * ns + nc);
         let mut components = Vec::with_capacity(2 * nc * ns + nc);
@@ -123,10 +132,10 @@ impl WingSpec {
             for i in 0..2 * nc {
                 // Corner order gives n ∝ (P_{i+1} − P_i) × ŷ: outward on both surfaces.
                 panels.push(Panel::new([
-                    point(contour[i], ys[j]),
-                    point(contour[i + 1], ys[j]),
-                    point(contour[i + 1], ys[j + 1]),
-                    point(contour[i], ys[j + 1]),
+                    point(contour[i], j),
+                    point(contour[i + 1], j),
+                    point(contour[i + 1], j + 1),
+                    point(contour[i], j + 1),
                 ]));
                 components.push(Component::Wing);
             }
@@ -147,7 +156,7 @@ impl WingSpec {
         let layout = self.wake_layout();
         let wake = flat_wake(CHORD, &ys, &layout);
         let wake_elements = wake_elements(CHORD, &ys, &layout);
-        Mesh {
+        let mut mesh = Mesh {
             panels,
             components,
             stencils,
@@ -156,11 +165,15 @@ impl WingSpec {
             trailing_edges,
             wake_rows: self.wake_rows,
             symmetric: true,
-            reference_area: CHORD * s,
+            reference_area: CHORD * self.semispan(),
             chord: CHORD,
             strip_edges: ys,
             sections: (0..ns).map(|j| (0..2 * nc).map(|i| self.surface_index(i, j)).collect()).collect(),
+        };
+        if let Some(body) = &self.body {
+            body.attach(&mut mesh);
         }
+        mesh
     }
 
     /// Gradient stencils: chordwise lines that wrap round the leading edge but stop at
@@ -180,9 +193,10 @@ impl WingSpec {
                     after: (1..=2).filter(|&k| i + k < 2 * nc).map(|k| d(idx(i + k, j))).collect(),
                 };
                 let mut before: Vec<Neighbour> = (1..=2).filter(|&k| j >= k).map(|k| d(idx(i, j - k))).collect();
-                // Across the root: the images of strips 0, 1, … continue the line.
+                // Across the reflection plane the images of strips 0, 1, … continue the
+                // line; on a body it stops at the root (the body turns the surface by 90°).
                 let mut m = 0;
-                while before.len() < 2 && m < ns {
+                while self.body.is_none() && before.len() < 2 && m < ns {
                     before.push(Neighbour { panel: idx(i, m), mirrored: true });
                     m += 1;
                 }

@@ -1,0 +1,243 @@
+//! Wing-body configurations (issue 5): the fuselage mesh, its junction with the wing,
+//! the wake's root edge along the body, and the steady flow.
+
+use std::collections::HashMap;
+
+use bemrom::config::Config;
+use bemrom::geometry::fuselage::{FuselageSpec, Seam};
+use bemrom::geometry::wing::WingSpec;
+use bemrom::geometry::{Component, Mesh, Vec3};
+use bemrom::reference::ellipsoid_potential_factor;
+use bemrom::validation::ellipsoid_errors;
+
+fn wing_body(aspect_ratio: f64, diameter: f64) -> Config {
+    Config { aspect_ratio, body_diameter_ratio: diameter, ..Config::default() }
+}
+
+fn mesh_of(cfg: &Config) -> Mesh {
+    WingSpec::from_config(cfg).unwrap().mesh()
+}
+
+/// An edge as the bit patterns of its end points, in a fixed order.
+type EdgeKey = [u64; 6];
+
+fn edge_key(a: &Vec3, b: &Vec3) -> EdgeKey {
+    let bits = |p: &Vec3| [p.x.to_bits(), p.y.to_bits(), p.z.to_bits()];
+    let (pa, pb) = (bits(a), bits(b));
+    let (lo, hi) = if pa <= pb { (pa, pb) } else { (pb, pa) };
+    [lo[0], lo[1], lo[2], hi[0], hi[1], hi[2]]
+}
+
+/// Every non-degenerate panel edge with the components of the panels that have it.
+fn edges(mesh: &Mesh) -> HashMap<EdgeKey, (Vec3, Vec3, Vec<Component>)> {
+    let mut out: HashMap<EdgeKey, (Vec3, Vec3, Vec<Component>)> = HashMap::new();
+    for (p, c) in mesh.panels.iter().zip(&mesh.components) {
+        for q in 0..4 {
+            let (a, b) = (p.corners[q], p.corners[(q + 1) % 4]);
+            if a == b {
+                continue; // the repeated corner of a triangle
+            }
+            out.entry(edge_key(&a, &b)).or_insert_with(|| (a, b, Vec::new())).2.push(*c);
+        }
+    }
+    out
+}
+
+#[test]
+fn wing_body_surface_is_closed_and_watertight() {
+    for (ar, d) in [(2.0, 0.4), (7.0, 0.4), (1.0, 0.4), (2.0, 1.0)] {
+        let mesh = mesh_of(&wing_body(ar, d));
+        // Σ s n over the mirrored closed surface: zero up to round-off (the vector area of
+        // each quadrilateral is exact, so a watertight mesh sums to 1e-15 of its area).
+        let closure = mesh.closure().norm() / mesh.wetted_area();
+        assert!(closure < 1e-13, "AR {ar}, D/c {d}: |Σ s n|/S = {closure:e}");
+        // Watertight: every edge belongs to exactly two panels, except the edges in the
+        // symmetry plane y = 0, which the mirror image closes.
+        let mut junction = 0;
+        for (a, b, owners) in edges(&mesh).values() {
+            if a.y == 0.0 && b.y == 0.0 {
+                assert_eq!(owners.len(), 1, "AR {ar}: symmetry-plane edge {a:?}–{b:?} has {owners:?}");
+                continue;
+            }
+            assert_eq!(owners.len(), 2, "AR {ar}: edge {a:?}–{b:?} belongs to {owners:?}");
+            if owners.contains(&Component::Body) && !owners.iter().all(|c| *c == Component::Body) {
+                // A junction edge: one body and one wing panel.
+                assert!(owners.contains(&Component::Wing), "{owners:?}");
+                junction += 1;
+            }
+        }
+        // The root contour has 2n_c edges (n_c = 16 on each surface).
+        assert_eq!(junction, 32, "AR {ar}: junction edges");
+    }
+}
+
+#[test]
+fn junction_nodes_lie_on_the_cylinder_and_the_section() {
+    let cfg = wing_body(2.0, 0.4);
+    let spec = WingSpec::from_config(&cfg).unwrap();
+    let mesh = spec.mesh();
+    let r = spec.root_y();
+    assert!((r - 0.4).abs() < 1e-15, "R = D/2 = 0.4 mesh units (c = 2)");
+    for &i in &mesh.sections[0] {
+        let p = &mesh.panels[i];
+        for c in &p.corners[0..2] {
+            // The root corners: on the cylinder y² + z² = R² and on the NACA 0012 surface.
+            assert!((c.y * c.y + c.z * c.z - r * r).abs() < 1e-14, "{c:?}");
+            let zt = bemrom::geometry::naca::half_thickness(c.x / 2.0, 0.12) * 2.0;
+            assert!((c.z.abs() - zt).abs() < 1e-12, "{c:?} vs z_t {zt}");
+        }
+    }
+}
+
+#[test]
+fn body_normals_point_into_the_fluid() {
+    let mesh = mesh_of(&wing_body(2.0, 0.4));
+    let mut body = 0;
+    for (p, c) in mesh.panels.iter().zip(&mesh.components) {
+        if *c == Component::Body {
+            // Away from the axis: the outward normal of a body of revolution has a
+            // positive radial component at every panel.
+            let radial = Vec3::new(0.0, p.centroid.y, p.centroid.z);
+            assert!(p.normal.dot(&radial) > 0.0, "{p:?}");
+            body += 1;
+        }
+    }
+    let f = FuselageSpec::from_config(&wing_body(2.0, 0.4));
+    assert_eq!(body, f.panel_count());
+    assert_eq!(mesh.body_panels(), Config { body_diameter_ratio: 0.4, ..Config::default() }.body_panels());
+}
+
+#[test]
+fn wetted_area_converges_under_refinement() {
+    // The body alone as a prolate spheroid, a = 2, b = 1: S = 2πb²(1 + (a/(b e)) asin e).
+    let (a, b) = (2.0f64, 1.0f64);
+    let e = (1.0 - b * b / (a * a)).sqrt();
+    let exact = std::f64::consts::PI * b * b * (1.0 + a / (b * e) * e.asin()); // half body
+    let errs: Vec<f64> = [4, 8, 16]
+        .iter()
+        .map(|&n| {
+            let mesh = FuselageSpec::alone(b, a, 0.0, a, [n, n / 2, 0]).mesh_alone();
+            (mesh.wetted_area() - exact).abs() / exact
+        })
+        .collect();
+    // Flat panels inscribed in a curved surface: second order, ×4 per halving of the size.
+    assert!(errs[2] < 0.01, "{errs:?}");
+    assert!(errs[1] < 0.3 * errs[0] && errs[2] < 0.3 * errs[1], "{errs:?}");
+
+    // The wing-body's body (the cylinder with the root cut out): every count doubles
+    // with the wing's chordwise count; the area converges at second order.
+    let body_area = |nc: usize| {
+        let cfg = Config {
+            body_diameter_ratio: 0.4,
+            mesh: bemrom::config::MeshSpec::Custom { chordwise: nc, spanwise: 4 },
+            ..Config::default()
+        };
+        let mut spec = WingSpec::from_config(&cfg).unwrap();
+        if let Some(b) = spec.body.as_mut() {
+            b.cap_panels = nc / 4;
+            b.side_panels = nc / 4;
+        }
+        let mesh = spec.mesh();
+        mesh.panels
+            .iter()
+            .zip(&mesh.components)
+            .filter(|(_, c)| **c == Component::Body)
+            .map(|(p, _)| p.area)
+            .sum::<f64>()
+    };
+    let s: Vec<f64> = [16, 32, 64].iter().map(|&n| body_area(n)).collect();
+    let (d1, d2) = ((s[1] - s[0]).abs(), (s[2] - s[1]).abs());
+    assert!(d2 < 0.35 * d1, "body areas {s:?}: differences {d1:e}, {d2:e}");
+    // At second order the error of the finest mesh is about d2/3 (Richardson): ~0.1 %.
+    assert!(d2 / 3.0 / s[2] < 2e-3, "body areas {s:?}");
+}
+
+#[test]
+fn wake_root_edge_runs_along_the_body_side_line() {
+    let cfg = wing_body(2.0, 0.4);
+    let spec = WingSpec::from_config(&cfg).unwrap();
+    let mesh = spec.mesh();
+    let f = spec.body.clone().unwrap();
+    let r = f.radius;
+    // The wake strip 0 leaves the trailing edge at the root node (2, R, 0)…
+    let strips = mesh.strips();
+    for row in 0..mesh.wake_rows {
+        let w = &mesh.wake[row * strips];
+        assert_eq!(w.corners[0].y, r);
+        assert_eq!(w.corners[0].z, 0.0);
+    }
+    // …and the body's side line behind the trailing edge is at the same y, z while the
+    // body is cylindrical: the body stencils must not cross it there.
+    let seams = f.seams();
+    let xs = f.station_x();
+    let naz = f.azimuthal();
+    let n = f.side_panels;
+    let base = mesh.body_panels() - f.panel_count();
+    let wake_segments: Vec<usize> = (0..seams.len()).filter(|&i| seams[i] == Seam::Wake).collect();
+    assert!(!wake_segments.is_empty());
+    assert_eq!(xs[wake_segments[0]], 2.0, "the wake seam starts at the trailing edge");
+    for &i in &wake_segments {
+        // Lower panel just below the side line: its edge on the side line is (x, R, 0).
+        let lower = &mesh.panels[base + i * naz + n - 1];
+        assert_eq!((lower.corners[1].y, lower.corners[1].z), (r, 0.0));
+        let st = &mesh.stencils[base + i * naz + n - 1];
+        assert!(st.lines[1].after.is_empty(), "segment {i}: the stencil crosses the wake's root edge");
+        let st = &mesh.stencils[base + i * naz + n];
+        assert!(st.lines[1].before.is_empty(), "segment {i}: the stencil crosses the wake's root edge");
+    }
+    // Ahead of the wing and on the tail the two grids are one.
+    let open = (0..seams.len()).find(|&i| seams[i] == Seam::Open).unwrap();
+    assert_eq!(mesh.stencils[base + open * naz + n - 1].lines[1].after.len(), 2);
+}
+
+#[test]
+fn fuselage_alone_reproduces_the_ellipsoid_flow() {
+    // With no cylinder and equal caps the fuselage is the 2:1 prolate spheroid of
+    // DESIGN.md §7: k = 0.21002, C_p,min = −0.46414.
+    let k = ellipsoid_potential_factor(2.0, 1.0);
+    let mesh = FuselageSpec::alone(1.0, 2.0, 0.0, 2.0, [12, 12, 0]).mesh_alone();
+    let e = ellipsoid_errors(&mesh, 2.0, 1.0).unwrap();
+    // Same bounds as the ellipsoid mesher's test (tests/steady.rs) at the same 24 × 24
+    // resolution: φ within 1 % of kUx, the fitted k within 0.5 %, C_p,min within 0.02.
+    assert!(e.potential < 0.01, "{e:?}");
+    assert!((e.k_fit - k).abs() / k < 0.005, "{e:?}");
+    assert!((e.cp_min - -0.46414).abs() < 0.02, "{e:?}");
+}
+
+#[test]
+fn bad_wing_body_geometry_is_refused_with_the_parameter_named() {
+    let cases: [(Config, &str); 5] = [
+        (wing_body(0.15, 0.4), "body_diameter_ratio"), // wider than the two wings
+        (wing_body(2.0, 0.1), "body_diameter_ratio"),  // the 12 % root does not fit
+        (
+            Config {
+                fuselage: bemrom::config::Fuselage { wing_position: 0.5, ..Default::default() },
+                ..wing_body(2.0, 0.4)
+            },
+            "fuselage.wing_position", // the leading edge on the nose
+        ),
+        (
+            Config {
+                fuselage: bemrom::config::Fuselage { wing_position: 4.0, ..Default::default() },
+                ..wing_body(2.0, 0.4)
+            },
+            "fuselage.wing_position", // the trailing edge on the tail
+        ),
+        (
+            Config {
+                fuselage: bemrom::config::Fuselage { length: f64::NAN, ..Default::default() },
+                ..wing_body(2.0, 0.4)
+            },
+            "fuselage.length",
+        ),
+    ];
+    for (cfg, name) in cases {
+        let err = cfg.validate().expect_err(name);
+        assert_eq!(err.parameter(), Some(name), "{err}");
+        assert!(WingSpec::from_config(&cfg).is_err());
+    }
+    // The fuselage's lengths do not matter for the wing alone.
+    let ok =
+        Config { fuselage: bemrom::config::Fuselage { wing_position: 0.0, ..Default::default() }, ..Config::default() };
+    ok.validate().unwrap();
+}
