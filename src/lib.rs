@@ -27,6 +27,7 @@ pub mod flutter;
 pub mod geometry;
 pub mod influence;
 pub mod kutta;
+pub mod mesh_view;
 pub mod pressure;
 pub mod reference;
 pub mod steady;

@@ -81,7 +81,14 @@ pub fn lift_slope(
             force_coefficient(mesh, &dcp, Some(list), area).z - force_coefficient(mesh, &cp0, Some(list), area).x
         })
         .collect();
-    let circulation = 2.0 * z.circulation.iter().zip(&widths).map(|(g, dy)| g * dy).sum::<f64>() / mesh.reference_area;
+    // Trefftz plane: behind a body the root strip's wake reaches the symmetry plane
+    // (its inner edge follows the body's side line to the tail), so it spans from 0.
+    let mut wake_widths = widths.clone();
+    if let Some(w) = wake_widths.first_mut() {
+        *w += mesh.strip_edges[0];
+    }
+    let circulation =
+        2.0 * z.circulation.iter().zip(&wake_widths).map(|(g, dy)| g * dy).sum::<f64>() / mesh.reference_area;
     let section_circulation = z.circulation.iter().map(|g| 2.0 * g / mesh.chord).collect();
     LiftSlope { wing, circulation, sections, section_circulation }
 }

@@ -159,35 +159,83 @@ fn wake_root_edge_runs_along_the_body_side_line() {
     let mesh = spec.mesh();
     let f = spec.body.clone().unwrap();
     let r = f.radius;
-    // The wake strip 0 leaves the trailing edge at the root node (2, R, 0)…
-    let strips = mesh.strips();
-    for row in 0..mesh.wake_rows {
-        let w = &mesh.wake[row * strips];
-        assert_eq!(w.corners[0].y, r);
-        assert_eq!(w.corners[0].z, 0.0);
-    }
-    // …and the body's side line behind the trailing edge is at the same y, z while the
-    // body is cylindrical: the body stencils must not cross it there.
     let seams = f.seams();
     let xs = f.station_x();
     let naz = f.azimuthal();
     let n = f.side_panels;
     let base = mesh.body_panels() - f.panel_count();
-    let wake_segments: Vec<usize> = (0..seams.len()).filter(|&i| seams[i] == Seam::Wake).collect();
-    assert!(!wake_segments.is_empty());
-    assert_eq!(xs[wake_segments[0]], 2.0, "the wake seam starts at the trailing edge");
-    for &i in &wake_segments {
-        // Lower panel just below the side line: its edge on the side line is (x, R, 0).
-        let lower = &mesh.panels[base + i * naz + n - 1];
-        assert_eq!((lower.corners[1].y, lower.corners[1].z), (r, 0.0));
-        let st = &mesh.stencils[base + i * naz + n - 1];
-        assert!(st.lines[1].after.is_empty(), "segment {i}: the stencil crosses the wake's root edge");
-        let st = &mesh.stencils[base + i * naz + n];
-        assert!(st.lines[1].before.is_empty(), "segment {i}: the stencil crosses the wake's root edge");
+    // Behind the trailing edge every segment, to the tail's tip, carries the wake's
+    // root edge on its side line ψ = 0: the stencils must not cross it.
+    let first = seams.iter().position(|s| *s == Seam::Wake).unwrap();
+    assert_eq!(xs[first], 2.0, "the wake seam starts at the trailing edge");
+    assert!(seams[first..].iter().all(|s| *s == Seam::Wake), "{seams:?}");
+    let side: Vec<Vec3> = (first..seams.len())
+        .map(|i| {
+            let lower = &mesh.panels[base + i * naz + n - 1];
+            assert!(mesh.stencils[base + i * naz + n - 1].lines[1].after.is_empty(), "segment {i} crosses the wake");
+            assert!(mesh.stencils[base + i * naz + n].lines[1].before.is_empty(), "segment {i} crosses the wake");
+            lower.corners[1] // the node on the side line at the segment's start
+        })
+        .collect();
+    assert_eq!((side[0].y, side[0].z), (r, 0.0), "the trailing edge's root node");
+    // Strip 0's wake elements: the inner edge runs through the body's side-line nodes
+    // (exactly: cut at them) and reaches the symmetry plane behind the tail.
+    let strips = mesh.strips();
+    let tail_tip = *xs.last().unwrap();
+    let mut on_body = 0;
+    for e in &mesh.wake_elements {
+        let c = &e.panel.corners;
+        if (c[3].y - mesh.strip_edges[1]).abs() > 1e-12 || e.weights[0].0 % strips != 0 {
+            continue; // not strip 0
+        }
+        for p in &c[0..2] {
+            assert_eq!(p.z, 0.0);
+            if p.x >= tail_tip {
+                assert_eq!(p.y, 0.0, "behind the tail the inner edge is on the symmetry plane: {p:?}");
+            } else if let Some(node) = side.iter().find(|s| s.x == p.x) {
+                assert_eq!(p.y, node.y, "{p:?} is a side-line node");
+                on_body += 1;
+            } else {
+                // Between nodes: on the straight side-line segment through them.
+                let k = side.iter().position(|s| s.x > p.x).unwrap_or(side.len() - 1);
+                let (a, b) = (side[k - 1], side[k]);
+                let y = a.y + (b.y - a.y) * (p.x - a.x) / (b.x - a.x);
+                assert!((p.y - y).abs() < 1e-12, "{p:?} off the side line ({y})");
+            }
+        }
     }
-    // Ahead of the wing and on the tail the two grids are one.
+    assert!(on_body >= side.len(), "every side-line node is a wake node ({on_body})");
+    // Ahead of the wing the two grids are one.
     let open = (0..seams.len()).find(|&i| seams[i] == Seam::Open).unwrap();
     assert_eq!(mesh.stencils[base + open * naz + n - 1].lines[1].after.len(), 2);
+}
+
+/// C_Lα by pressure integration and from the Trefftz-plane circulation, per radian.
+fn lift_slopes(aspect_ratio: f64, diameter: f64) -> (f64, f64) {
+    let r = bemrom::analysis::steady_wing(&wing_body(aspect_ratio, diameter), 0.0, &mut |_| {}).unwrap();
+    (r.slope.wing, r.slope.circulation)
+}
+
+#[test]
+fn wing_body_lift_against_the_wing_alone_and_slender_body_theory() {
+    let mut previous = f64::INFINITY;
+    for ar in [1.0, 2.0, 7.0] {
+        let (alone, _) = lift_slopes(ar, 0.0);
+        let (pressure, trefftz) = lift_slopes(ar, 0.4);
+        // Momentum: the pressure integral over wing and body and the Trefftz-plane lift
+        // of the wake (strip 0 spanning the body to the symmetry plane) agree as well as
+        // they do for the wing alone (≤ 3 %, the chordwise discretisation's C_p error).
+        assert!((pressure - trefftz).abs() / pressure < 0.03, "AR {ar}: {pressure} vs {trefftz}");
+        // Favourable interference, falling with the aspect ratio (the paper's §V), and
+        // close to slender-body theory's (K_W(B) + K_B(W)) ≈ (1 + r/s_m)² with s_m the
+        // combination's semispan: exact as AR → 0, within 3 % here (AR 1: 1.359 vs 1.361).
+        let ratio = pressure / alone;
+        let r_over_s = 0.2 / (0.2 + ar); // r and s_m in chords
+        let slender = (1.0 + r_over_s).powi(2);
+        assert!(ratio > 1.0 && ratio < previous, "AR {ar}: ratio {ratio}, previous {previous}");
+        assert!((ratio - slender).abs() / slender < 0.03, "AR {ar}: {ratio} vs slender body {slender}");
+        previous = ratio;
+    }
 }
 
 #[test]

@@ -84,6 +84,17 @@ enum Command {
         #[arg(long, default_value = "theodorsen")]
         aero: String,
     },
+    /// The panel mesh: counts, closure and areas; `--svg` draws it, `--obj` exports it.
+    Mesh {
+        #[command(flatten)]
+        common: Common,
+        /// Write an axonometric picture of the mesh (both halves) to this SVG file.
+        #[arg(long)]
+        svg: Option<String>,
+        /// Write the panels (both halves) to this Wavefront OBJ file.
+        #[arg(long)]
+        obj: Option<String>,
+    },
     /// Prints the configuration (defaults, the file, and the flags applied) as JSON.
     Config {
         #[command(flatten)]
@@ -128,6 +139,18 @@ struct Common {
     /// Body diameter over chord (0 = wing alone).
     #[arg(long, allow_negative_numbers = true)]
     body_diameter_ratio: Option<f64>,
+    /// Fuselage length over chord (with a body).
+    #[arg(long, allow_negative_numbers = true)]
+    fuselage_length: Option<f64>,
+    /// Wing root leading edge behind the nose, in chords (with a body).
+    #[arg(long, allow_negative_numbers = true)]
+    wing_position: Option<f64>,
+    /// Length of the fuselage's ellipsoidal nose, in chords.
+    #[arg(long, allow_negative_numbers = true)]
+    nose_length: Option<f64>,
+    /// Length of the fuselage's ellipsoidal tail, in chords.
+    #[arg(long, allow_negative_numbers = true)]
+    tail_length: Option<f64>,
     /// Thickness over chord of the NACA 00xx section.
     #[arg(long, allow_negative_numbers = true)]
     thickness: Option<f64>,
@@ -206,6 +229,18 @@ impl Common {
         }
         if let Some(v) = self.body_diameter_ratio {
             cfg.body_diameter_ratio = v;
+        }
+        if let Some(v) = self.fuselage_length {
+            cfg.fuselage.length = v;
+        }
+        if let Some(v) = self.wing_position {
+            cfg.fuselage.wing_position = v;
+        }
+        if let Some(v) = self.nose_length {
+            cfg.fuselage.nose_length = v;
+        }
+        if let Some(v) = self.tail_length {
+            cfg.fuselage.tail_length = v;
         }
         if let Some(v) = self.thickness {
             cfg.thickness_ratio = v;
@@ -628,6 +663,45 @@ fn run(cli: Cli) -> Result<(), Error> {
                     Some(u) => println!("  divergence U_D = {u:.4} bω_θ"),
                     None => println!("  divergence none"),
                 }
+            }
+        }
+        Command::Mesh { common, svg, obj } => {
+            let cfg = common.config()?;
+            let mesh = bemrom::geometry::wing::WingSpec::from_config(&cfg)?.mesh();
+            let count = |c: bemrom::geometry::Component| mesh.components.iter().filter(|x| **x == c).count();
+            use bemrom::geometry::Component::{Body, TipCap, Wing};
+            let summary = json!({
+                "wing": count(Wing), "tip_cap": count(TipCap), "body": count(Body),
+                "wake": mesh.wake_panels(), "strips": mesh.strips(),
+                "closure": mesh.closure().norm() / mesh.wetted_area(),
+                "wetted_area": 2.0 * mesh.wetted_area(), "reference_area": mesh.reference_area,
+            });
+            if common.format == "json" {
+                println!("{}", serde_json::to_string_pretty(&summary).expect("json"));
+            } else {
+                println!(
+                    "bemrom mesh: {} wing + {} tip-cap + {} body panels a half, {} wake panels ({} strips)",
+                    count(Wing), count(TipCap), count(Body), mesh.wake_panels(), mesh.strips()
+                );
+                println!(
+                    "  closure |Σ s n|/S = {:.1e}, wetted area (both halves) {:.4} b², exposed reference area {:.4} b²",
+                    mesh.closure().norm() / mesh.wetted_area(),
+                    2.0 * mesh.wetted_area(),
+                    mesh.reference_area
+                );
+            }
+            let title = if cfg.body_diameter_ratio > 0.0 {
+                format!("wing-body: AR {}, D/c {}", cfg.aspect_ratio, cfg.body_diameter_ratio)
+            } else {
+                format!("wing alone: AR {}", cfg.aspect_ratio)
+            };
+            if let Some(path) = svg {
+                let text = bemrom::mesh_view::mesh_svg(&mesh, 900.0, &title);
+                std::fs::write(&path, text).map_err(|e| Error::Io { message: format!("{path}: {e}") })?;
+            }
+            if let Some(path) = obj {
+                let text = bemrom::mesh_view::mesh_obj(&mesh);
+                std::fs::write(&path, text).map_err(|e| Error::Io { message: format!("{path}: {e}") })?;
             }
         }
         Command::Config { common } => {

@@ -15,13 +15,18 @@
 //! panel: no gap, no overlap. Ahead of the leading edge and behind the trailing edge the
 //! two grids meet on the side line ψ = 0.
 //!
-//! The wake leaves the wing's trailing edge only. Its root edge runs straight
-//! downstream at y = R, z = 0, which is the body's side line as long as the body is
-//! cylindrical: there the potential on the body jumps across ψ = 0 by the wake's Δφ,
-//! so the gradient stencils do not cross that line (as they do not cross the trailing
-//! edge). Where the tail tapers, the root edge leaves the body (a free trailing edge of
-//! the sheet, at y = R while the body shrinks to r(x) < R) and the body's potential is
-//! continuous around its side again.
+//! The wake leaves the wing's trailing edge only. Its root edge (the inner edge of
+//! wake strip 0) runs along the body's side line ψ = 0, through the body's own nodes,
+//! from the trailing edge over the cylinder and down the tail to its tip, and then on
+//! the symmetry plane y = 0, where its vortex and the mirror image's cancel. So the
+//! far wake spans the body too, as the Trefftz-plane picture of a lifting wing-body
+//! wants (the body carries lift, the carry-over of slender-body theory), and the
+//! potential on the body jumps across the side line behind the trailing edge by the
+//! wake's Δφ: the body's gradient stencils do not cross that line there (as the
+//! wing's do not cross the trailing edge). A root edge that ran straight on at y = R
+//! would leave the tapering tail as a free vortex next to its surface: the body would
+//! then carry lift that the wake does not account for (C_Lα by pressure 11 % above the
+//! Trefftz-plane value at AR 1, against 0.3 % with the edge on the body).
 //!
 //! Lengths in mesh units (semichord b = 1, chord c = 2), x = 0 at the wing's leading
 //! edge. Panel (i, k) of the body is axial segment i (nose to tail) and azimuthal panel
@@ -230,19 +235,21 @@ impl FuselageSpec {
                         seams.push(Seam::Wake);
                     }
                 } else {
-                    seams.push(Seam::Open);
+                    seams.push(Seam::Wake);
                     skip_tail_start = true;
                 }
             }
         }
-        // Tail: x = x_t + l_t sin φ, r = R cos φ, φ uniform in [0, π/2].
+        // Tail: x = x_t + l_t sin φ, r = R cos φ, φ uniform in [0, π/2]. Behind a wing
+        // the wake's root edge follows the side line to the tip.
+        let tail_seam = if self.junction.is_some() { Seam::Wake } else { Seam::Open };
         for q in usize::from(skip_tail_start)..=n {
             let ph = FRAC_PI_2 * q as f64 / n as f64;
             let r = if q == n { 0.0 } else { r0 * ph.cos() };
             let x = if q == n { self.tail_x + self.tail_length } else { self.tail_x + self.tail_length * ph.sin() };
             st.push(plain(x, r));
             if q < n {
-                seams.push(Seam::Open);
+                seams.push(tail_seam);
             }
         }
         (st, seams)
@@ -367,6 +374,19 @@ impl FuselageSpec {
         mesh.components.extend(std::iter::repeat_n(Component::Body, panels.len()));
         mesh.panels.extend(panels);
         mesh.stencils.extend(stencils);
+    }
+
+    /// The inner edge of the wake's strip 0: the body's side line ψ = 0 from the
+    /// trailing edge to the tail's tip, through the body's own nodes (empty for a body
+    /// alone).
+    pub fn wake_root_edge(&self) -> Vec<[f64; 2]> {
+        let (st, seams) = self.stations();
+        let n = self.side_panels;
+        let Some(first) = seams.iter().position(|s| *s == Seam::Wake) else { return Vec::new() };
+        st[first..].iter().map(|s| {
+            let p = self.node(s, n, false);
+            [p.x, p.y]
+        }).collect()
     }
 
     /// The seam of each axial segment (for tests and the mesh view).

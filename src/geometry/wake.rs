@@ -95,9 +95,41 @@ impl WakeLayout {
     }
 }
 
+/// The inner edge of wake strip 0 where it runs along a body: the body's side line
+/// (x, y) from the trailing edge to the tail, then y = 0 on the symmetry plane (where
+/// the edge's vortex and its mirror image cancel). `None` is the straight edge at
+/// y = strip_edges[0].
+pub type RootEdge<'a> = Option<&'a [[f64; 2]]>;
+
+/// y of strip 0's inner edge at x.
+fn inner_y(root: RootEdge, y0: f64, x: f64) -> f64 {
+    let Some(line) = root else { return y0 };
+    match line.iter().position(|p| p[0] >= x) {
+        None => line.last().map_or(y0, |p| p[1]),
+        Some(0) => line[0][1],
+        Some(k) if line[k][0] == x => line[k][1],
+        Some(k) => {
+            let (a, b) = (line[k - 1], line[k]);
+            a[1] + (b[1] - a[1]) * (x - a[0]) / (b[0] - a[0])
+        }
+    }
+}
+
+/// The streamwise cuts of [x0, x1] for strip j: strip 0 is cut at the root edge's nodes,
+/// so that its inner edge follows the body's side line exactly.
+fn cuts(root: RootEdge, j: usize, x0: f64, x1: f64) -> Vec<f64> {
+    let mut out = vec![x0];
+    if let (Some(line), 0) = (root, j) {
+        out.extend(line.iter().map(|p| p[0]).filter(|&x| x > x0 + 1e-12 && x < x1 - 1e-12));
+    }
+    out.push(x1);
+    out
+}
+
 /// The wake row panels (row-major: index = row · strips + strip) behind a straight
 /// trailing edge at x = `x_te`, z = 0; with the constant model these are the elements.
-pub fn flat_wake(x_te: f64, strip_edges: &[f64], layout: &WakeLayout) -> Vec<Panel> {
+/// Strip 0's panels are drawn with their inner edge straight between the row's ends.
+pub fn flat_wake(x_te: f64, strip_edges: &[f64], layout: &WakeLayout, root: RootEdge) -> Vec<Panel> {
     let strips = strip_edges.len() - 1;
     let xs: Vec<f64> = match layout.model {
         WakeModel::Constant => layout.row_edges(),
@@ -108,51 +140,74 @@ pub fn flat_wake(x_te: f64, strip_edges: &[f64], layout: &WakeLayout) -> Vec<Pan
             e
         }
     };
+    let y_in = |x: f64| inner_y(root, strip_edges[0], x);
     let mut panels = Vec::with_capacity(strips * layout.rows);
     for r in 0..layout.rows {
         for j in 0..strips {
-            panels.push(strip_panel(x_te + xs[r], x_te + xs[r + 1], strip_edges[j], strip_edges[j + 1]));
+            let (x0, x1) = (x_te + xs[r], x_te + xs[r + 1]);
+            let (a, b) = if j == 0 { (y_in(x0), y_in(x1)) } else { (strip_edges[j], strip_edges[j]) };
+            panels.push(strip_panel(x0, x1, [a, b], strip_edges[j + 1]));
         }
     }
     panels
 }
 
-fn strip_panel(x0: f64, x1: f64, y0: f64, y1: f64) -> Panel {
+/// A wake panel from x0 to x1 between the inner edge y = `inner` (at x0, x1) and y1.
+fn strip_panel(x0: f64, x1: f64, inner: [f64; 2], y1: f64) -> Panel {
     // Normal +z: a panel's doublet strength is the jump φ(above) − φ(below).
-    Panel::new([Vec3::new(x0, y0, 0.0), Vec3::new(x1, y0, 0.0), Vec3::new(x1, y1, 0.0), Vec3::new(x0, y1, 0.0)])
+    Panel::new([Vec3::new(x0, inner[0], 0.0), Vec3::new(x1, inner[1], 0.0), Vec3::new(x1, y1, 0.0), Vec3::new(x0, y1, 0.0)])
 }
 
-/// The constant-strength elements that make up the wake, with their weights.
-pub fn wake_elements(x_te: f64, strip_edges: &[f64], layout: &WakeLayout) -> Vec<WakeElement> {
+/// The constant-strength elements that make up the wake, with their weights. Strip 0
+/// is cut at the root edge's nodes (each piece weighted at its own midpoint).
+pub fn wake_elements(x_te: f64, strip_edges: &[f64], layout: &WakeLayout, root: RootEdge) -> Vec<WakeElement> {
     let strips = strip_edges.len() - 1;
+    let y_in = |x: f64| inner_y(root, strip_edges[0], x);
+    let inner = |j: usize, xa: f64, xb: f64| if j == 0 { [y_in(xa), y_in(xb)] } else { [strip_edges[j]; 2] };
+    let mut out = Vec::new();
     match layout.model {
-        WakeModel::Constant => flat_wake(x_te, strip_edges, layout)
-            .into_iter()
-            .enumerate()
-            .map(|(i, panel)| WakeElement { panel, weights: vec![(i, 1.0)] })
-            .collect(),
-        WakeModel::Linear => {
-            let d = layout.delta;
-            let mut out = Vec::new();
+        WakeModel::Constant => {
+            let edges = layout.row_edges();
             for r in 0..layout.rows {
-                let edges = layout.linear_subdivision(r);
-                for q in 0..edges.len() - 1 {
-                    let (s0, s1) = (edges[q], edges[q + 1]);
-                    let s = 0.5 * (s0 + s1);
-                    let (x0, x1) = (x_te + (r as f64 + s0) * d, x_te + (r as f64 + s1) * d);
-                    for j in 0..strips {
-                        let mut weights = vec![(r * strips + j, 1.0 - s)];
-                        if r + 1 < layout.rows {
-                            weights.push(((r + 1) * strips + j, s));
-                        }
+                for j in 0..strips {
+                    let c = cuts(root, j, x_te + edges[r], x_te + edges[r + 1]);
+                    for w in c.windows(2) {
                         out.push(WakeElement {
-                            panel: strip_panel(x0, x1, strip_edges[j], strip_edges[j + 1]),
-                            weights,
+                            panel: strip_panel(w[0], w[1], inner(j, w[0], w[1]), strip_edges[j + 1]),
+                            weights: vec![(r * strips + j, 1.0)],
                         });
                     }
                 }
             }
-            out
+        }
+        WakeModel::Linear => {
+            let d = layout.delta;
+            for r in 0..layout.rows {
+                let edges = layout.linear_subdivision(r);
+                for q in 0..edges.len() - 1 {
+                    let (x0, x1) = (x_te + (r as f64 + edges[q]) * d, x_te + (r as f64 + edges[q + 1]) * d);
+                    for j in 0..strips {
+                        let c = cuts(root, j, x0, x1);
+                        for w in c.windows(2) {
+                            // Hat-function weights at the piece's midpoint.
+                            let s = if c.len() == 2 {
+                                0.5 * (edges[q] + edges[q + 1])
+                            } else {
+                                (0.5 * (w[0] + w[1]) - x_te) / d - r as f64
+                            };
+                            let mut weights = vec![(r * strips + j, 1.0 - s)];
+                            if r + 1 < layout.rows {
+                                weights.push(((r + 1) * strips + j, s));
+                            }
+                            out.push(WakeElement {
+                                panel: strip_panel(w[0], w[1], inner(j, w[0], w[1]), strip_edges[j + 1]),
+                                weights,
+                            });
+                        }
+                    }
+                }
+            }
         }
     }
+    out
 }

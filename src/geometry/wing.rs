@@ -154,8 +154,9 @@ impl WingSpec {
             .map(|j| TrailingEdge { upper: self.surface_index(2 * nc - 1, j), lower: self.surface_index(0, j) })
             .collect();
         let layout = self.wake_layout();
-        let wake = flat_wake(CHORD, &ys, &layout);
-        let wake_elements = wake_elements(CHORD, &ys, &layout);
+        let root_edge = self.body.as_ref().map(|b| b.wake_root_edge());
+        let wake = flat_wake(CHORD, &ys, &layout, root_edge.as_deref());
+        let wake_elements = wake_elements(CHORD, &ys, &layout, root_edge.as_deref());
         let mut mesh = Mesh {
             panels,
             components,
