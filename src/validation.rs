@@ -435,3 +435,74 @@ pub fn typical_section_table() -> Result<Vec<Row>> {
     });
     Ok(rows)
 }
+
+/// The paper's wing-body cases (DESIGN.md §6): body diameter D/c = 0.4 on the side of
+/// which sits the wing of the given exposed aspect ratio.
+pub const PAPER_BODY_DIAMETER: f64 = 0.4;
+
+/// Slender-body theory's lift of a wing-body over that of its exposed wing panels
+/// joined (the wing alone of equal exposed aspect ratio), K_W(B) + K_B(W) ≈ (1 + r/s_m)²
+/// (Pitts, Nielsen & Kaattari), r the body radius and s_m the combination's semispan.
+pub fn slender_body_factor(body_diameter_ratio: f64, aspect_ratio: f64) -> f64 {
+    let r = 0.5 * body_diameter_ratio;
+    (1.0 + r / (r + aspect_ratio)).powi(2)
+}
+
+/// The wing-body rows of the validation table: the fuselage alone against the exact
+/// ellipsoid, the steady lift against slender-body theory, and the paper's cases A and
+/// C′ with the wing-body minus wing-alone flutter speed.
+pub fn wing_body_table() -> Result<Vec<Row>> {
+    use crate::geometry::fuselage::FuselageSpec;
+    let mut rows = Vec::new();
+    let mesh = FuselageSpec::alone(1.0, 2.0, 0.0, 2.0, [12, 12, 0]).mesh_alone();
+    let e = ellipsoid_errors(&mesh, 2.0, 1.0)?;
+    rows.push(Row {
+        key: "fuselage.ellipsoid.k".into(),
+        quantity: "fuselage mesher, 2:1 spheroid (24 × 24): potential factor k".into(),
+        ours: e.k_fit,
+        reference: Some(ellipsoid_potential_factor(2.0, 1.0)),
+        source: "exact (Lamb)".into(),
+    });
+    let d = PAPER_BODY_DIAMETER;
+    for ar in [1.0, 2.0, 7.0] {
+        let alone = steady_wing(&Config { aspect_ratio: ar, ..Config::default() }, 0.0, &mut |_| {})?;
+        let body =
+            steady_wing(&Config { aspect_ratio: ar, body_diameter_ratio: d, ..Config::default() }, 0.0, &mut |_| {})?;
+        rows.push(Row {
+            key: format!("wing_body.lift.ar{ar}"),
+            quantity: format!("C_Lα wing-body / wing alone, D/c {d}, AR {ar}, 16×10"),
+            ours: body.slope.wing / alone.slope.wing,
+            reference: Some(slender_body_factor(d, ar)),
+            source: "slender-body theory (1 + r/s_m)² (exact as AR → 0)".into(),
+        });
+    }
+    let speed = |cfg: &Config| -> Result<f64> { Ok(flutter_speed(cfg)?.unwrap_or(f64::NAN)) };
+    let paper = MeshSpec::Preset(crate::config::MeshPreset::Paper);
+    for (label, mesh) in [("16×10", MeshSpec::Preset(crate::config::MeshPreset::Coarse)), ("16×50 (paper's)", paper)]
+    {
+        let cfg = Config { aspect_ratio: 7.0, body_diameter_ratio: d, mesh, ..Config::default() };
+        rows.push(Row {
+            key: format!("flutter.case_a.{label}"),
+            quantity: format!("case A: wing-body D/c {d}, AR 7, {label}: U_F/(bω_θ)"),
+            ours: speed(&cfg)?,
+            reference: Some(2.23),
+            source: "paper's ROM and NASTRAN (both 2.23)".into(),
+        });
+    }
+    for (ar, reference, source) in [
+        (1.0, Some(8.1), "case C′: paper's ROM +8.1 % (NASTRAN +5.7 %)"),
+        (2.0, None, "—"),
+        (7.0, Some(0.0), "case A: paper \"the same\" (both 2.23)"),
+    ] {
+        let alone = speed(&Config { aspect_ratio: ar, ..Config::default() })?;
+        let body = speed(&Config { aspect_ratio: ar, body_diameter_ratio: d, ..Config::default() })?;
+        rows.push(Row {
+            key: format!("flutter.wing_body_increment.ar{ar}"),
+            quantity: format!("U_F wing-body over wing alone − 1, D/c {d}, AR {ar}, 16×10, %"),
+            ours: 100.0 * (body / alone - 1.0),
+            reference,
+            source: source.into(),
+        });
+    }
+    Ok(rows)
+}

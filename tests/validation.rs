@@ -39,3 +39,28 @@ fn typical_section_rows() {
         assert!(rel(r) < 0.005, "{r:?}");
     }
 }
+
+#[test]
+fn wing_body_rows() {
+    let rows = bemrom::validation::wing_body_table().unwrap();
+    // The fuselage mesher's spheroid: k within 0.5 % (as the ellipsoid mesher's test).
+    assert!(rel(row(&rows, "fuselage.ellipsoid.k")) < 0.005);
+    // Steady interference against slender-body theory: 3 % (exact only as AR → 0).
+    for ar in ["1", "2", "7"] {
+        let r = row(&rows, &format!("wing_body.lift.ar{ar}"));
+        assert!(r.ours > 1.0 && rel(r) < 0.03, "{r:?}");
+    }
+    // The wing-body minus wing-alone flutter speed: positive and shrinking with the
+    // aspect ratio, as the paper observes. At AR 1 ours is +1.3 to +1.6 % over every
+    // refinement we tried (README); the paper's +8.1 % is not reproduced.
+    let inc = |ar: &str| row(&rows, &format!("flutter.wing_body_increment.ar{ar}")).ours;
+    assert!(inc("1") > 0.5 && inc("1") < 3.0, "AR 1: {}", inc("1"));
+    assert!(inc("1") > inc("2") && inc("2") > inc("7"), "{} {} {}", inc("1"), inc("2"), inc("7"));
+    assert!(inc("7").abs() < 0.1, "AR 7: {}", inc("7"));
+    // Case A: as the wing alone, above the strip-theory limit 2.2635 that the paper's
+    // 2.23 lies below; the paper's mesh within 0.5 % of the coarse one.
+    let coarse = row(&rows, "flutter.case_a.16×10").ours;
+    let fine = row(&rows, "flutter.case_a.16×50 (paper's)").ours;
+    assert!(coarse > 2.2635 && rel(row(&rows, "flutter.case_a.16×10")) < 0.08, "{coarse}");
+    assert!((fine - coarse).abs() / coarse < 0.005, "{coarse} vs {fine}");
+}

@@ -289,3 +289,68 @@ fn bad_wing_body_geometry_is_refused_with_the_parameter_named() {
         Config { fuselage: bemrom::config::Fuselage { wing_position: 0.0, ..Default::default() }, ..Config::default() };
     ok.validate().unwrap();
 }
+
+fn aero_model(cfg: &Config) -> bemrom::analysis::AeroModel {
+    bemrom::analysis::AeroModel::build(cfg, bemrom::analysis::AeroOptions::default(), &mut |_| {}).unwrap()
+}
+
+#[test]
+fn unsteady_wing_body_lift_at_zero_frequency_is_the_steady_lift() {
+    use bemrom::analysis::AeroSolver;
+    use faer::c64;
+    let cfg = wing_body(2.0, 0.4);
+    let steady = bemrom::analysis::steady_wing(&cfg, 0.0, &mut |_| {}).unwrap().slope.wing;
+    let m = aero_model(&cfg);
+    // The whole configuration (body too) pitching or plunging slowly: α = θ, α = −ḣ/U,
+    // through the wake pencil, the ROM and the pressure of the wing and the body.
+    let k = 1e-5;
+    let pitch = bemrom::motion::pitch(&m.mesh, 0.8);
+    let plunge = bemrom::motion::plunge(&m.mesh);
+    let cl_pitch = m.harmonic_response(&pitch, 0.8, k, AeroSolver::Rom).cl;
+    let cl_plunge = m.harmonic_response(&plunge, 0.8, k, AeroSolver::Rom).cl / c64::new(0.0, -k);
+    for (name, v) in [("pitch", cl_pitch), ("plunge", cl_plunge)] {
+        // 0.1 %, as for the wing alone (tests/unsteady.rs).
+        assert!((v.re - steady).abs() / steady < 1e-3, "{name}: {v} vs steady {steady}");
+    }
+    // The ROM (n_a = 20) against the full-order model. Measured: 0.5 % at k = 0.2 (the
+    // flutter point's k_F), 3.1 % at k = 0.5 (the wing alone: 1.5 %); bounds with
+    // headroom for rounding.
+    for (k, bound) in [(0.1, 0.01), (0.2, 0.01), (0.5, 0.04)] {
+        let full = m.harmonic_response(&pitch, 0.8, k, AeroSolver::FullOrder).cl;
+        let rom = m.harmonic_response(&pitch, 0.8, k, AeroSolver::Rom).cl;
+        assert!((rom - full).norm() / full.norm() < bound, "k = {k}: ROM {rom} vs full {full}");
+    }
+}
+
+#[test]
+fn body_panels_do_not_move_and_the_beam_is_clamped_at_the_body_side() {
+    let cfg = wing_body(2.0, 0.4);
+    let m = aero_model(&cfg);
+    let beam = bemrom::analysis::beam_of(&cfg);
+    assert_eq!(beam.root, 0.4, "clamped at y = R");
+    assert_eq!(beam.length, 4.0, "the exposed semispan");
+    let modes = beam.modes(cfg.struct_modes).unwrap();
+    let c = bemrom::coupling::Coupling::new(&m.mesh, &modes, 1.0 + cfg.a);
+    let mut wing_motion = 0.0f64;
+    for (k, comp) in m.mesh.components.iter().enumerate() {
+        for i in 0..modes.count() {
+            let d = c.motions[i].displacement[k].norm() + c.motions[i].rotation[k].norm();
+            if *comp == Component::Body {
+                // Rigid and fixed: no displacement, no downwash from the modes, no
+                // generalised force from its pressure.
+                assert_eq!(d, 0.0);
+                assert_eq!(c.e[(k, i)], 0.0);
+                assert_eq!(c.f[(k, i)], 0.0);
+                assert_eq!(c.s[(i, k)], 0.0);
+            } else {
+                wing_motion = wing_motion.max(d);
+            }
+        }
+    }
+    assert!(wing_motion > 0.1, "the wing moves");
+    // The same structure as the wing alone: the in-vacuo frequencies do not change.
+    let alone = bemrom::analysis::beam_of(&Config::default()).modes(4).unwrap();
+    for (a, b) in alone.frequencies.iter().zip(&modes.frequencies) {
+        assert!((a - b).abs() < 1e-12, "{a} vs {b}");
+    }
+}

@@ -14,7 +14,9 @@ use bemrom::analysis::{AeroModel, AeroOptions, AeroSolver};
 use bemrom::config::{
     Config, Dimensional, Linearisation, MeshPreset, MeshSpec, Scales, SpanwiseSpacing, SpeedRange, WakeModel,
 };
-use bemrom::validation::{flutter_table, markdown, steady_table, typical_section_table, unsteady_table};
+use bemrom::validation::{
+    flutter_table, markdown, steady_table, typical_section_table, unsteady_table, wing_body_table,
+};
 use bemrom::Error;
 
 #[derive(Parser)]
@@ -681,7 +683,11 @@ fn run(cli: Cli) -> Result<(), Error> {
             } else {
                 println!(
                     "bemrom mesh: {} wing + {} tip-cap + {} body panels a half, {} wake panels ({} strips)",
-                    count(Wing), count(TipCap), count(Body), mesh.wake_panels(), mesh.strips()
+                    count(Wing),
+                    count(TipCap),
+                    count(Body),
+                    mesh.wake_panels(),
+                    mesh.strips()
                 );
                 println!(
                     "  closure |Σ s n|/S = {:.1e}, wetted area (both halves) {:.4} b², exposed reference area {:.4} b²",
@@ -712,6 +718,7 @@ fn run(cli: Cli) -> Result<(), Error> {
             rows.extend(unsteady_table()?);
             rows.extend(typical_section_table()?);
             rows.extend(flutter_table()?);
+            rows.extend(wing_body_table()?);
             match format {
                 TableFormat::Markdown => print!("{}", markdown(&rows)),
                 TableFormat::Json => println!("{}", serde_json::to_string_pretty(&rows).expect("rows serialise")),

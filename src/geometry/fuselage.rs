@@ -383,10 +383,13 @@ impl FuselageSpec {
         let (st, seams) = self.stations();
         let n = self.side_panels;
         let Some(first) = seams.iter().position(|s| *s == Seam::Wake) else { return Vec::new() };
-        st[first..].iter().map(|s| {
-            let p = self.node(s, n, false);
-            [p.x, p.y]
-        }).collect()
+        st[first..]
+            .iter()
+            .map(|s| {
+                let p = self.node(s, n, false);
+                [p.x, p.y]
+            })
+            .collect()
     }
 
     /// The seam of each axial segment (for tests and the mesh view).

@@ -155,7 +155,12 @@ pub fn flat_wake(x_te: f64, strip_edges: &[f64], layout: &WakeLayout, root: Root
 /// A wake panel from x0 to x1 between the inner edge y = `inner` (at x0, x1) and y1.
 fn strip_panel(x0: f64, x1: f64, inner: [f64; 2], y1: f64) -> Panel {
     // Normal +z: a panel's doublet strength is the jump φ(above) − φ(below).
-    Panel::new([Vec3::new(x0, inner[0], 0.0), Vec3::new(x1, inner[1], 0.0), Vec3::new(x1, y1, 0.0), Vec3::new(x0, y1, 0.0)])
+    Panel::new([
+        Vec3::new(x0, inner[0], 0.0),
+        Vec3::new(x1, inner[1], 0.0),
+        Vec3::new(x1, y1, 0.0),
+        Vec3::new(x0, y1, 0.0),
+    ])
 }
 
 /// The constant-strength elements that make up the wake, with their weights. Strip 0
