@@ -7,6 +7,8 @@ export type BemromMesh = "coarse" | "medium" | "paper" | { chordwise: number; sp
 export interface BemromConfig {
     sigma?: number; a?: number; x_alpha?: number; mass_ratio?: number; r_alpha?: number;
     aspect_ratio?: number; body_diameter_ratio?: number; thickness_ratio?: number;
+    /** The fuselage (D > 0): lengths in chords from the nose. */
+    fuselage?: { length?: number; wing_position?: number; nose_length?: number; tail_length?: number };
     mesh?: BemromMesh; spanwise_spacing?: "uniform" | "tip-cosine";
     wake_length?: number; wake_rows?: number; wake_first_row?: number; wake_model?: "linear" | "constant";
     aero_modes?: number; pressure_linearisation?: "steady" | "freestream";

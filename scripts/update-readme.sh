@@ -14,4 +14,5 @@ awk -v table="$table" '
 mv README.md.new README.md
 rm -f "$table"
 ./target/release/bemrom flutter --svg docs/flutter-default.svg > /dev/null
-echo "README.md validation table updated"
+./target/release/bemrom mesh --aspect-ratio 1 --body-diameter-ratio 0.4 --svg docs/wing-body-mesh.svg > /dev/null
+echo "README.md validation table, docs/flutter-default.svg and docs/wing-body-mesh.svg updated"

@@ -63,8 +63,22 @@ fn too_large_a_mesh_is_refused_before_allocation() {
 }
 
 #[test]
-fn wing_body_is_reported_as_not_yet_supported() {
-    let c = Config { body_diameter_ratio: 0.4, ..Config::default() };
-    let e = bemrom::analysis::steady_wing(&c, 0.0, &mut |_| {}).unwrap_err();
-    assert!(matches!(e, Error::Unsupported { .. }), "{e}");
+fn wing_body_configuration_round_trips_and_counts_its_body_panels() {
+    let text = r#"{"body_diameter_ratio": 0.4, "fuselage": {"length": 8, "wing_position": 3}}"#;
+    let c = Config::from_json(text).unwrap();
+    assert_eq!(c.fuselage.length, 8.0);
+    assert_eq!(c.fuselage.nose_length, 1.0, "absent fields take the defaults");
+    assert_eq!(Config::from_json(&c.to_json()).unwrap(), c);
+    // A typo inside the fuselage is refused like any other.
+    let e = Config::from_json(r#"{"fuselage": {"lenght": 8}}"#).unwrap_err();
+    assert!(e.to_string().contains("lenght"), "{e}");
+    // The body's panels count towards the memory limit: a mesh that fits as a wing
+    // alone may not fit with the fuselage.
+    // (100 × 39: 7900 wing panels, 1.60 GB of matrices against the 1.61 GB limit.)
+    let alone = Config { mesh: MeshSpec::Custom { chordwise: 100, spanwise: 39 }, ..Config::default() };
+    alone.validate().unwrap();
+    let body = Config { body_diameter_ratio: 0.4, ..alone.clone() };
+    assert!(body.body_panels() > alone.body_panels());
+    let e = body.validate().unwrap_err();
+    assert!(matches!(e, Error::MeshTooLarge { .. }), "{e}");
 }

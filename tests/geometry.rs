@@ -25,7 +25,8 @@ fn v(x: f64, y: f64, z: f64) -> Vec3 {
 fn wing(aspect_ratio: f64, chordwise: usize, spanwise: usize) -> (WingSpec, Mesh) {
     let cfg = Config { aspect_ratio, mesh: MeshSpec::Custom { chordwise, spanwise }, ..Config::default() };
     let spec = WingSpec::from_config(&cfg).unwrap();
-    (spec, spec.mesh())
+    let mesh = spec.mesh();
+    (spec, mesh)
 }
 
 fn ellipsoid(axial: usize, azimuthal: usize, half: bool) -> Mesh {

@@ -684,7 +684,8 @@ fn gauss_identity_sphere_and_ellipsoid() {
 fn wing_mesh(aspect_ratio: f64, chordwise: usize, spanwise: usize) -> (WingSpec, Mesh) {
     let cfg = Config { aspect_ratio, mesh: MeshSpec::Custom { chordwise, spanwise }, ..Config::default() };
     let spec = WingSpec::from_config(&cfg).unwrap();
-    (spec, spec.mesh())
+    let mesh = spec.mesh();
+    (spec, mesh)
 }
 
 /// Test 4 (wing): the NACA 0012 half wing with its mirror image is a closed polyhedron
