@@ -1,6 +1,7 @@
 //! Criterion benchmarks of the unsteady aerodynamic model: the wake pencil, the
 //! eigenanalysis and the whole build up to the ROM, for the coarse default and the
-//! paper's mesh (16 × 50 a surface, 40 wake rows).
+//! paper's mesh (16 × 50 a surface, 40 wake rows); the whole coarse flutter analysis of
+//! the wing alone and of the wing-body.
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
 
 use bemrom::aero_modes::{compute_modes, EigenMethod};
@@ -25,6 +26,13 @@ fn bench(c: &mut Criterion) {
         });
         group.bench_function(BenchmarkId::new("build_to_rom", &label), |b| {
             b.iter(|| AeroModel::build(&cfg, AeroOptions::default(), &mut |_| {}).expect("builds"))
+        });
+    }
+    // The whole flutter analysis, wing alone and wing-body (D/c 0.4), coarse mesh.
+    for (label, d) in [("wing_alone", 0.0), ("wing_body", 0.4)] {
+        let cfg = Config { body_diameter_ratio: d, ..Config::default() };
+        group.bench_function(BenchmarkId::new("flutter_coarse", label), |b| {
+            b.iter(|| bemrom::analysis::flutter(&cfg, false, &mut |_| {}).expect("flutter"))
         });
     }
     group.finish();

@@ -409,23 +409,23 @@ fn run(cli: Cli) -> Result<(), Error> {
                     println!("{}", serde_json::to_string_pretty(&out).expect("JSON value serialises"));
                 }
                 _ => {
+                    println!("bemrom steady: {}, aspect ratio {} (semispan/chord)", describe(&cfg), cfg.aspect_ratio);
                     println!(
-                        "bemrom steady: NACA 00{:02.0} wing, aspect ratio {} (semispan/chord)",
-                        100.0 * cfg.thickness_ratio,
-                        cfg.aspect_ratio
-                    );
-                    println!(
-                        "  panels     {} body ({} × {} per surface + {} tip cap), {} wake",
+                        "  panels     {} body ({} × {} per surface + {} tip cap{}), {} wake",
                         r.mesh.body_panels(),
                         nc,
                         ns,
                         nc,
+                        match r.mesh.body_panels() - (2 * nc * ns + nc) {
+                            0 => String::new(),
+                            f => format!(" + {f} fuselage"),
+                        },
                         r.mesh.wake_panels()
                     );
                     println!("  alpha      {alpha_deg} deg");
                     println!("  C_L        {:.5}", r.cl);
                     println!("  C_L_alpha  {:.5} per rad (pressure integration)", r.slope.wing);
-                    println!("             {:.5} per rad (wake circulation)", r.slope.circulation);
+                    println!("             {:.5} per rad (Trefftz plane: wake circulation)", r.slope.circulation);
                     println!(
                         "  timings   {}",
                         timings.iter().map(|(k, v)| format!(" {k} {:.3} s", v)).collect::<String>()
@@ -561,13 +561,7 @@ fn run(cli: Cli) -> Result<(), Error> {
             let timings = timer.finish();
             let (nc, ns) = cfg.panels();
             if let Some(path) = &svg {
-                let title = format!(
-                    "NACA 00{:02.0} wing, aspect ratio {}, {} × {} panels",
-                    100.0 * cfg.thickness_ratio,
-                    cfg.aspect_ratio,
-                    nc,
-                    ns
-                );
+                let title = format!("{}, aspect ratio {}, {} × {} panels", describe(&cfg), cfg.aspect_ratio, nc, ns);
                 let doc = bemrom::svg::ug_uw(&r.sweep.branches, r.sweep.flutter.as_ref(), &title);
                 std::fs::write(path, doc).map_err(|e| Error::Io { message: format!("{path}: {e}") })?;
             }
@@ -599,8 +593,8 @@ fn run(cli: Cli) -> Result<(), Error> {
                 }
                 _ => {
                     println!(
-                        "bemrom flutter: NACA 00{:02.0} wing, aspect ratio {}, {} × {} panels a surface ({} body, {} wake), {} aerodynamic states",
-                        100.0 * cfg.thickness_ratio, cfg.aspect_ratio, nc, ns, r.panels.0, r.panels.1, r.aero_states
+                        "bemrom flutter: {}, aspect ratio {}, {} × {} panels a surface ({} body, {} wake), {} aerodynamic states",
+                        describe(&cfg), cfg.aspect_ratio, nc, ns, r.panels.0, r.panels.1, r.aero_states
                     );
                     println!(
                         "  in-vacuo frequencies ω/ω_θ: {}",
@@ -726,6 +720,16 @@ fn run(cli: Cli) -> Result<(), Error> {
         }
     }
     Ok(())
+}
+
+/// "NACA 0012 wing", or "NACA 0012 wing on a D/c 0.4 body".
+fn describe(cfg: &Config) -> String {
+    let wing = format!("NACA 00{:02.0} wing", 100.0 * cfg.thickness_ratio);
+    if cfg.body_diameter_ratio > 0.0 {
+        format!("{wing} on a D/c {} body", cfg.body_diameter_ratio)
+    } else {
+        wing
+    }
 }
 
 fn main() -> ExitCode {
