@@ -4,10 +4,28 @@
 //! the code no longer reproduces them, so the wasm comparison is against the live code.
 
 const REFERENCE: &str = include_str!("data/default_flutter.json");
+/// The same for the wing-body (D/c 0.4, otherwise the default case).
+const WING_BODY: &str = include_str!("data/wing_body_flutter.json");
+
+fn value(json: &str, key: &str) -> f64 {
+    let v: serde_json::Value = serde_json::from_str(json).expect("reference JSON");
+    v[key].as_f64().expect("a number")
+}
 
 fn reference(key: &str) -> f64 {
-    let v: serde_json::Value = serde_json::from_str(REFERENCE).expect("reference JSON");
-    v[key].as_f64().expect("a number")
+    value(REFERENCE, key)
+}
+
+#[cfg(not(target_arch = "wasm32"))]
+#[test]
+fn native_wing_body_reference_is_current() {
+    let cfg = bemrom::Config { body_diameter_ratio: 0.4, ..bemrom::Config::default() };
+    let r = bemrom::analysis::flutter(&cfg, false, &mut |_| {}).unwrap();
+    let f = r.sweep.flutter.unwrap();
+    // Regenerate with: bemrom flutter --body-diameter-ratio 0.4 --format json.
+    assert!((f.speed - value(WING_BODY, "speed")).abs() < 1e-9 * f.speed, "{}", f.speed);
+    assert!((f.frequency - value(WING_BODY, "frequency")).abs() < 1e-9, "{}", f.frequency);
+    assert!((r.divergence.unwrap() - value(WING_BODY, "divergence")).abs() < 1e-9 * 3.7);
 }
 
 #[cfg(not(target_arch = "wasm32"))]
@@ -67,6 +85,22 @@ mod wasm {
         assert!((freq - reference("frequency")).abs() < 1e-6, "{freq}");
         let branches = js_sys::Array::from(&get(&r, &["branches"]));
         assert_eq!(branches.length(), 4);
+    }
+
+    #[wasm_bindgen_test]
+    fn wing_body_analysis_agrees_with_native() {
+        let cfg = js_sys::JSON::parse(r#"{"body_diameter_ratio": 0.4}"#).unwrap();
+        let r = analyze(cfg, None).unwrap();
+        let speed = get(&r, &["flutter", "speed"]).as_f64().unwrap();
+        let expected = super::value(super::WING_BODY, "speed");
+        // As for the wing alone: 1e-6 relative between native and wasm rounding.
+        assert!((speed - expected).abs() < 1e-6 * speed, "{speed} vs {expected}");
+        // The fuselage's panels are in the mesh summary: 336 wing + 384 body.
+        assert_eq!(get(&r, &["mesh", "body"]).as_f64(), Some(720.0));
+        // A body wider than the two wings is refused with the parameter named.
+        let bad = js_sys::JSON::parse(r#"{"body_diameter_ratio": 1.0, "aspect_ratio": 0.2}"#).unwrap();
+        let e = validate_config(bad).unwrap_err();
+        assert_eq!(get(&e, &["parameter"]).as_string().as_deref(), Some("body_diameter_ratio"));
     }
 
     #[wasm_bindgen_test]
