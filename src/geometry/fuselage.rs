@@ -201,8 +201,9 @@ impl FuselageSpec {
         let mut skip_tail_start = false;
         match &self.junction {
             None => {
-                let m = self.cylinder_panels;
                 let len = self.tail_x - cyl_start;
+                // A cylinder of nonzero length has at least one panel.
+                let m = self.cylinder_panels.max(usize::from(len > 1e-9));
                 for q in 0..m {
                     st.push(plain(cyl_start + len * q as f64 / m as f64, r0));
                     seams.push(Seam::Open);
@@ -212,8 +213,11 @@ impl FuselageSpec {
                 let nc = j.x.len() - 1;
                 let first = j.x[1] - j.x[0];
                 let last = j.x[nc] - j.x[nc - 1];
-                // The cylinder's largest panel: that of the nose where it meets the cylinder.
-                let largest = self.nose_length * (FRAC_PI_2 / n as f64).sin().max(1e-3);
+                // The cylinder's largest panel: that of the nose where it meets the cylinder,
+                // and no smaller than a twelfth of the cylinder (a tiny nose must not
+                // fill a long cylinder with leading-edge-sized panels).
+                let cylinder = self.tail_x - cyl_start;
+                let largest = (self.nose_length * (FRAC_PI_2 / n as f64).sin()).max(cylinder / 12.0);
                 let fore = graded_offsets(j.x[0] - cyl_start, first, largest);
                 // From the cylinder's start (offset fore[n]) to the leading edge (fore[0]).
                 for d in fore.iter().rev().take(fore.len() - 1) {
