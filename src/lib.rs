@@ -15,9 +15,11 @@
 //! * [`steady`]: the steady panel problem (Eq. 10);
 //! * [`surface_gradient`]: ∇_s φ on the panel grid;
 //! * [`pressure`]: surface velocity, C_p, forces and lift slopes;
+//! * [`plot`]: axis ticks and ranges of the graphs (the SVG writer and the page);
 //! * [`analysis`]: the pipelines the CLI and the page run, stage by stage;
 //! * [`reference`]: analytic and independently computed reference values;
-//! * [`validation`]: the validation table of the README.
+//! * [`validation`]: the validation table of the README;
+//! * `serve` (native only): the static file server of `bemrom serve` for the web page.
 
 pub mod analysis;
 pub mod beam;
@@ -27,8 +29,11 @@ pub mod flutter;
 pub mod geometry;
 pub mod influence;
 pub mod kutta;
+pub mod plot;
 pub mod pressure;
 pub mod reference;
+#[cfg(not(target_arch = "wasm32"))]
+pub mod serve;
 pub mod steady;
 pub mod surface_gradient;
 pub mod svg;

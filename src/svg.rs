@@ -4,16 +4,11 @@ use std::fmt::Write;
 
 use crate::flutter::{Branch, FlutterPoint};
 
-const COLOURS: [&str; 8] = ["#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b", "#e377c2", "#17becf"];
+use crate::plot::COLOURS;
 
 /// "Nice" tick values covering [lo, hi].
 fn ticks(lo: f64, hi: f64) -> Vec<f64> {
-    let span = (hi - lo).max(1e-12);
-    let raw = span / 5.0;
-    let mag = 10f64.powf(raw.log10().floor());
-    let step = [1.0, 2.0, 2.5, 5.0, 10.0].iter().map(|m| m * mag).find(|s| span / s <= 6.0).unwrap_or(10.0 * mag);
-    let first = (lo / step).ceil() * step;
-    (0..).map(|i| first + i as f64 * step).take_while(|v| *v <= hi + 1e-9 * step).collect()
+    crate::plot::nice_ticks(lo, hi, 6)
 }
 
 fn fmt(v: f64) -> String {
