@@ -30,6 +30,16 @@ struct Cli {
 
 #[derive(Subcommand)]
 enum Command {
+    /// Serves the web calculator (the repository's www/ and pkg/) on 127.0.0.1.
+    Serve {
+        /// Port to listen on; 0 picks a free one.
+        #[arg(long, default_value_t = 8080)]
+        port: u16,
+        /// Directory holding www/ and pkg/ (default: the source tree bemrom was built
+        /// from, else the current directory).
+        #[arg(long)]
+        root: Option<std::path::PathBuf>,
+    },
     /// Steady lift of the wing: C_L at an angle of attack and the lift-curve slope.
     Steady {
         #[command(flatten)]
@@ -340,8 +350,41 @@ impl StageTimer {
     }
 }
 
+/// `bemrom serve`: binds, prints the URL (flushed, so that a test reading the pipe
+/// sees it at once) and serves until killed.
+fn serve(port: u16, root: Option<std::path::PathBuf>) -> Result<(), Error> {
+    use std::io::Write;
+    let root = root.unwrap_or_else(|| {
+        // A `cargo install`ed binary keeps its build's source path; when that tree is
+        // gone, serve the current directory.
+        let built = std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR"));
+        if built.join("www").is_dir() {
+            built
+        } else {
+            std::path::PathBuf::from(".")
+        }
+    });
+    for dir in bemrom::serve::SERVED {
+        if !root.join(dir).is_dir() {
+            return Err(Error::Io {
+                message: format!("{}: no {dir}/ directory to serve (use --root)", root.display()),
+            });
+        }
+    }
+    let io = |e: std::io::Error| Error::Io { message: format!("serve on 127.0.0.1:{port}: {e}") };
+    let listener = bemrom::serve::bind(port).map_err(io)?;
+    let port = listener.local_addr().map_err(io)?.port();
+    println!(
+        "bemrom serve: the calculator at http://127.0.0.1:{port}/ (serving {}/www and pkg; Ctrl-C stops)",
+        root.display()
+    );
+    let _ = std::io::stdout().flush();
+    bemrom::serve::run(listener, root).map_err(io)
+}
+
 fn run(cli: Cli) -> Result<(), Error> {
     match cli.command {
+        Command::Serve { port, root } => serve(port, root)?,
         Command::Steady { common, alpha_deg } => {
             let cfg = common.config()?;
             let mut timer = StageTimer::new();
