@@ -14,6 +14,9 @@ use crate::config::Config;
 use crate::flutter::{Branch, FlutterPoint};
 use crate::Error;
 
+mod plot;
+pub use plot::{draw_mesh, draw_plots};
+
 #[wasm_bindgen(typescript_custom_section)]
 const TYPES: &'static str = r#"
 /** Panels per surface: a preset or explicit counts. */
@@ -38,6 +41,30 @@ export interface BemromAnalysis {
   branches: BemromBranch[]; crossings: BemromFlutterPoint[];
   mesh: { body: number; wake: number; chordwise: number; spanwise: number };
   aero_states: number; timings: [string, number][];
+}
+/** The 2-D typical section's flutter point; branch 0 is bending-like, 1 torsion-like. */
+export interface BemromSectionFlutter { speed: number; frequency: number; reduced_frequency: number; branch: number }
+/** One branch of the typical section at the configuration's speeds. `converged` is false
+ *  where p-k (Theodorsen) found no root near the branch: those values are indicative. */
+export interface BemromSectionBranch { speed: number[]; damping: number[]; frequency: number[]; converged: boolean[] }
+/** What typicalSection returns: flutter (null if none up to speeds.max), divergence
+ *  U_D/(bω_θ) (null when 1 + 2a ≤ 0), and the two branches, bending-like then torsion-like. */
+export interface BemromSectionResult {
+  flutter: BemromSectionFlutter | null; divergence: number | null; branches: BemromSectionBranch[];
+}
+/** What meshPanels returns: 4 corners × (x, y, z) per body panel, in semichords (the
+ *  chord is 2, x downstream, y spanwise from the root, z up), and each panel's component
+ *  as an index into component_names. */
+export interface BemromMeshPanels {
+  count: number; corners: Float64Array; components: Uint8Array;
+  component_names: ["wing", "tip cap", "body"]; chordwise: number; spanwise: number;
+}
+/** Curves drawn dashed/lighter under the analysis by drawPlots. */
+export interface BemromOverlays {
+  /** typicalSection(config, "theodorsen"): the 2-D strip-theory limit. */
+  section?: BemromSectionResult | null;
+  /** The wing alone (body_diameter_ratio 0) beside a wing-body analysis. */
+  wingAlone?: BemromAnalysis | null;
 }
 "#;
 
@@ -147,10 +174,48 @@ pub fn analyze(
 
 /// The 2-D typical section of the same Table 1 parameters (`aero`: "theodorsen",
 /// "jones" or "steady"), for the page's overlay.
-#[wasm_bindgen(js_name = typicalSection)]
-pub fn typical_section(config: JsValue, aero: &str) -> Result<JsValue, JsValue> {
+#[wasm_bindgen(js_name = typicalSection, unchecked_return_type = "BemromSectionResult")]
+pub fn typical_section(
+    #[wasm_bindgen(unchecked_param_type = "BemromConfig | undefined")] config: JsValue,
+    aero: &str,
+) -> Result<JsValue, JsValue> {
     let cfg = from_js(config)?;
     let kind = crate::typical_section::SectionAero::parse(aero).map_err(js_error)?;
     let r = crate::typical_section::analyze(&cfg, kind, &cfg.speeds.values()).map_err(js_error)?;
     to_js(&r)
+}
+
+/// Component codes of [`mesh_panels`], in the order of `component_names`.
+fn component_code(c: crate::geometry::Component) -> u8 {
+    match c {
+        crate::geometry::Component::Wing => 0,
+        crate::geometry::Component::TipCap => 1,
+        crate::geometry::Component::Body => 2,
+    }
+}
+
+/// The body panels of a configuration's mesh, for the page's mesh view: corners as a
+/// flat `Float64Array` (panel p, corner c, coordinate k at `12p + 3c + k`) and each
+/// panel's component (0 wing, 1 tip cap, 2 body) as a `Uint8Array`. Typed arrays
+/// because the paper's mesh has 1616 panels: one copy, not 20 000 JS numbers.
+#[wasm_bindgen(js_name = meshPanels, unchecked_return_type = "BemromMeshPanels")]
+pub fn mesh_panels(
+    #[wasm_bindgen(unchecked_param_type = "BemromConfig | undefined")] config: JsValue,
+) -> Result<JsValue, JsValue> {
+    let cfg = from_js(config)?;
+    // The same mesh as the analysis builds (AeroModel::build); from_config validates.
+    let mesh = crate::geometry::wing::WingSpec::from_config(&cfg).map_err(js_error)?.mesh();
+    let corners: Vec<f64> = mesh.panels.iter().flat_map(|p| p.corners.iter().flat_map(|c| [c.x, c.y, c.z])).collect();
+    let components: Vec<u8> = mesh.components.iter().map(|c| component_code(*c)).collect();
+    let out = js_sys::Object::new();
+    let set = |k: &str, v: &JsValue| js_sys::Reflect::set(&out, &JsValue::from_str(k), v).map(|_| ());
+    let (chordwise, spanwise) = cfg.panels();
+    set("count", &JsValue::from_f64(mesh.panels.len() as f64))?;
+    set("corners", &js_sys::Float64Array::from(corners.as_slice()).into())?;
+    set("components", &js_sys::Uint8Array::from(components.as_slice()).into())?;
+    let names = js_sys::Array::of3(&"wing".into(), &"tip cap".into(), &"body".into());
+    set("component_names", &names.into())?;
+    set("chordwise", &JsValue::from_f64(chordwise as f64))?;
+    set("spanwise", &JsValue::from_f64(spanwise as f64))?;
+    Ok(out.into())
 }
