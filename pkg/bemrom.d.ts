@@ -24,6 +24,30 @@ export interface BemromAnalysis {
     mesh: { body: number; wake: number; chordwise: number; spanwise: number };
     aero_states: number; timings: [string, number][];
 }
+/** The 2-D typical section's flutter point; branch 0 is bending-like, 1 torsion-like. */
+export interface BemromSectionFlutter { speed: number; frequency: number; reduced_frequency: number; branch: number }
+/** One branch of the typical section at the configuration's speeds. `converged` is false
+ *  where p-k (Theodorsen) found no root near the branch: those values are indicative. */
+export interface BemromSectionBranch { speed: number[]; damping: number[]; frequency: number[]; converged: boolean[] }
+/** What typicalSection returns: flutter (null if none up to speeds.max), divergence
+ *  U_D/(bω_θ) (null when 1 + 2a ≤ 0), and the two branches, bending-like then torsion-like. */
+export interface BemromSectionResult {
+    flutter: BemromSectionFlutter | null; divergence: number | null; branches: BemromSectionBranch[];
+}
+/** What meshPanels returns: 4 corners × (x, y, z) per body panel, in semichords (the
+ *  chord is 2, x downstream, y spanwise from the root, z up), and each panel's component
+ *  as an index into component_names. */
+export interface BemromMeshPanels {
+    count: number; corners: Float64Array; components: Uint8Array;
+    component_names: ["wing", "tip cap", "body"]; chordwise: number; spanwise: number;
+}
+/** Curves drawn dashed/lighter under the analysis by drawPlots. */
+export interface BemromOverlays {
+    /** typicalSection(config, "theodorsen"): the 2-D strip-theory limit. */
+    section?: BemromSectionResult | null;
+    /** The wing alone (body_diameter_ratio 0) beside a wing-body analysis. */
+    wingAlone?: BemromAnalysis | null;
+}
 
 
 
@@ -41,10 +65,33 @@ export function analyze(config: BemromConfig | undefined, on_progress: ((stage: 
 export function defaultConfig(): BemromConfig;
 
 /**
+ * Draws the panels of `mesh` (what `meshPanels` returns) on `canvas` in an oblique
+ * view from upstream, above and the tip side (so the tip cap shows): filled, shaded by their normal, far
+ * panels first (painter's order), coloured by component, with a legend and an axis triad.
+ */
+export function drawMesh(canvas: HTMLCanvasElement, mesh: BemromMeshPanels): void;
+
+/**
+ * Draws the U-g and U-ω graphs of `analysis` (what `analyze` returns) on `canvas`:
+ * side by side when the canvas is wide, stacked otherwise, one colour per structural
+ * branch with a legend, the zero-damping line and the flutter point. `overlays`
+ * (`{section, wingAlone}`, both optional) are drawn dashed and lighter.
+ */
+export function drawPlots(canvas: HTMLCanvasElement, analysis: BemromAnalysis, overlays: BemromOverlays | undefined): void;
+
+/**
+ * The body panels of a configuration's mesh, for the page's mesh view: corners as a
+ * flat `Float64Array` (panel p, corner c, coordinate k at `12p + 3c + k`) and each
+ * panel's component (0 wing, 1 tip cap, 2 body) as a `Uint8Array`. Typed arrays
+ * because the paper's mesh has 1616 panels: one copy, not 20 000 JS numbers.
+ */
+export function meshPanels(config: BemromConfig | undefined): BemromMeshPanels;
+
+/**
  * The 2-D typical section of the same Table 1 parameters (`aero`: "theodorsen",
  * "jones" or "steady"), for the page's overlay.
  */
-export function typicalSection(config: any, aero: string): any;
+export function typicalSection(config: BemromConfig | undefined, aero: string): BemromSectionResult;
 
 /**
  * Validates a (possibly partial) configuration and returns it completed with the
@@ -58,6 +105,9 @@ export interface InitOutput {
     readonly memory: WebAssembly.Memory;
     readonly analyze: (a: any, b: number) => [number, number, number];
     readonly defaultConfig: () => [number, number, number];
+    readonly drawMesh: (a: any, b: any) => [number, number];
+    readonly drawPlots: (a: any, b: any, c: any) => [number, number];
+    readonly meshPanels: (a: any) => [number, number, number];
     readonly typicalSection: (a: any, b: number, c: number) => [number, number, number];
     readonly validateConfig: (a: any) => [number, number, number];
     readonly __wbindgen_malloc: (a: number, b: number) => number;

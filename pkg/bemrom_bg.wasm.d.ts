@@ -3,6 +3,9 @@
 export const memory: WebAssembly.Memory;
 export const analyze: (a: any, b: number) => [number, number, number];
 export const defaultConfig: () => [number, number, number];
+export const drawMesh: (a: any, b: any) => [number, number];
+export const drawPlots: (a: any, b: any, c: any) => [number, number];
+export const meshPanels: (a: any) => [number, number, number];
 export const typicalSection: (a: any, b: number, c: number) => [number, number, number];
 export const validateConfig: (a: any) => [number, number, number];
 export const __wbindgen_malloc: (a: number, b: number) => number;

@@ -84,6 +84,21 @@ pub fn data_range<'a>(values: impl IntoIterator<Item = &'a f64>, include_zero: b
     (lo - p, hi + p)
 }
 
+/// The damping axis of the U-g graph: zero included, and cut below at −4 × the largest
+/// damping (at least −0.2) when branches are much more heavily damped than the
+/// crossing region, which would otherwise shrink the flutter crossing to a few pixels.
+/// Returns the padded range and whether it cut any value off.
+pub fn damping_range<'a>(values: impl IntoIterator<Item = &'a f64> + Clone, pad: f64) -> ((f64, f64), bool) {
+    let (lo, hi) = data_range(values.clone(), true, 0.0);
+    let floor = -4.0 * hi.max(0.05);
+    if lo < floor {
+        let p = pad * (hi - floor);
+        ((floor - p, hi + p), true)
+    } else {
+        (data_range(values, true, pad), false)
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -124,5 +139,16 @@ mod tests {
         assert_eq!((lo, hi), (0.0, 3.0));
         assert_eq!(data_range(&[], false, 0.05), (-1.0, 1.0));
         assert_eq!(data_range(&[2.0], false, 0.05), (1.5, 2.5));
+    }
+
+    #[test]
+    fn damping_axis_cuts_heavily_damped_branches() {
+        let ((lo, hi), cut) = damping_range(&[-1.3, 0.1, -0.05], 0.0);
+        assert!(cut && (lo + 0.4).abs() < 1e-12 && (hi - 0.1).abs() < 1e-12, "{lo} {hi}");
+        let ((lo, hi), cut) = damping_range(&[-0.15, 0.1], 0.0);
+        assert!(!cut && lo == -0.15 && hi == 0.1);
+        // All stable and small: the floor is −0.2.
+        let ((lo, _), cut) = damping_range(&[-0.5, -0.01], 0.0);
+        assert!(cut && (lo + 0.2).abs() < 1e-12);
     }
 }

@@ -12,7 +12,7 @@ use wasm_bindgen::prelude::*;
 use wasm_bindgen::JsCast;
 use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement};
 
-use crate::plot::{colour, data_range, nice_step, nice_ticks, tick_label};
+use crate::plot::{colour, damping_range, data_range, nice_step, nice_ticks, tick_label};
 
 const FONT: &str = "system-ui, 'Segoe UI', 'DejaVu Sans', 'Liberation Sans', Arial, sans-serif";
 const INK: &str = "#222";
@@ -251,7 +251,7 @@ struct Graph<'a> {
 
 fn draw_graph(ctx: &CanvasRenderingContext2d, f: &Frame, g: &Graph, main: &Curves, overlays: &Overlays) {
     // Grid and ticks: about one tick every 70 px across, 40 px up.
-    let xt = ((f.width / 75.0) as usize).clamp(2, 10);
+    let xt = ((f.width / 55.0) as usize).clamp(2, 10);
     let yt = ((f.height / 42.0) as usize).clamp(2, 8);
     let xstep = nice_step(f.x.0, f.x.1, xt);
     let ystep = nice_step(f.y.0, f.y.1, yt);
@@ -471,11 +471,16 @@ pub fn draw_plots(
     let graphs_h = h - legend_h - 10.0;
     let (gw, gh) = if side_by_side { (0.5 * w, graphs_h) } else { (w, 0.5 * graphs_h) };
     let speeds = main.branches.iter().flat_map(|b| b.speed.iter());
-    let x = data_range(speeds, false, 0.0);
-    let damp = data_range(main.branches.iter().flat_map(|b| b.damping.iter()), true, 0.06);
+    let mut x = data_range(speeds, false, 0.0);
+    if x.0 > 0.0 && x.0 < 0.05 * (x.1 - x.0) {
+        // A sweep from 0.1 to 5 reads better on an axis from 0.
+        x.0 = 0.0;
+    }
+    let (damp, cut) = damping_range(main.branches.iter().flat_map(|b| b.damping.iter()), 0.06);
+    let damp_title = if cut { format!("U-g: damping (axis cut at g = {:.2})", damp.0) } else { "U-g: damping".into() };
     let freq = data_range(main.branches.iter().flat_map(|b| b.frequency.iter()), true, 0.04);
     let graphs = [
-        (Graph { title: "U-g: damping", ylabel: "g = Re λ / ω_θ", pick: |b| &b.damping, damping: true }, damp),
+        (Graph { title: &damp_title, ylabel: "g = Re λ / ω_θ", pick: |b| &b.damping, damping: true }, damp),
         (
             Graph {
                 title: "U-ω: frequency", ylabel: "ω / ω_θ = Im λ / ω_θ", pick: |b| &b.frequency, damping: false
@@ -500,7 +505,7 @@ pub fn draw_plots(
 }
 
 /// Draws the panels of `mesh` (what `meshPanels` returns) on `canvas` in an oblique
-/// view from upstream, above and the root side: filled, shaded by their normal, far
+/// view from upstream, above and the tip side (so the tip cap shows): filled, shaded by their normal, far
 /// panels first (painter's order), coloured by component, with a legend and an axis triad.
 #[wasm_bindgen(js_name = drawMesh)]
 pub fn draw_mesh(
@@ -536,7 +541,7 @@ pub fn draw_mesh(
         let k = dot(v, d);
         [v[0] - k * d[0], v[1] - k * d[1], v[2] - k * d[2]]
     };
-    let e = norm([-1.0, -0.75, 1.1]);
+    let e = norm([-1.0, 0.7, 1.0]);
     let up = norm(reject([0.0, 0.0, 1.0], e));
     let right = norm(reject(reject([0.0, 1.0, 0.0], e), up));
     let light = norm([-0.3, -0.5, 1.0]);

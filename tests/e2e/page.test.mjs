@@ -1,0 +1,181 @@
+// End-to-end test of the web page in headless Debian Chromium, driven by playwright-core
+// (no browser download). Plain node script: exits non-zero on the first failure.
+//
+//   node tests/e2e/page.test.mjs [path/to/bemrom]
+//
+// It starts `bemrom serve --port 0`, reads the URL from its stdout, runs the default
+// case, checks U_F, the graphs, the mesh view, a field error, that no request left
+// 127.0.0.1, that the page works offline once loaded, and saves a screenshot to
+// target/e2e/screenshot.png (outside the tree CI checks; update-readme.sh copies it).
+import { spawn } from 'node:child_process';
+import { mkdirSync, existsSync } from 'node:fs';
+import { dirname, join, resolve } from 'node:path';
+import { fileURLToPath } from 'node:url';
+import assert from 'node:assert/strict';
+import { chromium } from 'playwright-core';
+
+const repo = resolve(dirname(fileURLToPath(import.meta.url)), '../..');
+const bin = resolve(process.argv[2] ?? join(process.env.CARGO_TARGET_DIR ?? join(repo, 'target'), 'release/bemrom'));
+const shotDir = join(repo, 'target/e2e');
+const chromiumPath = process.env.CHROMIUM ?? '/usr/bin/chromium';
+assert.ok(existsSync(bin), `no bemrom binary at ${bin} (cargo build --release first, or pass its path)`);
+assert.ok(existsSync(chromiumPath), `no Chromium at ${chromiumPath} (bash scripts/setup.sh installs it)`);
+
+const log = (...a) => console.log('e2e:', ...a);
+
+// The server, and its URL from the first line it prints.
+const server = spawn(bin, ['serve', '--port', '0', '--root', repo], { stdio: ['ignore', 'pipe', 'inherit'] });
+const base = await new Promise((ok, fail) => {
+  let out = '';
+  const t = setTimeout(() => fail(new Error(`no URL from bemrom serve: ${out}`)), 10000);
+  server.stdout.on('data', (d) => {
+    out += d;
+    const m = out.match(/http:\/\/127\.0\.0\.1:\d+\//);
+    if (m) {
+      clearTimeout(t);
+      ok(m[0]);
+    }
+  });
+  server.on('exit', (c) => fail(new Error(`bemrom serve exited with ${c}: ${out}`)));
+});
+log('server at', base);
+
+const browser = await chromium.launch({
+  executablePath: chromiumPath,
+  // As root in a sandbox without a GPU; no background traffic (the network is closed).
+  args: ['--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
+    '--disable-background-networking', '--disable-component-update', '--disable-sync'],
+});
+let failed = false;
+try {
+  const context = await browser.newContext({ viewport: { width: 1280, height: 900 }, deviceScaleFactor: 1 });
+  const page = await context.newPage();
+  const external = [];
+  const errors = [];
+  context.on('request', (r) => {
+    const u = new URL(r.url());
+    if (!['data:', 'blob:'].includes(u.protocol) && u.hostname !== '127.0.0.1') external.push(r.url());
+  });
+  page.on('pageerror', (e) => errors.push(`pageerror: ${e.message}`));
+  page.on('console', (m) => m.type() === 'error' && errors.push(`console: ${m.text()}`));
+
+  await page.goto(base); // / redirects to /www/
+  assert.match(page.url(), /\/www\/$/, 'the root redirects to /www/');
+  await page.waitForSelector('#status[data-state="ready"]', { timeout: 30000 });
+  log('page ready');
+
+  // Non-blank canvases: pixels that differ from the white background.
+  const inked = (id) => page.evaluate((id) => {
+    const c = document.getElementById(id);
+    const d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
+    let n = 0;
+    for (let i = 0; i < d.length; i += 4) if (d[i] < 235 || d[i + 1] < 235 || d[i + 2] < 235) n++;
+    return { n, total: c.width * c.height };
+  }, id);
+
+  const mesh = await inked('meshview');
+  log('mesh view inked pixels', mesh);
+  assert.ok(mesh.n > 0.02 * mesh.total, `the mesh view is blank (${mesh.n} of ${mesh.total} pixels)`);
+
+  // The default case.
+  const t0 = Date.now();
+  await page.click('#run');
+  await page.waitForSelector('#status[data-state="done"]', { timeout: 120000 });
+  const uf = Number(await page.getAttribute('#uf', 'data-value'));
+  log(`U_F = ${uf} (${Date.now() - t0} ms in the page); shown as`, await page.textContent('#uf'));
+  // Native gives 2.7416; the wasm build agrees to 1e-6 (tests/wasm.rs), but a browser's
+  // wasm engine may round differently again (no FMA contraction guarantees, its own
+  // Math functions), so the page is held to the value the README quotes, 2.74, ±0.5 %.
+  assert.ok(Math.abs(uf - 2.74) <= 0.005 * 2.74, `U_F = ${uf}, expected 2.74 ± 0.5 %`);
+  assert.equal((await page.textContent('#uf')).slice(0, 4), '2.74');
+  for (const id of ['wf', 'kf', 'ud', 'freqs', 'mesh', 'timings']) {
+    assert.notEqual((await page.textContent(`#${id}`)).trim(), '–', `#${id} is filled in`);
+  }
+  const plots = await inked('plots');
+  log('plots inked pixels', plots);
+  assert.ok(plots.n > 0.02 * plots.total, `the graphs are blank (${plots.n} of ${plots.total} pixels)`);
+  // Both graphs drawn: ink in the left and the right half.
+  const halves = await page.evaluate(() => {
+    const c = document.getElementById('plots');
+    const g = c.getContext('2d');
+    const count = (x0) => {
+      const d = g.getImageData(x0, 0, c.width / 2, c.height).data;
+      let n = 0;
+      for (let i = 0; i < d.length; i += 4) if (d[i] < 200) n++;
+      return n;
+    };
+    return [count(0), count(c.width / 2)];
+  });
+  assert.ok(halves[0] > 2000 && halves[1] > 2000, `both graphs drawn: ${halves}`);
+
+  await page.screenshot({ path: join(shotDir, 'screenshot.png'), fullPage: false }).catch(async () => {
+    mkdirSync(shotDir, { recursive: true });
+    await page.screenshot({ path: join(shotDir, 'screenshot.png') });
+  });
+  log('screenshot saved to', join(shotDir, 'screenshot.png'));
+
+  // The CSV download: a header and one row a speed.
+  const [dl] = await Promise.all([page.waitForEvent('download'), page.click('#csv')]);
+  const csvPath = join(shotDir, 'flutter.csv');
+  await dl.saveAs(csvPath);
+  const { readFileSync } = await import('node:fs');
+  const lines = readFileSync(csvPath, 'utf8').trim().split('\n');
+  assert.match(lines[0], /^U\/\(b\*omega_theta\),g_1,omega_1\/omega_theta,g_2/);
+  assert.equal(lines.length, 51, 'CSV: header + 50 speeds');
+
+  // An invalid input is marked at its field with the message naming the parameter.
+  await page.fill('#f-aspect_ratio', '-1');
+  await page.waitForSelector('.field[data-key="aspect_ratio"].invalid .error', { timeout: 5000 });
+  const msg = await page.textContent('.field[data-key="aspect_ratio"] .error');
+  log('field error:', msg);
+  assert.match(msg, /aspect_ratio/);
+  assert.match(msg, /\[0\.1, 200\]/);
+  assert.ok(await page.isDisabled('#run'), 'Run is disabled while a field is invalid');
+
+  // The shareable URL restores the inputs.
+  await page.fill('#f-aspect_ratio', '3');
+  await page.waitForFunction(() => location.hash.includes('aspect_ratio=3'));
+  const shared = page.url();
+  const page2 = await context.newPage();
+  await page2.goto(shared);
+  await page2.waitForSelector('#status[data-state="ready"]');
+  assert.equal(await page2.inputValue('#f-aspect_ratio'), '3', 'the link restores the aspect ratio');
+  await page2.close();
+
+  // Cancel: a long run (paper mesh) is cancelled and a fresh worker runs the next one.
+  await page.selectOption('#f-mesh', 'paper');
+  await page.waitForFunction(() => !document.getElementById('run').disabled);
+  await page.click('#run');
+  await page.waitForSelector('#status[data-state="running"]');
+  await page.click('#cancel');
+  await page.waitForSelector('#status[data-state="cancelled"]');
+  await page.selectOption('#f-mesh', 'coarse');
+  await page.fill('#f-aspect_ratio', '2');
+  await page.waitForFunction(() => !document.getElementById('run').disabled);
+  await page.click('#run');
+  await page.waitForSelector('#status[data-state="done"]', { timeout: 120000 });
+  assert.ok(Math.abs(Number(await page.getAttribute('#uf', 'data-value')) - uf) < 1e-9, 'the run after a cancel');
+
+  // Offline once loaded: the service worker answers when the network is gone.
+  await page.evaluate(() => navigator.serviceWorker.ready);
+  await context.setOffline(true);
+  await page.reload();
+  await page.waitForSelector('#status[data-state="ready"]', { timeout: 30000 });
+  log('reloaded offline: ready');
+  await context.setOffline(false);
+
+  const violations = await page.evaluate(() => window.bemromPage.violations);
+  assert.deepEqual(violations, [], 'no Content-Security-Policy violations');
+  assert.deepEqual(external, [], 'no request left 127.0.0.1');
+  // An offline reload logs failed fetches of the network-first worker; anything else counts.
+  const real = errors.filter((e) => !/ERR_INTERNET_DISCONNECTED|Failed to fetch|net::/.test(e));
+  assert.deepEqual(real, [], 'no page errors');
+  log('all checks passed');
+} catch (e) {
+  failed = true;
+  console.error('e2e: FAILED:', e.message);
+} finally {
+  await browser.close();
+  server.kill();
+}
+process.exit(failed ? 1 : 0);
