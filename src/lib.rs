@@ -19,7 +19,9 @@
 //! * [`analysis`]: the pipelines the CLI and the page run, stage by stage;
 //! * [`reference`]: analytic and independently computed reference values;
 //! * [`validation`]: the validation table of the README;
-//! * `serve` (native only): the static file server of `bemrom serve` for the web page.
+//! * [`serve`]: the static file server of `bemrom serve` for the web page (std::net; it
+//!   compiles for wasm32, where binding a socket fails at run time, so that the CLI
+//!   builds there for `wasm-pack test`).
 
 pub mod analysis;
 pub mod beam;
@@ -32,7 +34,6 @@ pub mod kutta;
 pub mod plot;
 pub mod pressure;
 pub mod reference;
-#[cfg(not(target_arch = "wasm32"))]
 pub mod serve;
 pub mod steady;
 pub mod surface_gradient;

@@ -25,7 +25,7 @@ fn native_reference_is_current() {
 #[cfg(target_arch = "wasm32")]
 mod wasm {
     use super::reference;
-    use bemrom::wasm::{analyze, default_config, typical_section, validate_config};
+    use bemrom::wasm::{analyze, default_config, mesh_panels, typical_section, validate_config};
     use wasm_bindgen::JsValue;
     use wasm_bindgen_test::wasm_bindgen_test;
 
@@ -75,5 +75,32 @@ mod wasm {
         let u = get(&r, &["flutter", "speed"]).as_f64().unwrap();
         assert!((u - 2.2162).abs() / 2.2162 < 5e-3, "{u}");
         assert!(typical_section(JsValue::UNDEFINED, "nope").is_err());
+    }
+
+    #[wasm_bindgen_test]
+    fn mesh_panels_for_the_mesh_view() {
+        use wasm_bindgen::JsCast;
+        let m = mesh_panels(JsValue::UNDEFINED).unwrap();
+        // The default mesh: 16 × 10 a surface, two surfaces and a 16-panel tip cap.
+        assert_eq!(get(&m, &["count"]).as_f64(), Some(336.0));
+        let corners = get(&m, &["corners"]).dyn_into::<js_sys::Float64Array>().unwrap().to_vec();
+        let components = get(&m, &["components"]).dyn_into::<js_sys::Uint8Array>().unwrap().to_vec();
+        assert_eq!(corners.len(), 336 * 12);
+        assert_eq!(components.iter().filter(|c| **c == 0).count(), 320);
+        assert_eq!(components.iter().filter(|c| **c == 1).count(), 16);
+        // Chord 2 (b = 1), semispan AR·c = 4, 12 % thick.
+        let (mut xmax, mut ymax, mut zmax) = (0f64, 0f64, 0f64);
+        for p in corners.chunks(3) {
+            xmax = xmax.max(p[0]);
+            ymax = ymax.max(p[1]);
+            zmax = zmax.max(p[2]);
+        }
+        assert!((xmax - 2.0).abs() < 1e-9 && (ymax - 4.0).abs() < 1e-9, "{xmax} {ymax}");
+        assert!((zmax - 0.12).abs() < 0.01, "{zmax}");
+        let names = js_sys::Array::from(&get(&m, &["component_names"]));
+        assert_eq!(names.get(1).as_string().as_deref(), Some("tip cap"));
+        // Bad input is an Error naming the field, never a panic.
+        let e = mesh_panels(js_sys::JSON::parse(r#"{"aspect_ratio": -1}"#).unwrap()).unwrap_err();
+        assert_eq!(get(&e, &["parameter"]).as_string().as_deref(), Some("aspect_ratio"));
     }
 }
