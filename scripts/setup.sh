@@ -19,3 +19,12 @@ if ! wasm-bindgen --version 2>/dev/null | grep -q " $wbg\$"; then
   # (its --locked fails here for want of one pinned dependency)
   cargo install wasm-bindgen-cli --version "$wbg" --force
 fi
+# The end-to-end test of the page: Debian's Chromium (a test tool's own browser
+# download is not reachable here) and playwright-core at package-lock.json's version.
+if [ ! -x /usr/bin/chromium ]; then
+  apt-get update
+  DEBIAN_FRONTEND=noninteractive apt-get install -y chromium
+fi
+if [ ! -d tests/e2e/node_modules ]; then
+  (cd tests/e2e && npm ci --no-audit --no-fund)
+fi

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Runs every test of bemrom: formatting, the native tests (release: dense linear algebra
 # is slow unoptimised), the wasm32 build of the library and the binding's tests under
-# Node (`wasm-pack test --node`).
+# Node (`wasm-pack test --node`), the committed pkg/, and the page end to end in headless
+# Chromium (tests/e2e/page.test.mjs against `bemrom serve`).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
@@ -16,4 +17,7 @@ if [ -d .git ] && [ -n "$(git status --porcelain -- pkg)" ]; then
   echo "pkg/ is stale: run bash scripts/build-pkg.sh and commit it" >&2
   exit 1
 fi
+# The page end to end, served by the release binary (built by the tests above).
+cargo build --release --bin bemrom
+node tests/e2e/page.test.mjs "${CARGO_TARGET_DIR:-target}/release/bemrom"
 echo "all tests passed"

@@ -1,11 +1,13 @@
 #!/usr/bin/env bash
 # Regenerates the validation table in README.md from `bemrom validate` (between the
-# <!-- validation:begin --> and <!-- validation:end --> markers).
+# <!-- validation:begin --> and <!-- validation:end --> markers), the default case's SVG
+# graphs, and the page's screenshot (docs/screenshot.png, from the e2e test).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 cargo build --release --quiet
+bin="${CARGO_TARGET_DIR:-target}/release/bemrom"
 table=$(mktemp)
-./target/release/bemrom validate --format markdown > "$table"
+"$bin" validate --format markdown > "$table"
 awk -v table="$table" '
   /<!-- validation:begin -->/ { print; while ((getline line < table) > 0) print line; skip = 1; next }
   /<!-- validation:end -->/ { skip = 0 }
@@ -13,5 +15,8 @@ awk -v table="$table" '
 ' README.md > README.md.new
 mv README.md.new README.md
 rm -f "$table"
-./target/release/bemrom flutter --svg docs/flutter-default.svg > /dev/null
-echo "README.md validation table updated"
+"$bin" flutter --svg docs/flutter-default.svg > /dev/null
+# The e2e test saves its screenshot of the default case to target/e2e/.
+node tests/e2e/page.test.mjs "$bin"
+cp target/e2e/screenshot.png docs/screenshot.png
+echo "README.md validation table, docs/flutter-default.svg and docs/screenshot.png updated"

@@ -397,7 +397,8 @@ async function main() {
   $('ov-wing').addEventListener('change', redraw);
   $('csv').addEventListener('click', () => download('bemrom-flutter.csv', 'text/csv', csv()));
   $('json').addEventListener('click', () =>
-    download('bemrom-flutter.json', 'application/json', JSON.stringify({ config: last.config, ...last, sectionError: undefined }, null, 2)));
+    download('bemrom-flutter.json', 'application/json',
+      JSON.stringify({ config: last.config, analysis: last.analysis, typical_section: last.section, wing_alone: last.wing }, null, 2)));
   $('share').addEventListener('click', async () => {
     const url = shareUrl();
     history.replaceState(null, '', url);

@@ -164,6 +164,18 @@ try {
   log('reloaded offline: ready');
   await context.setOffline(false);
 
+  // HiDPI: on a 2× screen the canvases' backing stores have twice the CSS pixels.
+  const hidpi = await browser.newContext({ viewport: { width: 1280, height: 900 }, deviceScaleFactor: 2 });
+  const page3 = await hidpi.newPage();
+  await page3.goto(base);
+  await page3.waitForSelector('#status[data-state="ready"]');
+  const sizes = await page3.evaluate(() => {
+    const c = document.getElementById('meshview');
+    return [c.width, c.clientWidth];
+  });
+  assert.equal(sizes[0], 2 * sizes[1], `mesh canvas at devicePixelRatio 2: ${sizes}`);
+  await hidpi.close();
+
   const violations = await page.evaluate(() => window.bemromPage.violations);
   assert.deepEqual(violations, [], 'no Content-Security-Policy violations');
   assert.deepEqual(external, [], 'no request left 127.0.0.1');
