@@ -211,6 +211,19 @@ function updateMesh(config) {
   }
 }
 
+// Validates the whole form and redraws the mesh view for it.
+function refresh() {
+  const ok = validate();
+  if (ok) updateMesh(ok);
+  else {
+    meshData = null;
+    const c = $('meshview');
+    c.getContext('2d').clearRect(0, 0, c.width, c.height);
+    $('mesh-caption').textContent = 'The mesh view appears when the inputs are valid.';
+  }
+  return ok;
+}
+
 // ---- running -------------------------------------------------------------------------
 
 function newWorker() {
@@ -377,8 +390,7 @@ async function main() {
   $('inputs').addEventListener('input', (e) => {
     clearTimeout(timer);
     timer = setTimeout(() => {
-      const ok = validate();
-      if (ok && MESH_KEYS.has(e.target.name)) updateMesh(ok);
+      const ok = MESH_KEYS.has(e.target.name) || !meshData ? refresh() : validate();
       if (ok) history.replaceState(null, '', shareUrl());
     }, 120);
   });
@@ -389,8 +401,7 @@ async function main() {
   $('cancel').addEventListener('click', cancel);
   $('reset').addEventListener('click', () => {
     fill(defaults);
-    const ok = validate();
-    if (ok) updateMesh(ok);
+    refresh();
     history.replaceState(null, '', location.pathname);
   });
   $('ov-section').addEventListener('change', redraw);
@@ -419,8 +430,12 @@ async function main() {
   window.addEventListener('resize', later);
   new ResizeObserver(later).observe($('plots'));
   new ResizeObserver(later).observe($('meshview'));
-  const ok = validate();
-  if (ok) updateMesh(ok);
+  // A shared link pasted into this tab changes only the hash: refill the form from it.
+  window.addEventListener('hashchange', () => {
+    fill(fromHash(structuredClone(defaults)));
+    refresh();
+  });
+  refresh();
   setStatus('ready', 'ready');
   // Offline: the service worker keeps a copy of the page and pkg/ (network first).
   if ('serviceWorker' in navigator) navigator.serviceWorker.register('./sw.js').catch(() => {});

@@ -153,6 +153,12 @@ fn rich_text(ctx: &CanvasRenderingContext2d, text: &str, x: f64, y: f64, size: f
     }
 }
 
+/// The typographic minus sign (U+2212) for printed numbers: a hyphen is too short to
+/// read as negative at tick-label size.
+fn minus(text: &str) -> String {
+    text.replace('-', "\u{2212}")
+}
+
 fn dash(ctx: &CanvasRenderingContext2d, pattern: &[f64]) {
     let a = js_sys::Array::new();
     for p in pattern {
@@ -270,7 +276,7 @@ fn draw_graph(ctx: &CanvasRenderingContext2d, f: &Frame, g: &Graph, main: &Curve
         ctx.move_to(x, f.top + f.height);
         ctx.line_to(x, f.top + f.height + 4.0);
         ctx.stroke();
-        rich_text(ctx, &tick_label(t, xstep), x, f.top + f.height + 13.0, 11.0, Align::Centre, false);
+        rich_text(ctx, &minus(&tick_label(t, xstep)), x, f.top + f.height + 13.0, 11.0, Align::Centre, false);
     }
     for t in nice_ticks(f.y.0, f.y.1, yt) {
         let y = f.sy(t).round() + 0.5;
@@ -284,7 +290,7 @@ fn draw_graph(ctx: &CanvasRenderingContext2d, f: &Frame, g: &Graph, main: &Curve
         ctx.move_to(f.left - 4.0, y);
         ctx.line_to(f.left, y);
         ctx.stroke();
-        rich_text(ctx, &tick_label(t, ystep), f.left - 6.0, y, 11.0, Align::Right, false);
+        rich_text(ctx, &minus(&tick_label(t, ystep)), f.left - 6.0, y, 11.0, Align::Right, false);
     }
     // Axis labels and title.
     ctx.set_fill_style_str(INK);
@@ -477,7 +483,11 @@ pub fn draw_plots(
         x.0 = 0.0;
     }
     let (damp, cut) = damping_range(main.branches.iter().flat_map(|b| b.damping.iter()), 0.06);
-    let damp_title = if cut { format!("U-g: damping (axis cut at g = {:.2})", damp.0) } else { "U-g: damping".into() };
+    let damp_title = if cut {
+        format!("U-g: damping (axis cut at g = {})", minus(&format!("{:.2}", damp.0)))
+    } else {
+        "U-g: damping".into()
+    };
     let freq = data_range(main.branches.iter().flat_map(|b| b.frequency.iter()), true, 0.04);
     let graphs = [
         (Graph { title: &damp_title, ylabel: "g = Re λ / ω_θ", pick: |b| &b.damping, damping: true }, damp),
