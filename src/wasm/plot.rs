@@ -26,6 +26,9 @@ struct Curve {
     speed: Vec<f64>,
     damping: Vec<f64>,
     frequency: Vec<f64>,
+    /// The typical section's p-k flags: where false the values are only indicative
+    /// (no p-k root near the branch), so the line is broken there.
+    converged: Vec<bool>,
 }
 
 #[derive(Deserialize, Clone, Copy)]
@@ -195,8 +198,8 @@ fn curves(ctx: &CanvasRenderingContext2d, f: &Frame, set: &Curves, pick: fn(&Cur
         ctx.set_line_width(width);
         ctx.begin_path();
         let mut pen = false;
-        for (u, v) in b.speed.iter().zip(pick(b)) {
-            if u.is_finite() && v.is_finite() {
+        for (i, (u, v)) in b.speed.iter().zip(pick(b)).enumerate() {
+            if u.is_finite() && v.is_finite() && b.converged.get(i) != Some(&false) {
                 if pen {
                     ctx.line_to(f.sx(*u), f.sy(*v));
                 } else {
@@ -212,12 +215,16 @@ fn curves(ctx: &CanvasRenderingContext2d, f: &Frame, set: &Curves, pick: fn(&Cur
 }
 
 /// A label in a white box, placed right of and above (x, y), or left of it when it
-/// would leave the frame.
-fn callout(ctx: &CanvasRenderingContext2d, f: &Frame, text: &str, x: f64, y: f64, size: f64, below: bool) {
+/// would leave the frame; `below` = Some(k) puts it in the k-th slot under the point
+/// instead, so that the overlays' labels stack rather than overlap.
+fn callout(ctx: &CanvasRenderingContext2d, f: &Frame, text: &str, x: f64, y: f64, size: f64, below: Option<usize>) {
     let w = rich_width(ctx, text, size, true) + 8.0;
     let h = size + 6.0;
     let bx = if x + 8.0 + w <= f.left + f.width { x + 8.0 } else { x - 8.0 - w };
-    let by = if below { y + 8.0 } else { y - 8.0 - h };
+    let by = match below {
+        Some(k) => y + 8.0 + k as f64 * (h + 3.0),
+        None => y - 8.0 - h,
+    };
     let by = by.clamp(f.top + 2.0, f.top + f.height - h - 2.0);
     ctx.set_fill_style_str("rgba(255,255,255,0.92)");
     ctx.fill_rect(bx, by, w, h);
@@ -346,17 +353,17 @@ fn draw_graph(ctx: &CanvasRenderingContext2d, f: &Frame, g: &Graph, main: &Curve
     }
     ctx.restore();
     let at = |p: &Point| (f.sx(p.speed), if g.damping { f.sy(0.0) } else { f.sy(p.frequency) });
-    for (set, name) in [(&overlays.section, "2-D"), (&overlays.wing_alone, "wing alone")] {
-        if let Some(p) = set.as_ref().and_then(|s| s.flutter) {
-            let (x, y) = at(&p);
-            marker(ctx, x, y, true);
-            let text = if g.damping {
-                format!("{name} U_F = {:.3}", p.speed)
-            } else {
-                format!("{name} ω_F = {:.3}", p.frequency)
-            };
-            callout(ctx, f, &text, x, y, 11.0, true);
-        }
+    let marked = [(&overlays.section, "2-D"), (&overlays.wing_alone, "wing alone")];
+    let marked = marked.iter().filter_map(|(set, name)| set.as_ref().and_then(|s| s.flutter).map(|p| (p, *name)));
+    for (slot, (p, name)) in marked.enumerate() {
+        let (x, y) = at(&p);
+        marker(ctx, x, y, true);
+        let text = if g.damping {
+            format!("{name} U_F = {:.3}", p.speed)
+        } else {
+            format!("{name} ω_F = {:.3}", p.frequency)
+        };
+        callout(ctx, f, &text, x, y, 11.0, Some(slot));
     }
     if let Some(p) = main.flutter {
         let (x, y) = at(&p);
@@ -366,7 +373,7 @@ fn draw_graph(ctx: &CanvasRenderingContext2d, f: &Frame, g: &Graph, main: &Curve
         } else {
             format!("U_F = {:.3}, ω_F = {:.3}", p.speed, p.frequency)
         };
-        callout(ctx, f, &text, x, y, 12.0, false);
+        callout(ctx, f, &text, x, y, 12.0, None);
     }
     ctx.set_stroke_style_str("#555");
     ctx.set_line_width(1.0);
