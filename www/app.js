@@ -442,5 +442,5 @@ async function main() {
 }
 
 // For the end-to-end test and for debugging from the console.
-window.bemromPage = { violations, get last() { return last; } };
+window.bemromPage = { violations, fields: INPUTS, get last() { return last; } };
 main();

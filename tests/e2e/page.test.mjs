@@ -77,6 +77,43 @@ try {
   log('mesh view inked pixels', mesh);
   assert.ok(mesh.n > 0.02 * mesh.total, `the mesh view is blank (${mesh.n} of ${mesh.total} pixels)`);
 
+  // The ranges the page prints are the ones Config::validate checks: at each end of
+  // every numeric range, and beyond it, validateConfig accepts or names the field.
+  const ranges = await page.evaluate(async () => {
+    const { validateConfig } = await import('../pkg/bemrom.js');
+    const refused = (key, v) => {
+      const [a, b] = key.split('.');
+      try {
+        validateConfig(b ? { [a]: { min: 0.1, max: 5, count: 50, [b]: v } } : { [a]: v });
+        return false;
+      } catch (e) {
+        return e.parameter === key;
+      }
+    };
+    const bad = [];
+    let checked = 0;
+    for (const f of window.bemromPage.fields) {
+      const real = f.range.replace(/−/g, '-').match(/^([[(])(-?[\d.]+), (-?[\d.]+)([\])])/);
+      const int = f.range.match(/^(\d+)–(\d+)/);
+      let cases = [];
+      if (real) {
+        const [, open, lo, hi, close] = real;
+        cases = [[+lo, open === '('], [+lo - 1, true], [+hi, close === ')'], [+hi + 1, true]];
+      } else if (int) {
+        const [lo, hi] = [+int[1], +int[2]];
+        cases = [[lo, false], [lo - 1, true], [hi, false], [hi + 1, true]];
+      }
+      for (const [v, expect] of cases) {
+        checked++;
+        if (refused(f.key, v) !== expect) bad.push(`${f.key} = ${v}: page says ${f.range}`);
+      }
+    }
+    return { bad, checked };
+  });
+  log(`printed ranges checked against validateConfig at ${ranges.checked} points`);
+  assert.deepEqual(ranges.bad, [], 'the printed ranges match Config::validate');
+  assert.ok(ranges.checked >= 40, `ranges parsed: ${ranges.checked}`);
+
   // The default case.
   const t0 = Date.now();
   await page.click('#run');
@@ -123,6 +160,15 @@ try {
   assert.match(lines[0], /^U\/\(b\*omega_theta\),g_1,omega_1\/omega_theta,g_2/);
   assert.equal(lines.length, 51, 'CSV: header + 50 speeds');
 
+  // The JSON download: the configuration and the analysis.
+  const [dj] = await Promise.all([page.waitForEvent('download'), page.click('#json')]);
+  const jsonPath = join(shotDir, 'flutter.json');
+  await dj.saveAs(jsonPath);
+  const saved = JSON.parse(readFileSync(jsonPath, 'utf8'));
+  assert.equal(saved.analysis.flutter.speed, uf);
+  assert.equal(saved.config.aspect_ratio, 2);
+  assert.ok(saved.typical_section.flutter.speed > 2, 'the JSON has the typical section');
+
   // An invalid input is marked at its field with the message naming the parameter.
   await page.fill('#f-aspect_ratio', '-1');
   await page.waitForSelector('.field[data-key="aspect_ratio"].invalid .error', { timeout: 5000 });
@@ -141,6 +187,17 @@ try {
   await page2.waitForSelector('#status[data-state="ready"]');
   assert.equal(await page2.inputValue('#f-aspect_ratio'), '3', 'the link restores the aspect ratio');
   await page2.close();
+
+  // An error of the analysis itself (more modes than the wake has, known only once the
+  // mesh is built) is put at its field too.
+  await page.fill('#f-aero_modes', '395');
+  await page.waitForFunction(() => !document.getElementById('run').disabled);
+  await page.click('#run');
+  await page.waitForSelector('.field[data-key="aero_modes"].invalid .error', { timeout: 30000 });
+  const modesMsg = await page.textContent('.field[data-key="aero_modes"] .error');
+  log('analysis error at the field:', modesMsg);
+  assert.match(modesMsg, /aero_modes.*at most/);
+  await page.fill('#f-aero_modes', '20');
 
   // Cancel: a long run (paper mesh) is cancelled and a fresh worker runs the next one.
   await page.selectOption('#f-mesh', 'paper');
