@@ -31,10 +31,8 @@ pub mod flutter;
 pub mod geometry;
 pub mod influence;
 pub mod kutta;
-pub mod plot;
 pub mod pressure;
 pub mod reference;
-pub mod serve;
 pub mod steady;
 pub mod surface_gradient;
 pub mod svg;
@@ -54,3 +52,6 @@ pub mod motion;
 pub mod rom;
 pub mod unsteady_loads;
 pub mod wake_pencil;
+// The page's graph helpers and server (kept at the end, apart from the core's list).
+pub mod plot;
+pub mod serve;
