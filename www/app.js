@@ -52,6 +52,7 @@ let runId = 0;
 let running = null; // { id, t0, timer, stages }
 let last = null; // { config, analysis, wing, section }
 let meshData = null;
+let inputTimer = 0; // the debounced validation of the form as one types
 
 // ---- the form --------------------------------------------------------------------
 
@@ -200,9 +201,17 @@ function updateMesh(config) {
     meshData = meshPanels(config);
     drawMesh($('meshview'), meshData);
     const ar = config.aspect_ratio;
+    const d = config.body_diameter_ratio;
+    const names = meshData.component_names;
+    const counts = names
+      .map((n, k) => [n, meshData.components.reduce((s, c) => s + (c === k), 0)])
+      .filter(([, c]) => c > 0)
+      .map(([n, c]) => `${n} ${c}`)
+      .join(', ');
     $('mesh-caption').textContent =
-      `Panel mesh: ${meshData.count} body panels, ${meshData.chordwise} chordwise × ${meshData.spanwise} spanwise a surface + tip cap; ` +
-      `half wing on the reflection plane y = 0, semispan ${fmt(ar * 2, 2)} b (AR ${ar}).`;
+      `Panel mesh: ${meshData.count} surface panels (${counts}), ${meshData.chordwise} chordwise × ${meshData.spanwise} spanwise ` +
+      `a wing surface; ${d > 0 ? `wing on a fuselage of diameter ${d} c` : 'wing alone on the reflection plane y = 0'}, ` +
+      `exposed semispan ${fmt(ar * 2, 2)} b (AR ${ar}); the half model, mirrored in y = 0.`;
   } catch (e) {
     meshData = null;
     const c = $('meshview');
@@ -247,7 +256,11 @@ function setStatus(state, text) {
 }
 
 function run() {
-  const config = validate();
+  // A validation still pending from the last keystroke would clear the marks of this
+  // run's errors when it fires: run() validates now instead, and brings the mesh view
+  // up to date (meshPanels takes milliseconds).
+  clearTimeout(inputTimer);
+  const config = refresh();
   if (!config || running) return;
   history.replaceState(null, '', shareUrl());
   resetStages();
@@ -290,6 +303,7 @@ function finish(data) {
     if (li) li.textContent = `${name} ${ms < 10 ? ms.toFixed(1) : ms.toFixed(0)} ms`;
   }
   $('elapsed').textContent = `${secs} s`;
+  $('pass').textContent = data.wing ? 'wing-body and wing alone:' : '';
   stopRun();
   last = { config: readForm().config, analysis: data.analysis, wing: data.wing, section: data.section, sectionError: data.sectionError };
   setStatus('done', `done in ${secs} s`);
@@ -342,7 +356,7 @@ function showResults() {
   $('ufwing').textContent = wing?.flutter ? fmt(wing.flutter.speed) : 'none';
   $('freqs').textContent = r.frequencies.map((w) => fmt(w)).join(', ');
   const m = r.mesh;
-  $('mesh').textContent = `${m.body} body + ${m.wake} wake panels (${m.chordwise} × ${m.spanwise} a surface), ${r.aero_states} aerodynamic states`;
+  $('mesh').textContent = `${m.body} surface + ${m.wake} wake panels (${m.chordwise} × ${m.spanwise} a surface), ${r.aero_states} aerodynamic states`;
   const total = r.timings.reduce((s, [, ms]) => s + ms, 0);
   $('timings').textContent = `${r.timings.map(([k, ms]) => `${k} ${ms.toFixed(0)}`).join(' · ')}; total ${total.toFixed(0)}`;
   $('plots-empty').hidden = true;
@@ -386,10 +400,9 @@ async function main() {
   defaults = defaultConfig();
   fill(fromHash(structuredClone(defaults)));
   newWorker();
-  let timer;
   $('inputs').addEventListener('input', (e) => {
-    clearTimeout(timer);
-    timer = setTimeout(() => {
+    clearTimeout(inputTimer);
+    inputTimer = setTimeout(() => {
       const ok = MESH_KEYS.has(e.target.name) || !meshData ? refresh() : validate();
       if (ok) history.replaceState(null, '', shareUrl());
     }, 120);

@@ -199,6 +199,33 @@ try {
   assert.match(modesMsg, /aero_modes.*at most/);
   await page.fill('#f-aero_modes', '20');
 
+  // A wing-body (D/c > 0). Until the fuselage mesher is in the core the analysis refuses
+  // it and the page says so at the D/c field; with it, the page runs the wing alone as
+  // a second pass, which must reproduce the D/c = 0 flutter speed.
+  await page.fill('#f-body_diameter_ratio', '0.5');
+  await page.fill('#f-aspect_ratio', '2');
+  await page.waitForFunction(() => !document.getElementById('run').disabled);
+  const bodySupported = await page.evaluate(async () => {
+    const { meshPanels } = await import('../pkg/bemrom.js');
+    try {
+      return meshPanels({ body_diameter_ratio: 0.5 }).components.some((c) => c === 2);
+    } catch {
+      return false;
+    }
+  });
+  await page.click('#run');
+  if (bodySupported) {
+    await page.waitForSelector('#status[data-state="done"]', { timeout: 120000 });
+    const wingAlone = Number(await page.textContent('#ufwing'));
+    log(`wing-body U_F = ${await page.textContent('#uf')}, wing alone ${wingAlone}`);
+    assert.ok(Math.abs(wingAlone - uf) < 1e-4, `the wing-alone pass gives the D/c = 0 speed: ${wingAlone}`);
+    assert.match(await page.textContent('#mesh-caption'), /body \d+/);
+  } else {
+    await page.waitForSelector('.field[data-key="body_diameter_ratio"].invalid .error', { timeout: 30000 });
+    log('wing-body not in this core yet:', await page.textContent('.field[data-key="body_diameter_ratio"] .error'));
+  }
+  await page.fill('#f-body_diameter_ratio', '0');
+
   // Cancel: a long run (paper mesh) is cancelled and a fresh worker runs the next one.
   await page.selectOption('#f-mesh', 'paper');
   await page.waitForFunction(() => !document.getElementById('run').disabled);
