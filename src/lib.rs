@@ -15,9 +15,13 @@
 //! * [`steady`]: the steady panel problem (Eq. 10);
 //! * [`surface_gradient`]: ∇_s φ on the panel grid;
 //! * [`pressure`]: surface velocity, C_p, forces and lift slopes;
+//! * [`plot`]: axis ticks and ranges of the graphs (the SVG writer and the page);
 //! * [`analysis`]: the pipelines the CLI and the page run, stage by stage;
 //! * [`reference`]: analytic and independently computed reference values;
-//! * [`validation`]: the validation table of the README.
+//! * [`validation`]: the validation table of the README;
+//! * [`serve`]: the static file server of `bemrom serve` for the web page (std::net; it
+//!   compiles for wasm32, where binding a socket fails at run time, so that the CLI
+//!   builds there for `wasm-pack test`).
 
 pub mod analysis;
 pub mod beam;
@@ -49,3 +53,6 @@ pub mod motion;
 pub mod rom;
 pub mod unsteady_loads;
 pub mod wake_pencil;
+// The page's graph helpers and server (kept at the end, apart from the core's list).
+pub mod plot;
+pub mod serve;
