@@ -1,6 +1,6 @@
 // Node benchmark of the wasm build (pkg/): wall time of the whole flutter analysis
 // (mesh → ROM → beam → sweep), median over repeated runs, for the default case and the
-// paper's mesh. Run: node bench/wasm-bench.mjs [runs]
+// paper's mesh, wing alone and wing-body. Run: node bench/wasm-bench.mjs [runs]
 import { readFileSync } from 'node:fs';
 import { initSync, analyze, defaultConfig } from '../pkg/bemrom.js';
 
@@ -15,7 +15,9 @@ const median = (xs) => {
 const runs = Number(process.argv[2] ?? 11);
 const cases = [
   ['default (coarse 16x10)', defaultConfig(), runs],
+  ['wing-body D/c 0.4 (coarse)', { ...defaultConfig(), body_diameter_ratio: 0.4 }, runs],
   ['paper mesh (16x50)', { ...defaultConfig(), mesh: 'paper' }, 3],
+  ['wing-body, paper mesh, AR 7 (case A)', { ...defaultConfig(), mesh: 'paper', aspect_ratio: 7, body_diameter_ratio: 0.4 }, 3],
 ];
 for (const [name, cfg, n] of cases) {
   const times = [];

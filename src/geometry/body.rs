@@ -9,7 +9,7 @@
 
 use std::f64::consts::PI;
 
-use super::{Component, GridLine, Mesh, Neighbour, Panel, Stencil, Vec3};
+use super::{GridLine, Mesh, Neighbour, Panel, Stencil, Vec3};
 use crate::error::{Error, Result};
 
 /// An ellipsoid of revolution (a sphere when both semi-axes are equal).
@@ -88,20 +88,7 @@ impl BodySpec {
             }
         }
         let stencils = (0..nk * nl).map(|i| self.stencil(i / nl, i % nl)).collect();
-        Ok(Mesh {
-            components: vec![Component::Body; panels.len()],
-            panels,
-            stencils,
-            wake: Vec::new(),
-            wake_elements: Vec::new(),
-            trailing_edges: Vec::new(),
-            wake_rows: 0,
-            symmetric: self.half,
-            reference_area: PI * self.radius * self.radius,
-            chord: 2.0 * self.semi_axis,
-            strip_edges: Vec::new(),
-            sections: Vec::new(),
-        })
+        Ok(Mesh::closed_body(panels, stencils, self.half, PI * self.radius * self.radius, 2.0 * self.semi_axis))
     }
 
     fn stencil(&self, k: usize, l: usize) -> Stencil {

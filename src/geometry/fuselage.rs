@@ -356,20 +356,8 @@ impl FuselageSpec {
     /// The mesh of a body alone (no wing, no wake), on the symmetry plane.
     pub fn mesh_alone(&self) -> Mesh {
         let (panels, stencils, _) = self.panels(0);
-        Mesh {
-            components: vec![Component::Body; panels.len()],
-            panels,
-            stencils,
-            wake: Vec::new(),
-            wake_elements: Vec::new(),
-            trailing_edges: Vec::new(),
-            wake_rows: 0,
-            symmetric: true,
-            reference_area: std::f64::consts::PI * self.radius * self.radius,
-            chord: self.tail_x + self.tail_length - self.nose_x,
-            strip_edges: Vec::new(),
-            sections: Vec::new(),
-        }
+        let area = std::f64::consts::PI * self.radius * self.radius;
+        Mesh::closed_body(panels, stencils, true, area, self.tail_x + self.tail_length - self.nose_x)
     }
 
     /// Appends the body to a wing mesh whose root was built on this body.

@@ -179,6 +179,31 @@ pub struct Mesh {
 }
 
 impl Mesh {
+    /// A closed non-lifting body: its panels and stencils, no wake; `half` uses the
+    /// symmetry plane; force coefficients refer to `reference_area` and `length`.
+    pub fn closed_body(
+        panels: Vec<Panel>,
+        stencils: Vec<Stencil>,
+        half: bool,
+        reference_area: f64,
+        length: f64,
+    ) -> Self {
+        Mesh {
+            components: vec![Component::Body; panels.len()],
+            panels,
+            stencils,
+            wake: Vec::new(),
+            wake_elements: Vec::new(),
+            trailing_edges: Vec::new(),
+            wake_rows: 0,
+            symmetric: half,
+            reference_area,
+            chord: length,
+            strip_edges: Vec::new(),
+            sections: Vec::new(),
+        }
+    }
+
     /// Number of body panels n_B.
     pub fn body_panels(&self) -> usize {
         self.panels.len()
