@@ -19,7 +19,7 @@ fn bench(c: &mut Criterion) {
         let model = AeroModel::build(&cfg, AeroOptions::default(), &mut |_| {}).expect("builds");
         let kutta = KuttaJump::new(&model.mesh.trailing_edges, model.mesh.body_panels());
         group.bench_function(BenchmarkId::new("wake_pencil", &label), |b| {
-            b.iter(|| WakePencil::new(&model.lu_c, &model.matrices.wake, &kutta, model.mesh.wake_rows))
+            b.iter(|| WakePencil::new(model.steady.lu_c(), &model.matrices.wake, &kutta, model.mesh.wake_rows))
         });
         group.bench_function(BenchmarkId::new("eigenmodes", &label), |b| {
             b.iter(|| compute_modes(&model.pencil, cfg.aero_modes, EigenMethod::Auto).expect("modes"))

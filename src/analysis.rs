@@ -102,10 +102,8 @@ pub struct AeroModel {
     pub mesh: Mesh,
     /// C, B_σ, D.
     pub matrices: InfluenceMatrices,
-    /// LU of C + D_Σ K (applies T).
+    /// The steady solver: LU of C and the Kutta capacitance (applies T and C⁻¹).
     pub steady: SteadySolver,
-    /// LU of C.
-    pub lu_c: faer::linalg::solvers::PartialPivLu<f64>,
     /// The block-companion wake matrix.
     pub pencil: crate::wake_pencil::WakePencil,
     /// The kept modes (complex).
@@ -147,10 +145,10 @@ impl AeroModel {
         let matrices = assemble(&mesh);
         on_stage("factorise");
         let steady = SteadySolver::new(&mesh, &matrices)?;
-        let lu_c = matrices.doublet.partial_piv_lu();
+        let lu_c = steady.lu_c();
         on_stage("eigenanalysis");
         let kutta = crate::kutta::KuttaJump::new(&mesh.trailing_edges, mesh.body_panels());
-        let pencil = crate::wake_pencil::WakePencil::new(&lu_c, &matrices.wake, &kutta, mesh.wake_rows);
+        let pencil = crate::wake_pencil::WakePencil::new(lu_c, &matrices.wake, &kutta, mesh.wake_rows);
         let modes = crate::aero_modes::compute_modes_conditioned(
             &pencil,
             cfg.aero_modes,
@@ -159,7 +157,7 @@ impl AeroModel {
         )?;
         on_stage("rom");
         let delta = spec.wake_layout().delta;
-        let rom = crate::rom::Rom::new(&mesh, &matrices, &lu_c, &steady, &modes, delta);
+        let rom = crate::rom::Rom::new(&mesh, &matrices, lu_c, &steady, &modes, delta);
         let gradient = SurfaceGradient::new(&mesh);
         let sol = steady.solve(&mesh, &matrices, &[Vec3::x()])?.remove(0);
         let steady_velocity = surface_velocity(&mesh, &gradient, &sol);
@@ -170,7 +168,6 @@ impl AeroModel {
             mesh,
             matrices,
             steady,
-            lu_c,
             pencil,
             modes,
             rom,

@@ -7,6 +7,11 @@
 //!   (C + D_Σ K) φ_s = B_σ σ,   σ = ∂φ/∂n = −V∞·n   (a body at rest).
 //!
 //! The factorised matrix also gives T = (C + D_Σ K)⁻¹ B_σ of the unsteady model.
+//!
+//! Only C is factorised (the unsteady model needs C⁻¹ anyway): D_Σ K has rank n_s, so
+//! (C + D_Σ K)⁻¹ = C⁻¹ − Y S⁻¹ K C⁻¹ with Y = C⁻¹ D_Σ and the n_s × n_s capacitance
+//! S = I + K Y (Sherman–Morrison–Woodbury). That halves the cost of the largest dense
+//! stage after the influence matrices (one O(n_B³) LU instead of two).
 
 use faer::linalg::solvers::{PartialPivLu, Solve};
 use faer::Mat;
@@ -32,10 +37,25 @@ pub fn wake_sum(mesh: &Mesh, wake: &Mat<f64>) -> Mat<f64> {
     sum
 }
 
+/// K X: the trailing-edge jumps of the columns of X (n_s × m).
+fn kutta_rows(kutta: &KuttaJump, x: &Mat<f64>) -> Mat<f64> {
+    let e = kutta.edges();
+    Mat::from_fn(e.len(), x.ncols(), |j, k| x[(e[j].upper, k)] - x[(e[j].lower, k)])
+}
+
 /// The steady system, factorised once.
 pub struct SteadySolver {
-    lu: PartialPivLu<f64>,
+    /// LU of C.
+    lu_c: PartialPivLu<f64>,
     kutta: KuttaJump,
+    /// D_Σ (n_B × n_s).
+    d_sum: Mat<f64>,
+    /// Y = C⁻¹ D_Σ (n_B × n_s).
+    y: Mat<f64>,
+    /// C⁻ᵀ Kᵀ (n_B × n_s), for the transposed solves.
+    y_t: Mat<f64>,
+    /// LU of the capacitance S = I + K Y (n_s × n_s).
+    capacitance: PartialPivLu<f64>,
 }
 
 /// The steady potential for one freestream.
@@ -52,15 +72,45 @@ pub struct SteadySolution {
 }
 
 impl SteadySolver {
-    /// Factorises C + D_Σ K.
+    /// Factorises C and the capacitance S = I + K C⁻¹ D_Σ.
     pub fn new(mesh: &Mesh, matrices: &InfluenceMatrices) -> Result<Self> {
         let kutta = KuttaJump::new(&mesh.trailing_edges, mesh.body_panels());
-        let mut a = matrices.doublet.clone();
-        if kutta.strips() > 0 {
-            kutta.fold_into(&mut a, &wake_sum(mesh, &matrices.wake));
+        let ns = kutta.strips();
+        let lu_c = matrices.doublet.partial_piv_lu();
+        let d_sum = if ns > 0 { wake_sum(mesh, &matrices.wake) } else { Mat::zeros(mesh.body_panels(), 0) };
+        let y = lu_c.solve(&d_sum);
+        let y_t = lu_c.solve_transpose(&kutta.to_dense().transpose().to_owned());
+        let mut s = kutta_rows(&kutta, &y);
+        for j in 0..ns {
+            s[(j, j)] += 1.0;
         }
-        let lu = a.partial_piv_lu();
-        Ok(SteadySolver { lu, kutta })
+        let capacitance = s.partial_piv_lu();
+        Ok(SteadySolver { lu_c, kutta, d_sum, y, y_t, capacitance })
+    }
+
+    /// (C + D_Σ K)⁻¹ b for the columns of b.
+    fn solve_a(&self, b: &Mat<f64>) -> Mat<f64> {
+        let mut x = self.lu_c.solve(b);
+        if self.kutta.strips() > 0 {
+            let t = self.capacitance.solve(&kutta_rows(&self.kutta, &x));
+            x -= &self.y * &t;
+        }
+        x
+    }
+
+    /// (C + D_Σ K)⁻ᵀ b = z − C⁻ᵀKᵀ S⁻ᵀ D_Σᵀ z with z = C⁻ᵀ b.
+    fn solve_a_transpose(&self, b: &Mat<f64>) -> Mat<f64> {
+        let mut z = self.lu_c.solve_transpose(b);
+        if self.kutta.strips() > 0 {
+            let t = self.capacitance.solve_transpose(&(self.d_sum.transpose() * &z));
+            z -= &self.y_t * &t;
+        }
+        z
+    }
+
+    /// The LU factorisation of C (the unsteady model's C⁻¹).
+    pub fn lu_c(&self) -> &PartialPivLu<f64> {
+        &self.lu_c
     }
 
     /// Solves (C + D_Σ K) φ = B_σ σ for each freestream.
@@ -75,7 +125,7 @@ impl SteadySolver {
             freestreams.iter().map(|v| mesh.panels.iter().map(|p| -v.dot(&p.normal)).collect()).collect();
         let s = Mat::from_fn(nb, freestreams.len(), |i, k| sigmas[k][i]);
         let rhs = &matrices.source * &s;
-        let phi = self.lu.solve(&rhs);
+        let phi = self.solve_a(&rhs);
         let mut out = Vec::with_capacity(freestreams.len());
         for (k, v) in freestreams.iter().enumerate() {
             let phi: Vec<f64> = (0..nb).map(|i| phi[(i, k)]).collect();
@@ -91,12 +141,12 @@ impl SteadySolver {
     /// T w = (C + D_Σ K)⁻¹ B_σ w for the columns of w (n_B × m): the steady potentials of
     /// the downwash distributions w.
     pub fn apply_t(&self, matrices: &InfluenceMatrices, w: &Mat<f64>) -> Mat<f64> {
-        self.lu.solve(&(&matrices.source * w))
+        self.solve_a(&(&matrices.source * w))
     }
 
     /// L T = (B_σᵀ (C + D_Σ K)⁻ᵀ Lᵀ)ᵀ for the rows of L (m × n_B), without forming T.
     pub fn left_apply_t(&self, matrices: &InfluenceMatrices, l: &Mat<f64>) -> Mat<f64> {
-        let v = self.lu.solve_transpose(&l.transpose().to_owned());
+        let v = self.solve_a_transpose(&l.transpose().to_owned());
         (matrices.source.transpose() * &v).transpose().to_owned()
     }
 

@@ -103,3 +103,42 @@ fn lift_is_linear_and_odd_in_alpha() {
     let lin = r5.slope.wing * 2f64.to_radians();
     assert!((r5.cl - lin).abs() / lin < 0.01, "{} vs {lin}", r5.cl);
 }
+
+#[test]
+fn steady_operator_residuals_through_the_woodbury_form() {
+    // T = (C + D_Σ K)⁻¹ B_σ is applied from the LU of C and the n_s × n_s capacitance;
+    // check it against the assembled A = C + D_Σ K by residuals (fixed-seed data).
+    use bemrom::analysis::steady_on_mesh;
+    use bemrom::influence::assemble;
+    use bemrom::steady::{wake_sum, SteadySolver};
+    use faer::Mat;
+    for d in [0.0, 0.4] {
+        let cfg = Config { body_diameter_ratio: d, ..Config::default() };
+        let mesh = bemrom::geometry::wing::WingSpec::from_config(&cfg).unwrap().mesh();
+        let m = assemble(&mesh);
+        let solver = SteadySolver::new(&mesh, &m).unwrap();
+        let mut a = m.doublet.clone();
+        solver.kutta().fold_into(&mut a, &wake_sum(&mesh, &m.wake));
+        let nb = mesh.body_panels();
+        let mut seed = 12345u64;
+        let mut rand = || {
+            seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            (seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+        };
+        let w = Mat::from_fn(nb, 3, |_, _| rand());
+        let x = solver.apply_t(&m, &w);
+        let r = &a * &x - &m.source * &w;
+        let rel = r.norm_l2() / (a.norm_l2() * x.norm_l2());
+        assert!(rel < 1e-13, "D/c {d}: residual {rel:e}");
+        // The transposed form: (L T) w = L (T w).
+        let l = Mat::from_fn(2, nb, |_, _| rand());
+        let lt = solver.left_apply_t(&m, &l);
+        let lhs = &lt * &w;
+        let rhs = &l * &x;
+        let rel = (&lhs - &rhs).norm_l2() / rhs.norm_l2();
+        assert!(rel < 1e-10, "D/c {d}: L T w vs L (T w): {rel:e}");
+        // And the pipeline's solve through it gives the steady C_Lα of the wing.
+        let s = steady_on_mesh(mesh.clone(), &m, 0.0, &mut |_| {}).unwrap();
+        assert!(s.slope.wing > 3.0 && s.slope.wing < 5.0, "{}", s.slope.wing);
+    }
+}
