@@ -174,17 +174,19 @@ impl Fuselage {
         check_range("fuselage.tail_length", self.tail_length, 0.0, self.length - self.nose_length, true, true)?;
         let lo = self.nose_length;
         let hi = self.length - self.tail_length - 1.0;
-        if !(self.wing_position.is_finite() && self.wing_position >= lo && self.wing_position <= hi) {
+        // 1e-9 chords of slack: a cylinder exactly one chord long is meant to fit.
+        let slack = 1e-9;
+        if !(self.wing_position.is_finite() && self.wing_position >= lo - slack && self.wing_position <= hi + slack) {
             return Err(Error::invalid(
                 "fuselage.wing_position",
                 self.wing_position,
-                if hi >= lo {
+                if hi + slack >= lo {
                     format!(
                         "a position in [{lo}, {hi}] chords: the root chord must lie on the cylinder, behind the nose and ahead of the tail"
                     )
                 } else {
                     format!(
-                        "no position fits: the cylinder (length − nose − tail = {} chords) is shorter than the root chord",
+                        "a fuselage whose cylinder can carry the root chord: length − nose_length − tail_length is {:.4} chords here, less than 1",
                         self.length - self.nose_length - self.tail_length
                     )
                 },

@@ -45,8 +45,17 @@ fn edges(mesh: &Mesh) -> HashMap<EdgeKey, (Vec3, Vec3, Vec<Component>)> {
 
 #[test]
 fn wing_body_surface_is_closed_and_watertight() {
-    for (ar, d) in [(2.0, 0.4), (7.0, 0.4), (1.0, 0.4), (2.0, 1.0)] {
-        let mesh = mesh_of(&wing_body(ar, d));
+    // The last case has no cylinder ahead of or behind the root chord: the nose ends at
+    // the leading edge and the tail starts at the trailing edge.
+    let tight = bemrom::config::Fuselage { length: 1.2, wing_position: 0.1, nose_length: 0.1, tail_length: 0.1 };
+    for (ar, d, fuselage) in [
+        (2.0, 0.4, Default::default()),
+        (7.0, 0.4, Default::default()),
+        (1.0, 0.4, Default::default()),
+        (2.0, 1.0, Default::default()),
+        (2.0, 0.4, tight),
+    ] {
+        let mesh = mesh_of(&Config { fuselage, ..wing_body(ar, d) });
         // Σ s n over the mirrored closed surface: zero up to round-off (the vector area of
         // each quadrilateral is exact, so a watertight mesh sums to 1e-15 of its area).
         let closure = mesh.closure().norm() / mesh.wetted_area();
