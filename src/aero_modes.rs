@@ -232,55 +232,76 @@ pub fn compute_modes_conditioned(
         EigenMethod::Arnoldi => false,
         EigenMethod::Auto => n <= DENSE_LIMIT || 16 * wanted >= n,
     };
-    {
-        let candidates = if dense {
-            dense_eigenvalues(pencil)?
-        } else {
-            // The Ritz values of a Krylov space a few times larger than the count converge
-            // first for the wanted (largest |1/(z−1)|) end of the spectrum.
-            arnoldi_eigenvalues(pencil, 4 * wanted, (8 * wanted).max(200).min(n))?
-        };
-        let ordered = select(&candidates, candidates.len());
-        let mut modes: Vec<WakeMode> = Vec::with_capacity(n_a + 1);
-        let mut skip_partner = false;
-        for z in ordered {
-            if z.im < 0.0 {
-                if skip_partner {
-                    skip_partner = false;
-                    continue;
-                }
-                let partner = modes.last().expect("a pair's first member precedes it");
-                modes.push(WakeMode {
-                    z: partner.z.conj(),
-                    right: partner.right.iter().map(|v| v.conj()).collect(),
-                    left: partner.left.iter().map(|v| v.conj()).collect(),
-                    residual: partner.residual,
-                });
-                continue;
+    let modes = if dense {
+        pick_modes(pencil, &dense_eigenvalues(pencil)?, n_a, max_condition)
+    } else {
+        // The Ritz values of a Krylov space a few times larger than the count converge
+        // first for the wanted (largest |1/(z−1)|) end of the spectrum. When the
+        // ill-conditioned cluster crowds the well-conditioned modes out of it (long
+        // wakes: 13 of 20 from 200 vectors for a 40-chord wake in 160 rows), the space
+        // is doubled, up to [`KRYLOV_LIMIT`] vectors.
+        let limit = n.min(KRYLOV_LIMIT.max(8 * wanted));
+        let mut krylov = (8 * wanted).max(200).min(n);
+        loop {
+            let candidates = arnoldi_eigenvalues(pencil, (krylov / 2).max(4 * wanted), krylov)?;
+            let modes = pick_modes(pencil, &candidates, n_a, max_condition);
+            if modes.len() >= n_a || krylov >= limit {
+                break modes;
             }
-            if modes.len() >= n_a {
-                break;
-            }
-            let mut m = refine(pencil, z);
-            if z.im == 0.0 {
-                // A real eigenvalue has real eigenvectors: drop round-off imaginary parts.
-                m.z = c64::new(m.z.re, 0.0);
-                m.right.iter_mut().chain(m.left.iter_mut()).for_each(|v| v.im = 0.0);
-            }
-            if !(condition(&m) <= max_condition) || !(m.z.norm() < 1.0) {
-                skip_partner = z.im > 0.0;
-                continue;
-            }
-            modes.push(m);
+            krylov = (2 * krylov).min(limit);
         }
-        for m in &modes {
-            if !(m.z.norm() < 1.0) || !m.residual.is_finite() {
-                return Err(Error::Numerical { what: format!("aerodynamic mode z = {} is not stable", m.z) });
-            }
+    };
+    for m in &modes {
+        if !(m.z.norm() < 1.0) || !m.residual.is_finite() {
+            return Err(Error::Numerical { what: format!("aerodynamic mode z = {} is not stable", m.z) });
         }
-        if modes.is_empty() {
-            return Err(Error::Numerical { what: "no well-conditioned aerodynamic mode was found".into() });
-        }
-        Ok(modes)
     }
+    if modes.is_empty() {
+        return Err(Error::Numerical { what: "no well-conditioned aerodynamic mode was found".into() });
+    }
+    Ok(modes)
+}
+
+/// Largest Krylov space of the Arnoldi path (its Ritz problem is dense, O(m³)).
+pub const KRYLOV_LIMIT: usize = 800;
+
+/// Refines the candidates in order of |ln z| and keeps the first n_a stable,
+/// well-conditioned ones (conjugate partners with them); a candidate that refines onto
+/// an eigenvalue already kept (two Ritz values of one mode) is dropped.
+fn pick_modes(pencil: &WakePencil, candidates: &[c64], n_a: usize, max_condition: f64) -> Vec<WakeMode> {
+    let ordered = select(candidates, candidates.len());
+    let mut modes: Vec<WakeMode> = Vec::with_capacity(n_a + 1);
+    let mut skip_partner = false;
+    for z in ordered {
+        if z.im < 0.0 {
+            if skip_partner {
+                skip_partner = false;
+                continue;
+            }
+            let partner = modes.last().expect("a pair's first member precedes it");
+            modes.push(WakeMode {
+                z: partner.z.conj(),
+                right: partner.right.iter().map(|v| v.conj()).collect(),
+                left: partner.left.iter().map(|v| v.conj()).collect(),
+                residual: partner.residual,
+            });
+            continue;
+        }
+        if modes.len() >= n_a {
+            break;
+        }
+        let mut m = refine(pencil, z);
+        if z.im == 0.0 {
+            // A real eigenvalue has real eigenvectors: drop round-off imaginary parts.
+            m.z = c64::new(m.z.re, 0.0);
+            m.right.iter_mut().chain(m.left.iter_mut()).for_each(|v| v.im = 0.0);
+        }
+        let duplicate = modes.iter().any(|k| (k.z - m.z).norm() <= 1e-8 * m.z.norm());
+        if duplicate || !(condition(&m) <= max_condition) || !(m.z.norm() < 1.0) {
+            skip_partner = z.im > 0.0;
+            continue;
+        }
+        modes.push(m);
+    }
+    modes
 }

@@ -114,6 +114,28 @@ fn arnoldi_finds_the_dense_solvers_modes() {
 }
 
 #[test]
+fn arnoldi_enlarges_its_space_until_the_well_conditioned_modes_are_in_it() {
+    // AR 1: the first 200-vector Krylov space holds only 13 of the 21 well-conditioned
+    // modes (the ill-conditioned cluster crowds it); the doubled space holds them all, so
+    // the Arnoldi path keeps exactly the dense path's modes.
+    use bemrom::aero_modes::compute_modes_conditioned;
+    let cfg = Config { aspect_ratio: 1.0, ..Config::default() };
+    let m = build(&cfg);
+    let a = compute_modes_conditioned(&m.pencil, 20, EigenMethod::Arnoldi, 1e6).unwrap();
+    let d = compute_modes_conditioned(&m.pencil, 20, EigenMethod::Dense, 1e6).unwrap();
+    assert_eq!(a.len(), d.len());
+    for (a, d) in a.iter().zip(&d) {
+        assert!((a.z - d.z).norm() < 1e-9, "Arnoldi {} vs dense {}", a.z, d.z);
+    }
+    // No eigenvalue is kept twice (two Ritz values can refine onto one mode).
+    for (i, x) in a.iter().enumerate() {
+        for y in &a[i + 1..] {
+            assert!((x.z - y.z).norm() > 1e-8, "{} kept twice", x.z);
+        }
+    }
+}
+
+#[test]
 fn rom_with_all_modes_is_the_discrete_model() {
     // Two strips and eight rows: every nonzero mode is well conditioned, so the ROM in
     // its exact discrete form must reproduce the full-order model to round-off, and the
