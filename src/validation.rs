@@ -219,6 +219,20 @@ pub fn steady_table() -> Result<Vec<Row>> {
             "thin-wing lifting surface",
         );
     }
+    // The wake's length (DESIGN.md §2: "show it"): the default 10 chords against 1000.
+    for ar in [2.0, 20.0] {
+        let slope = |length: f64| -> Result<f64> {
+            let cfg = Config { aspect_ratio: ar, wake_length: length, ..Config::default() };
+            Ok(steady_wing(&cfg, 0.0, &mut |_| {})?.slope.wing)
+        };
+        push(
+            format!("wake_length.cl_alpha.ar{ar}"),
+            format!("AR {ar}, 16×10: C_Lα with the 10-chord wake over C_Lα with a 1000-chord wake"),
+            slope(10.0)? / slope(1000.0)?,
+            Some(1.0),
+            "the same, converged wake length",
+        );
+    }
     Ok(rows)
 }
 
@@ -355,6 +369,14 @@ pub fn flutter_table() -> Result<Vec<Row>> {
             });
         }
     }
+    let longer_wake = Config { wake_length: 20.0, wake_rows: 80, ..Config::default() };
+    rows.push(Row {
+        key: "flutter.wake_length".into(),
+        quantity: "default case with a 20-chord wake (80 rows, the same δ): U_F/(bω_θ)".into(),
+        ours: speed(&longer_wake)?,
+        reference: Some(speed(&Config::default())?),
+        source: "the default 10-chord wake".into(),
+    });
     let long = Config { aspect_ratio: 20.0, ..Config::default() };
     rows.push(Row {
         key: "flutter.ar20".into(),

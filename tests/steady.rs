@@ -142,3 +142,18 @@ fn steady_operator_residuals_through_the_woodbury_form() {
         assert!(s.slope.wing > 3.0 && s.slope.wing < 5.0, "{}", s.slope.wing);
     }
 }
+
+#[test]
+fn ten_chord_wake_costs_little_lift_in_three_dimensions() {
+    // DESIGN.md §2: a 10-chord wake loses ~5 % of the lift in 2-D (the far wake's
+    // vorticity is cut off); in 3-D the trailing vortices take over. Measured: 0.3 % at
+    // AR 2, 2.7 % at AR 20 (towards the 2-D loss as the span grows).
+    let slope = |ar: f64, length: f64| {
+        let cfg = Config { aspect_ratio: ar, wake_length: length, ..Config::default() };
+        bemrom::analysis::steady_wing(&cfg, 0.0, &mut |_| {}).unwrap().slope.wing
+    };
+    let short = 1.0 - slope(2.0, 10.0) / slope(2.0, 1000.0);
+    let long = 1.0 - slope(20.0, 10.0) / slope(20.0, 1000.0);
+    assert!(short > 0.0 && short < 0.01, "AR 2: loss {short}");
+    assert!(long > 2.0 * short && long < 0.05, "AR 20: loss {long} (AR 2: {short})");
+}

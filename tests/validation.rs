@@ -28,6 +28,8 @@ fn flutter_rows() {
     // Case A: the paper's 2.23 is below the strip-theory limit; ours is above it.
     assert!(row(&rows, "flutter.ar7.16×10 (coarse, default)").ours > 2.2635);
     assert!(rel(row(&rows, "flutter.ar20")) < 0.03);
+    // Doubling the wake's length (same δ) moves U_F by 0.15 %: 10 chords are enough.
+    assert!(rel(row(&rows, "flutter.wake_length")) < 0.005);
 }
 
 #[test]
