@@ -5,6 +5,9 @@ cd "$(dirname "$0")/.."
 if ! rustup target list --installed | grep -qx wasm32-unknown-unknown; then
   rustup target add wasm32-unknown-unknown
 fi
+if ! cargo clippy --version >/dev/null 2>&1; then
+  rustup component add clippy
+fi
 # wasm-pack drives the wasm tests; its own downloads (wasm-bindgen, wasm-opt) are not
 # reachable here, so wasm-bindgen-cli is installed at exactly Cargo.lock's version.
 if ! command -v wasm-pack >/dev/null 2>&1; then

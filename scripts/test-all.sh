@@ -7,6 +7,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
 cargo fmt --check
+cargo clippy --release --all-targets -- -D warnings
 cargo test --release --all-targets
 cargo build --release --lib --target wasm32-unknown-unknown
 wasm-pack test --node --release -- --test wasm

@@ -252,7 +252,8 @@ pub fn compute_modes_conditioned(
         }
     };
     for m in &modes {
-        if !(m.z.norm() < 1.0) || !m.residual.is_finite() {
+        let stable = m.z.norm() < 1.0; // false for NaN too
+        if !stable || !m.residual.is_finite() {
             return Err(Error::Numerical { what: format!("aerodynamic mode z = {} is not stable", m.z) });
         }
     }
@@ -297,7 +298,10 @@ fn pick_modes(pencil: &WakePencil, candidates: &[c64], n_a: usize, max_condition
             m.right.iter_mut().chain(m.left.iter_mut()).for_each(|v| v.im = 0.0);
         }
         let duplicate = modes.iter().any(|k| (k.z - m.z).norm() <= 1e-8 * m.z.norm());
-        if duplicate || !(condition(&m) <= max_condition) || !(m.z.norm() < 1.0) {
+        // Written so that a NaN condition number or eigenvalue counts as bad.
+        let well_conditioned = condition(&m) <= max_condition;
+        let stable = m.z.norm() < 1.0;
+        if duplicate || !well_conditioned || !stable {
             skip_partner = z.im > 0.0;
             continue;
         }

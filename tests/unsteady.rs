@@ -182,7 +182,7 @@ fn rom_with_twenty_modes_against_the_full_order_model() {
         // headroom for rounding: < 1 % at k ≤ 0.1, < 3 % at k ≤ 0.5, < 8 % at k = 1.
         for (k, e) in errors {
             let bound = match k {
-                k if k == 0.0 => 1e-12,
+                k if k <= 0.0 => 1e-12,
                 k if k <= 0.1 => 0.01,
                 k if k <= 0.5 => 0.03,
                 _ => 0.08,
