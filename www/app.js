@@ -12,6 +12,7 @@ const FIELDS = [
   { key: 'x_alpha', sym: 'x<sub>α</sub>', what: 'static unbalance: c.g. aft of the elastic axis', unit: 'b', range: '(−1, 1)' },
   { key: 'mass_ratio', sym: 'μ̃', what: 'mass ratio m/(πρb²)', unit: '–', range: '(0, 100000]' },
   { key: 'r_alpha', sym: 'r<sub>α</sub>', what: 'radius of gyration about the elastic axis', unit: 'b', range: '(0, 2], > |x<sub>α</sub>|' },
+  { key: 'structural_damping', sym: 'γ', what: 'modal critical-damping ratio of every mode', unit: '–', range: '[0, 1)' },
   { group: 'Geometry' },
   { key: 'aspect_ratio', sym: 'AR', what: 'aspect ratio: exposed semispan / chord', unit: '–', range: '[0.1, 200]' },
   { key: 'body_diameter_ratio', sym: 'D/c', what: 'body diameter / chord (0 = wing alone)', unit: '–', range: '0 or [1.25 t/c, min(2, 2 AR)]' },
@@ -24,9 +25,23 @@ const FIELDS = [
   {
     key: 'mesh', sym: 'mesh', what: 'panels per surface, chordwise × spanwise', unit: '', range: 'preset',
     options: [['coarse', 'coarse 16×10'], ['medium', 'medium 16×24'], ['paper', 'paper 16×50']],
+    note: 'coarse is fast; paper is the paper’s mesh',
   },
   { key: 'aero_modes', sym: 'n<sub>a</sub>', what: 'aerodynamic modes kept in the ROM', unit: '–', range: '1–4000, ≤ wake panels − strips', int: true },
   { key: 'struct_modes', sym: 'n<sub>q</sub>', what: 'structural (beam) modes', unit: '–', range: '1 – min(50, 3 × beam elements)', int: true },
+  { key: 'beam_elements', sym: 'n<sub>e</sub>', what: 'beam finite elements', unit: '–', range: '2–1000', int: true },
+  { key: 'wake_length', sym: 'L<sub>w</sub>', what: 'wake length', unit: 'c', range: '(0, 5000]' },
+  { key: 'wake_rows', sym: 'R', what: 'wake rows: δ = L<sub>w</sub>/R = UΔt', unit: '–', range: '1–2000', int: true },
+  {
+    key: 'wake_model', sym: 'wake', what: 'how Δφ is spread along the wake', unit: '', range: 'choice',
+    options: [['linear', 'linear between nodes'], ['constant', 'constant rows']],
+    note: 'linear converges as δ → 0 (README, Departures)',
+  },
+  {
+    key: 'pressure_linearisation', sym: 'C<sub>p</sub>', what: 'unsteady pressure linearised about', unit: '', range: 'choice',
+    options: [['steady', 'the steady flow'], ['freestream', 'the freestream (paper)']],
+    note: 'the paper’s choice loses ~13 % of the thick section’s lift',
+  },
   { group: 'Speeds' },
   { key: 'speeds.min', sym: 'U<sub>min</sub>', what: 'lowest speed of the sweep', unit: 'bω<sub>θ</sub>', range: '(0, 1000]' },
   { key: 'speeds.max', sym: 'U<sub>max</sub>', what: 'highest speed of the sweep', unit: 'bω<sub>θ</sub>', range: '(U<sub>min</sub>, 1000]' },
@@ -82,7 +97,7 @@ function buildForm() {
       ? `<select id="${id}" name="${f.key}">${f.options.map(([v, t]) => `<option value="${v}">${t}</option>`).join('')}</select>`
       : `<input id="${id}" name="${f.key}" type="text" inputmode="decimal" spellcheck="false">`;
     row.innerHTML = `<label class="sym" for="${id}">${f.sym}</label>
-      <span class="what">${f.what}<span class="range">${f.options ? 'coarse is fast; paper is the paper’s mesh' : `valid ${f.range}`}</span></span>
+      <span class="what">${f.what}<span class="range">${f.options ? f.note : `valid ${f.range}`}</span></span>
       ${control}${f.options ? '' : `<span class="unit">${f.unit}</span>`}`;
     fs.append(row);
   }
