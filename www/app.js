@@ -24,9 +24,11 @@ const FIELDS = [
   { group: 'Numerics' },
   {
     key: 'mesh', sym: 'mesh', what: 'panels per surface, chordwise × spanwise', unit: '', range: 'preset',
-    options: [['coarse', 'coarse 16×10'], ['medium', 'medium 16×24'], ['paper', 'paper 16×50']],
+    options: [['coarse', 'coarse 16×10'], ['medium', 'medium 16×24'], ['paper', 'paper 16×50'], ['custom', 'custom n_c × n_s']],
     note: 'coarse is fast; paper is the paper’s mesh',
   },
+  { key: 'mesh.chordwise', sym: 'n<sub>c</sub>', what: 'chordwise panels a surface (custom mesh)', unit: '–', range: '2–200', int: true },
+  { key: 'mesh.spanwise', sym: 'n<sub>s</sub>', what: 'spanwise strips (custom mesh)', unit: '–', range: '1–500', int: true },
   { key: 'aero_modes', sym: 'n<sub>a</sub>', what: 'aerodynamic modes kept in the ROM', unit: '–', range: '1–4000, ≤ wake panels − strips', int: true },
   { key: 'struct_modes', sym: 'n<sub>q</sub>', what: 'structural (beam) modes', unit: '–', range: '1 – min(50, 3 × beam elements)', int: true },
   { key: 'beam_elements', sym: 'n<sub>e</sub>', what: 'beam finite elements', unit: '–', range: '2–1000', int: true },
@@ -48,10 +50,13 @@ const FIELDS = [
   { key: 'speeds.count', sym: 'N', what: 'speeds, evenly spaced', unit: '–', range: '2–5000', int: true },
 ];
 const INPUTS = FIELDS.filter((f) => f.key);
+// The presets' panel counts, shown in the custom fields while a preset is selected.
+const PRESETS = { coarse: [16, 10], medium: [16, 24], paper: [16, 50] };
+const CUSTOM = new Set(['mesh.chordwise', 'mesh.spanwise']);
 const STAGES = ['mesh', 'influence', 'factorise', 'eigenanalysis', 'rom', 'structure', 'coupling', 'sweep'];
 // Fields whose change alters the mesh view.
 const MESH_KEYS = new Set([
-  'aspect_ratio', 'body_diameter_ratio', 'thickness_ratio', 'mesh',
+  'aspect_ratio', 'body_diameter_ratio', 'thickness_ratio', 'mesh', 'mesh.chordwise', 'mesh.spanwise',
   'fuselage.length', 'fuselage.wing_position', 'fuselage.nose_length', 'fuselage.tail_length',
 ]);
 
@@ -106,9 +111,12 @@ function buildForm() {
 const control = (key) => document.querySelector(`.field[data-key="${key}"] :is(input, select)`);
 
 function fill(config) {
+  const m = config.mesh;
+  const counts = typeof m === 'object' ? [m.chordwise, m.spanwise] : PRESETS[m] ?? PRESETS.coarse;
   for (const f of INPUTS) {
-    const v = getPath(config, f.key);
-    control(f.key).value = typeof v === 'object' ? 'coarse' : String(v);
+    if (f.key === 'mesh') control(f.key).value = typeof m === 'object' ? 'custom' : m;
+    else if (CUSTOM.has(f.key)) control(f.key).value = String(counts[f.key === 'mesh.chordwise' ? 0 : 1]);
+    else control(f.key).value = String(getPath(config, f.key));
   }
 }
 
@@ -117,12 +125,16 @@ function fill(config) {
 function readForm() {
   const config = structuredClone(defaults);
   const bad = [];
+  const custom = control('mesh').value === 'custom';
+  if (custom) config.mesh = {};
   for (const f of INPUTS) {
     const text = control(f.key).value.trim();
     if (f.options) {
-      setPath(config, f.key, text);
+      if (f.key !== 'mesh' || !custom) setPath(config, f.key, text);
       continue;
     }
+    // With a preset the custom counts only show the preset's.
+    if (CUSTOM.has(f.key) && !custom) continue;
     const v = Number(text.replace('−', '-'));
     if (text === '' || !Number.isFinite(v)) bad.push([f.key, `enter a number (${f.range.replace(/<[^>]+>/g, '')})`]);
     else if (f.int && !Number.isInteger(v)) bad.push([f.key, 'enter a whole number']);
@@ -137,8 +149,8 @@ function readForm() {
 function fieldOf(error) {
   const p = error.parameter;
   if (p) {
-    if (p.startsWith('mesh')) return 'mesh';
     if (INPUTS.some((f) => f.key === p)) return p;
+    if (p.startsWith('mesh')) return 'mesh';
   }
   const named = INPUTS.find((f) => new RegExp(`\\b${f.key.replace('.', '\\.')}\\b`).test(error.message));
   return named ? named.key : null;
@@ -203,9 +215,12 @@ function validate() {
 function fromHash(config) {
   const params = new URLSearchParams(location.hash.slice(1));
   for (const f of INPUTS) {
-    if (!params.has(f.key)) continue;
+    if (!params.has(f.key) || CUSTOM.has(f.key)) continue;
     const text = params.get(f.key);
     setPath(config, f.key, f.options ? text : Number(text));
+  }
+  if (config.mesh === 'custom') {
+    config.mesh = { chordwise: Number(params.get('mesh.chordwise')), spanwise: Number(params.get('mesh.spanwise')) };
   }
   return config;
 }
@@ -423,6 +438,13 @@ async function main() {
   fill(fromHash(structuredClone(defaults)));
   newWorker();
   $('inputs').addEventListener('input', (e) => {
+    // Editing a count makes the mesh custom; choosing a preset shows its counts.
+    if (CUSTOM.has(e.target.name)) control('mesh').value = 'custom';
+    if (e.target.name === 'mesh' && PRESETS[e.target.value]) {
+      const [nc, ns] = PRESETS[e.target.value];
+      control('mesh.chordwise').value = String(nc);
+      control('mesh.spanwise').value = String(ns);
+    }
     clearTimeout(inputTimer);
     inputTimer = setTimeout(() => {
       const ok = MESH_KEYS.has(e.target.name) || !meshData ? refresh() : validate();

@@ -86,6 +86,8 @@ try {
       try {
         // The fuselage is checked only for a wing-body (D/c 0.4, the paper's).
         if (a === 'fuselage') validateConfig({ body_diameter_ratio: 0.4, fuselage: { [b]: v } });
+        // The counts of a custom mesh: the other count small, so that 500 strips fit.
+        else if (a === 'mesh') validateConfig({ mesh: { chordwise: 2, spanwise: 1, [b]: v } });
         else validateConfig(b ? { [a]: { min: 0.1, max: 5, count: 50, [b]: v } } : { [a]: v });
         return false;
       } catch (e) {
@@ -221,6 +223,14 @@ try {
   log('fuselage error at the field:', posMsg);
   assert.match(posMsg, /fuselage\.wing_position/);
   await page.fill('#f-fuselage-wing_position', '2.5');
+
+  // A custom mesh: editing a count selects "custom"; a bad count is marked at its field.
+  await page.fill('#f-mesh-chordwise', '1');
+  await page.waitForSelector('.field[data-key="mesh.chordwise"].invalid .error', { timeout: 30000 });
+  assert.equal(await page.inputValue('#f-mesh'), 'custom');
+  log('custom mesh error at the field:', await page.textContent('.field[data-key="mesh.chordwise"] .error'));
+  await page.selectOption('#f-mesh', 'coarse');
+  assert.equal(await page.inputValue('#f-mesh-chordwise'), '16', 'a preset shows its counts');
   await page.fill('#f-body_diameter_ratio', '0');
 
   // Cancel: a long run (paper mesh) is cancelled and a fresh worker runs the next one.
