@@ -456,6 +456,21 @@ async function main() {
     run();
   });
   $('cancel').addEventListener('click', cancel);
+  // The paper's cases (§V, DESIGN.md §6) on top of the defaults (Table 1, coarse mesh;
+  // case A on the paper's 16 × 50 mesh as the paper ran it).
+  const CASES = {
+    A: { aspect_ratio: 7, body_diameter_ratio: 0.4, mesh: 'paper' },
+    B: { aspect_ratio: 2, body_diameter_ratio: 0 },
+    C: { aspect_ratio: 1, body_diameter_ratio: 0 },
+    'C′': { aspect_ratio: 1, body_diameter_ratio: 0.4 },
+  };
+  for (const b of document.querySelectorAll('.cases button')) {
+    b.addEventListener('click', () => {
+      fill({ ...structuredClone(defaults), ...CASES[b.dataset.case] });
+      refresh();
+      history.replaceState(null, '', shareUrl());
+    });
+  }
   $('reset').addEventListener('click', () => {
     fill(defaults);
     refresh();

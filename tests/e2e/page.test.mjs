@@ -203,6 +203,12 @@ try {
   assert.match(modesMsg, /aero_modes.*at most/);
   await page.fill('#f-aero_modes', '20');
 
+  // The paper's case buttons load their inputs (C′: wing-body, D/c 0.4, AR 1).
+  await page.click('.cases button[data-case="C′"]');
+  assert.equal(await page.inputValue('#f-aspect_ratio'), '1');
+  assert.equal(await page.inputValue('#f-body_diameter_ratio'), '0.4');
+  assert.equal(await page.inputValue('#f-mesh'), 'coarse');
+
   // A wing-body (D/c > 0): the page runs the wing alone as a second pass, which must
   // reproduce the D/c = 0 flutter speed; the body raises U_F a little (README: +0.5 %
   // at AR 2 for D/c 0.4). An invalid fuselage is marked at its field.
