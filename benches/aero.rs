@@ -7,7 +7,6 @@ use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
 use bemrom::aero_modes::{compute_modes, EigenMethod};
 use bemrom::analysis::{AeroModel, AeroOptions};
 use bemrom::config::{Config, MeshPreset, MeshSpec};
-use bemrom::kutta::KuttaJump;
 use bemrom::wake_pencil::WakePencil;
 
 fn bench(c: &mut Criterion) {
@@ -17,9 +16,8 @@ fn bench(c: &mut Criterion) {
         let cfg = Config { mesh: MeshSpec::Preset(preset), ..Config::default() };
         let label = format!("{preset:?}").to_lowercase();
         let model = AeroModel::build(&cfg, AeroOptions::default(), &mut |_| {}).expect("builds");
-        let kutta = KuttaJump::new(&model.mesh.trailing_edges, model.mesh.body_panels());
         group.bench_function(BenchmarkId::new("wake_pencil", &label), |b| {
-            b.iter(|| WakePencil::new(model.steady.lu_c(), &model.matrices.wake, &kutta, model.mesh.wake_rows))
+            b.iter(|| WakePencil::new(&model.steady, &model.matrices.wake, model.mesh.wake_rows))
         });
         group.bench_function(BenchmarkId::new("eigenmodes", &label), |b| {
             b.iter(|| compute_modes(&model.pencil, cfg.aero_modes, EigenMethod::Auto).expect("modes"))

@@ -147,8 +147,7 @@ impl AeroModel {
         let steady = SteadySolver::new(&mesh, &matrices)?;
         let lu_c = steady.lu_c();
         on_stage("eigenanalysis");
-        let kutta = crate::kutta::KuttaJump::new(&mesh.trailing_edges, mesh.body_panels());
-        let pencil = crate::wake_pencil::WakePencil::new(lu_c, &matrices.wake, &kutta, mesh.wake_rows);
+        let pencil = crate::wake_pencil::WakePencil::new(&steady, &matrices.wake, mesh.wake_rows);
         let modes = crate::aero_modes::compute_modes_conditioned(
             &pencil,
             cfg.aero_modes,

@@ -108,6 +108,12 @@ impl SteadySolver {
         z
     }
 
+    /// W = C⁻ᵀ Kᵀ (n_B × n_s): the rows of K C⁻¹, which the wake pencil's H = K C⁻¹ D
+    /// is built from.
+    pub fn c_inverse_transpose_kutta(&self) -> &Mat<f64> {
+        &self.y_t
+    }
+
     /// The LU factorisation of C (the unsteady model's C⁻¹).
     pub fn lu_c(&self) -> &PartialPivLu<f64> {
         &self.lu_c

@@ -3,8 +3,9 @@
 //! A X Z + B X = 0 has nonzero eigenvalues only through the wake. With the body
 //! eliminated, φ = −C⁻¹ D Δφ, the wake potentials obey Sh γ = z (I + H) γ, where
 //! Sh shifts every wake row one row downstream and H = K̃ C⁻¹ D is nonzero only in the
-//! first-row block (K̃ puts the Kutta jump into row 0). H is built as (C⁻ᵀ Kᵀ)ᵀ D: n_s
-//! transposed solves and one n_s × n_B × n_W product, never the n_B × n_W matrix C⁻¹ D.
+//! first-row block (K̃ puts the Kutta jump into row 0). H is built as (C⁻ᵀ Kᵀ)ᵀ D: the
+//! steady solver's n_s transposed solves (it needs them for its Kutta capacitance) and one
+//! n_s × n_B × n_W product, never the n_B × n_W matrix C⁻¹ D.
 //!
 //! G = (I + H)⁻¹ Sh is block companion in the R rows of n_s strips:
 //!
@@ -22,7 +23,7 @@
 use faer::linalg::solvers::{PartialPivLu, Solve};
 use faer::{c64, Mat};
 
-use crate::kutta::KuttaJump;
+use crate::steady::SteadySolver;
 
 /// The block-companion wake matrix G in factored form.
 #[derive(Debug, Clone)]
@@ -43,15 +44,12 @@ pub struct ShiftedSolver<'a> {
 }
 
 impl WakePencil {
-    /// Builds G from the LU of C, the wake influence D (n_B × n_W, row-major wake
-    /// numbering) and the Kutta jump K.
-    pub fn new(lu_c: &PartialPivLu<f64>, wake: &Mat<f64>, kutta: &KuttaJump, rows: usize) -> Self {
-        let ns = kutta.strips();
-        let nb = wake.nrows();
-        // W = C⁻ᵀ Kᵀ (n_B × n_s): row j of K C⁻¹ is column j of W.
-        let kt = kutta.to_dense().transpose().to_owned();
-        let w = lu_c.solve_transpose(&kt);
-        debug_assert_eq!(w.nrows(), nb);
+    /// Builds G from the steady solver's W = C⁻ᵀ Kᵀ (row j of K C⁻¹ is column j of W)
+    /// and the wake influence D (n_B × n_W, row-major wake numbering).
+    pub fn new(steady: &SteadySolver, wake: &Mat<f64>, rows: usize) -> Self {
+        let w = steady.c_inverse_transpose_kutta();
+        let ns = w.ncols();
+        debug_assert_eq!(w.nrows(), wake.nrows());
         let h = w.transpose() * wake; // n_s × n_W
         let block = |r: usize| h.subcols(r * ns, ns).to_owned();
         let mut m = block(0);
