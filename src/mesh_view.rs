@@ -7,7 +7,7 @@
 
 use std::fmt::Write;
 
-use crate::geometry::{mirror, Component, Mesh, Vec3};
+use crate::geometry::{Component, Mesh, Vec3};
 
 /// Screen position (u right, v up) and depth (larger = nearer) of a point.
 fn project(p: &Vec3) -> (f64, f64, f64) {
@@ -125,8 +125,7 @@ pub fn mesh_obj(mesh: &Mesh) -> String {
         };
         list.push(p.corners);
         if mesh.symmetric {
-            let cs = p.corners;
-            list.push([mirror(&cs[0]), mirror(&cs[3]), mirror(&cs[2]), mirror(&cs[1])]);
+            list.push(p.mirrored().corners);
         }
     }
     let mut vertex = 0usize;

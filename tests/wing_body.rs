@@ -239,8 +239,7 @@ fn wing_body_lift_against_the_wing_alone_and_slender_body_theory() {
         // close to slender-body theory's (K_W(B) + K_B(W)) ≈ (1 + r/s_m)² with s_m the
         // combination's semispan: exact as AR → 0, within 3 % here (AR 1: 1.359 vs 1.361).
         let ratio = pressure / alone;
-        let r_over_s = 0.2 / (0.2 + ar); // r and s_m in chords
-        let slender = (1.0 + r_over_s).powi(2);
+        let slender = bemrom::validation::slender_body_factor(0.4, ar);
         assert!(ratio > 1.0 && ratio < previous, "AR {ar}: ratio {ratio}, previous {previous}");
         assert!((ratio - slender).abs() / slender < 0.03, "AR {ar}: {ratio} vs slender body {slender}");
         previous = ratio;

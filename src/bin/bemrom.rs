@@ -709,10 +709,11 @@ fn run(cli: Cli) -> Result<(), Error> {
             let mesh = bemrom::geometry::wing::WingSpec::from_config(&cfg)?.mesh();
             let count = |c: bemrom::geometry::Component| mesh.components.iter().filter(|x| **x == c).count();
             use bemrom::geometry::Component::{Body, TipCap, Wing};
+            let closure = mesh.closure().norm() / mesh.wetted_area();
             let summary = json!({
                 "wing": count(Wing), "tip_cap": count(TipCap), "body": count(Body),
                 "wake": mesh.wake_panels(), "strips": mesh.strips(),
-                "closure": mesh.closure().norm() / mesh.wetted_area(),
+                "closure": closure,
                 "wetted_area": 2.0 * mesh.wetted_area(), "reference_area": mesh.reference_area,
             });
             if common.format == "json" {
@@ -728,7 +729,7 @@ fn run(cli: Cli) -> Result<(), Error> {
                 );
                 println!(
                     "  closure |Σ s n|/S = {:.1e}, wetted area (both halves) {:.4} b², exposed reference area {:.4} b²",
-                    mesh.closure().norm() / mesh.wetted_area(),
+                    closure,
                     2.0 * mesh.wetted_area(),
                     mesh.reference_area
                 );
