@@ -140,20 +140,24 @@ pub fn flat_wake(x_te: f64, strip_edges: &[f64], layout: &WakeLayout, root: Root
             e
         }
     };
-    let y_in = |x: f64| inner_y(root, strip_edges[0], x);
     let mut panels = Vec::with_capacity(strips * layout.rows);
     for r in 0..layout.rows {
         for j in 0..strips {
-            let (x0, x1) = (x_te + xs[r], x_te + xs[r + 1]);
-            let (a, b) = if j == 0 { (y_in(x0), y_in(x1)) } else { (strip_edges[j], strip_edges[j]) };
-            panels.push(strip_panel(x0, x1, [a, b], strip_edges[j + 1]));
+            panels.push(strip_panel(root, strip_edges, j, x_te + xs[r], x_te + xs[r + 1]));
         }
     }
     panels
 }
 
-/// A wake panel from x0 to x1 between the inner edge y = `inner` (at x0, x1) and y1.
-fn strip_panel(x0: f64, x1: f64, inner: [f64; 2], y1: f64) -> Panel {
+/// The panel of strip j from x0 to x1: between its edges y_j and y_{j+1}, strip 0's
+/// inner edge on the root edge.
+fn strip_panel(root: RootEdge, strip_edges: &[f64], j: usize, x0: f64, x1: f64) -> Panel {
+    let inner = if j == 0 {
+        [inner_y(root, strip_edges[0], x0), inner_y(root, strip_edges[0], x1)]
+    } else {
+        [strip_edges[j]; 2]
+    };
+    let y1 = strip_edges[j + 1];
     // Normal +z: a panel's doublet strength is the jump φ(above) − φ(below).
     Panel::new([
         Vec3::new(x0, inner[0], 0.0),
@@ -167,8 +171,6 @@ fn strip_panel(x0: f64, x1: f64, inner: [f64; 2], y1: f64) -> Panel {
 /// is cut at the root edge's nodes (each piece weighted at its own midpoint).
 pub fn wake_elements(x_te: f64, strip_edges: &[f64], layout: &WakeLayout, root: RootEdge) -> Vec<WakeElement> {
     let strips = strip_edges.len() - 1;
-    let y_in = |x: f64| inner_y(root, strip_edges[0], x);
-    let inner = |j: usize, xa: f64, xb: f64| if j == 0 { [y_in(xa), y_in(xb)] } else { [strip_edges[j]; 2] };
     let mut out = Vec::new();
     match layout.model {
         WakeModel::Constant => {
@@ -178,7 +180,7 @@ pub fn wake_elements(x_te: f64, strip_edges: &[f64], layout: &WakeLayout, root: 
                     let c = cuts(root, j, x_te + edges[r], x_te + edges[r + 1]);
                     for w in c.windows(2) {
                         out.push(WakeElement {
-                            panel: strip_panel(w[0], w[1], inner(j, w[0], w[1]), strip_edges[j + 1]),
+                            panel: strip_panel(root, strip_edges, j, w[0], w[1]),
                             weights: vec![(r * strips + j, 1.0)],
                         });
                     }
@@ -204,10 +206,7 @@ pub fn wake_elements(x_te: f64, strip_edges: &[f64], layout: &WakeLayout, root: 
                             if r + 1 < layout.rows {
                                 weights.push(((r + 1) * strips + j, s));
                             }
-                            out.push(WakeElement {
-                                panel: strip_panel(w[0], w[1], inner(j, w[0], w[1]), strip_edges[j + 1]),
-                                weights,
-                            });
+                            out.push(WakeElement { panel: strip_panel(root, strip_edges, j, w[0], w[1]), weights });
                         }
                     }
                 }
