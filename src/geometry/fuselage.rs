@@ -281,19 +281,18 @@ impl FuselageSpec {
         if s.r == 0.0 {
             return Vec3::new(s.x, 0.0, 0.0);
         }
-        // The junction node is the wing's root node.
-        if s.on_root && ((!upper && k == n) || (upper && k == 0)) {
-            return self.side_point(s.x, if upper { s.z_upper } else { s.z_lower });
+        // The grid's end at the side line, and its end on the symmetry plane.
+        let (seam_end, plane_end) = if upper { (0, n) } else { (n, 0) };
+        let z_root = if upper { s.z_upper } else { s.z_lower };
+        if k == seam_end {
+            // On the root chord the wing's root node; elsewhere ψ = 0 exactly.
+            return if s.on_root { self.side_point(s.x, z_root) } else { Vec3::new(s.x, s.r, 0.0) };
         }
-        let (a, b) = if upper { ((s.z_upper / s.r).asin(), FRAC_PI_2) } else { (-FRAC_PI_2, (s.z_lower / s.r).asin()) };
-        if (!upper && k == 0) || (upper && k == n) {
-            // On the symmetry plane exactly.
+        if k == plane_end {
             return Vec3::new(s.x, 0.0, if upper { s.r } else { -s.r });
         }
-        if k == if upper { 0 } else { n } {
-            // The side line off the root: ψ = 0 exactly.
-            return Vec3::new(s.x, s.r, 0.0);
-        }
+        let root = (z_root / s.r).asin();
+        let (a, b) = if upper { (root, FRAC_PI_2) } else { (-FRAC_PI_2, root) };
         let psi = a + (b - a) * k as f64 / n as f64;
         Vec3::new(s.x, s.r * psi.cos(), s.r * psi.sin())
     }
