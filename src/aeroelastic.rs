@@ -22,7 +22,7 @@
 use faer::linalg::solvers::Solve;
 use faer::Mat;
 
-use crate::analysis::AeroModel;
+use crate::aero_model::AeroModel;
 use crate::beam::StructuralModes;
 use crate::config::Linearisation;
 use crate::coupling::Coupling;

@@ -10,7 +10,7 @@
 //! along the tracked branch. The U-g and U-ω graphs are Re λ/ω_θ and Im λ/ω_θ (ω_θ = 1).
 
 use faer::{c64, Mat};
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 use crate::error::{Error, Result};
 
@@ -21,8 +21,9 @@ struct Root {
     shape: Vec<c64>,
 }
 
-/// A structural branch over the speeds of the sweep.
-#[derive(Debug, Clone, Serialize)]
+/// A structural branch over the speeds of the sweep: of the 3-D model, or of the 2-D
+/// typical section ([`crate::typical_section`]), numbered alike.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Branch {
     /// The in-vacuo mode the branch starts from (1 = the lowest).
     pub mode: usize,
@@ -32,10 +33,15 @@ pub struct Branch {
     pub damping: Vec<f64>,
     /// Im λ/ω_θ (the U-ω graph).
     pub frequency: Vec<f64>,
+    /// Empty for a P-method sweep (every value is a root). The typical section's p-k
+    /// solution (Theodorsen) flags each speed: false where the p-k equations have no
+    /// solution near the branch, and the values there are only indicative.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub converged: Vec<bool>,
 }
 
 /// A crossing of the imaginary axis.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct FlutterPoint {
     /// U_F/(bω_θ).
     pub speed: f64,
@@ -48,7 +54,7 @@ pub struct FlutterPoint {
 }
 
 /// The result of a sweep.
-#[derive(Debug, Clone, Serialize)]
+#[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct Sweep {
     /// Structural branches.
     pub branches: Vec<Branch>,
@@ -228,7 +234,13 @@ pub fn sweep(system: &dyn StateSystem, speeds: &[f64], keep_roots: bool) -> Resu
     let mut u_prev = u_start;
     let mut before: Option<(f64, Vec<c64>)> = None;
     let mut branches: Vec<Branch> = (0..nq)
-        .map(|i| Branch { mode: i + 1, speed: Vec::new(), damping: Vec::new(), frequency: Vec::new() })
+        .map(|i| Branch {
+            mode: i + 1,
+            speed: Vec::new(),
+            damping: Vec::new(),
+            frequency: Vec::new(),
+            converged: Vec::new(),
+        })
         .collect();
     let mut crossings = Vec::new();
     let mut roots = keep_roots.then(Vec::new);

@@ -34,20 +34,25 @@ pub mod kutta;
 pub mod mesh_view;
 pub mod pressure;
 pub mod reference;
+pub mod report;
 pub mod steady;
 pub mod surface_gradient;
 pub mod svg;
 pub mod theodorsen;
 pub mod typical_section;
+pub mod validated;
 pub mod validation;
 #[cfg(target_arch = "wasm32")]
 pub mod wasm;
 
-pub use config::{Config, MeshPreset, MeshSpec};
+pub use config::{Config, MeshPreset, MeshSpec, ValidConfig};
 pub use error::{Error, Result};
+
+pub mod aero_model;
 pub mod aero_modes;
 pub mod aeroelastic;
 pub mod coupling;
+pub mod dimensional;
 pub mod discrete;
 pub mod motion;
 pub mod rom;

@@ -34,7 +34,7 @@
 //!   V-g/U-g solution at g = 0). An aperiodic root (Im p = 0, C = 1) is the real root of
 //!   the steady equations. Where a heavily damped branch has no p-k solution (past a fold
 //!   of the p-k equations) the frozen-C root at its last frequency is shown and flagged in
-//!   [`SectionBranch::converged`]; no such point was met on Table 1 or on 300 random
+//!   [`Branch::converged`]; no such point was met on Table 1 or on 300 random
 //!   sections up to U = 5.
 //! * `Jones`: R.T. Jones' two-lag C(k) ([`crate::theodorsen::JONES`]) as two aerodynamic
 //!   states ẋᵢ = Q − bᵢ(U/b)xᵢ, circulatory lift 2πρUb[(1 − A₁ − A₂)Q + Σ Aᵢbᵢ(U/b)xᵢ], the
@@ -72,6 +72,7 @@ use std::f64::consts::PI;
 
 use crate::config::Config;
 use crate::error::{Error, Result};
+use crate::flutter::{Branch, FlutterPoint};
 use crate::theodorsen::{theodorsen, JONES};
 
 /// The aerodynamic model of the typical section.
@@ -98,44 +99,20 @@ impl SectionAero {
     }
 }
 
-/// The flutter point of the typical section.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-pub struct SectionFlutter {
-    /// Flutter speed U_F/(bω_θ).
-    pub speed: f64,
-    /// Flutter frequency ω_F/ω_θ.
-    pub frequency: f64,
-    /// Reduced frequency k_F = ω_F b/U_F.
-    pub reduced_frequency: f64,
-    /// The branch that goes unstable: 0 bending-like, 1 torsion-like (by its U = 0 start).
-    pub branch: usize,
-}
-
-/// One structural branch sampled at the given speeds (the U-g and U-ω graphs).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct SectionBranch {
-    /// U/(bω_θ), the given speeds.
-    pub speed: Vec<f64>,
-    /// Re λ/ω_θ (P-method), or the p-k estimate of Re p (Theodorsen).
-    pub damping: Vec<f64>,
-    /// Im λ/ω_θ.
-    pub frequency: Vec<f64>,
-    /// Always true for the P-method. For p-k (Theodorsen), false where the p-k equations
-    /// have no solution near the branch (a heavily damped branch past a fold of the p-k
-    /// equations, where p-k iteration cycles): the values there are the frozen-C root at
-    /// the last frequency, one p-k pass, and only indicative.
-    pub converged: Vec<bool>,
-}
-
 /// Result of [`analyze`].
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct SectionResult {
-    /// The lowest flutter point up to the last given speed, if any.
-    pub flutter: Option<SectionFlutter>,
+    /// The lowest flutter point up to the last given speed, if any; its branch is
+    /// numbered as [`SectionResult::branches`]' modes (1 bending-like, 2 torsion-like).
+    pub flutter: Option<FlutterPoint>,
     /// Divergence speed U_D/(bω_θ), or `None` when 1 + 2a ≤ 0.
     pub divergence: Option<f64>,
-    /// The two structural branches: bending-like, then torsion-like.
-    pub branches: Vec<SectionBranch>,
+    /// The two structural branches: bending-like (mode 1), then torsion-like (mode 2), by
+    /// their U = 0 start, at the given speeds. For p-k (Theodorsen) `converged` flags the
+    /// speeds where the p-k equations have a solution near the branch; elsewhere the
+    /// values are the frozen-C root at the last frequency, one p-k pass, and only
+    /// indicative. For the P-method every flag is true.
+    pub branches: Vec<Branch>,
 }
 
 /// Flutter, divergence and the U-g/U-ω branches of the typical section with the
@@ -154,15 +131,16 @@ pub fn analyze(config: &Config, aero: SectionAero, speeds: &[f64]) -> Result<Sec
     let mut path: Vec<f64> = (1..substeps).map(|i| speeds[0] * i as f64 / substeps as f64).collect();
     path.extend_from_slice(speeds);
 
-    let mut branches: Vec<SectionBranch> = (0..2)
-        .map(|_| SectionBranch {
+    let mut branches: Vec<Branch> = (0..2)
+        .map(|b| Branch {
+            mode: b + 1,
             speed: speeds.to_vec(),
             damping: Vec::with_capacity(speeds.len()),
             frequency: Vec::with_capacity(speeds.len()),
             converged: Vec::with_capacity(speeds.len()),
         })
         .collect();
-    let mut flutter: Option<SectionFlutter> = None;
+    let mut flutter: Option<FlutterPoint> = None;
     let mut u_prev = 0.0;
     let mut roots_prev = start;
     for (index, &u) in path.iter().enumerate() {
@@ -602,7 +580,7 @@ impl Model {
     /// roots `lo`) and u_hi. A point is unstable when any followed branch flutters: past a
     /// coalescence (the steady model) which of the two split roots a branch follows is
     /// arbitrary.
-    fn refine_flutter(&self, u_lo: f64, lo: &[Root], u_hi: f64, hi: &[Root]) -> Result<SectionFlutter> {
+    fn refine_flutter(&self, u_lo: f64, lo: &[Root], u_hi: f64, hi: &[Root]) -> Result<FlutterPoint> {
         let (mut u_lo, mut u_hi) = (u_lo, u_hi);
         let mut lo = lo.to_vec();
         let mut hi = hi.to_vec();
@@ -631,7 +609,7 @@ impl Model {
         let t = if l0.re < 0.0 && l1.re > l0.re { (-l0.re / (l1.re - l0.re)).clamp(0.0, 1.0) } else { 0.0 };
         let speed = u_lo + t * (u_hi - u_lo);
         let frequency = l1.im;
-        Ok(SectionFlutter { speed, frequency, reduced_frequency: frequency / speed, branch: b })
+        Ok(FlutterPoint { speed, frequency, reduced_frequency: frequency / speed, branch: b + 1 })
     }
 }
 

@@ -272,8 +272,11 @@ pub struct LiftDeficiency {
 }
 
 /// C(k) of the root section at Theodorsen's tabulated k, by the chosen model.
-pub fn lift_deficiency(model: &crate::analysis::AeroModel, solver: crate::analysis::AeroSolver) -> Vec<LiftDeficiency> {
-    use crate::analysis::AeroSolver;
+pub fn lift_deficiency(
+    model: &crate::aero_model::AeroModel,
+    solver: crate::aero_model::AeroSolver,
+) -> Vec<LiftDeficiency> {
+    use crate::aero_model::AeroSolver;
     use crate::motion::{pitch, plunge};
     use faer::c64;
     use std::f64::consts::PI;
@@ -390,7 +393,7 @@ pub fn flutter_table() -> Result<Vec<Row>> {
 
 /// The unsteady rows of the validation table.
 pub fn unsteady_table() -> Result<Vec<Row>> {
-    use crate::analysis::{AeroModel, AeroOptions, AeroSolver};
+    use crate::aero_model::{AeroModel, AeroOptions, AeroSolver};
     use crate::config::WakeModel;
     let mut rows = Vec::new();
     let build = |cfg: &Config| AeroModel::build(cfg, AeroOptions::default(), &mut |_| {});

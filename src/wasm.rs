@@ -11,7 +11,7 @@ use wasm_bindgen::prelude::*;
 
 use crate::analysis::flutter;
 use crate::config::Config;
-use crate::flutter::{Branch, FlutterPoint};
+use crate::flutter::Branch;
 use crate::Error;
 
 mod plot;
@@ -33,26 +33,45 @@ export interface BemromConfig {
   struct_modes?: number; beam_elements?: number; structural_damping?: number;
   speeds?: { min: number; max: number; count: number };
 }
-/** A flutter crossing: U_F/(bω_θ), ω_F/ω_θ, k_F and the branch (1 = lowest mode). */
+/** A flutter crossing: U_F/(bω_θ), ω_F/ω_θ, k_F and the branch (its in-vacuo mode, 1 = the lowest). */
 export interface BemromFlutterPoint { speed: number; frequency: number; reduced_frequency: number; branch: number }
-/** One structural branch: the U-g (damping = Re λ/ω_θ) and U-ω (frequency = Im λ/ω_θ) data. */
-export interface BemromBranch { mode: number; speed: number[]; damping: number[]; frequency: number[] }
-/** What analyze returns; timings are [stage, milliseconds] pairs. */
+/** One structural branch (mode 1 = the lowest): the U-g (damping = Re λ/ω_θ) and U-ω
+ *  (frequency = Im λ/ω_θ) data. `converged` only for the typical section's p-k solution:
+ *  false where p-k found no root near the branch (those values are indicative). */
+export interface BemromBranch { mode: number; speed: number[]; damping: number[]; frequency: number[]; converged?: boolean[] }
+/** What analyze returns (the CLI's `flutter --format json` too); timings are [stage, milliseconds] pairs. */
 export interface BemromAnalysis {
   flutter: BemromFlutterPoint | null; divergence: number | null; frequencies: number[];
   branches: BemromBranch[]; crossings: BemromFlutterPoint[];
   mesh: { body: number; wake: number; chordwise: number; spanwise: number };
-  aero_states: number; timings: [string, number][];
+  aero_states: number; timings: [string, number][]; config: BemromConfig;
 }
-/** The 2-D typical section's flutter point; branch 0 is bending-like, 1 torsion-like. */
-export interface BemromSectionFlutter { speed: number; frequency: number; reduced_frequency: number; branch: number }
-/** One branch of the typical section at the configuration's speeds. `converged` is false
- *  where p-k (Theodorsen) found no root near the branch: those values are indicative. */
-export interface BemromSectionBranch { speed: number[]; damping: number[]; frequency: number[]; converged: boolean[] }
 /** What typicalSection returns: flutter (null if none up to speeds.max), divergence
- *  U_D/(bω_θ) (null when 1 + 2a ≤ 0), and the two branches, bending-like then torsion-like. */
+ *  U_D/(bω_θ) (null when 1 + 2a ≤ 0), and the two branches, bending-like (mode 1) then
+ *  torsion-like (mode 2). */
 export interface BemromSectionResult {
-  flutter: BemromSectionFlutter | null; divergence: number | null; branches: BemromSectionBranch[];
+  flutter: BemromFlutterPoint | null; divergence: number | null; branches: BemromBranch[];
+}
+/** One entry of an Error's `errors` list: the configuration field (null when the error
+ *  is about no one field) and the message. */
+export interface BemromFieldError { parameter: string | null; message: string }
+/** One parameter of configSchema(): symbol, meaning and unit as markup (`_` subscripts)
+ *  and as HTML; the range's ends for the default configuration, with the rule when an
+ *  end depends on other fields. */
+export interface BemromParam {
+  key: string; symbol: string; symbol_html: string; meaning: string; meaning_html: string;
+  unit: string; unit_html: string; group: string; kind: "number" | "integer" | "choice";
+  default: number | string;
+  range: { lo: number; hi: number; open_lo: boolean; open_hi: boolean; lo_rule: string | null; hi_rule: string | null } | null;
+  choices: { value: string; label: string }[] | null;
+  rule: string | null; valid_html: string; with_body: boolean; flag: string; note: string;
+}
+/** What configSchema returns. */
+export interface BemromSchema {
+  groups: string[]; params: BemromParam[];
+  presets: { name: string; chordwise: number; spanwise: number }[];
+  cases: { name: string; title: string; settings: [string, string][] }[];
+  stages: string[];
 }
 /** What meshPanels returns: 4 corners × (x, y, z) per body panel, in semichords (the
  *  chord is 2, x downstream, y spanwise from the root, z up), and each panel's component
@@ -70,13 +89,37 @@ export interface BemromOverlays {
 }
 "#;
 
-/// Converts a core error to a JavaScript `Error` with a `parameter` property.
-fn js_error(e: Error) -> JsValue {
-    let err = js_sys::Error::new(&e.to_string());
-    if let Some(p) = e.parameter() {
+/// `{parameter, message}` for one error.
+fn error_entry(e: &Error) -> JsValue {
+    let entry = js_sys::Object::new();
+    let parameter = e.parameter().map_or(JsValue::NULL, JsValue::from_str);
+    let _ = js_sys::Reflect::set(&entry, &JsValue::from_str("parameter"), &parameter);
+    let _ = js_sys::Reflect::set(&entry, &JsValue::from_str("message"), &JsValue::from_str(&e.to_string()));
+    entry.into()
+}
+
+/// Converts core errors to one JavaScript `Error`: its message is the first error's (and
+/// says how many more there are), its `parameter` the first error's field, and its
+/// `errors` property lists every `{parameter, message}`, so that a page can mark every
+/// invalid field from one call.
+fn js_errors(errors: &[Error]) -> JsValue {
+    let first = errors.first().map(|e| e.to_string()).unwrap_or_else(|| "unknown error".into());
+    let message = match errors.len() {
+        0 | 1 => first,
+        n => format!("{first} (and {} more)", n - 1),
+    };
+    let err = js_sys::Error::new(&message);
+    if let Some(p) = errors.first().and_then(|e| e.parameter()) {
         let _ = js_sys::Reflect::set(&err, &JsValue::from_str("parameter"), &JsValue::from_str(p));
     }
+    let list: js_sys::Array = errors.iter().map(error_entry).collect();
+    let _ = js_sys::Reflect::set(&err, &JsValue::from_str("errors"), &list);
     err.into()
+}
+
+/// [`js_errors`] of one error.
+fn js_error(e: Error) -> JsValue {
+    js_errors(std::slice::from_ref(&e))
 }
 
 fn to_js<T: Serialize>(value: &T) -> Result<JsValue, JsValue> {
@@ -103,35 +146,37 @@ pub fn default_config() -> Result<JsValue, JsValue> {
 }
 
 /// Validates a (possibly partial) configuration and returns it completed with the
-/// defaults; throws an `Error` naming the first invalid field.
+/// defaults; throws one `Error` whose `errors` property lists every invalid field as
+/// `{parameter, message}` (and whose `parameter` is the first one's).
 #[wasm_bindgen(js_name = validateConfig, unchecked_return_type = "BemromConfig")]
 pub fn validate_config(
     #[wasm_bindgen(unchecked_param_type = "BemromConfig")] config: JsValue,
 ) -> Result<JsValue, JsValue> {
     let cfg = from_js(config)?;
-    cfg.validate().map_err(js_error)?;
+    let errors = cfg.validate_all();
+    if !errors.is_empty() {
+        return Err(js_errors(&errors));
+    }
     to_js(&cfg)
 }
 
-/// What `analyze` returns.
+/// What `configSchema` returns: the parameter table and the stages of an analysis.
 #[derive(Serialize)]
-struct Analysis {
-    flutter: Option<FlutterPoint>,
-    divergence: Option<f64>,
-    frequencies: Vec<f64>,
-    branches: Vec<Branch>,
-    crossings: Vec<FlutterPoint>,
-    mesh: MeshSummary,
-    aero_states: usize,
-    timings: Vec<(String, f64)>,
+struct SchemaWithStages {
+    #[serde(flatten)]
+    schema: crate::config::schema::Schema,
+    stages: [&'static str; 8],
 }
 
-#[derive(Serialize)]
-struct MeshSummary {
-    body: usize,
-    wake: usize,
-    chordwise: usize,
-    spanwise: usize,
+/// The parameter table every form of the configuration is derived from: for each field
+/// its key (dotted for nested fields), symbol, meaning, unit (plain markup with `_`
+/// subscripts and as HTML), group, kind (`number`, `integer`, `choice`), default, range
+/// (ends for the default configuration, and the rule when an end depends on other
+/// fields), choices, CLI flag; with the groups, the mesh presets, the paper's cases and
+/// the stages an analysis announces.
+#[wasm_bindgen(js_name = configSchema, unchecked_return_type = "BemromSchema")]
+pub fn config_schema() -> Result<JsValue, JsValue> {
+    to_js(&SchemaWithStages { schema: crate::config::schema::schema(), stages: crate::analysis::FLUTTER_STAGES })
 }
 
 /// The whole flutter analysis of a configuration. `on_progress(stage)` is called as
@@ -155,23 +200,23 @@ pub fn analyze(
         }
     })
     .map_err(js_error)?;
-    let end = now();
-    let timings = marks
-        .iter()
-        .enumerate()
-        .map(|(i, (name, t))| (name.clone(), marks.get(i + 1).map(|m| m.1).unwrap_or(end) - t))
-        .collect();
-    let (chordwise, spanwise) = cfg.panels();
-    to_js(&Analysis {
-        flutter: r.sweep.flutter,
-        divergence: r.divergence,
-        frequencies: r.frequencies,
-        branches: r.sweep.branches,
-        crossings: r.sweep.crossings,
-        mesh: MeshSummary { body: r.panels.0, wake: r.panels.1, chordwise, spanwise },
-        aero_states: r.aero_states,
-        timings,
-    })
+    let timings = crate::report::stage_durations(&marks, now());
+    to_js(&crate::report::Report::new(r, &cfg, timings))
+}
+
+/// The branches of an `analyze` (or `typicalSection`) result as CSV, the CLI's layout:
+/// `branch,speed,damping,frequency`, one row a branch and speed.
+#[wasm_bindgen(js_name = branchesCsv)]
+pub fn branches_csv(
+    #[wasm_bindgen(unchecked_param_type = "{ branches: BemromBranch[] }")] result: JsValue,
+) -> Result<String, JsValue> {
+    #[derive(serde::Deserialize)]
+    struct WithBranches {
+        branches: Vec<Branch>,
+    }
+    let r: WithBranches =
+        serde_wasm_bindgen::from_value(result).map_err(|e| js_error(Error::Parse { message: e.to_string() }))?;
+    Ok(crate::report::branches_csv(&r.branches))
 }
 
 /// The 2-D typical section of the same Table 1 parameters (`aero`: "theodorsen",

@@ -118,7 +118,7 @@ fn bad_structures_are_refused() {
 
 #[test]
 fn dimensional_input_converts_to_table1() {
-    use bemrom::config::Dimensional;
+    use bemrom::dimensional::Dimensional;
     // A 0.3 m chord, ω_θ = 60 rad/s, sea-level air: built from Table 1 and back.
     let table1 = Config::default();
     let d = Dimensional::from_config(&table1, 0.3, 60.0, 1.225);

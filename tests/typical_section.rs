@@ -12,8 +12,9 @@
 //! (|x − x_§7| ≤ 0.6e-4), and the flutter points against solutions computed here
 //! independently (a V-g determinant solver, the steady coalescence) to 1e-7.
 
+use bemrom::flutter::FlutterPoint;
 use bemrom::theodorsen::{bessel_j0, bessel_j1, bessel_y0, bessel_y1, jones, theodorsen, JONES};
-use bemrom::typical_section::{analyze, SectionAero, SectionFlutter, SectionResult};
+use bemrom::typical_section::{analyze, SectionAero, SectionResult};
 use bemrom::{Config, Error};
 use faer::c64;
 use std::f64::consts::PI;
@@ -32,7 +33,7 @@ fn run(config: &Config, aero: SectionAero, speeds: &[f64]) -> SectionResult {
     analyze(config, aero, speeds).expect("valid input")
 }
 
-fn flutter(config: &Config, aero: SectionAero) -> SectionFlutter {
+fn flutter(config: &Config, aero: SectionAero) -> FlutterPoint {
     run(config, aero, &sweep()).flutter.expect("flutter below U = 3")
 }
 
@@ -289,7 +290,7 @@ fn flutter_matches_design_reference() {
         // Table 1 flutters in the torsion-like branch (for the steady model the two
         // branches coalesce and either may be the one reported).
         if aero != SectionAero::Steady {
-            assert_eq!(f.branch, 1, "{what}");
+            assert_eq!(f.branch, 2, "{what}: the torsion-like branch, mode 2");
         }
     }
 }
@@ -394,14 +395,15 @@ fn branches_are_followed_through_flutter() {
             if u < f.speed {
                 assert!(max_re <= tol, "{aero:?}: unstable at U = {u} below U_F = {}", f.speed);
             } else {
-                assert!(r.branches[f.branch].damping[j] > tol, "{aero:?}: stable at U = {u} above U_F");
+                assert!(r.branches[f.branch - 1].damping[j] > tol, "{aero:?}: stable at U = {u} above U_F");
             }
         }
         if aero != SectionAero::Steady {
-            // Followed, not sorted: the torsion-like branch (branch 1, from ω ≈ 1) is the one
+            // Followed, not sorted: the torsion-like branch (mode 2, from ω ≈ 1) is the one
             // that flutters, and its frequency falls steadily towards the bending branch's
             // without a jump.
-            assert_eq!(f.branch, 1);
+            assert_eq!(f.branch, 2);
+            assert_eq!((r.branches[0].mode, r.branches[1].mode), (1, 2));
             assert!(r.branches[1].frequency[0] > 0.95 && r.branches[0].frequency[0] < 0.45);
             for b in &r.branches {
                 for j in 1..speeds.len() {

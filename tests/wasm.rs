@@ -43,7 +43,9 @@ fn native_reference_is_current() {
 #[cfg(target_arch = "wasm32")]
 mod wasm {
     use super::reference;
-    use bemrom::wasm::{analyze, default_config, mesh_panels, typical_section, validate_config};
+    use bemrom::wasm::{
+        analyze, branches_csv, config_schema, default_config, mesh_panels, typical_section, validate_config,
+    };
     use wasm_bindgen::JsValue;
     use wasm_bindgen_test::wasm_bindgen_test;
 
@@ -76,6 +78,44 @@ mod wasm {
     }
 
     #[wasm_bindgen_test]
+    fn every_invalid_field_in_one_error() {
+        // Three fields out of range: one Error, its `errors` list names all three in the
+        // parameter table's order, and `parameter` is the first.
+        let cfg =
+            js_sys::JSON::parse(r#"{"sigma": -1, "aspect_ratio": 0, "speeds": {"min": 0.1, "max": 5, "count": 1}}"#)
+                .unwrap();
+        let e = validate_config(cfg).unwrap_err();
+        let list = js_sys::Array::from(&get(&e, &["errors"]));
+        let names: Vec<String> = list.iter().map(|x| get(&x, &["parameter"]).as_string().unwrap()).collect();
+        assert_eq!(names, ["sigma", "aspect_ratio", "speeds.count"]);
+        assert_eq!(get(&e, &["parameter"]).as_string().as_deref(), Some("sigma"));
+        let msg = get(&list.get(1), &["message"]).as_string().unwrap();
+        assert!(msg.contains("aspect_ratio") && msg.contains("[0.1, 200]"), "{msg}");
+    }
+
+    #[wasm_bindgen_test]
+    fn schema_lists_every_field_with_its_default() {
+        let s = config_schema().unwrap();
+        let params = js_sys::Array::from(&get(&s, &["params"]));
+        assert_eq!(params.length() as usize, bemrom::config::schema::PARAMS.len());
+        let d = default_config().unwrap();
+        for p in params.iter() {
+            let key = get(&p, &["key"]).as_string().unwrap();
+            let path: Vec<&str> = key.split('.').collect();
+            if key.starts_with("mesh") {
+                continue; // the default mesh is a preset name; its counts are derived
+            }
+            let default = get(&p, &["default"]);
+            assert_eq!(
+                js_sys::JSON::stringify(&default).unwrap(),
+                js_sys::JSON::stringify(&get(&d, &path)).unwrap(),
+                "{key}"
+            );
+        }
+        assert_eq!(js_sys::Array::from(&get(&s, &["stages"])).length(), 8);
+    }
+
+    #[wasm_bindgen_test]
     fn default_analysis_agrees_with_native() {
         let r = analyze(JsValue::UNDEFINED, None).unwrap();
         let speed = get(&r, &["flutter", "speed"]).as_f64().unwrap();
@@ -85,6 +125,10 @@ mod wasm {
         assert!((freq - reference("frequency")).abs() < 1e-6, "{freq}");
         let branches = js_sys::Array::from(&get(&r, &["branches"]));
         assert_eq!(branches.length(), 4);
+        // The CLI's CSV layout: a header and a row a branch and speed (4 × 50).
+        let csv = branches_csv(r).unwrap();
+        assert_eq!(csv.lines().next(), Some("branch,speed,damping,frequency"));
+        assert_eq!(csv.lines().count(), 1 + 4 * 50);
     }
 
     #[wasm_bindgen_test]

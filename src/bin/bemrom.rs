@@ -11,9 +11,8 @@ use serde_json::json;
 
 use bemrom::analysis::steady_wing;
 use bemrom::analysis::{AeroModel, AeroOptions, AeroSolver};
-use bemrom::config::{
-    Config, Dimensional, Linearisation, MeshPreset, MeshSpec, Scales, SpanwiseSpacing, SpeedRange, WakeModel,
-};
+use bemrom::config::{schema, Config, SpeedRange};
+use bemrom::dimensional::{Dimensional, Scales};
 use bemrom::validation::{
     flutter_table, markdown, steady_table, typical_section_table, unsteady_table, wing_body_table,
 };
@@ -112,6 +111,9 @@ enum Command {
         #[command(flatten)]
         common: Common,
     },
+    /// Prints the parameter table (Markdown): every configuration field with its
+    /// symbol, meaning, unit, default and valid range, as in the README.
+    Parameters,
     /// Computes the validation table (analytic and reference values beside ours).
     Validate {
         /// Output format.
@@ -145,76 +147,14 @@ struct Common {
     /// JSON configuration file (fields as in `bemrom config`).
     #[arg(long)]
     config: Option<String>,
-    /// Exposed semispan over chord (the paper's aspect ratio).
-    #[arg(long, allow_negative_numbers = true)]
-    aspect_ratio: Option<f64>,
-    /// Body diameter over chord (0 = wing alone).
-    #[arg(long, allow_negative_numbers = true)]
-    body_diameter_ratio: Option<f64>,
-    /// Fuselage length over chord (with a body).
-    #[arg(long, allow_negative_numbers = true)]
-    fuselage_length: Option<f64>,
-    /// Wing root leading edge behind the nose, in chords (with a body).
-    #[arg(long, allow_negative_numbers = true)]
-    wing_position: Option<f64>,
-    /// Length of the fuselage's ellipsoidal nose, in chords.
-    #[arg(long, allow_negative_numbers = true)]
-    nose_length: Option<f64>,
-    /// Length of the fuselage's ellipsoidal tail, in chords.
-    #[arg(long, allow_negative_numbers = true)]
-    tail_length: Option<f64>,
-    /// Thickness over chord of the NACA 00xx section.
-    #[arg(long, allow_negative_numbers = true)]
-    thickness: Option<f64>,
-    /// Mesh preset: coarse, medium or paper.
-    #[arg(long)]
-    mesh: Option<String>,
-    /// Chordwise panels per surface (overrides the preset).
-    #[arg(long)]
-    chordwise: Option<usize>,
-    /// Spanwise panels (overrides the preset).
-    #[arg(long)]
-    spanwise: Option<usize>,
-    /// Spanwise spacing: uniform or tip-cosine.
-    #[arg(long)]
-    spanwise_spacing: Option<String>,
-    /// Wake length in chords.
-    #[arg(long, allow_negative_numbers = true)]
-    wake_length: Option<f64>,
-    /// Wake rows.
-    #[arg(long)]
-    wake_rows: Option<usize>,
-    /// First wake row over δ.
-    #[arg(long, allow_negative_numbers = true)]
-    wake_first_row: Option<f64>,
-    /// Aerodynamic modes kept in the ROM.
-    #[arg(long)]
-    aero_modes: Option<usize>,
-    /// Wake model: linear or constant.
-    #[arg(long)]
-    wake_model: Option<String>,
-    /// Pressure linearised about the steady flow or the freestream.
-    #[arg(long)]
-    linearisation: Option<String>,
-    /// σ = ω_h/ω_θ.
-    #[arg(long, allow_negative_numbers = true)]
-    sigma: Option<f64>,
-    /// Elastic axis parameter a.
-    #[arg(long, allow_negative_numbers = true)]
-    a: Option<f64>,
-    /// Static unbalance x_α.
-    #[arg(long, allow_negative_numbers = true)]
-    x_alpha: Option<f64>,
-    /// Mass ratio μ̃.
-    #[arg(long, allow_negative_numbers = true)]
-    mass_ratio: Option<f64>,
-    /// Radius of gyration r_α.
-    #[arg(long, allow_negative_numbers = true)]
-    r_alpha: Option<f64>,
-    /// Structural modes n_q.
-    #[arg(long)]
-    struct_modes: Option<usize>,
-    /// Speeds of the sweep, MIN:MAX:N (U/(bω_θ)).
+    /// The configuration's fields: one flag each, from the parameter table.
+    #[command(flatten)]
+    fields: FieldFlags,
+    /// Any configuration field, KEY=VALUE (dotted keys for nested fields, e.g.
+    /// fuselage.length=8); may be repeated. Applied after the field flags.
+    #[arg(long = "set", value_name = "KEY=VALUE")]
+    set: Vec<String>,
+    /// Speeds of the sweep, MIN:MAX:N (U/(bω_θ)): speeds.min, speeds.max, speeds.count.
     #[arg(long)]
     speeds: Option<String>,
     /// A structure in SI units (JSON: ei, gj, mass, inertia, elastic_axis,
@@ -227,8 +167,57 @@ struct Common {
     format: String,
 }
 
+/// One `--flag VALUE` per parameter of the table ([`schema::PARAMS`]): the flag is the
+/// key with `-` for `.` and `_`, its help the parameter's meaning, unit and range, its
+/// values for a choice the table's. Parsed by [`schema::set`] like `--set`.
+struct FieldFlags {
+    /// (key, text) for every flag given, in the table's order.
+    given: Vec<(&'static str, String)>,
+}
+
+impl clap::FromArgMatches for FieldFlags {
+    fn from_arg_matches(matches: &clap::ArgMatches) -> Result<Self, clap::Error> {
+        let given = schema::PARAMS
+            .iter()
+            .filter_map(|p| matches.get_one::<String>(p.key).map(|v| (p.key, v.clone())))
+            .collect();
+        Ok(FieldFlags { given })
+    }
+    fn update_from_arg_matches(&mut self, matches: &clap::ArgMatches) -> Result<(), clap::Error> {
+        *self = Self::from_arg_matches(matches)?;
+        Ok(())
+    }
+}
+
+impl Args for FieldFlags {
+    fn augment_args(mut cmd: clap::Command) -> clap::Command {
+        for p in schema::PARAMS.iter() {
+            let unit = if p.unit.is_empty() || p.unit == "–" { String::new() } else { format!(", in {}", p.unit) };
+            let mut arg = clap::Arg::new(p.key)
+                .long(p.flag())
+                .value_name(p.kind().to_uppercase())
+                .help(format!("{} {}{unit}: {} (default {})", p.symbol, p.meaning, p.valid(), p.default_value()))
+                .allow_negative_numbers(true)
+                .help_heading("Configuration");
+            if let Some(alias) = p.alias {
+                arg = arg.visible_alias(alias);
+            }
+            if let schema::Access::Choice { choices, .. } = p.access {
+                arg = arg.value_parser(clap::builder::PossibleValuesParser::new(choices.iter().map(|c| c.value)));
+            }
+            cmd = cmd.arg(arg);
+        }
+        cmd
+    }
+    fn augment_args_for_update(cmd: clap::Command) -> clap::Command {
+        Self::augment_args(cmd)
+    }
+}
+
 impl Common {
-    fn config(&self) -> Result<Config, Error> {
+    /// The configuration: defaults, the file, the field flags, `--set`, `--speeds`,
+    /// `--structure`; then every error at once.
+    fn config(&self) -> Result<Config, Errors> {
         let mut cfg = match &self.config {
             Some(path) => {
                 let text = std::fs::read_to_string(path).map_err(|e| Error::Io { message: format!("{path}: {e}") })?;
@@ -236,106 +225,30 @@ impl Common {
             }
             None => Config::default(),
         };
-        if let Some(v) = self.aspect_ratio {
-            cfg.aspect_ratio = v;
+        let mut errors = Vec::new();
+        for (key, text) in &self.fields.given {
+            errors.extend(schema::set(&mut cfg, key, text).err());
         }
-        if let Some(v) = self.body_diameter_ratio {
-            cfg.body_diameter_ratio = v;
-        }
-        if let Some(v) = self.fuselage_length {
-            cfg.fuselage.length = v;
-        }
-        if let Some(v) = self.wing_position {
-            cfg.fuselage.wing_position = v;
-        }
-        if let Some(v) = self.nose_length {
-            cfg.fuselage.nose_length = v;
-        }
-        if let Some(v) = self.tail_length {
-            cfg.fuselage.tail_length = v;
-        }
-        if let Some(v) = self.thickness {
-            cfg.thickness_ratio = v;
-        }
-        if let Some(name) = &self.mesh {
-            cfg.mesh = MeshSpec::Preset(MeshPreset::parse(name)?);
-        }
-        if self.chordwise.is_some() || self.spanwise.is_some() {
-            let (nc, ns) = cfg.panels();
-            cfg.mesh =
-                MeshSpec::Custom { chordwise: self.chordwise.unwrap_or(nc), spanwise: self.spanwise.unwrap_or(ns) };
-        }
-        if let Some(s) = &self.spanwise_spacing {
-            cfg.spanwise_spacing = match s.as_str() {
-                "uniform" => SpanwiseSpacing::Uniform,
-                "tip-cosine" => SpanwiseSpacing::TipCosine,
-                other => {
-                    return Err(Error::invalid(
-                        "spanwise_spacing",
-                        format!("{other:?}"),
-                        "\"uniform\" or \"tip-cosine\"",
-                    ))
-                }
-            };
-        }
-        if let Some(v) = self.wake_length {
-            cfg.wake_length = v;
-        }
-        if let Some(v) = self.wake_rows {
-            cfg.wake_rows = v;
-        }
-        if let Some(v) = self.wake_first_row {
-            cfg.wake_first_row = v;
-        }
-        if let Some(v) = self.aero_modes {
-            cfg.aero_modes = v;
-        }
-        if let Some(s) = &self.wake_model {
-            cfg.wake_model = match s.as_str() {
-                "linear" => WakeModel::Linear,
-                "constant" => WakeModel::Constant,
-                other => return Err(Error::invalid("wake_model", format!("{other:?}"), "\"linear\" or \"constant\"")),
-            };
-        }
-        if let Some(s) = &self.linearisation {
-            cfg.pressure_linearisation = match s.as_str() {
-                "steady" => Linearisation::Steady,
-                "freestream" => Linearisation::Freestream,
-                other => {
-                    return Err(Error::invalid(
-                        "pressure_linearisation",
-                        format!("{other:?}"),
-                        "\"steady\" or \"freestream\"",
-                    ))
-                }
-            };
-        }
-        if let Some(v) = self.sigma {
-            cfg.sigma = v;
-        }
-        if let Some(v) = self.a {
-            cfg.a = v;
-        }
-        if let Some(v) = self.x_alpha {
-            cfg.x_alpha = v;
-        }
-        if let Some(v) = self.mass_ratio {
-            cfg.mass_ratio = v;
-        }
-        if let Some(v) = self.r_alpha {
-            cfg.r_alpha = v;
-        }
-        if let Some(v) = self.struct_modes {
-            cfg.struct_modes = v;
+        for pair in &self.set {
+            errors.extend(schema::set_pair(&mut cfg, pair).err());
         }
         if let Some(s) = &self.speeds {
-            cfg.speeds = SpeedRange::parse(s)?;
+            match SpeedRange::parse(s) {
+                Ok(speeds) => cfg.speeds = speeds,
+                Err(e) => errors.push(e),
+            }
         }
-        if let Some((d, _)) = self.dimensional()? {
-            cfg = d.apply(&cfg)?.0;
+        if errors.is_empty() {
+            if let Some((d, _)) = self.dimensional()? {
+                cfg = d.apply(&cfg)?.0;
+            }
+            errors = cfg.validate_all();
         }
-        cfg.validate()?;
-        Ok(cfg)
+        if errors.is_empty() {
+            Ok(cfg)
+        } else {
+            Err(Errors(errors))
+        }
     }
 
     /// The `--structure` file, with its scales.
@@ -371,18 +284,13 @@ impl StageTimer {
     fn stage(&mut self, name: &str) {
         self.marks.push((name.to_string(), Instant::now()));
     }
+    /// Milliseconds per stage (the report's unit), then the total.
     fn finish(&self) -> Vec<(String, f64)> {
-        let end = Instant::now();
-        let mut out: Vec<(String, f64)> = self
-            .marks
-            .iter()
-            .enumerate()
-            .map(|(k, (name, t))| {
-                let next = self.marks.get(k + 1).map(|m| m.1).unwrap_or(end);
-                (name.clone(), (next - *t).as_secs_f64())
-            })
-            .collect();
-        out.push(("total".into(), (end - self.start).as_secs_f64()));
+        let ms = |t: Instant| 1e3 * (t - self.start).as_secs_f64();
+        let starts: Vec<(String, f64)> = self.marks.iter().map(|(name, t)| (name.clone(), ms(*t))).collect();
+        let end = ms(Instant::now());
+        let mut out = bemrom::report::stage_durations(&starts, end);
+        out.push(("total".into(), end));
         out
     }
 }
@@ -419,7 +327,7 @@ fn serve(port: u16, root: Option<std::path::PathBuf>) -> Result<(), Error> {
     bemrom::serve::run(listener, root).map_err(io)
 }
 
-fn run(cli: Cli) -> Result<(), Error> {
+fn run(cli: Cli) -> Result<(), Errors> {
     match cli.command {
         Command::Serve { port, root } => serve(port, root)?,
         Command::Steady { common, alpha_deg } => {
@@ -471,9 +379,12 @@ fn run(cli: Cli) -> Result<(), Error> {
                     println!("             {:.5} per rad (Trefftz plane: wake circulation)", r.slope.circulation);
                     println!(
                         "  timings   {}",
-                        timings.iter().map(|(k, v)| format!(" {k} {:.3} s", v)).collect::<String>()
+                        timings.iter().map(|(k, ms)| format!(" {k} {ms:.0} ms")).collect::<String>()
                     );
-                    println!("  assembly   {:.2e} panel-pair evaluations per second", r.evaluations as f64 / assembly);
+                    println!(
+                        "  assembly   {:.2e} panel-pair evaluations per second",
+                        r.evaluations as f64 / (1e-3 * assembly)
+                    );
                     let _ = total;
                 }
             }
@@ -542,7 +453,7 @@ fn run(cli: Cli) -> Result<(), Error> {
                     }
                     println!(
                         "  timings   {}",
-                        timings.iter().map(|(k, v)| format!(" {k} {:.3} s", v)).collect::<String>()
+                        timings.iter().map(|(k, ms)| format!(" {k} {ms:.0} ms")).collect::<String>()
                     );
                 }
             }
@@ -550,10 +461,10 @@ fn run(cli: Cli) -> Result<(), Error> {
         Command::Response { common, motion, reduced_frequency, axis, solver } => {
             let cfg = common.config()?;
             if !(reduced_frequency.is_finite() && (0.0..=10.0).contains(&reduced_frequency)) {
-                return Err(Error::invalid("reduced_frequency", reduced_frequency, "a finite number in [0, 10]"));
+                return Err(Error::invalid("reduced_frequency", reduced_frequency, "a finite number in [0, 10]").into());
             }
             if !(axis.is_finite() && (-1.0..=2.0).contains(&axis)) {
-                return Err(Error::invalid("axis", axis, "a chord fraction in [-1, 2]"));
+                return Err(Error::invalid("axis", axis, "a chord fraction in [-1, 2]").into());
             }
             let model = AeroModel::build(&cfg, AeroOptions::default(), &mut |_| {})?;
             let x = axis * model.mesh.chord;
@@ -608,53 +519,31 @@ fn run(cli: Cli) -> Result<(), Error> {
                 let doc = bemrom::svg::ug_uw(&r.sweep.branches, r.sweep.flutter.as_ref(), &title);
                 std::fs::write(path, doc).map_err(|e| Error::Io { message: format!("{path}: {e}") })?;
             }
+            let report = bemrom::report::Report::new(r, &cfg, timings);
             match format.as_str() {
-                "json" => {
-                    let t: serde_json::Map<String, serde_json::Value> =
-                        timings.iter().map(|(k, v)| (k.clone(), json!(v))).collect();
-                    let out = json!({
-                        "flutter": r.sweep.flutter,
-                        "divergence": r.divergence,
-                        "frequencies": r.frequencies,
-                        "branches": r.sweep.branches,
-                        "crossings": r.sweep.crossings,
-                        "roots": r.sweep.roots,
-                        "aero_states": r.aero_states,
-                        "mesh": {"body": r.panels.0, "wake": r.panels.1, "chordwise": nc, "spanwise": ns},
-                        "timings": t,
-                        "config": cfg,
-                    });
-                    println!("{}", serde_json::to_string_pretty(&out).expect("JSON value serialises"));
-                }
-                "csv" => {
-                    println!("branch,speed,damping,frequency");
-                    for b in &r.sweep.branches {
-                        for i in 0..b.speed.len() {
-                            println!("{},{},{},{}", b.mode, b.speed[i], b.damping[i], b.frequency[i]);
-                        }
-                    }
-                }
+                "json" => println!("{}", report.to_json()),
+                "csv" => print!("{}", report.csv()),
                 _ => {
                     println!(
                         "bemrom flutter: {}, aspect ratio {}, {} × {} panels a surface ({} body, {} wake), {} aerodynamic states",
-                        describe(&cfg), cfg.aspect_ratio, nc, ns, r.panels.0, r.panels.1, r.aero_states
+                        describe(&cfg), cfg.aspect_ratio, nc, ns, report.mesh.body, report.mesh.wake, report.aero_states
                     );
                     println!(
                         "  in-vacuo frequencies ω/ω_θ: {}",
-                        r.frequencies.iter().map(|w| format!("{w:.5}")).collect::<Vec<_>>().join(", ")
+                        report.frequencies.iter().map(|w| format!("{w:.5}")).collect::<Vec<_>>().join(", ")
                     );
-                    match &r.sweep.flutter {
+                    match &report.flutter {
                         Some(f) => println!(
                             "  flutter    U_F = {:.4} bω_θ, ω_F = {:.4} ω_θ, k_F = {:.4}, branch {}",
                             f.speed, f.frequency, f.reduced_frequency, f.branch
                         ),
                         None => println!("  flutter    none in U = {} … {}", cfg.speeds.min, cfg.speeds.max),
                     }
-                    match r.divergence {
+                    match report.divergence {
                         Some(u) => println!("  divergence U_D = {u:.4} bω_θ"),
                         None => println!("  divergence none"),
                     }
-                    if let (Some((_, sc)), Some(f)) = (common.dimensional()?, &r.sweep.flutter) {
+                    if let (Some((_, sc)), Some(f)) = (common.dimensional()?, &report.flutter) {
                         println!(
                             "  in SI      U_F = {:.2} m/s, f_F = {:.3} Hz (b = {} m, ω_θ = {:.3} rad/s)",
                             f.speed * sc.speed,
@@ -665,7 +554,7 @@ fn run(cli: Cli) -> Result<(), Error> {
                     }
                     println!(
                         "  timings   {}",
-                        timings.iter().map(|(k, v)| format!(" {k} {:.3} s", v)).collect::<String>()
+                        report.timings.iter().map(|(k, ms)| format!(" {k} {ms:.0} ms")).collect::<String>()
                     );
                 }
             }
@@ -676,15 +565,9 @@ fn run(cli: Cli) -> Result<(), Error> {
             let kind = bemrom::typical_section::SectionAero::parse(&aero)?;
             let r = bemrom::typical_section::analyze(&cfg, kind, &cfg.speeds.values())?;
             if format == "json" {
-                let branches: Vec<serde_json::Value> = r
-                    .branches
-                    .iter()
-                    .map(|b| json!({"speed": b.speed, "damping": b.damping, "frequency": b.frequency}))
-                    .collect();
-                let flutter = r.flutter.as_ref().map(|f| {
-                    json!({"speed": f.speed, "frequency": f.frequency, "reduced_frequency": f.reduced_frequency, "branch": f.branch + 1})
-                });
-                let out = json!({"aero": aero, "flutter": flutter, "divergence": r.divergence, "branches": branches});
+                // The same branch and flutter types, numbered alike, as `flutter`'s report.
+                let out =
+                    json!({"aero": aero, "flutter": r.flutter, "divergence": r.divergence, "branches": r.branches});
                 println!("{}", serde_json::to_string_pretty(&out).expect("JSON value serialises"));
             } else {
                 println!(
@@ -751,6 +634,7 @@ fn run(cli: Cli) -> Result<(), Error> {
         Command::Config { common } => {
             println!("{}", common.config()?.to_json());
         }
+        Command::Parameters => print!("{}", schema::markdown_table()),
         Command::Validate { format } => {
             let mut rows = steady_table()?;
             rows.extend(unsteady_table()?);
@@ -776,11 +660,22 @@ fn describe(cfg: &Config) -> String {
     }
 }
 
+/// Every error of a run: an invalid configuration reports all of its fields at once.
+struct Errors(Vec<Error>);
+
+impl From<Error> for Errors {
+    fn from(e: Error) -> Self {
+        Errors(vec![e])
+    }
+}
+
 fn main() -> ExitCode {
     match run(Cli::parse()) {
         Ok(()) => ExitCode::SUCCESS,
-        Err(e) => {
-            eprintln!("error: {e}");
+        Err(Errors(errors)) => {
+            for e in errors {
+                eprintln!("error: {e}");
+            }
             ExitCode::from(2)
         }
     }

@@ -18,19 +18,9 @@
 //! Either way the influence of value r is a column of D, so the algebra of the
 //! discrete-time model is the same.
 
-use serde::{Deserialize, Serialize};
-
 use super::{Panel, Vec3};
 
-/// How the wake values are spread along a strip.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "lowercase")]
-pub enum WakeModel {
-    /// Constant-strength rows with a short first row.
-    Constant,
-    /// Piecewise-linear Δφ between nodes δ apart.
-    Linear,
-}
+pub use crate::config::WakeModel;
 
 /// Geometry of the wake rows.
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -12,7 +12,7 @@ use super::fuselage::FuselageSpec;
 use super::naca::{cosine_stations, section_contour};
 use super::wake::{flat_wake, wake_elements, WakeLayout, WakeModel};
 use super::{Component, GridLine, Mesh, Neighbour, Panel, Stencil, TrailingEdge, Vec3};
-use crate::config::{Config, SpanwiseSpacing};
+use crate::config::{Config, SpanwiseSpacing, ValidConfig};
 use crate::error::Result;
 
 /// Chord in the mesh's length unit (semichord b = 1).
@@ -45,11 +45,15 @@ pub struct WingSpec {
 }
 
 impl WingSpec {
-    /// The wing described by a (validated) configuration.
+    /// The wing described by a configuration, which is validated first.
     pub fn from_config(cfg: &Config) -> Result<Self> {
-        cfg.validate()?;
+        Ok(Self::from_valid(&cfg.validate()?))
+    }
+
+    /// The wing described by a validated configuration.
+    pub fn from_valid(cfg: &ValidConfig) -> Self {
         let (chordwise, spanwise) = cfg.panels();
-        Ok(WingSpec {
+        WingSpec {
             aspect_ratio: cfg.aspect_ratio,
             thickness_ratio: cfg.thickness_ratio,
             chordwise,
@@ -60,7 +64,7 @@ impl WingSpec {
             wake_first_row: cfg.wake_first_row,
             wake_model: cfg.wake_model,
             body: (cfg.body_diameter_ratio > 0.0).then(|| FuselageSpec::from_config(cfg)),
-        })
+        }
     }
 
     /// y of the wing root: the body's radius R, or 0 on the reflection plane.

@@ -1,0 +1,320 @@
+//! The one configuration shared by the CLI, the web page and the JS API.
+//!
+//! It is plain data (serde, JSON) with documented fields and the paper's defaults
+//! (Table 1, docs/method.md §2 and §6). Each field's name, symbol, unit and valid range
+//! are written once, in the parameter table of [`schema`]; [`Config::field_errors`]
+//! checks them all. The full check, with the size of the mesh, is
+//! [`Config::validate_all`] (in [`crate::validated`], above the geometry), which gives
+//! the [`crate::ValidConfig`] the pipeline takes.
+//!
+//! Units: the structure is dimensionless as in Table 1 (semichord b = 1, ρ = 1,
+//! ω_θ = 1); lengths of the geometry are in chords, so the chord is c = 2b = 2.
+//!
+//! This module is at the bottom of the module graph: it imports nothing but the error
+//! type.
+
+use serde::{Deserialize, Serialize};
+
+use crate::error::{Error, Result};
+
+pub mod schema;
+
+/// How the wake values are spread along a strip (docs/method.md §3.2).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum WakeModel {
+    /// Constant-strength rows with a short first row.
+    Constant,
+    /// Piecewise-linear Δφ between nodes δ apart.
+    Linear,
+}
+
+/// A named mesh resolution (panels per surface, chordwise × spanwise).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum MeshPreset {
+    /// 16 × 10 per surface: the default, fast enough for the browser in well under a
+    /// second. Fewer than 16 chordwise panels resolve the leading-edge suction poorly
+    /// (8 panels overestimate the pressure-integrated lift slope by 14 %).
+    Coarse,
+    /// 16 × 24 per surface.
+    Medium,
+    /// 16 × 50 per surface: the paper's mesh (§V).
+    Paper,
+}
+
+impl MeshPreset {
+    /// Panels per surface (chordwise, spanwise).
+    pub fn panels(self) -> (usize, usize) {
+        match self {
+            MeshPreset::Coarse => (16, 10),
+            MeshPreset::Medium => (16, 24),
+            MeshPreset::Paper => (16, 50),
+        }
+    }
+
+    /// Its name in the configuration.
+    pub fn name(self) -> &'static str {
+        match self {
+            MeshPreset::Coarse => "coarse",
+            MeshPreset::Medium => "medium",
+            MeshPreset::Paper => "paper",
+        }
+    }
+
+    /// Parses `coarse`, `medium` or `paper`.
+    pub fn parse(name: &str) -> Result<Self> {
+        match name {
+            "coarse" => Ok(MeshPreset::Coarse),
+            "medium" => Ok(MeshPreset::Medium),
+            "paper" => Ok(MeshPreset::Paper),
+            other => Err(Error::invalid("mesh", format!("{other:?}"), "one of \"coarse\", \"medium\", \"paper\"")),
+        }
+    }
+}
+
+/// The wing mesh: a preset name, or explicit panel counts per surface.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(untagged)]
+pub enum MeshSpec {
+    /// `"coarse"`, `"medium"` or `"paper"`.
+    Preset(MeshPreset),
+    /// `{"chordwise": 16, "spanwise": 50}`: panels on each of the upper and lower surfaces.
+    Custom {
+        /// Chordwise panels on each surface (full-cosine spacing).
+        chordwise: usize,
+        /// Spanwise panels (strips) from root to tip.
+        spanwise: usize,
+    },
+}
+
+impl MeshSpec {
+    /// Panels per surface (chordwise, spanwise).
+    pub fn panels(&self) -> (usize, usize) {
+        match *self {
+            MeshSpec::Preset(p) => p.panels(),
+            MeshSpec::Custom { chordwise, spanwise } => (chordwise, spanwise),
+        }
+    }
+}
+
+/// How the spanwise strip edges are placed between root and tip.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum SpanwiseSpacing {
+    /// Equal strips.
+    Uniform,
+    /// Half-cosine, y_j = s·sin(πj/2n): fine at the tip, where the loading falls to zero.
+    TipCosine,
+}
+
+/// The full input of an analysis. Missing JSON fields take the defaults below.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct Config {
+    /// σ = ω_h/ω_θ, uncoupled bending–torsion frequency ratio (Table 1: 0.4).
+    pub sigma: f64,
+    /// a, elastic axis position: x_ea = (1 + a)·b aft of the leading edge (Table 1: −0.2).
+    pub a: f64,
+    /// x_α, static unbalance: c.g. x_α·b aft of the elastic axis (Table 1: 0.1).
+    pub x_alpha: f64,
+    /// μ̃ = m/(πρb²), mass ratio (Table 1: 20).
+    pub mass_ratio: f64,
+    /// r_α, radius of gyration about the elastic axis in semichords (Table 1: 0.5).
+    pub r_alpha: f64,
+    /// Exposed semispan over chord, s = AR·c: the paper's aspect ratio of a wall-mounted
+    /// half wing (DESIGN.md §2). The mirrored full wing has aspect ratio 2·AR.
+    pub aspect_ratio: f64,
+    /// Body diameter over chord, D/c; 0 is the wing alone on a reflection plane. With
+    /// D > 0 the wing sits at mid-height on the side of a half body of revolution
+    /// ([`Fuselage`]) and `aspect_ratio` is the exposed semispan over chord.
+    pub body_diameter_ratio: f64,
+    /// Shape of the fuselage and the wing's place on it (used when D > 0).
+    pub fuselage: Fuselage,
+    /// Thickness over chord of the NACA 00xx section (0.12 for NACA 0012).
+    pub thickness_ratio: f64,
+    /// Wing panels per surface: a preset or explicit counts.
+    pub mesh: MeshSpec,
+    /// Spanwise placement of the strip edges.
+    pub spanwise_spacing: SpanwiseSpacing,
+    /// Wake length in chords (paper: 10).
+    pub wake_length: f64,
+    /// Wake rows along the stream (paper: 40, so δ = c/4).
+    pub wake_rows: usize,
+    /// Length of the first wake row as a fraction of δ, for the constant wake model
+    /// (DESIGN.md §2: 0.25; the paper: 1).
+    pub wake_first_row: f64,
+    /// How the wake values are spread along a strip: `"linear"` between nodes δ apart
+    /// (default), or `"constant"` rows with a short first row (DESIGN.md §2; with
+    /// `wake_first_row = 1` the paper's wake). The constant wake's unsteady lift depends
+    /// on the first-row length even as δ → 0 once the trailing-edge panels are smaller
+    /// than δ; the linear one converges (README, "Unsteady validation").
+    pub wake_model: WakeModel,
+    /// Aerodynamic modes n_a kept in the reduced-order model (paper: 20); a complex pair
+    /// split by the cut is kept whole, so one more may be kept.
+    pub aero_modes: usize,
+    /// What the unsteady pressure is linearised about (DESIGN.md §3.6).
+    pub pressure_linearisation: Linearisation,
+    /// Structural modes n_q (paper: 4).
+    pub struct_modes: usize,
+    /// Finite elements of the beam.
+    pub beam_elements: usize,
+    /// Modal critical-damping ratio γ of every structural mode (Eq. 2).
+    pub structural_damping: f64,
+    /// The speeds U/(bω_θ) of the sweep.
+    pub speeds: SpeedRange,
+}
+
+/// The fuselage: a body of revolution of diameter D = `body_diameter_ratio`·c with an
+/// ellipsoidal nose, a cylindrical middle that carries the whole root chord, and an
+/// ellipsoidal tail. Lengths in chords, measured from the nose.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct Fuselage {
+    /// Overall length L/c (default 6).
+    pub length: f64,
+    /// Distance of the wing's root leading edge behind the nose, x_LE/c (default 2.5).
+    pub wing_position: f64,
+    /// Length of the ellipsoidal nose, l_n/c (default 1); the cylinder starts there.
+    pub nose_length: f64,
+    /// Length of the ellipsoidal tail, l_t/c (default 1.5); the cylinder ends there.
+    pub tail_length: f64,
+}
+
+impl Default for Fuselage {
+    fn default() -> Self {
+        Fuselage { length: 6.0, wing_position: 2.5, nose_length: 1.0, tail_length: 1.5 }
+    }
+}
+
+/// Evenly spaced speeds of the stability sweep, U/(bω_θ).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SpeedRange {
+    /// Lowest speed (> 0).
+    pub min: f64,
+    /// Highest speed (> min).
+    pub max: f64,
+    /// Number of speeds (≥ 2).
+    pub count: usize,
+}
+
+impl SpeedRange {
+    /// The speeds.
+    pub fn values(&self) -> Vec<f64> {
+        let n = self.count.max(2);
+        (0..n).map(|i| self.min + (self.max - self.min) * i as f64 / (n - 1) as f64).collect()
+    }
+
+    /// Parses `MIN:MAX:N`.
+    pub fn parse(text: &str) -> Result<Self> {
+        let parts: Vec<&str> = text.split(':').collect();
+        let bad = || Error::invalid("speeds", format!("{text:?}"), "MIN:MAX:N, e.g. 0.5:5:60");
+        if parts.len() != 3 {
+            return Err(bad());
+        }
+        let min = parts[0].trim().parse::<f64>().map_err(|_| bad())?;
+        let max = parts[1].trim().parse::<f64>().map_err(|_| bad())?;
+        let count = parts[2].trim().parse::<usize>().map_err(|_| bad())?;
+        Ok(SpeedRange { min, max, count })
+    }
+}
+
+/// The flow the unsteady pressure C_p = −(2/U²)(U O μ + μ̇) is linearised about.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Linearisation {
+    /// O = (V_s/U)·∇_s with the local steady surface velocity V_s (DESIGN.md §3.6).
+    Steady,
+    /// O = x̂·∇_s, the paper's choice: loses ~13 % of a 12 % thick section's lift.
+    Freestream,
+}
+
+impl Default for Config {
+    fn default() -> Self {
+        Config {
+            sigma: 0.4,
+            a: -0.2,
+            x_alpha: 0.1,
+            mass_ratio: 20.0,
+            r_alpha: 0.5,
+            aspect_ratio: 2.0,
+            body_diameter_ratio: 0.0,
+            fuselage: Fuselage::default(),
+            thickness_ratio: 0.12,
+            mesh: MeshSpec::Preset(MeshPreset::Coarse),
+            spanwise_spacing: SpanwiseSpacing::TipCosine,
+            wake_length: 10.0,
+            wake_rows: 40,
+            wake_first_row: 0.25,
+            wake_model: WakeModel::Linear,
+            aero_modes: 20,
+            pressure_linearisation: Linearisation::Steady,
+            struct_modes: 4,
+            beam_elements: 50,
+            structural_damping: 0.0,
+            speeds: SpeedRange { min: 0.1, max: 5.0, count: 50 },
+        }
+    }
+}
+
+impl Config {
+    /// Parses a JSON configuration; absent fields take their defaults.
+    pub fn from_json(text: &str) -> Result<Self> {
+        serde_json::from_str(text).map_err(|e| Error::Parse { message: e.to_string() })
+    }
+
+    /// The configuration as pretty JSON.
+    pub fn to_json(&self) -> String {
+        serde_json::to_string_pretty(self).expect("a Config always serialises")
+    }
+
+    /// Chordwise panels per surface and spanwise strips.
+    pub fn panels(&self) -> (usize, usize) {
+        self.mesh.panels()
+    }
+
+    /// Every field outside its range or breaking a rule of the parameter table
+    /// ([`schema::PARAMS`]), in the table's order: ranges first, then the rules that tie
+    /// fields together. Fields the configuration does not use (the fuselage's for the
+    /// wing alone) are not checked. The mesh's size is checked by
+    /// [`Config::validate_all`].
+    pub fn field_errors(&self) -> Vec<Error> {
+        let active = || schema::PARAMS.iter().filter(|p| p.is_active(self));
+        let mut errors: Vec<Error> = active().filter_map(|p| p.range_error(self)).collect();
+        let bad: Vec<&str> = errors.iter().filter_map(|e| e.parameter()).collect();
+        // A rule is only checked where the field's own range passed.
+        let rules: Vec<Error> = active().filter(|p| !bad.contains(&p.key)).filter_map(|p| p.rule_error(self)).collect();
+        errors.extend(rules);
+        errors
+    }
+}
+
+/// A configuration that passed [`Config::validate`] (defined in [`crate::validated`]):
+/// the type the pipeline's stages take, so that they need not check again.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ValidConfig(Config);
+
+impl std::ops::Deref for ValidConfig {
+    type Target = Config;
+    fn deref(&self) -> &Config {
+        &self.0
+    }
+}
+
+impl ValidConfig {
+    /// Wraps a configuration known to be valid: only [`Config::validate`] calls this.
+    pub(crate) fn assume_valid(cfg: Config) -> Self {
+        ValidConfig(cfg)
+    }
+
+    /// The configuration.
+    pub fn config(&self) -> &Config {
+        &self.0
+    }
+
+    /// Gives the configuration back.
+    pub fn into_inner(self) -> Config {
+        self.0
+    }
+}

@@ -1,0 +1,1126 @@
+//! The parameter table: every configuration field written once.
+//!
+//! Each [`Param`] gives a field's key (dotted for nested fields, as in the JSON
+//! configuration), symbol, meaning, unit, group, kind and valid range. Everything else
+//! that describes a field is derived from this table:
+//!
+//! * validation: [`crate::Config::validate_all`] checks every range here, then the
+//!   rules that tie fields together ([`Param::rule`]);
+//! * the CLI: one `--flag` per parameter (its key with `-` for `.` and `_`) and
+//!   `--set key=value` for any of them, both parsed by [`set`];
+//! * the JS API's `configSchema()` (the serialisation of [`schema`]), from which the
+//!   page builds its form, its groups, the mesh presets and the paper's cases;
+//! * the README's parameter table ([`markdown_table`], written by
+//!   `scripts/update-readme.sh`; a test fails when the README disagrees).
+//!
+//! Symbols and units use a small markup: `_` starts a subscript that runs to the next
+//! character that is not a letter or digit (`ω_θ`, `x_LE`), or `_{…}` for a longer one.
+//! [`html`] turns it into `<sub>`.
+//!
+//! The defaults are [`Config::default`]'s, read through each parameter's accessor, so
+//! they too live in one place.
+
+use serde::Serialize;
+
+use super::{Config, Linearisation, MeshPreset, MeshSpec, SpanwiseSpacing, WakeModel};
+use crate::error::{Error, Result};
+
+/// The page's and the README's grouping of the parameters.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+pub enum Group {
+    /// The dimensionless structure of the paper's Table 1.
+    #[serde(rename = "Structure (Table 1)")]
+    Structure,
+    /// Wing and fuselage shape.
+    Geometry,
+    /// Mesh, wake and model sizes.
+    Numerics,
+    /// The stability sweep.
+    Speeds,
+}
+
+/// The groups in the order they are shown.
+pub const GROUPS: [Group; 4] = [Structure, Geometry, Numerics, Speeds];
+
+/// One end of a range: a constant, or a value that depends on other fields.
+#[derive(Clone, Copy)]
+pub enum Bound {
+    /// A fixed number.
+    Value(f64),
+    /// A number computed from the configuration; `text` says how, in symbols.
+    Rule {
+        /// e.g. `L − l_n`.
+        text: &'static str,
+        /// Its value for a configuration.
+        at: fn(&Config) -> f64,
+    },
+}
+
+impl Bound {
+    /// The bound's value for `cfg`.
+    pub fn at(&self, cfg: &Config) -> f64 {
+        match self {
+            Bound::Value(v) => *v,
+            Bound::Rule { at, .. } => at(cfg),
+        }
+    }
+
+    fn text(&self) -> String {
+        match self {
+            Bound::Value(v) => format_number(*v),
+            Bound::Rule { text, .. } => (*text).to_string(),
+        }
+    }
+}
+
+/// An interval; open or closed at either end.
+#[derive(Clone, Copy)]
+pub struct Range {
+    /// Lower end.
+    pub lo: Bound,
+    /// Upper end.
+    pub hi: Bound,
+    /// Whether `lo` itself is excluded.
+    pub open_lo: bool,
+    /// Whether `hi` itself is excluded.
+    pub open_hi: bool,
+}
+
+impl Range {
+    /// The interval in symbols, e.g. `(0, L − l_n)`.
+    pub fn text(&self) -> String {
+        format!(
+            "{}{}, {}{}",
+            if self.open_lo { "(" } else { "[" },
+            self.lo.text(),
+            self.hi.text(),
+            if self.open_hi { ")" } else { "]" }
+        )
+    }
+
+    /// The interval with its ends evaluated for `cfg`, e.g. `(0, 4.5)`.
+    pub fn numbers(&self, cfg: &Config) -> String {
+        format!(
+            "{}{}, {}{}",
+            if self.open_lo { "(" } else { "[" },
+            format_number(self.lo.at(cfg)),
+            format_number(self.hi.at(cfg)),
+            if self.open_hi { ")" } else { "]" }
+        )
+    }
+
+    /// Whether `v` lies in the interval for `cfg` (NaN and ±∞ never do).
+    pub fn contains(&self, cfg: &Config, v: f64) -> bool {
+        let (lo, hi) = (self.lo.at(cfg), self.hi.at(cfg));
+        let lo_ok = if self.open_lo { v > lo } else { v >= lo };
+        let hi_ok = if self.open_hi { v < hi } else { v <= hi };
+        v.is_finite() && lo_ok && hi_ok
+    }
+}
+
+/// A parameter's value, as read from or written to a configuration.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[serde(untagged)]
+pub enum Value {
+    /// A real number.
+    Number(f64),
+    /// A count.
+    Integer(usize),
+    /// One of the choices.
+    Choice(&'static str),
+}
+
+impl std::fmt::Display for Value {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Value::Number(v) => write!(f, "{}", format_number(*v)),
+            Value::Integer(v) => write!(f, "{v}"),
+            Value::Choice(v) => write!(f, "{v}"),
+        }
+    }
+}
+
+/// One allowed value of a choice.
+#[derive(Debug, Clone, Copy, Serialize)]
+pub struct Choice {
+    /// The value in the configuration.
+    pub value: &'static str,
+    /// What the page shows.
+    pub label: &'static str,
+}
+
+/// How a parameter is read and written; the variant is its kind.
+#[derive(Clone, Copy)]
+pub enum Access {
+    /// A real number in a range.
+    Number {
+        /// Reads it.
+        get: fn(&Config) -> f64,
+        /// Writes it.
+        set: fn(&mut Config, f64),
+        /// The valid range.
+        range: Range,
+    },
+    /// A count in a range.
+    Integer {
+        /// Reads it.
+        get: fn(&Config) -> usize,
+        /// Writes it.
+        set: fn(&mut Config, usize),
+        /// The valid range.
+        range: Range,
+    },
+    /// One of a list of names.
+    Choice {
+        /// Reads it.
+        get: fn(&Config) -> &'static str,
+        /// Writes it; `value` is one of `choices`.
+        set: fn(&mut Config, &str),
+        /// The allowed values.
+        choices: &'static [Choice],
+    },
+}
+
+/// One configuration field.
+pub struct Param {
+    /// The key: the JSON field, dotted for a nested one (`fuselage.length`).
+    pub key: &'static str,
+    /// The symbol (markup: `_` subscripts).
+    pub symbol: &'static str,
+    /// What it means, in a phrase.
+    pub meaning: &'static str,
+    /// The unit (`b` semichords, `c` chords, `bω_θ`, or `–`).
+    pub unit: &'static str,
+    /// Where it is shown.
+    pub group: Group,
+    /// Its kind, accessors and range.
+    pub access: Access,
+    /// A condition beyond the range, in words (e.g. `> |x_α|`), checked by `check`.
+    pub rule: Option<&'static str>,
+    /// Checks the rule for a configuration whose ranges passed.
+    check: Option<fn(&Config) -> Option<Error>>,
+    /// Whether the field is used only with a body (the fuselage's); unused fields are
+    /// not checked.
+    pub body_only: bool,
+    /// Older, shorter CLI flag, kept working.
+    pub alias: Option<&'static str>,
+    /// A remark the page shows under a choice.
+    pub note: &'static str,
+}
+
+impl Param {
+    /// The kind's name: `number`, `integer` or `choice`.
+    pub fn kind(&self) -> &'static str {
+        match self.access {
+            Access::Number { .. } => "number",
+            Access::Integer { .. } => "integer",
+            Access::Choice { .. } => "choice",
+        }
+    }
+
+    /// The value in `cfg`.
+    pub fn get(&self, cfg: &Config) -> Value {
+        match self.access {
+            Access::Number { get, .. } => Value::Number(get(cfg)),
+            Access::Integer { get, .. } => Value::Integer(get(cfg)),
+            Access::Choice { get, .. } => Value::Choice(get(cfg)),
+        }
+    }
+
+    /// The default (the value in [`Config::default`]).
+    pub fn default_value(&self) -> Value {
+        self.get(&Config::default())
+    }
+
+    /// The range, for numbers and counts.
+    pub fn range(&self) -> Option<&Range> {
+        match &self.access {
+            Access::Number { range, .. } | Access::Integer { range, .. } => Some(range),
+            Access::Choice { .. } => None,
+        }
+    }
+
+    /// The CLI flag: the key with `-` for `.` and `_` (`fuselage.length` →
+    /// `fuselage-length`).
+    pub fn flag(&self) -> String {
+        self.key.replace(['.', '_'], "-")
+    }
+
+    /// What is valid, in symbols: the interval and the rule, or the choices.
+    pub fn valid(&self) -> String {
+        match &self.access {
+            Access::Choice { choices, .. } => choices.iter().map(|c| c.value).collect::<Vec<_>>().join(", "),
+            Access::Number { range, .. } | Access::Integer { range, .. } => match self.rule {
+                Some(rule) => format!("{}, {rule}", range.text()),
+                None => range.text(),
+            },
+        }
+    }
+
+    /// Whether this field is used by `cfg`.
+    pub fn is_active(&self, cfg: &Config) -> bool {
+        !self.body_only || cfg.body_diameter_ratio > 0.0
+    }
+
+    /// The error for this field's value in `cfg` if it lies outside its range.
+    pub fn range_error(&self, cfg: &Config) -> Option<Error> {
+        match &self.access {
+            Access::Number { get, range, .. } => {
+                let v = get(cfg);
+                (!range.contains(cfg, v))
+                    .then(|| Error::invalid(self.key, v, self.expected("a finite number", range, cfg)))
+            }
+            Access::Integer { get, range, .. } => {
+                let v = get(cfg);
+                (!range.contains(cfg, v as f64))
+                    .then(|| Error::invalid(self.key, v, self.expected("an integer", range, cfg)))
+            }
+            Access::Choice { .. } => None,
+        }
+    }
+
+    /// The error for this field if it breaks its rule (checked once the ranges pass).
+    pub fn rule_error(&self, cfg: &Config) -> Option<Error> {
+        self.check.and_then(|check| check(cfg))
+    }
+
+    /// "a finite number in [0.1, 200]", and the rule that gives a dependent end.
+    fn expected(&self, what: &str, range: &Range, cfg: &Config) -> String {
+        let dependent = matches!(range.lo, Bound::Rule { .. }) || matches!(range.hi, Bound::Rule { .. });
+        if dependent {
+            format!("{what} in {} here ({} for this field)", range.numbers(cfg), range.text())
+        } else {
+            format!("{what} in {}", range.numbers(cfg))
+        }
+    }
+}
+
+/// Numbers as a person writes them: `0.1`, `1000`, `100000`.
+fn format_number(v: f64) -> String {
+    if v == v.trunc() && v.abs() < 1e15 {
+        format!("{}", v as i64)
+    } else {
+        format!("{v}")
+    }
+}
+
+const fn closed(lo: f64, hi: f64) -> Range {
+    Range { lo: Bound::Value(lo), hi: Bound::Value(hi), open_lo: false, open_hi: false }
+}
+const fn open_closed(lo: f64, hi: f64) -> Range {
+    Range { lo: Bound::Value(lo), hi: Bound::Value(hi), open_lo: true, open_hi: false }
+}
+const fn open(lo: f64, hi: f64) -> Range {
+    Range { lo: Bound::Value(lo), hi: Bound::Value(hi), open_lo: true, open_hi: true }
+}
+const fn closed_open(lo: f64, hi: f64) -> Range {
+    Range { lo: Bound::Value(lo), hi: Bound::Value(hi), open_lo: false, open_hi: true }
+}
+
+/// The parameter with `key`, if there is one.
+pub fn param(key: &str) -> Option<&'static Param> {
+    PARAMS.iter().find(|p| p.key == key)
+}
+
+/// Sets the field `key` from its text form: a number, a count or one of the choices
+/// (`mesh` also takes `custom`, which keeps the current counts). Setting
+/// `mesh.chordwise` or `mesh.spanwise` makes the mesh custom. The value is parsed, not
+/// range-checked: [`Config::validate_all`] does that.
+pub fn set(cfg: &mut Config, key: &str, text: &str) -> Result<()> {
+    let Some(p) = param(key) else {
+        let keys: Vec<&str> = PARAMS.iter().map(|p| p.key).collect();
+        return Err(Error::invalid("set", format!("{key:?}"), format!("a configuration key: {}", keys.join(", "))));
+    };
+    let text = text.trim();
+    match p.access {
+        Access::Number { set, range, .. } => {
+            let v = text
+                .replace('−', "-")
+                .parse::<f64>()
+                .map_err(|_| Error::invalid(p.key, format!("{text:?}"), format!("a number in {}", range.text())))?;
+            set(cfg, v);
+        }
+        Access::Integer { set, range, .. } => {
+            let v = text
+                .parse::<usize>()
+                .map_err(|_| Error::invalid(p.key, format!("{text:?}"), format!("an integer in {}", range.text())))?;
+            set(cfg, v);
+        }
+        Access::Choice { set, choices, .. } => {
+            if key == "mesh" && text == "custom" {
+                let (chordwise, spanwise) = cfg.panels();
+                cfg.mesh = MeshSpec::Custom { chordwise, spanwise };
+            } else if choices.iter().any(|c| c.value == text) {
+                set(cfg, text);
+            } else {
+                return Err(Error::invalid(p.key, format!("{text:?}"), format!("one of {}", p.valid())));
+            }
+        }
+    }
+    Ok(())
+}
+
+/// Applies `key=value` (the CLI's `--set`).
+pub fn set_pair(cfg: &mut Config, pair: &str) -> Result<()> {
+    let Some((key, value)) = pair.split_once('=') else {
+        return Err(Error::invalid(
+            "set",
+            format!("{pair:?}"),
+            "KEY=VALUE, e.g. beam_elements=20 or fuselage.length=8",
+        ));
+    };
+    set(cfg, key.trim(), value)
+}
+
+/// The mesh presets with their panel counts (chordwise, spanwise), for the page.
+pub const PRESETS: [MeshPreset; 3] = [MeshPreset::Coarse, MeshPreset::Medium, MeshPreset::Paper];
+
+/// One of the paper's test cases (§V, docs/method.md §6): the defaults with a few
+/// fields set.
+#[derive(Debug, Clone, Copy, Serialize)]
+pub struct Case {
+    /// The paper's name for it.
+    pub name: &'static str,
+    /// What it is, with the paper's number.
+    pub title: &'static str,
+    /// The fields set, as `(key, value)` in text form (parsed by [`set`]).
+    pub settings: &'static [(&'static str, &'static str)],
+}
+
+/// The paper's cases A, B, C and C′ (case A on the paper's 16 × 50 mesh as the paper
+/// ran it, the others on the default mesh).
+pub const CASES: [Case; 4] = [
+    Case {
+        name: "A",
+        title: "wing-body, D/c 0.4, AR 7, 16 × 50 (paper 2.23)",
+        settings: &[("aspect_ratio", "7"), ("body_diameter_ratio", "0.4"), ("mesh", "paper")],
+    },
+    Case {
+        name: "B",
+        title: "wing alone, AR 2 (paper 2.93, NASTRAN 2.91)",
+        settings: &[("aspect_ratio", "2"), ("body_diameter_ratio", "0")],
+    },
+    Case {
+        name: "C",
+        title: "wing alone, AR 1 (paper 3.38)",
+        settings: &[("aspect_ratio", "1"), ("body_diameter_ratio", "0")],
+    },
+    Case {
+        name: "C′",
+        title: "wing-body, D/c 0.4, AR 1 (paper +8.1 % over C)",
+        settings: &[("aspect_ratio", "1"), ("body_diameter_ratio", "0.4")],
+    },
+];
+
+impl Case {
+    /// The case's configuration: the defaults with its settings.
+    pub fn config(&self) -> Result<Config> {
+        let mut cfg = Config::default();
+        for (k, v) in self.settings {
+            set(&mut cfg, k, v)?;
+        }
+        Ok(cfg)
+    }
+}
+
+/// The stages of an analysis, in the order the pipeline announces them.
+pub const STAGES: [&str; 8] =
+    ["mesh", "influence", "factorise", "eigenanalysis", "rom", "structure", "coupling", "sweep"];
+
+// ---- the rules that tie fields together -------------------------------------------
+
+fn r_alpha_rule(c: &Config) -> Option<Error> {
+    (c.r_alpha * c.r_alpha <= c.x_alpha * c.x_alpha).then(|| {
+        Error::invalid(
+            "r_alpha",
+            c.r_alpha,
+            format!("r_alpha > |x_alpha| = {} (a section's inertia about its c.g. is positive)", c.x_alpha.abs()),
+        )
+    })
+}
+
+/// With a body: the root section fits on its side (the section meets the cylinder at
+/// ψ = asin(z/R); beyond ~50° the junction panels degenerate, so t/2 ≤ 0.8·R, i.e.
+/// D/c ≥ 1.25·t/c), and the body is not wider than the two exposed wings together.
+fn body_rule(c: &Config) -> Option<Error> {
+    let d = c.body_diameter_ratio;
+    if d == 0.0 {
+        return None;
+    }
+    let min_d = 1.25 * c.thickness_ratio;
+    if d < min_d {
+        return Some(Error::invalid(
+            "body_diameter_ratio",
+            d,
+            format!(
+                "0 (wing alone) or a diameter in [{min_d}, {}]: the root section (t/c = {}) must fit on the body's side with room to spare",
+                (2.0 * c.aspect_ratio).min(2.0),
+                c.thickness_ratio
+            ),
+        ));
+    }
+    (d > 2.0 * c.aspect_ratio).then(|| {
+        Error::invalid(
+            "body_diameter_ratio",
+            d,
+            format!(
+                "at most 2 × aspect_ratio = {}: the body may not be wider than the two exposed wings together",
+                2.0 * c.aspect_ratio
+            ),
+        )
+    })
+}
+
+/// The root chord lies on the cylinder, behind the nose and ahead of the tail (1e-9
+/// chords of slack: a cylinder exactly one chord long is meant to fit).
+fn wing_position_rule(c: &Config) -> Option<Error> {
+    let f = &c.fuselage;
+    let (lo, hi) = (f.nose_length, f.length - f.tail_length - 1.0);
+    let slack = 1e-9;
+    let ok = f.wing_position.is_finite() && f.wing_position >= lo - slack && f.wing_position <= hi + slack;
+    (!ok).then(|| {
+        Error::invalid(
+            "fuselage.wing_position",
+            f.wing_position,
+            if hi + slack >= lo {
+                format!("a position in [{lo}, {hi}] chords: the root chord must lie on the cylinder, behind the nose and ahead of the tail")
+            } else {
+                format!(
+                    "a fuselage whose cylinder can carry the root chord: length − nose_length − tail_length is {:.4} chords here, less than 1",
+                    f.length - f.nose_length - f.tail_length
+                )
+            },
+        )
+    })
+}
+
+fn speeds_rule(c: &Config) -> Option<Error> {
+    (c.speeds.max <= c.speeds.min).then(|| {
+        Error::invalid(
+            "speeds.max",
+            c.speeds.max,
+            format!("a finite speed in ({}, 1000]: the range must increase", c.speeds.min),
+        )
+    })
+}
+
+// ---- the table -----------------------------------------------------------------------
+
+macro_rules! number {
+    ($($f:ident).+, $range:expr) => {
+        Access::Number { get: |c| c.$($f).+, set: |c, v| c.$($f).+ = v, range: $range }
+    };
+}
+macro_rules! integer {
+    ($($f:ident).+, $range:expr) => {
+        Access::Integer { get: |c| c.$($f).+, set: |c, v| c.$($f).+ = v, range: $range }
+    };
+}
+
+const fn p(
+    key: &'static str,
+    symbol: &'static str,
+    meaning: &'static str,
+    unit: &'static str,
+    group: Group,
+    access: Access,
+) -> Param {
+    Param {
+        key,
+        symbol,
+        meaning,
+        unit,
+        group,
+        access,
+        rule: None,
+        check: None,
+        body_only: false,
+        alias: None,
+        note: "",
+    }
+}
+
+impl Param {
+    const fn rule(mut self, text: &'static str, check: fn(&Config) -> Option<Error>) -> Self {
+        self.rule = Some(text);
+        self.check = Some(check);
+        self
+    }
+    const fn with_body(mut self) -> Self {
+        self.body_only = true;
+        self
+    }
+    const fn alias(mut self, flag: &'static str) -> Self {
+        self.alias = Some(flag);
+        self
+    }
+    const fn note(mut self, note: &'static str) -> Self {
+        self.note = note;
+        self
+    }
+}
+
+const MESH_CHOICES: [Choice; 4] = [
+    Choice { value: "coarse", label: "coarse 16×10" },
+    Choice { value: "medium", label: "medium 16×24" },
+    Choice { value: "paper", label: "paper 16×50" },
+    Choice { value: "custom", label: "custom n_c × n_s" },
+];
+
+fn mesh_name(c: &Config) -> &'static str {
+    match c.mesh {
+        MeshSpec::Preset(MeshPreset::Coarse) => "coarse",
+        MeshSpec::Preset(MeshPreset::Medium) => "medium",
+        MeshSpec::Preset(MeshPreset::Paper) => "paper",
+        MeshSpec::Custom { .. } => "custom",
+    }
+}
+
+fn set_mesh(c: &mut Config, name: &str) {
+    if let Ok(p) = MeshPreset::parse(name) {
+        c.mesh = MeshSpec::Preset(p);
+    }
+}
+
+fn set_chordwise(c: &mut Config, n: usize) {
+    c.mesh = MeshSpec::Custom { chordwise: n, spanwise: c.panels().1 };
+}
+
+fn set_spanwise(c: &mut Config, n: usize) {
+    c.mesh = MeshSpec::Custom { chordwise: c.panels().0, spanwise: n };
+}
+
+use Group::{Geometry, Numerics, Speeds, Structure};
+
+/// Every configuration field, in the order the page and the README show them.
+pub static PARAMS: [Param; 28] = [
+    p("sigma", "σ", "bending/torsion frequency ratio ω_h/ω_θ", "–", Structure, number!(sigma, open_closed(0.0, 5.0))),
+    p("a", "a", "elastic axis at (1 + a)b aft of the leading edge", "b", Structure, number!(a, open(-1.0, 1.0))),
+    p(
+        "x_alpha",
+        "x_α",
+        "static unbalance: c.g. aft of the elastic axis",
+        "b",
+        Structure,
+        number!(x_alpha, open(-1.0, 1.0)),
+    ),
+    p("mass_ratio", "μ̃", "mass ratio m/(πρb²)", "–", Structure, number!(mass_ratio, open_closed(0.0, 1e5))),
+    p(
+        "r_alpha",
+        "r_α",
+        "radius of gyration about the elastic axis",
+        "b",
+        Structure,
+        number!(r_alpha, open_closed(0.0, 2.0)),
+    )
+    .rule("> |x_α|", r_alpha_rule),
+    p(
+        "structural_damping",
+        "γ",
+        "modal critical-damping ratio of every structural mode",
+        "–",
+        Structure,
+        number!(structural_damping, closed_open(0.0, 1.0)),
+    ),
+    p(
+        "aspect_ratio",
+        "AR",
+        "aspect ratio: exposed semispan / chord",
+        "–",
+        Geometry,
+        number!(aspect_ratio, closed(0.1, 200.0)),
+    ),
+    p(
+        "body_diameter_ratio",
+        "D/c",
+        "body diameter / chord (0 = wing alone)",
+        "–",
+        Geometry,
+        number!(body_diameter_ratio, closed(0.0, 2.0)),
+    )
+    .rule("0 or [1.25 t/c, min(2, 2 AR)]", body_rule),
+    p(
+        "thickness_ratio",
+        "t/c",
+        "thickness ratio of the NACA 00xx section",
+        "–",
+        Geometry,
+        number!(thickness_ratio, closed(0.01, 0.4)),
+    )
+    .alias("thickness"),
+    p(
+        "fuselage.length",
+        "L",
+        "fuselage length (with D/c > 0)",
+        "c",
+        Geometry,
+        number!(fuselage.length, open_closed(0.0, 100.0)),
+    )
+    .with_body(),
+    p(
+        "fuselage.wing_position",
+        "x_LE",
+        "wing root leading edge behind the nose",
+        "c",
+        Geometry,
+        number!(
+            fuselage.wing_position,
+            Range {
+                lo: Bound::Rule { text: "l_n", at: |c| c.fuselage.nose_length },
+                hi: Bound::Rule { text: "L − l_t − 1", at: |c| c.fuselage.length - c.fuselage.tail_length - 1.0 },
+                open_lo: false,
+                open_hi: false,
+            }
+        ),
+    )
+    .rule("the root chord on the cylinder", wing_position_rule)
+    .with_body()
+    .alias("wing-position"),
+    p(
+        "fuselage.nose_length",
+        "l_n",
+        "ellipsoidal nose length",
+        "c",
+        Geometry,
+        number!(
+            fuselage.nose_length,
+            Range {
+                lo: Bound::Value(0.0),
+                hi: Bound::Rule { text: "L", at: |c| c.fuselage.length },
+                open_lo: true,
+                open_hi: true,
+            }
+        ),
+    )
+    .with_body()
+    .alias("nose-length"),
+    p(
+        "fuselage.tail_length",
+        "l_t",
+        "ellipsoidal tail length",
+        "c",
+        Geometry,
+        number!(
+            fuselage.tail_length,
+            Range {
+                lo: Bound::Value(0.0),
+                hi: Bound::Rule { text: "L − l_n", at: |c| c.fuselage.length - c.fuselage.nose_length },
+                open_lo: true,
+                open_hi: true,
+            }
+        ),
+    )
+    .with_body()
+    .alias("tail-length"),
+    p(
+        "mesh",
+        "mesh",
+        "panels per surface, chordwise × spanwise",
+        "",
+        Numerics,
+        Access::Choice { get: mesh_name, set: set_mesh, choices: &MESH_CHOICES },
+    )
+    .note("coarse is fast; paper is the paper’s mesh"),
+    p(
+        "mesh.chordwise",
+        "n_c",
+        "chordwise panels a surface (full-cosine spacing)",
+        "–",
+        Numerics,
+        Access::Integer { get: |c| c.panels().0, set: set_chordwise, range: closed(2.0, 200.0) },
+    )
+    .alias("chordwise"),
+    p(
+        "mesh.spanwise",
+        "n_s",
+        "spanwise strips, root to tip",
+        "–",
+        Numerics,
+        Access::Integer { get: |c| c.panels().1, set: set_spanwise, range: closed(1.0, 500.0) },
+    )
+    .alias("spanwise"),
+    p(
+        "spanwise_spacing",
+        "y_j",
+        "placement of the strip edges",
+        "",
+        Numerics,
+        Access::Choice {
+            get: |c| match c.spanwise_spacing {
+                SpanwiseSpacing::Uniform => "uniform",
+                SpanwiseSpacing::TipCosine => "tip-cosine",
+            },
+            set: |c, v| {
+                c.spanwise_spacing = if v == "uniform" { SpanwiseSpacing::Uniform } else { SpanwiseSpacing::TipCosine }
+            },
+            choices: &[
+                Choice { value: "tip-cosine", label: "half-cosine, fine at the tip" },
+                Choice { value: "uniform", label: "equal strips" },
+            ],
+        },
+    )
+    .note("the loading falls to zero at the tip"),
+    p(
+        "aero_modes",
+        "n_a",
+        "aerodynamic modes kept in the ROM",
+        "–",
+        Numerics,
+        integer!(aero_modes, closed(1.0, 4000.0)),
+    )
+    .rule("≤ wake panels − strips", |_| None),
+    p(
+        "struct_modes",
+        "n_q",
+        "structural (beam) modes",
+        "–",
+        Numerics,
+        integer!(
+            struct_modes,
+            Range {
+                lo: Bound::Value(1.0),
+                hi: Bound::Rule { text: "min(50, 3 n_e)", at: |c| (3 * c.beam_elements).min(50) as f64 },
+                open_lo: false,
+                open_hi: false,
+            }
+        ),
+    ),
+    p("beam_elements", "n_e", "beam finite elements", "–", Numerics, integer!(beam_elements, closed(2.0, 1000.0))),
+    p("wake_length", "L_w", "wake length", "c", Numerics, number!(wake_length, open_closed(0.0, 5000.0))),
+    p("wake_rows", "R", "wake rows: δ = L_w/R = UΔt", "–", Numerics, integer!(wake_rows, closed(1.0, 2000.0))),
+    p(
+        "wake_first_row",
+        "δ_1/δ",
+        "first wake row over δ (constant wake)",
+        "–",
+        Numerics,
+        number!(wake_first_row, open_closed(0.0, 1.0)),
+    ),
+    p(
+        "wake_model",
+        "wake",
+        "how Δφ is spread along the wake",
+        "",
+        Numerics,
+        Access::Choice {
+            get: |c| match c.wake_model {
+                WakeModel::Linear => "linear",
+                WakeModel::Constant => "constant",
+            },
+            set: |c, v| c.wake_model = if v == "constant" { WakeModel::Constant } else { WakeModel::Linear },
+            choices: &[
+                Choice { value: "linear", label: "linear between nodes" },
+                Choice { value: "constant", label: "constant rows" },
+            ],
+        },
+    )
+    .note("linear converges as δ → 0 (docs/method.md §3.2)"),
+    p(
+        "pressure_linearisation",
+        "C_p",
+        "unsteady pressure linearised about",
+        "",
+        Numerics,
+        Access::Choice {
+            get: |c| match c.pressure_linearisation {
+                Linearisation::Steady => "steady",
+                Linearisation::Freestream => "freestream",
+            },
+            set: |c, v| {
+                c.pressure_linearisation =
+                    if v == "freestream" { Linearisation::Freestream } else { Linearisation::Steady }
+            },
+            choices: &[
+                Choice { value: "steady", label: "the steady flow" },
+                Choice { value: "freestream", label: "the freestream (paper)" },
+            ],
+        },
+    )
+    .alias("linearisation")
+    .note("the paper’s choice loses ~13 % of the thick section’s lift"),
+    p(
+        "speeds.min",
+        "U_min",
+        "lowest speed of the sweep",
+        "bω_θ",
+        Speeds,
+        number!(speeds.min, open_closed(0.0, 1000.0)),
+    ),
+    p(
+        "speeds.max",
+        "U_max",
+        "highest speed of the sweep",
+        "bω_θ",
+        Speeds,
+        number!(
+            speeds.max,
+            Range {
+                lo: Bound::Rule { text: "U_min", at: |c| c.speeds.min },
+                hi: Bound::Value(1000.0),
+                open_lo: true,
+                open_hi: false,
+            }
+        ),
+    )
+    .rule("the range must increase", speeds_rule),
+    p("speeds.count", "N", "speeds, evenly spaced", "–", Speeds, integer!(speeds.count, closed(2.0, 5000.0))),
+];
+
+// ---- derived forms -------------------------------------------------------------------
+
+/// The markup as HTML: `x_α` → `x<sub>α</sub>`, `_{LE}` → `<sub>LE</sub>`; `<`, `>`
+/// and `&` escaped.
+pub fn html(markup: &str) -> String {
+    let mut out = String::new();
+    let mut chars = markup.chars().peekable();
+    while let Some(ch) = chars.next() {
+        match ch {
+            '_' if chars.peek() == Some(&'{') => {
+                chars.next();
+                out.push_str("<sub>");
+                for c in chars.by_ref() {
+                    if c == '}' {
+                        break;
+                    }
+                    push_escaped(&mut out, c);
+                }
+                out.push_str("</sub>");
+            }
+            '_' if chars.peek().is_some_and(|c| c.is_alphanumeric()) => {
+                out.push_str("<sub>");
+                while let Some(&c) = chars.peek() {
+                    if !c.is_alphanumeric() {
+                        break;
+                    }
+                    out.push(c);
+                    chars.next();
+                }
+                out.push_str("</sub>");
+            }
+            c => push_escaped(&mut out, c),
+        }
+    }
+    out
+}
+
+fn push_escaped(out: &mut String, c: char) {
+    match c {
+        '<' => out.push_str("&lt;"),
+        '>' => out.push_str("&gt;"),
+        '&' => out.push_str("&amp;"),
+        c => out.push(c),
+    }
+}
+
+/// The README's parameter table (Markdown with HTML subscripts), one row a parameter.
+pub fn markdown_table() -> String {
+    let mut out = String::from("| key | symbol | meaning | unit | default | valid |\n|---|---|---|---|---|---|\n");
+    for g in GROUPS {
+        for p in PARAMS.iter().filter(|p| p.group == g) {
+            let unit = if p.unit.is_empty() { "–".to_string() } else { html(p.unit) };
+            out.push_str(&format!(
+                "| `{}` | {} | {} | {} | {} | {} |\n",
+                p.key,
+                html(p.symbol),
+                html(p.meaning).replace('|', "\\|"),
+                unit,
+                p.default_value(),
+                html(&p.valid()).replace('|', "\\|"),
+            ));
+        }
+    }
+    out
+}
+
+/// A range as the JS API gives it.
+#[derive(Debug, Serialize)]
+pub struct RangeEntry {
+    /// Lower end for the default configuration.
+    pub lo: f64,
+    /// Upper end for the default configuration.
+    pub hi: f64,
+    /// Whether `lo` is excluded.
+    pub open_lo: bool,
+    /// Whether `hi` is excluded.
+    pub open_hi: bool,
+    /// The lower end in symbols when it depends on other fields.
+    pub lo_rule: Option<&'static str>,
+    /// The upper end in symbols when it depends on other fields.
+    pub hi_rule: Option<&'static str>,
+}
+
+/// One parameter as the JS API's `configSchema()` gives it.
+#[derive(Debug, Serialize)]
+pub struct ParamEntry {
+    /// Dotted key.
+    pub key: &'static str,
+    /// Symbol (markup).
+    pub symbol: &'static str,
+    /// Symbol as HTML.
+    pub symbol_html: String,
+    /// Meaning (markup).
+    pub meaning: &'static str,
+    /// Meaning as HTML.
+    pub meaning_html: String,
+    /// Unit (markup).
+    pub unit: &'static str,
+    /// Unit as HTML.
+    pub unit_html: String,
+    /// Group name.
+    pub group: Group,
+    /// `number`, `integer` or `choice`.
+    pub kind: &'static str,
+    /// Default value.
+    pub default: Value,
+    /// The range (numbers and integers).
+    pub range: Option<RangeEntry>,
+    /// The choices (choice).
+    pub choices: Option<&'static [Choice]>,
+    /// The rule beyond the range, in words.
+    pub rule: Option<&'static str>,
+    /// What is valid, as HTML (the interval and the rule, or the choices).
+    pub valid_html: String,
+    /// Used only with a body (D/c > 0).
+    pub with_body: bool,
+    /// The CLI flag.
+    pub flag: String,
+    /// Remark for a choice.
+    pub note: &'static str,
+}
+
+/// A preset with its counts.
+#[derive(Debug, Serialize)]
+pub struct PresetEntry {
+    /// Its name.
+    pub name: &'static str,
+    /// Chordwise panels a surface.
+    pub chordwise: usize,
+    /// Spanwise strips.
+    pub spanwise: usize,
+}
+
+/// Everything the JS API's `configSchema()` returns.
+#[derive(Debug, Serialize)]
+pub struct Schema {
+    /// The groups in order.
+    pub groups: Vec<Group>,
+    /// The parameters in order.
+    pub params: Vec<ParamEntry>,
+    /// The mesh presets.
+    pub presets: Vec<PresetEntry>,
+    /// The paper's cases.
+    pub cases: Vec<Case>,
+    /// The stages an analysis announces.
+    pub stages: [&'static str; 8],
+}
+
+/// The whole table in serialisable form.
+pub fn schema() -> Schema {
+    let default = Config::default();
+    let params = PARAMS
+        .iter()
+        .map(|p| ParamEntry {
+            key: p.key,
+            symbol: p.symbol,
+            symbol_html: html(p.symbol),
+            meaning: p.meaning,
+            meaning_html: html(p.meaning),
+            unit: p.unit,
+            unit_html: html(p.unit),
+            group: p.group,
+            kind: p.kind(),
+            default: p.default_value(),
+            range: p.range().map(|r| RangeEntry {
+                lo: r.lo.at(&default),
+                hi: r.hi.at(&default),
+                open_lo: r.open_lo,
+                open_hi: r.open_hi,
+                lo_rule: match r.lo {
+                    Bound::Rule { text, .. } => Some(text),
+                    Bound::Value(_) => None,
+                },
+                hi_rule: match r.hi {
+                    Bound::Rule { text, .. } => Some(text),
+                    Bound::Value(_) => None,
+                },
+            }),
+            choices: match p.access {
+                Access::Choice { choices, .. } => Some(choices),
+                _ => None,
+            },
+            rule: p.rule,
+            valid_html: html(&p.valid()),
+            with_body: p.body_only,
+            flag: p.flag(),
+            note: p.note,
+        })
+        .collect();
+    let presets = PRESETS
+        .iter()
+        .map(|&preset| {
+            let (chordwise, spanwise) = preset.panels();
+            PresetEntry { name: preset.name(), chordwise, spanwise }
+        })
+        .collect();
+    Schema { groups: GROUPS.to_vec(), params, presets, cases: CASES.to_vec(), stages: STAGES }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_key_reads_back_what_set_wrote() {
+        for p in PARAMS.iter() {
+            let mut c = Config::default();
+            let text = match p.access {
+                Access::Number { range, .. } => format_number(0.5 * (range.lo.at(&c) + range.hi.at(&c).min(10.0))),
+                Access::Integer { .. } => "3".to_string(),
+                Access::Choice { choices, .. } => choices[choices.len() - 1].value.to_string(),
+            };
+            set(&mut c, p.key, &text).unwrap();
+            assert_eq!(p.get(&c).to_string(), text, "{}", p.key);
+            // …and the JSON form carries it (the serde names agree with the choices).
+            let back = Config::from_json(&c.to_json()).unwrap();
+            assert_eq!(p.get(&back), p.get(&c), "{}", p.key);
+        }
+    }
+
+    #[test]
+    fn keys_are_the_json_fields() {
+        let json: serde_json::Value = serde_json::from_str(&Config::default().to_json()).unwrap();
+        let mut leaves = Vec::new();
+        fn walk(prefix: &str, v: &serde_json::Value, out: &mut Vec<String>) {
+            match v.as_object() {
+                Some(m) => m.iter().for_each(|(k, v)| {
+                    walk(&if prefix.is_empty() { k.clone() } else { format!("{prefix}.{k}") }, v, out)
+                }),
+                None => out.push(prefix.to_string()),
+            }
+        }
+        walk("", &json, &mut leaves);
+        // The default mesh is a preset name; its counts are the mesh.* parameters.
+        leaves.extend(["mesh.chordwise".to_string(), "mesh.spanwise".to_string()]);
+        let mut keys: Vec<String> = PARAMS.iter().map(|p| p.key.to_string()).collect();
+        leaves.sort();
+        keys.sort();
+        assert_eq!(keys, leaves);
+    }
+
+    #[test]
+    fn subscripts_become_html() {
+        assert_eq!(html("ω_h/ω_θ"), "ω<sub>h</sub>/ω<sub>θ</sub>");
+        assert_eq!(html("x_{LE} < 1"), "x<sub>LE</sub> &lt; 1");
+        assert_eq!(html("L − l_t − 1"), "L − l<sub>t</sub> − 1");
+    }
+
+    #[test]
+    fn set_refuses_unknown_keys_and_bad_text_by_name() {
+        let mut c = Config::default();
+        assert_eq!(set(&mut c, "sigmaa", "1").unwrap_err().parameter(), Some("set"));
+        assert_eq!(set(&mut c, "beam_elements", "2.5").unwrap_err().parameter(), Some("beam_elements"));
+        assert_eq!(set(&mut c, "wake_model", "cubic").unwrap_err().parameter(), Some("wake_model"));
+        set(&mut c, "mesh.spanwise", "7").unwrap();
+        assert_eq!(c.panels(), (16, 7), "setting a count keeps the preset's other count");
+    }
+}

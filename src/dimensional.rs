@@ -1,0 +1,115 @@
+//! A structure in physical units: the conversion to and from the dimensionless
+//! parameters of Table 1 (docs/method.md §2).
+
+use serde::{Deserialize, Serialize};
+
+use crate::beam::BETA1;
+use crate::config::Config;
+use crate::error::{Error, Result};
+
+/// Checks that `value` is finite and lies in the interval (open at the ends asked for).
+fn check(name: &'static str, value: f64, lo: f64, hi: f64, open_lo: bool, open_hi: bool) -> Result<()> {
+    let lo_ok = if open_lo { value > lo } else { value >= lo };
+    let hi_ok = if open_hi { value < hi } else { value <= hi };
+    if value.is_finite() && lo_ok && hi_ok {
+        Ok(())
+    } else {
+        let (l, r) = (if open_lo { "(" } else { "[" }, if open_hi { ")" } else { "]" });
+        Err(Error::invalid(name, value, format!("a finite number in {l}{lo}, {hi}{r}")))
+    }
+}
+
+/// A structure given in physical units, converted to the dimensionless parameters of
+/// Table 1 (DESIGN.md §2). SI units throughout.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Dimensional {
+    /// Bending stiffness EI, N·m².
+    pub ei: f64,
+    /// Torsional stiffness GJ, N·m².
+    pub gj: f64,
+    /// Mass per length m, kg/m.
+    pub mass: f64,
+    /// Mass moment of inertia about the elastic axis per length I_α, kg·m²/m.
+    pub inertia: f64,
+    /// Elastic axis, fraction of the chord from the leading edge.
+    pub elastic_axis: f64,
+    /// Centre of gravity, fraction of the chord from the leading edge.
+    pub centre_of_gravity: f64,
+    /// Chord c, m.
+    pub chord: f64,
+    /// Exposed semispan (beam length) L, m.
+    pub semispan: f64,
+    /// Air density ρ, kg/m³.
+    pub density: f64,
+}
+
+/// The reference scales of a dimensional structure: multiply a dimensionless result
+/// by them to get physical units.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Scales {
+    /// Semichord b, m.
+    pub semichord: f64,
+    /// First uncoupled torsion frequency ω_θ, rad/s.
+    pub omega_theta: f64,
+    /// Speed scale b ω_θ, m/s.
+    pub speed: f64,
+}
+
+impl Dimensional {
+    /// The configuration with Table 1's parameters and the aspect ratio replaced by the
+    /// ones of this structure, and the scales that convert results back to SI units:
+    /// b = c/2, a = 2x_ea/c − 1, x_α = (x_cg − x_ea)/b, μ̃ = m/(πρb²), r_α = √(I_α/(m b²)),
+    /// ω_θ = (π/2L)√(GJ/I_α), ω_h = (1.875104/L)²√(EI/m), σ = ω_h/ω_θ, AR = L/c.
+    pub fn apply(&self, base: &Config) -> Result<(Config, Scales)> {
+        for (name, v) in [
+            ("structure.ei", self.ei),
+            ("structure.gj", self.gj),
+            ("structure.mass", self.mass),
+            ("structure.inertia", self.inertia),
+            ("structure.chord", self.chord),
+            ("structure.semispan", self.semispan),
+            ("structure.density", self.density),
+        ] {
+            check(name, v, 0.0, f64::MAX, true, false)?;
+        }
+        check("structure.elastic_axis", self.elastic_axis, 0.0, 1.0, true, true)?;
+        check("structure.centre_of_gravity", self.centre_of_gravity, 0.0, 1.0, true, true)?;
+        let b = 0.5 * self.chord;
+        let l = self.semispan;
+        let omega_theta = std::f64::consts::PI / (2.0 * l) * (self.gj / self.inertia).sqrt();
+        let omega_h = (BETA1 / l).powi(2) * (self.ei / self.mass).sqrt();
+        let cfg = Config {
+            sigma: omega_h / omega_theta,
+            a: 2.0 * self.elastic_axis - 1.0,
+            x_alpha: (self.centre_of_gravity - self.elastic_axis) * self.chord / b,
+            mass_ratio: self.mass / (std::f64::consts::PI * self.density * b * b),
+            r_alpha: (self.inertia / (self.mass * b * b)).sqrt(),
+            aspect_ratio: l / self.chord,
+            ..base.clone()
+        };
+        cfg.validate()?;
+        Ok((cfg, Scales { semichord: b, omega_theta, speed: b * omega_theta }))
+    }
+
+    /// The inverse of [`Dimensional::apply`] for a configuration and chosen chord, ω_θ
+    /// and density: the physical structure whose dimensionless parameters are `cfg`'s.
+    pub fn from_config(cfg: &Config, chord: f64, omega_theta: f64, density: f64) -> Self {
+        let b = 0.5 * chord;
+        let l = cfg.aspect_ratio * chord;
+        let mass = cfg.mass_ratio * std::f64::consts::PI * density * b * b;
+        let inertia = mass * (cfg.r_alpha * b).powi(2);
+        let ea = 0.5 * (1.0 + cfg.a);
+        Dimensional {
+            ei: mass * (cfg.sigma * omega_theta * l * l / (BETA1 * BETA1)).powi(2),
+            gj: inertia * (2.0 * l * omega_theta / std::f64::consts::PI).powi(2),
+            mass,
+            inertia,
+            elastic_axis: ea,
+            centre_of_gravity: ea + cfg.x_alpha * b / chord,
+            chord,
+            semispan: l,
+            density,
+        }
+    }
+}

@@ -1,0 +1,67 @@
+//! A configuration checked once: every field's range and rule ([`crate::config::schema`])
+//! and the size of the mesh it asks for. The pipeline's stages take a [`ValidConfig`]
+//! and do not check again.
+//!
+//! This sits above [`crate::config`] and [`crate::geometry`]: counting the panels of a
+//! fuselage needs its mesher's grading. The type [`ValidConfig`] itself is defined in
+//! [`crate::config`], so that the stages below this module can take it.
+
+use crate::config::{Config, ValidConfig};
+use crate::error::{Error, Result};
+use crate::geometry::fuselage::FuselageSpec;
+
+/// Largest memory the dense influence matrices may take, in bytes. A browser tab often
+/// has well under 2 GiB for a wasm module; refusing early beats an out-of-memory abort.
+pub const MATRIX_MEMORY_LIMIT: u64 = 1536 * 1024 * 1024;
+
+impl Config {
+    /// Every error of the configuration at once: each field outside its range or
+    /// breaking its rule, then (when the fields are valid) a mesh too large for memory.
+    /// Empty when the configuration is valid.
+    pub fn validate_all(&self) -> Vec<Error> {
+        let mut errors = self.field_errors();
+        if errors.is_empty() {
+            if let Err(e) = check_memory(self.body_panels(), self.wake_panels()) {
+                errors.push(e);
+            }
+        }
+        errors
+    }
+
+    /// The validated configuration, or the first error of [`Config::validate_all`].
+    pub fn validate(&self) -> Result<ValidConfig> {
+        match self.validate_all().into_iter().next() {
+            Some(e) => Err(e),
+            None => Ok(ValidConfig::assume_valid(self.clone())),
+        }
+    }
+
+    /// Body panels: upper and lower wing surfaces, the tip cap and, with a body, the
+    /// fuselage panels.
+    pub fn body_panels(&self) -> usize {
+        let (nc, ns) = self.panels();
+        let fuselage = if self.body_diameter_ratio > 0.0 { FuselageSpec::from_config(self).panel_count() } else { 0 };
+        2 * nc * ns + nc + fuselage
+    }
+
+    /// Wake panels: one strip per spanwise wing strip, `wake_rows` rows.
+    pub fn wake_panels(&self) -> usize {
+        self.panels().1 * self.wake_rows
+    }
+}
+
+/// Bytes the dense influence matrices take for a mesh: C and B_σ (n_B²), the factorised
+/// copy (n_B²) and the wake influence D (n_B·n_W), all f64.
+pub fn matrix_bytes(body_panels: usize, wake_panels: usize) -> u64 {
+    let nb = body_panels as u64;
+    8 * nb * (3 * nb + wake_panels as u64)
+}
+
+/// Refuses a mesh whose dense matrices exceed [`MATRIX_MEMORY_LIMIT`].
+pub fn check_memory(body_panels: usize, wake_panels: usize) -> Result<()> {
+    let bytes = matrix_bytes(body_panels, wake_panels);
+    if bytes > MATRIX_MEMORY_LIMIT {
+        return Err(Error::MeshTooLarge { body_panels, wake_panels, bytes, limit: MATRIX_MEMORY_LIMIT });
+    }
+    Ok(())
+}
