@@ -15,8 +15,8 @@
 //! * [`steady`]: the steady panel problem (Eq. 10);
 //! * [`surface_gradient`]: ∇_s φ on the panel grid;
 //! * [`pressure`]: surface velocity, C_p, forces and lift slopes;
-//! * [`plot`]: axis ticks and ranges of the graphs (the SVG writer and the page);
 //! * [`analysis`]: the pipelines the CLI and the page run, stage by stage;
+//! * [`render`]: the graphs and the mesh view as one figure, in SVG and on the page's canvas;
 //! * [`reference`]: analytic and independently computed reference values;
 //! * [`validation`]: the validation table of the README;
 //! * [`serve`]: the static file server of `bemrom serve` for the web page (std::net; it
@@ -31,12 +31,11 @@ pub mod flutter;
 pub mod geometry;
 pub mod influence;
 pub mod kutta;
-pub mod mesh_view;
 pub mod pressure;
 pub mod reference;
+pub mod render;
 pub mod steady;
 pub mod surface_gradient;
-pub mod svg;
 pub mod theodorsen;
 pub mod typical_section;
 pub mod validation;
@@ -53,6 +52,5 @@ pub mod motion;
 pub mod rom;
 pub mod unsteady_loads;
 pub mod wake_pencil;
-// The page's graph helpers and server (kept at the end, apart from the core's list).
-pub mod plot;
+// The page's server (kept at the end, apart from the core's list).
 pub mod serve;

@@ -14,8 +14,7 @@ use crate::config::Config;
 use crate::flutter::{Branch, FlutterPoint};
 use crate::Error;
 
-mod plot;
-pub use plot::{draw_mesh, draw_plots};
+pub use crate::render::canvas::{draw_mesh, draw_plots};
 
 #[wasm_bindgen(typescript_custom_section)]
 const TYPES: &'static str = r#"

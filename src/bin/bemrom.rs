@@ -605,7 +605,10 @@ fn run(cli: Cli) -> Result<(), Error> {
             let (nc, ns) = cfg.panels();
             if let Some(path) = &svg {
                 let title = format!("{}, aspect ratio {}, {} × {} panels", describe(&cfg), cfg.aspect_ratio, nc, ns);
-                let doc = bemrom::svg::ug_uw(&r.sweep.branches, r.sweep.flutter.as_ref(), &title);
+                let curves = bemrom::render::Curves::sweep(&r.sweep.branches, r.sweep.flutter.as_ref())
+                    .with_frequencies(&r.frequencies);
+                let figure = bemrom::render::ug_uw_figure(&curves, &Default::default(), 1000.0, 460.0, Some(&title));
+                let doc = bemrom::render::svg::to_svg(&figure);
                 std::fs::write(path, doc).map_err(|e| Error::Io { message: format!("{path}: {e}") })?;
             }
             match format.as_str() {
@@ -740,11 +743,14 @@ fn run(cli: Cli) -> Result<(), Error> {
                 format!("wing alone: AR {}", cfg.aspect_ratio)
             };
             if let Some(path) = svg {
-                let text = bemrom::mesh_view::mesh_svg(&mesh, 900.0, &title);
+                let (corners, components) = bemrom::render::mesh_arrays(&mesh);
+                let height = bemrom::render::fitted_height(&corners, &components, 900.0, &title);
+                let figure = bemrom::render::mesh_figure(&corners, &components, 900.0, height, &title);
+                let text = bemrom::render::svg::to_svg(&figure);
                 std::fs::write(&path, text).map_err(|e| Error::Io { message: format!("{path}: {e}") })?;
             }
             if let Some(path) = obj {
-                let text = bemrom::mesh_view::mesh_obj(&mesh);
+                let text = bemrom::render::mesh_obj(&mesh);
                 std::fs::write(&path, text).map_err(|e| Error::Io { message: format!("{path}: {e}") })?;
             }
         }

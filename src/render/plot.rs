@@ -1,7 +1,6 @@
-//! Pure helpers of the graphs, shared by the SVG writer ([`crate::svg`]) and the page's
-//! canvas drawing (the wasm binding): "nice" axis ticks, their labels, the data range
-//! of the U-g and U-ω graphs, and the branch colours. No drawing API here, so it is
-//! tested natively.
+//! Pure helpers of the figures: "nice" axis ticks, their labels, the data range of the
+//! U-g and U-ω graphs (the cut damping axis), and the one palette (branch and mesh
+//! component colours). No drawing API here, so it is tested natively.
 
 /// One colour per structural branch (matplotlib's "tab10" order: distinguishable, and
 /// familiar to engineers).
@@ -10,6 +9,29 @@ pub const COLOURS: [&str; 8] = ["#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff
 /// Colour of branch `i` (0-based), cycling through [`COLOURS`].
 pub fn colour(i: usize) -> &'static str {
     COLOURS[i % COLOURS.len()]
+}
+
+/// Text colour.
+pub const INK: &str = "#222";
+/// Secondary text (tick labels).
+pub const MUTED: &str = "#444";
+/// Grid lines.
+pub const GRID: &str = "#e4e6ea";
+/// Frames and tick marks.
+pub const AXIS: &str = "#555";
+
+/// The mesh components, in the order of their codes (0 wing, 1 tip cap, 2 body: the
+/// `components` of the page's `meshPanels`): names and base colours (RGB) before
+/// shading.
+pub const COMPONENTS: [(&str, [f64; 3]); 3] =
+    [("wing", [74.0, 127.0, 181.0]), ("tip cap", [224.0, 123.0, 57.0]), ("body", [150.0, 150.0, 150.0])];
+
+/// The fill of a panel of component `code` lit at `shade` (0.5 edge-on … 1 facing the
+/// light): the base colour blended towards a dark grey.
+pub fn panel_colour(code: u8, shade: f64) -> String {
+    let rgb = COMPONENTS[(code as usize).min(COMPONENTS.len() - 1)].1;
+    let c = |v: f64| v * shade + 40.0 * (1.0 - shade);
+    format!("rgb({:.0},{:.0},{:.0})", c(rgb[0]), c(rgb[1]), c(rgb[2]))
 }
 
 /// Tick step for `[lo, hi]` with at most `max_ticks` intervals: 1, 2, 2.5 or 5 times a

@@ -1,0 +1,290 @@
+//! The canvas back end (wasm32 only): a [`Figure`] painted on a `<canvas>` through
+//! web-sys, and the page's `drawPlots` and `drawMesh`, which only read their input, build
+//! the figure and paint it.
+//!
+//! The canvas's backing store is sized to its CSS size times `devicePixelRatio` (sharp on
+//! HiDPI screens) and the figure is drawn in CSS pixels; the page calls the functions
+//! again on resize. Bad input is an `Error`, never a panic.
+
+use serde::Deserialize;
+use wasm_bindgen::prelude::*;
+use wasm_bindgen::JsCast;
+use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement};
+
+use super::figure::{Anchor, Figure, Primitive, Shape, Stroke, Text, FONT, SUB_DROP, SUB_SCALE};
+use super::graphs::{ug_uw_figure, Curve, Curves, Mark, Overlays};
+use super::mesh::mesh_figure;
+
+fn err(message: &str) -> JsValue {
+    js_sys::Error::new(message).into()
+}
+
+/// The 2-D context of `canvas` with its backing store sized for the screen and the
+/// transform set to CSS pixels; returns it with the CSS width and height to draw in.
+fn prepare(canvas: &HtmlCanvasElement, caller: &str) -> Result<(CanvasRenderingContext2d, f64, f64), JsValue> {
+    let dpr = web_sys::window().map(|w| w.device_pixel_ratio()).filter(|d| d.is_finite() && *d > 0.0).unwrap_or(1.0);
+    let (mut w, mut h) = (canvas.client_width() as f64, canvas.client_height() as f64);
+    if w <= 0.0 || h <= 0.0 {
+        // Not laid out (hidden): draw at the size its attributes give.
+        w = canvas.width().max(1) as f64;
+        h = canvas.height().max(1) as f64;
+    } else {
+        canvas.set_width((w * dpr).round() as u32);
+        canvas.set_height((h * dpr).round() as u32);
+    }
+    let scale = canvas.width() as f64 / w;
+    let ctx = canvas
+        .get_context("2d")?
+        .ok_or_else(|| err(&format!("{caller}: the canvas has no 2-D context")))?
+        .dyn_into::<CanvasRenderingContext2d>()?;
+    ctx.set_transform(scale, 0.0, 0.0, scale, 0.0, 0.0)?;
+    Ok((ctx, w, h))
+}
+
+fn font(ctx: &CanvasRenderingContext2d, size: f64, bold: bool) {
+    ctx.set_font(&format!("{}{size:.1}px {FONT}", if bold { "600 " } else { "" }));
+}
+
+fn set_stroke(ctx: &CanvasRenderingContext2d, s: &Stroke) {
+    ctx.set_stroke_style_str(&s.colour);
+    ctx.set_line_width(s.width);
+    ctx.set_global_alpha(s.opacity);
+    let dash = js_sys::Array::new();
+    for d in &s.dash {
+        dash.push(&JsValue::from_f64(*d));
+    }
+    let _ = ctx.set_line_dash(&dash);
+}
+
+fn path(ctx: &CanvasRenderingContext2d, points: &[[f64; 2]]) {
+    ctx.begin_path();
+    for (k, [x, y]) in points.iter().enumerate() {
+        if k == 0 {
+            ctx.move_to(*x, *y);
+        } else {
+            ctx.line_to(*x, *y);
+        }
+    }
+}
+
+/// A text with its subscripts, aligned by the canvas's own measure.
+fn text(ctx: &CanvasRenderingContext2d, t: &Text) {
+    let size = |sub: bool| if sub { SUB_SCALE * t.size } else { t.size };
+    let width: f64 = t
+        .spans
+        .iter()
+        .map(|s| {
+            font(ctx, size(s.sub), t.bold);
+            ctx.measure_text(&s.text).map(|m| m.width()).unwrap_or(0.0)
+        })
+        .sum();
+    ctx.save();
+    let _ = ctx.translate(t.x, t.y);
+    if t.rotate != 0.0 {
+        let _ = ctx.rotate(t.rotate.to_radians());
+    }
+    let mut x = match t.anchor {
+        Anchor::Start => 0.0,
+        Anchor::Middle => -0.5 * width,
+        Anchor::End => -width,
+    };
+    ctx.set_fill_style_str(&t.colour);
+    ctx.set_text_align("left");
+    ctx.set_text_baseline("middle");
+    for s in &t.spans {
+        font(ctx, size(s.sub), t.bold);
+        let _ = ctx.fill_text(&s.text, x, if s.sub { SUB_DROP * t.size } else { 0.0 });
+        x += ctx.measure_text(&s.text).map(|m| m.width()).unwrap_or(0.0);
+    }
+    ctx.restore();
+}
+
+/// Paints `fig` on `ctx` (in CSS pixels) over a white background.
+pub fn paint(ctx: &CanvasRenderingContext2d, fig: &Figure) {
+    ctx.set_global_alpha(1.0);
+    ctx.set_fill_style_str("#fff");
+    ctx.fill_rect(0.0, 0.0, fig.width, fig.height);
+    let mut clips = 0usize;
+    for p in &fig.items {
+        match p {
+            Primitive::Polyline { points, stroke } => {
+                set_stroke(ctx, stroke);
+                path(ctx, points);
+                ctx.stroke();
+            }
+            Primitive::Polygon { points, fill, stroke } => {
+                path(ctx, points);
+                ctx.close_path();
+                ctx.set_global_alpha(fill.opacity);
+                ctx.set_fill_style_str(&fill.colour);
+                ctx.fill();
+                if let Some(s) = stroke {
+                    set_stroke(ctx, s);
+                    ctx.stroke();
+                }
+            }
+            Primitive::Rect { rect: [x, y, w, h], fill, stroke } => {
+                if let Some(f) = fill {
+                    ctx.set_global_alpha(f.opacity);
+                    ctx.set_fill_style_str(&f.colour);
+                    ctx.fill_rect(*x, *y, *w, *h);
+                }
+                if let Some(s) = stroke {
+                    set_stroke(ctx, s);
+                    ctx.stroke_rect(*x, *y, *w, *h);
+                }
+            }
+            Primitive::Marker { x, y, shape, size } => {
+                match shape {
+                    Shape::Circle => {
+                        ctx.begin_path();
+                        let _ = ctx.arc(*x, *y, *size, 0.0, std::f64::consts::TAU);
+                    }
+                    Shape::Diamond => {
+                        path(ctx, &[[*x, y - size], [x + size, *y], [*x, y + size], [x - size, *y]]);
+                        ctx.close_path();
+                    }
+                }
+                ctx.set_global_alpha(1.0);
+                ctx.set_fill_style_str("#fff");
+                ctx.fill();
+                set_stroke(ctx, &Stroke::solid("#000", 2.0));
+                ctx.stroke();
+            }
+            Primitive::Text(t) => {
+                ctx.set_global_alpha(1.0);
+                text(ctx, t);
+            }
+            Primitive::BeginClip([x, y, w, h]) => {
+                clips += 1;
+                ctx.save();
+                ctx.begin_path();
+                ctx.rect(*x, *y, *w, *h);
+                ctx.clip();
+            }
+            Primitive::EndClip => {
+                if clips > 0 {
+                    clips -= 1;
+                    ctx.restore();
+                }
+            }
+        }
+    }
+    for _ in 0..clips {
+        ctx.restore();
+    }
+    ctx.set_global_alpha(1.0);
+    let _ = ctx.set_line_dash(&js_sys::Array::new());
+}
+
+/// A branch as the page passes it: the fields of a `BemromBranch` or a section branch.
+#[derive(Deserialize, Default)]
+#[serde(default)]
+struct CurveData {
+    mode: usize,
+    speed: Vec<f64>,
+    damping: Vec<f64>,
+    frequency: Vec<f64>,
+    /// The typical section's p-k flags.
+    converged: Vec<bool>,
+}
+
+#[derive(Deserialize, Clone, Copy)]
+struct PointData {
+    speed: f64,
+    frequency: f64,
+}
+
+/// The parts of a `BemromAnalysis` (or `BemromSectionResult`) the graphs need; other
+/// fields are ignored.
+#[derive(Deserialize, Default)]
+#[serde(default)]
+struct CurvesData {
+    flutter: Option<PointData>,
+    branches: Vec<CurveData>,
+    frequencies: Vec<f64>,
+}
+
+impl CurvesData {
+    /// The figure's view of the data; `numbered` keeps the branches' own numbers (a
+    /// section's branches have none: 1, 2 in order).
+    fn curves(&self, numbered: bool) -> Curves<'_> {
+        Curves {
+            branches: self
+                .branches
+                .iter()
+                .enumerate()
+                .map(|(i, b)| Curve {
+                    mode: if numbered { b.mode } else { i + 1 },
+                    speed: &b.speed,
+                    damping: &b.damping,
+                    frequency: &b.frequency,
+                    converged: &b.converged,
+                })
+                .collect(),
+            flutter: self.flutter.map(|p| Mark { speed: p.speed, frequency: p.frequency }),
+            frequencies: &self.frequencies,
+        }
+    }
+}
+
+#[derive(Deserialize, Default)]
+#[serde(default)]
+struct OverlaysData {
+    section: Option<CurvesData>,
+    #[serde(rename = "wingAlone")]
+    wing_alone: Option<CurvesData>,
+}
+
+/// Draws the U-g and U-ω graphs of `analysis` (what `analyze` returns) on `canvas`:
+/// side by side when the canvas is wide, stacked otherwise, one colour per structural
+/// branch with a legend, the zero-damping line and the flutter point. `overlays`
+/// (`{section, wingAlone}`, both optional) are drawn dashed and lighter.
+#[wasm_bindgen(js_name = drawPlots)]
+pub fn draw_plots(
+    canvas: &HtmlCanvasElement,
+    #[wasm_bindgen(unchecked_param_type = "BemromAnalysis")] analysis: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "BemromOverlays | undefined")] overlays: JsValue,
+) -> Result<(), JsValue> {
+    let main: CurvesData = serde_wasm_bindgen::from_value(analysis)
+        .map_err(|e| err(&format!("drawPlots: not an analysis result: {e}")))?;
+    let overlays: OverlaysData = if overlays.is_undefined() || overlays.is_null() {
+        OverlaysData::default()
+    } else {
+        serde_wasm_bindgen::from_value(overlays).map_err(|e| err(&format!("drawPlots: bad overlays: {e}")))?
+    };
+    let (ctx, w, h) = prepare(canvas, "drawPlots")?;
+    let view = Overlays {
+        section: overlays.section.as_ref().map(|s| s.curves(false)),
+        wing_alone: overlays.wing_alone.as_ref().map(|s| s.curves(true)),
+    };
+    paint(&ctx, &ug_uw_figure(&main.curves(true), &view, w, h, None));
+    Ok(())
+}
+
+/// Draws the panels of `mesh` (what `meshPanels` returns) on `canvas` in an oblique
+/// view from upstream, above and the tip side (so the tip cap shows): filled, shaded by
+/// their normal, far panels first (painter's order), coloured by component, with a legend
+/// and an axis triad.
+#[wasm_bindgen(js_name = drawMesh)]
+pub fn draw_mesh(
+    canvas: &HtmlCanvasElement,
+    #[wasm_bindgen(unchecked_param_type = "BemromMeshPanels")] mesh: JsValue,
+) -> Result<(), JsValue> {
+    let get = |k: &str| js_sys::Reflect::get(&mesh, &JsValue::from_str(k));
+    let corners = get("corners")?
+        .dyn_into::<js_sys::Float64Array>()
+        .map_err(|_| err("drawMesh: `corners` is not a Float64Array (pass what meshPanels returns)"))?
+        .to_vec();
+    let components = get("components")?
+        .dyn_into::<js_sys::Uint8Array>()
+        .map_err(|_| err("drawMesh: `components` is not a Uint8Array (pass what meshPanels returns)"))?
+        .to_vec();
+    let n = corners.len() / 12;
+    if corners.len() != 12 * n || components.len() != n || corners.iter().any(|v| !v.is_finite()) {
+        return Err(err("drawMesh: corners must hold 12 finite numbers per panel, one component per panel"));
+    }
+    let (ctx, w, h) = prepare(canvas, "drawMesh")?;
+    paint(&ctx, &mesh_figure(&corners, &components, w, h, ""));
+    Ok(())
+}

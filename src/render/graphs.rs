@@ -1,0 +1,697 @@
+//! The U-g and U-ω graphs of a sweep as a [`Figure`]: side by side on a wide sheet,
+//! stacked on a narrow one; one colour per structural branch with a legend below, the
+//! zero-damping line, the flutter point marked and labelled, and the optional overlays
+//! (the 2-D typical section dashed, broken where its p-k iteration did not converge; the
+//! wing alone dotted) drawn lighter under the analysis.
+
+use super::figure::{clip_polyline, minus, text_width, Anchor, Figure, Fill, Primitive, Shape, Stroke, Text};
+use super::plot::{colour, damping_range, data_range, nice_step, nice_ticks, tick_label, AXIS, GRID, INK, MUTED};
+use crate::flutter::{Branch, FlutterPoint};
+use crate::typical_section::SectionResult;
+
+/// One curve of the graphs: a branch's speeds with its damping and frequency.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct Curve<'a> {
+    /// The branch's number in the legend (1 = lowest in-vacuo mode).
+    pub mode: usize,
+    /// U/(bω_θ).
+    pub speed: &'a [f64],
+    /// g = Re λ/ω_θ.
+    pub damping: &'a [f64],
+    /// ω/ω_θ = Im λ/ω_θ.
+    pub frequency: &'a [f64],
+    /// Where false, the values are only indicative and the line is broken there; empty
+    /// when every point is good.
+    pub converged: &'a [bool],
+}
+
+/// A flutter point: where it is marked.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Mark {
+    /// U_F/(bω_θ).
+    pub speed: f64,
+    /// ω_F/ω_θ.
+    pub frequency: f64,
+}
+
+/// The curves of one analysis, its flutter point and in-vacuo frequencies (for the
+/// legend; may be empty).
+#[derive(Debug, Clone, Default)]
+pub struct Curves<'a> {
+    /// The branches, in colour order.
+    pub branches: Vec<Curve<'a>>,
+    /// The flutter point, if any.
+    pub flutter: Option<Mark>,
+    /// In-vacuo frequencies ω_i/ω_θ; branch `mode` is labelled with entry `mode − 1`.
+    pub frequencies: &'a [f64],
+}
+
+impl<'a> Curves<'a> {
+    /// The branches and flutter point of a sweep.
+    pub fn sweep(branches: &'a [Branch], flutter: Option<&FlutterPoint>) -> Self {
+        Curves {
+            branches: branches
+                .iter()
+                .map(|b| Curve {
+                    mode: b.mode,
+                    speed: &b.speed,
+                    damping: &b.damping,
+                    frequency: &b.frequency,
+                    converged: &[],
+                })
+                .collect(),
+            flutter: flutter.map(|f| Mark { speed: f.speed, frequency: f.frequency }),
+            frequencies: &[],
+        }
+    }
+
+    /// The same curves with the in-vacuo frequencies in the legend.
+    pub fn with_frequencies(mut self, frequencies: &'a [f64]) -> Self {
+        self.frequencies = frequencies;
+        self
+    }
+
+    /// The 2-D typical section's branches (bending-like, torsion-like) and flutter point.
+    pub fn section(r: &'a SectionResult) -> Self {
+        Curves {
+            branches: r
+                .branches
+                .iter()
+                .enumerate()
+                .map(|(i, b)| Curve {
+                    mode: i + 1,
+                    speed: &b.speed,
+                    damping: &b.damping,
+                    frequency: &b.frequency,
+                    converged: &b.converged,
+                })
+                .collect(),
+            flutter: r.flutter.as_ref().map(|f| Mark { speed: f.speed, frequency: f.frequency }),
+            frequencies: &[],
+        }
+    }
+}
+
+/// Curves drawn lighter under the analysis.
+#[derive(Debug, Clone, Default)]
+pub struct Overlays<'a> {
+    /// The 2-D typical section (Theodorsen): dashed.
+    pub section: Option<Curves<'a>>,
+    /// The wing alone beside a wing-body analysis: dotted.
+    pub wing_alone: Option<Curves<'a>>,
+}
+
+const SECTION_DASH: [f64; 2] = [7.0, 4.0];
+const WING_DASH: [f64; 2] = [2.0, 3.0];
+const LEGEND_ROW: f64 = 20.0;
+/// Margins of a graph in its cell: left (tick labels and axis label), right, top
+/// (title), bottom (tick labels and axis label).
+const MARGINS: (f64, f64, f64, f64) = (62.0, 14.0, 30.0, 44.0);
+/// Height of the figure's title row, when there is a title.
+const TITLE_ROW: f64 = 24.0;
+
+/// Data-to-screen mapping of one graph.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct Frame {
+    pub left: f64,
+    pub top: f64,
+    pub width: f64,
+    pub height: f64,
+    /// Data range across.
+    pub x: (f64, f64),
+    /// Data range up.
+    pub y: (f64, f64),
+}
+
+impl Frame {
+    pub fn sx(&self, u: f64) -> f64 {
+        self.left + (u - self.x.0) / (self.x.1 - self.x.0) * self.width
+    }
+    pub fn sy(&self, v: f64) -> f64 {
+        self.top + (self.y.1 - v) / (self.y.1 - self.y.0) * self.height
+    }
+    pub fn rect(&self) -> [f64; 4] {
+        [self.left, self.top, self.width, self.height]
+    }
+}
+
+/// Which graph: U-g or U-ω.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) enum Kind {
+    Damping,
+    Frequency,
+}
+
+impl Kind {
+    fn pick<'a>(self, c: &Curve<'a>) -> &'a [f64] {
+        match self {
+            Kind::Damping => c.damping,
+            Kind::Frequency => c.frequency,
+        }
+    }
+}
+
+/// One legend entry's sample.
+#[derive(Debug, Clone, PartialEq)]
+enum Sample {
+    Line(Stroke),
+    Marker(Shape),
+}
+
+/// Where everything goes: computed before anything is painted, so that tests can read it.
+#[derive(Debug, Clone)]
+pub(crate) struct Plan {
+    /// The two graphs: kind, title, frame.
+    pub graphs: Vec<(Kind, String, Frame)>,
+    legend: Vec<(Sample, String)>,
+    /// Legend entry positions (left end of the sample, row centre).
+    legend_at: Vec<[f64; 2]>,
+}
+
+/// Lays the legend out in rows across `[left, left + width]` from `top`: each entry's
+/// position and the height taken.
+fn legend_rows(entries: &[(Sample, String)], left: f64, top: f64, width: f64) -> (Vec<[f64; 2]>, f64) {
+    let (mut x, mut y) = (left, top + 0.5 * LEGEND_ROW);
+    let mut at = Vec::new();
+    for (_, text) in entries {
+        let w = legend_width(text);
+        if x + w > left + width && x > left {
+            x = left;
+            y += LEGEND_ROW;
+        }
+        at.push([x, y]);
+        x += w;
+    }
+    (at, y + 0.5 * LEGEND_ROW - top)
+}
+
+fn legend_width(text: &str) -> f64 {
+    30.0 + text_width(&super::figure::spans(text), 12.0, false) + 18.0
+}
+
+pub(crate) fn plan(main: &Curves, overlays: &Overlays, width: f64, height: f64, title: Option<&str>) -> Plan {
+    let mut legend: Vec<(Sample, String)> = main
+        .branches
+        .iter()
+        .enumerate()
+        .map(|(i, b)| {
+            let f0 = b.mode.checked_sub(1).and_then(|m| main.frequencies.get(m));
+            let text = match f0 {
+                Some(f0) => format!("branch {} (ω_0 = {:.3})", b.mode, f0),
+                None => format!("branch {}", b.mode),
+            };
+            (Sample::Line(Stroke::solid(colour(i), 2.2)), text)
+        })
+        .collect();
+    if overlays.section.is_some() {
+        legend.push((
+            Sample::Line(Stroke::solid("#666", 1.6).dashed(&SECTION_DASH)),
+            "2-D typical section (Theodorsen)".into(),
+        ));
+    }
+    if overlays.wing_alone.is_some() {
+        legend.push((Sample::Line(Stroke::solid("#666", 1.6).dashed(&WING_DASH)), "wing alone".into()));
+    }
+    if main.flutter.is_some() {
+        legend.push((Sample::Marker(Shape::Circle), "flutter point".into()));
+    }
+    let (ml, mr, mt, mb) = MARGINS;
+    let title_h = if title.is_some_and(|t| !t.is_empty()) { TITLE_ROW } else { 0.0 };
+    let (_, legend_h) = legend_rows(&legend, ml, 0.0, width - ml - mr);
+    let graphs_h = height - title_h - legend_h - 10.0;
+    let (legend_at, _) = legend_rows(&legend, ml, title_h + graphs_h + 4.0, width - ml - mr);
+
+    let side_by_side = width >= 720.0;
+    let (gw, gh) = if side_by_side { (0.5 * width, graphs_h) } else { (width, 0.5 * graphs_h) };
+    let mut x = data_range(main.branches.iter().flat_map(|b| b.speed.iter()), false, 0.0);
+    if x.0 > 0.0 && x.0 < 0.05 * (x.1 - x.0) {
+        // A sweep from 0.1 to 5 reads better on an axis from 0.
+        x.0 = 0.0;
+    }
+    let (damp, cut) = damping_range(main.branches.iter().flat_map(|b| b.damping.iter()), 0.06);
+    let damp_title = if cut {
+        format!("U-g: damping (axis cut at g = {})", minus(&format!("{:.2}", damp.0)))
+    } else {
+        "U-g: damping".into()
+    };
+    let freq = data_range(main.branches.iter().flat_map(|b| b.frequency.iter()), true, 0.04);
+    let graphs = [(Kind::Damping, damp_title, damp), (Kind::Frequency, "U-ω: frequency".to_string(), freq)]
+        .into_iter()
+        .enumerate()
+        .map(|(i, (kind, title, y))| {
+            let (ox, oy) = if side_by_side { (i as f64 * gw, title_h) } else { (0.0, title_h + i as f64 * gh) };
+            let frame = Frame {
+                left: ox + ml,
+                top: oy + mt,
+                width: (gw - ml - mr).max(10.0),
+                height: (gh - mt - mb).max(10.0),
+                x,
+                y,
+            };
+            (kind, title, frame)
+        })
+        .collect();
+    Plan { graphs, legend, legend_at }
+}
+
+/// One polyline per branch and run of good points, cut at the frame; NaN/∞ values and
+/// unconverged points break the line.
+fn curves(fig: &mut Figure, f: &Frame, set: &Curves, kind: Kind, stroke: &Stroke) {
+    for (i, b) in set.branches.iter().enumerate() {
+        let stroke = Stroke { colour: colour(i).into(), ..stroke.clone() };
+        let mut runs: Vec<Vec<[f64; 2]>> = vec![Vec::new()];
+        for (k, (u, v)) in b.speed.iter().zip(kind.pick(b)).enumerate() {
+            if u.is_finite() && v.is_finite() && b.converged.get(k) != Some(&false) {
+                runs.last_mut().expect("never empty").push([f.sx(*u), f.sy(*v)]);
+            } else if !runs.last().expect("never empty").is_empty() {
+                runs.push(Vec::new());
+            }
+        }
+        for run in runs {
+            for piece in clip_polyline(&run, f.rect()) {
+                fig.line(piece, stroke.clone());
+            }
+        }
+    }
+}
+
+/// A label in a white box, right of and above (x, y), or left of it when it would leave
+/// the frame; `below` = Some(k) puts it in the k-th slot under the point instead, so that
+/// the overlays' labels stack rather than overlap.
+fn callout(fig: &mut Figure, f: &Frame, text: &str, x: f64, y: f64, size: f64, below: Option<usize>) {
+    let label = Text::new(text, 0.0, 0.0, size, Anchor::Start, INK).bold();
+    let w = label.width() + 8.0;
+    let h = size + 6.0;
+    let bx = if x + 8.0 + w <= f.left + f.width { x + 8.0 } else { x - 8.0 - w };
+    let bx = bx.clamp(f.left + 2.0, (f.left + f.width - w - 2.0).max(f.left + 2.0));
+    let by = match below {
+        Some(k) => y + 8.0 + k as f64 * (h + 3.0),
+        None => y - 8.0 - h,
+    };
+    let by = by.clamp(f.top + 2.0, f.top + f.height - h - 2.0);
+    fig.push(Primitive::Rect {
+        rect: [bx + 0.5, by + 0.5, w - 1.0, h - 1.0],
+        fill: Some(Fill { colour: "#ffffff".into(), opacity: 0.92 }),
+        stroke: Some(Stroke::solid("#999", 1.0)),
+    });
+    fig.text(Text { x: bx + 4.0, y: by + 0.5 * h, ..label });
+}
+
+fn graph(fig: &mut Figure, kind: Kind, title: &str, f: &Frame, main: &Curves, overlays: &Overlays) {
+    // Grid and ticks: at least 55 px between ticks across, 42 px up.
+    let xt = ((f.width / 55.0) as usize).clamp(2, 10);
+    let yt = ((f.height / 42.0) as usize).clamp(2, 8);
+    let (xstep, ystep) = (nice_step(f.x.0, f.x.1, xt), nice_step(f.y.0, f.y.1, yt));
+    let (bottom, right) = (f.top + f.height, f.left + f.width);
+    for t in nice_ticks(f.x.0, f.x.1, xt) {
+        let x = f.sx(t).round() + 0.5;
+        fig.line(vec![[x, f.top], [x, bottom]], Stroke::solid(GRID, 1.0));
+        fig.line(vec![[x, bottom], [x, bottom + 4.0]], Stroke::solid(AXIS, 1.0));
+        fig.text(Text::new(&minus(&tick_label(t, xstep)), x, bottom + 13.0, 11.0, Anchor::Middle, MUTED));
+    }
+    for t in nice_ticks(f.y.0, f.y.1, yt) {
+        let y = f.sy(t).round() + 0.5;
+        fig.line(vec![[f.left, y], [right, y]], Stroke::solid(GRID, 1.0));
+        fig.line(vec![[f.left - 4.0, y], [f.left, y]], Stroke::solid(AXIS, 1.0));
+        fig.text(Text::new(&minus(&tick_label(t, ystep)), f.left - 6.0, y, 11.0, Anchor::End, MUTED));
+    }
+    let ylabel = match kind {
+        Kind::Damping => "g = Re λ / ω_θ",
+        Kind::Frequency => "ω / ω_θ = Im λ / ω_θ",
+    };
+    fig.text(Text::new("U / (b ω_θ)", f.left + 0.5 * f.width, bottom + 31.0, 12.5, Anchor::Middle, INK));
+    fig.text(Text::new(ylabel, f.left - 44.0, f.top + 0.5 * f.height, 12.5, Anchor::Middle, INK).rotated(-90.0));
+    fig.text(Text::new(title, f.left, f.top - 12.0, 13.0, Anchor::Start, INK).bold());
+
+    fig.push(Primitive::BeginClip(f.rect()));
+    if kind == Kind::Damping {
+        // The zero-damping line: above it a branch is unstable.
+        let y = f.sy(0.0);
+        fig.line(vec![[f.left, y], [right, y]], Stroke::solid("#000", 1.2));
+        fig.text(Text::new("unstable ↑", right - 6.0, y - 9.0, 10.5, Anchor::End, "#777"));
+        fig.text(Text::new("stable ↓", right - 6.0, y + 9.0, 10.5, Anchor::End, "#777"));
+    }
+    // Overlays first, light and dashed, so that the analysis is drawn over them.
+    if let Some(w) = &overlays.wing_alone {
+        curves(fig, f, w, kind, &Stroke::solid(INK, 1.6).dashed(&WING_DASH).alpha(0.55));
+    }
+    if let Some(s) = &overlays.section {
+        curves(fig, f, s, kind, &Stroke::solid(INK, 1.6).dashed(&SECTION_DASH).alpha(0.5));
+    }
+    curves(fig, f, main, kind, &Stroke::solid(INK, 2.2));
+    // The flutter speed across the graph, then the points on top.
+    if let Some(p) = main.flutter {
+        let x = f.sx(p.speed);
+        fig.line(vec![[x, f.top], [x, bottom]], Stroke::solid("#000", 1.0).dashed(&[3.0, 3.0]).alpha(0.45));
+    }
+    fig.push(Primitive::EndClip);
+    let at = |p: &Mark| (f.sx(p.speed), if kind == Kind::Damping { f.sy(0.0) } else { f.sy(p.frequency) });
+    let marked = [(&overlays.section, "2-D"), (&overlays.wing_alone, "wing alone")];
+    let marked = marked.iter().filter_map(|(set, name)| set.as_ref().and_then(|s| s.flutter).map(|p| (p, *name)));
+    for (slot, (p, name)) in marked.enumerate() {
+        let (x, y) = at(&p);
+        fig.push(Primitive::Marker { x, y, shape: Shape::Diamond, size: 6.0 });
+        let text = match kind {
+            Kind::Damping => format!("{name} U_F = {:.3}", p.speed),
+            Kind::Frequency => format!("{name} ω_F = {:.3}", p.frequency),
+        };
+        callout(fig, f, &text, x, y, 11.0, Some(slot));
+    }
+    if let Some(p) = main.flutter {
+        let (x, y) = at(&p);
+        fig.push(Primitive::Marker { x, y, shape: Shape::Circle, size: 5.5 });
+        let text = match kind {
+            Kind::Damping => format!("U_F = {:.3}", p.speed),
+            Kind::Frequency => format!("U_F = {:.3}, ω_F = {:.3}", p.speed, p.frequency),
+        };
+        callout(fig, f, &text, x, y, 12.0, None);
+    }
+    fig.push(Primitive::Rect {
+        rect: [f.left + 0.5, f.top + 0.5, f.width - 1.0, f.height - 1.0],
+        fill: None,
+        stroke: Some(Stroke::solid(AXIS, 1.0)),
+    });
+}
+
+/// The U-g (damping g = Re λ/ω_θ) and U-ω (frequency Im λ/ω_θ) graphs of `main` on a
+/// `width` × `height` sheet, with `overlays` under them and `title` (taken literally) on
+/// top when given. The damping axis is cut at −4 × the largest damping when branches are
+/// much more heavily damped than the crossing region, and the graph's title says so.
+pub fn ug_uw_figure(main: &Curves, overlays: &Overlays, width: f64, height: f64, title: Option<&str>) -> Figure {
+    let mut fig = Figure::new(width, height);
+    if let Some(t) = title.filter(|t| !t.is_empty()) {
+        fig.text(Text::plain(t, 0.5 * width, 0.5 * TITLE_ROW + 1.0, 14.0, Anchor::Middle, INK));
+    }
+    if main.branches.is_empty() {
+        fig.text(Text::new("no branches to draw", 0.5 * width, 0.5 * height, 13.0, Anchor::Middle, "#666"));
+        return fig;
+    }
+    let plan = plan(main, overlays, width, height, title);
+    for (kind, title, frame) in &plan.graphs {
+        graph(&mut fig, *kind, title, frame, main, overlays);
+    }
+    for ((sample, text), [x, y]) in plan.legend.iter().zip(&plan.legend_at) {
+        match sample {
+            Sample::Line(stroke) => fig.line(vec![[*x, *y], [x + 24.0, *y]], stroke.clone()),
+            Sample::Marker(shape) => fig.push(Primitive::Marker { x: x + 12.0, y: *y, shape: *shape, size: 5.5 }),
+        }
+        fig.text(Text::new(text, x + 30.0, *y, 12.0, Anchor::Start, INK));
+    }
+    fig
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A sweep like the default case's: four branches over U = 0.1 … 5, branch 2
+    /// crossing g = 0 at U = 2.742 with ω = 0.596.
+    fn sweep(heavy: bool) -> Vec<Branch> {
+        let speed: Vec<f64> = (0..50).map(|i| 0.1 + 0.1 * i as f64).collect();
+        (1..=4)
+            .map(|mode| {
+                let damping = speed
+                    .iter()
+                    .map(|u| match mode {
+                        2 => 0.05 * (u - 2.742),
+                        1 if heavy => -0.5 * u * u,
+                        _ => -0.01 * mode as f64 * u,
+                    })
+                    .collect();
+                let frequency = speed.iter().map(|u| 0.4 * mode as f64 + 0.02 * u).collect();
+                Branch { mode, speed: speed.clone(), damping, frequency }
+            })
+            .collect()
+    }
+
+    fn flutter() -> FlutterPoint {
+        FlutterPoint { speed: 2.742, frequency: 0.596, reduced_frequency: 0.217, branch: 2 }
+    }
+
+    fn section() -> SectionResult {
+        let speed: Vec<f64> = (0..50).map(|i| 0.1 + 0.1 * i as f64).collect();
+        let b = |k: f64| crate::typical_section::SectionBranch {
+            speed: speed.clone(),
+            damping: speed.iter().map(|u| k * (u - 2.2)).collect(),
+            frequency: speed.iter().map(|u| 0.5 + 0.01 * k * u).collect(),
+            // Not converged in the middle: the line is broken there.
+            converged: speed.iter().map(|u| !(3.0..3.5).contains(u)).collect(),
+        };
+        SectionResult {
+            flutter: Some(crate::typical_section::SectionFlutter {
+                speed: 2.2,
+                frequency: 0.654,
+                reduced_frequency: 0.3,
+                branch: 1,
+            }),
+            divergence: None,
+            branches: vec![b(-0.02), b(0.04)],
+        }
+    }
+
+    const SIZES: [(f64, f64); 5] = [(1000.0, 460.0), (868.0, 400.0), (719.0, 640.0), (480.0, 600.0), (1400.0, 500.0)];
+
+    fn inside(fig: &Figure) {
+        for p in &fig.items {
+            if let Some(b) = p.bounds() {
+                assert!(
+                    b[0] >= 0.0 && b[1] >= 0.0 && b[2] <= fig.width && b[3] <= fig.height,
+                    "outside the {}×{} sheet: {b:?} {p:?}",
+                    fig.width,
+                    fig.height
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn every_primitive_is_inside_the_sheet() {
+        let (branches, f, s) = (sweep(false), flutter(), section());
+        let heavy = sweep(true);
+        let freqs = [0.399, 1.022, 2.44, 3.135];
+        for (w, h) in SIZES {
+            for b in [&branches, &heavy] {
+                let main = Curves::sweep(b, Some(&f)).with_frequencies(&freqs);
+                let wing = Curves::sweep(&branches, Some(&f));
+                let overlays = Overlays { section: Some(Curves::section(&s)), wing_alone: Some(wing) };
+                inside(&ug_uw_figure(&main, &overlays, w, h, Some("a title")));
+                inside(&ug_uw_figure(&main, &Overlays::default(), w, h, None));
+            }
+        }
+        // Nothing to draw: a message, still inside.
+        let fig = ug_uw_figure(&Curves::default(), &Overlays::default(), 500.0, 300.0, None);
+        inside(&fig);
+        assert!(fig.texts().any(|t| t.string() == "no branches to draw"));
+    }
+
+    #[test]
+    fn one_legend_entry_per_branch_and_overlay() {
+        let (branches, f, s) = (sweep(false), flutter(), section());
+        let freqs = [0.399, 1.022, 2.44, 3.135];
+        let main = Curves::sweep(&branches, Some(&f)).with_frequencies(&freqs);
+        let overlays = Overlays { section: Some(Curves::section(&s)), wing_alone: None };
+        for (w, h) in SIZES {
+            let fig = ug_uw_figure(&main, &overlays, w, h, None);
+            let entries: Vec<String> = fig.texts().map(|t| t.string()).filter(|t| t.starts_with("branch ")).collect();
+            assert_eq!(
+                entries,
+                ["branch 1 (ω0 = 0.399)", "branch 2 (ω0 = 1.022)", "branch 3 (ω0 = 2.440)", "branch 4 (ω0 = 3.135)"]
+            );
+            let count = |s: &str| fig.texts().filter(|t| t.string() == s).count();
+            assert_eq!(count("2-D typical section (Theodorsen)"), 1);
+            assert_eq!(count("flutter point"), 1);
+            assert_eq!(count("wing alone"), 0);
+            // Legend entries never overlap one another.
+            let boxes: Vec<[f64; 4]> = fig
+                .texts()
+                .filter(|t| {
+                    t.string().starts_with("branch ") || t.string().contains("section") || t.string() == "flutter point"
+                })
+                .map(|t| t.bounds())
+                .collect();
+            assert_disjoint(&boxes);
+        }
+        // Without frequencies: the bare branch number.
+        let fig = ug_uw_figure(&Curves::sweep(&branches, None), &Overlays::default(), 900.0, 400.0, None);
+        assert_eq!(fig.texts().filter(|t| t.string().starts_with("branch ")).count(), 4);
+        assert!(fig.texts().any(|t| t.string() == "branch 1"));
+        assert!(!fig.texts().any(|t| t.string() == "flutter point"));
+    }
+
+    fn assert_disjoint(boxes: &[[f64; 4]]) {
+        for (i, a) in boxes.iter().enumerate() {
+            for b in &boxes[i + 1..] {
+                let apart = a[2] <= b[0] || b[2] <= a[0] || a[3] <= b[1] || b[3] <= a[1];
+                assert!(apart, "overlap: {a:?} {b:?}");
+            }
+        }
+    }
+
+    /// The tick labels of the graph whose frame is `f`, with their positions: (value,
+    /// x, y).
+    fn tick_labels(fig: &Figure, f: &Frame, across: bool) -> Vec<(f64, f64, f64)> {
+        fig.texts()
+            .filter(|t| {
+                if across {
+                    (t.y - (f.top + f.height + 13.0)).abs() < 1e-9
+                        && t.x >= f.left - 1.0
+                        && t.x <= f.left + f.width + 1.0
+                } else {
+                    (t.x - (f.left - 6.0)).abs() < 1e-9
+                        && t.anchor == Anchor::End
+                        && t.y >= f.top - 1.0
+                        && t.y <= f.top + f.height + 1.0
+                }
+            })
+            .filter_map(|t| t.string().replace('−', "-").parse::<f64>().ok().map(|v| (v, t.x, t.y)))
+            .collect()
+    }
+
+    /// Data value → pixel by linear interpolation between the first and last tick labels.
+    fn through_ticks(ticks: &[(f64, f64, f64)], value: f64, across: bool) -> f64 {
+        let (a, b) = (ticks[0], ticks[ticks.len() - 1]);
+        let (pa, pb) = if across { (a.1, b.1) } else { (a.2, b.2) };
+        // Ticks are drawn at round(v) + 0.5, between v and v + 1: half a pixel right or low.
+        pa + (value - a.0) / (b.0 - a.0) * (pb - pa) - 0.5
+    }
+
+    #[test]
+    fn the_flutter_marker_is_at_the_crossing() {
+        let (branches, f) = (sweep(false), flutter());
+        let main = Curves::sweep(&branches, Some(&f));
+        for (w, h) in SIZES {
+            let fig = ug_uw_figure(&main, &Overlays::default(), w, h, None);
+            let p = plan(&main, &Overlays::default(), w, h, None);
+            let circles: Vec<(f64, f64)> = fig
+                .items
+                .iter()
+                .filter_map(|p| match p {
+                    Primitive::Marker { x, y, shape: Shape::Circle, .. } => Some((*x, *y)),
+                    _ => None,
+                })
+                .collect();
+            // One in each graph and one in the legend.
+            assert_eq!(circles.len(), 3, "{circles:?}");
+            for ((kind, _, frame), (x, y)) in p.graphs.iter().zip(&circles) {
+                // Read back through the printed ticks (they are rounded to the half pixel).
+                let across = tick_labels(&fig, frame, true);
+                let up = tick_labels(&fig, frame, false);
+                assert!(across.len() >= 3 && up.len() >= 3, "{across:?} {up:?}");
+                assert!((through_ticks(&across, f.speed, true) - x).abs() <= 0.5 + 1e-9, "{w}×{h}: x {x}");
+                let value = if *kind == Kind::Damping { 0.0 } else { f.frequency };
+                assert!((through_ticks(&up, value, false) - y).abs() <= 0.5 + 1e-9, "{w}×{h}: y {y} {up:?} {frame:?}");
+                assert!((frame.sx(f.speed) - x).abs() < 1e-9);
+            }
+            // Labelled: U_F in the U-g graph, U_F and ω_F in the U-ω graph.
+            assert!(fig.texts().any(|t| t.string() == "UF = 2.742"));
+            assert!(fig.texts().any(|t| t.string() == "UF = 2.742, ωF = 0.596"));
+        }
+    }
+
+    #[test]
+    fn the_damping_axis_is_cut_when_branches_are_heavily_damped() {
+        let f = flutter();
+        let heavy = sweep(true);
+        let main = Curves::sweep(&heavy, Some(&f));
+        let fig = ug_uw_figure(&main, &Overlays::default(), 1000.0, 460.0, None);
+        let p = plan(&main, &Overlays::default(), 1000.0, 460.0, None);
+        let (_, title, frame) = &p.graphs[0];
+        // Branch 1 goes down to g = −12.5; the largest damping is 0.05·(5 − 2.742).
+        let floor = -4.0 * 0.05 * (5.0 - 2.742);
+        assert!((frame.y.0 - (floor - 0.06 * (0.1129 - floor))).abs() < 1e-3, "{:?}", frame.y);
+        assert_eq!(title, "U-g: damping (axis cut at g = −0.49)");
+        assert!(fig.texts().any(|t| t.string() == *title));
+        // The branch that leaves the axis is cut at the frame's bottom edge.
+        let bottom = frame.top + frame.height;
+        let blue: Vec<&Vec<[f64; 2]>> = fig
+            .items
+            .iter()
+            .filter_map(|p| match p {
+                Primitive::Polyline { points, stroke } if stroke.colour == colour(0) && stroke.width == 2.2 => {
+                    Some(points)
+                }
+                _ => None,
+            })
+            .collect();
+        let last = blue[0].last().expect("points");
+        assert!((last[1] - bottom).abs() < 1e-9, "{last:?} {bottom}");
+        // Mild damping: no cut.
+        let mild = sweep(false);
+        let p = plan(&Curves::sweep(&mild, Some(&f)), &Overlays::default(), 1000.0, 460.0, None);
+        assert_eq!(p.graphs[0].1, "U-g: damping");
+    }
+
+    #[test]
+    fn tick_labels_do_not_overlap() {
+        let f = flutter();
+        for b in [sweep(false), sweep(true)] {
+            let main = Curves::sweep(&b, Some(&f));
+            for w in [360.0, 480.0, 640.0, 719.0, 720.0, 868.0, 1000.0, 1600.0] {
+                for h in [300.0, 400.0, 700.0] {
+                    let fig = ug_uw_figure(&main, &Overlays::default(), w, h, None);
+                    let p = plan(&main, &Overlays::default(), w, h, None);
+                    for (_, _, frame) in &p.graphs {
+                        for across in [true, false] {
+                            let labels = tick_labels(&fig, frame, across);
+                            assert!(!labels.is_empty(), "{w}×{h}: {labels:?}");
+                            let boxes: Vec<[f64; 4]> = fig
+                                .texts()
+                                .filter(|t| labels.iter().any(|l| l.1 == t.x && l.2 == t.y))
+                                .map(|t| {
+                                    let b = t.bounds();
+                                    // At least 4 px between labels.
+                                    [b[0] - 2.0, b[1] - 2.0, b[2] + 2.0, b[3] + 2.0]
+                                })
+                                .collect();
+                            assert_disjoint(&boxes);
+                        }
+                    }
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn overlays_are_lighter_dashed_and_broken_where_not_converged() {
+        let (branches, f, s) = (sweep(false), flutter(), section());
+        let main = Curves::sweep(&branches, Some(&f));
+        let overlays =
+            Overlays { section: Some(Curves::section(&s)), wing_alone: Some(Curves::sweep(&branches, None)) };
+        let fig = ug_uw_figure(&main, &overlays, 1000.0, 460.0, None);
+        let lines = |dash: &[f64]| -> Vec<&Stroke> {
+            fig.items
+                .iter()
+                .filter_map(|p| match p {
+                    Primitive::Polyline { stroke, points } if stroke.dash == dash && points.len() > 2 => Some(stroke),
+                    _ => None,
+                })
+                .collect()
+        };
+        // The section: two branches, each broken once by the unconverged points, in two graphs.
+        let dashed = lines(&SECTION_DASH);
+        assert_eq!(dashed.len(), 2 * 2 * 2, "{dashed:?}");
+        assert!(dashed.iter().all(|s| s.opacity == 0.5));
+        // The wing alone: four unbroken branches in two graphs, dotted.
+        let dotted = lines(&WING_DASH);
+        assert_eq!(dotted.len(), 4 * 2);
+        assert!(dotted.iter().all(|s| s.opacity == 0.55));
+        // Its flutter point is none: only the section's diamond, in each graph.
+        let diamonds =
+            fig.items.iter().filter(|p| matches!(p, Primitive::Marker { shape: Shape::Diamond, .. })).count();
+        assert_eq!(diamonds, 2);
+        assert!(fig.texts().any(|t| t.string() == "2-D UF = 2.200"));
+        assert!(fig.texts().any(|t| t.string() == "2-D ωF = 0.654"));
+    }
+
+    #[test]
+    fn narrow_sheets_stack_the_graphs() {
+        let (branches, f) = (sweep(false), flutter());
+        let main = Curves::sweep(&branches, Some(&f));
+        let wide = plan(&main, &Overlays::default(), 1000.0, 460.0, None);
+        assert_eq!(wide.graphs[0].2.top, wide.graphs[1].2.top);
+        assert!(wide.graphs[1].2.left > wide.graphs[0].2.left + wide.graphs[0].2.width);
+        let narrow = plan(&main, &Overlays::default(), 500.0, 700.0, None);
+        assert_eq!(narrow.graphs[0].2.left, narrow.graphs[1].2.left);
+        assert!(narrow.graphs[1].2.top > narrow.graphs[0].2.top + narrow.graphs[0].2.height);
+    }
+}

@@ -1,0 +1,38 @@
+//! Pictures of the results: the U-g and U-ω graphs and the panel mesh, drawn once as a
+//! backend-neutral [`Figure`] and painted by two small back ends.
+//!
+//! The contract:
+//!
+//! * A [`Figure`] is a sheet of `width` × `height` CSS pixels (y down) and a list of
+//!   primitives in paint order: polylines (colour, width, dash, opacity), filled
+//!   polygons, rectangles, point markers, texts (anchor, size, weight, rotation, and
+//!   subscripts from a small markup: `U_F`, `ω_θ`, `ω_{0}`) and rectangular clips. It
+//!   holds every layout decision: where the graphs go, the ticks, the legend, the cut
+//!   damping axis, the callouts, the mesh projection and its shading. Nothing in it
+//!   depends on a drawing API, so its layout is tested natively.
+//! * The builders are pure functions of the core's results: [`ug_uw_figure`] of
+//!   [`Curves`] made from `&[flutter::Branch]` and the flutter point (with the optional
+//!   typical-section and wing-alone [`Overlays`]), and [`mesh_figure`] of the panels'
+//!   flat corner and component arrays ([`mesh_arrays`] makes them from a
+//!   [`crate::geometry::Mesh`]; the page passes `meshPanels`' typed arrays).
+//! * A back end only paints: [`svg::to_svg`] writes one SVG element per primitive (the
+//!   CLI's `--svg`); `canvas` (wasm32 only) paints on a `CanvasRenderingContext2d`
+//!   at the screen's pixel ratio and exports the page's `drawPlots` and `drawMesh`.
+//!   Back ends may measure text to align it; the figure's own layout uses an estimate
+//!   ([`figure::text_width`]) sized for the widest usual sans-serif.
+//! * One palette and one set of axis helpers: [`plot`].
+//!
+//! So the CLI's SVG and the page's canvas are the same picture at the same size.
+//! [`mesh_obj`] exports the mesh as Wavefront OBJ beside its picture.
+
+#[cfg(target_arch = "wasm32")]
+pub mod canvas;
+pub mod figure;
+mod graphs;
+mod mesh;
+pub mod plot;
+pub mod svg;
+
+pub use figure::Figure;
+pub use graphs::{ug_uw_figure, Curve, Curves, Mark, Overlays};
+pub use mesh::{component_code, fitted_height, mesh_arrays, mesh_figure, mesh_obj};
