@@ -31,8 +31,9 @@ export function defaultConfig() {
 
 /**
  * Draws the panels of `mesh` (what `meshPanels` returns) on `canvas` in an oblique
- * view from upstream, above and the tip side (so the tip cap shows): filled, shaded by their normal, far
- * panels first (painter's order), coloured by component, with a legend and an axis triad.
+ * view from upstream, above and the tip side (so the tip cap shows): filled, shaded by
+ * their normal, far panels first (painter's order), coloured by component, with a legend
+ * and an axis triad.
  * @param {HTMLCanvasElement} canvas
  * @param {BemromMeshPanels} mesh
  */
