@@ -1,4 +1,4 @@
-//! Aerodynamic eigenmodes (DESIGN.md §3.3, Eq. 8).
+//! Aerodynamic eigenmodes (docs/method.md §3.3, Eq. 8).
 //!
 //! The eigenvalues z of the wake matrix G ([`crate::wake_pencil`]) are the nonzero
 //! eigenvalues of A X Z + B X = 0. For a small wake they come from a dense eigensolver;
@@ -47,8 +47,8 @@ pub struct WakeMode {
 }
 
 /// The selection's distance of a mode from steady flow: |ln z| = |λ| Δt, the mode's
-/// continuous-time eigenvalue in units of 1/Δt. Near z = 1 it is |1 − z| (DESIGN.md
-/// §3.3's criterion); farther out it ranks a strongly damped mode (the cluster of nearly
+/// continuous-time eigenvalue in units of 1/Δt. Near z = 1 it is the paper's |1 − z|
+/// (docs/method.md §3.3); farther out it ranks a strongly damped mode (the cluster of nearly
 /// defective modes at |z| ≈ 0.4, ln z ≈ −0.9) behind a weakly damped oscillating one of
 /// the same |1 − z|, which is what a response at moderate k needs.
 fn distance(z: &c64) -> f64 {

@@ -1,4 +1,4 @@
-//! The aeroelastic state space (DESIGN.md §3.6–§3.7, Eqs. 28–33).
+//! The aeroelastic state space (docs/method.md §3.6–§3.7, Eqs. 28–33).
 //!
 //! Generalised loads Ξ = q∞ S C_p with C_p = −(2/U²)(U O μ̄ + μ̄̇) + ΔC_p, the body
 //! potentials μ̄ = T w + X̄ c (Eq. 23) and w = U w₀ + U E q + F q̇ (Eq. 22):

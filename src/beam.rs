@@ -1,4 +1,4 @@
-//! The structure: a uniform clamped–free beam along the elastic axis (DESIGN.md §3.1,
+//! The structure: a uniform clamped–free beam along the elastic axis (docs/method.md §3.1,
 //! Eqs. 1–2).
 //!
 //! Degrees of freedom per node: bending deflection w (z, up), its slope w′ = dw/dy and
@@ -68,7 +68,7 @@ fn hermite(xi: f64, h: f64) -> ([f64; 4], [f64; 4], [f64; 4]) {
 }
 
 impl Section {
-    /// Table 1 properties for a beam of length `length` (DESIGN.md §2).
+    /// Table 1 properties for a beam of length `length` (docs/method.md §2).
     pub fn from_table1(cfg: &Config, length: f64) -> Self {
         let mass = cfg.mass_ratio * std::f64::consts::PI;
         let inertia = mass * cfg.r_alpha * cfg.r_alpha;

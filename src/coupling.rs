@@ -1,4 +1,4 @@
-//! Coupling of the structural modes and the panels (DESIGN.md §3.1, §3.5–§3.6,
+//! Coupling of the structural modes and the panels (docs/method.md §3.1, §3.5–§3.6,
 //! Eqs. 20–27).
 //!
 //! Interpolation G (Eq. 21): a collocation point r on the wing moves rigidly with the

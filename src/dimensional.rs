@@ -20,7 +20,7 @@ fn check(name: &'static str, value: f64, lo: f64, hi: f64, open_lo: bool, open_h
 }
 
 /// A structure given in physical units, converted to the dimensionless parameters of
-/// Table 1 (DESIGN.md §2). SI units throughout.
+/// Table 1 (docs/method.md §2). SI units throughout.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Dimensional {

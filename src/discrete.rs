@@ -1,4 +1,4 @@
-//! The full-order discrete-time aerodynamic model (DESIGN.md §3.2, Eq. 6).
+//! The full-order discrete-time aerodynamic model (docs/method.md §3.2, Eq. 6).
 //!
 //! A μ^{n+1} + B μ^n = [B_σ w^{n+1}; 0] with μ = [φ; Δφ]: the body rows are Green's
 //! identity, the first wake row is the Kutta jump Δφ₀ = K φ, and every further row holds

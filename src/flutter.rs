@@ -1,5 +1,5 @@
 //! The stability sweep: P-method eigenvalues over the speed, branch tracking, and the
-//! flutter crossing (DESIGN.md §3.8).
+//! flutter crossing (docs/method.md §3.8).
 //!
 //! At each speed U the eigenvalues of the real state matrix A(U) = −P⁻¹R are the true
 //! (P-method) roots: no frequency matching. The structural branches start at ±iω_i near

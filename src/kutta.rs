@@ -1,4 +1,4 @@
-//! The Kutta condition (DESIGN.md §3.2).
+//! The Kutta condition (docs/method.md §3.2).
 //!
 //! The first wake row of strip j carries the potential jump of the two trailing-edge
 //! panels of strip j at the same time level: Δφ_j = φ_upper(j) − φ_lower(j). The jump

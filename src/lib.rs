@@ -3,8 +3,9 @@
 //! A reduced-order aeroelastic model of thick wings and wing-body combinations in
 //! incompressible flow: a boundary element (panel) method, its aerodynamic eigenmodes,
 //! a beam finite-element structure and a continuous-time state space whose eigenvalues,
-//! swept over the flight speed, give the flutter speed. The design, with the paper's
-//! equations and conventions, is in `DESIGN.md` (shared with the repository).
+//! swept over the flight speed, give the flutter speed. The method as implemented, with
+//! the paper's equations, the corrected misprints and our departures, is in
+//! `docs/method.md`; the code cites its sections (§1–§7).
 //!
 //! The modules follow the data flow:
 //!
@@ -15,8 +16,8 @@
 //! * [`steady`]: the steady panel problem (Eq. 10);
 //! * [`surface_gradient`]: ∇_s φ on the panel grid;
 //! * [`pressure`]: surface velocity, C_p, forces and lift slopes;
-//! * [`plot`]: axis ticks and ranges of the graphs (the SVG writer and the page);
 //! * [`analysis`]: the pipelines the CLI and the page run, stage by stage;
+//! * [`render`]: the graphs and the mesh view as one figure, in SVG and on the page's canvas;
 //! * [`reference`]: analytic and independently computed reference values;
 //! * [`validation`]: the validation table of the README;
 //! * [`serve`]: the static file server of `bemrom serve` for the web page (std::net; it
@@ -31,13 +32,12 @@ pub mod flutter;
 pub mod geometry;
 pub mod influence;
 pub mod kutta;
-pub mod mesh_view;
 pub mod pressure;
 pub mod reference;
+pub mod render;
 pub mod report;
 pub mod steady;
 pub mod surface_gradient;
-pub mod svg;
 pub mod theodorsen;
 pub mod typical_section;
 pub mod validated;
@@ -58,6 +58,5 @@ pub mod motion;
 pub mod rom;
 pub mod unsteady_loads;
 pub mod wake_pencil;
-// The page's graph helpers and server (kept at the end, apart from the core's list).
-pub mod plot;
+// The page's server (kept at the end, apart from the core's list).
 pub mod serve;

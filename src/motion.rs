@@ -1,4 +1,4 @@
-//! Rigid and modal motions of the wing and the downwash they induce (DESIGN.md §3.5).
+//! Rigid and modal motions of the wing and the downwash they induce (docs/method.md §3.5).
 //!
 //! A motion is given, per unit amplitude q, by the displacement e_r and the rotation e_θ
 //! at each collocation point. The normal velocity the panels must see is

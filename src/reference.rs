@@ -1,4 +1,4 @@
-//! Analytic and independently computed reference values (DESIGN.md §7).
+//! Analytic and independently computed reference values (docs/method.md §7).
 //!
 //! Tests and the validation table compare against these; nothing in the solver uses them.
 
@@ -26,17 +26,17 @@ pub fn ellipsoid_cp(k: f64, normal_x: f64) -> f64 {
 }
 
 /// 2-D NACA 0012 (closed trailing edge) lift-curve slope per radian, Morino panels
-/// extrapolated in panel count (DESIGN.md §7).
+/// extrapolated in panel count (docs/method.md §7).
 pub const NACA0012_CL_ALPHA_2D: f64 = 6.92;
 
 /// 2-D NACA 0012 minimum pressure coefficient at α = 0 (at x/c ≈ 0.12).
 pub const NACA0012_CP_MIN_2D: f64 = -0.414;
 
 /// Thin rectangular wings, lifting-surface C_Lα per radian, by our aspect ratio
-/// (semispan/chord): 1 → 2.473, 3.5 → 4.418 (DESIGN.md §7).
+/// (semispan/chord): 1 → 2.473, 3.5 → 4.418 (docs/method.md §7).
 pub const THIN_WING_CL_ALPHA: [(f64, f64); 2] = [(1.0, 2.473), (3.5, 4.418)];
 
-/// Theodorsen's C(k) = F + iG at k = 0.05, 0.1, 0.2, 0.5, 1 (DESIGN.md §7): (k, F, G).
+/// Theodorsen's C(k) = F + iG at k = 0.05, 0.1, 0.2, 0.5, 1 (docs/method.md §7): (k, F, G).
 pub const THEODORSEN: [(f64, f64, f64); 5] = [
     (0.05, 0.909009, -0.130644),
     (0.1, 0.831924, -0.172302),
@@ -45,6 +45,6 @@ pub const THEODORSEN: [(f64, f64, f64); 5] = [
     (1.0, 0.539435, -0.100273),
 ];
 
-/// Wagner's φ(s), s = Ut/b (DESIGN.md §7): (s, φ).
+/// Wagner's φ(s), s = Ut/b (docs/method.md §7): (s, φ).
 pub const WAGNER: [(f64, f64); 7] =
     [(0.0, 0.5), (1.0, 0.6006), (2.0, 0.6693), (5.0, 0.7882), (10.0, 0.8750), (20.0, 0.9366), (50.0, 0.9768)];

@@ -1,4 +1,4 @@
-//! The continuous-time reduced-order aerodynamic model (DESIGN.md §3.4, Eqs. 9–15).
+//! The continuous-time reduced-order aerodynamic model (docs/method.md §3.4, Eqs. 9–15).
 //!
 //! With μ = μ_s + X c (Eq. 9), μ_s the quasi-static (steady) potentials of the current
 //! downwash (Eq. 10) and X the kept aerodynamic modes, the corrected Eq. 12 is

@@ -1,4 +1,4 @@
-//! The steady problem (DESIGN.md §3.2, Eq. 10).
+//! The steady problem (docs/method.md §3.2, Eq. 10).
 //!
 //! In steady flow every wake row of strip j carries the Kutta jump of that strip, so the
 //! wake's influence folds into the trailing-edge columns: with D_Σ (n_B × n_s) the sum of

@@ -1,9 +1,9 @@
 //! The 2-D plunge–pitch typical section: a flutter reference for teaching and for testing
-//! the sweep machinery (DESIGN.md §7).
+//! the sweep machinery (docs/method.md §7).
 //!
 //! # Model
 //!
-//! Dimensionless as in Table 1 (DESIGN.md §2): semichord b = 1, air density ρ = 1, first
+//! Dimensionless as in Table 1 (docs/method.md §2): semichord b = 1, air density ρ = 1, first
 //! uncoupled torsion frequency ω_θ = 1. From a [`Config`]: mass per length m = μ̃π
 //! (μ̃ = `mass_ratio`), I_α = m r_α² about the elastic axis, S_α = m x_α (c.g. aft of the
 //! elastic axis for x_α > 0), K_h = m σ², K_α = I_α; the elastic axis lies a semichords

@@ -1,4 +1,4 @@
-//! Linearised unsteady pressure and the loads it integrates to (DESIGN.md §3.6, Eq. 25).
+//! Linearised unsteady pressure and the loads it integrates to (docs/method.md §3.6, Eq. 25).
 //!
 //! C_p = −(2/U²)(U O μ̄ + μ̄̇), with the factor 2 on both terms (Eq. 25 drops it), and
 //! O φ′ = (V_s/U)·∇_s φ′: the surface derivative of the perturbation potential along the
@@ -122,8 +122,8 @@ pub fn marched_cp(o: &PressureOperator, mu: &[f64], previous: &[f64], dt: f64, m
 /// −2 ∂φ_extra/∂t/U² = 2 ė_r·∇φ_s/U². Both vanish with the freestream linearisation
 /// (V_s → U x̂), which is why Eq. 25 has no such term; linearised about the steady flow
 /// of a thick section they are what makes a rigid pitch θ give the steady lift of
-/// α = θ and a plunge velocity that of α = −ḣ/U (DESIGN.md §3.6 omits them; its 2-D
-/// check's 6.83–6.86 instead of 6.92 is of their size).
+/// α = θ and a plunge velocity that of α = −ḣ/U (the paper's Eq. 25 omits them; docs/method.md
+/// §3.6 gives the term and the evidence: without it rigid pitch gives 0.9 % more lift).
 pub fn motion_cp(
     steady_velocity: &[Vec3],
     displacement: &[Vec3],

@@ -219,7 +219,7 @@ pub fn steady_table() -> Result<Vec<Row>> {
             "thin-wing lifting surface",
         );
     }
-    // The wake's length (DESIGN.md §2: "show it"): the default 10 chords against 1000.
+    // The wake's length (docs/method.md §2: "show it"): the default 10 chords against 1000.
     for ar in [2.0, 20.0] {
         let slope = |length: f64| -> Result<f64> {
             let cfg = Config { aspect_ratio: ar, wake_length: length, ..Config::default() };
@@ -321,7 +321,7 @@ pub fn long_wing(
     }
 }
 
-/// The paper's wing-alone flutter cases (DESIGN.md §6): (aspect ratio, case, paper's
+/// The paper's wing-alone flutter cases (docs/method.md §6): (aspect ratio, case, paper's
 /// ROM, NASTRAN, independent doublet lattice where known).
 pub const PAPER_WING_CASES: [(f64, &str, f64, f64, Option<f64>); 3] = [
     (2.0, "B", 2.93, 2.91, Some(2.83)),
@@ -368,7 +368,7 @@ pub fn flutter_table() -> Result<Vec<Row>> {
                 quantity: format!("case {case}: AR {ar}, 4 % thick (flat-plate limit), 48×10: U_F/(bω_θ)"),
                 ours: speed(&thin)?,
                 reference: Some(d),
-                source: "independent doublet lattice + P-K (DESIGN.md §2)".into(),
+                source: "independent doublet lattice + P-K (docs/method.md §2)".into(),
             });
         }
     }
@@ -422,7 +422,7 @@ pub fn unsteady_table() -> Result<Vec<Row>> {
     Ok(rows)
 }
 
-/// The typical-section rows (DESIGN.md §7, Table 1).
+/// The typical-section rows (docs/method.md §7, Table 1).
 pub fn typical_section_table() -> Result<Vec<Row>> {
     use crate::typical_section::{analyze, SectionAero};
     let cfg = Config::default();
@@ -440,14 +440,14 @@ pub fn typical_section_table() -> Result<Vec<Row>> {
             quantity: format!("typical section, {name}: U_F/(bω_θ)"),
             ours: f.speed,
             reference: Some(u),
-            source: "DESIGN.md §7".into(),
+            source: "docs/method.md §7".into(),
         });
         rows.push(Row {
             key: format!("section.{name}.frequency"),
             quantity: format!("typical section, {name}: ω_F/ω_θ"),
             ours: f.frequency,
             reference: Some(w),
-            source: "DESIGN.md §7".into(),
+            source: "docs/method.md §7".into(),
         });
     }
     let d = analyze(&cfg, SectionAero::Steady, &speeds)?.divergence.unwrap_or(f64::NAN);
@@ -456,12 +456,12 @@ pub fn typical_section_table() -> Result<Vec<Row>> {
         quantity: "typical section: divergence r_α √(μ̃/(1 + 2a))".into(),
         ours: d,
         reference: Some(2.8868),
-        source: "DESIGN.md §7".into(),
+        source: "docs/method.md §7".into(),
     });
     Ok(rows)
 }
 
-/// The paper's wing-body cases (DESIGN.md §6): body diameter D/c = 0.4 on the side of
+/// The paper's wing-body cases (docs/method.md §6): body diameter D/c = 0.4 on the side of
 /// which sits the wing of the given exposed aspect ratio.
 pub const PAPER_BODY_DIAMETER: f64 = 0.4;
 

@@ -1,4 +1,4 @@
-//! The wake pencil of the discrete-time aerodynamic system (DESIGN.md §3.3, Eq. 8).
+//! The wake pencil of the discrete-time aerodynamic system (docs/method.md §3.3, Eq. 8).
 //!
 //! A X Z + B X = 0 has nonzero eigenvalues only through the wake. With the body
 //! eliminated, φ = −C⁻¹ D Δφ, the wake potentials obey Sh γ = z (I + H) γ, where

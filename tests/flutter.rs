@@ -1,4 +1,4 @@
-//! The aeroelastic model: signs of the coupling, flutter and divergence (DESIGN.md §5.7).
+//! The aeroelastic model: signs of the coupling, flutter and divergence (docs/method.md §5.7).
 
 use bemrom::aeroelastic::AeroelasticModel;
 use bemrom::analysis::{beam_of, flutter, steady_wing, AeroModel, AeroOptions};
@@ -8,7 +8,7 @@ use bemrom::motion::{downwash, freestream_downwash, pitch, plunge};
 use bemrom::Error;
 use faer::Mat;
 
-/// Strip theory on the Table 1 cantilever: the infinitely long wing (DESIGN.md §7).
+/// Strip theory on the Table 1 cantilever: the infinitely long wing (docs/method.md §7).
 const STRIP_THEORY: f64 = 2.2635;
 
 fn speed(cfg: &Config) -> f64 {
@@ -72,7 +72,7 @@ fn flutter_speed_falls_toward_strip_theory_as_the_span_grows() {
 
 #[test]
 fn thin_section_limit_matches_the_doublet_lattice_reference() {
-    // DESIGN.md §2: an independent doublet-lattice + P-K computation (flat plate) gives
+    // docs/method.md §2: an independent doublet-lattice + P-K computation (flat plate) gives
     // 2.83 for AR 2 and 3.29 for AR 1. A 4 % thick section (48 chordwise panels to
     // resolve its leading edge) must come within 3 % of it; measured −0.3 % and −2.5 %.
     for (ar, dlm) in [(2.0, 2.83), (1.0, 3.29)] {

@@ -1,4 +1,4 @@
-//! Meshes against their definitions (DESIGN.md §2, §5.1): closure, normals into the
+//! Meshes against their definitions (docs/method.md §2, §5.1): closure, normals into the
 //! fluid, the wake behind the trailing edge, the NACA 0012 section, and the wetted area
 //! and volume converging to the exact surface's.
 
@@ -64,7 +64,7 @@ fn volume(mesh: &Mesh) -> f64 {
     vol
 }
 
-/// NACA 00xx half thickness over chord, written out here (DESIGN.md §2), independent of
+/// NACA 00xx half thickness over chord, written out here (docs/method.md §2), independent of
 /// the crate's.
 fn naca(x: f64, t: f64) -> f64 {
     5.0 * t * (0.2969 * x.sqrt() - 0.1260 * x - 0.3516 * x * x + 0.2843 * x.powi(3) - 0.1036 * x.powi(4))
@@ -565,7 +565,7 @@ fn linear_wake_elements_tile_the_strips() {
 /// to 1e-10, is 0.060007 c at x/c = 0.2995; asserted |z_max − 0.06| < 1e-4 and
 /// |x_max − 0.30| < 0.01),
 /// the trailing edge is closed (z_t(1) = 0 to 1e-15) and the crate's function is the
-/// formula of DESIGN.md §2 (to 1e-15) and scales linearly with t.
+/// formula of docs/method.md §2 (to 1e-15) and scales linearly with t.
 #[test]
 fn naca0012_section() {
     let t = 0.12;

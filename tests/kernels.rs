@@ -1,4 +1,4 @@
-//! Panel kernels against independent computations (DESIGN.md §2, §5.2, §7).
+//! Panel kernels against independent computations (docs/method.md §2, §5.2, §7).
 //!
 //! Contract under test (src/influence/kernels.rs):
 //!

@@ -1,4 +1,4 @@
-//! Steady flow against analytic solutions and reference values (DESIGN.md §5.3, §7).
+//! Steady flow against analytic solutions and reference values (docs/method.md §5.3, §7).
 
 use bemrom::config::Config;
 use bemrom::geometry::body::BodySpec;
@@ -32,7 +32,7 @@ fn full_sphere_matches_half_sphere_with_mirror() {
 #[test]
 fn prolate_ellipsoid_against_analytic_flow() {
     let k = ellipsoid_potential_factor(2.0, 1.0);
-    // DESIGN.md §7 gives 0.21002 and C_p,min = −0.46414 (1 − (1 + k)²).
+    // docs/method.md §7 gives 0.21002 and C_p,min = −0.46414 (1 − (1 + k)²).
     assert!((k - 0.21002).abs() < 2e-5, "k = {k}");
     assert!((1.0 - (1.0 + k).powi(2) - -0.46414).abs() < 1e-4);
     let e = body_errors(&BodySpec { semi_axis: 2.0, radius: 1.0, axial: 24, azimuthal: 24, half: true }).unwrap();
@@ -145,7 +145,7 @@ fn steady_operator_residuals_through_the_woodbury_form() {
 
 #[test]
 fn ten_chord_wake_costs_little_lift_in_three_dimensions() {
-    // DESIGN.md §2: a 10-chord wake loses ~5 % of the lift in 2-D (the far wake's
+    // docs/method.md §2: a 10-chord wake loses ~5 % of the lift in 2-D (the far wake's
     // vorticity is cut off); in 3-D the trailing vortices take over. Measured: 0.3 % at
     // AR 2, 2.7 % at AR 20 (towards the 2-D loss as the span grows).
     let slope = |ar: f64, length: f64| {

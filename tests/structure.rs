@@ -1,4 +1,4 @@
-//! The beam finite-element model (DESIGN.md §3.1, §5.6, §7).
+//! The beam finite-element model (docs/method.md §3.1, §5.6, §7).
 
 use bemrom::analysis::beam_of;
 use bemrom::beam::{Beam, Section, BETA1};
@@ -31,14 +31,14 @@ fn uncoupled_cantilever_frequencies() {
         matched += 1;
     }
     assert_eq!(matched, 5);
-    // The parameters are set so that ω_h = σ ω_θ and ω_θ = 1 (DESIGN.md §2).
+    // The parameters are set so that ω_h = σ ω_θ and ω_θ = 1 (docs/method.md §2).
     assert!((bend(BETA1) - cfg.sigma).abs() < 1e-12);
     assert!((tors(1.0) - 1.0).abs() < 1e-12);
 }
 
 #[test]
 fn coupled_table1_frequencies() {
-    // DESIGN.md §7: 0.398607, 1.02210, 2.43949, 3.13416 ω_θ, within 0.2 %.
+    // docs/method.md §7: 0.398607, 1.02210, 2.43949, 3.13416 ω_θ, within 0.2 %.
     let reference = [0.398607, 1.02210, 2.43949, 3.13416];
     for ar in [1.0, 2.0, 7.0] {
         // The dimensionless frequencies do not depend on the length.

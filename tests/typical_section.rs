@@ -1,9 +1,9 @@
 //! Theodorsen's function, the Bessel functions behind it, and the 2-D typical section
-//! flutter reference (DESIGN.md §7).
+//! flutter reference (docs/method.md §7).
 //!
 //! Tolerances. The Bessel values are checked to 1e-13 (relative; the implementation is good
 //! to a few 1e-15 against 40-digit values), C(k) to 2e-6 against the six-digit table of
-//! DESIGN.md §7. The flutter and divergence numbers of §7 are asserted within 0.5 %: tight
+//! docs/method.md §7. The flutter and divergence numbers of §7 are asserted within 0.5 %: tight
 //! enough that any sign or factor error in a coupling term fails (flipping the sign of S_α,
 //! dropping the apparent mass or the non-circulatory damping each moves U_F by well over
 //! 1 %; the Jones and exact Theodorsen answers, 0.6 % apart, are told apart by the separate
@@ -42,7 +42,7 @@ fn assert_close(what: &str, got: f64, reference: f64, relative: f64) {
     assert!(err <= relative, "{what}: got {got}, reference {reference}, relative error {err:.2e} > {relative:.1e}");
 }
 
-/// Both the 0.5 % tolerance and the printed digits of DESIGN.md §7 (4 decimals).
+/// Both the 0.5 % tolerance and the printed digits of docs/method.md §7 (4 decimals).
 fn assert_reference(what: &str, got: f64, reference: f64) {
     assert_close(what, got, reference, 5e-3);
     assert!((got - reference).abs() <= 0.6e-4, "{what}: got {got}, not {reference} to the printed digits");
@@ -87,7 +87,7 @@ fn bessel_functions_match_known_values() {
 
 #[test]
 fn theodorsen_function_matches_the_table() {
-    // DESIGN.md §7 (also bemrom::reference::THEODORSEN).
+    // docs/method.md §7 (also bemrom::reference::THEODORSEN).
     let table = [
         (0.05, 0.909009, -0.130644),
         (0.1, 0.831924, -0.172302),
@@ -266,10 +266,10 @@ fn steady_flutter(config: &Config) -> (f64, f64) {
 }
 
 // ---------------------------------------------------------------------------------------
-// The DESIGN.md §7 reference numbers
+// The docs/method.md §7 reference numbers
 // ---------------------------------------------------------------------------------------
 
-/// (r_α², aero, U_F, ω_F) from DESIGN.md §7.
+/// (r_α², aero, U_F, ω_F) from docs/method.md §7.
 const FLUTTER_REFERENCE: [(f64, SectionAero, f64, f64); 6] = [
     (0.25, SectionAero::Theodorsen, 2.2162, 0.6540),
     (0.24, SectionAero::Theodorsen, 2.1839, 0.6490),

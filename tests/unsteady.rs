@@ -1,4 +1,4 @@
-//! The unsteady panel model and its reduced-order model (DESIGN.md §3.2–§3.4, §5.4–§5.5).
+//! The unsteady panel model and its reduced-order model (docs/method.md §3.2–§3.4, §5.4–§5.5).
 
 use bemrom::aero_modes::{arnoldi_eigenvalues, compute_modes, dense_eigenvalues, select, EigenMethod};
 use bemrom::analysis::{steady_wing, step_response, AeroModel, AeroOptions, AeroSolver};

@@ -37,7 +37,7 @@ fn typical_section_rows() {
     let rows = typical_section_table().unwrap();
     assert_eq!(rows.len(), 7);
     for r in &rows {
-        // DESIGN.md §7's values, 0.5 % (the bound).
+        // docs/method.md §7's values, 0.5 % (the bound).
         assert!(rel(r) < 0.005, "{r:?}");
     }
 }

@@ -249,7 +249,7 @@ fn wing_body_lift_against_the_wing_alone_and_slender_body_theory() {
 #[test]
 fn fuselage_alone_reproduces_the_ellipsoid_flow() {
     // With no cylinder and equal caps the fuselage is the 2:1 prolate spheroid of
-    // DESIGN.md §7: k = 0.21002, C_p,min = −0.46414.
+    // docs/method.md §7: k = 0.21002, C_p,min = −0.46414.
     let k = ellipsoid_potential_factor(2.0, 1.0);
     let mesh = FuselageSpec::alone(1.0, 2.0, 0.0, 2.0, [12, 12, 0]).mesh_alone();
     let e = ellipsoid_errors(&mesh, 2.0, 1.0).unwrap();

@@ -456,7 +456,7 @@ async function main() {
     run();
   });
   $('cancel').addEventListener('click', cancel);
-  // The paper's cases (§V, DESIGN.md §6) on top of the defaults (Table 1, coarse mesh;
+  // The paper's cases (§V, docs/method.md §6) on top of the defaults (Table 1, coarse mesh;
   // case A on the paper's 16 × 50 mesh as the paper ran it).
   const CASES = {
     A: { aspect_ratio: 7, body_diameter_ratio: 0.4, mesh: 'paper' },

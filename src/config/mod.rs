@@ -123,7 +123,7 @@ pub struct Config {
     /// r_α, radius of gyration about the elastic axis in semichords (Table 1: 0.5).
     pub r_alpha: f64,
     /// Exposed semispan over chord, s = AR·c: the paper's aspect ratio of a wall-mounted
-    /// half wing (DESIGN.md §2). The mirrored full wing has aspect ratio 2·AR.
+    /// half wing (docs/method.md §2). The mirrored full wing has aspect ratio 2·AR.
     pub aspect_ratio: f64,
     /// Body diameter over chord, D/c; 0 is the wing alone on a reflection plane. With
     /// D > 0 the wing sits at mid-height on the side of a half body of revolution
@@ -142,10 +142,10 @@ pub struct Config {
     /// Wake rows along the stream (paper: 40, so δ = c/4).
     pub wake_rows: usize,
     /// Length of the first wake row as a fraction of δ, for the constant wake model
-    /// (DESIGN.md §2: 0.25; the paper: 1).
+    /// (docs/method.md §2: 0.25; the paper: 1).
     pub wake_first_row: f64,
     /// How the wake values are spread along a strip: `"linear"` between nodes δ apart
-    /// (default), or `"constant"` rows with a short first row (DESIGN.md §2; with
+    /// (default), or `"constant"` rows with a short first row (docs/method.md §2; with
     /// `wake_first_row = 1` the paper's wake). The constant wake's unsteady lift depends
     /// on the first-row length even as δ → 0 once the trailing-edge panels are smaller
     /// than δ; the linear one converges (README, "Unsteady validation").
@@ -153,7 +153,7 @@ pub struct Config {
     /// Aerodynamic modes n_a kept in the reduced-order model (paper: 20); a complex pair
     /// split by the cut is kept whole, so one more may be kept.
     pub aero_modes: usize,
-    /// What the unsteady pressure is linearised about (DESIGN.md §3.6).
+    /// What the unsteady pressure is linearised about (docs/method.md §3.6).
     pub pressure_linearisation: Linearisation,
     /// Structural modes n_q (paper: 4).
     pub struct_modes: usize,
@@ -224,7 +224,7 @@ impl SpeedRange {
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
 pub enum Linearisation {
-    /// O = (V_s/U)·∇_s with the local steady surface velocity V_s (DESIGN.md §3.6).
+    /// O = (V_s/U)·∇_s with the local steady surface velocity V_s (docs/method.md §3.6).
     Steady,
     /// O = x̂·∇_s, the paper's choice: loses ~13 % of a 12 % thick section's lift.
     Freestream,

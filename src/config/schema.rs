@@ -264,6 +264,12 @@ impl Param {
 
     /// The error for this field's value in `cfg` if it lies outside its range.
     pub fn range_error(&self, cfg: &Config) -> Option<Error> {
+        // An empty interval (its ends depend on other fields) is the rule's to explain.
+        if let (Some(range), Some(check)) = (self.range(), self.check) {
+            if range.lo.at(cfg) > range.hi.at(cfg) {
+                return check(cfg);
+            }
+        }
         match &self.access {
             Access::Number { get, range, .. } => {
                 let v = get(cfg);
@@ -666,8 +672,12 @@ pub static PARAMS: [Param; 28] = [
         number!(
             fuselage.wing_position,
             Range {
-                lo: Bound::Rule { text: "l_n", at: |c| c.fuselage.nose_length },
-                hi: Bound::Rule { text: "L − l_t − 1", at: |c| c.fuselage.length - c.fuselage.tail_length - 1.0 },
+                // 1e-9 chords of slack: a cylinder exactly one chord long is meant to fit.
+                lo: Bound::Rule { text: "l_n", at: |c| c.fuselage.nose_length - 1e-9 },
+                hi: Bound::Rule {
+                    text: "L − l_t − 1",
+                    at: |c| c.fuselage.length - c.fuselage.tail_length - 1.0 + 1e-9,
+                },
                 open_lo: false,
                 open_hi: false,
             }

@@ -1,6 +1,6 @@
 //! Bodies of revolution about the x axis: the sphere and the prolate ellipsoid.
 //!
-//! Closed bodies are the sharpest test of the panel kernels (DESIGN.md §5): the
+//! Closed bodies are the sharpest test of the panel kernels (docs/method.md §5): the
 //! potential flow about them is known in closed form. The surface is
 //! x = −a cos t, r = b sin t, t ∈ [0, π], panelled with uniform steps in t (fine at the
 //! nose and tail) and in the azimuth ψ; (y, z) = r (cos ψ, sin ψ). A half body

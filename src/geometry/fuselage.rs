@@ -1,5 +1,5 @@
 //! The fuselage: a half body of revolution on the symmetry plane, panelled so that it
-//! conforms with the wing root (DESIGN.md §2, the paper's Figs. 1a and 3a).
+//! conforms with the wing root (docs/method.md §2, the paper's Figs. 1a and 3a).
 //!
 //! Profile r(x): an ellipsoidal nose of length l_n, a cylinder of radius R = D/2 that
 //! carries the whole root chord, and an ellipsoidal tail of length l_t. The wing sits at

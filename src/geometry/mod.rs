@@ -1,6 +1,6 @@
 //! Surface meshes: flat quadrilateral panels, the wing and body meshers, and the wake.
 //!
-//! Conventions (DESIGN.md §2): x downstream, y spanwise from the symmetry plane y = 0,
+//! Conventions (docs/method.md §2): x downstream, y spanwise from the symmetry plane y = 0,
 //! z up. Each panel's corners follow the right-hand rule about its normal, and the
 //! normal points into the fluid. A triangle is a quadrilateral with two equal corners.
 //! The collocation point is the area centroid of the flat panel.
@@ -136,7 +136,7 @@ pub enum Component {
     Body,
 }
 
-/// The Kutta condition's panels of one wake strip (DESIGN.md §3.2): the first wake row
+/// The Kutta condition's panels of one wake strip (docs/method.md §3.2): the first wake row
 /// of the strip holds φ_upper − φ_lower of these two trailing-edge panels.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct TrailingEdge {
@@ -220,7 +220,7 @@ impl Mesh {
     }
 
     /// Σ s_k n_k over the closed surface (with the mirror image for a half model): zero
-    /// for a closed surface (DESIGN.md §5.1).
+    /// for a closed surface (docs/method.md §5.1).
     pub fn closure(&self) -> Vec3 {
         let mut sum = Vec3::zeros();
         for p in &self.panels {

@@ -3,7 +3,7 @@
 use std::f64::consts::PI;
 
 /// Half thickness z_t/c of a NACA 00xx section at x/c = `x`, thickness ratio `t`
-/// (DESIGN.md §2): z_t = 5t(0.2969√x − 0.1260x − 0.3516x² + 0.2843x³ − 0.1036x⁴).
+/// (docs/method.md §2): z_t = 5t(0.2969√x − 0.1260x − 0.3516x² + 0.2843x³ − 0.1036x⁴).
 /// The last coefficient (−0.1036 instead of the original −0.1015) closes the trailing
 /// edge: z_t(1) = 0 exactly.
 pub fn half_thickness(x: f64, t: f64) -> f64 {

@@ -1,4 +1,4 @@
-//! The flat wake behind the trailing edge (DESIGN.md §2).
+//! The flat wake behind the trailing edge (docs/method.md §2).
 //!
 //! One strip per spanwise wing strip, in the wing plane z = 0, `rows` values of Δφ per
 //! strip (the unknowns of the discrete-time model), δ = wake length / rows apart. How
@@ -6,7 +6,8 @@
 //!
 //! * [`WakeModel::Constant`]: row r is a constant-strength panel; rows 1.. are δ long,
 //!   row 0 (the one the Kutta condition feeds) is `first_row`·δ long (Katz & Plotkin's
-//!   0.2–0.3 UΔt rule for the latest shed panel). This is DESIGN.md §2's wake.
+//!   0.2–0.3 UΔt rule for the latest shed panel); with `first_row` = 1 the paper's wake
+//!   (docs/method.md §2 says why it is not the default).
 //! * [`WakeModel::Linear`]: Δφ varies linearly between nodes at x = rδ behind the
 //!   trailing edge (node 0 is the Kutta value at the edge) and falls linearly to zero
 //!   over the last δ. The shed vorticity is then a sheet of piecewise-constant strength

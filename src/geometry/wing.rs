@@ -1,7 +1,7 @@
 //! The rectangular NACA 00xx wing on the symmetry plane, with its tip cap and wake.
 //!
 //! Lengths in semichords (b = 1, chord c = 2). The half wing runs from the root y = 0
-//! (the reflection plane) to the tip y = s = AR·c (DESIGN.md §2). Panel (i, j) of the
+//! (the reflection plane) to the tip y = s = AR·c (docs/method.md §2). Panel (i, j) of the
 //! surface has index j·2n_c + i: i counts around the section from the lower trailing
 //! edge (i = 0) past the leading edge (i = n_c) to the upper trailing edge
 //! (i = 2n_c − 1); j counts strips from the root. The n_c cap panels follow.

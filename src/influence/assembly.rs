@@ -1,4 +1,4 @@
-//! Dense influence matrices of a mesh (DESIGN.md §3.2, §4).
+//! Dense influence matrices of a mesh (docs/method.md §3.2, §4).
 //!
 //! Row i is the Dirichlet condition at collocation point x_i, taken just inside the
 //! body, where the perturbation potential is zero (Morino's formulation; Katz & Plotkin

@@ -8,7 +8,7 @@
 //! where Ω is the solid angle the panel subtends at P, positive on the side the normal
 //! points to. A unit doublet sheet so defined makes the potential jump by +1 from the
 //! back of the panel to its front; the potential of a source sheet σ is −σ b. These are
-//! the α and β of Eq. 5 up to the factor 4π and the signs fixed in DESIGN.md §3.2.
+//! the α and β of Eq. 5 up to the factor 4π and the signs fixed in docs/method.md §3.2.
 //!
 //! Near field: closed forms of Hess & Smith and Newman (1986) in the panel's local frame
 //! (x, y in the plane, z along n):

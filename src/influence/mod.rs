@@ -1,4 +1,4 @@
-//! Boundary-element influence coefficients (DESIGN.md §3.2, Eqs. 4–5).
+//! Boundary-element influence coefficients (docs/method.md §3.2, Eqs. 4–5).
 //!
 //! [`kernels`] has the potential of one constant-strength source or doublet panel at a
 //! point; [`assembly`] fills the dense influence matrices of a mesh, adding the mirror
