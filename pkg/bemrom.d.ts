@@ -15,26 +15,45 @@ export interface BemromConfig {
     struct_modes?: number; beam_elements?: number; structural_damping?: number;
     speeds?: { min: number; max: number; count: number };
 }
-/** A flutter crossing: U_F/(bω_θ), ω_F/ω_θ, k_F and the branch (1 = lowest mode). */
+/** A flutter crossing: U_F/(bω_θ), ω_F/ω_θ, k_F and the branch (its in-vacuo mode, 1 = the lowest). */
 export interface BemromFlutterPoint { speed: number; frequency: number; reduced_frequency: number; branch: number }
-/** One structural branch: the U-g (damping = Re λ/ω_θ) and U-ω (frequency = Im λ/ω_θ) data. */
-export interface BemromBranch { mode: number; speed: number[]; damping: number[]; frequency: number[] }
-/** What analyze returns; timings are [stage, milliseconds] pairs. */
+/** One structural branch (mode 1 = the lowest): the U-g (damping = Re λ/ω_θ) and U-ω
+ *  (frequency = Im λ/ω_θ) data. `converged` only for the typical section's p-k solution:
+ *  false where p-k found no root near the branch (those values are indicative). */
+export interface BemromBranch { mode: number; speed: number[]; damping: number[]; frequency: number[]; converged?: boolean[] }
+/** What analyze returns (the CLI's `flutter --format json` too); timings are [stage, milliseconds] pairs. */
 export interface BemromAnalysis {
     flutter: BemromFlutterPoint | null; divergence: number | null; frequencies: number[];
     branches: BemromBranch[]; crossings: BemromFlutterPoint[];
     mesh: { body: number; wake: number; chordwise: number; spanwise: number };
-    aero_states: number; timings: [string, number][];
+    aero_states: number; timings: [string, number][]; config: BemromConfig;
 }
-/** The 2-D typical section's flutter point; branch 0 is bending-like, 1 torsion-like. */
-export interface BemromSectionFlutter { speed: number; frequency: number; reduced_frequency: number; branch: number }
-/** One branch of the typical section at the configuration's speeds. `converged` is false
- *  where p-k (Theodorsen) found no root near the branch: those values are indicative. */
-export interface BemromSectionBranch { speed: number[]; damping: number[]; frequency: number[]; converged: boolean[] }
 /** What typicalSection returns: flutter (null if none up to speeds.max), divergence
- *  U_D/(bω_θ) (null when 1 + 2a ≤ 0), and the two branches, bending-like then torsion-like. */
+ *  U_D/(bω_θ) (null when 1 + 2a ≤ 0), and the two branches, bending-like (mode 1) then
+ *  torsion-like (mode 2). */
 export interface BemromSectionResult {
-    flutter: BemromSectionFlutter | null; divergence: number | null; branches: BemromSectionBranch[];
+    flutter: BemromFlutterPoint | null; divergence: number | null; branches: BemromBranch[];
+}
+/** One entry of an Error's `errors` list: the configuration field (null when the error
+ *  is about no one field) and the message. */
+export interface BemromFieldError { parameter: string | null; message: string }
+/** One parameter of configSchema(): symbol, meaning and unit as markup (`_` subscripts)
+ *  and as HTML; the range's ends for the default configuration, with the rule when an
+ *  end depends on other fields. */
+export interface BemromParam {
+    key: string; symbol: string; symbol_html: string; meaning: string; meaning_html: string;
+    unit: string; unit_html: string; group: string; kind: "number" | "integer" | "choice";
+    default: number | string;
+    range: { lo: number; hi: number; open_lo: boolean; open_hi: boolean; lo_rule: string | null; hi_rule: string | null } | null;
+    choices: { value: string; label: string }[] | null;
+    rule: string | null; valid_html: string; with_body: boolean; flag: string; note: string;
+}
+/** What configSchema returns. */
+export interface BemromSchema {
+    groups: string[]; params: BemromParam[];
+    presets: { name: string; chordwise: number; spanwise: number }[];
+    cases: { name: string; title: string; settings: [string, string][] }[];
+    stages: string[];
 }
 /** What meshPanels returns: 4 corners × (x, y, z) per body panel, in semichords (the
  *  chord is 2, x downstream, y spanwise from the root, z up), and each panel's component
@@ -60,6 +79,22 @@ export interface BemromOverlays {
  * where available.
  */
 export function analyze(config: BemromConfig | undefined, on_progress: ((stage: string) => void) | undefined): BemromAnalysis;
+
+/**
+ * The branches of an `analyze` (or `typicalSection`) result as CSV, the CLI's layout:
+ * `branch,speed,damping,frequency`, one row a branch and speed.
+ */
+export function branchesCsv(result: { branches: BemromBranch[] }): string;
+
+/**
+ * The parameter table every form of the configuration is derived from: for each field
+ * its key (dotted for nested fields), symbol, meaning, unit (plain markup with `_`
+ * subscripts and as HTML), group, kind (`number`, `integer`, `choice`), default, range
+ * (ends for the default configuration, and the rule when an end depends on other
+ * fields), choices, CLI flag; with the groups, the mesh presets, the paper's cases and
+ * the stages an analysis announces.
+ */
+export function configSchema(): BemromSchema;
 
 /**
  * The default configuration: the paper's case B, wing alone, aspect ratio 2, coarse mesh.
@@ -98,7 +133,8 @@ export function typicalSection(config: BemromConfig | undefined, aero: string): 
 
 /**
  * Validates a (possibly partial) configuration and returns it completed with the
- * defaults; throws an `Error` naming the first invalid field.
+ * defaults; throws one `Error` whose `errors` property lists every invalid field as
+ * `{parameter, message}` (and whose `parameter` is the first one's).
  */
 export function validateConfig(config: BemromConfig): BemromConfig;
 
@@ -107,6 +143,8 @@ export type InitInput = RequestInfo | URL | Response | BufferSource | WebAssembl
 export interface InitOutput {
     readonly memory: WebAssembly.Memory;
     readonly analyze: (a: any, b: number) => [number, number, number];
+    readonly branchesCsv: (a: any) => [number, number, number, number];
+    readonly configSchema: () => [number, number, number];
     readonly defaultConfig: () => [number, number, number];
     readonly drawMesh: (a: any, b: any) => [number, number];
     readonly drawPlots: (a: any, b: any, c: any) => [number, number];

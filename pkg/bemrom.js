@@ -18,6 +18,48 @@ export function analyze(config, on_progress) {
 }
 
 /**
+ * The branches of an `analyze` (or `typicalSection`) result as CSV, the CLI's layout:
+ * `branch,speed,damping,frequency`, one row a branch and speed.
+ * @param {{ branches: BemromBranch[] }} result
+ * @returns {string}
+ */
+export function branchesCsv(result) {
+    let deferred2_0;
+    let deferred2_1;
+    try {
+        const ret = wasm.branchesCsv(result);
+        var ptr1 = ret[0];
+        var len1 = ret[1];
+        if (ret[3]) {
+            ptr1 = 0; len1 = 0;
+            throw takeFromExternrefTable0(ret[2]);
+        }
+        deferred2_0 = ptr1;
+        deferred2_1 = len1;
+        return getStringFromWasm0(ptr1, len1);
+    } finally {
+        wasm.__wbindgen_free(deferred2_0, deferred2_1, 1);
+    }
+}
+
+/**
+ * The parameter table every form of the configuration is derived from: for each field
+ * its key (dotted for nested fields), symbol, meaning, unit (plain markup with `_`
+ * subscripts and as HTML), group, kind (`number`, `integer`, `choice`), default, range
+ * (ends for the default configuration, and the rule when an end depends on other
+ * fields), choices, CLI flag; with the groups, the mesh presets, the paper's cases and
+ * the stages an analysis announces.
+ * @returns {BemromSchema}
+ */
+export function configSchema() {
+    const ret = wasm.configSchema();
+    if (ret[2]) {
+        throw takeFromExternrefTable0(ret[1]);
+    }
+    return takeFromExternrefTable0(ret[0]);
+}
+
+/**
  * The default configuration: the paper's case B, wing alone, aspect ratio 2, coarse mesh.
  * @returns {BemromConfig}
  */
@@ -95,7 +137,8 @@ export function typicalSection(config, aero) {
 
 /**
  * Validates a (possibly partial) configuration and returns it completed with the
- * defaults; throws an `Error` naming the first invalid field.
+ * defaults; throws one `Error` whose `errors` property lists every invalid field as
+ * `{parameter, message}` (and whose `parameter` is the first one's).
  * @param {BemromConfig} config
  * @returns {BemromConfig}
  */
@@ -161,6 +204,10 @@ function __wbg_get_imports() {
         __wbg___wbindgen_is_object_8b968c3ab8e96595: function(arg0) {
             const val = arg0;
             const ret = typeof(val) === 'object' && val !== null;
+            return ret;
+        },
+        __wbg___wbindgen_is_string_fc456fee5d3317de: function(arg0) {
+            const ret = typeof(arg0) === 'string';
             return ret;
         },
         __wbg___wbindgen_is_undefined_be5b34249ff1fc15: function(arg0) {
@@ -353,6 +400,10 @@ function __wbg_get_imports() {
             const ret = new Array();
             return ret;
         },
+        __wbg_new_7075786089b89c5e: function() {
+            const ret = new Map();
+            return ret;
+        },
         __wbg_new_787b9fb330d55d78: function(arg0, arg1) {
             const ret = new Error(getStringFromWasm0(arg0, arg1));
             return ret;
@@ -417,6 +468,10 @@ function __wbg_get_imports() {
             const ret = Reflect.set(arg0, arg1, arg2);
             return ret;
         }, arguments); },
+        __wbg_set_8282f7e0d2d01336: function(arg0, arg1, arg2) {
+            const ret = arg0.set(arg1, arg2);
+            return ret;
+        },
         __wbg_set_d2d33b52458e984a: function(arg0, arg1, arg2) {
             arg0[arg1 >>> 0] = arg2;
         },

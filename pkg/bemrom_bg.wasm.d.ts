@@ -2,6 +2,8 @@
 /* eslint-disable */
 export const memory: WebAssembly.Memory;
 export const analyze: (a: any, b: number) => [number, number, number];
+export const branchesCsv: (a: any) => [number, number, number, number];
+export const configSchema: () => [number, number, number];
 export const defaultConfig: () => [number, number, number];
 export const drawMesh: (a: any, b: any) => [number, number];
 export const drawPlots: (a: any, b: any, c: any) => [number, number];
