@@ -4,10 +4,10 @@
 //! the wing alone and of the wing-body.
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
 
-use bemrom::aero_modes::{compute_modes, EigenMethod};
+use bemrom::aero::modes::{compute_modes, EigenMethod};
+use bemrom::aero::wake_pencil::WakePencil;
 use bemrom::analysis::{AeroModel, AeroOptions};
 use bemrom::config::{Config, MeshPreset, MeshSpec};
-use bemrom::wake_pencil::WakePencil;
 
 fn bench(c: &mut Criterion) {
     let mut group = c.benchmark_group("aero");

@@ -1,11 +1,11 @@
 //! Criterion benchmarks of the steady pipeline: influence-matrix assembly and the solve.
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
 
+use bemrom::aero::influence::assemble;
+use bemrom::aero::steady::SteadySolver;
 use bemrom::config::{Config, MeshSpec};
 use bemrom::geometry::wing::WingSpec;
 use bemrom::geometry::Vec3;
-use bemrom::influence::assemble;
-use bemrom::steady::SteadySolver;
 
 fn config(chordwise: usize, spanwise: usize) -> Config {
     Config { mesh: MeshSpec::Custom { chordwise, spanwise }, ..Config::default() }

@@ -3,18 +3,18 @@
 //! The core keeps no clock (`std::time::Instant` panics in wasm): a caller that wants
 //! timings passes an `on_stage` callback, called as each stage starts.
 
+use crate::aero::influence::{assemble, InfluenceMatrices};
+use crate::aero::pressure::{
+    force_coefficient, lift_direction, lift_slope, pressure_coefficient, surface_velocity, LiftSlope,
+};
+use crate::aero::steady::SteadySolver;
+use crate::aero::surface_gradient::SurfaceGradient;
 use crate::config::Config;
 use crate::error::Result;
 use crate::geometry::wing::WingSpec;
 use crate::geometry::{Mesh, Vec3};
-use crate::influence::{assemble, InfluenceMatrices};
-use crate::pressure::{
-    force_coefficient, lift_direction, lift_slope, pressure_coefficient, surface_velocity, LiftSlope,
-};
-use crate::steady::SteadySolver;
-use crate::surface_gradient::SurfaceGradient;
 
-pub use crate::aero_model::{step_response, AeroModel, AeroOptions, AeroSolver, HarmonicLoads, AERO_STAGES};
+pub use crate::aero::model::{step_response, AeroModel, AeroOptions, AeroSolver, HarmonicLoads, AERO_STAGES};
 
 /// The stages of the steady pipeline, in order.
 pub const STEADY_STAGES: [&str; 4] = ["mesh", "influence", "factorise", "solve"];
@@ -86,7 +86,7 @@ pub struct FlutterResult {
     /// In-vacuo frequencies ω_i/ω_θ.
     pub frequencies: Vec<f64>,
     /// The sweep: branches, flutter point, crossings.
-    pub sweep: crate::flutter::Sweep,
+    pub sweep: crate::aeroelastic::flutter::Sweep,
     /// Divergence speed, if the static stiffness vanishes at some speed.
     pub divergence: Option<f64>,
     /// Body and wake panels.
@@ -98,11 +98,11 @@ pub struct FlutterResult {
 /// The beam of a configuration: clamped at the wing root (y = 0 for the wing alone, the
 /// fuselage side y = R = D/2 on a body), along the exposed semispan, elastic axis at
 /// x = (1 + a) b.
-pub fn beam_of(cfg: &Config) -> crate::beam::Beam {
+pub fn beam_of(cfg: &Config) -> crate::structure::beam::Beam {
     let chord = crate::geometry::wing::CHORD;
     let length = cfg.aspect_ratio * chord;
-    crate::beam::Beam {
-        section: crate::beam::Section::from_table1(cfg, length),
+    crate::structure::beam::Beam {
+        section: crate::structure::beam::Section::from_table1(cfg, length),
         root: 0.5 * cfg.body_diameter_ratio * chord,
         length,
         elements: cfg.beam_elements,
@@ -113,15 +113,15 @@ pub fn beam_of(cfg: &Config) -> crate::beam::Beam {
 pub fn aeroelastic_model(
     aero: &AeroModel,
     on_stage: &mut dyn FnMut(&str),
-) -> Result<(crate::beam::StructuralModes, crate::aeroelastic::AeroelasticModel)> {
+) -> Result<(crate::structure::beam::StructuralModes, crate::aeroelastic::state_space::AeroelasticModel)> {
     let cfg = &aero.config;
     on_stage("structure");
     let modes = beam_of(cfg).modes(cfg.struct_modes)?;
     on_stage("coupling");
     let x_ea = 1.0 + cfg.a;
-    let coupling = crate::coupling::Coupling::new(&aero.mesh, &modes, x_ea);
+    let coupling = crate::aeroelastic::coupling::Coupling::new(&aero.mesh, &modes, x_ea);
     let damping = vec![cfg.structural_damping; modes.count()];
-    let model = crate::aeroelastic::AeroelasticModel::new(aero, &modes, &coupling, &damping, 1.0);
+    let model = crate::aeroelastic::state_space::AeroelasticModel::new(aero, &modes, &coupling, &damping, 1.0);
     Ok((modes, model))
 }
 
@@ -130,7 +130,7 @@ pub fn flutter(cfg: &Config, keep_roots: bool, on_stage: &mut dyn FnMut(&str)) -
     let aero = AeroModel::build(cfg, AeroOptions::default(), on_stage)?;
     let (modes, model) = aeroelastic_model(&aero, on_stage)?;
     on_stage("sweep");
-    let sweep = crate::flutter::sweep(&model, &cfg.speeds.values(), keep_roots)?;
+    let sweep = crate::aeroelastic::flutter::sweep(&model, &cfg.speeds.values(), keep_roots)?;
     Ok(FlutterResult {
         frequencies: modes.frequencies.clone(),
         sweep,

@@ -7,56 +7,57 @@
 //! the paper's equations, the corrected misprints and our departures, is in
 //! `docs/method.md`; the code cites its sections (§1–§7).
 //!
-//! The modules follow the data flow:
+//! The modules follow the data flow, each stage a folder:
 //!
-//! * [`config`]: the one configuration, validated with typed [`Error`]s;
-//! * [`geometry`]: NACA 00xx wings, bodies of revolution, the wake;
-//! * [`influence`]: source and doublet panel kernels and the dense influence matrices;
-//! * [`kutta`]: the Kutta condition's jump operator;
-//! * [`steady`]: the steady panel problem (Eq. 10);
-//! * [`surface_gradient`]: ∇_s φ on the panel grid;
-//! * [`pressure`]: surface velocity, C_p, forces and lift slopes;
+//! * [`config`]: the one configuration and its parameter table ([`config::schema`]),
+//!   at the bottom of the module graph; [`validated`] checks it once into a
+//!   [`ValidConfig`], the type the stages take;
+//! * [`geometry`]: NACA 00xx wings, bodies of revolution, the fuselage, the wake;
+//! * [`aero`]: the panel method, the discrete-time model, its modes and the ROM;
+//! * [`structure`]: the beam and its modes, SI structures;
+//! * [`aeroelastic`]: coupling, state space, the sweep and the flutter crossing;
 //! * [`analysis`]: the pipelines the CLI and the page run, stage by stage;
-//! * [`render`]: the graphs and the mesh view as one figure, in SVG and on the page's canvas;
-//! * [`reference`]: analytic and independently computed reference values;
-//! * [`validation`]: the validation table of the README;
-//! * [`serve`]: the static file server of `bemrom serve` for the web page (std::net; it
-//!   compiles for wasm32, where binding a socket fails at run time, so that the CLI
-//!   builds there for `wasm-pack test`).
+//! * [`report`]: the one serialisable result of a flutter analysis;
+//! * [`render`]: the graphs and the mesh view as one figure, in SVG and on the canvas;
+//! * [`reference`]: analytic values, Theodorsen, the typical section, the validation table;
+//! * [`serve`]: the static file server of `bemrom serve` (std::net; it compiles for
+//!   wasm32, where binding a socket fails at run time, so that the CLI builds there for
+//!   `wasm-pack test`);
+//! * `wasm` (wasm32 only): the JS binding, a thin layer over the rest.
+//!
+//! The curated surface below is what most callers need: build a [`Config`] (or read one
+//! with [`Config::from_json`]), check it with [`Config::validate_all`], run
+//! [`analysis::flutter`] and turn it into a [`Report`].
+//!
+//! ```
+//! use bemrom::{schema, Config};
+//! let mut cfg = Config::default();
+//! schema::set(&mut cfg, "fuselage.length", "8").unwrap();
+//! schema::set(&mut cfg, "sigma", "-1").unwrap();
+//! let errors = cfg.validate_all();
+//! assert_eq!(errors[0].parameter(), Some("sigma"));
+//! assert_eq!(cfg.fuselage.length, 8.0);
+//! ```
 
+pub mod aero;
+pub mod aeroelastic;
 pub mod analysis;
-pub mod beam;
 pub mod config;
 pub mod error;
-pub mod flutter;
 pub mod geometry;
-pub mod influence;
-pub mod kutta;
-pub mod pressure;
 pub mod reference;
 pub mod render;
 pub mod report;
-pub mod steady;
-pub mod surface_gradient;
-pub mod theodorsen;
-pub mod typical_section;
+pub mod serve;
+pub mod structure;
 pub mod validated;
-pub mod validation;
 #[cfg(target_arch = "wasm32")]
 pub mod wasm;
 
-pub use config::{Config, MeshPreset, MeshSpec, ValidConfig};
+pub use aero::AeroModel;
+pub use aeroelastic::{Branch, FlutterPoint};
+pub use analysis::{flutter, FlutterResult};
+pub use config::{schema, Config, MeshPreset, MeshSpec, ValidConfig};
 pub use error::{Error, Result};
-
-pub mod aero_model;
-pub mod aero_modes;
-pub mod aeroelastic;
-pub mod coupling;
-pub mod dimensional;
-pub mod discrete;
-pub mod motion;
-pub mod rom;
-pub mod unsteady_loads;
-pub mod wake_pencil;
-// The page's server (kept at the end, apart from the core's list).
-pub mod serve;
+pub use reference::typical_section::SectionResult;
+pub use report::Report;

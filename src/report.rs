@@ -5,9 +5,9 @@
 
 use serde::{Deserialize, Serialize};
 
+use crate::aeroelastic::flutter::{Branch, FlutterPoint};
 use crate::analysis::FlutterResult;
 use crate::config::Config;
-use crate::flutter::{Branch, FlutterPoint};
 
 /// The mesh an analysis ran on.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]

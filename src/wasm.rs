@@ -9,9 +9,9 @@
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
+use crate::aeroelastic::flutter::Branch;
 use crate::analysis::flutter;
 use crate::config::Config;
-use crate::flutter::Branch;
 use crate::Error;
 
 pub use crate::render::canvas::{draw_mesh, draw_plots};
@@ -226,8 +226,8 @@ pub fn typical_section(
     aero: &str,
 ) -> Result<JsValue, JsValue> {
     let cfg = from_js(config)?;
-    let kind = crate::typical_section::SectionAero::parse(aero).map_err(js_error)?;
-    let r = crate::typical_section::analyze(&cfg, kind, &cfg.speeds.values()).map_err(js_error)?;
+    let kind = crate::reference::typical_section::SectionAero::parse(aero).map_err(js_error)?;
+    let r = crate::reference::typical_section::analyze(&cfg, kind, &cfg.speeds.values()).map_err(js_error)?;
     to_js(&r)
 }
 

@@ -1,10 +1,10 @@
 //! The aeroelastic model: signs of the coupling, flutter and divergence (docs/method.md §5.7).
 
-use bemrom::aeroelastic::AeroelasticModel;
+use bemrom::aero::motion::{downwash, freestream_downwash, pitch, plunge};
+use bemrom::aeroelastic::coupling::Coupling;
+use bemrom::aeroelastic::state_space::AeroelasticModel;
 use bemrom::analysis::{beam_of, flutter, steady_wing, AeroModel, AeroOptions};
 use bemrom::config::{Config, MeshSpec, SpeedRange};
-use bemrom::coupling::Coupling;
-use bemrom::motion::{downwash, freestream_downwash, pitch, plunge};
 use bemrom::Error;
 use faer::Mat;
 

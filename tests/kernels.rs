@@ -14,11 +14,11 @@
 
 use std::f64::consts::PI;
 
+use bemrom::aero::influence::{assemble, far_field, near_field, panel_influence, FAR_FIELD_FACTOR};
 use bemrom::config::{Config, MeshSpec};
 use bemrom::geometry::body::BodySpec;
 use bemrom::geometry::wing::WingSpec;
 use bemrom::geometry::{mirror, Mesh, Panel, Vec3};
-use bemrom::influence::{assemble, far_field, near_field, panel_influence, FAR_FIELD_FACTOR};
 
 mod common;
 use common::gauss_legendre;

@@ -39,8 +39,7 @@ fn graph() -> BTreeMap<String, BTreeSet<String>> {
                 if name.is_empty() && rest.starts_with('{') {
                     let inner = &rest[1..rest.find('}').unwrap_or(rest.len())];
                     for part in inner.split(',') {
-                        let n: String =
-                            part.trim().chars().take_while(|c| c.is_alphanumeric() || *c == '_').collect();
+                        let n: String = part.trim().chars().take_while(|c| c.is_alphanumeric() || *c == '_').collect();
                         if !n.is_empty() && n != module {
                             targets.insert(n);
                         }

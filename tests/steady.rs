@@ -2,8 +2,10 @@
 
 use bemrom::config::Config;
 use bemrom::geometry::body::BodySpec;
-use bemrom::reference::{ellipsoid_potential_factor, NACA0012_CL_ALPHA_2D, NACA0012_CP_MIN_2D, THIN_WING_CL_ALPHA};
-use bemrom::validation::{body_errors, thin_section_lift_slope, two_dimensional_limit, wing_lift_slope};
+use bemrom::reference::analytic::{
+    ellipsoid_potential_factor, NACA0012_CL_ALPHA_2D, NACA0012_CP_MIN_2D, THIN_WING_CL_ALPHA,
+};
+use bemrom::reference::validation::{body_errors, thin_section_lift_slope, two_dimensional_limit, wing_lift_slope};
 
 #[test]
 fn sphere_potential_and_pressure_converge() {
@@ -108,9 +110,9 @@ fn lift_is_linear_and_odd_in_alpha() {
 fn steady_operator_residuals_through_the_woodbury_form() {
     // T = (C + D_Σ K)⁻¹ B_σ is applied from the LU of C and the n_s × n_s capacitance;
     // check it against the assembled A = C + D_Σ K by residuals (fixed-seed data).
+    use bemrom::aero::influence::assemble;
+    use bemrom::aero::steady::{wake_sum, SteadySolver};
     use bemrom::analysis::steady_on_mesh;
-    use bemrom::influence::assemble;
-    use bemrom::steady::{wake_sum, SteadySolver};
     use faer::Mat;
     for d in [0.0, 0.4] {
         let cfg = Config { body_diameter_ratio: d, ..Config::default() };

@@ -1,8 +1,8 @@
 //! The beam finite-element model (docs/method.md §3.1, §5.6, §7).
 
 use bemrom::analysis::beam_of;
-use bemrom::beam::{Beam, Section, BETA1};
 use bemrom::config::Config;
+use bemrom::structure::beam::{Beam, Section, BETA1};
 
 fn beam(cfg: &Config, elements: usize) -> Beam {
     Beam { elements, ..beam_of(cfg) }
@@ -118,7 +118,7 @@ fn bad_structures_are_refused() {
 
 #[test]
 fn dimensional_input_converts_to_table1() {
-    use bemrom::dimensional::Dimensional;
+    use bemrom::structure::dimensional::Dimensional;
     // A 0.3 m chord, ω_θ = 60 rad/s, sea-level air: built from Table 1 and back.
     let table1 = Config::default();
     let d = Dimensional::from_config(&table1, 0.3, 60.0, 1.225);

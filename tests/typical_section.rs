@@ -12,9 +12,9 @@
 //! (|x − x_§7| ≤ 0.6e-4), and the flutter points against solutions computed here
 //! independently (a V-g determinant solver, the steady coalescence) to 1e-7.
 
-use bemrom::flutter::FlutterPoint;
-use bemrom::theodorsen::{bessel_j0, bessel_j1, bessel_y0, bessel_y1, jones, theodorsen, JONES};
-use bemrom::typical_section::{analyze, SectionAero, SectionResult};
+use bemrom::aeroelastic::flutter::FlutterPoint;
+use bemrom::reference::theodorsen::{bessel_j0, bessel_j1, bessel_y0, bessel_y1, jones, theodorsen, JONES};
+use bemrom::reference::typical_section::{analyze, SectionAero, SectionResult};
 use bemrom::{Config, Error};
 use faer::c64;
 use std::f64::consts::PI;
@@ -87,7 +87,7 @@ fn bessel_functions_match_known_values() {
 
 #[test]
 fn theodorsen_function_matches_the_table() {
-    // docs/method.md §7 (also bemrom::reference::THEODORSEN).
+    // docs/method.md §7 (also bemrom::reference::analytic::THEODORSEN).
     let table = [
         (0.05, 0.909009, -0.130644),
         (0.1, 0.831924, -0.172302),

@@ -1,11 +1,11 @@
 //! The unsteady panel model and its reduced-order model (docs/method.md §3.2–§3.4, §5.4–§5.5).
 
-use bemrom::aero_modes::{arnoldi_eigenvalues, compute_modes, dense_eigenvalues, select, EigenMethod};
+use bemrom::aero::modes::{arnoldi_eigenvalues, compute_modes, dense_eigenvalues, select, EigenMethod};
+use bemrom::aero::motion::{pitch, plunge};
 use bemrom::analysis::{steady_wing, step_response, AeroModel, AeroOptions, AeroSolver};
 use bemrom::config::{Config, MeshSpec, WakeModel};
-use bemrom::motion::{pitch, plunge};
-use bemrom::reference::WAGNER;
-use bemrom::validation::{lift_deficiency, long_wing};
+use bemrom::reference::analytic::WAGNER;
+use bemrom::reference::validation::{lift_deficiency, long_wing};
 use faer::c64;
 
 fn build(cfg: &Config) -> AeroModel {
@@ -118,7 +118,7 @@ fn arnoldi_enlarges_its_space_until_the_well_conditioned_modes_are_in_it() {
     // AR 1: the first 200-vector Krylov space holds only 13 of the 21 well-conditioned
     // modes (the ill-conditioned cluster crowds it); the doubled space holds them all, so
     // the Arnoldi path keeps exactly the dense path's modes.
-    use bemrom::aero_modes::compute_modes_conditioned;
+    use bemrom::aero::modes::compute_modes_conditioned;
     let cfg = Config { aspect_ratio: 1.0, ..Config::default() };
     let m = build(&cfg);
     let a = compute_modes_conditioned(&m.pencil, 20, EigenMethod::Arnoldi, 1e6).unwrap();
@@ -287,11 +287,11 @@ fn rom_time_response_follows_the_full_order_march() {
     // exactly at the steady state.
     let m = build(&Config::default());
     let mo = pitch(&m.mesh, 0.8);
-    let (e, _) = bemrom::motion::downwash(&m.mesh, &mo);
+    let (e, _) = bemrom::aero::motion::downwash(&m.mesh, &mo);
     let steps = 200;
     let full = step_response(&m, &mo, steps);
     let mus = m.rom.march(&m.matrices, &m.steady, &vec![e.clone(); steps]);
-    let dcp = bemrom::unsteady_loads::motion_cp(
+    let dcp = bemrom::aero::unsteady_loads::motion_cp(
         &m.steady_velocity,
         &mo.displacement,
         &mo.rotation,
@@ -302,8 +302,8 @@ fn rom_time_response_follows_the_full_order_march() {
     let mut prev = vec![0.0; m.mesh.body_panels()];
     let final_lift = full.last().unwrap().1;
     for (n, mu) in mus.iter().enumerate() {
-        let cp = bemrom::unsteady_loads::marched_cp(&m.pressure, mu, &prev, dt, &dcp);
-        let (cl, _) = bemrom::unsteady_loads::lift_and_moment(&m.mesh, &cp, None, m.mesh.reference_area, 0.0);
+        let cp = bemrom::aero::unsteady_loads::marched_cp(&m.pressure, mu, &prev, dt, &dcp);
+        let (cl, _) = bemrom::aero::unsteady_loads::lift_and_moment(&m.mesh, &cp, None, m.mesh.reference_area, 0.0);
         if n >= 1 {
             // The truncated fast modes (z ≈ 0.4–0.5) have decayed after ~8 steps (s = 4).
             let bound = if n >= 8 { 0.015 } else { 0.25 };

@@ -1,7 +1,7 @@
 //! The README's validation table: its key rows, computed by the same functions that
 //! `bemrom validate` prints.
 
-use bemrom::validation::{flutter_table, typical_section_table, Row};
+use bemrom::reference::validation::{flutter_table, typical_section_table, Row};
 
 fn row<'a>(rows: &'a [Row], key: &str) -> &'a Row {
     rows.iter().find(|r| r.key == key).unwrap_or_else(|| panic!("no row {key}"))
@@ -44,7 +44,7 @@ fn typical_section_rows() {
 
 #[test]
 fn wing_body_rows() {
-    let rows = bemrom::validation::wing_body_table().unwrap();
+    let rows = bemrom::reference::validation::wing_body_table().unwrap();
     // The fuselage mesher's spheroid: k within 0.5 % (as the ellipsoid mesher's test).
     assert!(rel(row(&rows, "fuselage.ellipsoid.k")) < 0.005);
     // Steady interference against slender-body theory: 3 % (exact only as AR → 0).

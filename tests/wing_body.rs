@@ -7,8 +7,8 @@ use bemrom::config::Config;
 use bemrom::geometry::fuselage::{FuselageSpec, Seam};
 use bemrom::geometry::wing::WingSpec;
 use bemrom::geometry::{Component, Mesh, Vec3};
-use bemrom::reference::ellipsoid_potential_factor;
-use bemrom::validation::ellipsoid_errors;
+use bemrom::reference::analytic::ellipsoid_potential_factor;
+use bemrom::reference::validation::ellipsoid_errors;
 
 fn wing_body(aspect_ratio: f64, diameter: f64) -> Config {
     Config { aspect_ratio, body_diameter_ratio: diameter, ..Config::default() }
@@ -239,7 +239,7 @@ fn wing_body_lift_against_the_wing_alone_and_slender_body_theory() {
         // close to slender-body theory's (K_W(B) + K_B(W)) ≈ (1 + r/s_m)² with s_m the
         // combination's semispan: exact as AR → 0, within 3 % here (AR 1: 1.359 vs 1.361).
         let ratio = pressure / alone;
-        let slender = bemrom::validation::slender_body_factor(0.4, ar);
+        let slender = bemrom::reference::validation::slender_body_factor(0.4, ar);
         assert!(ratio > 1.0 && ratio < previous, "AR {ar}: ratio {ratio}, previous {previous}");
         assert!((ratio - slender).abs() / slender < 0.03, "AR {ar}: {ratio} vs slender body {slender}");
         previous = ratio;
@@ -312,8 +312,8 @@ fn unsteady_wing_body_lift_at_zero_frequency_is_the_steady_lift() {
     // The whole configuration (body too) pitching or plunging slowly: α = θ, α = −ḣ/U,
     // through the wake pencil, the ROM and the pressure of the wing and the body.
     let k = 1e-5;
-    let pitch = bemrom::motion::pitch(&m.mesh, 0.8);
-    let plunge = bemrom::motion::plunge(&m.mesh);
+    let pitch = bemrom::aero::motion::pitch(&m.mesh, 0.8);
+    let plunge = bemrom::aero::motion::plunge(&m.mesh);
     let cl_pitch = m.harmonic_response(&pitch, 0.8, k, AeroSolver::Rom).cl;
     let cl_plunge = m.harmonic_response(&plunge, 0.8, k, AeroSolver::Rom).cl / c64::new(0.0, -k);
     for (name, v) in [("pitch", cl_pitch), ("plunge", cl_plunge)] {
@@ -338,7 +338,7 @@ fn body_panels_do_not_move_and_the_beam_is_clamped_at_the_body_side() {
     assert_eq!(beam.root, 0.4, "clamped at y = R");
     assert_eq!(beam.length, 4.0, "the exposed semispan");
     let modes = beam.modes(cfg.struct_modes).unwrap();
-    let c = bemrom::coupling::Coupling::new(&m.mesh, &modes, 1.0 + cfg.a);
+    let c = bemrom::aeroelastic::coupling::Coupling::new(&m.mesh, &modes, 1.0 + cfg.a);
     let mut wing_motion = 0.0f64;
     for (k, comp) in m.mesh.components.iter().enumerate() {
         for i in 0..modes.count() {

@@ -1,64 +1,25 @@
-// The bemrom page: the form, validation at the fields, the worker that runs the
-// analysis, progress, the graphs and the mesh view (drawn by the wasm module through
-// web-sys), results, downloads and the shareable URL.
-import init, { defaultConfig, validateConfig, drawPlots, meshPanels, drawMesh } from '../pkg/bemrom.js';
+// The bemrom page: the form (built at load from configSchema(), the one parameter
+// table in the core), validation at the fields, the worker that runs the analysis,
+// progress, the graphs and the mesh view (drawn by the wasm module through web-sys),
+// results, downloads and the shareable URL.
+import init, {
+  defaultConfig, validateConfig, configSchema, branchesCsv, drawPlots, meshPanels, drawMesh,
+} from '../pkg/bemrom.js';
 
-// Every input of the page. `key` is the configuration field (a dotted path into
-// speeds or fuselage); ranges are those Config::validate checks (src/config.rs). Symbols are HTML.
-const FIELDS = [
-  { group: 'Structure (Table 1)' },
-  { key: 'sigma', sym: 'σ', what: 'bending/torsion frequency ratio ω<sub>h</sub>/ω<sub>θ</sub>', unit: '–', range: '(0, 5]' },
-  { key: 'a', sym: 'a', what: 'elastic axis at (1 + a)b aft of the leading edge', unit: 'b', range: '(−1, 1)' },
-  { key: 'x_alpha', sym: 'x<sub>α</sub>', what: 'static unbalance: c.g. aft of the elastic axis', unit: 'b', range: '(−1, 1)' },
-  { key: 'mass_ratio', sym: 'μ̃', what: 'mass ratio m/(πρb²)', unit: '–', range: '(0, 100000]' },
-  { key: 'r_alpha', sym: 'r<sub>α</sub>', what: 'radius of gyration about the elastic axis', unit: 'b', range: '(0, 2], > |x<sub>α</sub>|' },
-  { key: 'structural_damping', sym: 'γ', what: 'modal critical-damping ratio of every mode', unit: '–', range: '[0, 1)' },
-  { group: 'Geometry' },
-  { key: 'aspect_ratio', sym: 'AR', what: 'aspect ratio: exposed semispan / chord', unit: '–', range: '[0.1, 200]' },
-  { key: 'body_diameter_ratio', sym: 'D/c', what: 'body diameter / chord (0 = wing alone)', unit: '–', range: '0 or [1.25 t/c, min(2, 2 AR)]' },
-  { key: 'thickness_ratio', sym: 't/c', what: 'thickness ratio of the NACA 00xx section', unit: '–', range: '[0.01, 0.4]' },
-  { key: 'fuselage.length', sym: 'L', what: 'fuselage length (with D/c &gt; 0)', unit: 'c', range: '(0, 100]' },
-  { key: 'fuselage.wing_position', sym: 'x<sub>LE</sub>', what: 'wing root leading edge behind the nose', unit: 'c', range: 'l<sub>n</sub> to L − l<sub>t</sub> − 1 (root chord on the cylinder)' },
-  { key: 'fuselage.nose_length', sym: 'l<sub>n</sub>', what: 'ellipsoidal nose length', unit: 'c', range: '(0, L)' },
-  { key: 'fuselage.tail_length', sym: 'l<sub>t</sub>', what: 'ellipsoidal tail length', unit: 'c', range: '(0, L − l<sub>n</sub>)' },
-  { group: 'Numerics' },
-  {
-    key: 'mesh', sym: 'mesh', what: 'panels per surface, chordwise × spanwise', unit: '', range: 'preset',
-    options: [['coarse', 'coarse 16×10'], ['medium', 'medium 16×24'], ['paper', 'paper 16×50'], ['custom', 'custom n_c × n_s']],
-    note: 'coarse is fast; paper is the paper’s mesh',
-  },
-  { key: 'mesh.chordwise', sym: 'n<sub>c</sub>', what: 'chordwise panels a surface (custom mesh)', unit: '–', range: '2–200', int: true },
-  { key: 'mesh.spanwise', sym: 'n<sub>s</sub>', what: 'spanwise strips (custom mesh)', unit: '–', range: '1–500', int: true },
-  { key: 'aero_modes', sym: 'n<sub>a</sub>', what: 'aerodynamic modes kept in the ROM', unit: '–', range: '1–4000, ≤ wake panels − strips', int: true },
-  { key: 'struct_modes', sym: 'n<sub>q</sub>', what: 'structural (beam) modes', unit: '–', range: '1 – min(50, 3 × beam elements)', int: true },
-  { key: 'beam_elements', sym: 'n<sub>e</sub>', what: 'beam finite elements', unit: '–', range: '2–1000', int: true },
-  { key: 'wake_length', sym: 'L<sub>w</sub>', what: 'wake length', unit: 'c', range: '(0, 5000]' },
-  { key: 'wake_rows', sym: 'R', what: 'wake rows: δ = L<sub>w</sub>/R = UΔt', unit: '–', range: '1–2000', int: true },
-  {
-    key: 'wake_model', sym: 'wake', what: 'how Δφ is spread along the wake', unit: '', range: 'choice',
-    options: [['linear', 'linear between nodes'], ['constant', 'constant rows']],
-    note: 'linear converges as δ → 0 (README, Departures)',
-  },
-  {
-    key: 'pressure_linearisation', sym: 'C<sub>p</sub>', what: 'unsteady pressure linearised about', unit: '', range: 'choice',
-    options: [['steady', 'the steady flow'], ['freestream', 'the freestream (paper)']],
-    note: 'the paper’s choice loses ~13 % of the thick section’s lift',
-  },
-  { group: 'Speeds' },
-  { key: 'speeds.min', sym: 'U<sub>min</sub>', what: 'lowest speed of the sweep', unit: 'bω<sub>θ</sub>', range: '(0, 1000]' },
-  { key: 'speeds.max', sym: 'U<sub>max</sub>', what: 'highest speed of the sweep', unit: 'bω<sub>θ</sub>', range: '(U<sub>min</sub>, 1000]' },
-  { key: 'speeds.count', sym: 'N', what: 'speeds, evenly spaced', unit: '–', range: '2–5000', int: true },
-];
-const INPUTS = FIELDS.filter((f) => f.key);
-// The presets' panel counts, shown in the custom fields while a preset is selected.
-const PRESETS = { coarse: [16, 10], medium: [16, 24], paper: [16, 50] };
-const CUSTOM = new Set(['mesh.chordwise', 'mesh.spanwise']);
-const STAGES = ['mesh', 'influence', 'factorise', 'eigenanalysis', 'rom', 'structure', 'coupling', 'sweep'];
-// Fields whose change alters the mesh view.
-const MESH_KEYS = new Set([
-  'aspect_ratio', 'body_diameter_ratio', 'thickness_ratio', 'mesh', 'mesh.chordwise', 'mesh.spanwise',
-  'fuselage.length', 'fuselage.wing_position', 'fuselage.nose_length', 'fuselage.tail_length',
-]);
+// Filled from configSchema() at load: the parameters in the order the form shows them,
+// the mesh presets' panel counts (shown in the custom fields while a preset is
+// selected), the stages an analysis announces and the paper's cases.
+let schema = null;
+let PARAMS = [];
+let PRESETS = {};
+let STAGES = [];
+const paramOf = (key) => PARAMS.find((p) => p.key === key);
+// The custom mesh's counts (mesh.chordwise, mesh.spanwise): editing one makes the mesh
+// custom; with a preset they only show the preset's counts.
+const isCount = (key) => key.startsWith('mesh.');
+// Fields whose change alters the mesh view: the geometry and the mesh's own fields
+// (mesh, its counts, spanwise_spacing).
+const altersMesh = (key) => paramOf(key)?.group === 'Geometry' || /^(mesh|spanwise)/.test(key);
 
 const $ = (id) => document.getElementById(id);
 const getPath = (obj, path) => path.split('.').reduce((o, k) => (o == null ? undefined : o[k]), obj);
@@ -68,6 +29,12 @@ const setPath = (obj, path, v) => {
   ks.reduce((o, k) => (o[k] ??= {}), obj)[last] = v;
 };
 const fmt = (v, d = 4) => (v == null || !Number.isFinite(v) ? '–' : v.toFixed(d));
+// The schema's HTML (symbols with <sub>) as plain text, for messages.
+const plain = (html) => {
+  const t = document.createElement('template');
+  t.innerHTML = html;
+  return t.content.textContent;
+};
 
 // Anything the CSP refuses (an eval, an external script) is recorded for the e2e test.
 const violations = [];
@@ -80,43 +47,118 @@ let running = null; // { id, t0, timer, stages }
 let last = null; // { config, analysis, wing, section }
 let meshData = null;
 let inputTimer = 0; // the debounced validation of the form as one types
+let validations = 0; // validateConfig calls by validate(), for the e2e test
 
 // ---- the form --------------------------------------------------------------------
 
+// One fieldset a group, in the schema's order; a row a parameter: symbol, meaning with
+// what is valid (or a choice's note), the control and the unit.
 function buildForm() {
   const groups = $('groups');
-  let fs;
-  for (const f of FIELDS) {
-    if (f.group) {
-      fs = document.createElement('fieldset');
-      fs.className = 'group';
-      fs.innerHTML = `<legend>${f.group}</legend>`;
-      groups.append(fs);
-      continue;
+  for (const group of schema.groups) {
+    const fs = document.createElement('fieldset');
+    fs.className = 'group';
+    const legend = document.createElement('legend');
+    legend.textContent = group;
+    fs.append(legend);
+    for (const p of PARAMS.filter((q) => q.group === group)) {
+      const row = document.createElement('div');
+      row.className = 'field';
+      row.dataset.key = p.key;
+      row.dataset.kind = p.kind;
+      if (p.with_body) row.dataset.withBody = '';
+      const id = `f-${p.key.replaceAll('.', '-')}`;
+      const label = document.createElement('label');
+      label.className = 'sym';
+      label.htmlFor = id;
+      label.innerHTML = p.symbol_html;
+      const what = document.createElement('span');
+      what.className = 'what';
+      what.innerHTML = p.meaning_html;
+      const range = document.createElement('span');
+      range.className = 'range';
+      if (p.kind === 'choice') range.textContent = p.note;
+      else range.innerHTML = `valid ${p.valid_html}`;
+      what.append(range);
+      let control;
+      if (p.kind === 'choice') {
+        control = document.createElement('select');
+        for (const c of p.choices) control.append(new Option(c.label, c.value));
+      } else {
+        control = document.createElement('input');
+        control.type = 'text';
+        control.inputMode = p.kind === 'integer' ? 'numeric' : 'decimal';
+        control.spellcheck = false;
+      }
+      control.id = id;
+      control.name = p.key;
+      row.append(label, what, control);
+      if (p.kind !== 'choice') {
+        const unit = document.createElement('span');
+        unit.className = 'unit';
+        unit.innerHTML = p.unit_html;
+        row.append(unit);
+      }
+      fs.append(row);
     }
-    const row = document.createElement('div');
-    row.className = 'field';
-    row.dataset.key = f.key;
-    const id = `f-${f.key.replace('.', '-')}`;
-    const control = f.options
-      ? `<select id="${id}" name="${f.key}">${f.options.map(([v, t]) => `<option value="${v}">${t}</option>`).join('')}</select>`
-      : `<input id="${id}" name="${f.key}" type="text" inputmode="decimal" spellcheck="false">`;
-    row.innerHTML = `<label class="sym" for="${id}">${f.sym}</label>
-      <span class="what">${f.what}<span class="range">${f.options ? f.note : `valid ${f.range}`}</span></span>
-      ${control}${f.options ? '' : `<span class="unit">${f.unit}</span>`}`;
-    fs.append(row);
+    groups.append(fs);
+  }
+}
+
+// The paper's cases as buttons: the name as the label, the title as the tooltip.
+function buildCases() {
+  const box = document.querySelector('.cases');
+  for (const c of schema.cases) {
+    const b = document.createElement('button');
+    b.type = 'button';
+    b.dataset.case = c.name;
+    b.title = c.title;
+    b.textContent = c.name;
+    b.addEventListener('click', () => {
+      const config = structuredClone(defaults);
+      for (const [key, text] of c.settings) setField(config, key, text);
+      fill(config);
+      refresh();
+      history.replaceState(null, '', shareUrl());
+    });
+    box.append(b);
   }
 }
 
 const control = (key) => document.querySelector(`.field[data-key="${key}"] :is(input, select)`);
 
+// The panel counts of a configuration's mesh (a preset's, or the custom ones).
+const counts = (config) => {
+  const m = config.mesh;
+  if (typeof m === 'object' && m) return [m.chordwise, m.spanwise];
+  const p = PRESETS[m] ?? PRESETS[defaults.mesh];
+  return [p.chordwise, p.spanwise];
+};
+
+// Sets one field of `config` from its text form, as the CLI's --set does: a number,
+// a count or a choice; mesh = custom keeps the current counts, and a count makes the
+// mesh custom.
+function setField(config, key, text) {
+  const p = paramOf(key);
+  if (!p) return;
+  if (key === 'mesh' && text === 'custom') {
+    const [chordwise, spanwise] = counts(config);
+    config.mesh = { chordwise, spanwise };
+  } else if (isCount(key)) {
+    const [chordwise, spanwise] = counts(config);
+    config.mesh = { chordwise, spanwise, [key.split('.')[1]]: Number(text) };
+  } else {
+    setPath(config, key, p.kind === 'choice' ? text : Number(String(text).trim().replace('−', '-')));
+  }
+}
+
 function fill(config) {
   const m = config.mesh;
-  const counts = typeof m === 'object' ? [m.chordwise, m.spanwise] : PRESETS[m] ?? PRESETS.coarse;
-  for (const f of INPUTS) {
-    if (f.key === 'mesh') control(f.key).value = typeof m === 'object' ? 'custom' : m;
-    else if (CUSTOM.has(f.key)) control(f.key).value = String(counts[f.key === 'mesh.chordwise' ? 0 : 1]);
-    else control(f.key).value = String(getPath(config, f.key));
+  const [nc, ns] = counts(config);
+  for (const p of PARAMS) {
+    if (p.key === 'mesh') control(p.key).value = typeof m === 'object' ? 'custom' : m;
+    else if (isCount(p.key)) control(p.key).value = String(p.key === 'mesh.chordwise' ? nc : ns);
+    else control(p.key).value = String(getPath(config, p.key));
   }
 }
 
@@ -127,107 +169,115 @@ function readForm() {
   const bad = [];
   const custom = control('mesh').value === 'custom';
   if (custom) config.mesh = {};
-  for (const f of INPUTS) {
-    const text = control(f.key).value.trim();
-    if (f.options) {
-      if (f.key !== 'mesh' || !custom) setPath(config, f.key, text);
+  for (const p of PARAMS) {
+    const text = control(p.key).value.trim();
+    if (p.kind === 'choice') {
+      if (p.key !== 'mesh' || !custom) setPath(config, p.key, text);
       continue;
     }
     // With a preset the custom counts only show the preset's.
-    if (CUSTOM.has(f.key) && !custom) continue;
+    if (isCount(p.key) && !custom) continue;
     const v = Number(text.replace('−', '-'));
-    if (text === '' || !Number.isFinite(v)) bad.push([f.key, `enter a number (${f.range.replace(/<[^>]+>/g, '')})`]);
-    else if (f.int && !Number.isInteger(v)) bad.push([f.key, 'enter a whole number']);
-    else setPath(config, f.key, v);
+    if (text === '' || !Number.isFinite(v)) bad.push([p.key, `enter a number (valid ${plain(p.valid_html)})`]);
+    else if (p.kind === 'integer' && !Number.isInteger(v)) bad.push([p.key, 'enter a whole number']);
+    else setPath(config, p.key, v);
   }
   return { config, bad };
 }
 
-// The field an error is about: its `parameter` (mesh.chordwise → the mesh preset); an
-// error without one (e.g. "not supported: body_diameter_ratio = …") is put at the
-// first field its message names.
-function fieldOf(error) {
-  const p = error.parameter;
-  if (p) {
-    if (INPUTS.some((f) => f.key === p)) return p;
-    if (p.startsWith('mesh')) return 'mesh';
-  }
-  const named = INPUTS.find((f) => new RegExp(`\\b${f.key.replace('.', '\\.')}\\b`).test(error.message));
-  return named ? named.key : null;
+// The row an error is put at: its parameter's (a mesh.* parameter without a row of its
+// own goes to the mesh select), or null (the form-level box) for an error about no one
+// field.
+function fieldOf(parameter) {
+  if (!parameter) return null;
+  if (paramOf(parameter)) return parameter;
+  if (parameter.startsWith('mesh')) return 'mesh';
+  return null;
 }
+
+// Every error an Error (or the worker's plain copy of one) carries: its `errors` list,
+// or the error itself.
+const errorsOf = (e) =>
+  Array.isArray(e?.errors) && e.errors.length
+    ? e.errors
+    : [{ parameter: e?.parameter ?? null, message: String(e?.message ?? e) }];
 
 function clearMarks() {
   for (const row of document.querySelectorAll('.field.invalid')) {
     row.classList.remove('invalid');
     row.querySelector('.error')?.remove();
-    row.querySelector(':is(input, select)').removeAttribute('aria-invalid');
+    const c = row.querySelector(':is(input, select)');
+    c.removeAttribute('aria-invalid');
+    c.removeAttribute('aria-describedby');
   }
   $('form-error').hidden = true;
+  $('form-error').replaceChildren();
 }
 
+// Marks a field (or the form, with key null); a second message for the same place is
+// added on a line of its own.
 function mark(key, message) {
+  const line = document.createElement('div');
+  line.textContent = message;
   if (!key) {
     $('form-error').hidden = false;
-    $('form-error').textContent = message;
+    $('form-error').append(line);
     return;
   }
   const row = document.querySelector(`.field[data-key="${key}"]`);
-  if (row.classList.contains('invalid')) return;
-  row.classList.add('invalid');
   const c = row.querySelector(':is(input, select)');
-  c.setAttribute('aria-invalid', 'true');
-  const msg = document.createElement('div');
-  msg.className = 'error';
-  msg.id = `${c.id}-error`;
-  msg.setAttribute('role', 'alert');
-  msg.textContent = message;
-  c.setAttribute('aria-describedby', msg.id);
-  row.append(msg);
+  let msg = row.querySelector('.error');
+  if (!msg) {
+    row.classList.add('invalid');
+    c.setAttribute('aria-invalid', 'true');
+    msg = document.createElement('div');
+    msg.className = 'error';
+    msg.id = `${c.id}-error`;
+    msg.setAttribute('role', 'alert');
+    c.setAttribute('aria-describedby', msg.id);
+    row.append(msg);
+  }
+  msg.append(line);
 }
 
-// Validates the form and marks every invalid field: validateConfig reports the first
-// invalid field only, so that field is reset to its default and the rest validated
-// again, until the configuration passes. Returns the validated config or null.
+const markAll = (e) => {
+  for (const { parameter, message } of errorsOf(e)) mark(fieldOf(parameter), message);
+};
+
+// Validates the form and marks every invalid field: one validateConfig call lists them
+// all. Returns the validated config or null.
 function validate() {
   clearMarks();
   const { config, bad } = readForm();
   for (const [key, message] of bad) mark(key, message);
-  let probe = structuredClone(config);
   let result = null;
-  for (let i = 0; i <= INPUTS.length; i++) {
-    try {
-      result = validateConfig(probe);
-      break;
-    } catch (e) {
-      const key = fieldOf(e);
-      mark(key, e.message);
-      if (!key) break;
-      setPath(probe, key, getPath(defaults, key));
-    }
+  validations++;
+  try {
+    result = validateConfig(config);
+  } catch (e) {
+    markAll(e);
   }
-  const ok = bad.length === 0 && document.querySelectorAll('.field.invalid').length === 0 && $('form-error').hidden;
+  const ok = result !== null && bad.length === 0;
   $('run').disabled = !ok || running !== null;
   return ok ? result : null;
 }
 
 // ---- the shareable URL: the inputs in the hash, e.g. #sigma=0.4&speeds.max=5 ----------
+// (the keys are the schema's; the counts are read only for a custom mesh)
 
 function fromHash(config) {
   const params = new URLSearchParams(location.hash.slice(1));
-  for (const f of INPUTS) {
-    if (!params.has(f.key) || CUSTOM.has(f.key)) continue;
-    const text = params.get(f.key);
-    setPath(config, f.key, f.options ? text : Number(text));
-  }
-  if (config.mesh === 'custom') {
-    config.mesh = { chordwise: Number(params.get('mesh.chordwise')), spanwise: Number(params.get('mesh.spanwise')) };
+  const custom = params.get('mesh') === 'custom';
+  for (const p of PARAMS) {
+    if (!params.has(p.key) || (isCount(p.key) && !custom)) continue;
+    setField(config, p.key, params.get(p.key));
   }
   return config;
 }
 
 function shareUrl() {
   const params = new URLSearchParams();
-  for (const f of INPUTS) params.set(f.key, control(f.key).value.trim());
+  for (const p of PARAMS) params.set(p.key, control(p.key).value.trim());
   return `${location.origin}${location.pathname}#${params.toString()}`;
 }
 
@@ -280,11 +330,16 @@ function newWorker() {
     else if (data.type === 'result') finish(data);
     else if (data.type === 'error') fail(data.error);
   };
-  worker.onerror = (e) => fail({ message: `the worker failed: ${e.message}`, parameter: null });
+  worker.onerror = (e) => fail({ message: `the worker failed: ${e.message}`, parameter: null, errors: null });
 }
 
 function resetStages() {
-  $('stages').innerHTML = STAGES.map((s) => `<li data-stage="${s}">${s}</li>`).join('');
+  $('stages').replaceChildren(...STAGES.map((s) => {
+    const li = document.createElement('li');
+    li.dataset.stage = s;
+    li.textContent = s;
+    return li;
+  }));
 }
 
 function setStatus(state, text) {
@@ -352,7 +407,7 @@ function fail(error) {
   stopRun();
   setStatus('error', 'error');
   $('elapsed').textContent = '–';
-  mark(fieldOf(error), error.message);
+  markAll(error);
 }
 
 function cancel() {
@@ -386,7 +441,10 @@ function showResults() {
   $('uf').dataset.value = f ? String(f.speed) : '';
   $('wf').textContent = f ? fmt(f.frequency) : '–';
   $('kf').textContent = f ? fmt(f.reduced_frequency) : '–';
-  $('branch').textContent = f ? `${f.branch} (from in-vacuo mode ${f.branch})` : '–';
+  // Branches are numbered by the in-vacuo mode they start from (1 = the lowest).
+  $('branch').innerHTML = f
+    ? `from in-vacuo mode ${f.branch} (ω<sub>${f.branch}</sub> = ${fmt(r.frequencies[f.branch - 1], 3)} ω<sub>θ</sub>)`
+    : '–';
   $('ud').textContent = r.divergence == null ? 'none' : fmt(r.divergence);
   $('uf2d').textContent = section?.flutter ? fmt(section.flutter.speed) : section ? 'none' : last.sectionError?.message ?? '–';
   $('row-wing').hidden = !wing;
@@ -413,41 +471,37 @@ function download(name, type, text) {
   setTimeout(() => URL.revokeObjectURL(url), 1000);
 }
 
-// Speed, then damping g = Re λ/ω_θ and frequency Im λ/ω_θ of each branch (the branches
-// share the sweep's speeds).
-function csv() {
-  const b = last.analysis.branches;
-  const head = ['U/(b*omega_theta)', ...b.flatMap((x) => [`g_${x.mode}`, `omega_${x.mode}/omega_theta`])];
-  const rows = b[0].speed.map((u, i) => [u, ...b.flatMap((x) => [x.damping[i], x.frequency[i]])].join(','));
-  return `${head.join(',')}\n${rows.join('\n')}\n`;
-}
-
 // ---- start ---------------------------------------------------------------------------
 
 async function main() {
-  buildForm();
-  resetStages();
   try {
     await init();
+    schema = configSchema();
   } catch (e) {
     setStatus('error', 'could not load the WebAssembly module');
     mark(null, `The WebAssembly module did not load: ${e.message}`);
     return;
   }
+  PARAMS = schema.params;
+  PRESETS = Object.fromEntries(schema.presets.map((p) => [p.name, p]));
+  STAGES = schema.stages;
   defaults = defaultConfig();
+  buildForm();
+  buildCases();
+  resetStages();
   fill(fromHash(structuredClone(defaults)));
   newWorker();
   $('inputs').addEventListener('input', (e) => {
     // Editing a count makes the mesh custom; choosing a preset shows its counts.
-    if (CUSTOM.has(e.target.name)) control('mesh').value = 'custom';
+    if (isCount(e.target.name)) control('mesh').value = 'custom';
     if (e.target.name === 'mesh' && PRESETS[e.target.value]) {
-      const [nc, ns] = PRESETS[e.target.value];
-      control('mesh.chordwise').value = String(nc);
-      control('mesh.spanwise').value = String(ns);
+      const { chordwise, spanwise } = PRESETS[e.target.value];
+      control('mesh.chordwise').value = String(chordwise);
+      control('mesh.spanwise').value = String(spanwise);
     }
     clearTimeout(inputTimer);
     inputTimer = setTimeout(() => {
-      const ok = MESH_KEYS.has(e.target.name) || !meshData ? refresh() : validate();
+      const ok = altersMesh(e.target.name) || !meshData ? refresh() : validate();
       if (ok) history.replaceState(null, '', shareUrl());
     }, 120);
   });
@@ -456,21 +510,6 @@ async function main() {
     run();
   });
   $('cancel').addEventListener('click', cancel);
-  // The paper's cases (§V, docs/method.md §6) on top of the defaults (Table 1, coarse mesh;
-  // case A on the paper's 16 × 50 mesh as the paper ran it).
-  const CASES = {
-    A: { aspect_ratio: 7, body_diameter_ratio: 0.4, mesh: 'paper' },
-    B: { aspect_ratio: 2, body_diameter_ratio: 0 },
-    C: { aspect_ratio: 1, body_diameter_ratio: 0 },
-    'C′': { aspect_ratio: 1, body_diameter_ratio: 0.4 },
-  };
-  for (const b of document.querySelectorAll('.cases button')) {
-    b.addEventListener('click', () => {
-      fill({ ...structuredClone(defaults), ...CASES[b.dataset.case] });
-      refresh();
-      history.replaceState(null, '', shareUrl());
-    });
-  }
   $('reset').addEventListener('click', () => {
     fill(defaults);
     refresh();
@@ -478,7 +517,7 @@ async function main() {
   });
   $('ov-section').addEventListener('change', redraw);
   $('ov-wing').addEventListener('change', redraw);
-  $('csv').addEventListener('click', () => download('bemrom-flutter.csv', 'text/csv', csv()));
+  $('csv').addEventListener('click', () => download('bemrom-flutter.csv', 'text/csv', branchesCsv(last.analysis)));
   $('json').addEventListener('click', () =>
     download('bemrom-flutter.json', 'application/json',
       JSON.stringify({ config: last.config, analysis: last.analysis, typical_section: last.section, wing_alone: last.wing }, null, 2)));
@@ -514,5 +553,12 @@ async function main() {
 }
 
 // For the end-to-end test and for debugging from the console.
-window.bemromPage = { violations, fields: INPUTS, get last() { return last; } };
+// `fields`: the schema's parameters the form was built from; `validations`: how many
+// times validate() has called validateConfig.
+window.bemromPage = {
+  violations,
+  get fields() { return PARAMS; },
+  get last() { return last; },
+  get validations() { return validations; },
+};
 main();

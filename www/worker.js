@@ -7,8 +7,14 @@ import init, { analyze, typicalSection } from '../pkg/bemrom.js';
 const ready = init();
 
 // Errors cross postMessage as plain data: a structured clone of an Error drops the
-// `parameter` property the page needs to mark the field.
-const plain = (e) => ({ message: String(e?.message ?? e), parameter: e?.parameter ?? null });
+// `parameter` and `errors` properties the page needs to mark the fields.
+const plain = (e) => ({
+  message: String(e?.message ?? e),
+  parameter: e?.parameter ?? null,
+  errors: Array.isArray(e?.errors)
+    ? e.errors.map((x) => ({ parameter: x?.parameter ?? null, message: String(x?.message ?? x) }))
+    : null,
+});
 
 self.onmessage = async ({ data }) => {
   const { id, config, wingAlone } = data;

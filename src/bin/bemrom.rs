@@ -12,10 +12,10 @@ use serde_json::json;
 use bemrom::analysis::steady_wing;
 use bemrom::analysis::{AeroModel, AeroOptions, AeroSolver};
 use bemrom::config::{schema, Config, SpeedRange};
-use bemrom::dimensional::{Dimensional, Scales};
-use bemrom::validation::{
+use bemrom::reference::validation::{
     flutter_table, markdown, steady_table, typical_section_table, unsteady_table, wing_body_table,
 };
+use bemrom::structure::dimensional::{Dimensional, Scales};
 use bemrom::Error;
 
 #[derive(Parser)]
@@ -397,7 +397,7 @@ fn run(cli: Cli) -> Result<(), Errors> {
             let delta = model.delta;
             let kept: Vec<faer::c64> = model.modes.iter().map(|m| m.z).collect();
             // The next candidates beyond the cut, for context.
-            let more = bemrom::aero_modes::arnoldi_eigenvalues(
+            let more = bemrom::aero::modes::arnoldi_eigenvalues(
                 &model.pencil,
                 kept.len() + extra,
                 (6 * (kept.len() + extra) + 60).min(model.pencil.dim()),
@@ -469,8 +469,8 @@ fn run(cli: Cli) -> Result<(), Errors> {
             let model = AeroModel::build(&cfg, AeroOptions::default(), &mut |_| {})?;
             let x = axis * model.mesh.chord;
             let m = match motion {
-                MotionKind::Pitch => bemrom::motion::pitch(&model.mesh, x),
-                MotionKind::Plunge => bemrom::motion::plunge(&model.mesh),
+                MotionKind::Pitch => bemrom::aero::motion::pitch(&model.mesh, x),
+                MotionKind::Plunge => bemrom::aero::motion::plunge(&model.mesh),
             };
             let which = match solver {
                 SolverKind::Rom => AeroSolver::Rom,
@@ -565,8 +565,8 @@ fn run(cli: Cli) -> Result<(), Errors> {
         Command::TypicalSection { common, aero } => {
             let format = common.output(&["text", "json"])?;
             let cfg = common.config()?;
-            let kind = bemrom::typical_section::SectionAero::parse(&aero)?;
-            let r = bemrom::typical_section::analyze(&cfg, kind, &cfg.speeds.values())?;
+            let kind = bemrom::reference::typical_section::SectionAero::parse(&aero)?;
+            let r = bemrom::reference::typical_section::analyze(&cfg, kind, &cfg.speeds.values())?;
             if format == "json" {
                 // The same branch and flutter types, numbered alike, as `flutter`'s report.
                 let out =

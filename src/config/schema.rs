@@ -67,7 +67,8 @@ impl Bound {
 
     fn text(&self) -> String {
         match self {
-            Bound::Value(v) => format_number(*v),
+            // A typeset minus in the symbolic form.
+            Bound::Value(v) => format_number(*v).replace('-', "−"),
             Bound::Rule { text, .. } => (*text).to_string(),
         }
     }
@@ -301,8 +302,11 @@ impl Param {
     }
 }
 
-/// Numbers as a person writes them: `0.1`, `1000`, `100000`.
+/// Numbers as a person writes them: `0.1`, `1000`, `100000`; a bound's slack of 1e-9
+/// (fuselage.wing_position) is not shown.
 fn format_number(v: f64) -> String {
+    let rounded = (v * 1e6).round() / 1e6;
+    let v = if (rounded - v).abs() <= 1e-8 * v.abs().max(1.0) { rounded } else { v };
     if v == v.trunc() && v.abs() < 1e15 {
         format!("{}", v as i64)
     } else {
@@ -570,7 +574,7 @@ const MESH_CHOICES: [Choice; 4] = [
     Choice { value: "coarse", label: "coarse 16×10" },
     Choice { value: "medium", label: "medium 16×24" },
     Choice { value: "paper", label: "paper 16×50" },
-    Choice { value: "custom", label: "custom n_c × n_s" },
+    Choice { value: "custom", label: "custom (chordwise × spanwise)" },
 ];
 
 fn mesh_name(c: &Config) -> &'static str {
@@ -644,7 +648,7 @@ pub static PARAMS: [Param; 28] = [
         Geometry,
         number!(body_diameter_ratio, closed(0.0, 2.0)),
     )
-    .rule("0 or [1.25 t/c, min(2, 2 AR)]", body_rule),
+    .rule("D/c = 0 (wing alone) or 1.25 t/c ≤ D/c ≤ 2 AR", body_rule),
     p(
         "thickness_ratio",
         "t/c",

@@ -6,8 +6,8 @@
 
 use super::figure::{clip_polyline, minus, text_width, Anchor, Figure, Fill, Primitive, Shape, Stroke, Text};
 use super::plot::{colour, damping_range, data_range, nice_step, nice_ticks, tick_label, AXIS, GRID, INK, MUTED};
-use crate::flutter::{Branch, FlutterPoint};
-use crate::typical_section::SectionResult;
+use crate::aeroelastic::flutter::{Branch, FlutterPoint};
+use crate::reference::typical_section::SectionResult;
 
 /// One curve of the graphs: a branch's speeds with its damping and frequency.
 #[derive(Debug, Clone, Copy, Default)]

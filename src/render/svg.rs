@@ -178,7 +178,7 @@ mod tests {
     use super::super::graphs::{ug_uw_figure, Curves, Overlays};
     use super::super::mesh::mesh_figure;
     use super::*;
-    use crate::flutter::{Branch, FlutterPoint};
+    use crate::aeroelastic::flutter::{Branch, FlutterPoint};
 
     fn count(svg: &str, tag: &str) -> usize {
         svg.matches(&format!("<{tag} ")).count() + svg.matches(&format!("<{tag}>")).count()

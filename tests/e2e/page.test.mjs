@@ -4,9 +4,12 @@
 //   node tests/e2e/page.test.mjs [path/to/bemrom]
 //
 // It starts `bemrom serve --port 0`, reads the URL from its stdout, runs the default
-// case, checks U_F, the graphs, the mesh view, a field error, that no request left
-// 127.0.0.1, that the page works offline once loaded, and saves a screenshot to
-// target/e2e/screenshot.png (outside the tree CI checks; update-readme.sh copies it).
+// case, checks that the form, the ranges, the stages and the paper's cases are
+// configSchema()'s, U_F, the graphs, the mesh view, field errors (three at once from one
+// validation), the CSV and JSON downloads, that no request left 127.0.0.1, that the page
+// works offline once loaded, and saves a screenshot to target/e2e/screenshot.png (outside
+// the tree CI checks; update-readme.sh copies it) and the form with the three invalid
+// fields to target/e2e/invalid-fields.png.
 import { spawn } from 'node:child_process';
 import { mkdirSync, existsSync } from 'node:fs';
 import { dirname, join, resolve } from 'node:path';
@@ -77,46 +80,107 @@ try {
   log('mesh view inked pixels', mesh);
   assert.ok(mesh.n > 0.02 * mesh.total, `the mesh view is blank (${mesh.n} of ${mesh.total} pixels)`);
 
-  // The ranges the page prints are the ones Config::validate checks: at each end of
-  // every numeric range, and beyond it, validateConfig accepts or names the field.
+  // The form is the schema's: one .field a parameter, in configSchema()'s order, each
+  // printing the schema's symbol and what is valid.
+  const form = await page.evaluate(async () => {
+    const { configSchema } = await import('../pkg/bemrom.js');
+    const schema = configSchema();
+    const text = (html) => {
+      const t = document.createElement('template');
+      t.innerHTML = html;
+      return t.content.textContent;
+    };
+    const rows = [...document.querySelectorAll('#groups .field')];
+    return {
+      keys: rows.map((r) => r.dataset.key),
+      schemaKeys: schema.params.map((p) => p.key),
+      pageKeys: window.bemromPage.fields.map((p) => p.key),
+      legends: [...document.querySelectorAll('#groups legend')].map((l) => l.textContent),
+      groups: schema.groups,
+      stages: [...document.querySelectorAll('#stages li')].map((li) => li.dataset.stage),
+      schemaStages: schema.stages,
+      mismatched: schema.params.flatMap((p) => {
+        const row = document.querySelector(`.field[data-key="${p.key}"]`);
+        if (!row) return [];
+        const sym = row.querySelector('.sym').innerHTML;
+        const range = row.querySelector('.range').textContent;
+        const want = p.kind === 'choice' ? p.note : `valid ${text(p.valid_html)}`;
+        const out = [];
+        if (sym !== p.symbol_html) out.push(`${p.key}: symbol ${sym} ≠ ${p.symbol_html}`);
+        if (range !== want) out.push(`${p.key}: range ${range} ≠ ${want}`);
+        if (p.kind === 'choice') {
+          const opts = [...row.querySelectorAll('option')].map((o) => `${o.value}=${o.textContent}`);
+          const want = p.choices.map((c) => `${c.value}=${c.label}`);
+          if (opts.join('|') !== want.join('|')) out.push(`${p.key}: options ${opts} ≠ ${want}`);
+        }
+        return out;
+      }),
+    };
+  });
+  assert.deepEqual(form.keys, form.schemaKeys, 'the form fields are configSchema().params, in order');
+  assert.deepEqual(form.pageKeys, form.schemaKeys, 'bemromPage.fields are the schema params');
+  assert.deepEqual(form.legends, form.groups, 'a fieldset a schema group, in order');
+  assert.deepEqual(form.stages, form.schemaStages, 'the stage chips are the schema stages');
+  assert.deepEqual(form.mismatched, [], 'each field prints the schema symbol, range and choices');
+  log(`form built from the schema: ${form.keys.length} fields in ${form.legends.length} groups`);
+
+  // The ranges the schema gives are the ones Config::validate checks: at each end of
+  // every range, and just beyond it, validateConfig accepts the field or names it in its
+  // `errors`. Ends that depend on other fields (lo_rule/hi_rule) are the schema's values
+  // for the defaults, tested at the defaults; the fuselage (checked only with a body)
+  // at D/c 0.4.
   const ranges = await page.evaluate(async () => {
-    const { validateConfig } = await import('../pkg/bemrom.js');
-    const refused = (key, v) => {
-      const [a, b] = key.split('.');
+    const { validateConfig, configSchema, defaultConfig } = await import('../pkg/bemrom.js');
+    const names = (config, key) => {
       try {
-        // The fuselage is checked only for a wing-body (D/c 0.4, the paper's).
-        if (a === 'fuselage') validateConfig({ body_diameter_ratio: 0.4, fuselage: { [b]: v } });
-        // The counts of a custom mesh: the other count small, so that 500 strips fit.
-        else if (a === 'mesh') validateConfig({ mesh: { chordwise: 2, spanwise: 1, [b]: v } });
-        else validateConfig(b ? { [a]: { min: 0.1, max: 5, count: 50, [b]: v } } : { [a]: v });
+        validateConfig(config);
         return false;
       } catch (e) {
-        return e.parameter === key;
+        return (e.errors ?? []).some((x) => x.parameter === key);
       }
     };
     const bad = [];
     let checked = 0;
-    for (const f of window.bemromPage.fields) {
-      const real = f.range.replace(/−/g, '-').match(/^([[(])(-?[\d.]+), (-?[\d.]+)([\])])/);
-      const int = f.range.match(/^(\d+)–(\d+)/);
-      let cases = [];
-      if (real) {
-        const [, open, lo, hi, close] = real;
-        cases = [[+lo, open === '('], [+lo - 1, true], [+hi, close === ')'], [+hi + 1, true]];
-      } else if (int) {
-        const [lo, hi] = [+int[1], +int[2]];
-        cases = [[lo, false], [lo - 1, true], [hi, false], [hi + 1, true]];
-      }
-      for (const [v, expect] of cases) {
+    for (const p of configSchema().params) {
+      if (!p.range) continue;
+      const { lo, hi, open_lo, open_hi } = p.range;
+      const at = (v) => {
+        const config = defaultConfig();
+        if (p.with_body) config.body_diameter_ratio = 0.4;
+        const [a, b] = p.key.split('.');
+        // The counts of a custom mesh: the other count small, so that 500 strips fit.
+        if (a === 'mesh') config.mesh = { chordwise: 2, spanwise: 1, [b]: v };
+        else if (b) config[a][b] = v;
+        else config[a] = v;
+        return config;
+      };
+      // Just beyond an end: the next count, or a millionth (relative) for a number.
+      const step = (end) => (p.kind === 'integer' ? 1 : 1e-6 * Math.max(1, Math.abs(end)));
+      const cases = [[lo, open_lo], [lo - step(lo), true], [hi, open_hi], [hi + step(hi), true]];
+      for (const [v, refused] of cases) {
         checked++;
-        if (refused(f.key, v) !== expect) bad.push(`${f.key} = ${v}: page says ${f.range}`);
+        if (names(at(v), p.key) !== refused) {
+          bad.push(`${p.key} = ${v}: the schema's range ${p.valid_html} says ${refused ? 'invalid' : 'valid'}`);
+        }
       }
     }
     return { bad, checked };
   });
-  log(`printed ranges checked against validateConfig at ${ranges.checked} points`);
-  assert.deepEqual(ranges.bad, [], 'the printed ranges match Config::validate');
-  assert.ok(ranges.checked >= 40, `ranges parsed: ${ranges.checked}`);
+  log(`schema ranges checked against validateConfig at ${ranges.checked} points`);
+  assert.deepEqual(ranges.bad, [], 'the schema ranges match Config::validate');
+  assert.ok(ranges.checked >= 40, `range points: ${ranges.checked}`);
+
+  // The paper's cases come from the schema: a button each, its name the label and its
+  // title the tooltip.
+  const cases = await page.evaluate(async () => {
+    const { configSchema } = await import('../pkg/bemrom.js');
+    return {
+      buttons: [...document.querySelectorAll('.cases button')].map((b) => [b.dataset.case, b.textContent, b.title]),
+      schema: configSchema().cases.map((c) => [c.name, c.name, c.title]),
+    };
+  });
+  assert.deepEqual(cases.buttons, cases.schema, 'the case buttons are the schema cases');
+  assert.deepEqual(cases.buttons.map(([n]) => n), ['A', 'B', 'C', 'C′']);
 
   // The default case.
   const t0 = Date.now();
@@ -149,20 +213,20 @@ try {
   });
   assert.ok(halves[0] > 2000 && halves[1] > 2000, `both graphs drawn: ${halves}`);
 
-  await page.screenshot({ path: join(shotDir, 'screenshot.png'), fullPage: false }).catch(async () => {
-    mkdirSync(shotDir, { recursive: true });
-    await page.screenshot({ path: join(shotDir, 'screenshot.png') });
-  });
+  mkdirSync(shotDir, { recursive: true });
+  await page.screenshot({ path: join(shotDir, 'screenshot.png'), fullPage: false });
   log('screenshot saved to', join(shotDir, 'screenshot.png'));
 
-  // The CSV download: a header and one row a speed.
+  // The CSV download (branchesCsv, the CLI's layout): a header and one row a branch and
+  // speed, 4 structural modes × 50 speeds for the default.
   const [dl] = await Promise.all([page.waitForEvent('download'), page.click('#csv')]);
   const csvPath = join(shotDir, 'flutter.csv');
   await dl.saveAs(csvPath);
   const { readFileSync } = await import('node:fs');
   const lines = readFileSync(csvPath, 'utf8').trim().split('\n');
-  assert.match(lines[0], /^U\/\(b\*omega_theta\),g_1,omega_1\/omega_theta,g_2/);
-  assert.equal(lines.length, 51, 'CSV: header + 50 speeds');
+  assert.equal(lines[0], 'branch,speed,damping,frequency');
+  assert.equal(lines.length, 1 + 4 * 50, 'CSV: header + 4 branches × 50 speeds');
+  assert.match(lines[1], /^1,0\.1,/, 'CSV: branch 1 first, at the lowest speed');
 
   // The JSON download: the configuration and the analysis.
   const [dj] = await Promise.all([page.waitForEvent('download'), page.click('#json')]);
@@ -172,6 +236,42 @@ try {
   assert.equal(saved.analysis.flutter.speed, uf);
   assert.equal(saved.config.aspect_ratio, 2);
   assert.ok(saved.typical_section.flutter.speed > 2, 'the JSON has the typical section');
+
+  // Three invalid fields (σ = −1, AR = 0, N = 1), entered without waiting for the
+  // validation as one types, then Run: one validation marks exactly those three rows,
+  // Run stays disabled and no run starts.
+  const three = { sigma: '-1', aspect_ratio: '0', 'speeds.count': '1' };
+  const before = await page.evaluate(() => window.bemromPage.validations);
+  await page.evaluate((three) => {
+    for (const [key, v] of Object.entries(three)) document.querySelector(`.field[data-key="${key}"] input`).value = v;
+  }, three);
+  await page.click('#run');
+  const marked = await page.evaluate(() => ({
+    keys: [...document.querySelectorAll('.field.invalid')].map((r) => r.dataset.key),
+    messages: [...document.querySelectorAll('.field.invalid .error')].map((e) => e.textContent),
+    validations: window.bemromPage.validations,
+    formError: !document.getElementById('form-error').hidden,
+  }));
+  log('three invalid fields marked:', marked.keys.join(', '), `(${marked.validations - before} validation)`);
+  assert.deepEqual(marked.keys, Object.keys(three), 'exactly the three invalid rows are marked');
+  assert.equal(marked.validations - before, 1, 'from one validation');
+  assert.equal(marked.formError, false, 'no form-level error');
+  marked.messages.forEach((m, i) => assert.ok(m.includes(Object.keys(three)[i]), `the message names its field: ${m}`));
+  assert.ok(await page.isDisabled('#run'), 'Run is disabled with three invalid fields');
+  await page.waitForTimeout(300);
+  assert.equal(await page.getAttribute('#status', 'data-state'), 'done', 'no run started');
+  // Typed: the debounced validation marks the same three.
+  await page.fill('#f-speeds-count', '1');
+  await page.waitForFunction((n) => window.bemromPage.validations > n, marked.validations);
+  await page.waitForTimeout(200);
+  assert.deepEqual(await page.evaluate(() => [...document.querySelectorAll('.field.invalid')].map((r) => r.dataset.key)),
+    Object.keys(three), 'typed: the same three rows');
+  await page.locator('.inputs').screenshot({ path: join(shotDir, 'invalid-fields.png') });
+  await page.fill('#f-sigma', '0.4');
+  await page.fill('#f-speeds-count', '50');
+  await page.fill('#f-aspect_ratio', '2');
+  await page.waitForFunction(() => !document.getElementById('run').disabled);
+  assert.equal(await page.locator('.field.invalid').count(), 0, 'the marks go when the fields are fixed');
 
   // An invalid input is marked at its field with the message naming the parameter.
   await page.fill('#f-aspect_ratio', '-1');
@@ -208,6 +308,7 @@ try {
   assert.equal(await page.inputValue('#f-aspect_ratio'), '1');
   assert.equal(await page.inputValue('#f-body_diameter_ratio'), '0.4');
   assert.equal(await page.inputValue('#f-mesh'), 'coarse');
+  assert.equal(await page.inputValue('#f-sigma'), '0.4', 'a case starts from the defaults');
 
   // A wing-body (D/c > 0): the page runs the wing alone as a second pass, which must
   // reproduce the D/c = 0 flutter speed; the body raises U_F a little (README: +0.5 %

@@ -3,9 +3,9 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::beam::BETA1;
 use crate::config::Config;
 use crate::error::{Error, Result};
+use crate::structure::beam::BETA1;
 
 /// Checks that `value` is finite and lies in the interval (open at the ends asked for).
 fn check(name: &'static str, value: f64, lo: f64, hi: f64, open_lo: bool, open_hi: bool) -> Result<()> {

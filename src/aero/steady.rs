@@ -16,10 +16,10 @@
 use faer::linalg::solvers::{PartialPivLu, Solve};
 use faer::Mat;
 
+use crate::aero::influence::InfluenceMatrices;
+use crate::aero::kutta::KuttaJump;
 use crate::error::{Error, Result};
 use crate::geometry::{Mesh, Vec3};
-use crate::influence::InfluenceMatrices;
-use crate::kutta::KuttaJump;
 
 /// D_Σ: the wake influence summed over the rows of each strip (n_B × n_s).
 pub fn wake_sum(mesh: &Mesh, wake: &Mat<f64>) -> Mat<f64> {

@@ -1,23 +1,23 @@
 //! The unsteady aerodynamic model of a configuration: everything that does not depend
 //! on the speed (mesh, influence matrices, steady operator, wake pencil, kept modes,
 //! ROM, pressure operator), and its harmonic and step responses. The aeroelastic model
-//! ([`crate::aeroelastic`]) and the pipelines ([`crate::analysis`]) are built on it.
+//! ([`crate::aeroelastic::state_space`]) and the pipelines ([`crate::analysis`]) are built on it.
 
+use crate::aero::influence::{assemble, InfluenceMatrices};
+use crate::aero::pressure::surface_velocity;
+use crate::aero::steady::SteadySolver;
+use crate::aero::surface_gradient::SurfaceGradient;
 use crate::config::{Config, ValidConfig};
 use crate::error::Result;
 use crate::geometry::wing::WingSpec;
 use crate::geometry::{Mesh, Vec3};
-use crate::influence::{assemble, InfluenceMatrices};
-use crate::pressure::surface_velocity;
-use crate::steady::SteadySolver;
-use crate::surface_gradient::SurfaceGradient;
 
 /// Options of the unsteady aerodynamic model beyond the configuration.
 #[derive(Debug, Clone, Copy)]
 pub struct AeroOptions {
     /// How the wake eigenvalues are found.
-    pub method: crate::aero_modes::EigenMethod,
-    /// Largest condition number ‖u‖‖γ‖ of a kept mode ([`crate::aero_modes::compute_modes_conditioned`]).
+    pub method: crate::aero::modes::EigenMethod,
+    /// Largest condition number ‖u‖‖γ‖ of a kept mode ([`crate::aero::modes::compute_modes_conditioned`]).
     pub max_condition: f64,
 }
 
@@ -26,7 +26,7 @@ pub const MAX_MODE_CONDITION: f64 = 1e6;
 
 impl Default for AeroOptions {
     fn default() -> Self {
-        AeroOptions { method: crate::aero_modes::EigenMethod::Auto, max_condition: MAX_MODE_CONDITION }
+        AeroOptions { method: crate::aero::modes::EigenMethod::Auto, max_condition: MAX_MODE_CONDITION }
     }
 }
 
@@ -43,17 +43,17 @@ pub struct AeroModel {
     /// The steady solver: LU of C and the Kutta capacitance (applies T and C⁻¹).
     pub steady: SteadySolver,
     /// The block-companion wake matrix.
-    pub pencil: crate::wake_pencil::WakePencil,
+    pub pencil: crate::aero::wake_pencil::WakePencil,
     /// The kept modes (complex).
-    pub modes: Vec<crate::aero_modes::WakeMode>,
+    pub modes: Vec<crate::aero::modes::WakeMode>,
     /// The reduced-order model.
-    pub rom: crate::rom::Rom,
+    pub rom: crate::aero::rom::Rom,
     /// Surface gradient.
     pub gradient: SurfaceGradient,
     /// Steady surface velocity per unit U at α = 0.
     pub steady_velocity: Vec<Vec3>,
     /// The pressure operator O.
-    pub pressure: crate::unsteady_loads::PressureOperator,
+    pub pressure: crate::aero::unsteady_loads::PressureOperator,
     /// Wake row length δ in semichords.
     pub delta: f64,
 }
@@ -90,8 +90,8 @@ impl AeroModel {
         let steady = SteadySolver::new(&mesh, &matrices)?;
         let lu_c = steady.lu_c();
         on_stage("eigenanalysis");
-        let pencil = crate::wake_pencil::WakePencil::new(&steady, &matrices.wake, mesh.wake_rows);
-        let modes = crate::aero_modes::compute_modes_conditioned(
+        let pencil = crate::aero::wake_pencil::WakePencil::new(&steady, &matrices.wake, mesh.wake_rows);
+        let modes = crate::aero::modes::compute_modes_conditioned(
             &pencil,
             cfg.aero_modes,
             options.method,
@@ -99,12 +99,12 @@ impl AeroModel {
         )?;
         on_stage("rom");
         let delta = spec.wake_layout().delta;
-        let rom = crate::rom::Rom::new(&mesh, &matrices, lu_c, &steady, &modes, delta);
+        let rom = crate::aero::rom::Rom::new(&mesh, &matrices, lu_c, &steady, &modes, delta);
         let gradient = SurfaceGradient::new(&mesh);
         let sol = steady.solve(&mesh, &matrices, &[Vec3::x()])?.remove(0);
         let steady_velocity = surface_velocity(&mesh, &gradient, &sol);
         let pressure =
-            crate::unsteady_loads::PressureOperator::new(&gradient, &steady_velocity, cfg.pressure_linearisation);
+            crate::aero::unsteady_loads::PressureOperator::new(&gradient, &steady_velocity, cfg.pressure_linearisation);
         Ok(AeroModel {
             config: cfg.clone(),
             mesh,
@@ -154,25 +154,25 @@ impl AeroModel {
     /// k, moments about x = `x_ref` (mesh units: the leading edge is x = 0, the chord 2).
     pub fn harmonic_response(
         &self,
-        motion: &crate::motion::Motion,
+        motion: &crate::aero::motion::Motion,
         x_ref: f64,
         k: f64,
         solver: AeroSolver,
     ) -> HarmonicLoads {
         use faer::c64;
-        let (e, f) = crate::motion::downwash(&self.mesh, motion);
+        let (e, f) = crate::aero::motion::downwash(&self.mesh, motion);
         // ŵ/U = E q̂ + i k F q̂ (Eq. 22 with b = 1).
         let w: Vec<c64> = e.iter().zip(&f).map(|(e, f)| c64::new(*e, k * f)).collect();
         let mu = match solver {
             AeroSolver::FullOrder => {
                 let z0 = c64::new(0.0, k * self.delta).exp();
-                crate::discrete::DiscreteModel::new(&self.mesh, &self.matrices).harmonic(z0, &w)
+                crate::aero::discrete::DiscreteModel::new(&self.mesh, &self.matrices).harmonic(z0, &w)
             }
             AeroSolver::Rom => self.rom.harmonic_potential(&self.matrices, &self.steady, &w, k, false),
             AeroSolver::RomDiscrete => self.rom.harmonic_potential(&self.matrices, &self.steady, &w, k, true),
         };
-        let mut cp = crate::unsteady_loads::harmonic_cp(&self.pressure, &mu, k);
-        let dcp = crate::unsteady_loads::motion_cp(
+        let mut cp = crate::aero::unsteady_loads::harmonic_cp(&self.pressure, &mu, k);
+        let dcp = crate::aero::unsteady_loads::motion_cp(
             &self.steady_velocity,
             &motion.displacement,
             &motion.rotation,
@@ -180,8 +180,10 @@ impl AeroModel {
             self.config.pressure_linearisation,
         );
         cp.iter_mut().zip(&dcp).for_each(|(a, b)| *a += b);
-        let (cl, cm) = crate::unsteady_loads::lift_and_moment(&self.mesh, &cp, None, self.mesh.reference_area, x_ref);
-        let (section_cl, section_cm) = crate::unsteady_loads::strip_loads(&self.mesh, &cp, x_ref).into_iter().unzip();
+        let (cl, cm) =
+            crate::aero::unsteady_loads::lift_and_moment(&self.mesh, &cp, None, self.mesh.reference_area, x_ref);
+        let (section_cl, section_cm) =
+            crate::aero::unsteady_loads::strip_loads(&self.mesh, &cp, x_ref).into_iter().unzip();
         HarmonicLoads { k, cl, cm, section_cl, section_cm, cp }
     }
 }
@@ -190,12 +192,16 @@ impl AeroModel {
 /// with the full-order discrete-time model: s = Ut/b at each step, C_L of the wing and
 /// of each strip. The pressure's time derivative is the backward difference, so the
 /// impulsive apparent-mass spike of the step itself (at s = 0) is not represented.
-pub fn step_response(model: &AeroModel, motion: &crate::motion::Motion, steps: usize) -> Vec<(f64, f64, Vec<f64>)> {
+pub fn step_response(
+    model: &AeroModel,
+    motion: &crate::aero::motion::Motion,
+    steps: usize,
+) -> Vec<(f64, f64, Vec<f64>)> {
     let mesh = &model.mesh;
-    let disc = crate::discrete::DiscreteModel::new(mesh, &model.matrices);
-    let (e, _) = crate::motion::downwash(mesh, motion);
+    let disc = crate::aero::discrete::DiscreteModel::new(mesh, &model.matrices);
+    let (e, _) = crate::aero::motion::downwash(mesh, motion);
     // A step in the amplitude: w = U E q (q̇ = 0 after the step), U = 1.
-    let dcp = crate::unsteady_loads::motion_cp(
+    let dcp = crate::aero::unsteady_loads::motion_cp(
         &model.steady_velocity,
         &motion.displacement,
         &motion.rotation,
@@ -207,9 +213,9 @@ pub fn step_response(model: &AeroModel, motion: &crate::motion::Motion, steps: u
     let dt = model.delta;
     for n in 0..steps {
         let next = disc.step(&state, &e);
-        let cp = crate::unsteady_loads::marched_cp(&model.pressure, &next.phi, &state.phi, dt, &dcp);
-        let (cl, _) = crate::unsteady_loads::lift_and_moment(mesh, &cp, None, mesh.reference_area, 0.0);
-        let sections = crate::unsteady_loads::strip_loads(mesh, &cp, 0.0).iter().map(|l| l.0.re).collect();
+        let cp = crate::aero::unsteady_loads::marched_cp(&model.pressure, &next.phi, &state.phi, dt, &dcp);
+        let (cl, _) = crate::aero::unsteady_loads::lift_and_moment(mesh, &cp, None, mesh.reference_area, 0.0);
+        let sections = crate::aero::unsteady_loads::strip_loads(mesh, &cp, 0.0).iter().map(|l| l.0.re).collect();
         out.push(((n + 1) as f64 * dt, cl.re, sections));
         state = next;
     }

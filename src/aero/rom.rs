@@ -19,11 +19,11 @@
 use faer::linalg::solvers::{PartialPivLu, Solve};
 use faer::{c64, Mat};
 
-use crate::aero_modes::WakeMode;
+use crate::aero::influence::InfluenceMatrices;
+use crate::aero::kutta::KuttaJump;
+use crate::aero::modes::WakeMode;
+use crate::aero::steady::SteadySolver;
 use crate::geometry::Mesh;
-use crate::influence::InfluenceMatrices;
-use crate::kutta::KuttaJump;
-use crate::steady::SteadySolver;
 
 /// The reduced-order model in real form.
 #[derive(Debug, Clone)]
@@ -75,7 +75,7 @@ fn balance(input: &mut Mat<f64>, x_bar: &mut Mat<f64>, z: &[c64]) {
 }
 
 impl Rom {
-    /// Builds the ROM from the kept modes (ordered as [`crate::aero_modes::select`] gives
+    /// Builds the ROM from the kept modes (ordered as [`crate::aero::modes::select`] gives
     /// them: real modes alone, conjugate pairs with Im z > 0 first).
     pub fn new(
         mesh: &Mesh,

@@ -8,9 +8,9 @@
 
 use faer::c64;
 
+use crate::aero::surface_gradient::SurfaceGradient;
 use crate::config::Linearisation;
 use crate::geometry::{Mesh, Vec3};
-use crate::surface_gradient::SurfaceGradient;
 
 /// The pressure operator O as a sparse n_B × n_B matrix.
 #[derive(Debug, Clone)]

@@ -7,7 +7,7 @@
 //!
 //! with (Eq. 29's labels corrected) M_a = S T F, C_a = S O T F + S T E − S Q_m,
 //! C̄_a = S X̄, K_a = S O T E − S P_m, K̄_a = S O X̄, f = S O T w₀. P_m and Q_m are the
-//! section-motion pressure of [`crate::unsteady_loads::motion_cp`]:
+//! section-motion pressure of [`crate::aero::unsteady_loads::motion_cp`]:
 //! ΔC_p = 2 V̂_s·(e_θ × x̂) q + (2/U)(V̂_s − x̂)·e_r q̇, so Ξ gains ρU² S P_m q + ρU S Q_m q̇.
 //! The ROM (Eq. 30): M̂ q̈ + U Ĉ q̇ + ċ + U K̂ c = 0 with M̂ = −ŶB̂T̂ F, Ĉ = −ŶB̂T̂ E.
 //! With q̄ = [q̇; q; c], P q̄̇ + R q̄ = Q (Eq. 33):
@@ -22,11 +22,11 @@
 use faer::linalg::solvers::Solve;
 use faer::Mat;
 
-use crate::aero_model::AeroModel;
-use crate::beam::StructuralModes;
+use crate::aero::model::AeroModel;
+use crate::aeroelastic::coupling::Coupling;
 use crate::config::Linearisation;
-use crate::coupling::Coupling;
 use crate::geometry::Vec3;
+use crate::structure::beam::StructuralModes;
 
 /// The speed-independent matrices of the aeroelastic model.
 #[derive(Debug, Clone)]
@@ -186,7 +186,7 @@ impl AeroelasticModel {
     }
 }
 
-impl crate::flutter::StateSystem for AeroelasticModel {
+impl crate::aeroelastic::flutter::StateSystem for AeroelasticModel {
     fn state_matrix(&self, u: f64) -> Mat<f64> {
         AeroelasticModel::state_matrix(self, u)
     }

@@ -8,14 +8,14 @@
 //! Body panels (fuselage) do not move.
 //!
 //! Per mode this gives the downwash columns of Eq. 22, E = −x̂·(e_θ × n₀) and
-//! F = n₀·e_r ([`crate::motion::downwash`]), and the load integration of Eq. 27,
+//! F = n₀·e_r ([`crate::aero::motion::downwash`]), and the load integration of Eq. 27,
 //! S_ij = −s_j n₀_j·Δ_ij: the generalised force of mode i is Ξ_i = q∞ Σ_j S_ij C_p,j.
 
 use faer::Mat;
 
-use crate::beam::StructuralModes;
+use crate::aero::motion::{downwash, Motion};
 use crate::geometry::{Component, Mesh, Vec3};
-use crate::motion::{downwash, Motion};
+use crate::structure::beam::StructuralModes;
 
 /// The modal coupling matrices of one mesh and one set of structural modes.
 #[derive(Debug, Clone)]
@@ -70,7 +70,7 @@ impl Coupling {
                 s[(i, k)] = -p.area * p.normal.dot(&m.displacement[k]);
             }
         }
-        let w0 = crate::motion::freestream_downwash(mesh);
+        let w0 = crate::aero::motion::freestream_downwash(mesh);
         Coupling { motions, e, f, s, w0 }
     }
 }

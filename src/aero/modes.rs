@@ -1,6 +1,6 @@
 //! Aerodynamic eigenmodes (docs/method.md §3.3, Eq. 8).
 //!
-//! The eigenvalues z of the wake matrix G ([`crate::wake_pencil`]) are the nonzero
+//! The eigenvalues z of the wake matrix G ([`crate::aero::wake_pencil`]) are the nonzero
 //! eigenvalues of A X Z + B X = 0. For a small wake they come from a dense eigensolver;
 //! for a large one, shift-invert Arnoldi about z = 1 finds the wanted ones (the largest
 //! |1/(z − 1)|) with O(R n_s²) solves. Either way each kept eigenvalue is then refined by
@@ -12,8 +12,8 @@
 
 use faer::{c64, Mat};
 
+use crate::aero::wake_pencil::WakePencil;
 use crate::error::{Error, Result};
-use crate::wake_pencil::WakePencil;
 
 /// Largest wake (n_W) for which the eigenvalues come from the dense solver by default
 /// (beyond it the dense solver is still used when the Krylov space would be over half

@@ -22,7 +22,7 @@ struct Root {
 }
 
 /// A structural branch over the speeds of the sweep: of the 3-D model, or of the 2-D
-/// typical section ([`crate::typical_section`]), numbered alike.
+/// typical section ([`crate::reference::typical_section`]), numbered alike.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Branch {
     /// The in-vacuo mode the branch starts from (1 = the lowest).

@@ -24,7 +24,7 @@
 //!
 //! The aerodynamic models ([`SectionAero`]):
 //!
-//! * `Theodorsen`: exact C(k) ([`crate::theodorsen::theodorsen`]). Branches by the p-k
+//! * `Theodorsen`: exact C(k) ([`crate::reference::theodorsen::theodorsen`]). Branches by the p-k
 //!   method: for each speed U, motion e^{pt} and C evaluated at k = Im p · b/U; the p-k
 //!   equations det(p²M + pB(C) + K(C)) = 0 are solved to |Δp| ≤ 1e-13 by Newton's method
 //!   in (Re p, Im p) from the previous speed's root (the classic iteration — solve with C
@@ -36,7 +36,7 @@
 //!   of the p-k equations) the frozen-C root at its last frequency is shown and flagged in
 //!   [`Branch::converged`]; no such point was met on Table 1 or on 300 random
 //!   sections up to U = 5.
-//! * `Jones`: R.T. Jones' two-lag C(k) ([`crate::theodorsen::JONES`]) as two aerodynamic
+//! * `Jones`: R.T. Jones' two-lag C(k) ([`crate::reference::theodorsen::JONES`]) as two aerodynamic
 //!   states ẋᵢ = Q − bᵢ(U/b)xᵢ, circulatory lift 2πρUb[(1 − A₁ − A₂)Q + Σ Aᵢbᵢ(U/b)xᵢ], the
 //!   non-circulatory terms in the mass, damping and stiffness: a real state space
 //!   ẋ = A(U)x of size 6 and the P-method (true damping).
@@ -70,10 +70,10 @@ use faer::{c64, Mat};
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 
+use crate::aeroelastic::flutter::{Branch, FlutterPoint};
 use crate::config::Config;
 use crate::error::{Error, Result};
-use crate::flutter::{Branch, FlutterPoint};
-use crate::theodorsen::{theodorsen, JONES};
+use crate::reference::theodorsen::{theodorsen, JONES};
 
 /// The aerodynamic model of the typical section.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]

@@ -17,13 +17,13 @@
 //! ```
 //!
 //! so G − sI and Gᵀ − sI are solved in O(R n_s²) through one n_s × n_s Schur complement
-//! (the inverse iterations and the shift-invert Arnoldi of [`crate::aero_modes`] use
+//! (the inverse iterations and the shift-invert Arnoldi of [`crate::aero::modes`] use
 //! these). Its last block column is zero: one z = 0 mode per strip, carrying no input.
 
 use faer::linalg::solvers::{PartialPivLu, Solve};
 use faer::{c64, Mat};
 
-use crate::steady::SteadySolver;
+use crate::aero::steady::SteadySolver;
 
 /// The block-companion wake matrix G in factored form.
 #[derive(Debug, Clone)]

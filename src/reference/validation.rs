@@ -5,18 +5,18 @@
 
 use serde::Serialize;
 
+use crate::aero::influence::assemble;
+use crate::aero::pressure::{pressure_coefficient, surface_velocity};
+use crate::aero::steady::SteadySolver;
+use crate::aero::surface_gradient::SurfaceGradient;
 use crate::analysis::steady_wing;
 use crate::config::{Config, MeshSpec};
 use crate::error::Result;
 use crate::geometry::body::BodySpec;
 use crate::geometry::{Mesh, Vec3};
-use crate::influence::assemble;
-use crate::pressure::{pressure_coefficient, surface_velocity};
-use crate::reference::{
+use crate::reference::analytic::{
     ellipsoid_cp, ellipsoid_potential_factor, NACA0012_CL_ALPHA_2D, NACA0012_CP_MIN_2D, THIN_WING_CL_ALPHA,
 };
-use crate::steady::SteadySolver;
-use crate::surface_gradient::SurfaceGradient;
 
 /// One row of the validation table.
 #[derive(Debug, Clone, Serialize)]
@@ -273,17 +273,17 @@ pub struct LiftDeficiency {
 
 /// C(k) of the root section at Theodorsen's tabulated k, by the chosen model.
 pub fn lift_deficiency(
-    model: &crate::aero_model::AeroModel,
-    solver: crate::aero_model::AeroSolver,
+    model: &crate::aero::model::AeroModel,
+    solver: crate::aero::model::AeroSolver,
 ) -> Vec<LiftDeficiency> {
-    use crate::aero_model::AeroSolver;
-    use crate::motion::{pitch, plunge};
+    use crate::aero::model::AeroSolver;
+    use crate::aero::motion::{pitch, plunge};
     use faer::c64;
     use std::f64::consts::PI;
     let mid = 0.5 * model.mesh.chord;
     let (pl, pi) = (plunge(&model.mesh), pitch(&model.mesh, mid));
     let a0 = model.harmonic_response(&pi, mid, 0.0, AeroSolver::FullOrder).section_cl[0].re;
-    crate::reference::THEODORSEN
+    crate::reference::analytic::THEODORSEN
         .iter()
         .map(|&(k, f, g)| {
             let ct = c64::new(f, g);
@@ -393,7 +393,7 @@ pub fn flutter_table() -> Result<Vec<Row>> {
 
 /// The unsteady rows of the validation table.
 pub fn unsteady_table() -> Result<Vec<Row>> {
-    use crate::aero_model::{AeroModel, AeroOptions, AeroSolver};
+    use crate::aero::model::{AeroModel, AeroOptions, AeroSolver};
     use crate::config::WakeModel;
     let mut rows = Vec::new();
     let build = |cfg: &Config| AeroModel::build(cfg, AeroOptions::default(), &mut |_| {});
@@ -424,7 +424,7 @@ pub fn unsteady_table() -> Result<Vec<Row>> {
 
 /// The typical-section rows (docs/method.md §7, Table 1).
 pub fn typical_section_table() -> Result<Vec<Row>> {
-    use crate::typical_section::{analyze, SectionAero};
+    use crate::reference::typical_section::{analyze, SectionAero};
     let cfg = Config::default();
     let speeds = cfg.speeds.values();
     let mut rows = Vec::new();

@@ -6,9 +6,9 @@
 //! V = V∞ − (V∞·n) n + ∇_s φ and, with full Bernoulli, C_p = 1 − |V|²/|V∞|².
 //! Forces: F = −∫ p n dS, so the force coefficient is C_F = Σ −C_p,k n_k A_k / S_ref.
 
+use crate::aero::steady::SteadySolution;
+use crate::aero::surface_gradient::SurfaceGradient;
 use crate::geometry::{Mesh, Vec3};
-use crate::steady::SteadySolution;
-use crate::surface_gradient::SurfaceGradient;
 
 /// Total surface velocity at each body panel.
 pub fn surface_velocity(mesh: &Mesh, gradient: &SurfaceGradient, solution: &SteadySolution) -> Vec<Vec3> {

@@ -26,7 +26,7 @@
 //!   and k → ∞ (C = 1 − A₁ − A₂ = ½); |C_Jones − C|/|C| is at most 2.3 % (at k ≈ 0.56). In the time
 //!   domain it is two aerodynamic lag states ẋᵢ = Q − bᵢ(U/b)xᵢ driven by the
 //!   three-quarter-chord downwash Q, with circulatory lift
-//!   2πρUb[(1 − A₁ − A₂)Q + Σᵢ Aᵢbᵢ(U/b)xᵢ] (see [`crate::typical_section`]).
+//!   2πρUb[(1 − A₁ − A₂)Q + Σᵢ Aᵢbᵢ(U/b)xᵢ] (see [`crate::reference::typical_section`]).
 
 use faer::c64;
 use std::f64::consts::{FRAC_2_PI, PI};

@@ -14,9 +14,9 @@
 use faer::linalg::solvers::{PartialPivLu, Solve};
 use faer::{c64, Mat};
 
+use crate::aero::influence::InfluenceMatrices;
+use crate::aero::kutta::KuttaJump;
 use crate::geometry::Mesh;
-use crate::influence::InfluenceMatrices;
-use crate::kutta::KuttaJump;
 
 /// The full-order model of one mesh.
 pub struct DiscreteModel<'a> {

@@ -1,0 +1,13 @@
+//! References the 3-D results are checked against: analytic values, the Theodorsen
+//! function, the 2-D typical section (the strip-theory limit), and the validation table
+//! of docs/validation.md that sets them beside ours.
+//!
+//! * [`analytic`]: closed-form and independently computed reference values;
+//! * [`theodorsen`]: C(k) and the Jones two-lag approximation;
+//! * [`typical_section`]: the plunge–pitch section of the same Table 1 parameters;
+//! * [`validation`]: the rows of the validation table.
+
+pub mod analytic;
+pub mod theodorsen;
+pub mod typical_section;
+pub mod validation;

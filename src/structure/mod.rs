@@ -1,0 +1,11 @@
+//! The structure: the beam finite elements in modal form (docs/method.md §3.1) and the
+//! conversion of a structure in SI units to the dimensionless Table 1 parameters.
+//!
+//! * [`beam`]: Hermite-cubic bending and linear torsion elements, the in-vacuo modes;
+//! * [`dimensional`]: a structure in physical units and its reference scales.
+
+pub mod beam;
+pub mod dimensional;
+
+pub use beam::{Beam, StructuralModes};
+pub use dimensional::{Dimensional, Scales};
