@@ -103,8 +103,8 @@ fn configuration_is_at_the_bottom() {
     let config = &edges["config"];
     assert!(config.iter().all(|m| m == "error"), "config imports {config:?}");
     // The two cycles there were: aeroelastic ↔ analysis (through AeroModel, now in
-    // aero_model) and config ↔ geometry ↔ beam (FuselageSpec, WakeModel, BETA1).
-    assert!(edges["aeroelastic"].contains("aero_model") && !edges["aeroelastic"].contains("analysis"));
+    // aero::model) and config ↔ geometry ↔ beam (FuselageSpec, WakeModel, BETA1).
+    assert!(edges["aeroelastic"].contains("aero") && !edges["aeroelastic"].contains("analysis"));
     assert!(edges["geometry"].contains("config") && edges["analysis"].contains("aeroelastic"));
 }
 
