@@ -433,10 +433,6 @@ impl Case {
     }
 }
 
-/// The stages of an analysis, in the order the pipeline announces them.
-pub const STAGES: [&str; 8] =
-    ["mesh", "influence", "factorise", "eigenanalysis", "rom", "structure", "coupling", "sweep"];
-
 // ---- the rules that tie fields together -------------------------------------------
 
 fn r_alpha_rule(c: &Config) -> Option<Error> {
@@ -1024,8 +1020,6 @@ pub struct Schema {
     pub presets: Vec<PresetEntry>,
     /// The paper's cases.
     pub cases: Vec<Case>,
-    /// The stages an analysis announces.
-    pub stages: [&'static str; 8],
 }
 
 /// The whole table in serialisable form.
@@ -1076,7 +1070,7 @@ pub fn schema() -> Schema {
             PresetEntry { name: preset.name(), chordwise, spanwise }
         })
         .collect();
-    Schema { groups: GROUPS.to_vec(), params, presets, cases: CASES.to_vec(), stages: STAGES }
+    Schema { groups: GROUPS.to_vec(), params, presets, cases: CASES.to_vec() }
 }
 
 #[cfg(test)]
