@@ -1,35 +1,74 @@
-//! `bemrom serve`'s file server: routes, MIME types, refusals, over real sockets.
+//! `bemrom serve`'s file server over real sockets: routes, MIME types, refusals, and
+//! each of issue 16's reproductions (a slow client, a full pool, over-long heads, a large
+//! PUT, bytes that are not a request, accept failing with EMFILE).
 #![cfg(not(target_arch = "wasm32"))]
 
-use std::io::{Read, Write};
-use std::net::TcpStream;
+use std::io::{BufRead, BufReader, Read, Write};
+use std::net::{Shutdown, TcpStream};
 use std::path::PathBuf;
+use std::time::{Duration, Instant};
 
-use bemrom::serve::{bind, mime_type, route, run, Route};
+use bemrom::serve::{bind, mime_type, route, run, run_with, Limits, Route};
 
-fn tree() -> PathBuf {
-    let root = std::env::temp_dir().join(format!("bemrom-serve-{}", std::process::id()));
-    std::fs::create_dir_all(root.join("www/sub")).unwrap();
-    std::fs::create_dir_all(root.join("pkg")).unwrap();
+/// A served tree of its own for each test (they run in parallel).
+fn tree(name: &str) -> PathBuf {
+    let root = std::env::temp_dir().join(format!("bemrom-serve-{}-{name}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&root);
+    for dir in ["www/sub", "pkg"] {
+        std::fs::create_dir_all(root.join(dir)).unwrap();
+    }
     std::fs::write(root.join("www/index.html"), "<!doctype html><title>t</title>").unwrap();
     std::fs::write(root.join("www/sub/index.html"), "sub").unwrap();
+    std::fs::write(root.join("www/app.js"), "export {}").unwrap();
     std::fs::write(root.join("pkg/bemrom_bg.wasm"), b"\0asm\x01\0\0\0").unwrap();
     std::fs::write(root.join("pkg/bemrom.js"), "export {}").unwrap();
     std::fs::write(root.join("secret.txt"), "not served").unwrap();
     root
 }
 
-fn get(port: u16, request: &str) -> String {
+/// Short deadlines, so that the tests that wait for them take a second or two.
+fn quick() -> Limits {
+    Limits { head_deadline: Duration::from_secs(1), linger: Duration::from_millis(300), ..Limits::default() }
+}
+
+/// Serves `root` on a free port in a thread of its own.
+fn start(root: PathBuf, limits: Limits) -> u16 {
+    let listener = bind(0).unwrap();
+    let port = listener.local_addr().unwrap().port();
+    std::thread::spawn(move || run_with(listener, root, limits));
+    port
+}
+
+/// Everything the server sends until it closes (what arrived before an error too).
+fn read_all(s: &mut TcpStream) -> String {
+    s.set_read_timeout(Some(Duration::from_secs(20))).unwrap();
+    let (mut out, mut buf) = (Vec::new(), [0u8; 4096]);
+    while let Ok(n @ 1..) = s.read(&mut buf) {
+        out.extend_from_slice(&buf[..n]);
+    }
+    String::from_utf8_lossy(&out).into_owned()
+}
+
+/// Sends `request` on a new connection and returns the whole answer.
+fn exchange(port: u16, request: &[u8]) -> String {
     let mut s = TcpStream::connect(("127.0.0.1", port)).unwrap();
-    s.write_all(request.as_bytes()).unwrap();
-    let mut out = String::new();
-    s.read_to_string(&mut out).unwrap();
-    out
+    let _ = s.write_all(request);
+    read_all(&mut s)
+}
+
+fn get(port: u16, request: &str) -> String {
+    exchange(port, request.as_bytes())
+}
+
+/// A header's value in a response (names as the server spells them).
+fn header<'a>(response: &'a str, name: &str) -> Option<&'a str> {
+    let head = response.split("\r\n\r\n").next().unwrap();
+    head.lines().find_map(|l| l.strip_prefix(name)?.strip_prefix(": "))
 }
 
 #[test]
 fn routes_and_refusals() {
-    let root = tree();
+    let root = tree("routes");
     assert_eq!(route(&root, "/"), Route::Redirect("/www/".into()));
     assert_eq!(route(&root, "/www"), Route::Redirect("/www/".into()));
     assert!(matches!(route(&root, "/www/?cfg=1"), Route::File(p) if p.ends_with("www/index.html")));
@@ -47,19 +86,200 @@ fn routes_and_refusals() {
 
 #[test]
 fn serves_over_tcp() {
-    let root = tree();
+    let root = tree("tcp");
     let listener = bind(0).unwrap();
     let port = listener.local_addr().unwrap().port();
     std::thread::spawn(move || run(listener, root));
     let r = get(port, "GET /pkg/bemrom_bg.wasm HTTP/1.1\r\nHost: x\r\n\r\n");
     assert!(r.starts_with("HTTP/1.1 200 OK\r\n"), "{r}");
     assert!(r.contains("Content-Type: application/wasm\r\n") && r.contains("Content-Length: 8\r\n"), "{r}");
+    assert!(r.ends_with("\r\n\r\n\0asm\x01\0\0\0"), "{r:?}");
     let r = get(port, "GET / HTTP/1.1\r\n\r\n");
     assert!(r.starts_with("HTTP/1.1 302") && r.contains("Location: /www/\r\n"), "{r}");
     let r = get(port, "GET /www/../secret.txt HTTP/1.1\r\n\r\n");
     assert!(r.starts_with("HTTP/1.1 403") && !r.contains("not served"), "{r}");
     let r = get(port, "HEAD /www/ HTTP/1.1\r\n\r\n");
     assert!(r.starts_with("HTTP/1.1 200") && r.contains("text/html") && r.ends_with("\r\n\r\n"), "{r}");
-    let r = get(port, "POST /www/ HTTP/1.1\r\n\r\n");
-    assert!(r.starts_with("HTTP/1.1 405"), "{r}");
+    let r = get(port, "GET /www/ HTTP/1.0\n\n");
+    assert!(r.starts_with("HTTP/1.1 200") && r.ends_with("<title>t</title>"), "{r}");
+}
+
+#[test]
+fn refusals_are_answered() {
+    let port = start(tree("refusals"), quick());
+    // Was: truncated at 16 KiB and served.
+    let long = format!("GET /www/index.html?{} HTTP/1.1\r\n\r\n", "a".repeat(10_000));
+    let r = get(port, &long);
+    assert!(r.starts_with("HTTP/1.1 414 URI Too Long\r\n") && !r.contains("<title>"), "{}", &r[..r.len().min(200)]);
+    let big =
+        format!("GET /www/ HTTP/1.1\r\n{}\r\n", "X-Pad: aaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaa\r\n".repeat(1000));
+    let r = get(port, &big);
+    assert!(r.starts_with("HTTP/1.1 431 Request Header Fields Too Large\r\n") && !r.contains("<title>"), "{r}");
+    for method in ["DELETE", "OPTIONS", "POST", "put"] {
+        let r = get(port, &format!("{method} /www/ HTTP/1.1\r\nContent-Length: 3\r\n\r\nabc"));
+        assert!(r.starts_with("HTTP/1.1 405 Method Not Allowed\r\n"), "{method}: {r}");
+        assert_eq!(header(&r, "Allow"), Some("GET, HEAD"), "{r}");
+    }
+    // Was: no answer at all.
+    for bad in [
+        &b"GET /www/\xff HTTP/1.1\r\n\r\n"[..],
+        b"GET /www/ HTTP/1.1\r\nX: \xff\xfe\r\n\r\n",
+        b"GET /www/\r\n\r\n",
+        b"GET /www/ HTTP/1.1\r\nno colon\r\n\r\n",
+        b"\x16\x03\x01\x00\xa5\x01\x00\x00\xa1\x03\x03", // a TLS ClientHello
+        b"\xef\xbb\xbfGET / HTTP/1.1\r\n\r\n",
+    ] {
+        let t = Instant::now();
+        let r = exchange(port, bad);
+        assert!(r.starts_with("HTTP/1.1 400 Bad Request\r\n"), "{bad:?}: {r}");
+        assert!(t.elapsed() < Duration::from_millis(900), "{bad:?} waited for the deadline");
+    }
+    let r = get(port, "GET /www/ HTTP/2.0\r\n\r\n");
+    assert!(r.starts_with("HTTP/1.1 505"), "{r}");
+    // A client that stops mid-head (half-closes) is told so.
+    let mut s = TcpStream::connect(("127.0.0.1", port)).unwrap();
+    s.write_all(b"GET /www/ HTTP/1.1\r\nHost: x\r\n").unwrap();
+    s.shutdown(Shutdown::Write).unwrap();
+    let r = read_all(&mut s);
+    assert!(r.starts_with("HTTP/1.1 400"), "{r}");
+}
+
+#[test]
+fn large_put_gets_its_405() {
+    let port = start(tree("put"), quick());
+    let body = vec![b'x'; 10 << 20];
+    // The client sends all of it while the server answers (as curl does).
+    let mut s = TcpStream::connect(("127.0.0.1", port)).unwrap();
+    let mut w = s.try_clone().unwrap();
+    let sender = std::thread::spawn(move || {
+        let head = format!("PUT /www/big HTTP/1.1\r\nContent-Length: {}\r\n\r\n", 10 << 20);
+        w.write_all(head.as_bytes()).and_then(|()| w.write_all(&body)).is_ok()
+    });
+    let r = read_all(&mut s);
+    assert!(r.starts_with("HTTP/1.1 405 Method Not Allowed\r\n"), "{r}");
+    assert_eq!(header(&r, "Allow"), Some("GET, HEAD"));
+    let _ = sender.join();
+    // A client that writes first and reads afterwards: its writes fail after the
+    // bounded discard, yet the answer waits in its socket to be read.
+    let mut s = TcpStream::connect(("127.0.0.1", port)).unwrap();
+    let head = format!("PUT /www/big HTTP/1.1\r\nContent-Length: {}\r\n\r\n", 10 << 20);
+    let _ = s.write_all(head.as_bytes()).and_then(|()| s.write_all(&vec![b'x'; 10 << 20]));
+    let r = read_all(&mut s);
+    assert!(r.starts_with("HTTP/1.1 405 Method Not Allowed\r\n"), "{r}");
+}
+
+#[test]
+fn slow_client_is_cut_off() {
+    let port = start(tree("slow"), quick());
+    // A byte every 200 ms: never idle long enough for a per-read timeout (the old
+    // server's 10 s), but the whole head has a deadline (1 s here).
+    let mut s = TcpStream::connect(("127.0.0.1", port)).unwrap();
+    let mut w = s.try_clone().unwrap();
+    let t = Instant::now();
+    std::thread::spawn(move || {
+        for b in b"GET /www/ HTTP/1.1\r\nHost: x\r\n\r\n" {
+            if w.write_all(&[*b]).is_err() {
+                return;
+            }
+            std::thread::sleep(Duration::from_millis(200));
+        }
+    });
+    let r = read_all(&mut s);
+    let elapsed = t.elapsed();
+    assert!(r.starts_with("HTTP/1.1 408 Request Timeout\r\n"), "{r}");
+    assert!(elapsed > Duration::from_millis(900) && elapsed < Duration::from_millis(2500), "{elapsed:?}");
+    // An idle connection too.
+    let t = Instant::now();
+    let r = read_all(&mut TcpStream::connect(("127.0.0.1", port)).unwrap());
+    assert!(r.starts_with("HTTP/1.1 408") && t.elapsed() < Duration::from_millis(2500), "{r}");
+}
+
+#[test]
+fn pool_and_queue_are_bounded() {
+    let limits = Limits { workers: 2, queue: 1, head_deadline: Duration::from_secs(3), ..quick() };
+    let port = start(tree("pool"), limits);
+    // Two idle connections hold both workers, a third waits in the queue...
+    let mut idle = Vec::new();
+    for _ in 0..3 {
+        idle.push(TcpStream::connect(("127.0.0.1", port)).unwrap());
+        std::thread::sleep(Duration::from_millis(100));
+    }
+    // ...so the next ones are turned away at once (was: a thread each, without limit).
+    let t = Instant::now();
+    for _ in 0..20 {
+        let r = read_all(&mut TcpStream::connect(("127.0.0.1", port)).unwrap());
+        assert!(r.starts_with("HTTP/1.1 503 Service Unavailable\r\n"), "{r}");
+    }
+    assert!(t.elapsed() < Duration::from_secs(2), "{:?}", t.elapsed());
+    // Once the idle clients leave, it serves again.
+    drop(idle);
+    let t = Instant::now();
+    loop {
+        let r = get(port, "GET /www/ HTTP/1.1\r\n\r\n");
+        if r.starts_with("HTTP/1.1 200") {
+            break;
+        }
+        assert!(t.elapsed() < Duration::from_secs(5), "{r}");
+        std::thread::sleep(Duration::from_millis(50));
+    }
+}
+
+/// The CPU time (user + system, in clock ticks) and the thread count of process `pid`.
+#[cfg(target_os = "linux")]
+fn cpu_and_threads(pid: u32) -> (u64, usize) {
+    let stat = std::fs::read_to_string(format!("/proc/{pid}/stat")).unwrap();
+    let fields: Vec<&str> = stat.rsplit_once(')').unwrap().1.split_whitespace().collect();
+    let ticks = fields[11].parse::<u64>().unwrap() + fields[12].parse::<u64>().unwrap();
+    (ticks, fields[17].parse().unwrap())
+}
+
+#[cfg(target_os = "linux")]
+#[test]
+fn accept_failures_back_off() {
+    use std::process::{Command, Stdio};
+    let root = tree("emfile");
+    let log = root.join("stderr.log");
+    // 20 descriptors: fewer than the 8 workers and 32 queued connections need, so that
+    // accept fails with EMFILE (the issue's `ulimit -n 64`, scaled to the pool).
+    let mut child = Command::new("sh")
+        .args(["-c", "ulimit -n 20 && exec \"$0\" serve --port 0 --root \"$1\" 2>\"$2\""])
+        .arg(env!("CARGO_BIN_EXE_bemrom"))
+        .args([&root, &log])
+        .stdout(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let mut stdout = BufReader::new(child.stdout.take().unwrap());
+    let mut line = String::new();
+    stdout.read_line(&mut line).unwrap();
+    let port: u16 = line.split("127.0.0.1:").nth(1).and_then(|s| s.split('/').next()?.parse().ok()).expect(&line);
+    let pid = child.id();
+    let idle: Vec<TcpStream> = (0..100).map(|_| TcpStream::connect(("127.0.0.1", port)).unwrap()).collect();
+    std::thread::sleep(Duration::from_millis(500));
+    let (before, _) = cpu_and_threads(pid);
+    std::thread::sleep(Duration::from_secs(2));
+    let (after, threads) = cpu_and_threads(pid);
+    let logged = std::fs::read_to_string(&log).unwrap();
+    eprintln!("EMFILE for 2 s: {} CPU ticks, {threads} threads, {} log bytes", after - before, logged.len());
+    // Was: 81 % of a core and 20 MB of log a second. Now asleep: the retries are at most
+    // a second apart (ticks are 10 ms), and one line says what happened.
+    assert!(after - before <= 20, "{} ticks of CPU in 2 s", after - before);
+    assert_eq!(logged.lines().count(), 1, "{logged}");
+    assert!(logged.contains("accept failed") && logged.contains("pen files"), "{logged}");
+    assert!(threads <= 9, "{threads} threads: the main one and 8 workers");
+    // Descriptors free again: it serves again.
+    drop(idle);
+    let t = Instant::now();
+    loop {
+        let r = get(port, "GET /www/ HTTP/1.1\r\n\r\n");
+        if r.starts_with("HTTP/1.1 200") {
+            break;
+        }
+        assert!(t.elapsed() < Duration::from_secs(10), "{r}");
+        std::thread::sleep(Duration::from_millis(100));
+    }
+    child.kill().unwrap();
+    child.wait().unwrap();
+    // The backlog accepted after the idle clients left may run out of descriptors again:
+    // still the one line (at most one a minute).
+    assert_eq!(std::fs::read_to_string(&log).unwrap().lines().count(), 1);
 }
