@@ -14,8 +14,11 @@
 //!   an ASCII `METHOD /path HTTP/1.x` line and `name: value` lines in UTF-8 ([`scan_head`],
 //!   [`parse_head`]), 414, 431, 408 (the deadline passed), 505, 503 (all workers busy and
 //!   the queue full).
-//! * Paths with `..` (also percent-encoded) are refused and every file is checked to lie
-//!   under its directory after symlinks are resolved.
+//! * Paths: `.` and `..` segments (also percent-encoded) get 403, any other segment
+//!   starting with `.` (dotfiles, `.git/`) 404, and a file must lie under its directory
+//!   after symlinks are resolved. A directory without its slash redirects (302) to a
+//!   `Location` rebuilt from the decoded segments and percent-escaped: it starts with one
+//!   `/` (never a protocol-relative `//host`) and holds only URL-safe ASCII.
 //! * `Cache-Control: no-cache` (the page and pkg/ change while one develops them; the
 //!   browser revalidates) and `X-Content-Type-Options: nosniff` on every response.
 //!
@@ -241,17 +244,57 @@ fn percent_decode(s: &str) -> Option<String> {
     String::from_utf8(out).ok()
 }
 
+/// Appends `bytes` to `out`, percent-escaping all but RFC 3986's unreserved characters
+/// and the sub-delimiters, `:` and `@` (a path segment's `pchar`); in a query also `/`,
+/// `?` and escapes already there.
+fn escape_into(out: &mut String, bytes: &[u8], query: bool) {
+    let hex = |i: usize| bytes.get(i).is_some_and(u8::is_ascii_hexdigit);
+    for (i, &b) in bytes.iter().enumerate() {
+        let keep = b.is_ascii_alphanumeric()
+            || b"-._~!$&'()*+,;=:@".contains(&b)
+            || (query && (b == b'/' || b == b'?' || (b == b'%' && hex(i + 1) && hex(i + 2))));
+        if keep {
+            out.push(b as char);
+        } else {
+            out.push_str(&format!("%{b:02X}"));
+        }
+    }
+}
+
+/// The redirect to a directory's slash: one leading `/`, the decoded segments escaped
+/// again, the query kept.
+fn directory_location(segments: &[&str], query: Option<&str>) -> String {
+    let mut out = String::new();
+    for s in segments {
+        out.push('/');
+        escape_into(&mut out, s.as_bytes(), false);
+    }
+    out.push('/');
+    if let Some(q) = query {
+        out.push('?');
+        escape_into(&mut out, q.as_bytes(), true);
+    }
+    out
+}
+
 /// Maps a request target (path and optional query) to a file under `root`.
 pub fn route(root: &Path, target: &str) -> Route {
-    let path = target.split(['?', '#']).next().unwrap_or("");
+    let target = target.split('#').next().unwrap_or("");
+    let (path, query) = match target.split_once('?') {
+        Some((p, q)) => (p, Some(q)),
+        None => (target, None),
+    };
     let Some(path) = percent_decode(path) else { return Route::Status(400, "Bad Request") };
-    if !path.starts_with('/') || path.contains('\0') || path.contains('\\') {
+    if !path.starts_with('/') || path.chars().any(char::is_control) || path.contains('\\') {
         return Route::Status(400, "Bad Request");
     }
     let segments: Vec<&str> = path.split('/').filter(|s| !s.is_empty()).collect();
     // Refused outright, not normalised: no legitimate link of the page contains them.
     if segments.iter().any(|s| *s == ".." || *s == ".") {
         return Route::Status(403, "Forbidden");
+    }
+    if segments.iter().any(|s| s.starts_with('.')) {
+        return Route::Status(404, "Not Found");
     }
     let Some(first) = segments.first() else { return Route::Redirect("/www/".into()) };
     if !SERVED.contains(first) {
@@ -264,13 +307,20 @@ pub fn route(root: &Path, target: &str) -> Route {
     }
     if file.is_dir() {
         if !path.ends_with('/') {
-            return Route::Redirect(format!("{path}/"));
+            return Route::Redirect(directory_location(&segments, query));
         }
         file.push("index.html");
     }
-    // Symlinks must not lead out of the served directory.
+    // Symlinks must not lead out of the served directory, nor into a dotfile.
     match (file.canonicalize(), base.canonicalize()) {
-        (Ok(f), Ok(b)) if f.starts_with(&b) && f.is_file() => Route::File(f),
+        (Ok(f), Ok(b)) if f.starts_with(&b) && f.is_file() => {
+            let mut inside = f.strip_prefix(&b).into_iter().flat_map(Path::components);
+            if inside.any(|c| c.as_os_str().to_string_lossy().starts_with('.')) {
+                Route::Status(404, "Not Found")
+            } else {
+                Route::File(f)
+            }
+        }
         (Ok(_), Ok(_)) => Route::Status(403, "Forbidden"),
         _ => Route::Status(404, "Not Found"),
     }
@@ -619,6 +669,17 @@ mod tests {
         }
         assert_eq!(parse_head(b"GET / \xff\r\n\r\n"), Err(BAD_REQUEST));
         assert_eq!(parse_head(b"GET / HTTP/2.0\r\n\r\n"), Err((505, "HTTP Version Not Supported")));
+    }
+
+    #[test]
+    fn escapes_locations() {
+        assert_eq!(directory_location(&["www"], None), "/www/");
+        assert_eq!(directory_location(&["www", "a b", "ü"], Some("x=1&y=%2F/?")), "/www/a%20b/%C3%BC/?x=1&y=%2F/?");
+        assert_eq!(
+            directory_location(&["www", "x\r\nSet-Cookie: a"], Some("%zz\"<")),
+            "/www/x%0D%0ASet-Cookie:%20a/?%25zz%22%3C"
+        );
+        assert_eq!(directory_location(&["a%2Fb"], None), "/a%252Fb/");
     }
 
     #[test]

@@ -1,6 +1,6 @@
 //! `bemrom serve`'s file server over real sockets: routes, MIME types, refusals, and
 //! each of issue 16's reproductions (a slow client, a full pool, over-long heads, a large
-//! PUT, bytes that are not a request, accept failing with EMFILE).
+//! PUT, bytes that are not a request, an open redirect, dotfiles, accept failing with EMFILE).
 #![cfg(not(target_arch = "wasm32"))]
 
 use std::io::{BufRead, BufReader, Read, Write};
@@ -14,15 +14,19 @@ use bemrom::serve::{bind, mime_type, route, run, run_with, Limits, Route};
 fn tree(name: &str) -> PathBuf {
     let root = std::env::temp_dir().join(format!("bemrom-serve-{}-{name}", std::process::id()));
     let _ = std::fs::remove_dir_all(&root);
-    for dir in ["www/sub", "pkg"] {
+    for dir in ["www/sub", "www/.git", "www/ü", "pkg"] {
         std::fs::create_dir_all(root.join(dir)).unwrap();
     }
     std::fs::write(root.join("www/index.html"), "<!doctype html><title>t</title>").unwrap();
     std::fs::write(root.join("www/sub/index.html"), "sub").unwrap();
     std::fs::write(root.join("www/app.js"), "export {}").unwrap();
+    std::fs::write(root.join("www/.secret"), "dotfile").unwrap();
+    std::fs::write(root.join("www/.git/config"), "dotfile").unwrap();
     std::fs::write(root.join("pkg/bemrom_bg.wasm"), b"\0asm\x01\0\0\0").unwrap();
     std::fs::write(root.join("pkg/bemrom.js"), "export {}").unwrap();
     std::fs::write(root.join("secret.txt"), "not served").unwrap();
+    #[cfg(unix)]
+    std::os::unix::fs::symlink(root.join("www/.secret"), root.join("www/link.txt")).unwrap();
     root
 }
 
@@ -78,6 +82,17 @@ fn routes_and_refusals() {
     assert_eq!(route(&root, "/www/%2e%2e/secret.txt"), Route::Status(403, "Forbidden"));
     assert_eq!(route(&root, "/www/%zz"), Route::Status(400, "Bad Request"));
     assert_eq!(route(&root, "/www/nope.js"), Route::Status(404, "Not Found"));
+    // Never a protocol-relative redirect; the segments escaped again, the query kept.
+    assert_eq!(route(&root, "//www"), Route::Redirect("/www/".into()));
+    assert_eq!(route(&root, "///www//sub?a=1"), Route::Redirect("/www/sub/?a=1".into()));
+    assert_eq!(route(&root, "/www/%C3%BC"), Route::Redirect("/www/%C3%BC/".into()));
+    assert_eq!(route(&root, "/www/%0d%0aSet-Cookie:%20a=b"), Route::Status(400, "Bad Request"));
+    // Dotfiles, also percent-encoded or behind a symlink.
+    for hidden in ["/www/.secret", "/www/.git/config", "/www/%2egit/config", "/www/.git/", "/.git"] {
+        assert_eq!(route(&root, hidden), Route::Status(404, "Not Found"), "{hidden}");
+    }
+    #[cfg(unix)]
+    assert_eq!(route(&root, "/www/link.txt"), Route::Status(404, "Not Found"));
     assert_eq!(mime_type("a/b.wasm".as_ref()), "application/wasm");
     assert_eq!(mime_type("b.mjs".as_ref()), "text/javascript; charset=utf-8");
     assert_eq!(mime_type("b.JS".as_ref()), "text/javascript; charset=utf-8");
@@ -102,6 +117,30 @@ fn serves_over_tcp() {
     assert!(r.starts_with("HTTP/1.1 200") && r.contains("text/html") && r.ends_with("\r\n\r\n"), "{r}");
     let r = get(port, "GET /www/ HTTP/1.0\n\n");
     assert!(r.starts_with("HTTP/1.1 200") && r.ends_with("<title>t</title>"), "{r}");
+}
+
+#[test]
+fn no_open_redirect_and_escaped_location() {
+    let port = start(tree("redirect"), quick());
+    // Was: `Location: //www/`, which a browser reads as the host `www`.
+    let r = get(port, "GET //www HTTP/1.1\r\n\r\n");
+    assert!(r.starts_with("HTTP/1.1 302") && header(&r, "Location") == Some("/www/"), "{r}");
+    let r = get(port, "GET //www//sub?x=%22y HTTP/1.1\r\n\r\n");
+    assert_eq!(header(&r, "Location"), Some("/www/sub/?x=%22y"), "{r}");
+    // Was: the decoded path, raw, in the header.
+    let r = get(port, "GET /www/%C3%BC HTTP/1.1\r\n\r\n");
+    assert_eq!(header(&r, "Location"), Some("/www/%C3%BC/"), "{r}");
+    let r = get(port, "GET /www/%0D%0ASet-Cookie:%20a=b HTTP/1.1\r\n\r\n");
+    assert!(r.starts_with("HTTP/1.1 400") && !r.contains("\nSet-Cookie"), "{r}");
+}
+
+#[test]
+fn no_dotfiles() {
+    let port = start(tree("dotfiles"), quick());
+    for path in ["/www/.secret", "/www/.git/config", "/www/%2Egit/config", "/www/link.txt"] {
+        let r = get(port, &format!("GET {path} HTTP/1.1\r\n\r\n"));
+        assert!(r.starts_with("HTTP/1.1 404") && !r.contains("dotfile"), "{path}: {r}");
+    }
 }
 
 #[test]
