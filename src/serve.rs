@@ -19,8 +19,15 @@
 //!   after symlinks are resolved. A directory without its slash redirects (302) to a
 //!   `Location` rebuilt from the decoded segments and percent-escaped: it starts with one
 //!   `/` (never a protocol-relative `//host`) and holds only URL-safe ASCII.
-//! * `Cache-Control: no-cache` (the page and pkg/ change while one develops them; the
-//!   browser revalidates) and `X-Content-Type-Options: nosniff` on every response.
+//! * Files carry an `ETag` (size and modification time) and `Last-Modified`, and
+//!   `If-None-Match` / `If-Modified-Since` get 304. `Cache-Control: no-cache` on all of
+//!   them: the names are not content-hashed and `pkg/bemrom.js` must match
+//!   `pkg/bemrom_bg.wasm`, so the browser revalidates every time and a 304 keeps that cheap.
+//! * HTML gets [`PAGE_CSP`] and [`FRAME_ANCESTORS`] as a `Content-Security-Policy`
+//!   header; JavaScript gets [`PAGE_CSP`] alone, because a worker's policy comes from its
+//!   script's response, not from the page's meta tag (a page of another origin importing
+//!   `pkg/bemrom.js` is unaffected: a script's policy means nothing outside a worker).
+//!   Every response has `X-Content-Type-Options: nosniff`.
 //!
 //! # Limits ([`Limits::default`]) and why
 //!
@@ -48,10 +55,20 @@ use std::net::{Shutdown, TcpListener, TcpStream};
 use std::path::{Path, PathBuf};
 use std::sync::mpsc::{self, Receiver, TrySendError};
 use std::sync::{Arc, Mutex};
-use std::time::{Duration, Instant};
+use std::time::{Duration, Instant, UNIX_EPOCH};
 
 /// The directories served, by their first path segment.
 pub const SERVED: [&str; 2] = ["www", "pkg"];
+
+/// The calculator page's Content-Security-Policy: the `content` of the `<meta
+/// http-equiv="Content-Security-Policy">` in `www/index.html`, sent as a header too (a
+/// test checks the two agree; change both together).
+pub const PAGE_CSP: &str = "default-src 'self'; script-src 'self' 'wasm-unsafe-eval'; worker-src 'self'; \
+style-src 'self'; img-src 'self' data: blob:; connect-src 'self'; object-src 'none'; base-uri 'none'; \
+form-action 'none'";
+
+/// What a meta tag cannot carry, added to [`PAGE_CSP`] for HTML: who may frame the page.
+pub const FRAME_ANCESTORS: &str = "frame-ancestors 'self'";
 
 /// The server's bounds; [`Limits::default`] is what `bemrom serve` uses (the module
 /// documentation says why), tests pass smaller ones.
@@ -326,6 +343,66 @@ pub fn route(root: &Path, target: &str) -> Route {
     }
 }
 
+const WEEKDAYS: [&str; 7] = ["Thu", "Fri", "Sat", "Sun", "Mon", "Tue", "Wed"]; // 1970-01-01 was a Thursday
+const MONTHS: [&str; 12] = ["Jan", "Feb", "Mar", "Apr", "May", "Jun", "Jul", "Aug", "Sep", "Oct", "Nov", "Dec"];
+
+/// Days since 1970-01-01 of a proleptic Gregorian date (H. Hinnant's `days_from_civil`).
+fn days_from_civil(y: i64, m: i64, d: i64) -> i64 {
+    let y = if m <= 2 { y - 1 } else { y };
+    let (era, yoe) = (y.div_euclid(400), y.rem_euclid(400));
+    let doy = (153 * ((m + 9) % 12) + 2) / 5 + d - 1;
+    era * 146_097 + yoe * 365 + yoe / 4 - yoe / 100 + doy - 719_468
+}
+
+/// The HTTP date (IMF-fixdate, RFC 9110 §5.6.7) of `secs` since the Unix epoch.
+pub fn http_date(secs: u64) -> String {
+    let (days, t) = ((secs / 86_400) as i64, secs % 86_400);
+    // Hinnant's `civil_from_days`.
+    let z = days + 719_468;
+    let (era, doe) = (z.div_euclid(146_097), z.rem_euclid(146_097));
+    let yoe = (doe - doe / 1460 + doe / 36_524 - doe / 146_096) / 365;
+    let doy = doe - (365 * yoe + yoe / 4 - yoe / 100);
+    let mp = (5 * doy + 2) / 153;
+    let (d, m) = (doy - (153 * mp + 2) / 5 + 1, if mp < 10 { mp + 3 } else { mp - 9 });
+    let y = yoe + era * 400 + i64::from(m <= 2);
+    let (wd, mon) = (WEEKDAYS[days.rem_euclid(7) as usize], MONTHS[m as usize - 1]);
+    format!("{wd}, {d:02} {mon} {y} {:02}:{:02}:{:02} GMT", t / 3600, t / 60 % 60, t % 60)
+}
+
+/// Seconds since the Unix epoch of an IMF-fixdate; `None` for anything else (the
+/// obsolete formats too: a client echoes our `Last-Modified`, and an unreadable
+/// `If-Modified-Since` only costs a full response).
+pub fn parse_http_date(s: &str) -> Option<u64> {
+    let num =
+        |s: &str, len: usize| (s.len() == len && s.bytes().all(|b| b.is_ascii_digit())).then(|| s.parse().ok())?;
+    let mut f = s.split(' ');
+    let (wd, d, mon, y, hms, gmt) = (f.next()?, f.next()?, f.next()?, f.next()?, f.next()?, f.next()?);
+    if f.next().is_some() || gmt != "GMT" || !WEEKDAYS.iter().any(|w| wd.strip_suffix(',') == Some(w)) {
+        return None;
+    }
+    let m = MONTHS.iter().position(|x| *x == mon)? as i64 + 1;
+    let (d, y): (i64, i64) = (num(d, 2)?, num(y, 4)?);
+    let mut t = hms.split(':');
+    let (h, mi, sec): (i64, i64, i64) = (num(t.next()?, 2)?, num(t.next()?, 2)?, num(t.next()?, 2)?);
+    if t.next().is_some() || !(1..=31).contains(&d) || h > 23 || mi > 59 || sec > 60 {
+        return None;
+    }
+    u64::try_from(days_from_civil(y, m, d) * 86_400 + h * 3600 + mi * 60 + sec).ok()
+}
+
+/// Whether the client's copy is current: `If-None-Match` against `etag` (weak
+/// comparison, `*` matches), else `If-Modified-Since` against `modified` (seconds).
+pub fn not_modified(req: &Request, etag: Option<&str>, modified: Option<u64>) -> bool {
+    if let Some(list) = req.header("if-none-match") {
+        let opaque = |t: &str| t.trim().trim_start_matches("W/").to_string();
+        return list.split(',').any(|t| t.trim() == "*" || etag.is_some_and(|e| opaque(t) == opaque(e)));
+    }
+    match (req.header("if-modified-since").and_then(parse_http_date), modified) {
+        (Some(since), Some(m)) => m <= since,
+        _ => false,
+    }
+}
+
 /// A response's body.
 enum Body {
     Empty,
@@ -362,7 +439,22 @@ fn respond(req: &Request, root: &Path) -> Response {
     let Ok((file, meta)) = std::fs::File::open(&path).and_then(|f| f.metadata().map(|m| (f, m))) else {
         return status_response((404, "Not Found"));
     };
-    let headers = vec![("Content-Type", mime_type(&path).to_string()), ("Cache-Control", "no-cache".to_string())];
+    let mime = mime_type(&path);
+    let mut headers = vec![("Content-Type", mime.to_string()), ("Cache-Control", "no-cache".to_string())];
+    let modified = meta.modified().ok().and_then(|t| t.duration_since(UNIX_EPOCH).ok());
+    let etag = modified.map(|m| format!("\"{:x}-{:x}\"", meta.len(), m.as_nanos()));
+    if let (Some(m), Some(e)) = (modified, &etag) {
+        headers.push(("ETag", e.clone()));
+        headers.push(("Last-Modified", http_date(m.as_secs())));
+    }
+    if mime.starts_with("text/html") {
+        headers.push(("Content-Security-Policy", format!("{PAGE_CSP}; {FRAME_ANCESTORS}")));
+    } else if mime.starts_with("text/javascript") {
+        headers.push(("Content-Security-Policy", PAGE_CSP.into()));
+    }
+    if not_modified(req, etag.as_deref(), modified.map(|m| m.as_secs())) {
+        return Response { status: (304, "Not Modified"), headers, body: Body::Empty };
+    }
     Response { status: (200, "OK"), headers, body: Body::File(file, meta.len()) }
 }
 
@@ -417,7 +509,7 @@ fn write_by(mut stream: &TcpStream, mut bytes: &[u8], deadline: Instant) -> io::
     Ok(())
 }
 
-/// Sends `response` before `deadline` (the head only for HEAD).
+/// Sends `response` before `deadline` (the head only for HEAD and 304).
 fn send(stream: &TcpStream, response: Response, head_only: bool, deadline: Instant) -> io::Result<()> {
     let (code, reason) = response.status;
     let mut head = format!("HTTP/1.1 {code} {reason}\r\n");
@@ -429,9 +521,11 @@ fn send(stream: &TcpStream, response: Response, head_only: bool, deadline: Insta
         Body::Text(t) => t.len() as u64,
         Body::File(_, n) => *n,
     };
-    head.push_str(&format!("Content-Length: {length}\r\n"));
+    if code != 304 {
+        head.push_str(&format!("Content-Length: {length}\r\n"));
+    }
     head.push_str("X-Content-Type-Options: nosniff\r\nConnection: close\r\n\r\n");
-    if head_only {
+    if head_only || code == 304 {
         return write_by(stream, head.as_bytes(), deadline);
     }
     match response.body {
@@ -680,6 +774,50 @@ mod tests {
             "/www/x%0D%0ASet-Cookie:%20a/?%25zz%22%3C"
         );
         assert_eq!(directory_location(&["a%2Fb"], None), "/a%252Fb/");
+    }
+
+    #[test]
+    fn http_dates() {
+        // RFC 9110's example.
+        assert_eq!(http_date(784_111_777), "Sun, 06 Nov 1994 08:49:37 GMT");
+        assert_eq!(parse_http_date("Sun, 06 Nov 1994 08:49:37 GMT"), Some(784_111_777));
+        assert_eq!(http_date(0), "Thu, 01 Jan 1970 00:00:00 GMT");
+        assert_eq!(http_date(951_782_400), "Tue, 29 Feb 2000 00:00:00 GMT");
+        for secs in (0..4_000_000_000u64).step_by(7_919_993) {
+            assert_eq!(parse_http_date(&http_date(secs)), Some(secs));
+        }
+        for bad in [
+            "Sunday, 06-Nov-94 08:49:37 GMT",
+            "Sun Nov  6 08:49:37 1994",
+            "Sun, 06 Nov 1994 08:49:37 UTC",
+            "Sun, 6 Nov 1994 08:49:37 GMT",
+            "Sun, 06 Nov 1994 24:00:00 GMT",
+            "Sun, 06 Nov 1994 08:49 GMT",
+            "Sun, 06 Nov 1994 08:49:37 GMT x",
+            "Sun, +6 Nov 1994 08:49:37 GMT",
+            "",
+        ] {
+            assert_eq!(parse_http_date(bad), None, "{bad}");
+        }
+    }
+
+    #[test]
+    fn conditional_requests() {
+        let plain = req("GET / HTTP/1.1\r\n\r\n");
+        assert!(!not_modified(&plain, Some("\"a\""), Some(10)));
+        let inm = |v: &str| req(&format!("GET / HTTP/1.1\r\nIf-None-Match: {v}\r\n\r\n"));
+        assert!(not_modified(&inm("\"a\""), Some("\"a\""), Some(10)));
+        assert!(not_modified(&inm("\"b\", W/\"a\""), Some("\"a\""), Some(10)));
+        assert!(not_modified(&inm("*"), Some("\"a\""), None));
+        assert!(!not_modified(&inm("\"b\""), Some("\"a\""), Some(10)));
+        let ims = |v: &str| req(&format!("GET / HTTP/1.1\r\nIf-Modified-Since: {v}\r\n\r\n"));
+        let date = http_date(1_000_000);
+        assert!(not_modified(&ims(&date), None, Some(1_000_000)));
+        assert!(!not_modified(&ims(&date), None, Some(1_000_001)));
+        assert!(!not_modified(&ims("yesterday"), None, Some(0)));
+        // If-None-Match wins over If-Modified-Since (RFC 9110 §13.2.2).
+        let both = req(&format!("GET / HTTP/1.1\r\nIf-None-Match: \"b\"\r\nIf-Modified-Since: {date}\r\n\r\n"));
+        assert!(!not_modified(&both, Some("\"a\""), Some(0)));
     }
 
     #[test]

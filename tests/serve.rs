@@ -1,6 +1,7 @@
-//! `bemrom serve`'s file server over real sockets: routes, MIME types, refusals, and
-//! each of issue 16's reproductions (a slow client, a full pool, over-long heads, a large
-//! PUT, bytes that are not a request, an open redirect, dotfiles, accept failing with EMFILE).
+//! `bemrom serve`'s file server over real sockets: routes, MIME types, refusals, the
+//! policy header, caching, and each of issue 16's reproductions (a slow client, a full
+//! pool, over-long heads, a large PUT, bytes that are not a request, an open redirect,
+//! dotfiles, accept failing with EMFILE).
 #![cfg(not(target_arch = "wasm32"))]
 
 use std::io::{BufRead, BufReader, Read, Write};
@@ -8,7 +9,7 @@ use std::net::{Shutdown, TcpStream};
 use std::path::PathBuf;
 use std::time::{Duration, Instant};
 
-use bemrom::serve::{bind, mime_type, route, run, run_with, Limits, Route};
+use bemrom::serve::{bind, mime_type, route, run, run_with, Limits, Route, FRAME_ANCESTORS, PAGE_CSP};
 
 /// A served tree of its own for each test (they run in parallel).
 fn tree(name: &str) -> PathBuf {
@@ -141,6 +142,61 @@ fn no_dotfiles() {
         let r = get(port, &format!("GET {path} HTTP/1.1\r\n\r\n"));
         assert!(r.starts_with("HTTP/1.1 404") && !r.contains("dotfile"), "{path}: {r}");
     }
+}
+
+#[test]
+fn validators_and_304() {
+    let port = start(tree("cache"), quick());
+    let r = get(port, "GET /pkg/bemrom_bg.wasm HTTP/1.1\r\n\r\n");
+    let etag = header(&r, "ETag").expect("an ETag").to_string();
+    let modified = header(&r, "Last-Modified").expect("a Last-Modified").to_string();
+    assert!(etag.starts_with("\"8-") && etag.ends_with('"'), "{etag}");
+    assert!(modified.ends_with(" GMT"), "{modified}");
+    assert_eq!(header(&r, "Cache-Control"), Some("no-cache"));
+    // Was: the whole file again, every time.
+    for (h, v) in [("If-None-Match", etag.as_str()), ("If-None-Match", "\"x\", *"), ("If-Modified-Since", &modified)] {
+        for method in ["GET", "HEAD"] {
+            let r = get(port, &format!("{method} /pkg/bemrom_bg.wasm HTTP/1.1\r\n{h}: {v}\r\n\r\n"));
+            assert!(r.starts_with("HTTP/1.1 304 Not Modified\r\n") && r.ends_with("\r\n\r\n"), "{h}: {v}: {r}");
+            assert_eq!(header(&r, "ETag"), Some(etag.as_str()));
+            assert_eq!(header(&r, "Content-Length"), None, "{r}");
+        }
+    }
+    let stale = [("If-None-Match", "\"x\""), ("If-Modified-Since", "Thu, 01 Jan 1970 00:00:00 GMT")];
+    for (h, v) in stale {
+        let r = get(port, &format!("GET /pkg/bemrom_bg.wasm HTTP/1.1\r\n{h}: {v}\r\n\r\n"));
+        assert!(r.starts_with("HTTP/1.1 200") && r.ends_with("\0asm\x01\0\0\0"), "{h}: {v}: {r}");
+    }
+    let r = get(port, "GET /www/ HTTP/1.1\r\n\r\n");
+    assert_eq!(header(&r, "Cache-Control"), Some("no-cache"));
+    assert!(header(&r, "ETag").is_some());
+}
+
+/// The policy of the page's meta tag, as the page's HTML holds it.
+fn meta_csp(html: &str) -> &str {
+    let tag = "<meta http-equiv=\"Content-Security-Policy\" content=\"";
+    let start = html.find(tag).expect("a CSP meta tag") + tag.len();
+    &html[start..start + html[start..].find('"').unwrap()]
+}
+
+#[test]
+fn page_policy_header_matches_the_page() {
+    // The real page: the header is its meta tag's policy plus frame-ancestors.
+    let port = start(PathBuf::from(env!("CARGO_MANIFEST_DIR")), quick());
+    let r = get(port, "GET /www/ HTTP/1.1\r\n\r\n");
+    assert!(r.starts_with("HTTP/1.1 200"), "{r}");
+    assert_eq!(meta_csp(&r), PAGE_CSP, "www/index.html's meta tag and serve::PAGE_CSP differ");
+    let expected = format!("{PAGE_CSP}; {FRAME_ANCESTORS}");
+    assert_eq!(header(&r, "Content-Security-Policy"), Some(expected.as_str()));
+    assert_eq!(FRAME_ANCESTORS, "frame-ancestors 'self'");
+    assert_eq!(header(&r, "X-Content-Type-Options"), Some("nosniff"));
+    // The worker's script: the policy without frame-ancestors (meaningless there).
+    let r = get(port, "GET /www/worker.js HTTP/1.1\r\n\r\n");
+    assert_eq!(header(&r, "Content-Security-Policy"), Some(PAGE_CSP), "{r}");
+    // The wasm carries none (a policy means something only for a document or a worker).
+    let r = get(port, "HEAD /pkg/bemrom_bg.wasm HTTP/1.1\r\n\r\n");
+    assert!(r.starts_with("HTTP/1.1 200") && header(&r, "Content-Security-Policy").is_none(), "{r}");
+    assert_eq!(header(&r, "X-Content-Type-Options"), Some("nosniff"));
 }
 
 #[test]
