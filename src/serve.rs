@@ -49,6 +49,8 @@
 //!   close: closing a socket with unread data sends a reset.
 //! * A failing `accept` (EMFILE when descriptors run out) sleeps 5 ms, doubling to 1 s,
 //!   and is logged at most once a minute, with the count since the last line.
+//!
+//! `docs/server.md` says the same for users.
 
 use std::io::{self, Read, Write};
 use std::net::{Shutdown, TcpListener, TcpStream};
