@@ -3,6 +3,7 @@
 //! Every subcommand reads the same configuration as the web page (`--config FILE`, JSON;
 //! absent fields take the paper's defaults), then applies the flags on top of it.
 
+use std::io::Write;
 use std::process::ExitCode;
 use std::time::Instant;
 
@@ -297,8 +298,7 @@ impl StageTimer {
 
 /// `bemrom serve`: binds, prints the URL (flushed, so that a test reading the pipe
 /// sees it at once) and serves until killed.
-fn serve(port: u16, root: Option<std::path::PathBuf>) -> Result<(), Error> {
-    use std::io::Write;
+fn serve(stdout: &mut dyn Write, port: u16, root: Option<std::path::PathBuf>) -> Result<(), Errors> {
     let root = root.unwrap_or_else(|| {
         // A `cargo install`ed binary keeps its build's source path; when that tree is
         // gone, serve the current directory.
@@ -313,23 +313,26 @@ fn serve(port: u16, root: Option<std::path::PathBuf>) -> Result<(), Error> {
         if !root.join(dir).is_dir() {
             return Err(Error::Io {
                 message: format!("{}: no {dir}/ directory to serve (use --root)", root.display()),
-            });
+            }
+            .into());
         }
     }
     let io = |e: std::io::Error| Error::Io { message: format!("serve on 127.0.0.1:{port}: {e}") };
     let listener = bemrom::serve::bind(port).map_err(io)?;
     let port = listener.local_addr().map_err(io)?.port();
-    println!(
+    writeln!(
+        stdout,
         "bemrom serve: the calculator at http://127.0.0.1:{port}/ (serving {}/www and pkg; Ctrl-C stops)",
         root.display()
-    );
-    let _ = std::io::stdout().flush();
-    bemrom::serve::run(listener, root).map_err(io)
+    )?;
+    stdout.flush()?;
+    Ok(bemrom::serve::run(listener, root).map_err(io)?)
 }
 
-fn run(cli: Cli) -> Result<(), Errors> {
+/// Runs a command, writing its output to `stdout`.
+fn run(cli: Cli, stdout: &mut dyn Write) -> Result<(), Errors> {
     match cli.command {
-        Command::Serve { port, root } => serve(port, root)?,
+        Command::Serve { port, root } => serve(stdout, port, root)?,
         Command::Steady { common, alpha_deg } => {
             let cfg = common.config()?;
             let mut timer = StageTimer::new();
@@ -357,11 +360,17 @@ fn run(cli: Cli) -> Result<(), Errors> {
                         "timings": t,
                         "config": cfg,
                     });
-                    println!("{}", serde_json::to_string_pretty(&out).expect("JSON value serialises"));
+                    writeln!(stdout, "{}", serde_json::to_string_pretty(&out).expect("JSON value serialises"))?;
                 }
                 _ => {
-                    println!("bemrom steady: {}, aspect ratio {} (semispan/chord)", describe(&cfg), cfg.aspect_ratio);
-                    println!(
+                    writeln!(
+                        stdout,
+                        "bemrom steady: {}, aspect ratio {} (semispan/chord)",
+                        describe(&cfg),
+                        cfg.aspect_ratio
+                    )?;
+                    writeln!(
+                        stdout,
                         "  panels     {} body ({} × {} per surface + {} tip cap{}), {} wake",
                         r.mesh.body_panels(),
                         nc,
@@ -372,19 +381,25 @@ fn run(cli: Cli) -> Result<(), Errors> {
                             f => format!(" + {f} fuselage"),
                         },
                         r.mesh.wake_panels()
-                    );
-                    println!("  alpha      {alpha_deg} deg");
-                    println!("  C_L        {:.5}", r.cl);
-                    println!("  C_L_alpha  {:.5} per rad (pressure integration)", r.slope.wing);
-                    println!("             {:.5} per rad (Trefftz plane: wake circulation)", r.slope.circulation);
-                    println!(
+                    )?;
+                    writeln!(stdout, "  alpha      {alpha_deg} deg")?;
+                    writeln!(stdout, "  C_L        {:.5}", r.cl)?;
+                    writeln!(stdout, "  C_L_alpha  {:.5} per rad (pressure integration)", r.slope.wing)?;
+                    writeln!(
+                        stdout,
+                        "             {:.5} per rad (Trefftz plane: wake circulation)",
+                        r.slope.circulation
+                    )?;
+                    writeln!(
+                        stdout,
                         "  timings   {}",
                         timings.iter().map(|(k, ms)| format!(" {k} {ms:.0} ms")).collect::<String>()
-                    );
-                    println!(
+                    )?;
+                    writeln!(
+                        stdout,
                         "  assembly   {:.2e} panel-pair evaluations per second",
                         r.evaluations as f64 / (1e-3 * assembly)
-                    );
+                    )?;
                     let _ = total;
                 }
             }
@@ -425,21 +440,27 @@ fn run(cli: Cli) -> Result<(), Errors> {
                         "modes": rows,
                         "timings": t,
                     });
-                    println!("{}", serde_json::to_string_pretty(&out).expect("JSON value serialises"));
+                    writeln!(stdout, "{}", serde_json::to_string_pretty(&out).expect("JSON value serialises"))?;
                 }
                 _ => {
-                    println!(
+                    writeln!(
+                        stdout,
                         "bemrom aero-modes: {} body, {} wake panels, δ = {} b, {} modes kept",
                         model.mesh.body_panels(),
                         model.mesh.wake_panels(),
                         delta,
                         kept.len()
-                    );
-                    println!("  {:>4} {:>22} {:>8} {:>24} {:>9}", "", "z", "|z|", "λ b/U = ln z / δ", "residual");
+                    )?;
+                    writeln!(
+                        stdout,
+                        "  {:>4} {:>22} {:>8} {:>24} {:>9}",
+                        "", "z", "|z|", "λ b/U = ln z / δ", "residual"
+                    )?;
                     for (i, r) in rows.iter().enumerate() {
                         let z = &r["z"];
                         let l = &r["lambda"];
-                        println!(
+                        writeln!(
+                            stdout,
                             "  {:>4} {:>10.6} {:+10.6}i {:>8.5} {:>10.5} {:+10.5}i {:>9} {}",
                             i + 1,
                             z[0].as_f64().unwrap_or(f64::NAN),
@@ -449,12 +470,13 @@ fn run(cli: Cli) -> Result<(), Errors> {
                             l[1].as_f64().unwrap_or(f64::NAN),
                             r["residual"].as_f64().map(|v| format!("{v:.1e}")).unwrap_or_default(),
                             if r["kept"].as_bool() == Some(true) { "kept" } else { "" }
-                        );
+                        )?;
                     }
-                    println!(
+                    writeln!(
+                        stdout,
                         "  timings   {}",
                         timings.iter().map(|(k, ms)| format!(" {k} {ms:.0} ms")).collect::<String>()
-                    );
+                    )?;
                 }
             }
         }
@@ -489,21 +511,23 @@ fn run(cli: Cli) -> Result<(), Errors> {
                         "section_cl": r.section_cl.iter().map(|c| [c.re, c.im]).collect::<Vec<_>>(),
                         "aero_modes": model.modes.len(),
                     });
-                    println!("{}", serde_json::to_string_pretty(&out).expect("JSON value serialises"));
+                    writeln!(stdout, "{}", serde_json::to_string_pretty(&out).expect("JSON value serialises"))?;
                 }
                 _ => {
-                    println!(
+                    writeln!(
+                        stdout,
                         "bemrom response: unit {} at k = {reduced_frequency}, axis at {axis} c",
                         if motion == MotionKind::Pitch { "pitch (rad, nose-up)" } else { "plunge (b, up)" }
-                    );
-                    println!(
+                    )?;
+                    writeln!(
+                        stdout,
                         "  C_L = {:+.5} {:+.5}i   (|C_L| {:.5}, phase {:+.2} deg)",
                         r.cl.re,
                         r.cl.im,
                         r.cl.norm(),
                         r.cl.arg().to_degrees()
-                    );
-                    println!("  C_M = {:+.5} {:+.5}i   about the axis, nose-up", r.cm.re, r.cm.im);
+                    )?;
+                    writeln!(stdout, "  C_M = {:+.5} {:+.5}i   about the axis, nose-up", r.cm.re, r.cm.im)?;
                 }
             }
         }
@@ -524,41 +548,45 @@ fn run(cli: Cli) -> Result<(), Errors> {
             }
             let report = bemrom::report::Report::new(r, &cfg, timings);
             match format.as_str() {
-                "json" => println!("{}", report.to_json()),
-                "csv" => print!("{}", report.csv()),
+                "json" => writeln!(stdout, "{}", report.to_json())?,
+                "csv" => write!(stdout, "{}", report.csv())?,
                 _ => {
-                    println!(
+                    writeln!(stdout,
                         "bemrom flutter: {}, aspect ratio {}, {} × {} panels a surface ({} body, {} wake), {} aerodynamic states",
                         describe(&cfg), cfg.aspect_ratio, nc, ns, report.mesh.body, report.mesh.wake, report.aero_states
-                    );
-                    println!(
+                    )?;
+                    writeln!(
+                        stdout,
                         "  in-vacuo frequencies ω/ω_θ: {}",
                         report.frequencies.iter().map(|w| format!("{w:.5}")).collect::<Vec<_>>().join(", ")
-                    );
+                    )?;
                     match &report.flutter {
-                        Some(f) => println!(
+                        Some(f) => writeln!(
+                            stdout,
                             "  flutter    U_F = {:.4} bω_θ, ω_F = {:.4} ω_θ, k_F = {:.4}, branch {}",
                             f.speed, f.frequency, f.reduced_frequency, f.branch
-                        ),
-                        None => println!("  flutter    none in U = {} … {}", cfg.speeds.min, cfg.speeds.max),
+                        )?,
+                        None => writeln!(stdout, "  flutter    none in U = {} … {}", cfg.speeds.min, cfg.speeds.max)?,
                     }
                     match report.divergence {
-                        Some(u) => println!("  divergence U_D = {u:.4} bω_θ"),
-                        None => println!("  divergence none"),
+                        Some(u) => writeln!(stdout, "  divergence U_D = {u:.4} bω_θ")?,
+                        None => writeln!(stdout, "  divergence none")?,
                     }
                     if let (Some((_, sc)), Some(f)) = (common.dimensional()?, &report.flutter) {
-                        println!(
+                        writeln!(
+                            stdout,
                             "  in SI      U_F = {:.2} m/s, f_F = {:.3} Hz (b = {} m, ω_θ = {:.3} rad/s)",
                             f.speed * sc.speed,
                             f.frequency * sc.omega_theta / (2.0 * std::f64::consts::PI),
                             sc.semichord,
                             sc.omega_theta
-                        );
+                        )?;
                     }
-                    println!(
+                    writeln!(
+                        stdout,
                         "  timings   {}",
                         report.timings.iter().map(|(k, ms)| format!(" {k} {ms:.0} ms")).collect::<String>()
-                    );
+                    )?;
                 }
             }
         }
@@ -571,22 +599,24 @@ fn run(cli: Cli) -> Result<(), Errors> {
                 // The same branch and flutter types, numbered alike, as `flutter`'s report.
                 let out =
                     json!({"aero": aero, "flutter": r.flutter, "divergence": r.divergence, "branches": r.branches});
-                println!("{}", serde_json::to_string_pretty(&out).expect("JSON value serialises"));
+                writeln!(stdout, "{}", serde_json::to_string_pretty(&out).expect("JSON value serialises"))?;
             } else {
-                println!(
+                writeln!(
+                    stdout,
                     "bemrom typical-section: {aero} aerodynamics, σ {} a {} x_α {} μ̃ {} r_α {}",
                     cfg.sigma, cfg.a, cfg.x_alpha, cfg.mass_ratio, cfg.r_alpha
-                );
+                )?;
                 match &r.flutter {
-                    Some(f) => println!(
+                    Some(f) => writeln!(
+                        stdout,
                         "  flutter    U_F = {:.4} bω_θ, ω_F = {:.4} ω_θ, k_F = {:.4}",
                         f.speed, f.frequency, f.reduced_frequency
-                    ),
-                    None => println!("  flutter    none up to U = {}", cfg.speeds.max),
+                    )?,
+                    None => writeln!(stdout, "  flutter    none up to U = {}", cfg.speeds.max)?,
                 }
                 match r.divergence {
-                    Some(u) => println!("  divergence U_D = {u:.4} bω_θ"),
-                    None => println!("  divergence none"),
+                    Some(u) => writeln!(stdout, "  divergence U_D = {u:.4} bω_θ")?,
+                    None => writeln!(stdout, "  divergence none")?,
                 }
             }
         }
@@ -603,22 +633,24 @@ fn run(cli: Cli) -> Result<(), Errors> {
                 "wetted_area": 2.0 * mesh.wetted_area(), "reference_area": mesh.reference_area,
             });
             if common.format == "json" {
-                println!("{}", serde_json::to_string_pretty(&summary).expect("json"));
+                writeln!(stdout, "{}", serde_json::to_string_pretty(&summary).expect("json"))?;
             } else {
-                println!(
+                writeln!(
+                    stdout,
                     "bemrom mesh: {} wing + {} tip-cap + {} body panels a half, {} wake panels ({} strips)",
                     count(Wing),
                     count(TipCap),
                     count(Body),
                     mesh.wake_panels(),
                     mesh.strips()
-                );
-                println!(
+                )?;
+                writeln!(
+                    stdout,
                     "  closure |Σ s n|/S = {:.1e}, wetted area (both halves) {:.4} b², exposed reference area {:.4} b²",
                     closure,
                     2.0 * mesh.wetted_area(),
                     mesh.reference_area
-                );
+                )?;
             }
             let title = if cfg.body_diameter_ratio > 0.0 {
                 format!("wing-body: AR {}, D/c {}", cfg.aspect_ratio, cfg.body_diameter_ratio)
@@ -638,9 +670,9 @@ fn run(cli: Cli) -> Result<(), Errors> {
             }
         }
         Command::Config { common } => {
-            println!("{}", common.config()?.to_json());
+            writeln!(stdout, "{}", common.config()?.to_json())?;
         }
-        Command::Parameters => print!("{}", schema::markdown_table()),
+        Command::Parameters => write!(stdout, "{}", schema::markdown_table())?,
         Command::Validate { format } => {
             let mut rows = steady_table()?;
             rows.extend(unsteady_table()?);
@@ -648,8 +680,10 @@ fn run(cli: Cli) -> Result<(), Errors> {
             rows.extend(flutter_table()?);
             rows.extend(wing_body_table()?);
             match format {
-                TableFormat::Markdown => print!("{}", markdown(&rows)),
-                TableFormat::Json => println!("{}", serde_json::to_string_pretty(&rows).expect("rows serialise")),
+                TableFormat::Markdown => write!(stdout, "{}", markdown(&rows))?,
+                TableFormat::Json => {
+                    writeln!(stdout, "{}", serde_json::to_string_pretty(&rows).expect("rows serialise"))?
+                }
             }
         }
     }
@@ -667,6 +701,8 @@ fn describe(cfg: &Config) -> String {
 }
 
 /// Every error of a run: an invalid configuration reports all of its fields at once.
+/// Empty when the output's reader has gone (`bemrom flutter --format csv | head`):
+/// the run stops there, quietly.
 struct Errors(Vec<Error>);
 
 impl From<Error> for Errors {
@@ -675,9 +711,25 @@ impl From<Error> for Errors {
     }
 }
 
+impl From<std::io::Error> for Errors {
+    fn from(e: std::io::Error) -> Self {
+        if e.kind() == std::io::ErrorKind::BrokenPipe {
+            Errors(Vec::new())
+        } else {
+            Errors(vec![Error::Io { message: format!("standard output: {e}") }])
+        }
+    }
+}
+
 fn main() -> ExitCode {
-    match run(Cli::parse()) {
+    // Through one locked handle, with every write error returned (`println!` panics on
+    // a closed pipe).
+    let mut stdout = std::io::stdout().lock();
+    let result = run(Cli::parse(), &mut stdout).and_then(|()| Ok(stdout.flush()?));
+    match result {
         Ok(()) => ExitCode::SUCCESS,
+        // The reader has gone: nothing more to say, and no one to say it to.
+        Err(Errors(errors)) if errors.is_empty() => ExitCode::SUCCESS,
         Err(Errors(errors)) => {
             for e in errors {
                 eprintln!("error: {e}");
