@@ -100,7 +100,8 @@ enum Command {
     Mesh {
         #[command(flatten)]
         common: Common,
-        /// Write an axonometric picture of the mesh (both halves) to this SVG file.
+        /// Write an axonometric picture of the mesh (the half model, as analysed) to this
+        /// SVG file.
         #[arg(long)]
         svg: Option<String>,
         /// Write the panels (both halves) to this Wavefront OBJ file.
@@ -222,7 +223,10 @@ impl Common {
         let mut cfg = match &self.config {
             Some(path) => {
                 let text = std::fs::read_to_string(path).map_err(|e| Error::Io { message: format!("{path}: {e}") })?;
-                Config::from_json(&text)?
+                Config::from_json(&text).map_err(|e| match e {
+                    Error::Parse { message } => Error::Parse { message: format!("{path}: {message}") },
+                    e => e,
+                })?
             }
             None => Config::default(),
         };
@@ -262,12 +266,19 @@ impl Common {
         Ok(Some((d, scales)))
     }
 
-    /// The output format, one of `allowed`.
-    fn output(&self, allowed: &[&str]) -> Result<String, Error> {
-        if allowed.contains(&self.format.as_str()) {
-            Ok(self.format.clone())
-        } else {
-            Err(Error::invalid("format", format!("{:?}", self.format), format!("one of {allowed:?}")))
+    /// The configuration and the output format (one of `formats`), checked before any
+    /// work with the errors of the command's own flags (`own`): every error at once.
+    fn checked(&self, formats: &[&str], mut own: Vec<Error>) -> Result<(Config, String), Errors> {
+        if !formats.contains(&self.format.as_str()) {
+            own.insert(0, Error::invalid("format", format!("{:?}", self.format), format!("one of {formats:?}")));
+        }
+        match self.config() {
+            Ok(cfg) if own.is_empty() => Ok((cfg, self.format.clone())),
+            Ok(_) => Err(Errors(own)),
+            Err(Errors(mut errors)) => {
+                errors.extend(own);
+                Err(Errors(errors))
+            }
         }
     }
 }
@@ -334,14 +345,14 @@ fn run(cli: Cli, stdout: &mut dyn Write) -> Result<(), Errors> {
     match cli.command {
         Command::Serve { port, root } => serve(stdout, port, root)?,
         Command::Steady { common, alpha_deg } => {
-            let cfg = common.config()?;
+            let (cfg, format) = common.checked(&["text", "json"], Vec::new())?;
             let mut timer = StageTimer::new();
             let r = steady_wing(&cfg, alpha_deg, &mut |s| timer.stage(s))?;
             let timings = timer.finish();
             let (nc, ns) = cfg.panels();
             let total = timings.last().map(|t| t.1).unwrap_or(0.0);
             let assembly = timings.iter().find(|t| t.0 == "influence").map(|t| t.1).unwrap_or(f64::NAN);
-            match common.output(&["text", "json"])?.as_str() {
+            match format.as_str() {
                 "json" => {
                     let t: serde_json::Map<String, serde_json::Value> =
                         timings.iter().map(|(k, v)| (k.clone(), json!(v))).collect();
@@ -405,7 +416,7 @@ fn run(cli: Cli, stdout: &mut dyn Write) -> Result<(), Errors> {
             }
         }
         Command::AeroModes { common, extra } => {
-            let cfg = common.config()?;
+            let (cfg, format) = common.checked(&["text", "json"], Vec::new())?;
             let mut timer = StageTimer::new();
             let model = AeroModel::build(&cfg, AeroOptions::default(), &mut |s| timer.stage(s))?;
             let timings = timer.finish();
@@ -429,7 +440,7 @@ fn run(cli: Cli, stdout: &mut dyn Write) -> Result<(), Errors> {
                 .map(|m| row(&m.z, true, Some(m.residual)))
                 .chain(rejected.iter().map(|z| row(z, false, None)))
                 .collect();
-            match common.output(&["text", "json"])?.as_str() {
+            match format.as_str() {
                 "json" => {
                     let t: serde_json::Map<String, serde_json::Value> =
                         timings.iter().map(|(k, v)| (k.clone(), json!(v))).collect();
@@ -481,13 +492,14 @@ fn run(cli: Cli, stdout: &mut dyn Write) -> Result<(), Errors> {
             }
         }
         Command::Response { common, motion, reduced_frequency, axis, solver } => {
-            let cfg = common.config()?;
+            let mut own = Vec::new();
             if !(reduced_frequency.is_finite() && (0.0..=10.0).contains(&reduced_frequency)) {
-                return Err(Error::invalid("reduced_frequency", reduced_frequency, "a finite number in [0, 10]").into());
+                own.push(Error::invalid("reduced_frequency", reduced_frequency, "a finite number in [0, 10]"));
             }
             if !(axis.is_finite() && (-1.0..=2.0).contains(&axis)) {
-                return Err(Error::invalid("axis", axis, "a chord fraction in [-1, 2]").into());
+                own.push(Error::invalid("axis", axis, "a chord fraction in [-1, 2]"));
             }
+            let (cfg, format) = common.checked(&["text", "json"], own)?;
             let model = AeroModel::build(&cfg, AeroOptions::default(), &mut |_| {})?;
             let x = axis * model.mesh.chord;
             let m = match motion {
@@ -500,7 +512,7 @@ fn run(cli: Cli, stdout: &mut dyn Write) -> Result<(), Errors> {
                 SolverKind::Full => AeroSolver::FullOrder,
             };
             let r = model.harmonic_response(&m, x, reduced_frequency, which);
-            match common.output(&["text", "json"])?.as_str() {
+            match format.as_str() {
                 "json" => {
                     let out = json!({
                         "motion": if motion == MotionKind::Pitch { "pitch" } else { "plunge" },
@@ -532,8 +544,7 @@ fn run(cli: Cli, stdout: &mut dyn Write) -> Result<(), Errors> {
             }
         }
         Command::Flutter { common, all_roots, svg } => {
-            let format = common.output(&["text", "json", "csv"])?;
-            let cfg = common.config()?;
+            let (cfg, format) = common.checked(&["text", "json", "csv"], Vec::new())?;
             let mut timer = StageTimer::new();
             let r = bemrom::analysis::flutter(&cfg, all_roots, &mut |s| timer.stage(s))?;
             let timings = timer.finish();
@@ -591,9 +602,9 @@ fn run(cli: Cli, stdout: &mut dyn Write) -> Result<(), Errors> {
             }
         }
         Command::TypicalSection { common, aero } => {
-            let format = common.output(&["text", "json"])?;
-            let cfg = common.config()?;
-            let kind = bemrom::reference::typical_section::SectionAero::parse(&aero)?;
+            let kind = bemrom::reference::typical_section::SectionAero::parse(&aero);
+            let (cfg, format) = common.checked(&["text", "json"], kind.clone().err().into_iter().collect())?;
+            let kind = kind?;
             let r = bemrom::reference::typical_section::analyze(&cfg, kind, &cfg.speeds.values())?;
             if format == "json" {
                 // The same branch and flutter types, numbered alike, as `flutter`'s report.
@@ -621,7 +632,7 @@ fn run(cli: Cli, stdout: &mut dyn Write) -> Result<(), Errors> {
             }
         }
         Command::Mesh { common, svg, obj } => {
-            let cfg = common.config()?;
+            let (cfg, format) = common.checked(&["text", "json"], Vec::new())?;
             let mesh = bemrom::geometry::wing::WingSpec::from_config(&cfg)?.mesh();
             let count = |c: bemrom::geometry::Component| mesh.components.iter().filter(|x| **x == c).count();
             use bemrom::geometry::Component::{Body, TipCap, Wing};
@@ -632,7 +643,7 @@ fn run(cli: Cli, stdout: &mut dyn Write) -> Result<(), Errors> {
                 "closure": closure,
                 "wetted_area": 2.0 * mesh.wetted_area(), "reference_area": mesh.reference_area,
             });
-            if common.format == "json" {
+            if format == "json" {
                 writeln!(stdout, "{}", serde_json::to_string_pretty(&summary).expect("json"))?;
             } else {
                 writeln!(
@@ -670,7 +681,8 @@ fn run(cli: Cli, stdout: &mut dyn Write) -> Result<(), Errors> {
             }
         }
         Command::Config { common } => {
-            writeln!(stdout, "{}", common.config()?.to_json())?;
+            // JSON whatever the format (text, the default, or json).
+            writeln!(stdout, "{}", common.checked(&["text", "json"], Vec::new())?.0.to_json())?;
         }
         Command::Parameters => write!(stdout, "{}", schema::markdown_table())?,
         Command::Validate { format } => {
