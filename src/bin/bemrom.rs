@@ -584,14 +584,7 @@ fn run(cli: Cli, stdout: &mut dyn Write) -> Result<(), Errors> {
                         None => writeln!(stdout, "  divergence none")?,
                     }
                     if let (Some((_, sc)), Some(f)) = (common.dimensional()?, &report.flutter) {
-                        writeln!(
-                            stdout,
-                            "  in SI      U_F = {:.2} m/s, f_F = {:.3} Hz (b = {} m, ω_θ = {:.3} rad/s)",
-                            f.speed * sc.speed,
-                            f.frequency * sc.omega_theta / (2.0 * std::f64::consts::PI),
-                            sc.semichord,
-                            sc.omega_theta
-                        )?;
+                        si(stdout, f, &sc)?;
                     }
                     writeln!(
                         stdout,
@@ -628,6 +621,9 @@ fn run(cli: Cli, stdout: &mut dyn Write) -> Result<(), Errors> {
                 match r.divergence {
                     Some(u) => writeln!(stdout, "  divergence U_D = {u:.4} bω_θ")?,
                     None => writeln!(stdout, "  divergence none")?,
+                }
+                if let (Some((_, sc)), Some(f)) = (common.dimensional()?, &r.flutter) {
+                    si(stdout, f, &sc)?;
                 }
             }
         }
@@ -700,6 +696,18 @@ fn run(cli: Cli, stdout: &mut dyn Write) -> Result<(), Errors> {
         }
     }
     Ok(())
+}
+
+/// The flutter point in SI units, for a `--structure` given in them.
+fn si(stdout: &mut dyn Write, f: &bemrom::FlutterPoint, sc: &Scales) -> std::io::Result<()> {
+    writeln!(
+        stdout,
+        "  in SI      U_F = {:.2} m/s, f_F = {:.3} Hz (b = {} m, ω_θ = {:.3} rad/s)",
+        f.speed * sc.speed,
+        f.frequency * sc.omega_theta / (2.0 * std::f64::consts::PI),
+        sc.semichord,
+        sc.omega_theta
+    )
 }
 
 /// "NACA 0012 wing", or "NACA 0012 wing on a D/c 0.4 body".
