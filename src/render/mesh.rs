@@ -423,6 +423,48 @@ mod tests {
     }
 
     #[test]
+    fn the_obj_of_a_wing_body_has_each_panel_and_its_mirror_image_in_its_component_s_group() {
+        let cfg = crate::Config::from_json(
+            r#"{"aspect_ratio": 1, "body_diameter_ratio": 0.4, "mesh": {"chordwise": 4, "spanwise": 2}}"#,
+        )
+        .expect("valid");
+        let mesh = crate::geometry::wing::WingSpec::from_config(&cfg).expect("valid").mesh();
+        assert!(mesh.symmetric);
+        let obj = mesh_obj(&mesh);
+        // Read back: groups in order, each face's four vertices.
+        let (mut groups, mut vertices) = (Vec::<(String, Vec<[V; 4]>)>::new(), Vec::<V>::new());
+        for line in obj.lines() {
+            let words: Vec<&str> = line.split_whitespace().collect();
+            match words.first().copied() {
+                Some("g") => groups.push((words[1].to_string(), Vec::new())),
+                Some("v") => vertices.push(std::array::from_fn(|k| words[k + 1].parse().expect("a coordinate"))),
+                Some("f") => {
+                    let face = std::array::from_fn(|m| vertices[words[m + 1].parse::<usize>().expect("an index") - 1]);
+                    groups.last_mut().expect("a group").1.push(face);
+                }
+                _ => assert!(line.starts_with('#'), "{line}"),
+            }
+        }
+        let names: Vec<&str> = groups.iter().map(|g| g.0.as_str()).collect();
+        assert_eq!(names, ["Wing", "TipCap", "Body"]);
+        let xyz = |v: &Vec3| [v.x, v.y, v.z];
+        for (name, faces) in &groups {
+            let panels: Vec<_> =
+                mesh.panels.iter().zip(&mesh.components).filter(|(_, c)| format!("{c:?}") == *name).collect();
+            assert_eq!(faces.len(), 2 * panels.len(), "{name}");
+            // The panel, then its mirror image: y → −y, the corners in the opposite sense
+            // so that the normal still points out. The coordinates are printed to
+            // round-trip, so they compare exactly.
+            let m = |v: V| [v[0], -v[1], v[2]];
+            for (pair, (p, _)) in faces.chunks(2).zip(&panels) {
+                assert_eq!(pair[0], p.corners.each_ref().map(xyz), "{name}");
+                assert_eq!(pair[1], [m(pair[0][0]), m(pair[0][3]), m(pair[0][2]), m(pair[0][1])], "{name}");
+            }
+        }
+        assert_eq!(vertices.len(), 8 * mesh.panels.len());
+    }
+
+    #[test]
     fn arrays_and_obj_of_a_wing_mesh() {
         let cfg = crate::Config::default();
         let mesh = crate::geometry::wing::WingSpec::from_config(&cfg).expect("default is valid").mesh();

@@ -239,6 +239,105 @@ mod tests {
         same_primitives(&mesh_figure(&corners, &[0, 0, 1, 2, 2], 600.0, 300.0, "mesh"));
     }
 
+    /// The document parsed as XML: an `<svg>` root in the SVG namespace whose viewBox is
+    /// its size, and every `clip-path` reference to a defined `<clipPath>`.
+    fn parse(svg: &str) -> roxmltree::Document<'_> {
+        let doc = roxmltree::Document::parse(svg).unwrap_or_else(|e| panic!("not well-formed: {e}\n{svg}"));
+        let root = doc.root_element();
+        assert_eq!((root.tag_name().name(), root.tag_name().namespace()), ("svg", Some("http://www.w3.org/2000/svg")));
+        let (w, h) = (root.attribute("width").expect("width"), root.attribute("height").expect("height"));
+        assert_eq!(root.attribute("viewBox"), Some(format!("0 0 {w} {h}").as_str()));
+        let clips: Vec<&str> =
+            doc.descendants().filter(|n| n.has_tag_name("clipPath")).filter_map(|n| n.attribute("id")).collect();
+        for n in doc.descendants() {
+            if let Some(c) = n.attribute("clip-path") {
+                assert!(clips.iter().any(|id| c == format!("url(#{id})")), "{c} is not defined");
+            }
+        }
+        doc
+    }
+
+    /// The texts of the document, each with its subscripts' `<tspan>`s run together.
+    fn texts(doc: &roxmltree::Document) -> Vec<String> {
+        doc.descendants()
+            .filter(|n| n.has_tag_name("text"))
+            .map(|n| n.descendants().filter(|d| d.is_text()).filter_map(|d| d.text()).collect())
+            .collect()
+    }
+
+    #[test]
+    fn the_graphs_parse_with_a_curve_per_branch_the_flutter_marker_and_the_axis_labels() {
+        let speed: Vec<f64> = (0..30).map(|i| 0.2 * i as f64).collect();
+        let branches: Vec<Branch> = (1..=3)
+            .map(|mode| Branch {
+                mode,
+                speed: speed.clone(),
+                damping: speed.iter().map(|u| 0.03 * (u - mode as f64)).collect(),
+                frequency: speed.iter().map(|u| mode as f64 - 0.05 * u).collect(),
+                converged: Vec::new(),
+            })
+            .collect();
+        let f = FlutterPoint { speed: 1.0, frequency: 0.95, reduced_frequency: 0.95, branch: 1 };
+        let freqs = [0.4, 1.0, 2.5];
+        let main = Curves::sweep(&branches, Some(&f)).with_frequencies(&freqs);
+        let title = r#"a & b <c> "d""#;
+        let svg = to_svg(&ug_uw_figure(&main, &Overlays::default(), 1000.0, 460.0, Some(title)));
+        let doc = parse(&svg);
+        let lines = |colour: &str| {
+            doc.descendants()
+                .filter(|n| n.has_tag_name("polyline") && n.attribute("stroke") == Some(colour))
+                .filter(|n| n.attribute("stroke-width") == Some("2.2"))
+                .count()
+        };
+        // Each branch in its colour: a curve in each graph and the legend's sample.
+        for i in 0..branches.len() {
+            assert_eq!(lines(crate::render::plot::colour(i)), 3, "branch {}", i + 1);
+        }
+        assert_eq!(lines(crate::render::plot::colour(branches.len())), 0);
+        // The flutter point: a circle in each graph and one in the legend, labelled.
+        assert_eq!(doc.descendants().filter(|n| n.has_tag_name("circle")).count(), 3);
+        let t = texts(&doc);
+        let has = |s: &str| t.iter().filter(|x| *x == s).count();
+        assert_eq!(has("UF = 1.000"), 1, "{t:?}");
+        assert_eq!(has("UF = 1.000, ωF = 0.950"), 1);
+        assert_eq!(has("flutter point"), 1);
+        // Axis labels (both graphs share the speed axis), titles, legend, the sheet's title.
+        assert_eq!(has("U / (b ωθ)"), 2);
+        assert_eq!(has("g = Re λ / ωθ"), 1);
+        assert_eq!(has("ω / ωθ = Im λ / ωθ"), 1);
+        assert_eq!(has("U-g: damping") + has("U-ω: frequency"), 2);
+        for (mode, w0) in [(1, "0.400"), (2, "1.000"), (3, "2.500")] {
+            assert_eq!(has(&format!("branch {mode} (ω0 = {w0})")), 1, "{t:?}");
+        }
+        assert_eq!(has(title), 1, "the title, escaped and read back: {t:?}");
+        // Without a crossing: no marker, no label.
+        let svg = to_svg(&ug_uw_figure(&Curves::sweep(&branches, None), &Overlays::default(), 600.0, 500.0, None));
+        let doc = parse(&svg);
+        assert_eq!(doc.descendants().filter(|n| n.has_tag_name("circle")).count(), 0);
+        assert!(!texts(&doc).iter().any(|t| t.starts_with("UF") || t == "flutter point"));
+    }
+
+    #[test]
+    fn the_mesh_parses_with_a_polygon_a_panel_the_legend_and_the_triad() {
+        let corners: Vec<f64> = (0..5)
+            .flat_map(|i| {
+                let x = i as f64;
+                [x, 0.0, 0.0, x + 1.0, 0.0, 0.0, x + 1.0, 1.0, 0.1, x, 1.0, 0.1]
+            })
+            .collect();
+        let svg = to_svg(&mesh_figure(&corners, &[0, 0, 1, 2, 2], 600.0, 300.0, "wing & body"));
+        let doc = parse(&svg);
+        assert_eq!(doc.descendants().filter(|n| n.has_tag_name("polygon")).count(), 5);
+        let t = texts(&doc);
+        for s in ["wing & body", "wing (2)", "tip cap (1)", "body (2)", "x", "y", "z"] {
+            assert!(t.iter().any(|x| x == s), "{s:?} not in {t:?}");
+        }
+        // An empty figure is still a document: the white sheet alone.
+        let svg = to_svg(&Figure::new(10.0, 10.0));
+        let doc = parse(&svg);
+        assert_eq!(doc.root_element().children().filter(|n| n.is_element()).count(), 1);
+    }
+
     #[test]
     fn numbers_and_paint() {
         assert_eq!(num(1.0), "1");
