@@ -1,0 +1,909 @@
+//! The command-line tool run as a user runs it: every subcommand's text, JSON and CSV,
+//! the SVG and OBJ files, `--structure` in SI units, the errors and their exit code, and
+//! a closed standard output.
+//!
+//! The numbers are never written down here: each is compared with the library's own
+//! call on the same configuration (the numerics may change; the CLI must print what the
+//! library computes), and the formats with one another (the text's U_F is the JSON's,
+//! the CSV's rows are the JSON's branches).
+//!
+//! Tolerances, used throughout:
+//! * [`same`], 1e-12 relative: the binary runs the library's code on the same
+//!   configuration (deterministic, single-threaded) and its JSON keeps every bit
+//!   (serde_json's `float_roundtrip`), so the numbers agree exactly; the 1e-12 only keeps
+//!   the test from failing on a last-bit difference, should the two builds ever differ.
+//! * CSV values and the OBJ's coordinates are printed in Rust's shortest round-trip form
+//!   and compare exactly.
+//! * [`printed`]: a number in the text output with d decimals is the JSON's value to
+//!   half a unit of its last digit, 0.5·10⁻ᵈ (plus 1e-12 for the rounding of the
+//!   comparison itself).
+//!
+//! The runs use a small mesh ([`SMALL`]: tens of milliseconds a flutter analysis); only
+//! `validate` computes its full table (about a minute).
+
+use std::collections::HashSet;
+use std::io::{BufRead, BufReader};
+use std::path::PathBuf;
+use std::process::{Command, Output, Stdio};
+
+use bemrom::aero::motion;
+use bemrom::analysis::{AeroModel, AeroOptions, AeroSolver, AERO_STAGES, FLUTTER_STAGES, STEADY_STAGES};
+use bemrom::config::{schema, Fuselage};
+use bemrom::geometry::wing::WingSpec;
+use bemrom::geometry::Component;
+use bemrom::reference::typical_section::{analyze, SectionAero};
+use bemrom::report::Report;
+use bemrom::{Branch, Config, FlutterPoint, MeshSpec};
+use serde_json::Value;
+
+/// The flags of a small case: 4 × 2 panels a surface, 10 wake rows, 6 aerodynamic modes.
+const SMALL: [&str; 10] =
+    ["--mesh", "custom", "--mesh-chordwise", "4", "--mesh-spanwise", "2", "--wake-rows", "10", "--aero-modes", "6"];
+
+/// [`SMALL`] built through the library, not through the CLI's flags.
+fn small() -> Config {
+    Config { mesh: MeshSpec::Custom { chordwise: 4, spanwise: 2 }, wake_rows: 10, aero_modes: 6, ..Config::default() }
+}
+
+fn bemrom(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_bemrom")).args(args).output().expect("bemrom runs")
+}
+
+/// `command` on the small case with `extra` flags.
+fn small_args<'a>(command: &'a str, extra: &[&'a str]) -> Vec<&'a str> {
+    let mut args = vec![command];
+    args.extend(SMALL);
+    args.extend(extra);
+    args
+}
+
+/// The standard output of a run that must succeed silently (nothing on stderr).
+fn ok(args: &[&str]) -> String {
+    let out = bemrom(args);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(out.status.success(), "bemrom {args:?}: {:?}\n{stderr}", out.status);
+    assert!(stderr.is_empty(), "bemrom {args:?} wrote to stderr:\n{stderr}");
+    String::from_utf8(out.stdout).expect("UTF-8 output")
+}
+
+fn json(args: &[&str]) -> Value {
+    let text = ok(args);
+    serde_json::from_str(&text).unwrap_or_else(|e| panic!("bemrom {args:?}: not JSON ({e}):\n{text}"))
+}
+
+/// The standard error of a run that must fail with exit status 2 and print nothing.
+fn fails(args: &[&str]) -> String {
+    let out = bemrom(args);
+    let stderr = String::from_utf8(out.stderr).expect("UTF-8 errors");
+    assert_eq!(out.status.code(), Some(2), "bemrom {args:?}: {stderr}");
+    assert!(out.stdout.is_empty(), "bemrom {args:?} printed {:?}", String::from_utf8_lossy(&out.stdout));
+    assert!(!stderr.contains("panicked"), "{stderr}");
+    stderr
+}
+
+/// Equal but for the last bits (see the module's documentation).
+fn same(a: f64, b: f64, what: &str) {
+    assert!(a == b || (a - b).abs() <= 1e-12 * a.abs().max(b.abs()), "{what}: {a} ≠ {b}");
+}
+
+fn same_all(a: &[f64], b: &[f64], what: &str) {
+    assert_eq!(a.len(), b.len(), "{what}: lengths");
+    for (i, (x, y)) in a.iter().zip(b).enumerate() {
+        same(*x, *y, &format!("{what}[{i}]"));
+    }
+}
+
+/// `text`, printed with `decimals` decimals, is `value` (see the module's documentation).
+fn printed(text: f64, value: f64, decimals: i32, what: &str) {
+    let tol = 0.5 * 10f64.powi(-decimals) + 1e-12;
+    assert!((text - value).abs() <= tol, "{what}: printed {text}, the value is {value}");
+}
+
+fn f(v: &Value) -> f64 {
+    v.as_f64().unwrap_or_else(|| panic!("not a number: {v}"))
+}
+
+fn floats(v: &Value) -> Vec<f64> {
+    v.as_array().unwrap_or_else(|| panic!("not an array: {v}")).iter().map(f).collect()
+}
+
+/// The number just after `key` in `text` (after spaces; up to the first character that
+/// cannot be part of it).
+fn number_after(text: &str, key: &str) -> f64 {
+    let at = text.find(key).unwrap_or_else(|| panic!("{key:?} not in:\n{text}")) + key.len();
+    let rest = text[at..].trim_start();
+    let end = rest.find(|c: char| !(c.is_ascii_digit() || "+-.e".contains(c))).unwrap_or(rest.len());
+    rest[..end].parse().unwrap_or_else(|e| panic!("{key:?} is followed by {:?}: {e}", &rest[..end]))
+}
+
+/// The line of `text` that contains `key`.
+fn line_with<'a>(text: &'a str, key: &str) -> &'a str {
+    text.lines().find(|l| l.contains(key)).unwrap_or_else(|| panic!("no line with {key:?} in:\n{text}"))
+}
+
+/// A file in the temporary directory, unique to this process and `name`.
+fn temp(name: &str) -> PathBuf {
+    std::env::temp_dir().join(format!("bemrom-cli-{}-{name}", std::process::id()))
+}
+
+fn path(p: &std::path::Path) -> &str {
+    p.to_str().expect("UTF-8 temporary path")
+}
+
+/// The timings of a report: the stages in order, then "total"; each a finite,
+/// non-negative number of milliseconds, none beyond the total.
+fn check_timings(timings: &[(String, f64)], stages: &[&str]) {
+    let names: Vec<&str> = timings.iter().map(|t| t.0.as_str()).collect();
+    let mut expected = stages.to_vec();
+    expected.push("total");
+    assert_eq!(names, expected);
+    let total = timings.last().expect("total").1;
+    for (name, ms) in timings {
+        assert!(ms.is_finite() && *ms >= 0.0 && *ms <= total + 1e-9, "{name}: {ms} ms of {total}");
+    }
+}
+
+/// A JSON object of stage timings, in the order of `stages` then "total" (the object's
+/// keys come sorted).
+fn timings_of(v: &Value, stages: &[&str]) -> Vec<(String, f64)> {
+    let mut t: Vec<(String, f64)> =
+        v.as_object().expect("timings object").iter().map(|(k, v)| (k.clone(), f(v))).collect();
+    let order: Vec<&str> = stages.iter().copied().chain(["total"]).collect();
+    t.sort_by_key(|t| order.iter().position(|s| *s == t.0));
+    t
+}
+
+fn same_branches(a: &[Branch], b: &[Branch], what: &str) {
+    assert_eq!(a.len(), b.len(), "{what}: branches");
+    for (x, y) in a.iter().zip(b) {
+        assert_eq!(x.mode, y.mode, "{what}: branch numbers");
+        same_all(&x.speed, &y.speed, &format!("{what}: branch {} speed", x.mode));
+        same_all(&x.damping, &y.damping, &format!("{what}: branch {} damping", x.mode));
+        same_all(&x.frequency, &y.frequency, &format!("{what}: branch {} frequency", x.mode));
+        assert_eq!(x.converged, y.converged, "{what}: branch {} converged", x.mode);
+    }
+}
+
+fn same_point(a: Option<&FlutterPoint>, b: Option<&FlutterPoint>, what: &str) {
+    match (a, b) {
+        (Some(a), Some(b)) => {
+            same(a.speed, b.speed, &format!("{what}: speed"));
+            same(a.frequency, b.frequency, &format!("{what}: frequency"));
+            same(a.reduced_frequency, b.reduced_frequency, &format!("{what}: reduced frequency"));
+            assert_eq!(a.branch, b.branch, "{what}: branch");
+        }
+        (None, None) => {}
+        _ => panic!("{what}: {a:?} vs {b:?}"),
+    }
+}
+
+fn same_option(a: Option<f64>, b: Option<f64>, what: &str) {
+    match (a, b) {
+        (Some(a), Some(b)) => same(a, b, what),
+        (None, None) => {}
+        _ => panic!("{what}: {a:?} vs {b:?}"),
+    }
+}
+
+// --- config and parameters -------------------------------------------------------------
+
+#[test]
+fn config_prints_the_defaults_the_file_the_flags_and_set_in_that_order() {
+    assert_eq!(Config::from_json(&ok(&["config"])).expect("config JSON"), Config::default());
+    assert_eq!(Config::from_json(&ok(&small_args("config", &[]))).expect("config JSON"), small());
+    // A file, the field flags over it, --set over the flags; --format json is the same.
+    let file = temp("config.json");
+    std::fs::write(&file, Config { sigma: 0.3, aspect_ratio: 3.0, ..small() }.to_json()).expect("write");
+    let args =
+        ["config", "--config", path(&file), "--sigma", "0.35", "--set", "sigma=0.45", "--set", "fuselage.length=8"];
+    let expected =
+        Config { sigma: 0.45, aspect_ratio: 3.0, fuselage: Fuselage { length: 8.0, ..Fuselage::default() }, ..small() };
+    assert_eq!(Config::from_json(&ok(&args)).expect("config JSON"), expected);
+    let mut with_json = args.to_vec();
+    with_json.extend(["--format", "json"]);
+    assert_eq!(ok(&with_json), ok(&args));
+    let _ = std::fs::remove_file(file);
+}
+
+#[test]
+fn parameters_prints_the_library_s_table() {
+    let text = ok(&["parameters"]);
+    assert_eq!(text, schema::markdown_table());
+    for p in schema::PARAMS.iter() {
+        assert!(text.contains(p.key), "{} not in the table", p.key);
+    }
+}
+
+// --- steady ----------------------------------------------------------------------------
+
+#[test]
+fn steady_text_and_json_are_the_library_s_lift() {
+    for extra in [&[][..], &["--body-diameter-ratio", "0.4"][..]] {
+        let mut cfg = small();
+        if !extra.is_empty() {
+            cfg.body_diameter_ratio = 0.4;
+        }
+        let r = bemrom::analysis::steady_wing(&cfg, 3.0, &mut |_| {}).expect("library steady");
+        let mut flags = extra.to_vec();
+        flags.extend(["--alpha-deg", "3"]);
+        let mut j_flags = flags.clone();
+        j_flags.extend(["--format", "json"]);
+        let j = json(&small_args("steady", &j_flags));
+        same(f(&j["alpha_deg"]), 3.0, "alpha");
+        same(f(&j["cl"]), r.cl, "C_L");
+        same(f(&j["cl_alpha"]), r.slope.wing, "C_L_alpha");
+        same(f(&j["cl_alpha_circulation"]), r.slope.circulation, "C_L_alpha (circulation)");
+        assert_eq!(j["panels"]["body"], r.mesh.body_panels());
+        assert_eq!(j["panels"]["wake"], r.mesh.wake_panels());
+        assert_eq!((j["panels"]["chordwise"].as_u64(), j["panels"]["spanwise"].as_u64()), (Some(4), Some(2)));
+        assert_eq!(j["kernel_evaluations"].as_u64(), Some(r.evaluations));
+        let config: Config = serde_json::from_value(j["config"].clone()).expect("config");
+        assert_eq!(config, cfg);
+        check_timings(&timings_of(&j["timings"], &STEADY_STAGES), &STEADY_STAGES);
+
+        let text = ok(&small_args("steady", &flags));
+        let fuselage = r.mesh.components.iter().filter(|c| **c == Component::Body).count();
+        let fuselage = if fuselage > 0 { format!(" + {fuselage} fuselage") } else { String::new() };
+        let panels = format!(
+            "{} body (4 × 2 per surface + 4 tip cap{fuselage}), {} wake",
+            r.mesh.body_panels(),
+            r.mesh.wake_panels()
+        );
+        assert!(line_with(&text, "panels").contains(&panels), "{text}");
+        printed(number_after(&text, "alpha "), 3.0, 0, "alpha");
+        printed(number_after(&text, "C_L "), r.cl, 5, "C_L");
+        printed(number_after(&text, "C_L_alpha "), r.slope.wing, 5, "C_L_alpha");
+        printed(number_after(line_with(&text, "Trefftz"), ""), r.slope.circulation, 5, "C_L_alpha (circulation)");
+        for stage in STEADY_STAGES.iter().chain(&["total"]) {
+            assert!(line_with(&text, "timings").contains(&format!(" {stage} ")), "{stage}: {text}");
+        }
+    }
+}
+
+// --- aero-modes ------------------------------------------------------------------------
+
+#[test]
+fn aero_modes_lists_the_model_s_kept_modes_then_the_rejected_ones() {
+    let cfg = small();
+    let model = AeroModel::build(&cfg, AeroOptions::default(), &mut |_| {}).expect("library model");
+    let extra = 3;
+    let j = json(&small_args("aero-modes", &["--extra", "3", "--format", "json"]));
+    let delta = model.delta;
+    same(f(&j["delta"]), delta, "δ");
+    assert_eq!(j["body_panels"], model.mesh.body_panels());
+    assert_eq!(j["wake_panels"], model.mesh.wake_panels());
+    let rows = j["modes"].as_array().expect("modes");
+    let n = model.modes.len();
+    assert_eq!(rows.len(), n + extra, "the kept modes and --extra rejected ones");
+    for (i, r) in rows.iter().enumerate() {
+        let z = faer::c64::new(f(&r["z"][0]), f(&r["z"][1]));
+        assert_eq!(r["kept"].as_bool(), Some(i < n), "row {i}: kept first");
+        if let Some(m) = model.modes.get(i) {
+            same(z.re, m.z.re, "Re z");
+            same(z.im, m.z.im, "Im z");
+            same(f(&r["residual"]), m.residual, "residual");
+        } else {
+            assert!(r["residual"].is_null());
+            assert!(model.modes.iter().all(|m| (m.z - z).norm() > 1e-6), "row {i} rejected but kept: {z}");
+        }
+        // The derived columns: |z|, λ = ln z / δ (per b/U), κ = (1 − z)/δ.
+        let lambda = z.ln() / delta;
+        same(f(&r["abs_z"]), z.norm(), "|z|");
+        same_all(&floats(&r["lambda"]), &[lambda.re, lambda.im], "λ");
+        same_all(&floats(&r["kappa"]), &[(1.0 - z.re) / delta, -z.im / delta], "κ");
+    }
+    check_timings(&timings_of(&j["timings"], &AERO_STAGES), &AERO_STAGES);
+
+    let text = ok(&small_args("aero-modes", &["--extra", "3"]));
+    let header = format!(
+        "{} body, {} wake panels, δ = {} b, {} modes kept",
+        model.mesh.body_panels(),
+        model.mesh.wake_panels(),
+        delta,
+        n
+    );
+    assert!(text.lines().next().expect("header").contains(&header), "{text}");
+    // One table row per JSON row, numbered, with z (6 decimals), |z| (5) and λ (5).
+    let table: Vec<&str> =
+        text.lines().filter(|l| l.split_whitespace().next().is_some_and(|w| w.parse::<usize>().is_ok())).collect();
+    assert_eq!(table.len(), rows.len(), "{text}");
+    for (i, (line, r)) in table.iter().zip(rows).enumerate() {
+        let w: Vec<&str> = line.split_whitespace().collect();
+        assert_eq!(w[0], (i + 1).to_string());
+        let num = |s: &str| s.trim_end_matches('i').parse::<f64>().unwrap_or_else(|e| panic!("{s}: {e} in {line}"));
+        printed(num(w[1]), f(&r["z"][0]), 6, "Re z");
+        printed(num(w[2]), f(&r["z"][1]), 6, "Im z");
+        printed(num(w[3]), f(&r["abs_z"]), 5, "|z|");
+        printed(num(w[4]), f(&r["lambda"][0]), 5, "Re λ");
+        printed(num(w[5]), f(&r["lambda"][1]), 5, "Im λ");
+        assert_eq!(line.ends_with("kept"), i < n, "{line}");
+    }
+}
+
+// --- response --------------------------------------------------------------------------
+
+#[test]
+fn response_is_the_library_s_harmonic_loads() {
+    let cfg = small();
+    let model = AeroModel::build(&cfg, AeroOptions::default(), &mut |_| {}).expect("library model");
+    let (k, axis) = (0.3, 0.25);
+    let x = axis * model.mesh.chord;
+    for (name, solver_flag, solver) in [
+        ("pitch", "rom", AeroSolver::Rom),
+        ("plunge", "full", AeroSolver::FullOrder),
+        ("pitch", "rom-discrete", AeroSolver::RomDiscrete),
+    ] {
+        let m = if name == "pitch" { motion::pitch(&model.mesh, x) } else { motion::plunge(&model.mesh) };
+        let r = model.harmonic_response(&m, x, k, solver);
+        let flags = ["--motion", name, "--solver", solver_flag, "--reduced-frequency", "0.3", "--axis", "0.25"];
+        let mut j_flags = flags.to_vec();
+        j_flags.extend(["--format", "json"]);
+        let j = json(&small_args("response", &j_flags));
+        let what = format!("{name} ({solver_flag})");
+        assert_eq!(j["motion"], name);
+        same(f(&j["reduced_frequency"]), k, "k");
+        same(f(&j["axis"]), axis, "axis");
+        assert_eq!(j["aero_modes"], model.modes.len());
+        same_all(&floats(&j["cl"]), &[r.cl.re, r.cl.im], &format!("{what}: C_L"));
+        same_all(&floats(&j["cm"]), &[r.cm.re, r.cm.im], &format!("{what}: C_M"));
+        let sections = j["section_cl"].as_array().expect("section_cl");
+        assert_eq!(sections.len(), 2, "one a strip");
+        for (s, c) in sections.iter().zip(&r.section_cl) {
+            same_all(&floats(s), &[c.re, c.im], &format!("{what}: section C_L"));
+        }
+
+        let text = ok(&small_args("response", &flags));
+        let head =
+            if name == "pitch" { "unit pitch (rad, nose-up) at k = 0.3" } else { "unit plunge (b, up) at k = 0.3" };
+        assert!(text.contains(head) && text.contains("axis at 0.25 c"), "{text}");
+        // "C_L = +re +imi   (|C_L| abs, phase deg deg)"
+        let w: Vec<&str> = line_with(&text, "C_L =").split_whitespace().collect();
+        let num = |s: &str| s.trim_end_matches('i').parse::<f64>().unwrap_or_else(|e| panic!("{s}: {e}"));
+        printed(num(w[2]), r.cl.re, 5, "Re C_L");
+        printed(num(w[3]), r.cl.im, 5, "Im C_L");
+        printed(number_after(&text, "|C_L|"), r.cl.norm(), 5, "|C_L|");
+        printed(number_after(&text, "phase"), r.cl.arg().to_degrees(), 2, "phase");
+        let w: Vec<&str> = line_with(&text, "C_M =").split_whitespace().collect();
+        printed(num(w[2]), r.cm.re, 5, "Re C_M");
+        printed(num(w[3]), r.cm.im, 5, "Im C_M");
+    }
+}
+
+// --- flutter ---------------------------------------------------------------------------
+
+/// A flutter report compared with the library's analysis of `cfg`.
+fn check_report(report: &Report, cfg: &Config, keep_roots: bool) {
+    let lib = bemrom::analysis::flutter(cfg, keep_roots, &mut |_| {}).expect("library flutter");
+    same_point(report.flutter.as_ref(), lib.sweep.flutter.as_ref(), "flutter point");
+    same_option(report.divergence, lib.divergence, "divergence");
+    same_all(&report.frequencies, &lib.frequencies, "in-vacuo frequencies");
+    same_branches(&report.branches, &lib.sweep.branches, "branches");
+    assert_eq!(report.crossings.len(), lib.sweep.crossings.len(), "crossings");
+    for (a, b) in report.crossings.iter().zip(&lib.sweep.crossings) {
+        same_point(Some(a), Some(b), "crossing");
+    }
+    match (&report.roots, &lib.sweep.roots) {
+        (Some(a), Some(b)) => {
+            assert_eq!(a.len(), b.len(), "roots: speeds");
+            for (x, y) in a.iter().zip(b) {
+                let flat = |r: &Vec<[f64; 2]>| r.iter().flatten().copied().collect::<Vec<f64>>();
+                same_all(&flat(x), &flat(y), "roots");
+            }
+        }
+        (None, None) => {}
+        (a, b) => panic!("roots: {} vs {}", a.is_some(), b.is_some()),
+    }
+    assert_eq!(report.roots.is_some(), keep_roots);
+    let (nc, ns) = cfg.panels();
+    assert_eq!(
+        (report.mesh.body, report.mesh.wake, report.mesh.chordwise, report.mesh.spanwise),
+        (lib.panels.0, lib.panels.1, nc, ns)
+    );
+    assert_eq!(report.aero_states, lib.aero_states);
+    assert_eq!(&report.config, cfg);
+    check_timings(&report.timings, &FLUTTER_STAGES);
+    // Every branch over the whole sweep.
+    for b in &report.branches {
+        same_all(&b.speed, &cfg.speeds.values(), "branch speeds");
+    }
+}
+
+fn report(args: &[&str]) -> Report {
+    let text = ok(args);
+    serde_json::from_str(&text).unwrap_or_else(|e| panic!("bemrom {args:?}: not a report ({e})"))
+}
+
+#[test]
+fn flutter_text_json_and_csv_agree_with_the_library_and_one_another() {
+    let cfg = small();
+    let r = report(&small_args("flutter", &["--format", "json"]));
+    check_report(&r, &cfg, false);
+    let f = r.flutter.expect("the small case flutters in U = 0.1 … 5 (its typical section does at 2.2)");
+
+    // Text: the same numbers, rounded as printed.
+    let text = ok(&small_args("flutter", &[]));
+    let head = format!(
+        "4 × 2 panels a surface ({} body, {} wake), {} aerodynamic states",
+        r.mesh.body, r.mesh.wake, r.aero_states
+    );
+    assert!(text.lines().next().expect("header").contains(&head), "{text}");
+    let freqs: Vec<f64> = line_with(&text, "in-vacuo frequencies")
+        .split(':')
+        .nth(1)
+        .expect("a list")
+        .split(',')
+        .map(|s| s.trim().parse().expect("a frequency"))
+        .collect();
+    assert_eq!(freqs.len(), r.frequencies.len());
+    for (t, v) in freqs.iter().zip(&r.frequencies) {
+        printed(*t, *v, 5, "in-vacuo frequency");
+    }
+    printed(number_after(&text, "U_F ="), f.speed, 4, "U_F");
+    printed(number_after(&text, "ω_F ="), f.frequency, 4, "ω_F");
+    printed(number_after(&text, "k_F ="), f.reduced_frequency, 4, "k_F");
+    assert_eq!(number_after(line_with(&text, "U_F ="), "branch"), f.branch as f64);
+    match r.divergence {
+        Some(u) => printed(number_after(&text, "U_D ="), u, 4, "U_D"),
+        None => assert!(text.contains("divergence none"), "{text}"),
+    }
+    assert!(!text.contains("in SI"), "SI units only with --structure");
+
+    // CSV: a row per branch and speed, in the JSON's order; the values are printed with
+    // Rust's shortest round-trip form, so they read back to the same bits.
+    let csv = ok(&small_args("flutter", &["--format", "csv"]));
+    let mut lines = csv.lines();
+    assert_eq!(lines.next(), Some("branch,speed,damping,frequency"));
+    let rows: Vec<Vec<f64>> =
+        lines.map(|l| l.split(',').map(|v| v.parse().unwrap_or_else(|e| panic!("{l}: {e}"))).collect()).collect();
+    let expected: Vec<Vec<f64>> = r
+        .branches
+        .iter()
+        .flat_map(|b| (0..b.speed.len()).map(move |i| vec![b.mode as f64, b.speed[i], b.damping[i], b.frequency[i]]))
+        .collect();
+    assert_eq!(rows, expected);
+    assert_eq!(csv, r.csv());
+}
+
+#[test]
+fn flutter_all_roots_and_a_sweep_without_flutter() {
+    let cfg = small();
+    let r = report(&small_args("flutter", &["--all-roots", "--format", "json"]));
+    check_report(&r, &cfg, true);
+    let roots = r.roots.as_ref().expect("roots");
+    assert_eq!(roots.len(), cfg.speeds.count);
+    // Far below the flutter speed (U_F ≈ 1.5 here, 2.2 for the typical section).
+    let low = Config { speeds: bemrom::config::SpeedRange { min: 0.1, max: 0.5, count: 5 }, ..small() };
+    let r = report(&small_args("flutter", &["--speeds", "0.1:0.5:5", "--format", "json"]));
+    check_report(&r, &low, false);
+    assert!(r.flutter.is_none());
+    let text = ok(&small_args("flutter", &["--speeds", "0.1:0.5:5"]));
+    assert!(text.contains("flutter    none in U = 0.1 … 0.5"), "{text}");
+}
+
+/// The text of an SVG element and its descendants (the subscripts are `<tspan>`s).
+fn text_of(n: roxmltree::Node) -> String {
+    n.descendants().filter(|d| d.is_text()).filter_map(|d| d.text()).collect()
+}
+
+/// A parsed SVG document: well-formed XML, an `<svg>` root in the SVG namespace with its
+/// size, and every `clip-path` reference defined.
+fn parse_svg(text: &str) -> roxmltree::Document<'_> {
+    let doc = roxmltree::Document::parse(text).unwrap_or_else(|e| panic!("not well-formed XML: {e}"));
+    let root = doc.root_element();
+    assert_eq!(root.tag_name().name(), "svg");
+    assert_eq!(root.tag_name().namespace(), Some("http://www.w3.org/2000/svg"));
+    let (w, h) = (root.attribute("width").expect("width"), root.attribute("height").expect("height"));
+    assert_eq!(root.attribute("viewBox"), Some(format!("0 0 {w} {h}").as_str()));
+    let ids: HashSet<&str> = doc.descendants().filter_map(|n| n.attribute("id")).collect();
+    for n in doc.descendants() {
+        if let Some(c) = n.attribute("clip-path") {
+            let id = c.strip_prefix("url(#").and_then(|c| c.strip_suffix(')')).expect("url(#id)");
+            assert!(ids.contains(id), "clip-path {c} is not defined");
+        }
+    }
+    doc
+}
+
+fn elements<'a, 'i>(doc: &'a roxmltree::Document<'i>, tag: &'a str) -> impl Iterator<Item = roxmltree::Node<'a, 'i>> {
+    doc.descendants().filter(move |n| n.tag_name().name() == tag)
+}
+
+#[test]
+fn flutter_svg_has_a_curve_per_branch_the_flutter_point_and_the_axes() {
+    let file = temp("flutter.svg");
+    let r = report(&small_args("flutter", &["--svg", path(&file), "--format", "json"]));
+    let f = r.flutter.expect("the small case flutters");
+    let text = std::fs::read_to_string(&file).expect("the SVG was written");
+    let _ = std::fs::remove_file(&file);
+    let doc = parse_svg(&text);
+    let root = doc.root_element();
+    assert_eq!((root.attribute("width"), root.attribute("height")), (Some("1000"), Some("460")));
+    // A curve per branch in its colour and the analysis' width, in each of the two
+    // graphs, and its legend sample.
+    for i in 0..r.branches.len() {
+        let colour = bemrom::render::plot::colour(i);
+        let lines = elements(&doc, "polyline")
+            .filter(|n| n.attribute("stroke") == Some(colour) && n.attribute("stroke-width") == Some("2.2"))
+            .count();
+        assert!(lines >= 3, "branch {}: {lines} polylines in {colour}", i + 1);
+    }
+    let texts: Vec<String> = elements(&doc, "text").map(text_of).collect();
+    for (b, w0) in r.branches.iter().zip(&r.frequencies) {
+        let entry = format!("branch {} (ω0 = {:.3})", b.mode, w0);
+        assert!(texts.contains(&entry), "no legend entry {entry:?} in {texts:?}");
+    }
+    // The flutter point: a circle in each graph and in the legend, labelled with U_F
+    // (and ω_F) as the JSON has them.
+    assert_eq!(elements(&doc, "circle").count(), 3);
+    assert!(texts.contains(&"flutter point".to_string()));
+    assert!(texts.contains(&format!("UF = {:.3}", f.speed)), "{texts:?}");
+    assert!(texts.contains(&format!("UF = {:.3}, ωF = {:.3}", f.speed, f.frequency)), "{texts:?}");
+    // Axis labels and titles; the figure's title names the mesh.
+    assert_eq!(texts.iter().filter(|t| *t == "U / (b ωθ)").count(), 2, "{texts:?}");
+    assert!(texts.contains(&"g = Re λ / ωθ".to_string()) && texts.contains(&"ω / ωθ = Im λ / ωθ".to_string()));
+    assert!(texts.iter().any(|t| t.starts_with("U-g: damping")) && texts.contains(&"U-ω: frequency".to_string()));
+    assert!(texts.iter().any(|t| t.contains("aspect ratio 2, 4 × 2 panels")), "{texts:?}");
+}
+
+// --- typical-section -------------------------------------------------------------------
+
+#[test]
+fn typical_section_is_the_library_s_for_each_aerodynamics() {
+    let cfg = small();
+    for (name, aero) in
+        [("theodorsen", SectionAero::Theodorsen), ("jones", SectionAero::Jones), ("steady", SectionAero::Steady)]
+    {
+        let lib = analyze(&cfg, aero, &cfg.speeds.values()).expect("library section");
+        let j = json(&small_args("typical-section", &["--aero", name, "--format", "json"]));
+        assert_eq!(j["aero"], name);
+        let flutter: Option<FlutterPoint> = serde_json::from_value(j["flutter"].clone()).expect("flutter");
+        same_point(flutter.as_ref(), lib.flutter.as_ref(), name);
+        same_option(j["divergence"].as_f64(), lib.divergence, name);
+        let branches: Vec<Branch> = serde_json::from_value(j["branches"].clone()).expect("branches");
+        same_branches(&branches, &lib.branches, name);
+        assert_eq!(branches.iter().map(|b| b.mode).collect::<Vec<_>>(), [1, 2]);
+
+        let text = ok(&small_args("typical-section", &["--aero", name]));
+        assert!(text.starts_with(&format!("bemrom typical-section: {name} aerodynamics")), "{text}");
+        let f = lib.flutter.expect("the typical section flutters in U = 0.1 … 5");
+        printed(number_after(&text, "U_F ="), f.speed, 4, "U_F");
+        printed(number_after(&text, "ω_F ="), f.frequency, 4, "ω_F");
+        printed(number_after(&text, "k_F ="), f.reduced_frequency, 4, "k_F");
+        match lib.divergence {
+            Some(u) => printed(number_after(&text, "U_D ="), u, 4, "U_D"),
+            None => assert!(text.contains("divergence none")),
+        }
+    }
+}
+
+// --- mesh ------------------------------------------------------------------------------
+
+#[test]
+fn mesh_text_json_svg_and_obj_count_the_library_s_panels() {
+    for (body, extra) in [(false, &[][..]), (true, &["--body-diameter-ratio", "0.4"][..])] {
+        let cfg = Config { body_diameter_ratio: if body { 0.4 } else { 0.0 }, ..small() };
+        let mesh = WingSpec::from_config(&cfg).expect("library mesh").mesh();
+        let count = |c: Component| mesh.components.iter().filter(|x| **x == c).count();
+        let (wing, cap, fuselage) = (count(Component::Wing), count(Component::TipCap), count(Component::Body));
+        assert_eq!((wing, cap), (2 * 4 * 2, 4), "4 × 2 a surface, a tip cap of 4");
+        assert_eq!(fuselage > 0, body);
+
+        let mut flags = extra.to_vec();
+        flags.extend(["--format", "json"]);
+        let j = json(&small_args("mesh", &flags));
+        assert_eq!(
+            (j["wing"].as_u64(), j["tip_cap"].as_u64(), j["body"].as_u64()),
+            (Some(wing as u64), Some(cap as u64), Some(fuselage as u64))
+        );
+        assert_eq!((j["wake"].as_u64(), j["strips"].as_u64()), (Some(mesh.wake_panels() as u64), Some(2)));
+        same(f(&j["closure"]), mesh.closure().norm() / mesh.wetted_area(), "closure");
+        same(f(&j["wetted_area"]), 2.0 * mesh.wetted_area(), "wetted area, both halves");
+        same(f(&j["reference_area"]), mesh.reference_area, "reference area");
+
+        let (svg, obj) = (temp(&format!("mesh{body}.svg")), temp(&format!("mesh{body}.obj")));
+        let mut flags = extra.to_vec();
+        flags.extend(["--svg", path(&svg), "--obj", path(&obj)]);
+        let text = ok(&small_args("mesh", &flags));
+        let head = format!(
+            "{wing} wing + {cap} tip-cap + {fuselage} body panels a half, {} wake panels (2 strips)",
+            mesh.wake_panels()
+        );
+        assert!(text.contains(&head), "{text}");
+        printed(number_after(&text, "wetted area (both halves)"), f(&j["wetted_area"]), 4, "wetted area");
+        printed(number_after(&text, "exposed reference area"), mesh.reference_area, 4, "reference area");
+        assert!(number_after(&text, "|Σ s n|/S =") < 1e-12, "a closed surface: {text}");
+
+        // The picture: one polygon a panel of the half model, the legend with the counts.
+        let svg_text = std::fs::read_to_string(&svg).expect("the SVG was written");
+        let doc = parse_svg(&svg_text);
+        assert_eq!(elements(&doc, "polygon").count(), mesh.body_panels());
+        let (corners, components) = bemrom::render::mesh_arrays(&mesh);
+        let title = if body { "wing-body: AR 2, D/c 0.4" } else { "wing alone: AR 2" };
+        let height = bemrom::render::fitted_height(&corners, &components, 900.0, title);
+        let root = doc.root_element();
+        assert_eq!(root.attribute("width"), Some("900"));
+        assert_eq!(root.attribute("height").and_then(|h| h.parse::<f64>().ok()), Some(height));
+        let texts: Vec<String> = elements(&doc, "text").map(text_of).collect();
+        let mut legend = vec![format!("wing ({wing})"), format!("tip cap ({cap})")];
+        if body {
+            legend.push(format!("body ({fuselage})"));
+        }
+        for t in legend.iter().chain([&title.to_string(), &"x".into(), &"y".into(), &"z".into()]) {
+            assert!(texts.contains(t), "{t:?} not in {texts:?}");
+        }
+
+        // The OBJ: both halves (the mirror image of each panel), four vertices a face,
+        // one group per component, every index a vertex; it is the library's export.
+        let obj_text = std::fs::read_to_string(&obj).expect("the OBJ was written");
+        assert_eq!(obj_text, bemrom::render::mesh_obj(&mesh));
+        let vertices: Vec<[f64; 3]> = obj_text
+            .lines()
+            .filter_map(|l| l.strip_prefix("v "))
+            .map(|v| {
+                let c: Vec<f64> = v.split_whitespace().map(|x| x.parse().expect("a coordinate")).collect();
+                assert_eq!(c.len(), 3, "{v}");
+                [c[0], c[1], c[2]]
+            })
+            .collect();
+        let faces: Vec<Vec<usize>> = obj_text
+            .lines()
+            .filter_map(|l| l.strip_prefix("f "))
+            .map(|l| l.split_whitespace().map(|i| i.parse().expect("an index")).collect())
+            .collect();
+        assert!(mesh.symmetric);
+        assert_eq!(faces.len(), 2 * mesh.body_panels());
+        assert_eq!(vertices.len(), 4 * faces.len());
+        assert!(faces.iter().flatten().all(|i| (1..=vertices.len()).contains(i)));
+        assert!(faces.iter().all(|f| f.len() == 4));
+        // Both halves: y and −y alike.
+        let y: f64 = vertices.iter().map(|v| v[1]).sum();
+        let scale: f64 = vertices.iter().map(|v| v[1].abs()).sum();
+        assert!(y.abs() <= 1e-12 * scale, "Σ y = {y} of Σ |y| = {scale}");
+        let mut groups = Vec::new();
+        let mut faces_in: Vec<usize> = Vec::new();
+        for l in obj_text.lines() {
+            if let Some(g) = l.strip_prefix("g ") {
+                groups.push(g.to_string());
+                faces_in.push(0);
+            } else if l.starts_with("f ") {
+                *faces_in.last_mut().expect("a face in a group") += 1;
+            }
+        }
+        let mut expected = vec![("Wing".to_string(), 2 * wing), ("TipCap".into(), 2 * cap)];
+        if body {
+            expected.push(("Body".into(), 2 * fuselage));
+        }
+        let mut got: Vec<(String, usize)> = groups.into_iter().zip(faces_in).collect();
+        got.sort();
+        expected.sort();
+        assert_eq!(got, expected);
+        let _ = std::fs::remove_file(svg);
+        let _ = std::fs::remove_file(obj);
+    }
+}
+
+// --- a structure in SI units -----------------------------------------------------------
+
+#[test]
+fn structure_in_si_gives_m_per_s_and_hz_from_the_dimensionless_result() {
+    // A wing of 0.3 m chord and 0.6 m semispan (AR 2) near Table 1's proportions.
+    let (ei, gj, mass, inertia, ea, cg, chord, semispan, density): (f64, f64, f64, f64, f64, f64, f64, f64, f64) =
+        (84.0, 41.0, 5.0, 0.028, 0.4, 0.45, 0.3, 0.6, 1.225);
+    let file = temp("structure.json");
+    let doc = serde_json::json!({
+        "ei": ei, "gj": gj, "mass": mass, "inertia": inertia, "elastic_axis": ea,
+        "centre_of_gravity": cg, "chord": chord, "semispan": semispan, "density": density,
+    });
+    std::fs::write(&file, doc.to_string()).expect("write");
+    // The scales and Table 1's parameters, from the definitions (docs/method.md §2).
+    let b = 0.5 * chord;
+    let omega_theta = std::f64::consts::PI / (2.0 * semispan) * (gj / inertia).sqrt();
+    let beta1 = bemrom::structure::beam::BETA1;
+    let omega_h = (beta1 / semispan).powi(2) * (ei / mass).sqrt();
+    let expected = Config {
+        sigma: omega_h / omega_theta,
+        a: 2.0 * ea - 1.0,
+        x_alpha: (cg - ea) * chord / b,
+        mass_ratio: mass / (std::f64::consts::PI * density * b * b),
+        r_alpha: (inertia / (mass * b * b)).sqrt(),
+        aspect_ratio: semispan / chord,
+        ..small()
+    };
+
+    let r = report(&small_args("flutter", &["--structure", path(&file), "--format", "json"]));
+    for (what, got, want) in [
+        ("sigma", r.config.sigma, expected.sigma),
+        ("a", r.config.a, expected.a),
+        ("x_alpha", r.config.x_alpha, expected.x_alpha),
+        ("mass_ratio", r.config.mass_ratio, expected.mass_ratio),
+        ("r_alpha", r.config.r_alpha, expected.r_alpha),
+        ("aspect_ratio", r.config.aspect_ratio, expected.aspect_ratio),
+    ] {
+        // The same formulas in another order: 1e-12 relative.
+        same(got, want, what);
+    }
+    check_report(&r, &r.config.clone(), false);
+    let f = r.flutter.expect("this structure flutters in U = 0.1 … 5");
+
+    // The text: U_F in m/s = U_F/(bω_θ) · bω_θ, f_F in Hz = ω_F/ω_θ · ω_θ/2π, printed
+    // with 2 and 3 decimals; b exactly, ω_θ with 3 decimals.
+    let text = ok(&small_args("flutter", &["--structure", path(&file)]));
+    let si = line_with(&text, "in SI");
+    printed(number_after(si, "U_F ="), f.speed * b * omega_theta, 2, "U_F in m/s");
+    printed(number_after(si, "f_F ="), f.frequency * omega_theta / (2.0 * std::f64::consts::PI), 3, "f_F in Hz");
+    assert!(si.contains(" m/s,") && si.contains(" Hz "), "{si}");
+    assert_eq!(number_after(si, "b ="), b);
+    printed(number_after(si, "ω_θ ="), omega_theta, 3, "ω_θ in rad/s");
+    printed(number_after(&text, "U_F ="), f.speed, 4, "U_F");
+
+    // The typical section of the same structure, in SI units too.
+    let lib = analyze(&r.config, SectionAero::Theodorsen, &r.config.speeds.values()).expect("library section");
+    let fs = lib.flutter.expect("its typical section flutters");
+    let text = ok(&small_args("typical-section", &["--structure", path(&file)]));
+    let si = line_with(&text, "in SI");
+    printed(number_after(si, "U_F ="), fs.speed * b * omega_theta, 2, "section U_F in m/s");
+    printed(number_after(si, "f_F ="), fs.frequency * omega_theta / (2.0 * std::f64::consts::PI), 3, "section f_F");
+    let _ = std::fs::remove_file(file);
+}
+
+// --- errors ----------------------------------------------------------------------------
+
+/// The names of the invalid fields in `stderr`, one `error: invalid `name`` a line.
+fn invalid_fields(stderr: &str) -> Vec<&str> {
+    stderr.lines().filter_map(|l| l.strip_prefix("error: invalid `")).filter_map(|l| l.split('`').next()).collect()
+}
+
+#[test]
+fn every_invalid_field_is_named_and_the_exit_status_is_2() {
+    // Several at once, across the configuration, the format and a command's own flags.
+    // (In the parameter table's order, then the format, then the command's own.)
+    let e = fails(&small_args(
+        "flutter",
+        &["--sigma", "-1", "--set", "aspect_ratio=0", "--mass-ratio", "0", "--format", "xml"],
+    ));
+    assert_eq!(invalid_fields(&e), ["sigma", "mass_ratio", "aspect_ratio", "format"], "{e}");
+    let e = fails(&small_args("response", &["--reduced-frequency", "20", "--axis", "5", "--sigma", "-1"]));
+    assert_eq!(invalid_fields(&e), ["sigma", "reduced_frequency", "axis"], "{e}");
+    let e = fails(&small_args("typical-section", &["--aero", "exact", "--format", "csv"]));
+    assert_eq!(invalid_fields(&e), ["format", "aero"], "{e}");
+    for (args, field) in [
+        (small_args("steady", &["--alpha-deg", "45"]), "alpha_deg"),
+        (small_args("mesh", &["--format", "csv"]), "format"),
+        (small_args("aero-modes", &["--format", "csv"]), "format"),
+        (small_args("config", &["--format", "csv"]), "format"),
+        (small_args("flutter", &["--speeds", "5:1:10"]), "speeds.max"),
+        (small_args("flutter", &["--speeds", "1:2"]), "speeds"),
+        (small_args("flutter", &["--set", "nosuch=1"]), "set"),
+        (vec!["flutter", "--mesh-chordwise", "2.5"], "mesh.chordwise"),
+        (vec!["flutter", "--mesh", "custom", "--mesh-chordwise", "200", "--mesh-spanwise", "500"], "mesh"),
+    ] {
+        let e = fails(&args);
+        assert_eq!(invalid_fields(&e), [field], "bemrom {args:?}: {e}");
+    }
+    // The expected range is given beside the value.
+    let e = fails(&["config", "--sigma", "9"]);
+    assert!(e.contains("got 9, expected") && e.contains("(0, 5]"), "{e}");
+}
+
+#[test]
+fn bad_files_and_arguments_exit_with_2_and_say_why() {
+    let missing = temp("no-such-config.json");
+    let e = fails(&["flutter", "--config", path(&missing)]);
+    assert!(e.starts_with("error: i/o error: ") && e.contains(path(&missing)), "{e}");
+
+    let bad = temp("bad-config.json");
+    std::fs::write(&bad, r#"{"sigma": 0.5, "sigmaa": 1}"#).expect("write");
+    let e = fails(&["flutter", "--config", path(&bad)]);
+    assert!(e.contains("could not parse") && e.contains(path(&bad)) && e.contains("`sigmaa`"), "{e}");
+    std::fs::write(&bad, r#"{"sigma": "#).expect("write");
+    let e = fails(&["config", "--config", path(&bad)]);
+    assert!(e.contains("could not parse") && e.contains(path(&bad)), "{e}");
+
+    // A structure: a non-positive stiffness is named; a missing field too.
+    std::fs::write(&bad, r#"{"ei": -1, "gj": 41, "mass": 5, "inertia": 0.028, "elastic_axis": 0.4, "centre_of_gravity": 0.45, "chord": 0.3, "semispan": 0.6, "density": 1.225}"#).expect("write");
+    let e = fails(&small_args("flutter", &["--structure", path(&bad)]));
+    assert_eq!(invalid_fields(&e), ["structure.ei"], "{e}");
+    std::fs::write(&bad, r#"{"ei": 84}"#).expect("write");
+    let e = fails(&small_args("flutter", &["--structure", path(&bad)]));
+    assert!(e.contains("could not parse") && e.contains("missing field `gj`"), "{e}");
+    let _ = std::fs::remove_file(bad);
+
+    // The argument parser's own errors: the same exit status.
+    let e = fails(&["flutter", "--bogus"]);
+    assert!(e.contains("unexpected argument '--bogus'"), "{e}");
+    let e = fails(&["flutter", "--wake-model", "cubic"]);
+    assert!(e.contains("linear") && e.contains("constant"), "{e}");
+    let e = fails(&["nosuchcommand"]);
+    assert!(e.contains("unrecognized subcommand"), "{e}");
+    let e = fails(&[]);
+    assert!(e.contains("Usage:"), "{e}");
+}
+
+// --- a closed standard output ----------------------------------------------------------
+
+#[test]
+fn a_reader_that_goes_away_ends_the_run_quietly() {
+    // 2000 speeds × 4 branches: some 450 kB of CSV (and more JSON), far beyond a pipe's
+    // buffer (64 KiB on Linux), so the binary is still writing when the reader closes.
+    for format in ["csv", "json"] {
+        let mut child = Command::new(env!("CARGO_BIN_EXE_bemrom"))
+            .args(small_args("flutter", &["--speeds", "0.1:5:2000", "--format", format]))
+            .stdout(Stdio::piped())
+            .stderr(Stdio::piped())
+            .spawn()
+            .expect("bemrom starts");
+        let mut reader = BufReader::new(child.stdout.take().expect("stdout"));
+        let mut first = String::new();
+        reader.read_line(&mut first).expect("a first line");
+        assert!(first.starts_with(if format == "csv" { "branch," } else { "{" }), "{first}");
+        drop(reader); // `| head -1`
+        let out = child.wait_with_output().expect("bemrom ends");
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        assert!(out.status.success(), "{format}: {:?}\n{stderr}", out.status);
+        assert!(stderr.is_empty(), "{format}: {stderr}");
+    }
+    // Any other write error is one: a full disk is reported, with exit status 2.
+    if let Ok(full) = std::fs::OpenOptions::new().write(true).open("/dev/full") {
+        let out = Command::new(env!("CARGO_BIN_EXE_bemrom")).arg("parameters").stdout(full).output().expect("runs");
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{stderr}");
+        assert!(stderr.starts_with("error: i/o error: standard output: ") && !stderr.contains("panicked"), "{stderr}");
+    }
+}
+
+// --- validate --------------------------------------------------------------------------
+
+#[test]
+fn validate_markdown_is_the_json_table_and_its_rows_are_the_library_s() {
+    // The two formats compute the whole table (about a minute each): run them at once.
+    let spawn = |format: &str| {
+        Command::new(env!("CARGO_BIN_EXE_bemrom"))
+            .args(["validate", "--format", format])
+            .stdout(Stdio::piped())
+            .stderr(Stdio::piped())
+            .spawn()
+            .expect("bemrom starts")
+    };
+    let (md, js) = (spawn("markdown"), spawn("json"));
+    let finish = |child: std::process::Child| {
+        let out = child.wait_with_output().expect("bemrom ends");
+        assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+        assert!(out.stderr.is_empty(), "{}", String::from_utf8_lossy(&out.stderr));
+        String::from_utf8(out.stdout).expect("UTF-8")
+    };
+    let (md, js) = (finish(md), finish(js));
+    let rows: Vec<Value> = serde_json::from_str(&js).expect("JSON rows");
+    // NaN (no value) is written as null.
+    let number = |v: &Value| v.as_f64().unwrap_or(f64::NAN);
+    let rows: Vec<bemrom::reference::validation::Row> = rows
+        .iter()
+        .map(|r| bemrom::reference::validation::Row {
+            key: r["key"].as_str().expect("key").into(),
+            quantity: r["quantity"].as_str().expect("quantity").into(),
+            ours: number(&r["ours"]),
+            reference: r["reference"].as_f64(),
+            source: r["source"].as_str().expect("source").into(),
+        })
+        .collect();
+    let keys: HashSet<&str> = rows.iter().map(|r| r.key.as_str()).collect();
+    assert_eq!(keys.len(), rows.len(), "keys are unique");
+    // The Markdown is the JSON's rows as the library formats them: a header, a rule and
+    // one line of five cells a row.
+    assert_eq!(md, bemrom::reference::validation::markdown(&rows));
+    let lines: Vec<&str> = md.lines().collect();
+    assert_eq!(lines.len(), rows.len() + 2);
+    assert!(lines[0].starts_with("| quantity | bemrom | reference |"));
+    for l in &lines[2..] {
+        assert_eq!(l.matches(" | ").count(), 4, "{l}");
+    }
+    // Rows the library computes quickly: the typical section, and the default case's U_F.
+    let section = bemrom::reference::validation::typical_section_table().expect("library rows");
+    for s in &section {
+        let r = rows.iter().find(|r| r.key == s.key).unwrap_or_else(|| panic!("no row {}", s.key));
+        same(r.ours, s.ours, &s.key);
+        assert_eq!((r.reference, &r.quantity), (s.reference, &s.quantity));
+    }
+    let default = bemrom::reference::validation::flutter_speed(&Config::default()).expect("library U_F");
+    let r = rows.iter().find(|r| r.key == "flutter.ar2.16×10 (coarse, default)").expect("the default case");
+    same(r.ours, default.expect("the default case flutters"), "default U_F");
+}
