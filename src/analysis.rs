@@ -125,6 +125,60 @@ pub fn aeroelastic_model(
     Ok((modes, model))
 }
 
+/// [`flutter`], and the estimated discretisation error of its flutter speed from two
+/// more analyses on the refined meshes of [`crate::mesh_error::refined`], stored in
+/// `sweep.flutter.speed_error`. Natively the three run on threads; `on_stage` reports
+/// the first run's stages. The refined runs must fit the memory limit too: an error
+/// there names the mesh.
+pub fn flutter_with_error(cfg: &Config, keep_roots: bool, on_stage: &mut dyn FnMut(&str)) -> Result<FlutterResult> {
+    let fine = crate::mesh_error::refined(cfg);
+    for f in &fine {
+        if let Err(e) = f.validate() {
+            let (nc, ns) = f.panels();
+            return Err(crate::Error::invalid(
+                "mesh",
+                format!("{nc} × {ns} (a refined mesh of the error estimate)"),
+                format!("a mesh whose 1.5× refinements fit ({e}); use fewer panels or no error estimate"),
+            ));
+        }
+    }
+    let (base, refined) = run_refined(cfg, &fine, keep_roots, on_stage);
+    let mut base = base?;
+    let speeds: Vec<Option<f64>> =
+        refined.into_iter().map(|r| r.map(|r| r.sweep.flutter.map(|f| f.speed))).collect::<Result<_>>()?;
+    if let (Some(f), [Some(c), Some(s)]) = (base.sweep.flutter.as_mut(), speeds.as_slice()) {
+        f.speed_error = Some(crate::mesh_error::speed_error(f.speed, [*c, *s]));
+    }
+    Ok(base)
+}
+
+/// The analyses of `cfg` and the refined configurations, side by side where there are
+/// threads.
+#[cfg(not(target_arch = "wasm32"))]
+fn run_refined(
+    cfg: &Config,
+    fine: &[Config; 2],
+    keep_roots: bool,
+    on_stage: &mut dyn FnMut(&str),
+) -> (Result<FlutterResult>, Vec<Result<FlutterResult>>) {
+    std::thread::scope(|s| {
+        let others: Vec<_> = fine.iter().map(|f| s.spawn(move || flutter(f, false, &mut |_| {}))).collect();
+        let base = flutter(cfg, keep_roots, on_stage);
+        let lost = || Err(crate::Error::Numerical { what: "a refined run of the error estimate failed".into() });
+        (base, others.into_iter().map(|h| h.join().unwrap_or_else(|_| lost())).collect())
+    })
+}
+
+#[cfg(target_arch = "wasm32")]
+fn run_refined(
+    cfg: &Config,
+    fine: &[Config; 2],
+    keep_roots: bool,
+    on_stage: &mut dyn FnMut(&str),
+) -> (Result<FlutterResult>, Vec<Result<FlutterResult>>) {
+    (flutter(cfg, keep_roots, on_stage), fine.iter().map(|f| flutter(f, false, &mut |_| {})).collect())
+}
+
 /// The whole analysis: aerodynamic ROM, beam, coupling and the stability sweep.
 pub fn flutter(cfg: &Config, keep_roots: bool, on_stage: &mut dyn FnMut(&str)) -> Result<FlutterResult> {
     let aero = AeroModel::build(cfg, AeroOptions::default(), on_stage)?;

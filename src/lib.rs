@@ -17,6 +17,7 @@
 //! * [`structure`]: the beam and its modes, SI structures;
 //! * [`aeroelastic`]: coupling, state space, the sweep and the flutter crossing;
 //! * [`analysis`]: the pipelines the CLI and the page run, stage by stage;
+//! * [`mesh_error`]: the estimate of U_F's discretisation error from a refined mesh;
 //! * [`report`]: the one serialisable result of a flutter analysis;
 //! * [`render`]: the graphs and the mesh view as one figure, in SVG and on the canvas;
 //! * [`reference`]: analytic values, Theodorsen, the typical section, the validation table;
@@ -45,6 +46,7 @@ pub mod analysis;
 pub mod config;
 pub mod error;
 pub mod geometry;
+pub mod mesh_error;
 pub mod reference;
 pub mod render;
 pub mod report;

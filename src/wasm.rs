@@ -19,7 +19,7 @@ pub use crate::render::canvas::{draw_mesh, draw_plots};
 #[wasm_bindgen(typescript_custom_section)]
 const TYPES: &'static str = r#"
 /** Panels per surface: a preset or explicit counts. */
-export type BemromMesh = "coarse" | "medium" | "paper" | { chordwise: number; spanwise: number };
+export type BemromMesh = "auto" | "coarse" | "medium" | "paper" | { chordwise: number; spanwise: number };
 /** The configuration (every field optional on input; see the README's parameter table). */
 export interface BemromConfig {
   sigma?: number; a?: number; x_alpha?: number; mass_ratio?: number; r_alpha?: number;
@@ -33,7 +33,7 @@ export interface BemromConfig {
   speeds?: { min: number; max: number; count: number };
 }
 /** A flutter crossing: U_F/(bω_θ), ω_F/ω_θ, k_F and the branch (its in-vacuo mode, 1 = the lowest). */
-export interface BemromFlutterPoint { speed: number; frequency: number; reduced_frequency: number; branch: number }
+export interface BemromFlutterPoint { speed: number; frequency: number; reduced_frequency: number; branch: number; speed_error: number | null }
 /** One structural branch (mode 1 = the lowest): the U-g (damping = Re λ/ω_θ) and U-ω
  *  (frequency = Im λ/ω_θ) data. `converged` only for the typical section's p-k solution:
  *  false where p-k found no root near the branch (those values are indicative). */

@@ -9,7 +9,7 @@ fn defaults_are_the_papers() {
     assert_eq!((c.sigma, c.a, c.x_alpha, c.mass_ratio, c.r_alpha), (0.4, -0.2, 0.1, 20.0, 0.5));
     assert_eq!((c.aspect_ratio, c.body_diameter_ratio, c.thickness_ratio), (2.0, 0.0, 0.12));
     assert_eq!((c.wake_length, c.wake_rows, c.wake_first_row), (10.0, 40, 0.25));
-    assert_eq!(c.mesh, MeshSpec::Preset(MeshPreset::Coarse));
+    assert_eq!(c.mesh, MeshSpec::Preset(MeshPreset::Auto));
     c.validate().unwrap();
 }
 

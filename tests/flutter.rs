@@ -51,7 +51,7 @@ fn rigid_pitch_and_plunge_give_the_steady_lift() {
 
 #[test]
 fn flutter_speed_falls_toward_strip_theory_as_the_span_grows() {
-    let speeds: Vec<f64> = [1.0, 2.0, 7.0, 20.0]
+    let speeds: Vec<f64> = [1.0, 2.0, 7.0, 20.0, 100.0]
         .iter()
         .map(|&ar| {
             speed(&Config {
@@ -61,27 +61,27 @@ fn flutter_speed_falls_toward_strip_theory_as_the_span_grows() {
             })
         })
         .collect();
-    println!("flutter speed at AR 1, 2, 7, 20: {speeds:?}");
+    println!("flutter speed at AR 1, 2, 7, 20, 100: {speeds:?}");
     for w in speeds.windows(2) {
         assert!(w[0] > w[1], "{speeds:?}");
     }
     assert!(speeds.iter().all(|&u| u > STRIP_THEORY), "{speeds:?}");
-    // Aspect ratio 20 is within 3 % of the infinitely long wing.
-    assert!((speeds[3] - STRIP_THEORY) / STRIP_THEORY < 0.03, "{speeds:?}");
+    // The long-wing limit: AR 100 within 2.5 % of the infinitely long wing (measured
+    // +1.7 %). What is left at AR → ∞ is not the span: the 10-chord wake's steady lift
+    // loss (docs/method.md §2: 2.7 % at AR 20) raises U_F, and the independent doublet
+    // lattice is itself +0.95 % above strip theory at AR 28.
+    assert!((speeds[4] - STRIP_THEORY) / STRIP_THEORY < 0.025, "{speeds:?}");
 }
 
 #[test]
 fn thin_section_limit_matches_the_doublet_lattice_reference() {
-    // docs/method.md §2: an independent doublet-lattice + P-K computation (flat plate) gives
-    // 2.83 for AR 2 and 3.29 for AR 1. A 4 % thick section (48 chordwise panels to
-    // resolve its leading edge) must come within 3 % of it; measured −0.3 % and −2.5 %.
-    for (ar, dlm) in [(2.0, 2.83), (1.0, 3.29)] {
-        let cfg = Config {
-            aspect_ratio: ar,
-            thickness_ratio: 0.04,
-            mesh: MeshSpec::Custom { chordwise: 48, spanwise: 10 },
-            ..Config::default()
-        };
+    // DESIGN.md §7: an independent doublet-lattice + P-K computation (flat plate, ±0.5 %)
+    // gives 3.308 (AR 1), 2.837 (AR 2), 2.416 (AR 7). A 4 % section on the auto mesh
+    // within 3 %: measured −1.1 %, +1.2 %, +2.4 %. The gap grows with the aspect ratio;
+    // about 1 % of it at AR 7 is the 20-mode ROM (120 modes: −1.1 %), see
+    // docs/validation.md.
+    for (ar, dlm) in [(1.0, 3.308), (2.0, 2.837), (7.0, 2.416)] {
+        let cfg = Config { aspect_ratio: ar, thickness_ratio: 0.04, ..Config::default() };
         let u = speed(&cfg);
         assert!((u - dlm).abs() / dlm < 0.03, "AR {ar}: {u} vs DLM {dlm}");
     }
@@ -90,31 +90,35 @@ fn thin_section_limit_matches_the_doublet_lattice_reference() {
 #[test]
 fn flutter_speed_is_converged_in_modes_and_mesh() {
     let base = Config::default();
+    let (nc, ns) = base.panels();
     let u20 = speed(&base);
     let u40 = speed(&Config { aero_modes: 40, ..base.clone() });
-    // 1 % between 20 and 40 aerodynamic modes (measured 0.7 %).
+    // 1 % between 20 and 40 aerodynamic modes (measured 0.6 %).
     assert!((u20 - u40).abs() / u40 < 0.01, "{u20} vs {u40}");
-    // Spanwise: 10 → 24 strips within 0.5 %.
-    let u_span = speed(&Config { mesh: MeshSpec::Custom { chordwise: 16, spanwise: 24 }, ..base.clone() });
+    // Spanwise: 10 → 20 strips within 0.5 % (measured 0.3 %).
+    let u_span = speed(&Config { mesh: MeshSpec::Custom { chordwise: nc, spanwise: 2 * ns }, ..base.clone() });
     assert!((u20 - u_span).abs() / u_span < 0.005, "{u20} vs {u_span}");
-    // Chordwise: 16 → 24 → 32, the changes shrink.
-    let u24 = speed(&Config { mesh: MeshSpec::Custom { chordwise: 24, spanwise: 10 }, ..base.clone() });
-    let u32 = speed(&Config { mesh: MeshSpec::Custom { chordwise: 32, spanwise: 10 }, ..base.clone() });
-    assert!((u32 - u24).abs() < (u24 - u20).abs(), "{u20} {u24} {u32}");
+    // Chordwise: n_c → 1.5 n_c → 2 n_c, the changes shrink.
+    let mesh = |c: usize| MeshSpec::Custom { chordwise: c, spanwise: ns };
+    let u_mid = speed(&Config { mesh: mesh(nc * 3 / 2), ..base.clone() });
+    let u_fine = speed(&Config { mesh: mesh(2 * nc), ..base.clone() });
+    assert!((u_fine - u_mid).abs() < (u_mid - u20).abs(), "{u20} {u_mid} {u_fine}");
 }
 
 #[test]
 fn divergence_approaches_the_two_dimensional_value() {
     // Strip theory on the uniform cantilever diverges at the typical section's
     // r_α √(μ̃/(1 + 2a)) = 2.8868; a finite wing later, the more so the shorter.
-    let d: Vec<f64> = [2.0, 20.0]
+    let d: Vec<f64> = [2.0, 20.0, 100.0]
         .iter()
         .map(|&ar| {
             flutter(&Config { aspect_ratio: ar, ..Config::default() }, false, &mut |_| {}).unwrap().divergence.unwrap()
         })
         .collect();
-    assert!(d[0] > d[1] && d[1] > 2.8868, "{d:?}");
-    assert!((d[1] - 2.8868) / 2.8868 < 0.05, "{d:?}");
+    assert!(d[0] > d[1] && d[1] > d[2] && d[2] > 2.8868, "{d:?}");
+    // AR 100 within 3 % of the 2-D value (measured +2.6 %): as for the flutter speed, the
+    // 10-chord wake's lift loss stays at AR → ∞ (+1.4 % of U_D for 2.7 % of lift).
+    assert!((d[2] - 2.8868) / 2.8868 < 0.03, "{d:?}");
 }
 
 #[test]

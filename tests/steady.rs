@@ -70,11 +70,11 @@ fn thick_wings_above_thin_wing_theory_and_converging() {
             let ratio = x / thin;
             assert!(ratio > 1.0 && ratio < 1.10, "AR {ar}: C_Lα {x} vs thin {thin}");
         }
-        // Pressure integration and the wake circulation (Kutta–Joukowski strip by strip)
-        // agree within 2.5 % on the finest mesh: K–J per strip is exact only in 2-D, and
-        // at AR 1 the spanwise flow of a thick wing makes up ~1.5 % (measured: 2.615 vs
-        // 2.650 at 32 × 40).
-        assert!((p - c).abs() / c < 0.025, "AR {ar}: pressure {p} vs circulation {c}");
+        // Pressure integration and the wake circulation (Trefftz) agree within 3 % on the
+        // finest mesh (measured at AR 1: −2.5 %). The gap is the flat wake's, not the
+        // mesh's: it grows linearly with t/c and vanishes for a thin section
+        // (`lift_gap_is_the_flat_wakes_and_vanishes_with_thickness`).
+        assert!((p - c).abs() / c < 0.03, "AR {ar}: pressure {p} vs circulation {c}");
         // Mesh convergence of the pressure-integrated slope: successive changes shrink.
         let d1 = (v[1].0 - v[0].0).abs();
         let d2 = (v[2].0 - v[1].0).abs();
@@ -158,4 +158,35 @@ fn ten_chord_wake_costs_little_lift_in_three_dimensions() {
     let long = 1.0 - slope(20.0, 10.0) / slope(20.0, 1000.0);
     assert!(short > 0.0 && short < 0.01, "AR 2: loss {short}");
     assert!(long > 2.0 * short && long < 0.05, "AR 20: loss {long} (AR 2: {short})");
+}
+
+/// Pressure-integrated over circulation lift slope minus one, AR 1, one mesh.
+fn lift_gap(thickness_ratio: f64, chordwise: usize, spanwise: usize) -> f64 {
+    use bemrom::config::MeshSpec;
+    let cfg = bemrom::Config {
+        aspect_ratio: 1.0,
+        thickness_ratio,
+        mesh: MeshSpec::Custom { chordwise, spanwise },
+        ..bemrom::Config::default()
+    };
+    let s = bemrom::analysis::steady_wing(&cfg, 0.0, &mut |_| {}).unwrap().slope;
+    s.wing / s.circulation - 1.0
+}
+
+#[test]
+fn lift_gap_is_the_flat_wakes_and_vanishes_with_thickness() {
+    // At AR 1 the pressure lift of a thick wing is below the Trefftz lift, by an amount
+    // that grows with t/c while the mesh is refined (docs/validation.md: −0.4 %, −0.7 %,
+    // −2.2 %, −4.0 % at t/c 0.01, 0.04, 0.12, 0.2 on 128 × 30). A flat wake in the
+    // thickness flow carries a force (its trailing vorticity crosses the spanwise flow
+    // about the tip), so the two need not agree for a thick wing; a mesh error would
+    // fall with the mesh instead. On 64 × 20: beyond 1.5 % at 12 % and larger at 20 %
+    // (measured −2.2 %, −3.7 %).
+    let g12 = lift_gap(0.12, 64, 20);
+    let g20 = lift_gap(0.2, 64, 20);
+    assert!(g12 < -0.015 && g20 < g12, "{g12} {g20}");
+    // The thin section's gap is the mesh's and falls with it: within 0.7 % on 96 × 30
+    // (measured −0.58 %; −2.4 % on 32 × 10).
+    let thin = lift_gap(0.01, 96, 30);
+    assert!(thin.abs() < 0.007, "{thin}");
 }

@@ -178,14 +178,18 @@ fn rom_with_twenty_modes_against_the_full_order_model() {
             errors.push((k, rel(rom, full)));
         }
         println!("{name}: ROM (n_a = {}) vs full order: {errors:?}", m.modes.len());
-        // k = 0 is exact (the static correction); the rest as measured (README), with
-        // headroom for rounding: < 1 % at k ≤ 0.1, < 3 % at k ≤ 0.5, < 8 % at k = 1.
+        // k = 0 is exact (the static correction); the rest is the truncation to 20 modes,
+        // as measured (docs/validation.md), with headroom for rounding: < 1 % at k ≤ 0.1,
+        // < 5 % at k ≤ 0.5, < 15 % at k = 1. (The paper's Euler form of the continuous
+        // ROM, K̂ = (I − Z)/δ, was closer here — 3 % and 8 % — by an error of its own that
+        // happened to offset the truncation's; with more modes it does not converge to
+        // the full-order model: `rom_converges_to_the_full_order_model_with_the_modes`.)
         for (k, e) in errors {
             let bound = match k {
                 k if k <= 0.0 => 1e-12,
                 k if k <= 0.1 => 0.01,
-                k if k <= 0.5 => 0.03,
-                _ => 0.08,
+                k if k <= 0.5 => 0.05,
+                _ => 0.15,
             };
             assert!(e < bound, "{name} k = {k}: error {e}");
         }
@@ -316,4 +320,26 @@ fn rom_time_response_follows_the_full_order_march() {
     let worst = (0..last.len()).map(|i| (last[i] - steady[(i, 0)]).abs()).fold(0.0, f64::max);
     let scale = (0..last.len()).map(|i| steady[(i, 0)].abs()).fold(0.0, f64::max);
     assert!(worst < 1e-6 * scale, "steady state: {worst} vs {scale}");
+}
+
+#[test]
+fn rom_converges_to_the_full_order_model_with_the_modes() {
+    // AR 7, where the ROM needs the most modes: with 160 of them the continuous ROM
+    // (K̂ = −ln Z/δ with its hold factor, docs/method.md §3.4) must give the full-order
+    // model's pitch lift at k = 0.2 within 0.5 % (measured 0.07 % on 24 × 10). The
+    // paper's Euler form K̂ = (I − Z)/δ stayed 14 % off in the out-of-phase lift there.
+    let cfg = Config {
+        aspect_ratio: 7.0,
+        thickness_ratio: 0.04,
+        mesh: MeshSpec::Custom { chordwise: 16, spanwise: 10 },
+        aero_modes: 160,
+        ..Config::default()
+    };
+    let m = build(&cfg);
+    let mo = pitch(&m.mesh, 0.8);
+    let full = m.harmonic_response(&mo, 0.8, 0.2, AeroSolver::FullOrder).cl;
+    let rom = m.harmonic_response(&mo, 0.8, 0.2, AeroSolver::Rom).cl;
+    assert!(rel(rom, full) < 0.005, "ROM {rom} vs full order {full}");
+    // And the out-of-phase part alone within 2 % (measured 0.3 %).
+    assert!((rom.im - full.im).abs() / full.im.abs() < 0.02, "ROM {rom} vs full order {full}");
 }

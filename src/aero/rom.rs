@@ -4,8 +4,11 @@
 //! downwash (Eq. 10) and X the kept aerodynamic modes, the corrected Eq. 12 is
 //! (c^{n+1} − c^n) + (I − Z) c^n = Ŷ B̂ T̂ (w^{n+1} − w^n); divided by Δt = δ/U it gives
 //!
-//!   ċ + U K̂ c = Ŷ B̂ T̂ ẇ,   K̂ = δ⁻¹ (I − Z)   (Eqs. 14–15),
+//!   ċ + U K̂ c = Ŷ B̂ T̂ ẇ,   K̂ = δ⁻¹ (I − Z)   (Eqs. 14–15, the paper's form).
 //!
+//! We use instead the continuous system whose samples reproduce the discrete one exactly
+//! for a downwash linear over each step: K̂ = −δ⁻¹ ln Z and the input H Ŷ B̂ T̂ with
+//! H = ln Z (Z − I)⁻¹, per mode ([`continuous_rate`], docs/method.md §3.4);
 //! and the body potentials μ̄ = T w + X̄ c (Eq. 23). Here Ŷ B̂ T̂ = −Z Vᵀ T̂ with V the
 //! left eigenvectors of G, and T̂ has every wake row equal to K T, so row i is
 //! −z_i (Σ_r u_{i,r})ᵀ K T, computed as a transposed solve with the steady matrix; the
@@ -34,8 +37,11 @@ pub struct Rom {
     pub z: Vec<c64>,
     /// K̂ in real form (n_a × n_a).
     pub k_hat: Mat<f64>,
-    /// Ŷ B̂ T̂ in real form (n_a × n_B).
+    /// The continuous-time input H Ŷ B̂ T̂ in real form (n_a × n_B), H the hold factors of
+    /// [`continuous_rate`].
     pub input: Mat<f64>,
+    /// Ŷ B̂ T̂ in real form (n_a × n_B): the input of the discrete-time form.
+    pub discrete_input: Mat<f64>,
     /// X̄ in real form (n_B × n_a).
     pub x_bar: Mat<f64>,
     /// Discrete-time Z in real form (I − δ K̂).
@@ -72,6 +78,42 @@ fn balance(input: &mut Mat<f64>, x_bar: &mut Mat<f64>, z: &[c64]) {
         }
         col += width;
     }
+}
+
+/// The continuous-time rate κ and input factor h of a discrete-time mode z
+/// (docs/method.md §3.4): ċ = −Uκ c + h b ẇ is the system whose samples at t = nΔt
+/// reproduce c^{n+1} = z c^n + b (w^{n+1} − w^n) exactly when w varies linearly over each
+/// step: κ = −ln z / δ and h = ln z / (z − 1) (→ 1 as z → 1).
+///
+/// Why not the paper's κ = (1 − z)/δ, h = 1 (Eq. 14): that is the forward-Euler reading of
+/// the step, exact only as z → 1. The kept modes reach |ln z| ≈ 0.5–1 per step, where it
+/// slows their decay by up to 40 %; at aspect ratio 7, k = 0.2 and 160 modes it put the
+/// out-of-phase lift of pitch 14 % away from the full-order model the ROM reduces, against
+/// 0.3 % with this form.
+pub fn continuous_rate(z: c64, delta: f64) -> (c64, c64) {
+    let one = c64::new(1.0, 0.0);
+    let log = z.ln();
+    let hold = if (z - one).norm() < 1e-8 { one + (z - one) * -0.5 } else { log / (z - one) };
+    (-log / delta, hold)
+}
+
+/// The block-diagonal real form of the per-mode values f(z) of the kept modes.
+fn block_real(reps: &[usize], modes: &[WakeMode], na: usize, f: impl Fn(c64) -> c64) -> Mat<f64> {
+    let mut m = Mat::<f64>::zeros(na, na);
+    let mut col = 0;
+    for &i in reps {
+        let v = f(modes[i].z);
+        m[(col, col)] = v.re;
+        if modes[i].z.im == 0.0 {
+            col += 1;
+        } else {
+            m[(col, col + 1)] = -v.im;
+            m[(col + 1, col)] = v.im;
+            m[(col + 1, col + 1)] = v.re;
+            col += 2;
+        }
+    }
+    m
 }
 
 impl Rom {
@@ -127,7 +169,7 @@ impl Rom {
         let mut col = 0;
         for (q, &i) in reps.iter().enumerate() {
             let z = modes[i].z;
-            let kappa = (c64::new(1.0, 0.0) - z) / delta;
+            let (kappa, _) = continuous_rate(z, delta);
             // Row of Ŷ B̂ T̂: −z (L T).
             let row = |k: usize| -z * c64::new(lt[(2 * q, k)], lt[(2 * q + 1, k)]);
             let xv = |k: usize| c64::new(xb[(k, 2 * q)], xb[(k, 2 * q + 1)]);
@@ -155,13 +197,13 @@ impl Rom {
             }
         }
         balance(&mut input, &mut x_bar, &modes.iter().map(|m| m.z).collect::<Vec<_>>());
-        let mut z_real = Mat::<f64>::identity(na, na);
-        for i in 0..na {
-            for j in 0..na {
-                z_real[(i, j)] -= delta * k_hat[(i, j)];
-            }
-        }
-        Rom { delta, z: modes.iter().map(|m| m.z).collect(), k_hat, input, x_bar, z_real }
+        // The discrete-time Z and the hold factors H in the same real form: blocks
+        // [[Re v, −Im v], [Im v, Re v]] (a pair's balancing scale commutes with them).
+        let z_real = block_real(&reps, modes, na, |z| z);
+        let hold = block_real(&reps, modes, na, |z| continuous_rate(z, delta).1);
+        let discrete_input = input.clone();
+        let input = &hold * &input;
+        Rom { delta, z: modes.iter().map(|m| m.z).collect(), k_hat, input, discrete_input, x_bar, z_real }
     }
 
     /// Number of aerodynamic states n_a.
@@ -176,7 +218,7 @@ impl Rom {
         let na = self.states();
         let nb = w.len();
         let wr = Mat::from_fn(nb, 2, |i, c| if c == 0 { w[i].re } else { w[i].im });
-        let qw = &self.input * &wr;
+        let qw = if discrete { &self.discrete_input * &wr } else { &self.input * &wr };
         let (scale, a) = if discrete {
             let z0 = c64::new(0.0, k * self.delta).exp();
             let a = Mat::<c64>::from_fn(na, na, |i, j| {
@@ -234,7 +276,7 @@ impl Rom {
         let nb = first.len();
         let wm = Mat::from_fn(nb, w.len(), |i, n| w[n][i]);
         let tw = steady.apply_t(matrices, &wm);
-        let qw = &self.input * &wm; // n_a × steps
+        let qw = &self.discrete_input * &wm; // n_a × steps
         let mut c = vec![0.0; na];
         let mut prev_q = vec![0.0; na];
         let mut out = Vec::with_capacity(w.len());

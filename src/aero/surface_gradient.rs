@@ -2,8 +2,9 @@
 //!
 //! On the structured panel grid each panel has two grid lines through it
 //! ([`crate::geometry::Stencil`]). Along each line the derivative dφ/ds at the panel is
-//! that of the quadratic through three centroids (central where the line continues on
-//! both sides, one-sided at a trailing edge or a tip), in arc length between centroids.
+//! dφ/dξ ÷ ds/dξ, each the derivative of the quadratic through three centroids in the
+//! grid index ξ (central where the line continues on both sides, one-sided at a trailing
+//! edge or a tip), with s the arc length along the panels (docs/method.md §3.6).
 //! The two directional derivatives d₁, d₂ along the unit tangents t₁, t₂ (not
 //! orthogonal in general) give the gradient in the tangent plane through the dual basis,
 //! g = d₁ e₁ + d₂ e₂ with eᵢ·tⱼ = δᵢⱼ: Katz & Plotkin §12's non-orthogonal correction.
@@ -54,13 +55,22 @@ impl SurfaceGradient {
                 c
             }
         };
+        let corners = |n: &Neighbour| {
+            let c = mesh.panels[n.panel].corners;
+            if n.mirrored {
+                c.map(|p| mirror(&p))
+            } else {
+                c
+            }
+        };
+        let step = |a: &Neighbour, b: &Neighbour| surface_step(&pos(a), &corners(a), &pos(b), &corners(b));
         let mut rows = Vec::with_capacity(mesh.panels.len());
         for (i, panel) in mesh.panels.iter().enumerate() {
             let me = Neighbour::direct(i);
             let normal = panel.normal;
             let mut lines: Vec<(Vec3, Vec<(usize, f64)>)> = Vec::new();
             for line in &mesh.stencils[i].lines {
-                if let Some(l) = line_derivative(line, me, &pos, &normal) {
+                if let Some(l) = line_derivative(line, me, &pos, &step, &normal) {
                     lines.push(l);
                 }
             }
@@ -114,6 +124,7 @@ fn line_derivative(
     line: &GridLine,
     me: Neighbour,
     pos: &dyn Fn(&Neighbour) -> Vec3,
+    step: &dyn Fn(&Neighbour, &Neighbour) -> f64,
     normal: &Vec3,
 ) -> Option<(Vec3, Vec<(usize, f64)>)> {
     let nodes: Vec<Neighbour> = if !line.before.is_empty() && !line.after.is_empty() {
@@ -132,17 +143,48 @@ fn line_derivative(
         return None;
     };
     let at = nodes.iter().position(|n| *n == me).expect("the panel is a node of its stencil");
-    // Arc length between consecutive centroids, zero at the panel.
+    // Arc length along the surface between consecutive centroids, zero at the panel.
     let pts: Vec<Vec3> = nodes.iter().map(pos).collect();
     let mut s = vec![0.0; nodes.len()];
     for q in 1..nodes.len() {
-        s[q] = s[q - 1] + (pts[q] - pts[q - 1]).norm();
+        s[q] = s[q - 1] + step(&nodes[q - 1], &nodes[q]);
     }
     let s0 = s[at];
     s.iter_mut().for_each(|v| *v -= s0);
     let chord = pts[nodes.len() - 1] - pts[0];
     let t = chord - normal * chord.dot(normal);
     let t = t / t.norm();
-    let w = derivative_weights(&s);
+    // Differentiate in the grid index ξ, then divide by ds/dξ (docs/method.md §3.6):
+    // the meshes are smooth maps of a uniform index grid (full-cosine chordwise,
+    // tip-cosine spanwise), under which φ is smooth, while in arc length it is not:
+    // near the leading edge of a thin section φ ∝ √s over the first panels (as √x on a
+    // flat plate) and near the tip ∝ √(s − y). A quadratic in s through three centroids
+    // there overestimated the nose load (pitching moment +12 % at t/c 0.04 on 16 panels).
+    let xi: Vec<f64> = (0..nodes.len()).map(|q| q as f64 - at as f64).collect();
+    let w_xi = derivative_weights(&xi);
+    let ds_dxi: f64 = w_xi.iter().zip(&s).map(|(w, s)| w * s).sum();
+    let w = w_xi.iter().map(|w| w / ds_dxi);
     Some((t, nodes.iter().zip(w).map(|(n, w)| (n.panel, w)).collect()))
+}
+
+/// Distance between the centroids of two neighbouring panels measured along the surface:
+/// through the midpoint of their shared edge when they share one (two common corners),
+/// the straight distance otherwise. Why: across the nose of a thin section the two
+/// leading-edge panels meet at 60° on 16 panels (t/c 0.04), and the chord between their
+/// centroids is half the path along them; it doubled dφ/ds there (C_Lα +19 %).
+fn surface_step(ca: &Vec3, a: &[Vec3; 4], cb: &Vec3, b: &[Vec3; 4]) -> f64 {
+    let size = (a[2] - a[0]).norm().max((b[2] - b[0]).norm());
+    let tol = 1e-9 * size;
+    let mut common: Vec<Vec3> = Vec::new();
+    for p in a {
+        if b.iter().any(|q| (p - q).norm() <= tol) && !common.iter().any(|c| (c - p).norm() <= tol) {
+            common.push(*p);
+        }
+    }
+    if common.len() == 2 {
+        let mid = (common[0] + common[1]) * 0.5;
+        (ca - mid).norm() + (mid - cb).norm()
+    } else {
+        (ca - cb).norm()
+    }
 }

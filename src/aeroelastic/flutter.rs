@@ -51,6 +51,10 @@ pub struct FlutterPoint {
     pub reduced_frequency: f64,
     /// The branch (its in-vacuo mode, 1 = the lowest).
     pub branch: usize,
+    /// Estimated discretisation error of `speed` (absolute, in bω_θ) from a second run
+    /// on a refined mesh ([`crate::mesh_error`]); `None` when not computed.
+    #[serde(default)]
+    pub speed_error: Option<f64>,
 }
 
 /// The result of a sweep.
@@ -300,5 +304,5 @@ fn refine_crossing(
     }
     let speed = 0.5 * (lo + hi);
     let frequency = 0.5 * (lam.im + root_lo[b].lambda.im);
-    Ok(FlutterPoint { speed, frequency, reduced_frequency: frequency / speed, branch: b + 1 })
+    Ok(FlutterPoint { speed, frequency, reduced_frequency: frequency / speed, branch: b + 1, speed_error: None })
 }

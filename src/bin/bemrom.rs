@@ -86,6 +86,10 @@ enum Command {
         /// Also write the U-g and U-ω graphs to this SVG file.
         #[arg(long)]
         svg: Option<String>,
+        /// Estimate the discretisation error of U_F from two more runs, with 1.5× the
+        /// chordwise panels and 1.5× the strips (JSON: flutter.speed_error; docs/validation.md).
+        #[arg(long)]
+        error_estimate: bool,
     },
     /// The 2-D plunge–pitch typical section of the same Table 1 parameters: the
     /// reference the 3-D results approach as the span grows.
@@ -432,7 +436,8 @@ fn run(cli: Cli, stdout: &mut dyn Write) -> Result<(), Errors> {
                 more.into_iter().filter(|z| kept.iter().all(|k| (k - z).norm() > 1e-6)).take(extra).collect();
             let row = |z: &faer::c64, kept: bool, residual: Option<f64>| {
                 let lam = z.ln() / delta; // continuous time, per b/U
-                json!({"z": [z.re, z.im], "abs_z": z.norm(), "lambda": [lam.re, lam.im], "kappa": [(1.0 - z.re) / delta, -z.im / delta], "kept": kept, "residual": residual})
+                let kappa = bemrom::aero::rom::continuous_rate(*z, delta).0; // the ROM's κ = −λ
+                json!({"z": [z.re, z.im], "abs_z": z.norm(), "lambda": [lam.re, lam.im], "kappa": [kappa.re, kappa.im], "kept": kept, "residual": residual})
             };
             let rows: Vec<serde_json::Value> = model
                 .modes
@@ -543,10 +548,11 @@ fn run(cli: Cli, stdout: &mut dyn Write) -> Result<(), Errors> {
                 }
             }
         }
-        Command::Flutter { common, all_roots, svg } => {
+        Command::Flutter { common, all_roots, svg, error_estimate } => {
             let (cfg, format) = common.checked(&["text", "json", "csv"], Vec::new())?;
             let mut timer = StageTimer::new();
-            let r = bemrom::analysis::flutter(&cfg, all_roots, &mut |s| timer.stage(s))?;
+            let run = if error_estimate { bemrom::analysis::flutter_with_error } else { bemrom::analysis::flutter };
+            let r = run(&cfg, all_roots, &mut |s| timer.stage(s))?;
             let timings = timer.finish();
             let (nc, ns) = cfg.panels();
             if let Some(path) = &svg {
@@ -574,8 +580,12 @@ fn run(cli: Cli, stdout: &mut dyn Write) -> Result<(), Errors> {
                     match &report.flutter {
                         Some(f) => writeln!(
                             stdout,
-                            "  flutter    U_F = {:.4} bω_θ, ω_F = {:.4} ω_θ, k_F = {:.4}, branch {}",
-                            f.speed, f.frequency, f.reduced_frequency, f.branch
+                            "  flutter    U_F = {:.4}{} bω_θ, ω_F = {:.4} ω_θ, k_F = {:.4}, branch {}",
+                            f.speed,
+                            f.speed_error.map_or(String::new(), |e| format!(" ± {e:.4} (mesh)")),
+                            f.frequency,
+                            f.reduced_frequency,
+                            f.branch
                         )?,
                         None => writeln!(stdout, "  flutter    none in U = {} … {}", cfg.speeds.min, cfg.speeds.max)?,
                     }

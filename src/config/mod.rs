@@ -17,7 +17,10 @@ use serde::{Deserialize, Serialize};
 
 use crate::error::{Error, Result};
 
+mod auto_mesh;
 pub mod schema;
+
+pub use auto_mesh::auto_panels;
 
 /// How the wake values are spread along a strip (docs/method.md §3.2).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -33,9 +36,12 @@ pub enum WakeModel {
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
 pub enum MeshPreset {
-    /// 16 × 10 per surface: the default, fast enough for the browser in well under a
-    /// second. Fewer than 16 chordwise panels resolve the leading-edge suction poorly
-    /// (8 panels overestimate the pressure-integrated lift slope by 14 %).
+    /// The default: panel counts chosen from the thickness ratio and the aspect ratio,
+    /// the cheapest we found that keep U_F within 1.5 % of the mesh-converged value
+    /// ([`auto_panels`]).
+    Auto,
+    /// 16 × 10 per surface: the earlier default, the fastest. U_F is 1.2–2 % high on it
+    /// (docs/validation.md, mesh accuracy).
     Coarse,
     /// 16 × 24 per surface.
     Medium,
@@ -44,31 +50,38 @@ pub enum MeshPreset {
 }
 
 impl MeshPreset {
-    /// Panels per surface (chordwise, spanwise).
-    pub fn panels(self) -> (usize, usize) {
+    /// Panels per surface (chordwise, spanwise) of a fixed preset; `None` for
+    /// [`MeshPreset::Auto`], whose counts depend on the configuration
+    /// ([`Config::panels`]).
+    pub fn panels(self) -> Option<(usize, usize)> {
         match self {
-            MeshPreset::Coarse => (16, 10),
-            MeshPreset::Medium => (16, 24),
-            MeshPreset::Paper => (16, 50),
+            MeshPreset::Auto => None,
+            MeshPreset::Coarse => Some((16, 10)),
+            MeshPreset::Medium => Some((16, 24)),
+            MeshPreset::Paper => Some((16, 50)),
         }
     }
 
     /// Its name in the configuration.
     pub fn name(self) -> &'static str {
         match self {
+            MeshPreset::Auto => "auto",
             MeshPreset::Coarse => "coarse",
             MeshPreset::Medium => "medium",
             MeshPreset::Paper => "paper",
         }
     }
 
-    /// Parses `coarse`, `medium` or `paper`.
+    /// Parses `auto`, `coarse`, `medium` or `paper`.
     pub fn parse(name: &str) -> Result<Self> {
         match name {
+            "auto" => Ok(MeshPreset::Auto),
             "coarse" => Ok(MeshPreset::Coarse),
             "medium" => Ok(MeshPreset::Medium),
             "paper" => Ok(MeshPreset::Paper),
-            other => Err(Error::invalid("mesh", format!("{other:?}"), "one of \"coarse\", \"medium\", \"paper\"")),
+            other => {
+                Err(Error::invalid("mesh", format!("{other:?}"), "one of \"auto\", \"coarse\", \"medium\", \"paper\""))
+            }
         }
     }
 }
@@ -77,7 +90,7 @@ impl MeshPreset {
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(untagged)]
 pub enum MeshSpec {
-    /// `"coarse"`, `"medium"` or `"paper"`.
+    /// `"auto"`, `"coarse"`, `"medium"` or `"paper"`.
     Preset(MeshPreset),
     /// `{"chordwise": 16, "spanwise": 50}`: panels on each of the upper and lower surfaces.
     Custom {
@@ -86,16 +99,6 @@ pub enum MeshSpec {
         /// Spanwise panels (strips) from root to tip.
         spanwise: usize,
     },
-}
-
-impl MeshSpec {
-    /// Panels per surface (chordwise, spanwise).
-    pub fn panels(&self) -> (usize, usize) {
-        match *self {
-            MeshSpec::Preset(p) => p.panels(),
-            MeshSpec::Custom { chordwise, spanwise } => (chordwise, spanwise),
-        }
-    }
 }
 
 /// How the spanwise strip edges are placed between root and tip.
@@ -242,7 +245,7 @@ impl Default for Config {
             body_diameter_ratio: 0.0,
             fuselage: Fuselage::default(),
             thickness_ratio: 0.12,
-            mesh: MeshSpec::Preset(MeshPreset::Coarse),
+            mesh: MeshSpec::Preset(MeshPreset::Auto),
             spanwise_spacing: SpanwiseSpacing::TipCosine,
             wake_length: 10.0,
             wake_rows: 40,
@@ -269,9 +272,14 @@ impl Config {
         serde_json::to_string_pretty(self).expect("a Config always serialises")
     }
 
-    /// Chordwise panels per surface and spanwise strips.
+    /// Chordwise panels per surface and spanwise strips: a fixed preset's, the auto
+    /// mesh's for this wing ([`auto_panels`]), or the custom counts.
     pub fn panels(&self) -> (usize, usize) {
-        self.mesh.panels()
+        match self.mesh {
+            MeshSpec::Preset(MeshPreset::Auto) => auto_panels(self.thickness_ratio, self.aspect_ratio),
+            MeshSpec::Preset(p) => p.panels().expect("a fixed preset has counts"),
+            MeshSpec::Custom { chordwise, spanwise } => (chordwise, spanwise),
+        }
     }
 
     /// Every field outside its range or breaking a rule of the parameter table

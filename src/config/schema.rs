@@ -566,7 +566,8 @@ impl Param {
     }
 }
 
-const MESH_CHOICES: [Choice; 4] = [
+const MESH_CHOICES: [Choice; 5] = [
+    Choice { value: "auto", label: "auto (from t/c and AR, 1.5 %)" },
     Choice { value: "coarse", label: "coarse 16×10" },
     Choice { value: "medium", label: "medium 16×24" },
     Choice { value: "paper", label: "paper 16×50" },
@@ -575,6 +576,7 @@ const MESH_CHOICES: [Choice; 4] = [
 
 fn mesh_name(c: &Config) -> &'static str {
     match c.mesh {
+        MeshSpec::Preset(MeshPreset::Auto) => "auto",
         MeshSpec::Preset(MeshPreset::Coarse) => "coarse",
         MeshSpec::Preset(MeshPreset::Medium) => "medium",
         MeshSpec::Preset(MeshPreset::Paper) => "paper",
@@ -730,7 +732,7 @@ pub static PARAMS: [Param; 28] = [
         Numerics,
         Access::Choice { get: mesh_name, set: set_mesh, choices: &MESH_CHOICES },
     )
-    .note("coarse is fast; paper is the paper’s mesh"),
+    .note("auto keeps U_F within 1.5 % of the converged mesh; coarse is the fastest; paper is the paper’s mesh"),
     p(
         "mesh.chordwise",
         "n_c",
@@ -1066,7 +1068,7 @@ pub fn schema() -> Schema {
     let presets = PRESETS
         .iter()
         .map(|&preset| {
-            let (chordwise, spanwise) = preset.panels();
+            let (chordwise, spanwise) = preset.panels().expect("PRESETS lists fixed presets");
             PresetEntry { name: preset.name(), chordwise, spanwise }
         })
         .collect();
@@ -1128,7 +1130,8 @@ mod tests {
         assert_eq!(set(&mut c, "sigmaa", "1").unwrap_err().parameter(), Some("set"));
         assert_eq!(set(&mut c, "beam_elements", "2.5").unwrap_err().parameter(), Some("beam_elements"));
         assert_eq!(set(&mut c, "wake_model", "cubic").unwrap_err().parameter(), Some("wake_model"));
+        let (chordwise, _) = c.panels();
         set(&mut c, "mesh.spanwise", "7").unwrap();
-        assert_eq!(c.panels(), (16, 7), "setting a count keeps the preset's other count");
+        assert_eq!(c.panels(), (chordwise, 7), "setting a count keeps the preset's other count");
     }
 }

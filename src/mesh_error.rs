@@ -1,0 +1,71 @@
+//! The discretisation-error estimate of the flutter speed (docs/validation.md, "Mesh
+//! accuracy").
+//!
+//! Method: two more analyses, one with the chordwise panels and one with the spanwise
+//! strips refined by r = [`REFINEMENT`] ([`refined`]), and Richardson's estimate of each
+//! direction's error, added without their signs:
+//!
+//!   |U − U*| ≲ (|U − U_c| + |U − U_s|) · r^p / (r^p − 1),
+//!
+//! with the order p = [`ORDER`], the lowest the convergence study fitted (1.05–1.6 in the
+//! chordwise count); a lower p gives a larger, safer estimate: with p = 1 and r = 1.5 it
+//! is 3 (|U − U_c| + |U − U_s|). Why the directions apart: refined together they cancel
+//! (the chordwise error is positive, the spanwise one of either sign), and a single run
+//! on a 1.5× mesh gave ±0.0003 where the error is 0.012. The study
+//! (`tests/data/converged.json`) and `tests/accuracy.rs` check that the converged value
+//! lies within U ± estimate on the auto mesh over its whole grid.
+//!
+//! The estimate covers the panel mesh only: the wake (rows, length) and the number of
+//! aerodynamic modes of the ROM are held, and their errors are stated separately
+//! (docs/validation.md).
+
+use crate::config::{Config, MeshSpec};
+
+/// Refinement ratio of the second mesh, in both directions.
+pub const REFINEMENT: f64 = 1.5;
+
+/// The assumed order of convergence of U_F in the mesh size.
+pub const ORDER: f64 = 1.0;
+
+/// The configurations of the two extra runs: the same with the chordwise panels, and
+/// with the spanwise strips, refined by [`REFINEMENT`] (rounded up).
+pub fn refined(cfg: &Config) -> [Config; 2] {
+    let (chordwise, spanwise) = cfg.panels();
+    let up = |n: usize| (n as f64 * REFINEMENT).ceil() as usize;
+    let with = |chordwise, spanwise| Config { mesh: MeshSpec::Custom { chordwise, spanwise }, ..cfg.clone() };
+    [with(up(chordwise), spanwise), with(chordwise, up(spanwise))]
+}
+
+/// The estimated error of `speed` (absolute, in the speeds' unit) from the flutter
+/// speeds of the chordwise- and the spanwise-refined runs.
+pub fn speed_error(speed: f64, refined_speeds: [f64; 2]) -> f64 {
+    let gain = REFINEMENT.powf(ORDER);
+    refined_speeds.iter().map(|u| (speed - u).abs()).sum::<f64>() * gain / (gain - 1.0)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_estimate_is_exact_for_a_first_order_error() {
+        // U(h) = 2 + 0.3 h with h = 1/n: the estimate recovers the error 0.3/n exactly.
+        let u = |n: f64| 2.0 + 0.3 / n;
+        let n = 16.0;
+        let e = speed_error(u(n), [u(n * REFINEMENT), u(n)]);
+        assert!((e - 0.3 / n).abs() < 1e-12, "{e}");
+    }
+
+    #[test]
+    fn opposite_errors_do_not_cancel() {
+        // Chordwise +0.02, spanwise −0.02 after refinement: the estimate adds them.
+        assert!((speed_error(2.0, [1.98, 2.02]) - 0.12).abs() < 1e-12);
+    }
+
+    #[test]
+    fn refining_rounds_the_counts_up() {
+        let cfg = Config { mesh: MeshSpec::Custom { chordwise: 17, spanwise: 10 }, ..Config::default() };
+        let [c, s] = refined(&cfg);
+        assert_eq!((c.panels(), s.panels()), ((26, 10), (17, 15)));
+    }
+}
