@@ -47,6 +47,9 @@ pub struct Report {
     pub aero_states: usize,
     /// `[stage, milliseconds]` in the order the stages ran.
     pub timings: Vec<Timing>,
+    /// What the user should know about the accuracy (a mesh coarser than the auto mesh).
+    #[serde(default)]
+    pub warnings: Vec<String>,
     /// The configuration analysed, completed with the defaults.
     pub config: Config,
 }
@@ -65,6 +68,7 @@ impl Report {
             mesh: MeshSummary { body: result.panels.0, wake: result.panels.1, chordwise, spanwise },
             aero_states: result.aero_states,
             timings,
+            warnings: crate::config::coarse_mesh_warning(config).into_iter().collect(),
             config: config.clone(),
         }
     }

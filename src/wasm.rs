@@ -43,7 +43,7 @@ export interface BemromAnalysis {
   flutter: BemromFlutterPoint | null; divergence: number | null; frequencies: number[];
   branches: BemromBranch[]; crossings: BemromFlutterPoint[];
   mesh: { body: number; wake: number; chordwise: number; spanwise: number };
-  aero_states: number; timings: [string, number][]; config: BemromConfig;
+  aero_states: number; timings: [string, number][]; warnings: string[]; config: BemromConfig;
 }
 /** What typicalSection returns: flutter (null if none up to speeds.max), divergence
  *  U_D/(bω_θ) (null when 1 + 2a ≤ 0), and the two branches, bending-like (mode 1) then
@@ -201,6 +201,37 @@ pub fn analyze(
     .map_err(js_error)?;
     let timings = crate::report::stage_durations(&marks, now());
     to_js(&crate::report::Report::new(r, &cfg, timings))
+}
+
+/// The two configurations whose flutter speeds give the error estimate of `config`'s
+/// (`speedError`): its mesh with 1.5× the chordwise panels, and with 1.5× the strips. A
+/// page may run them in other workers.
+#[wasm_bindgen(js_name = refinedConfigs, unchecked_return_type = "[BemromConfig, BemromConfig]")]
+pub fn refined_configs(
+    #[wasm_bindgen(unchecked_param_type = "BemromConfig | undefined")] config: JsValue,
+) -> Result<JsValue, JsValue> {
+    let cfg = from_js(config)?;
+    to_js(&crate::mesh_error::refined(&cfg))
+}
+
+/// The estimated discretisation error of a flutter speed (absolute, in bω_θ) from the
+/// flutter speeds of the two `refinedConfigs` runs, `[chordwise, spanwise]`.
+#[wasm_bindgen(js_name = speedError)]
+pub fn speed_error(speed: f64, refined: Vec<f64>) -> Result<f64, JsValue> {
+    match refined.as_slice() {
+        [c, s] if speed.is_finite() && c.is_finite() && s.is_finite() => {
+            Ok(crate::mesh_error::speed_error(speed, [*c, *s]))
+        }
+        _ => Err(js_error(Error::invalid("speed_error", format!("{refined:?}"), "two finite flutter speeds"))),
+    }
+}
+
+/// The warning for a mesh coarser than the auto mesh of `config`'s wing, or `null`.
+#[wasm_bindgen(js_name = meshWarning)]
+pub fn mesh_warning(
+    #[wasm_bindgen(unchecked_param_type = "BemromConfig | undefined")] config: JsValue,
+) -> Result<Option<String>, JsValue> {
+    Ok(crate::config::coarse_mesh_warning(&from_js(config)?))
 }
 
 /// The branches of an `analyze` (or `typicalSection`) result as CSV, the CLI's layout:

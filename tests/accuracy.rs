@@ -73,11 +73,12 @@ fn auto_mesh_is_within_one_and_a_half_per_cent_and_inside_its_error_estimate() {
             100.0 * error,
             estimate
         );
-        // The estimate holds the converged value (measured: the true error is 0.19–0.97 of
-        // it) and is not vacuous: below 2.5 % of U_F (measured at most 2.0 %).
         // The bound: 1.5 % (measured at most 1.19 %).
         failures.extend((error.abs() >= 0.015).then(|| format!("{case:?}: error {error}")));
-        failures.extend(((f.speed - case.converged).abs() > estimate).then(|| format!("{case:?}: outside ±{estimate}")));
+        // The estimate holds the converged value (measured: the true error is 0.19–0.97 of
+        // it) and is not vacuous: below 2.5 % of U_F (measured at most 2.0 %).
+        failures
+            .extend(((f.speed - case.converged).abs() > estimate).then(|| format!("{case:?}: outside ±{estimate}")));
         failures.extend((estimate > 0.025 * f.speed).then(|| format!("{case:?}: estimate ±{estimate} is vacuous")));
         worst = worst.max(error.abs());
     }

@@ -564,6 +564,9 @@ fn run(cli: Cli, stdout: &mut dyn Write) -> Result<(), Errors> {
                 std::fs::write(path, doc).map_err(|e| Error::Io { message: format!("{path}: {e}") })?;
             }
             let report = bemrom::report::Report::new(r, &cfg, timings);
+            for w in &report.warnings {
+                eprintln!("warning: {w}");
+            }
             match format.as_str() {
                 "json" => writeln!(stdout, "{}", report.to_json())?,
                 "csv" => write!(stdout, "{}", report.csv())?,

@@ -40,3 +40,43 @@ pub fn auto_panels(thickness_ratio: f64, aspect_ratio: f64) -> (usize, usize) {
     let spanwise = if aspect_ratio < SHORT_WING { AUTO_SPANWISE.0 } else { AUTO_SPANWISE.1 };
     (chordwise, spanwise)
 }
+
+/// A warning when the configuration's mesh is coarser than the auto mesh for its wing
+/// (in either count), or `None`. The page shows it at the mesh field; the CLI prints it.
+pub fn coarse_mesh_warning(cfg: &super::Config) -> Option<String> {
+    if cfg.mesh == super::MeshSpec::Preset(super::MeshPreset::Auto) {
+        return None;
+    }
+    let (nc, ns) = cfg.panels();
+    let (ac, asp) = auto_panels(cfg.thickness_ratio, cfg.aspect_ratio);
+    (nc < ac || ns < asp).then(|| {
+        format!(
+            "{nc} × {ns} panels is coarser than the auto mesh ({ac} × {asp}) for t/c {} and AR {}: \
+             U_F may be more than 1.5 % high (thin sections and short wings most); \
+             the error estimate measures it",
+            cfg.thickness_ratio, cfg.aspect_ratio
+        )
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::config::{Config, MeshPreset, MeshSpec};
+
+    #[test]
+    fn coarse_meshes_are_flagged_and_the_auto_one_is_not() {
+        let thin = Config { thickness_ratio: 0.04, ..Config::default() };
+        assert!(coarse_mesh_warning(&thin).is_none());
+        let coarse = Config { mesh: MeshSpec::Preset(MeshPreset::Coarse), ..thin.clone() };
+        assert!(coarse_mesh_warning(&coarse).unwrap().contains("16 × 10"));
+        let fine = Config { mesh: MeshSpec::Custom { chordwise: 64, spanwise: 20 }, ..thin };
+        assert!(coarse_mesh_warning(&fine).is_none());
+    }
+
+    #[test]
+    fn thin_sections_and_short_wings_get_more_panels() {
+        assert!(auto_panels(0.04, 2.0).0 > auto_panels(0.12, 2.0).0);
+        assert!(auto_panels(0.12, 0.5).1 > auto_panels(0.12, 2.0).1);
+    }
+}

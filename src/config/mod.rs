@@ -20,7 +20,7 @@ use crate::error::{Error, Result};
 mod auto_mesh;
 pub mod schema;
 
-pub use auto_mesh::auto_panels;
+pub use auto_mesh::{auto_panels, coarse_mesh_warning};
 
 /// How the wake values are spread along a strip (docs/method.md §3.2).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]

@@ -425,7 +425,13 @@ mod tests {
             converged: speed.iter().map(|u| !(3.0..3.5).contains(u)).collect(),
         };
         SectionResult {
-            flutter: Some(FlutterPoint { speed: 2.2, frequency: 0.654, reduced_frequency: 0.3, branch: 2, speed_error: None }),
+            flutter: Some(FlutterPoint {
+                speed: 2.2,
+                frequency: 0.654,
+                reduced_frequency: 0.3,
+                branch: 2,
+                speed_error: None,
+            }),
             divergence: None,
             branches: vec![b(1, -0.02), b(2, 0.04)],
         }
