@@ -2,7 +2,7 @@
 /* eslint-disable */
 
 /** Panels per surface: a preset or explicit counts. */
-export type BemromMesh = "coarse" | "medium" | "paper" | { chordwise: number; spanwise: number };
+export type BemromMesh = "auto" | "coarse" | "medium" | "paper" | { chordwise: number; spanwise: number };
 /** The configuration (every field optional on input; see the README's parameter table). */
 export interface BemromConfig {
     sigma?: number; a?: number; x_alpha?: number; mass_ratio?: number; r_alpha?: number;
@@ -16,7 +16,7 @@ export interface BemromConfig {
     speeds?: { min: number; max: number; count: number };
 }
 /** A flutter crossing: U_F/(bω_θ), ω_F/ω_θ, k_F and the branch (its in-vacuo mode, 1 = the lowest). */
-export interface BemromFlutterPoint { speed: number; frequency: number; reduced_frequency: number; branch: number }
+export interface BemromFlutterPoint { speed: number; frequency: number; reduced_frequency: number; branch: number; speed_error: number | null }
 /** One structural branch (mode 1 = the lowest): the U-g (damping = Re λ/ω_θ) and U-ω
  *  (frequency = Im λ/ω_θ) data. `converged` only for the typical section's p-k solution:
  *  false where p-k found no root near the branch (those values are indicative). */
@@ -26,7 +26,7 @@ export interface BemromAnalysis {
     flutter: BemromFlutterPoint | null; divergence: number | null; frequencies: number[];
     branches: BemromBranch[]; crossings: BemromFlutterPoint[];
     mesh: { body: number; wake: number; chordwise: number; spanwise: number };
-    aero_states: number; timings: [string, number][]; config: BemromConfig;
+    aero_states: number; timings: [string, number][]; warnings: string[]; config: BemromConfig;
 }
 /** What typicalSection returns: flutter (null if none up to speeds.max), divergence
  *  U_D/(bω_θ) (null when 1 + 2a ≤ 0), and the two branches, bending-like (mode 1) then
@@ -126,6 +126,24 @@ export function drawPlots(canvas: HTMLCanvasElement, analysis: BemromAnalysis, o
 export function meshPanels(config: BemromConfig | undefined): BemromMeshPanels;
 
 /**
+ * The warning for a mesh coarser than the auto mesh of `config`'s wing, or `null`.
+ */
+export function meshWarning(config: BemromConfig | undefined): string | undefined;
+
+/**
+ * The two configurations whose flutter speeds give the error estimate of `config`'s
+ * (`speedError`): its mesh with 1.5× the chordwise panels, and with 1.5× the strips. A
+ * page may run them in other workers.
+ */
+export function refinedConfigs(config: BemromConfig | undefined): [BemromConfig, BemromConfig];
+
+/**
+ * The estimated discretisation error of a flutter speed (absolute, in bω_θ) from the
+ * flutter speeds of the two `refinedConfigs` runs, `[chordwise, spanwise]`.
+ */
+export function speedError(speed: number, refined: Float64Array | number[]): number;
+
+/**
  * The 2-D typical section of the same Table 1 parameters (`aero`: "theodorsen",
  * "jones" or "steady"), for the page's overlay.
  */
@@ -149,6 +167,9 @@ export interface InitOutput {
     readonly drawMesh: (a: any, b: any) => [number, number];
     readonly drawPlots: (a: any, b: any, c: any) => [number, number];
     readonly meshPanels: (a: any) => [number, number, number];
+    readonly meshWarning: (a: any) => [number, number, number, number];
+    readonly refinedConfigs: (a: any) => [number, number, number];
+    readonly speedError: (a: number, b: number, c: number) => [number, number, number];
     readonly typicalSection: (a: any, b: number, c: number) => [number, number, number];
     readonly validateConfig: (a: any) => [number, number, number];
     readonly __wbindgen_malloc: (a: number, b: number) => number;

@@ -119,6 +119,57 @@ export function meshPanels(config) {
 }
 
 /**
+ * The warning for a mesh coarser than the auto mesh of `config`'s wing, or `null`.
+ * @param {BemromConfig | undefined} config
+ * @returns {string | undefined}
+ */
+export function meshWarning(config) {
+    const ret = wasm.meshWarning(config);
+    if (ret[3]) {
+        throw takeFromExternrefTable0(ret[2]);
+    }
+    let v1;
+    if (ret[0] !== 0) {
+        v1 = getStringFromWasm0(ret[0], ret[1]);
+        wasm.__wbindgen_free(ret[0], ret[1] * 1, 1);
+    }
+    return v1;
+}
+
+/**
+ * The two configurations whose flutter speeds give the error estimate of `config`'s
+ * (`speedError`): its mesh with 1.5× the chordwise panels, and with 1.5× the strips. A
+ * page may run them in other workers.
+ * @param {BemromConfig | undefined} config
+ * @returns {[BemromConfig, BemromConfig]}
+ */
+export function refinedConfigs(config) {
+    const ret = wasm.refinedConfigs(config);
+    if (ret[2]) {
+        throw takeFromExternrefTable0(ret[1]);
+    }
+    return takeFromExternrefTable0(ret[0]);
+}
+
+/**
+ * The estimated discretisation error of a flutter speed (absolute, in bω_θ) from the
+ * flutter speeds of the two `refinedConfigs` runs, `[chordwise, spanwise]`.
+ * @param {number} speed
+ * @param {Float64Array | number[]} refined
+ * @returns {number}
+ */
+export function speedError(speed, refined) {
+    const val2 = +speed;
+    const ptr0 = passArrayF64ToWasm0(refined, wasm.__wbindgen_malloc);
+    const len0 = WASM_VECTOR_LEN;
+    const ret = wasm.speedError(val2, ptr0, len0);
+    if (ret[2]) {
+        throw takeFromExternrefTable0(ret[1]);
+    }
+    return ret[0];
+}
+
+/**
  * The 2-D typical section of the same Table 1 parameters (`aero`: "theodorsen",
  * "jones" or "steady"), for the page's overlay.
  * @param {BemromConfig | undefined} config
@@ -690,6 +741,13 @@ function handleError(f, args) {
 
 function isLikeNone(x) {
     return x === undefined || x === null;
+}
+
+function passArrayF64ToWasm0(arg, malloc) {
+    const ptr = malloc(arg.length * 8, 8) >>> 0;
+    getFloat64ArrayMemory0().set(arg, ptr / 8);
+    WASM_VECTOR_LEN = arg.length;
+    return ptr;
 }
 
 function passStringToWasm0(arg, malloc, realloc) {

@@ -15,7 +15,8 @@ use crate::error::Result;
 use crate::geometry::body::BodySpec;
 use crate::geometry::{Mesh, Vec3};
 use crate::reference::analytic::{
-    ellipsoid_cp, ellipsoid_potential_factor, NACA0012_CL_ALPHA_2D, NACA0012_CP_MIN_2D, THIN_WING_CL_ALPHA,
+    ellipsoid_cp, ellipsoid_potential_factor, DLM_FLUTTER_SPEED, NACA0012_CL_ALPHA_2D, NACA0012_CP_MIN_2D,
+    STRIP_THEORY_FLUTTER_SPEED, THICK_WING_CL_ALPHA, THIN_WING_CL_ALPHA,
 };
 
 /// One row of the validation table.
@@ -209,6 +210,16 @@ pub fn steady_table() -> Result<Vec<Row>> {
             );
         }
     }
+    for (ar, panel) in THICK_WING_CL_ALPHA {
+        let (p, c) = wing_lift_slope(ar, 64, 30)?;
+        push(
+            format!("wing.thick_panel.ar{ar}"),
+            format!("NACA 0012 wing AR {ar}, 64×30: C_Lα per rad, circulation (pressure {p:.3})"),
+            c,
+            Some(panel),
+            "independent source–doublet panel code, extrapolated",
+        );
+    }
     for (ar, thin) in THIN_WING_CL_ALPHA {
         let slope = thin_section_lift_slope(ar)?;
         push(
@@ -322,56 +333,79 @@ pub fn long_wing(
 }
 
 /// The paper's wing-alone flutter cases (docs/method.md §6): (aspect ratio, case, paper's
-/// ROM, NASTRAN, independent doublet lattice where known).
-pub const PAPER_WING_CASES: [(f64, &str, f64, f64, Option<f64>); 3] = [
-    (2.0, "B", 2.93, 2.91, Some(2.83)),
-    (1.0, "C", 3.38, 3.38, Some(3.29)),
-    (7.0, "A (wing alone)", 2.23, 2.23, Some(2.4)),
-];
+/// ROM, NASTRAN), shown for information beside the physics references.
+pub const PAPER_WING_CASES: [(f64, &str, f64, f64); 3] =
+    [(2.0, "B", 2.93, 2.91), (1.0, "C", 3.38, 3.38), (7.0, "A (wing alone)", 2.23, 2.23)];
+
+/// The mesh-convergence study of U_F (`scripts/convergence.py`; docs/validation.md).
+const STUDY: &str = include_str!("../../tests/data/converged.json");
+
+/// The converged U_F of the study's case (t/c, AR, D/c), if it has it.
+pub fn converged_speed(thickness_ratio: f64, aspect_ratio: f64, body_diameter_ratio: f64) -> Option<f64> {
+    let v: serde_json::Value = serde_json::from_str(STUDY).ok()?;
+    v["cases"].as_array()?.iter().find_map(|c| {
+        let same = |k: &str, x: f64| c[k].as_f64() == Some(x);
+        (same("thickness_ratio", thickness_ratio)
+            && same("aspect_ratio", aspect_ratio)
+            && same("body_diameter_ratio", body_diameter_ratio))
+        .then(|| c["converged"].as_f64())
+        .flatten()
+    })
+}
 
 /// Flutter speed of a configuration (None when no flutter in its speed range).
 pub fn flutter_speed(cfg: &Config) -> Result<Option<f64>> {
     Ok(crate::analysis::flutter(cfg, false, &mut |_| {})?.sweep.flutter.map(|f| f.speed))
 }
 
-/// The flutter rows of the validation table.
+/// The flutter rows of the validation table: physics first (the independent doublet
+/// lattice for the flat-plate limit, the mesh-converged values for the auto mesh's
+/// error, strip theory for the long wing), then the paper's numbers for information.
 pub fn flutter_table() -> Result<Vec<Row>> {
     let mut rows = Vec::new();
     let speed = |cfg: &Config| -> Result<f64> { Ok(flutter_speed(cfg)?.unwrap_or(f64::NAN)) };
-    for &(ar, case, paper, nastran, dlm) in &PAPER_WING_CASES {
-        let base = Config { aspect_ratio: ar, ..Config::default() };
-        for (label, cfg) in [
-            ("16×10 (coarse, default)", base.clone()),
-            ("24×20", Config { mesh: MeshSpec::Custom { chordwise: 24, spanwise: 20 }, ..base.clone() }),
-            ("16×10, 40 modes", Config { aero_modes: 40, ..base.clone() }),
-            (
-                "16×10, freestream C_p (paper's)",
-                Config { pressure_linearisation: crate::config::Linearisation::Freestream, ..base.clone() },
-            ),
-        ] {
+    for &(ar, dlm) in DLM_FLUTTER_SPEED.iter().filter(|r| r.0 < 10.0) {
+        let thin = Config { aspect_ratio: ar, thickness_ratio: 0.04, ..Config::default() };
+        let (nc, ns) = thin.panels();
+        rows.push(Row {
+            key: format!("flutter.ar{ar}.thin"),
+            quantity: format!("AR {ar}, 4 % thick (flat-plate limit), auto {nc}×{ns}: U_F/(bω_θ)"),
+            ours: speed(&thin)?,
+            reference: Some(dlm),
+            source: "independent doublet lattice + P-K (DESIGN.md §7)".into(),
+        });
+        if let Some(u) = converged_speed(0.04, ar, 0.0) {
             rows.push(Row {
-                key: format!("flutter.ar{ar}.{label}"),
-                quantity: format!("case {case}: AR {ar} wing, {label}: U_F/(bω_θ)"),
-                ours: speed(&cfg)?,
-                reference: Some(paper),
-                source: format!("paper's ROM (NASTRAN {nastran})"),
-            });
-        }
-        if let Some(d) = dlm {
-            let thin = Config {
-                thickness_ratio: 0.04,
-                mesh: MeshSpec::Custom { chordwise: 48, spanwise: 10 },
-                ..base.clone()
-            };
-            rows.push(Row {
-                key: format!("flutter.ar{ar}.thin"),
-                quantity: format!("case {case}: AR {ar}, 4 % thick (flat-plate limit), 48×10: U_F/(bω_θ)"),
-                ours: speed(&thin)?,
-                reference: Some(d),
-                source: "independent doublet lattice + P-K (docs/method.md §2)".into(),
+                key: format!("flutter.ar{ar}.thin.converged"),
+                quantity: format!("AR {ar}, 4 % thick, mesh-converged: U_F/(bω_θ)"),
+                ours: u,
+                reference: Some(dlm),
+                source: "independent doublet lattice + P-K (DESIGN.md §7)".into(),
             });
         }
     }
+    for t in [0.04, 0.08, 0.12, 0.2] {
+        for ar in [1.0, 2.0, 7.0] {
+            let Some(converged) = converged_speed(t, ar, 0.0) else { continue };
+            let cfg = Config { aspect_ratio: ar, thickness_ratio: t, ..Config::default() };
+            let (nc, ns) = cfg.panels();
+            rows.push(Row {
+                key: format!("flutter.auto.t{t}.ar{ar}"),
+                quantity: format!("t/c {t}, AR {ar}, auto {nc}×{ns}: U_F/(bω_θ)"),
+                ours: speed(&cfg)?,
+                reference: Some(converged),
+                source: "the mesh-converged value (tests/data/converged.json)".into(),
+            });
+        }
+    }
+    let long = Config { aspect_ratio: 100.0, ..Config::default() };
+    rows.push(Row {
+        key: "flutter.ar100".into(),
+        quantity: "AR 100 wing, auto mesh: U_F/(bω_θ)".into(),
+        ours: speed(&long)?,
+        reference: Some(STRIP_THEORY_FLUTTER_SPEED),
+        source: "strip theory with Theodorsen (AR → ∞)".into(),
+    });
     let longer_wake = Config { wake_length: 20.0, wake_rows: 80, ..Config::default() };
     rows.push(Row {
         key: "flutter.wake_length".into(),
@@ -380,14 +414,28 @@ pub fn flutter_table() -> Result<Vec<Row>> {
         reference: Some(speed(&Config::default())?),
         source: "the default 10-chord wake".into(),
     });
-    let long = Config { aspect_ratio: 20.0, ..Config::default() };
-    rows.push(Row {
-        key: "flutter.ar20".into(),
-        quantity: "AR 20 wing, 16×10: U_F/(bω_θ)".into(),
-        ours: speed(&long)?,
-        reference: Some(2.2635),
-        source: "strip theory with Theodorsen (AR → ∞)".into(),
-    });
+    for &(ar, case, paper, nastran) in &PAPER_WING_CASES {
+        let base = Config { aspect_ratio: ar, ..Config::default() };
+        for (label, cfg) in [
+            ("auto mesh", base.clone()),
+            (
+                "16×50 (paper's mesh)",
+                Config { mesh: MeshSpec::Preset(crate::config::MeshPreset::Paper), ..base.clone() },
+            ),
+            (
+                "freestream C_p (paper's)",
+                Config { pressure_linearisation: crate::config::Linearisation::Freestream, ..base.clone() },
+            ),
+        ] {
+            rows.push(Row {
+                key: format!("flutter.paper.ar{ar}.{label}"),
+                quantity: format!("case {case}: AR {ar} wing, {label}: U_F/(bω_θ)"),
+                ours: speed(&cfg)?,
+                reference: Some(paper),
+                source: format!("paper's ROM, NASTRAN {nastran} (for information)"),
+            });
+        }
+    }
     Ok(rows)
 }
 
@@ -495,7 +543,7 @@ pub fn wing_body_table() -> Result<Vec<Row>> {
             steady_wing(&Config { aspect_ratio: ar, body_diameter_ratio: d, ..Config::default() }, 0.0, &mut |_| {})?;
         rows.push(Row {
             key: format!("wing_body.lift.ar{ar}"),
-            quantity: format!("C_Lα wing-body / wing alone, D/c {d}, AR {ar}, 16×10"),
+            quantity: format!("C_Lα wing-body / wing alone, D/c {d}, AR {ar}, auto mesh"),
             ours: body.slope.wing / alone.slope.wing,
             reference: Some(slender_body_factor(d, ar)),
             source: "slender-body theory (1 + r/s_m)² (exact as AR → 0)".into(),
@@ -503,8 +551,7 @@ pub fn wing_body_table() -> Result<Vec<Row>> {
     }
     let speed = |cfg: &Config| -> Result<f64> { Ok(flutter_speed(cfg)?.unwrap_or(f64::NAN)) };
     let paper = MeshSpec::Preset(crate::config::MeshPreset::Paper);
-    for (label, mesh) in [("16×10", MeshSpec::Preset(crate::config::MeshPreset::Coarse)), ("16×50 (paper's)", paper)]
-    {
+    for (label, mesh) in [("auto", MeshSpec::Preset(crate::config::MeshPreset::Auto)), ("16×50 (paper's)", paper)] {
         let cfg = Config { aspect_ratio: 7.0, body_diameter_ratio: d, mesh, ..Config::default() };
         rows.push(Row {
             key: format!("flutter.case_a.{label}"),
@@ -523,7 +570,7 @@ pub fn wing_body_table() -> Result<Vec<Row>> {
         let body = speed(&Config { aspect_ratio: ar, body_diameter_ratio: d, ..Config::default() })?;
         rows.push(Row {
             key: format!("flutter.wing_body_increment.ar{ar}"),
-            quantity: format!("U_F wing-body over wing alone − 1, D/c {d}, AR {ar}, 16×10, %"),
+            quantity: format!("U_F wing-body over wing alone − 1, D/c {d}, AR {ar}, auto mesh, %"),
             ours: 100.0 * (body / alone - 1.0),
             reference,
             source: source.into(),
