@@ -163,11 +163,11 @@ fn ten_chord_wake_costs_little_lift_in_three_dimensions() {
 /// Pressure-integrated over circulation lift slope minus one, AR 1, one mesh.
 fn lift_gap(thickness_ratio: f64, chordwise: usize, spanwise: usize) -> f64 {
     use bemrom::config::MeshSpec;
-    let cfg = bemrom::Config {
+    let cfg = Config {
         aspect_ratio: 1.0,
         thickness_ratio,
         mesh: MeshSpec::Custom { chordwise, spanwise },
-        ..bemrom::Config::default()
+        ..Config::default()
     };
     let s = bemrom::analysis::steady_wing(&cfg, 0.0, &mut |_| {}).unwrap().slope;
     s.wing / s.circulation - 1.0

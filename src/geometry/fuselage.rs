@@ -131,11 +131,22 @@ pub fn graded_offsets(length: f64, first: f64, largest: f64) -> Vec<f64> {
     out
 }
 
+/// Azimuthal panels of the fuselage above (and below) the wing. Why fixed, not growing
+/// with the wing's chordwise count as they once did (n_c/4): on the auto mesh (32 or 40
+/// chordwise) that doubled the body's panels and the cost, and changed U_F by less than
+/// 0.01 % (t/c 0.04–0.2, AR 1–7, D/c 0.4: 2.84279 against 2.84265 at AR 2).
+pub const BODY_SIDE_PANELS: usize = 4;
+
+/// Panels along the fuselage's nose and along its tail (the n_c/3 of 16 chordwise panels;
+/// fixed for the reason of [`BODY_SIDE_PANELS`]).
+pub const BODY_CAP_PANELS: usize = 5;
+
 impl FuselageSpec {
     /// The fuselage of a configuration with D > 0 (lengths not validated here), with the
-    /// root of a wing of `chordwise` panels per surface and thickness `t`. Panel counts
-    /// follow the wing's chordwise count: max(4, n_c/4) azimuthal panels above and below
-    /// the wing, max(4, n_c/3) on the nose and on the tail.
+    /// root of a wing of `chordwise` panels per surface and thickness `t`. Along the root
+    /// the body's stations are the wing's; around it [`BODY_SIDE_PANELS`] azimuthal
+    /// panels above and below the wing, and [`BODY_CAP_PANELS`] on the nose and on the
+    /// tail.
     pub fn from_config(cfg: &Config) -> Self {
         let chord = super::wing::CHORD;
         let (nc, _) = cfg.panels();
@@ -154,8 +165,8 @@ impl FuselageSpec {
             nose_length: f.nose_length * chord,
             tail_x: nose_x + (f.length - f.tail_length) * chord,
             tail_length: f.tail_length * chord,
-            cap_panels: (nc / 3).max(4),
-            side_panels: (nc / 4).max(4),
+            cap_panels: BODY_CAP_PANELS,
+            side_panels: BODY_SIDE_PANELS,
             junction: Some(junction),
             cylinder_panels: 0,
         }
