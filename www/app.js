@@ -1,21 +1,24 @@
 // The bemrom page: the form (built at load from configSchema(), the one parameter
 // table in the core), validation at the fields, the worker that runs the analysis,
 // progress, the graphs and the mesh view (drawn by the wasm module through web-sys),
-// results, downloads and the shareable URL.
+// results, the error estimate (a second worker), the coarse-mesh warning, downloads and
+// the shareable URL.
 import init, {
   defaultConfig, validateConfig, configSchema, branchesCsv, drawPlots, meshPanels, drawMesh,
+  refinedConfigs, speedError, meshWarning,
 } from '../pkg/bemrom.js';
 
 // Filled from configSchema() at load: the parameters in the order the form shows them,
-// the mesh presets' panel counts (shown in the custom fields while a preset is
-// selected), the stages an analysis announces and the paper's cases.
+// the fixed mesh presets' panel counts (shown in the count fields while a preset is
+// selected; the auto mesh's come from meshPanels), the stages an analysis announces and
+// the paper's cases.
 let schema = null;
 let PARAMS = [];
 let PRESETS = {};
 let STAGES = [];
 const paramOf = (key) => PARAMS.find((p) => p.key === key);
 // The custom mesh's counts (mesh.chordwise, mesh.spanwise): editing one makes the mesh
-// custom; with a preset they only show the preset's counts.
+// custom; with auto or a preset they only show its counts.
 const isCount = (key) => key.startsWith('mesh.');
 // Fields whose change alters the mesh view: the geometry and the mesh's own fields
 // (mesh, its counts, spanwise_spacing).
@@ -43,8 +46,15 @@ document.addEventListener('securitypolicyviolation', (e) => violations.push(`${e
 let defaults;
 let worker;
 let runId = 0;
-let running = null; // { id, t0, timer, stages }
+let running = null; // { id, t0, timer, stages, config }
 let last = null; // { config, analysis, wing, section }
+// The error estimate: the two refinedConfigs analyses of one configuration, run in a
+// second worker beside the main one. `key` is the configuration's JSON: an estimate is
+// shown only beside the results of that configuration, and a run of another one
+// discards it.
+let estWorker = null;
+let estId = 0;
+let estimate = null; // { id, key, meshes, speeds: [u_c, u_s], done, error, t0, ms }
 let meshData = null;
 let inputTimer = 0; // the debounced validation of the form as one types
 let validations = 0; // validateConfig calls by validate(), for the e2e test
@@ -127,12 +137,25 @@ function buildCases() {
 
 const control = (key) => document.querySelector(`.field[data-key="${key}"] :is(input, select)`);
 
-// The panel counts of a configuration's mesh (a preset's, or the custom ones).
+// The panel counts of a configuration's mesh: the custom ones, a preset's, or the auto
+// mesh's, which the core chooses from the wing (meshPanels builds the mesh: a few
+// milliseconds). A configuration too invalid for a mesh keeps the counts shown.
 const counts = (config) => {
   const m = config.mesh;
   if (typeof m === 'object' && m) return [m.chordwise, m.spanwise];
-  const p = PRESETS[m] ?? PRESETS[defaults.mesh];
-  return [p.chordwise, p.spanwise];
+  const p = PRESETS[m];
+  if (p) return [p.chordwise, p.spanwise];
+  try {
+    const { chordwise, spanwise } = meshPanels(config);
+    return [chordwise, spanwise];
+  } catch {
+    return ['mesh.chordwise', 'mesh.spanwise'].map((k) => control(k).value.trim() || String(paramOf(k).default));
+  }
+};
+
+const showCounts = ([nc, ns]) => {
+  control('mesh.chordwise').value = String(nc);
+  control('mesh.spanwise').value = String(ns);
 };
 
 // Sets one field of `config` from its text form, as the CLI's --set does: a number,
@@ -154,12 +177,11 @@ function setField(config, key, text) {
 
 function fill(config) {
   const m = config.mesh;
-  const [nc, ns] = counts(config);
   for (const p of PARAMS) {
     if (p.key === 'mesh') control(p.key).value = typeof m === 'object' ? 'custom' : m;
-    else if (isCount(p.key)) control(p.key).value = String(p.key === 'mesh.chordwise' ? nc : ns);
-    else control(p.key).value = String(getPath(config, p.key));
+    else if (!isCount(p.key)) control(p.key).value = String(getPath(config, p.key));
   }
+  showCounts(counts(config));
 }
 
 // The configuration the form describes, or the fields that are not numbers at all
@@ -175,7 +197,7 @@ function readForm() {
       if (p.key !== 'mesh' || !custom) setPath(config, p.key, text);
       continue;
     }
-    // With a preset the custom counts only show the preset's.
+    // With auto or a preset the counts only show its counts.
     if (isCount(p.key) && !custom) continue;
     const v = Number(text.replace('−', '-'));
     if (text === '' || !Number.isFinite(v)) bad.push([p.key, `enter a number (valid ${plain(p.valid_html)})`]);
@@ -258,15 +280,39 @@ function validate() {
     markAll(e);
   }
   const ok = result !== null && bad.length === 0;
+  showWarning(ok ? meshWarning(result) : null);
   $('run').disabled = !ok || running !== null;
   return ok ? result : null;
 }
 
+// The coarse-mesh warning at the mesh field (meshWarning: a mesh coarser than the auto
+// mesh for this wing), or none. A warning, not an error: the run stays allowed.
+function showWarning(text) {
+  const row = document.querySelector('.field[data-key="mesh"]');
+  let box = row.querySelector('.warning');
+  if (!text) {
+    if (box) box.hidden = true;
+    return;
+  }
+  if (!box) {
+    box = document.createElement('div');
+    box.className = 'warning';
+    box.id = 'mesh-warning';
+    box.setAttribute('role', 'status');
+    row.append(box);
+  }
+  box.textContent = text;
+  box.hidden = false;
+}
+
 // ---- the shareable URL: the inputs in the hash, e.g. #sigma=0.4&speeds.max=5 ----------
-// (the keys are the schema's; the counts are read only for a custom mesh)
+// (the keys are the schema's; the counts are read only for a custom mesh; estimate=1
+// ticks the error-estimate box)
+
+const hashParams = () => new URLSearchParams(location.hash.slice(1));
 
 function fromHash(config) {
-  const params = new URLSearchParams(location.hash.slice(1));
+  const params = hashParams();
   const custom = params.get('mesh') === 'custom';
   for (const p of PARAMS) {
     if (!params.has(p.key) || (isCount(p.key) && !custom)) continue;
@@ -278,6 +324,7 @@ function fromHash(config) {
 function shareUrl() {
   const params = new URLSearchParams();
   for (const p of PARAMS) params.set(p.key, control(p.key).value.trim());
+  if ($('estimate').checked) params.set('estimate', '1');
   return `${location.origin}${location.pathname}#${params.toString()}`;
 }
 
@@ -295,6 +342,8 @@ function updateMesh(config) {
       .filter(([, c]) => c > 0)
       .map(([n, c]) => `${n} ${c}`)
       .join(', ');
+    // Auto or a preset: the count fields show the mesh's counts.
+    if (typeof config.mesh !== 'object') showCounts([meshData.chordwise, meshData.spanwise]);
     $('mesh-caption').textContent =
       `Panel mesh: ${meshData.count} surface panels (${counts}), ${meshData.chordwise} chordwise × ${meshData.spanwise} spanwise ` +
       `a wing surface; ${d > 0 ? `wing on a fuselage of diameter ${d} c` : 'wing alone on the reflection plane y = 0'}, ` +
@@ -358,13 +407,18 @@ function run() {
   resetStages();
   const id = ++runId;
   const t0 = performance.now();
-  running = { id, t0, pass: 'main', marks: {} };
+  running = { id, t0, pass: 'main', marks: {}, config };
   running.timer = setInterval(() => ($('elapsed').textContent = `${((performance.now() - t0) / 1000).toFixed(1)} s`), 100);
   $('run').disabled = true;
   $('cancel').disabled = false;
   $('pass').textContent = '';
   setStatus('running', 'running…');
   worker.postMessage({ id, config, wingAlone: $('ov-wing').checked });
+  // The estimate's two runs start at once, beside the main one (another core); a run of
+  // another configuration discards the last estimate.
+  if ($('estimate').checked) startEstimate(config);
+  else stopEstimate();
+  showEstimate();
 }
 
 function stage({ pass, stage: name }) {
@@ -382,7 +436,8 @@ function stage({ pass, stage: name }) {
 function stopRun() {
   clearInterval(running.timer);
   running = null;
-  $('cancel').disabled = true;
+  // The estimate's runs may go on: Cancel stops them.
+  $('cancel').disabled = !(estimate && !estimate.done);
   validate();
 }
 
@@ -396,28 +451,149 @@ function finish(data) {
   }
   $('elapsed').textContent = `${secs} s`;
   $('pass').textContent = data.wing ? 'wing-body and wing alone:' : '';
+  const config = running.config;
   stopRun();
-  last = { config: readForm().config, analysis: data.analysis, wing: data.wing, section: data.section, sectionError: data.sectionError };
+  last = { config, analysis: data.analysis, wing: data.wing, section: data.section, sectionError: data.sectionError };
   setStatus('done', `done in ${secs} s`);
   showResults();
+  showEstimate();
 }
 
 function fail(error) {
   if (!running) return;
   stopRun();
+  stopEstimate();
+  showEstimate();
   setStatus('error', 'error');
   $('elapsed').textContent = '–';
   markAll(error);
 }
 
+// Cancel stops the main run and the estimate's runs; with only the estimate running it
+// stops that, and the results stay.
 function cancel() {
-  if (!running) return;
+  const estimating = estimate && !estimate.done;
+  stopEstimate();
+  showEstimate();
+  if (!running) {
+    if (estimating) setStatus('cancelled', 'estimate cancelled');
+    $('cancel').disabled = true;
+    return;
+  }
   worker.terminate();
   newWorker();
   stopRun();
   resetStages();
   $('elapsed').textContent = '–';
   setStatus('cancelled', 'cancelled');
+}
+
+// ---- the error estimate ----------------------------------------------------------------
+
+// The configuration's two refined runs (refinedConfigs: 1.5× chordwise panels, 1.5×
+// strips) in the second worker, one after the other; an estimate of the same
+// configuration already running or done is kept.
+function startEstimate(config) {
+  const key = JSON.stringify(config);
+  if (estimate?.key === key && !estimate.error) return;
+  stopEstimate();
+  let refined;
+  try {
+    refined = refinedConfigs(config);
+  } catch (e) {
+    estimate = { id: ++estId, key, speeds: [], done: true, error: e.message };
+    return;
+  }
+  const id = ++estId;
+  estimate = {
+    id, key, meshes: refined.map((c) => [c.mesh.chordwise, c.mesh.spanwise]),
+    speeds: [undefined, undefined], done: false, error: null, t0: performance.now(), ms: null, at: 0,
+  };
+  if (!estWorker) newEstWorker();
+  refined.forEach((c, k) => estWorker.postMessage({ id: `${id}.${k}`, config: c, wingAlone: false }));
+  $('cancel').disabled = false;
+}
+
+// Discards the estimate; its runs, if still going, are stopped with their worker.
+function stopEstimate() {
+  if (estimate && !estimate.done && estWorker) {
+    estWorker.terminate();
+    estWorker = null;
+  }
+  estimate = null;
+  if (!running) $('cancel').disabled = true;
+}
+
+function newEstWorker() {
+  estWorker = new Worker(new URL('./worker.js', import.meta.url), { type: 'module' });
+  estWorker.onmessage = ({ data }) => {
+    const [id, k] = String(data.id).split('.').map(Number);
+    if (!estimate || id !== estimate.id || estimate.done) return; // a discarded estimate's
+    if (data.type === 'stage') {
+      estimate.at = k;
+    } else if (data.type === 'result') {
+      estimate.speeds[k] = data.analysis.flutter?.speed ?? null;
+      if (estimate.speeds.every((u) => u !== undefined)) {
+        estimate.done = true;
+        estimate.ms = performance.now() - estimate.t0;
+        if (!running) $('cancel').disabled = true;
+      }
+    } else if (data.type === 'error') {
+      estimate.done = true;
+      estimate.error = data.error.message;
+      if (!running) $('cancel').disabled = true;
+    }
+    showEstimate();
+  };
+  estWorker.onerror = (e) => {
+    if (!estimate) return;
+    estimate.done = true;
+    estimate.error = `the estimate's worker failed: ${e.message}`;
+    showEstimate();
+  };
+}
+
+// The ± beside U_F and the estimate's row, for the results shown: a note "estimating…"
+// while the refined runs go, then ± speedError(U_F, [u_c, u_s]).
+function showEstimate() {
+  const pm = $('uf-error');
+  const note = $('estimate-note');
+  const detail = $('estimate-detail');
+  const on = $('estimate').checked;
+  pm.dataset.value = '';
+  pm.textContent = '';
+  note.textContent = '';
+  $('row-estimate').hidden = !on;
+  detail.textContent = 'Run for two more analyses, with 1.5× the chordwise panels and 1.5× the strips';
+  // The configuration whose results are (or are about to be) shown.
+  const target = running?.config ?? last?.config;
+  if (!on || !estimate || !target || estimate.key !== JSON.stringify(target)) return;
+  if (estimate.error) {
+    note.textContent = 'no estimate';
+    detail.textContent = `no estimate: ${estimate.error}`;
+    return;
+  }
+  const meshes = estimate.meshes.map(([c, s], k) => {
+    const u = estimate.speeds[k];
+    return `${c} × ${s} (${k ? '1.5× strips' : '1.5× chordwise'})${u === undefined ? '' : `: ${u === null ? 'no flutter' : fmt(u)}`}`;
+  }).join('; ');
+  if (!estimate.done || running) {
+    note.textContent = estimate.done ? 'estimating…' : `estimating… ${estimate.at + 1}/2`;
+    detail.textContent = `${estimate.done ? 'ran' : 'running'} ${meshes}…`;
+    return;
+  }
+  detail.textContent = `${meshes}; ${(estimate.ms / 1000).toFixed(2)} s in a second worker`;
+  const u = last.analysis.flutter?.speed;
+  const [uc, us] = estimate.speeds;
+  if (u == null) return;
+  if (uc == null || us == null) {
+    note.textContent = 'no estimate';
+    detail.textContent += '; no flutter on a refined mesh';
+    return;
+  }
+  const err = speedError(u, [uc, us]);
+  pm.dataset.value = String(err);
+  pm.textContent = `± ${fmt(err)}`;
 }
 
 // ---- results -------------------------------------------------------------------------
@@ -490,15 +666,13 @@ async function main() {
   buildCases();
   resetStages();
   fill(fromHash(structuredClone(defaults)));
+  $('estimate').checked = hashParams().get('estimate') === '1';
+  showEstimate();
   newWorker();
   $('inputs').addEventListener('input', (e) => {
-    // Editing a count makes the mesh custom; choosing a preset shows its counts.
+    // Editing a count makes the mesh custom; choosing auto or a preset shows its counts.
     if (isCount(e.target.name)) control('mesh').value = 'custom';
-    if (e.target.name === 'mesh' && PRESETS[e.target.value]) {
-      const { chordwise, spanwise } = PRESETS[e.target.value];
-      control('mesh.chordwise').value = String(chordwise);
-      control('mesh.spanwise').value = String(spanwise);
-    }
+    if (e.target.name === 'mesh' && e.target.value !== 'custom') showCounts(counts(readForm().config));
     clearTimeout(inputTimer);
     inputTimer = setTimeout(() => {
       const ok = altersMesh(e.target.name) || !meshData ? refresh() : validate();
@@ -518,9 +692,22 @@ async function main() {
   $('ov-section').addEventListener('change', redraw);
   $('ov-wing').addEventListener('change', redraw);
   $('csv').addEventListener('click', () => download('bemrom-flutter.csv', 'text/csv', branchesCsv(last.analysis)));
-  $('json').addEventListener('click', () =>
+  $('json').addEventListener('click', () => {
+    // With the estimate shown, flutter.speed_error as the CLI's --error-estimate gives it.
+    const analysis = structuredClone(last.analysis);
+    const err = Number($('uf-error').dataset.value || NaN);
+    if (analysis.flutter && Number.isFinite(err)) analysis.flutter.speed_error = err;
     download('bemrom-flutter.json', 'application/json',
-      JSON.stringify({ config: last.config, analysis: last.analysis, typical_section: last.section, wing_alone: last.wing }, null, 2)));
+      JSON.stringify({ config: last.config, analysis, typical_section: last.section, wing_alone: last.wing }, null, 2));
+  });
+  // Ticked after a run: the estimate of the results shown (or of the run going on).
+  $('estimate').addEventListener('change', () => {
+    const target = running?.config ?? last?.config;
+    if ($('estimate').checked && target) startEstimate(target);
+    else if (!$('estimate').checked) stopEstimate();
+    showEstimate();
+    history.replaceState(null, '', shareUrl());
+  });
   $('share').addEventListener('click', async () => {
     const url = shareUrl();
     history.replaceState(null, '', url);
@@ -544,6 +731,8 @@ async function main() {
   // A shared link pasted into this tab changes only the hash: refill the form from it.
   window.addEventListener('hashchange', () => {
     fill(fromHash(structuredClone(defaults)));
+    $('estimate').checked = hashParams().get('estimate') === '1';
+    showEstimate();
     refresh();
   });
   refresh();
@@ -559,6 +748,7 @@ window.bemromPage = {
   violations,
   get fields() { return PARAMS; },
   get last() { return last; },
+  get estimate() { return estimate; },
   get validations() { return validations; },
 };
 main();

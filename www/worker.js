@@ -1,7 +1,8 @@
 // The analysis runs here, in a module worker, so that the page never freezes: a
-// default case takes a few tenths of a second, the paper's mesh seconds. The page
-// cancels a run by terminating this worker and starting a fresh one (the wasm call
-// cannot be interrupted from inside).
+// default case takes about a second, the paper's mesh seconds. The page cancels a run
+// by terminating this worker and starting a fresh one (the wasm call cannot be
+// interrupted from inside). The error estimate's two refined runs go to a second
+// instance of this worker, beside the main run.
 import init, { analyze, typicalSection } from '../pkg/bemrom.js';
 
 const ready = init();

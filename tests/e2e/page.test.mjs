@@ -5,12 +5,17 @@
 //
 // It starts `bemrom serve --port 0`, reads the URL from its stdout, runs the default
 // case, checks that the form, the ranges, the stages and the paper's cases are
-// configSchema()'s, U_F, the graphs, the mesh view, field errors (three at once from one
-// validation), the CSV and JSON downloads, that no request left 127.0.0.1, that the page
-// works offline once loaded, and saves a screenshot to target/e2e/screenshot.png (outside
-// the tree CI checks; update-readme.sh copies it) and the form with the three invalid
-// fields to target/e2e/invalid-fields.png.
-import { spawn } from 'node:child_process';
+// configSchema()'s, the auto mesh's counts in the count fields, U_F (against the same
+// binary's `bemrom flutter`), the graphs, the mesh view, the error estimate (U_F ± the
+// speedError of the two refinedConfigs runs, in a second worker; stale estimates
+// discarded), the coarse-mesh warning at the mesh field, field errors (three at once
+// from one validation), the CSV and JSON downloads, that no request left 127.0.0.1,
+// that the page works offline once loaded, and saves a screenshot to
+// target/e2e/screenshot.png (outside the tree CI checks; update-readme.sh copies it),
+// the form with the three invalid fields to target/e2e/invalid-fields.png, the results
+// with the estimate to target/e2e/estimate.png and the form with the mesh warning to
+// target/e2e/mesh-warning.png.
+import { spawn, execFileSync } from 'node:child_process';
 import { mkdirSync, existsSync } from 'node:fs';
 import { dirname, join, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
@@ -75,6 +80,43 @@ try {
     for (let i = 0; i < d.length; i += 4) if (d[i] < 235 || d[i + 1] < 235 || d[i + 2] < 235) n++;
     return { n, total: c.width * c.height };
   }, id);
+
+  // The default mesh is auto, and the count fields show its counts (meshPanels: the
+  // core's choice for the wing).
+  const auto = await page.evaluate(async () => {
+    const { meshPanels, defaultConfig } = await import('../pkg/bemrom.js');
+    const m = meshPanels(defaultConfig());
+    return {
+      defaultMesh: defaultConfig().mesh,
+      selected: document.getElementById('f-mesh').value,
+      want: [m.chordwise, m.spanwise].map(String),
+      shown: ['f-mesh-chordwise', 'f-mesh-spanwise'].map((id) => document.getElementById(id).value),
+    };
+  });
+  log('default mesh', auto.selected, 'with', auto.shown.join(' × '));
+  assert.equal(auto.defaultMesh, 'auto', 'defaultConfig().mesh');
+  assert.equal(auto.selected, 'auto', 'the mesh field starts at auto');
+  assert.deepEqual(auto.shown, auto.want, 'the count fields show the auto mesh');
+  assert.equal(await page.isVisible('#mesh-warning'), false, 'no mesh warning on the auto mesh');
+
+  // Milliseconds in the page from a click on `selector` to the first DOM change after
+  // which each of `dones` (CSS selectors) matches: the graphs are drawn in the task that
+  // turns the status to done, so '#status[data-state="done"]' times click to graph.
+  const timedClick = (selector, ...dones) => page.evaluate(([selector, dones]) => new Promise((ok) => {
+    const t0 = performance.now();
+    const times = dones.map(() => null);
+    const obs = new MutationObserver(() => {
+      dones.forEach((d, i) => times[i] ??= document.querySelector(d) ? Math.round(performance.now() - t0) : null);
+      if (times.every((t) => t !== null)) {
+        obs.disconnect();
+        ok(times);
+      }
+    });
+    obs.observe(document.body, { attributes: true, childList: true, subtree: true, characterData: true });
+    document.querySelector(selector).click();
+  }), [selector, dones]);
+  const DONE = '#status[data-state="done"]';
+  const PM = '#uf-error[data-value]:not([data-value=""])';
 
   const mesh = await inked('meshview');
   log('mesh view inked pixels', mesh);
@@ -182,17 +224,22 @@ try {
   assert.deepEqual(cases.buttons, cases.schema, 'the case buttons are the schema cases');
   assert.deepEqual(cases.buttons.map(([n]) => n), ['A', 'B', 'C', 'C′']);
 
-  // The default case.
-  const t0 = Date.now();
-  await page.click('#run');
-  await page.waitForSelector('#status[data-state="done"]', { timeout: 120000 });
+  // The default case (auto mesh), against the same binary's native analysis.
+  const native = JSON.parse(execFileSync(bin, ['flutter', '--format', 'json'], { encoding: 'utf8' }));
+  const [defaultMs] = await timedClick('#run', DONE);
   const uf = Number(await page.getAttribute('#uf', 'data-value'));
-  log(`U_F = ${uf} (${Date.now() - t0} ms in the page); shown as`, await page.textContent('#uf'));
-  // Native gives 2.7416; the wasm build agrees to 1e-6 (tests/wasm.rs), but a browser's
-  // wasm engine may round differently again (no FMA contraction guarantees, its own
-  // Math functions), so the page is held to the value the README quotes, 2.74, ±0.5 %.
-  assert.ok(Math.abs(uf - 2.74) <= 0.005 * 2.74, `U_F = ${uf}, expected 2.74 ± 0.5 %`);
-  assert.equal((await page.textContent('#uf')).slice(0, 4), '2.74');
+  log(`U_F = ${uf} (${defaultMs} ms click to graph, auto mesh); shown as`, await page.textContent('#uf'),
+    `; native ${native.flutter.speed}`);
+  // The wasm build agrees with native to 1e-6 (tests/wasm.rs), but a browser's wasm
+  // engine may round differently again (no FMA contraction guarantees, its own Math
+  // functions): held to 1e-4.
+  assert.ok(Math.abs(uf - native.flutter.speed) <= 1e-4 * native.flutter.speed,
+    `U_F = ${uf}, native ${native.flutter.speed}`);
+  assert.ok(Math.abs(Number(await page.textContent('#uf')) - uf) <= 5e-5, 'U_F shown to 4 decimals');
+  const ran = await page.evaluate(() => window.bemromPage.last.analysis.mesh);
+  assert.deepEqual([ran.chordwise, ran.spanwise].map(String), auto.want, 'the run used the auto mesh');
+  assert.equal((await page.textContent('#uf-error')).trim(), '', 'no ± without the error estimate');
+  assert.equal(await page.isVisible('#row-estimate'), false, 'no estimate row without the box');
   for (const id of ['wf', 'kf', 'ud', 'freqs', 'mesh', 'timings']) {
     assert.notEqual((await page.textContent(`#${id}`)).trim(), '–', `#${id} is filled in`);
   }
@@ -236,6 +283,119 @@ try {
   assert.equal(saved.analysis.flutter.speed, uf);
   assert.equal(saved.config.aspect_ratio, 2);
   assert.ok(saved.typical_section.flutter.speed > 2, 'the JSON has the typical section');
+  assert.equal(saved.analysis.flutter.speed_error, null, 'no speed_error without the estimate');
+
+  // The error estimate. Ticked after the run: the two refined runs of the shown results
+  // start in the second worker ("estimating…"), then U_F ± speedError(U_F, [u_c, u_s]),
+  // which must equal the same computed here from two analyze() runs of refinedConfigs.
+  const ticked = timedClick('#estimate', PM);
+  await page.waitForSelector('#estimate-note:text("estimating…")', { timeout: 5000 });
+  await page.locator('#results').screenshot({ path: join(shotDir, 'estimating.png') });
+  const [estimateMs] = await ticked;
+  assert.ok(await page.isChecked('#estimate'));
+  const err = Number(await page.getAttribute('#uf-error', 'data-value'));
+  log(`U_F ± ${err}: "${(await page.textContent('#results tr')).replace(/\s+/g, ' ').trim()}" ` +
+    `(estimate ${estimateMs} ms after the run)`);
+  assert.match(await page.textContent('#uf-error'), /^± \d\.\d{4}$/);
+  assert.ok(err > 0 && err < 0.03 * uf, `the estimate ${err} is positive and below 3 % of U_F ${uf}`);
+  const check = await page.evaluate(async () => {
+    const { analyze, refinedConfigs, speedError } = await import('../pkg/bemrom.js');
+    const { config, analysis } = window.bemromPage.last;
+    const refined = refinedConfigs(config).map((c) => analyze(c).flutter.speed);
+    return { err: speedError(analysis.flutter.speed, refined), refined, shown: window.bemromPage.estimate.speeds };
+  });
+  log('refined U_F (chordwise, spanwise) in the page context', check.refined, '→ ±', check.err);
+  assert.deepEqual(check.shown, check.refined, 'the second worker ran the refinedConfigs');
+  assert.ok(Math.abs(err - check.err) <= 1e-12, `± ${err} = speedError ${check.err}`);
+  assert.match(await page.textContent('#estimate-detail'), /× .*×/, 'the estimate row names the refined meshes');
+  await page.locator('#results').screenshot({ path: join(shotDir, 'estimate.png') });
+  // The JSON download carries it as flutter.speed_error (the CLI's --error-estimate).
+  const [de] = await Promise.all([page.waitForEvent('download'), page.click('#json')]);
+  await de.saveAs(jsonPath);
+  assert.equal(JSON.parse(readFileSync(jsonPath, 'utf8')).analysis.flutter.speed_error, err);
+  // The shared link keeps the box ticked.
+  await page.waitForFunction(() => location.hash.includes('estimate=1'));
+  const page4 = await context.newPage();
+  await page4.goto(page.url());
+  await page4.waitForSelector('#status[data-state="ready"]');
+  assert.ok(await page4.isChecked('#estimate'), 'the link keeps the error-estimate box');
+  await page4.close();
+
+  // Stale estimates: a run of another configuration (AR 3) drops the ± at once; when
+  // its main run is done and its estimate still runs, a run of AR 2 again discards that
+  // one (its worker stopped) and ends with AR 2's estimate, the same ± as before.
+  await page.fill('#f-aspect_ratio', '3');
+  await page.waitForFunction(() => !document.getElementById('run').disabled);
+  await page.click('#run');
+  assert.equal(await page.getAttribute('#uf-error', 'data-value'), '', 'the old ± goes with a new run');
+  assert.match(await page.textContent('#estimate-note'), /estimating…/);
+  await page.waitForSelector('#status[data-state="done"]', { timeout: 120000 });
+  const mid = await page.evaluate(() => ({ id: window.bemromPage.estimate.id, done: window.bemromPage.estimate.done }));
+  await page.fill('#f-aspect_ratio', '2');
+  await page.waitForFunction(() => !document.getElementById('run').disabled);
+  const [withEstimateMs, bothMs] = await timedClick('#run', DONE, PM);
+  const again = await page.evaluate(() => ({
+    err: Number(document.getElementById('uf-error').dataset.value),
+    key: window.bemromPage.estimate.key,
+    config: JSON.stringify(window.bemromPage.last.config),
+    id: window.bemromPage.estimate.id,
+  }));
+  log(`AR 3's estimate ${mid.done ? 'had finished' : 'discarded while running'}; AR 2 again: ` +
+    `${withEstimateMs} ms click to graph with the estimate beside it, ${bothMs} ms click to ±`);
+  assert.ok(again.id > mid.id, 'a new estimate for the new run');
+  assert.equal(again.key, again.config, 'the estimate shown is of the results shown');
+  assert.ok(Math.abs(again.err - err) <= 1e-12, `AR 2 again: ± ${again.err} = ${err}`);
+  // Unticked: no ±, no row.
+  await page.uncheck('#estimate');
+  assert.equal((await page.textContent('#uf-error')).trim(), '');
+  assert.equal((await page.textContent('#estimate-note')).trim(), '');
+  assert.equal(await page.isVisible('#row-estimate'), false);
+
+  // The coarse-mesh warning: the coarse preset on a 4 % section is coarser than its auto
+  // mesh, and the warning (meshWarning's text) shows at the mesh field, as a warning:
+  // Run stays enabled. The auto mesh hides it, and its counts follow t/c.
+  await page.selectOption('#f-mesh', 'coarse');
+  await page.fill('#f-thickness_ratio', '0.04');
+  await page.waitForSelector('#mesh-warning:visible', { timeout: 5000 });
+  const warning = await page.evaluate(async () => {
+    const { meshWarning, defaultConfig } = await import('../pkg/bemrom.js');
+    return {
+      shown: document.getElementById('mesh-warning').textContent,
+      want: meshWarning({ ...defaultConfig(), thickness_ratio: 0.04, mesh: 'coarse' }),
+      inRow: !!document.querySelector('.field[data-key="mesh"] #mesh-warning'),
+      color: getComputedStyle(document.getElementById('mesh-warning')).color,
+    };
+  });
+  log('mesh warning:', warning.shown);
+  assert.equal(warning.shown, warning.want, 'the warning is meshWarning(config)');
+  assert.ok(warning.inRow, 'at the mesh field');
+  assert.equal(await page.locator('.field.invalid').count(), 0, 'a warning, not an error');
+  assert.ok(!(await page.isDisabled('#run')), 'Run stays enabled with the warning');
+  await page.locator('.inputs').screenshot({ path: join(shotDir, 'mesh-warning.png') });
+  await page.selectOption('#f-mesh', 'auto');
+  await page.waitForSelector('#mesh-warning', { state: 'hidden', timeout: 5000 });
+  const thin = await page.evaluate(async () => {
+    const { meshPanels, defaultConfig } = await import('../pkg/bemrom.js');
+    const m = meshPanels({ ...defaultConfig(), thickness_ratio: 0.04 });
+    return [m.chordwise, m.spanwise].map(String);
+  });
+  assert.deepEqual([await page.inputValue('#f-mesh-chordwise'), await page.inputValue('#f-mesh-spanwise')], thin,
+    'auto at t/c 0.04: the count fields show its mesh');
+  assert.notDeepEqual(thin, auto.want, 'the thin section has another auto mesh');
+  await page.fill('#f-thickness_ratio', '0.12');
+  await page.waitForFunction((want) => document.getElementById('f-mesh-chordwise').value === want[0], auto.want);
+  // The coarse preset at the defaults (the old default mesh), for the timing.
+  await page.selectOption('#f-mesh', 'coarse');
+  await page.waitForFunction(() => !document.getElementById('run').disabled);
+  const [coarseMs] = await timedClick('#run', DONE);
+  const wasmMs = () => page.evaluate(() => Math.round(window.bemromPage.last.analysis.timings.reduce((s, [, ms]) => s + ms, 0)));
+  log(`coarse 16 × 10 (the old default): ${coarseMs} ms click to graph (analysis ${await wasmMs()} ms); ` +
+    `auto: ${defaultMs} ms`);
+  assert.ok(await page.isVisible('#mesh-warning'), 'coarse at t/c 0.12 is coarser than auto too');
+  await page.selectOption('#f-mesh', 'auto');
+  await page.waitForFunction(() => !document.getElementById('run').disabled);
+  const [againMs] = await timedClick('#run', DONE);
+  log(`auto again: ${againMs} ms click to graph (analysis ${await wasmMs()} ms)`);
 
   // Three invalid fields (σ = −1, AR = 0, N = 1), entered without waiting for the
   // validation as one types, then Run: one validation marks exactly those three rows,
@@ -307,7 +467,7 @@ try {
   await page.click('.cases button[data-case="C′"]');
   assert.equal(await page.inputValue('#f-aspect_ratio'), '1');
   assert.equal(await page.inputValue('#f-body_diameter_ratio'), '0.4');
-  assert.equal(await page.inputValue('#f-mesh'), 'coarse');
+  assert.equal(await page.inputValue('#f-mesh'), 'auto');
   assert.equal(await page.inputValue('#f-sigma'), '0.4', 'a case starts from the defaults');
 
   // A wing-body (D/c > 0): the page runs the wing alone as a second pass, which must
@@ -347,7 +507,7 @@ try {
   await page.waitForSelector('#status[data-state="running"]');
   await page.click('#cancel');
   await page.waitForSelector('#status[data-state="cancelled"]');
-  await page.selectOption('#f-mesh', 'coarse');
+  await page.selectOption('#f-mesh', 'auto');
   await page.fill('#f-aspect_ratio', '2');
   await page.waitForFunction(() => !document.getElementById('run').disabled);
   await page.click('#run');
