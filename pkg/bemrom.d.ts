@@ -128,7 +128,7 @@ export function meshPanels(config: BemromConfig | undefined): BemromMeshPanels;
 /**
  * The warning for a mesh coarser than the auto mesh of `config`'s wing, or `null`.
  */
-export function meshWarning(config: BemromConfig | undefined): string | undefined;
+export function meshWarning(config: BemromConfig | undefined): string | null;
 
 /**
  * The two configurations whose flutter speeds give the error estimate of `config`'s
@@ -167,7 +167,7 @@ export interface InitOutput {
     readonly drawMesh: (a: any, b: any) => [number, number];
     readonly drawPlots: (a: any, b: any, c: any) => [number, number];
     readonly meshPanels: (a: any) => [number, number, number];
-    readonly meshWarning: (a: any) => [number, number, number, number];
+    readonly meshWarning: (a: any) => [number, number, number];
     readonly refinedConfigs: (a: any) => [number, number, number];
     readonly speedError: (a: number, b: number, c: number) => [number, number, number];
     readonly typicalSection: (a: any, b: number, c: number) => [number, number, number];

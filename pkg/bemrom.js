@@ -121,19 +121,14 @@ export function meshPanels(config) {
 /**
  * The warning for a mesh coarser than the auto mesh of `config`'s wing, or `null`.
  * @param {BemromConfig | undefined} config
- * @returns {string | undefined}
+ * @returns {string | null}
  */
 export function meshWarning(config) {
     const ret = wasm.meshWarning(config);
-    if (ret[3]) {
-        throw takeFromExternrefTable0(ret[2]);
+    if (ret[2]) {
+        throw takeFromExternrefTable0(ret[1]);
     }
-    let v1;
-    if (ret[0] !== 0) {
-        v1 = getStringFromWasm0(ret[0], ret[1]);
-        wasm.__wbindgen_free(ret[0], ret[1] * 1, 1);
-    }
-    return v1;
+    return takeFromExternrefTable0(ret[0]);
 }
 
 /**

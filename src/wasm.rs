@@ -227,11 +227,11 @@ pub fn speed_error(speed: f64, refined: Vec<f64>) -> Result<f64, JsValue> {
 }
 
 /// The warning for a mesh coarser than the auto mesh of `config`'s wing, or `null`.
-#[wasm_bindgen(js_name = meshWarning)]
+#[wasm_bindgen(js_name = meshWarning, unchecked_return_type = "string | null")]
 pub fn mesh_warning(
     #[wasm_bindgen(unchecked_param_type = "BemromConfig | undefined")] config: JsValue,
-) -> Result<Option<String>, JsValue> {
-    Ok(crate::config::coarse_mesh_warning(&from_js(config)?))
+) -> Result<JsValue, JsValue> {
+    Ok(crate::config::coarse_mesh_warning(&from_js(config)?).map_or(JsValue::NULL, |w| JsValue::from_str(&w)))
 }
 
 /// The branches of an `analyze` (or `typicalSection`) result as CSV, the CLI's layout:

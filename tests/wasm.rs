@@ -44,7 +44,8 @@ fn native_reference_is_current() {
 mod wasm {
     use super::reference;
     use bemrom::wasm::{
-        analyze, branches_csv, config_schema, default_config, mesh_panels, typical_section, validate_config,
+        analyze, branches_csv, config_schema, default_config, mesh_panels, mesh_warning, refined_configs, speed_error,
+        typical_section, validate_config,
     };
     use wasm_bindgen::JsValue;
     use wasm_bindgen_test::wasm_bindgen_test;
@@ -58,12 +59,32 @@ mod wasm {
     }
 
     #[wasm_bindgen_test]
+    fn error_estimate_and_mesh_warning_as_natively() {
+        // The two refined configurations of the default case: 48 × 10 and 32 × 15.
+        let r = refined_configs(JsValue::UNDEFINED).unwrap();
+        let counts = |i: u32| {
+            let c = js_sys::Reflect::get_u32(&r, i).unwrap();
+            (get(&c, &["mesh", "chordwise"]).as_f64(), get(&c, &["mesh", "spanwise"]).as_f64())
+        };
+        assert_eq!(counts(0), (Some(48.0), Some(10.0)));
+        assert_eq!(counts(1), (Some(32.0), Some(15.0)));
+        // The estimate's arithmetic is the core's, to the last bit.
+        let e = speed_error(2.0, vec![1.99, 2.005]).unwrap();
+        assert_eq!(e, bemrom::mesh_error::speed_error(2.0, [1.99, 2.005]));
+        assert!(speed_error(2.0, vec![1.0]).is_err());
+        // No warning on the auto mesh; one on the coarse mesh of a thin wing.
+        assert!(mesh_warning(JsValue::UNDEFINED).unwrap().is_null());
+        let coarse = js_sys::JSON::parse(r#"{"mesh": "coarse", "thickness_ratio": 0.04}"#).unwrap();
+        assert!(mesh_warning(coarse).unwrap().as_string().unwrap().contains("16 × 10"));
+    }
+
+    #[wasm_bindgen_test]
     fn config_round_trip() {
         let d = default_config().unwrap();
         let back = validate_config(d.clone()).unwrap();
         assert_eq!(js_sys::JSON::stringify(&d).unwrap(), js_sys::JSON::stringify(&back).unwrap());
         assert_eq!(get(&d, &["aspect_ratio"]).as_f64(), Some(2.0));
-        assert_eq!(get(&d, &["mesh"]).as_string().as_deref(), Some("coarse"));
+        assert_eq!(get(&d, &["mesh"]).as_string().as_deref(), Some("auto"));
     }
 
     #[wasm_bindgen_test]
@@ -139,8 +160,8 @@ mod wasm {
         let expected = super::value(super::WING_BODY, "speed");
         // As for the wing alone: 1e-6 relative between native and wasm rounding.
         assert!((speed - expected).abs() < 1e-6 * speed, "{speed} vs {expected}");
-        // The fuselage's panels are in the mesh summary: 336 wing + 384 body.
-        assert_eq!(get(&r, &["mesh", "body"]).as_f64(), Some(720.0));
+        // The fuselage's panels are in the mesh summary: 672 wing (auto 32 × 10) + 560 body.
+        assert_eq!(get(&r, &["mesh", "body"]).as_f64(), Some(1232.0));
         // A body wider than the two wings is refused with the parameter named.
         let bad = js_sys::JSON::parse(r#"{"body_diameter_ratio": 1.0, "aspect_ratio": 0.2}"#).unwrap();
         let e = validate_config(bad).unwrap_err();
@@ -159,13 +180,14 @@ mod wasm {
     fn mesh_panels_for_the_mesh_view() {
         use wasm_bindgen::JsCast;
         let m = mesh_panels(JsValue::UNDEFINED).unwrap();
-        // The default mesh: 16 × 10 a surface, two surfaces and a 16-panel tip cap.
-        assert_eq!(get(&m, &["count"]).as_f64(), Some(336.0));
+        // The default (auto) mesh of the 12 % wing: 32 × 10 a surface, two surfaces and a
+        // 32-panel tip cap.
+        assert_eq!(get(&m, &["count"]).as_f64(), Some(672.0));
         let corners = get(&m, &["corners"]).dyn_into::<js_sys::Float64Array>().unwrap().to_vec();
         let components = get(&m, &["components"]).dyn_into::<js_sys::Uint8Array>().unwrap().to_vec();
-        assert_eq!(corners.len(), 336 * 12);
-        assert_eq!(components.iter().filter(|c| **c == 0).count(), 320);
-        assert_eq!(components.iter().filter(|c| **c == 1).count(), 16);
+        assert_eq!(corners.len(), 672 * 12);
+        assert_eq!(components.iter().filter(|c| **c == 0).count(), 640);
+        assert_eq!(components.iter().filter(|c| **c == 1).count(), 32);
         // Chord 2 (b = 1), semispan AR·c = 4, 12 % thick.
         let (mut xmax, mut ymax, mut zmax) = (0f64, 0f64, 0f64);
         for p in corners.chunks(3) {
