@@ -57,13 +57,34 @@ fn small_args<'a>(command: &'a str, extra: &[&'a str]) -> Vec<&'a str> {
     args
 }
 
-/// The standard output of a run that must succeed silently (nothing on stderr).
+/// Whether stderr holds nothing but `warning:` lines (the coarse-mesh warning, which
+/// [`SMALL`] earns: `coarse_mesh_is_warned_about_on_stderr`).
+fn only_warnings(stderr: &str) -> bool {
+    stderr.lines().all(|l| l.starts_with("warning: "))
+}
+
+/// The standard output of a run that must succeed with nothing on stderr but warnings.
 fn ok(args: &[&str]) -> String {
     let out = bemrom(args);
     let stderr = String::from_utf8_lossy(&out.stderr);
     assert!(out.status.success(), "bemrom {args:?}: {:?}\n{stderr}", out.status);
-    assert!(stderr.is_empty(), "bemrom {args:?} wrote to stderr:\n{stderr}");
+    assert!(only_warnings(&stderr), "bemrom {args:?} wrote to stderr:\n{stderr}");
     String::from_utf8(out.stdout).expect("UTF-8 output")
+}
+
+#[test]
+fn coarse_mesh_is_warned_about_on_stderr() {
+    // SMALL (4 × 2) is coarser than the auto mesh: one warning naming both meshes; the
+    // default (auto) mesh gets none. The warning does not touch standard output.
+    let out = bemrom(&small_args("flutter", &["--format", "json"]));
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(out.status.success());
+    assert_eq!(stderr.lines().count(), 1, "{stderr}");
+    assert!(stderr.starts_with("warning: 4 × 2 panels is coarser than the auto mesh (32 × 10)"), "{stderr}");
+    let v: Value = serde_json::from_slice(&out.stdout).expect("JSON on stdout");
+    assert_eq!(v["warnings"][0].as_str(), stderr.strip_prefix("warning: ").map(str::trim_end));
+    let auto = bemrom(&["flutter", "--format", "json"]);
+    assert!(auto.stderr.is_empty(), "{}", String::from_utf8_lossy(&auto.stderr));
 }
 
 fn json(args: &[&str]) -> Value {
@@ -286,11 +307,13 @@ fn aero_modes_lists_the_model_s_kept_modes_then_the_rejected_ones() {
             assert!(r["residual"].is_null());
             assert!(model.modes.iter().all(|m| (m.z - z).norm() > 1e-6), "row {i} rejected but kept: {z}");
         }
-        // The derived columns: |z|, λ = ln z / δ (per b/U), κ = (1 − z)/δ.
+        // The derived columns: |z|, λ = ln z / δ (per b/U), and the ROM's rate κ = −λ
+        // (docs/method.md §3.4).
         let lambda = z.ln() / delta;
         same(f(&r["abs_z"]), z.norm(), "|z|");
         same_all(&floats(&r["lambda"]), &[lambda.re, lambda.im], "λ");
-        same_all(&floats(&r["kappa"]), &[(1.0 - z.re) / delta, -z.im / delta], "κ");
+        let kappa = bemrom::aero::rom::continuous_rate(z, delta).0;
+        same_all(&floats(&r["kappa"]), &[kappa.re, kappa.im], "κ");
     }
     check_timings(&timings_of(&j["timings"], &AERO_STAGES), &AERO_STAGES);
 
@@ -840,7 +863,7 @@ fn a_reader_that_goes_away_ends_the_run_quietly() {
         let out = child.wait_with_output().expect("bemrom ends");
         let stderr = String::from_utf8_lossy(&out.stderr);
         assert!(out.status.success(), "{format}: {:?}\n{stderr}", out.status);
-        assert!(stderr.is_empty(), "{format}: {stderr}");
+        assert!(only_warnings(&stderr), "{format}: {stderr}");
     }
     // Any other write error is one: a full disk is reported, with exit status 2.
     if let Ok(full) = std::fs::OpenOptions::new().write(true).open("/dev/full") {
@@ -904,6 +927,6 @@ fn validate_markdown_is_the_json_table_and_its_rows_are_the_library_s() {
         assert_eq!((r.reference, &r.quantity), (s.reference, &s.quantity));
     }
     let default = bemrom::reference::validation::flutter_speed(&Config::default()).expect("library U_F");
-    let r = rows.iter().find(|r| r.key == "flutter.ar2.16×10 (coarse, default)").expect("the default case");
+    let r = rows.iter().find(|r| r.key == "flutter.paper.ar2.auto mesh").expect("the default case");
     same(r.ours, default.expect("the default case flutters"), "default U_F");
 }
