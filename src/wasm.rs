@@ -14,7 +14,7 @@ use crate::analysis::flutter;
 use crate::config::Config;
 use crate::Error;
 
-pub use crate::render::canvas::{draw_mesh, draw_plots};
+pub use crate::render::canvas::{draw_mesh, draw_plots, last_plots_figure};
 
 #[wasm_bindgen(typescript_custom_section)]
 const TYPES: &'static str = r#"
@@ -78,6 +78,14 @@ export interface BemromSchema {
 export interface BemromMeshPanels {
   count: number; corners: Float64Array; components: Uint8Array;
   component_names: ["wing", "tip cap", "body"]; chordwise: number; spanwise: number;
+}
+/** What lastPlotsFigure returns: the figure drawPlots painted last (CSS pixels, y down),
+ *  the canvas's backing-store pixels a CSS pixel, each graph's data-to-pixel frame and
+ *  the primitives in paint order as {kind, data}. For tests and debugging. */
+export interface BemromDrawnFigure {
+  width: number; height: number; scale: number;
+  frames: { graph: "damping" | "frequency"; rect: [number, number, number, number]; x: [number, number]; y: [number, number] }[];
+  items: { kind: "polyline" | "polygon" | "rect" | "marker" | "text" | "beginclip" | "endclip"; data?: any }[];
 }
 /** Curves drawn dashed/lighter under the analysis by drawPlots. */
 export interface BemromOverlays {

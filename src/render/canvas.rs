@@ -6,13 +6,15 @@
 //! HiDPI screens) and the figure is drawn in CSS pixels; the page calls the functions
 //! again on resize. Bad input is an `Error`, never a panic.
 
-use serde::Deserialize;
+use std::cell::RefCell;
+
+use serde::{Deserialize, Serialize};
 use wasm_bindgen::prelude::*;
 use wasm_bindgen::JsCast;
 use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement};
 
 use super::figure::{Anchor, Figure, Primitive, Shape, Stroke, Text, FONT, SUB_DROP, SUB_SCALE};
-use super::graphs::{ug_uw_figure, Curve, Curves, Mark, Overlays};
+use super::graphs::{plan, ug_uw_figure, Curve, Curves, Kind, Mark, Overlays};
 use super::mesh::mesh_figure;
 
 fn err(message: &str) -> JsValue {
@@ -257,8 +259,71 @@ pub fn draw_plots(
         section: overlays.section.as_ref().map(|s| s.curves()),
         wing_alone: overlays.wing_alone.as_ref().map(|s| s.curves()),
     };
-    paint(&ctx, &ug_uw_figure(&main.curves(), &view, w, h, None));
+    let curves = main.curves();
+    let fig = ug_uw_figure(&curves, &view, w, h, None);
+    paint(&ctx, &fig);
+    // What was painted, for lastPlotsFigure: the frames are the plan the figure was laid
+    // out by (none when there was nothing to draw).
+    let frames = if curves.branches.is_empty() {
+        Vec::new()
+    } else {
+        plan(&curves, &view, w, h, None)
+            .graphs
+            .iter()
+            .map(|(kind, _, f)| DrawnFrame {
+                graph: match kind {
+                    Kind::Damping => "damping",
+                    Kind::Frequency => "frequency",
+                },
+                rect: f.rect(),
+                x: [f.x.0, f.x.1],
+                y: [f.y.0, f.y.1],
+            })
+            .collect()
+    };
+    let scale = canvas.width() as f64 / w;
+    LAST_PLOTS.with(|l| {
+        *l.borrow_mut() = Some(Drawn { width: fig.width, height: fig.height, scale, frames, items: fig.items })
+    });
     Ok(())
+}
+
+/// One graph of the last drawn figure: which, where (CSS pixels) and its data ranges.
+#[derive(Serialize)]
+struct DrawnFrame {
+    graph: &'static str,
+    rect: [f64; 4],
+    x: [f64; 2],
+    y: [f64; 2],
+}
+
+/// The figure [`draw_plots`] painted last, with the canvas's scale and the graphs' frames.
+#[derive(Serialize)]
+struct Drawn {
+    width: f64,
+    height: f64,
+    scale: f64,
+    frames: Vec<DrawnFrame>,
+    items: Vec<Primitive>,
+}
+
+thread_local! {
+    static LAST_PLOTS: RefCell<Option<Drawn>> = const { RefCell::new(None) };
+}
+
+/// The figure `drawPlots` painted last, for tests and debugging (the page's end-to-end
+/// test reads back what the graphs show): `{width, height}` of the sheet in CSS pixels,
+/// `scale` (backing-store pixels a CSS pixel: devicePixelRatio), `frames` (each graph's
+/// `{graph: "damping" | "frequency", rect: [left, top, width, height], x: [lo, hi], y:
+/// [lo, hi]}`: a value v across is at left + (v − lo)/(hi − lo)·width) and `items`, the
+/// primitives in paint order as `{kind, data}` (see `render::figure::Primitive`); null
+/// before the first draw.
+#[wasm_bindgen(js_name = lastPlotsFigure, unchecked_return_type = "BemromDrawnFigure | null")]
+pub fn last_plots_figure() -> Result<JsValue, JsValue> {
+    LAST_PLOTS.with(|l| match &*l.borrow() {
+        Some(d) => serde_wasm_bindgen::to_value(d).map_err(|e| err(&format!("lastPlotsFigure: {e}"))),
+        None => Ok(JsValue::NULL),
+    })
 }
 
 /// Draws the panels of `mesh` (what `meshPanels` returns) on `canvas` in an oblique

@@ -8,6 +8,8 @@
 //! decisions (legend wrapping, callout boxes, overlap checks); each back end still
 //! aligns the text with its own measure.
 
+use serde::Serialize;
+
 /// The font stack of every text.
 pub const FONT: &str = "system-ui, 'Segoe UI', 'DejaVu Sans', 'Liberation Sans', Arial, sans-serif";
 
@@ -18,7 +20,7 @@ pub const SUB_DROP: f64 = 0.3;
 
 /// A line's paint: CSS colour (`#rrggbb` or `rgb(r,g,b)`), width, dash pattern (empty =
 /// solid) and opacity.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Stroke {
     /// CSS colour.
     pub colour: String,
@@ -50,7 +52,7 @@ impl Stroke {
 }
 
 /// A fill: CSS colour and opacity.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Fill {
     /// CSS colour.
     pub colour: String,
@@ -66,7 +68,8 @@ impl Fill {
 }
 
 /// Horizontal anchor of a text: its start, middle or end is at `x`.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "lowercase")]
 pub enum Anchor {
     /// The text starts at x.
     Start,
@@ -77,7 +80,7 @@ pub enum Anchor {
 }
 
 /// A run of text, normal or subscript.
-#[derive(Debug, Clone, PartialEq, Eq)]
+#[derive(Debug, Clone, PartialEq, Eq, Serialize)]
 pub struct Span {
     /// The characters.
     pub text: String,
@@ -86,7 +89,7 @@ pub struct Span {
 }
 
 /// A text: spans, position, size in pixels, anchor, weight, colour and rotation.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Text {
     /// Anchor point x.
     pub x: f64,
@@ -161,7 +164,8 @@ impl Text {
 }
 
 /// Shape of a point marker: white inside, black outline.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "lowercase")]
 pub enum Shape {
     /// A circle: the analysis's flutter point.
     Circle,
@@ -169,8 +173,10 @@ pub enum Shape {
     Diamond,
 }
 
-/// One thing to paint.
-#[derive(Debug, Clone, PartialEq)]
+/// One thing to paint. Serialised (the page's `lastPlotsFigure`) as `{kind, data}`:
+/// `{kind: "polyline", data: {points, stroke}}`, `{kind: "beginclip", data: [x, y, w, h]}`.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+#[serde(tag = "kind", content = "data", rename_all = "lowercase")]
 pub enum Primitive {
     /// An open line through the points.
     Polyline {
@@ -246,7 +252,7 @@ impl Primitive {
 }
 
 /// A picture: its size in CSS pixels, a white background and the primitives in paint order.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Figure {
     /// Width in CSS pixels.
     pub width: f64,
