@@ -7,6 +7,7 @@ import init, {
   defaultConfig, validateConfig, configSchema, branchesCsv, drawPlots, meshPanels, drawMesh,
   refinedConfigs, speedError, meshWarning,
 } from '../pkg/bemrom.js';
+import { cspProbe } from './csp-probe.js';
 
 // Filled from configSchema() at load: the parameters in the order the form shows them,
 // the fixed mesh presets' panel counts (shown in the count fields while a preset is
@@ -741,11 +742,26 @@ async function main() {
   if ('serviceWorker' in navigator) navigator.serviceWorker.register('./sw.js').catch(() => {});
 }
 
+// The CSP probe (csp-probe.js) here and in a worker of its own, started like the
+// analysis's: what each did with an eval and a fetch of `url` (another origin).
+async function probeCsp(url) {
+  const page = await cspProbe(document, url);
+  const w = new Worker(new URL('./worker.js', import.meta.url), { type: 'module' });
+  const inWorker = await new Promise((ok) => {
+    w.onmessage = ({ data }) => data.type === 'probe' && ok(data.result);
+    w.onerror = (e) => ok({ error: `the worker failed: ${e.message}` });
+    w.postMessage({ probe: url });
+  });
+  w.terminate();
+  return { page, worker: inWorker };
+}
+
 // For the end-to-end test and for debugging from the console.
 // `fields`: the schema's parameters the form was built from; `validations`: how many
-// times validate() has called validateConfig.
+// times validate() has called validateConfig; `cspProbe(url)`: the CSP probe.
 window.bemromPage = {
   violations,
+  cspProbe: probeCsp,
   get fields() { return PARAMS; },
   get last() { return last; },
   get estimate() { return estimate; },

@@ -4,6 +4,7 @@
 // interrupted from inside). The error estimate's two refined runs go to a second
 // instance of this worker, beside the main run.
 import init, { analyze, typicalSection } from '../pkg/bemrom.js';
+import { cspProbe } from './csp-probe.js';
 
 const ready = init();
 
@@ -18,6 +19,11 @@ const plain = (e) => ({
 });
 
 self.onmessage = async ({ data }) => {
+  // The e2e test's CSP probe (csp-probe.js), under this worker's own policy.
+  if (data.probe) {
+    self.postMessage({ type: 'probe', result: await cspProbe(self, data.probe) });
+    return;
+  }
   const { id, config, wingAlone } = data;
   try {
     await ready;
