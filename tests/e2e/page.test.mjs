@@ -9,14 +9,20 @@
 // binary's `bemrom flutter`), the graphs, the mesh view, the error estimate (U_F ± the
 // speedError of the two refinedConfigs runs, in a second worker; stale estimates
 // discarded), the coarse-mesh warning at the mesh field, field errors (three at once
-// from one validation), the CSV and JSON downloads, that no request left 127.0.0.1,
-// that the page works offline once loaded, and saves a screenshot to
+// from one validation), the CSV and JSON downloads (the CSV's numbers against the
+// JSON's), that no request left 127.0.0.1, the Content-Security-Policy (header and meta
+// tag, enforced in the page's own script and in the worker, no violation from the first
+// load on), what the graphs show (each branch's line in its colour and the flutter
+// point, read back from the drawn figure and the canvas's pixels), HiDPI on every
+// canvas, that an analysis runs offline once the page is loaded, and saves a screenshot to
 // target/e2e/screenshot.png (outside the tree CI checks; update-readme.sh copies it),
 // the form with the three invalid fields to target/e2e/invalid-fields.png, the results
-// with the estimate to target/e2e/estimate.png and the form with the mesh warning to
-// target/e2e/mesh-warning.png.
+// with the estimate to target/e2e/estimate.png, the form with the mesh warning to
+// target/e2e/mesh-warning.png, the page after its offline run to target/e2e/offline.png
+// and the graphs at devicePixelRatio 2 to target/e2e/hidpi-graphs.png.
 import { spawn, execFileSync } from 'node:child_process';
-import { mkdirSync, existsSync } from 'node:fs';
+import { mkdirSync, existsSync, readFileSync } from 'node:fs';
+import { createServer } from 'node:http';
 import { dirname, join, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import assert from 'node:assert/strict';
@@ -48,6 +54,217 @@ const base = await new Promise((ok, fail) => {
 });
 log('server at', base);
 
+// An address of another origin for the CSP probe: a listener of this test's on another
+// port of 127.0.0.1, which counts the requests that reach it. With the policy enforced,
+// none does.
+let probeHits = 0;
+const probeServer = createServer((req, res) => {
+  probeHits++;
+  res.writeHead(200, { 'access-control-allow-origin': '*', 'content-type': 'text/plain' });
+  res.end('reached');
+});
+await new Promise((ok) => probeServer.listen(0, '127.0.0.1', ok));
+const probeUrl = `http://127.0.0.1:${probeServer.address().port}/probe`;
+
+// The branch colours, from their one definition (src/render/plot.rs, COLOURS): branch i
+// (0-based, in the analysis's order) is drawn in PALETTE[i mod 8].
+const PALETTE = [...readFileSync(join(repo, 'src/render/plot.rs'), 'utf8')
+  .match(/pub const COLOURS: \[&str; \d+\] = \[([^\]]*)\]/)[1].matchAll(/"(#[0-9a-f]{6})"/g)].map((m) => m[1]);
+assert.ok(PALETTE.length >= 4, `the palette from plot.rs: ${PALETTE}`);
+const rgbOf = (hex) => [1, 3, 5].map((i) => parseInt(hex.slice(i, i + 2), 16));
+// What else a pixel of the graphs may be: the sheet, ink, the grid, the frames.
+const OTHER_INK = ['#ffffff', '#000000', '#222222', '#e4e6ea', '#555555', '#999999'];
+
+// Every securitypolicyviolation event of a context's pages, from the first load on: an
+// init script (run before any of the page's own, at every load and reload) listens on
+// the document and hands each event to the test. (A worker's events stay in the
+// worker: the probe there reports its own.)
+async function watchCsp(context, into) {
+  await context.exposeBinding('bemromCspViolation', ({ frame }, v) => into.push({ page: frame.url(), ...v }));
+  await context.addInitScript(() => {
+    document.addEventListener('securitypolicyviolation', (e) => window.bemromCspViolation({
+      directive: e.effectiveDirective || e.violatedDirective, blocked: e.blockedURI,
+    }), true);
+  });
+}
+
+// The CSP probe's two attempts, refused: the eval (script-src) and the fetch of the
+// probe's address (connect-src), each reported as a violation where it ran.
+function assertRefused(where, p, { fetch = true } = {}) {
+  assert.ok(p && !p.error, `${where}: the probe ran (${JSON.stringify(p)})`);
+  const seen = p.violations.map((v) => `${v.directive} ${v.blocked}`);
+  assert.match(p.eval, /^refused \(EvalError\)/, `${where}: eval is refused (${p.eval})`);
+  assert.ok(seen.includes('script-src eval'), `${where}: the eval is a script-src violation (${seen})`);
+  if (!fetch) return;
+  assert.match(p.fetch, /^refused/, `${where}: a fetch of another origin is refused (${p.fetch})`);
+  assert.ok(seen.some((v) => v.startsWith('connect-src ') && v.includes(new URL(probeUrl).host)),
+    `${where}: the fetch is a connect-src violation (${seen})`);
+}
+
+// What the graph canvas shows, read back two ways: the figure drawPlots painted last
+// (lastPlotsFigure: its primitives and each graph's data-to-pixel frame) against the
+// analysis the page drew, and the canvas's pixels at the figure's points, at the
+// screen's pixel ratio `dpr`.
+// * Branch i is drawn in PALETTE[i]: every point of it inside a graph is a vertex of a
+//   solid line of that colour there (on the U-ω graph, every point), and the pixel at
+//   the middle of each segment between two such points has that colour, unless the
+//   figure paints something over it later (a later branch where the lines cross, the
+//   dashed U_F line, a marker, a callout box, a label, the frame).
+// * The flutter point is a white circle with a black ring at (U_F, 0) on the U-g graph
+//   and (U_F, ω_F) on the U-ω graph, and the flutter branch's line crosses the zero
+//   line there, from below (stable) to above.
+async function checkGraphs(page, label, dpr) {
+  const { fig, analysis, size } = await page.evaluate(async () => {
+    const { lastPlotsFigure } = await import('../pkg/bemrom.js');
+    const c = document.getElementById('plots');
+    return { fig: lastPlotsFigure(), analysis: window.bemromPage.last.analysis, size: [c.width, c.height, c.clientWidth, c.clientHeight] };
+  });
+  assert.ok(fig, `${label}: drawPlots drew a figure`);
+  assert.equal(fig.scale, dpr, `${label}: the figure is painted at devicePixelRatio ${dpr}`);
+  assert.deepEqual(size, [Math.round(dpr * fig.width), Math.round(dpr * fig.height), fig.width, fig.height],
+    `${label}: the canvas's backing store is its CSS size × ${dpr}`);
+  assert.deepEqual(fig.frames.map((f) => f.graph), ['damping', 'frequency'], `${label}: the U-g and U-ω graphs`);
+  const at = (f, u, v) => [f.rect[0] + ((u - f.x[0]) / (f.x[1] - f.x[0])) * f.rect[2],
+    f.rect[1] + ((f.y[1] - v) / (f.y[1] - f.y[0])) * f.rect[3]];
+  const inside = (f, [x, y]) => x >= f.rect[0] - 1e-9 && x <= f.rect[0] + f.rect[2] + 1e-9 &&
+    y >= f.rect[1] - 1e-9 && y <= f.rect[1] + f.rect[3] + 1e-9;
+  const same = ([a, b], [c, d]) => Math.abs(a - c) < 1e-6 && Math.abs(b - d) < 1e-6;
+  const items = fig.items.map((it, idx) => ({ ...it, idx }));
+  const lines = items.filter((it) => it.kind === 'polyline');
+  const solid = (l, colour, f) => l.data.stroke.colour === colour && l.data.stroke.dash.length === 0 &&
+    l.data.stroke.opacity === 1 && l.data.points.every((p) => inside(f, p));
+  // Whether item `it` paints within a pixel of p; `covered`: any item after `idx` does.
+  const toSegment = ([x, y], [ax, ay], [bx, by]) => {
+    const [dx, dy] = [bx - ax, by - ay];
+    const t = Math.max(0, Math.min(1, ((x - ax) * dx + (y - ay) * dy) / (dx * dx + dy * dy || 1)));
+    return Math.hypot(x - ax - t * dx, y - ay - t * dy);
+  };
+  const coversOne = (p, it) => {
+    const d = it.data;
+    switch (it.kind) {
+      case 'polyline':
+        return d.points.slice(1).some((q, j) => toSegment(p, d.points[j], q) < 0.5 * d.stroke.width + 1);
+      case 'polygon': {
+        const xs = d.points.map((q) => q[0]);
+        const ys = d.points.map((q) => q[1]);
+        return p[0] > Math.min(...xs) - 1 && p[0] < Math.max(...xs) + 1 && p[1] > Math.min(...ys) - 1 && p[1] < Math.max(...ys) + 1;
+      }
+      case 'rect': {
+        const [x, y, w, h] = d.rect;
+        const m = d.stroke ? 0.5 * d.stroke.width + 1 : 1;
+        const near = p[0] > x - m && p[0] < x + w + m && p[1] > y - m && p[1] < y + h + m;
+        if (d.fill) return near;
+        // An outline only: near one of its sides.
+        const within = p[0] > x + m && p[0] < x + w - m && p[1] > y + m && p[1] < y + h - m;
+        return near && !within;
+      }
+      case 'marker':
+        return Math.hypot(p[0] - d.x, p[1] - d.y) < d.size + 2;
+      case 'text': {
+        // Its box, generously: 0.75 em a character (the figure's own estimate is below
+        // that), in the text's own axes (rotated about its anchor point).
+        const w = 0.75 * d.size * d.spans.reduce((n, sp) => n + [...sp.text].length, 0);
+        const x0 = d.anchor === 'start' ? 0 : d.anchor === 'middle' ? -w / 2 : -w;
+        const [c, sn] = [Math.cos((d.rotate * Math.PI) / 180), Math.sin((d.rotate * Math.PI) / 180)];
+        const [dx, dy] = [p[0] - d.x, p[1] - d.y];
+        const [u, v] = [c * dx + sn * dy, -sn * dx + c * dy];
+        return u > x0 - 1 && u < x0 + w + 1 && v > -0.6 * d.size - 1 && v < 0.9 * d.size + 1;
+      }
+      default:
+        return false;
+    }
+  };
+  const covered = (p, idx) => items.slice(idx + 1).some((it) => coversOne(p, it));
+  const samples = []; // { p: [x, y] CSS px, colour, key }
+  const shown = {};
+  for (const f of fig.frames) {
+    analysis.branches.forEach((b, i) => {
+      const colour = PALETTE[i % PALETTE.length];
+      const own = lines.filter((l) => solid(l, colour, f));
+      const values = f.graph === 'damping' ? b.damping : b.frequency;
+      const pts = b.speed.map((u, k) => at(f, u, values[k]));
+      const key = `${f.graph} branch ${b.mode}`;
+      const on = pts.filter((p) => inside(f, p));
+      const off = on.filter((p) => !own.some((l) => l.data.points.some((q) => same(p, q))));
+      assert.equal(off.length, 0, `${label}: ${key}: ${off.length} of its ${on.length} points on the graph are not on a ` +
+        `${colour} line (${own.length} such lines)`);
+      // The U-ω axis is the frequencies' range: every point is on the graph.
+      if (f.graph === 'frequency') assert.equal(on.length, b.speed.length, `${label}: ${key}: every point on the graph`);
+      // The middle of each segment of its line between two neighbouring speeds.
+      let segments = 0;
+      for (let k = 0; k + 1 < pts.length; k++) {
+        const l = own.find((l) => l.data.points.some((q, j) => same(q, pts[k]) && j + 1 < l.data.points.length &&
+          same(l.data.points[j + 1], pts[k + 1])));
+        if (!l) continue;
+        segments++;
+        const mid = [0.5 * (pts[k][0] + pts[k + 1][0]), 0.5 * (pts[k][1] + pts[k + 1][1])];
+        if (!covered(mid, l.idx)) samples.push({ p: mid, colour, key });
+      }
+      shown[key] = { points: on.length, segments, visible: samples.filter((x) => x.key === key).length };
+    });
+  }
+  // The flutter branch crosses the zero line at the marker, from below (stable) to above.
+  const fl = analysis.flutter;
+  assert.ok(fl, `${label}: a flutter point`);
+  const fb = analysis.branches.findIndex((b) => b.mode === fl.branch);
+  const k = analysis.branches[fb].speed.findIndex((u) => u > fl.speed);
+  assert.ok(analysis.branches[fb].damping[k - 1] < 0 && analysis.branches[fb].damping[k] >= 0,
+    `${label}: branch ${fl.branch}'s damping changes sign at U_F`);
+  const markers = items.filter((it) => it.kind === 'marker' && it.data.shape === 'circle').map((it) => it.data);
+  const rings = [];
+  for (const f of fig.frames) {
+    const want = at(f, fl.speed, f.graph === 'damping' ? 0 : fl.frequency);
+    const m = markers.find((m) => same([m.x, m.y], want));
+    assert.ok(m, `${label}: the flutter point on the ${f.graph} graph at ${want} (circles at ${markers.map((m) => [m.x, m.y])})`);
+    rings.push({ graph: f.graph, m });
+    if (f.graph === 'damping') {
+      const pts = lines.filter((l) => solid(l, PALETTE[fb % PALETTE.length], f)).flatMap((l) => l.data.points);
+      assert.ok(pts.some(([x, y]) => x < m.x && y > m.y) && pts.some(([x, y]) => x > m.x && y < m.y),
+        `${label}: the flutter branch's line crosses the zero line at the marker`);
+    }
+  }
+  // The pixels: each sample's, each marker's centre and 8 points on its ring.
+  const ringAt = (m) => Array.from({ length: 8 }, (_, j) => [m.x + m.size * Math.cos(j * Math.PI / 4), m.y + m.size * Math.sin(j * Math.PI / 4)]);
+  const points = [...samples.map((x) => x.p), ...rings.flatMap(({ m }) => [[m.x, m.y], ...ringAt(m)])];
+  const rgb = await page.evaluate(([points, dpr]) => {
+    const c = document.getElementById('plots');
+    const d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
+    return points.map(([x, y]) => {
+      const i = 4 * (Math.floor(y * dpr) * c.width + Math.floor(x * dpr));
+      return [d[i], d[i + 1], d[i + 2]];
+    });
+  }, [points, dpr]);
+  // A pixel's colour: the nearest of the figure's colours.
+  const candidates = [...PALETTE, ...OTHER_INK].map((h) => [h, rgbOf(h)]);
+  const nearest = (c) => candidates.reduce((a, [h, v]) => {
+    const d = Math.hypot(c[0] - v[0], c[1] - v[1], c[2] - v[2]);
+    return d < a[1] ? [h, d] : a;
+  }, ['', Infinity])[0];
+  const wrong = samples.map((x, j) => ({ ...x, got: rgb[j] })).filter((x) => nearest(x.got) !== x.colour);
+  log(`${label}: each line's points on the graph, segments, and uncovered segment middles sampled:`,
+    Object.entries(shown).map(([key, n]) => `${key} ${n.points}/${n.segments}/${n.visible}`).join(', '),
+    `; ${wrong.length} of ${samples.length} samples not in their branch's colour`);
+  // Every line is seen: a graph's line with points on it has uncovered segments to sample
+  // (at least a fifth of them; measured: a third or more).
+  for (const [key, n] of Object.entries(shown)) {
+    if (n.segments > 0) assert.ok(n.visible >= Math.max(3, n.segments / 5), `${label}: ${key}: ${n.visible} of ${n.segments} segments uncovered`);
+  }
+  // And each sample shows its branch's colour: 98 % (measured: all).
+  assert.ok(wrong.length <= 0.02 * samples.length,
+    `${label}: ${wrong.length} of ${samples.length} line pixels not in their branch's colour, e.g. ` +
+    JSON.stringify(wrong.slice(0, 4).map((x) => [x.key, x.colour, x.p.map((v) => +v.toFixed(1)), x.got])));
+  let j = samples.length;
+  for (const { graph } of rings) {
+    const centre = rgb[j++];
+    const ring = rgb.slice(j, j + 8);
+    j += 8;
+    assert.ok(centre.every((v) => v >= 230), `${label}: the flutter point on the ${graph} graph is white inside (${centre})`);
+    const dark = ring.filter((c) => Math.max(...c) < 128).length;
+    assert.ok(dark >= 6, `${label}: the flutter point on the ${graph} graph has its black ring (${dark} of 8 dark: ${JSON.stringify(ring)})`);
+  }
+  return shown;
+}
+
 const browser = await chromium.launch({
   executablePath: chromiumPath,
   // As root in a sandbox without a GPU; no background traffic (the network is closed).
@@ -57,6 +274,8 @@ const browser = await chromium.launch({
 let failed = false;
 try {
   const context = await browser.newContext({ viewport: { width: 1280, height: 900 }, deviceScaleFactor: 1 });
+  const csp = [];
+  await watchCsp(context, csp);
   const page = await context.newPage();
   const external = [];
   const errors = [];
@@ -67,13 +286,59 @@ try {
   page.on('pageerror', (e) => errors.push(`pageerror: ${e.message}`));
   page.on('console', (m) => m.type() === 'error' && errors.push(`console: ${m.text()}`));
 
-  await page.goto(base); // / redirects to /www/
+  const first = await page.goto(base); // / redirects to /www/
   assert.match(page.url(), /\/www\/$/, 'the root redirects to /www/');
   await page.waitForSelector('#status[data-state="ready"]', { timeout: 30000 });
   log('page ready');
 
+  // The Content-Security-Policy. The page carries it as its meta tag (its policy where
+  // it is served without the header: any static file server), `bemrom serve` sends it
+  // as the page's header (with frame-ancestors, which a meta tag cannot carry) and as
+  // each script's, which is a worker's policy. It forbids eval ('wasm-unsafe-eval'
+  // only) and connections off this origin.
+  const meta = await page.evaluate(() => document.querySelector('meta[http-equiv="Content-Security-Policy"]')?.content ?? null);
+  assert.ok(meta, 'the page has its Content-Security-Policy meta tag');
+  assert.match(meta, /script-src 'self' 'wasm-unsafe-eval';/);
+  assert.match(meta, /connect-src 'self';/);
+  assert.doesNotMatch(meta, /'unsafe-eval'|'unsafe-inline'|\*/, 'no unsafe-eval, unsafe-inline or wildcard');
+  assert.equal(first.headers()['content-security-policy'], `${meta}; frame-ancestors 'self'`, 'the page\'s CSP header');
+  const workerCsp = (await page.request.get(new URL('worker.js', page.url()).href)).headers()['content-security-policy'];
+  assert.equal(workerCsp, meta, 'worker.js is served with the page\'s policy');
+  // Enforced: the probe's eval and fetch of another origin, run by the page's own script
+  // and inside a worker of worker.js, are refused and reported, and nothing reached the
+  // other origin.
+  const probe = await page.evaluate((url) => window.bemromPage.cspProbe(url), probeUrl);
+  assertRefused('page', probe.page);
+  assertRefused('worker', probe.worker);
+  assert.equal(probeHits, 0, 'no request reached the other origin');
+  log('CSP: header and meta tag;', `page: eval ${probe.page.eval}, fetch ${probe.page.fetch};`,
+    `worker: eval ${probe.worker.eval}, fetch ${probe.worker.fetch}`);
+  // The meta tag alone: served without the header (a plain file server), the page's
+  // script is refused both just the same.
+  {
+    const bare = await browser.newContext({ serviceWorkers: 'block' });
+    const bareCsp = [];
+    await watchCsp(bare, bareCsp);
+    await bare.route('**/www/', async (route) => {
+      const r = await route.fetch();
+      const headers = { ...r.headers() };
+      delete headers['content-security-policy'];
+      await route.fulfill({ response: r, headers });
+    });
+    const p = await bare.newPage();
+    const r = await p.goto(`${base}www/`);
+    assert.equal(r.headers()['content-security-policy'], undefined, 'the header is stripped');
+    await p.waitForSelector('#status[data-state="ready"]', { timeout: 30000 });
+    const only = await p.evaluate((url) => window.bemromPage.cspProbe(url), probeUrl);
+    assertRefused('page with the meta tag alone', only.page);
+    assert.equal(probeHits, 0, 'no request reached the other origin');
+    assert.equal(bareCsp.length, only.page.violations.length, `the collector saw the probe's violations: ${JSON.stringify(bareCsp)}`);
+    await bare.close();
+    log('CSP: the meta tag alone refuses both too');
+  }
+
   // Non-blank canvases: pixels that differ from the white background.
-  const inked = (id) => page.evaluate((id) => {
+  const inked = (id, on = page) => on.evaluate((id) => {
     const c = document.getElementById(id);
     const d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
     let n = 0;
@@ -246,19 +511,7 @@ try {
   const plots = await inked('plots');
   log('plots inked pixels', plots);
   assert.ok(plots.n > 0.02 * plots.total, `the graphs are blank (${plots.n} of ${plots.total} pixels)`);
-  // Both graphs drawn: ink in the left and the right half.
-  const halves = await page.evaluate(() => {
-    const c = document.getElementById('plots');
-    const g = c.getContext('2d');
-    const count = (x0) => {
-      const d = g.getImageData(x0, 0, c.width / 2, c.height).data;
-      let n = 0;
-      for (let i = 0; i < d.length; i += 4) if (d[i] < 200) n++;
-      return n;
-    };
-    return [count(0), count(c.width / 2)];
-  });
-  assert.ok(halves[0] > 2000 && halves[1] > 2000, `both graphs drawn: ${halves}`);
+  await checkGraphs(page, 'default case', 1);
 
   mkdirSync(shotDir, { recursive: true });
   await page.screenshot({ path: join(shotDir, 'screenshot.png'), fullPage: false });
@@ -269,7 +522,6 @@ try {
   const [dl] = await Promise.all([page.waitForEvent('download'), page.click('#csv')]);
   const csvPath = join(shotDir, 'flutter.csv');
   await dl.saveAs(csvPath);
-  const { readFileSync } = await import('node:fs');
   const lines = readFileSync(csvPath, 'utf8').trim().split('\n');
   assert.equal(lines[0], 'branch,speed,damping,frequency');
   assert.equal(lines.length, 1 + 4 * 50, 'CSV: header + 4 branches × 50 speeds');
@@ -284,6 +536,16 @@ try {
   assert.equal(saved.config.aspect_ratio, 2);
   assert.ok(saved.typical_section.flutter.speed > 2, 'the JSON has the typical section');
   assert.equal(saved.analysis.flutter.speed_error, null, 'no speed_error without the estimate');
+  // The CSV's numbers are the JSON's: row by row, branch by branch in order, each value
+  // the same double exactly (both files print shortest round-trip decimals: Rust's
+  // Display for the CSV, JSON.stringify for the JSON).
+  const csvRows = lines.slice(1).map((l) => l.split(',').map(Number));
+  const jsonRows = saved.analysis.branches.flatMap((b) => b.speed.map((u, k) => [b.mode, u, b.damping[k], b.frequency[k]]));
+  assert.equal(csvRows.length, jsonRows.length, 'a CSV row for each branch and speed of the JSON');
+  const unequal = csvRows.map((r, k) => [k + 2, r, jsonRows[k]]).filter(([, r, w]) => r.some((v, i) => v !== w[i]));
+  assert.deepEqual(unequal.slice(0, 3), [], `CSV rows (line, CSV, JSON) that differ from the JSON: ${unequal.length}`);
+  assert.ok(csvRows.every((r) => r.every(Number.isFinite)), 'every CSV value a finite number');
+  log(`CSV: ${csvRows.length} rows, every value the JSON's`);
 
   // The error estimate. Ticked after the run: the two refined runs of the shown results
   // start in the second worker ("estimating…"), then U_F ± speedError(U_F, [u_c, u_s]),
@@ -514,31 +776,69 @@ try {
   await page.waitForSelector('#status[data-state="done"]', { timeout: 120000 });
   assert.ok(Math.abs(Number(await page.getAttribute('#uf', 'data-value')) - uf) < 1e-9, 'the run after a cancel');
 
-  // Offline once loaded: the service worker answers when the network is gone.
-  await page.evaluate(() => navigator.serviceWorker.ready);
+  // Offline once loaded: the service worker is active (its install caches the page and
+  // pkg/; a file it cannot fetch fails the install, and it never becomes ready), the
+  // network goes, the page reloads from it, runs the default case in its worker and
+  // draws the graphs; the policy holds offline too (eval refused in the page and in the
+  // worker, whose script and its header come from the cache).
+  const sw = await page.evaluate(() => Promise.race([
+    navigator.serviceWorker.ready.then((r) => r.active?.state ?? 'no active worker'),
+    new Promise((ok) => setTimeout(() => ok('not ready 15 s after the load (did its install fail?)'), 15000)),
+  ]));
+  assert.equal(sw, 'activated', `the service worker: ${sw}`);
   await context.setOffline(true);
   await page.reload();
   await page.waitForSelector('#status[data-state="ready"]', { timeout: 30000 });
-  log('reloaded offline: ready');
+  assert.ok(await page.evaluate(() => navigator.serviceWorker.controller !== null), 'the service worker serves the page');
+  const [offlineMs] = await timedClick('#run', DONE);
+  const offlineUf = Number(await page.getAttribute('#uf', 'data-value'));
+  log(`offline: reloaded from the service worker, ran in ${offlineMs} ms, U_F = ${offlineUf}`);
+  assert.ok(Math.abs(offlineUf - uf) < 1e-9, `offline U_F ${offlineUf} = ${uf}`);
+  await checkGraphs(page, 'offline', 1);
+  await page.screenshot({ path: join(shotDir, 'offline.png') });
+  const offlineProbe = await page.evaluate((url) => window.bemromPage.cspProbe(url), probeUrl);
+  assertRefused('offline page', offlineProbe.page, { fetch: false });
+  assertRefused('offline worker', offlineProbe.worker, { fetch: false });
   await context.setOffline(false);
 
-  // HiDPI: on a 2× screen the canvases' backing stores have twice the CSS pixels.
+  // HiDPI: on a 2× screen every canvas's backing store has twice its CSS pixels, and
+  // the graphs are painted at that scale (the same figure check at devicePixelRatio 2).
   const hidpi = await browser.newContext({ viewport: { width: 1280, height: 900 }, deviceScaleFactor: 2 });
+  const hidpiCsp = [];
+  await watchCsp(hidpi, hidpiCsp);
   const page3 = await hidpi.newPage();
+  page3.on('pageerror', (e) => errors.push(`pageerror (HiDPI): ${e.message}`));
   await page3.goto(base);
   await page3.waitForSelector('#status[data-state="ready"]');
-  const sizes = await page3.evaluate(() => {
-    const c = document.getElementById('meshview');
-    return [c.width, c.clientWidth];
-  });
-  assert.equal(sizes[0], 2 * sizes[1], `mesh canvas at devicePixelRatio 2: ${sizes}`);
+  await page3.click('#run');
+  await page3.waitForSelector(DONE, { timeout: 120000 });
+  const sizes = await page3.evaluate(() => [...document.querySelectorAll('canvas')].map((c) =>
+    ({ id: c.id, backing: [c.width, c.height], css: [c.clientWidth, c.clientHeight] })));
+  assert.deepEqual(sizes.map((c) => c.id), ['plots', 'meshview'], 'the canvases');
+  for (const c of sizes) {
+    assert.ok(c.css[0] > 0 && c.css[1] > 0, `${c.id} is laid out`);
+    assert.deepEqual(c.backing, c.css.map((v) => 2 * v), `${c.id} at devicePixelRatio 2: ${JSON.stringify(c)}`);
+  }
+  const mesh2 = await inked('meshview', page3);
+  assert.ok(mesh2.n > 0.02 * mesh2.total, `the mesh view at devicePixelRatio 2 is blank (${mesh2.n} of ${mesh2.total})`);
+  await checkGraphs(page3, 'HiDPI', 2);
+  await page3.locator('.plots').screenshot({ path: join(shotDir, 'hidpi-graphs.png') });
+  assert.deepEqual(hidpiCsp, [], 'no Content-Security-Policy violations at HiDPI');
   await hidpi.close();
 
-  const violations = await page.evaluate(() => window.bemromPage.violations);
-  assert.deepEqual(violations, [], 'no Content-Security-Policy violations');
+  // No policy violation in any page of the context from the first load on, except the
+  // probes' own (an eval and a fetch of the probe's address each time).
+  const probeHost = new URL(probeUrl).host;
+  const probes = csp.filter((v) => (v.directive === 'script-src' && v.blocked === 'eval') ||
+    (v.directive === 'connect-src' && v.blocked.includes(probeHost)));
+  assert.deepEqual(csp.filter((v) => !probes.includes(v)), [], 'no Content-Security-Policy violations');
+  assert.equal(probes.length, probe.page.violations.length + offlineProbe.page.violations.length,
+    `the collector saw the page probes' violations, online and offline: ${JSON.stringify(probes)}`);
+  assert.equal(probeHits, 0, 'no request reached the other origin');
   assert.deepEqual(external, [], 'no request left 127.0.0.1');
   // An offline reload logs failed fetches of the network-first worker; anything else counts.
-  const real = errors.filter((e) => !/ERR_INTERNET_DISCONNECTED|Failed to fetch|net::/.test(e));
+  // The probes' refused fetches are logged as console errors too.
+  const real = errors.filter((e) => !/ERR_INTERNET_DISCONNECTED|Failed to fetch|net::/.test(e) && !e.includes(new URL(probeUrl).host));
   assert.deepEqual(real, [], 'no page errors');
   log('all checks passed');
 } catch (e) {
@@ -547,5 +847,6 @@ try {
 } finally {
   await browser.close();
   server.kill();
+  probeServer.close();
 }
 process.exit(failed ? 1 : 0);
