@@ -62,6 +62,14 @@ export interface BemromMeshPanels {
     count: number; corners: Float64Array; components: Uint8Array;
     component_names: ["wing", "tip cap", "body"]; chordwise: number; spanwise: number;
 }
+/** What lastPlotsFigure returns: the figure drawPlots painted last (CSS pixels, y down),
+ *  the canvas's backing-store pixels a CSS pixel, each graph's data-to-pixel frame and
+ *  the primitives in paint order as {kind, data}. For tests and debugging. */
+export interface BemromDrawnFigure {
+    width: number; height: number; scale: number;
+    frames: { graph: "damping" | "frequency"; rect: [number, number, number, number]; x: [number, number]; y: [number, number] }[];
+    items: { kind: "polyline" | "polygon" | "rect" | "marker" | "text" | "beginclip" | "endclip"; data?: any }[];
+}
 /** Curves drawn dashed/lighter under the analysis by drawPlots. */
 export interface BemromOverlays {
     /** typicalSection(config, "theodorsen"): the 2-D strip-theory limit. */
@@ -118,6 +126,17 @@ export function drawMesh(canvas: HTMLCanvasElement, mesh: BemromMeshPanels): voi
 export function drawPlots(canvas: HTMLCanvasElement, analysis: BemromAnalysis, overlays: BemromOverlays | undefined): void;
 
 /**
+ * The figure `drawPlots` painted last, for tests and debugging (the page's end-to-end
+ * test reads back what the graphs show): `{width, height}` of the sheet in CSS pixels,
+ * `scale` (backing-store pixels a CSS pixel: devicePixelRatio), `frames` (each graph's
+ * `{graph: "damping" | "frequency", rect: [left, top, width, height], x: [lo, hi], y:
+ * [lo, hi]}`: a value v across is at left + (v − lo)/(hi − lo)·width) and `items`, the
+ * primitives in paint order as `{kind, data}` (see `render::figure::Primitive`); null
+ * before the first draw.
+ */
+export function lastPlotsFigure(): BemromDrawnFigure | null;
+
+/**
  * The body panels of a configuration's mesh, for the page's mesh view: corners as a
  * flat `Float64Array` (panel p, corner c, coordinate k at `12p + 3c + k`) and each
  * panel's component (0 wing, 1 tip cap, 2 body) as a `Uint8Array`. Typed arrays
@@ -166,6 +185,7 @@ export interface InitOutput {
     readonly defaultConfig: () => [number, number, number];
     readonly drawMesh: (a: any, b: any) => [number, number];
     readonly drawPlots: (a: any, b: any, c: any) => [number, number];
+    readonly lastPlotsFigure: () => [number, number, number];
     readonly meshPanels: (a: any) => [number, number, number];
     readonly meshWarning: (a: any) => [number, number, number];
     readonly refinedConfigs: (a: any) => [number, number, number];

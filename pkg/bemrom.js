@@ -103,6 +103,24 @@ export function drawPlots(canvas, analysis, overlays) {
 }
 
 /**
+ * The figure `drawPlots` painted last, for tests and debugging (the page's end-to-end
+ * test reads back what the graphs show): `{width, height}` of the sheet in CSS pixels,
+ * `scale` (backing-store pixels a CSS pixel: devicePixelRatio), `frames` (each graph's
+ * `{graph: "damping" | "frequency", rect: [left, top, width, height], x: [lo, hi], y:
+ * [lo, hi]}`: a value v across is at left + (v − lo)/(hi − lo)·width) and `items`, the
+ * primitives in paint order as `{kind, data}` (see `render::figure::Primitive`); null
+ * before the first draw.
+ * @returns {BemromDrawnFigure | null}
+ */
+export function lastPlotsFigure() {
+    const ret = wasm.lastPlotsFigure();
+    if (ret[2]) {
+        throw takeFromExternrefTable0(ret[1]);
+    }
+    return takeFromExternrefTable0(ret[0]);
+}
+
+/**
  * The body panels of a configuration's mesh, for the page's mesh view: corners as a
  * flat `Float64Array` (panel p, corner c, coordinate k at `12p + 3c + k`) and each
  * panel's component (0 wing, 1 tip cap, 2 body) as a `Uint8Array`. Typed arrays

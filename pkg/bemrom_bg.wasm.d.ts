@@ -7,6 +7,7 @@ export const configSchema: () => [number, number, number];
 export const defaultConfig: () => [number, number, number];
 export const drawMesh: (a: any, b: any) => [number, number];
 export const drawPlots: (a: any, b: any, c: any) => [number, number];
+export const lastPlotsFigure: () => [number, number, number];
 export const meshPanels: (a: any) => [number, number, number];
 export const meshWarning: (a: any) => [number, number, number];
 export const refinedConfigs: (a: any) => [number, number, number];

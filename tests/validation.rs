@@ -54,20 +54,30 @@ fn wing_body_rows() {
     let rows = bemrom::reference::validation::wing_body_table().unwrap();
     // The fuselage mesher's spheroid: k within 0.5 % (as the ellipsoid mesher's test).
     assert!(rel(row(&rows, "fuselage.ellipsoid.k")) < 0.005);
-    // Steady interference against slender-body theory: 3 % (exact only as AR → 0).
-    for ar in ["1", "2", "7"] {
+    // Steady interference against slender-body theory, which is exact only as AR → 0:
+    // its lift increment (ratio − 1) is matched within 2 % at AR 1 (measured −0.4 %),
+    // and the relative error of the increment grows with the aspect ratio (measured
+    // −0.4 %, −8.4 %, −23 % at AR 1, 2, 7). (A 3 % bound on the ratio, as before,
+    // tested nothing at AR 7, where the whole effect is 5.6 %.)
+    let increment_error = |ar: &str| {
         let r = row(&rows, &format!("wing_body.lift.ar{ar}"));
-        assert!(r.ours > 1.0 && rel(r) < 0.03, "{r:?}");
-    }
+        assert!(r.ours > 1.0, "{r:?}");
+        ((r.ours - 1.0) / (r.reference.unwrap() - 1.0) - 1.0).abs()
+    };
+    let e: Vec<f64> = ["1", "2", "7"].iter().map(|ar| increment_error(ar)).collect();
+    assert!(e[0] < 0.02 && e[0] < e[1] && e[1] < e[2], "{e:?}");
     // The wing-body minus wing-alone flutter speed: positive and shrinking with the
-    // aspect ratio, as the paper observes. At AR 1 ours is +1.3 to +1.6 % over every
-    // refinement we tried (README); the paper's +8.1 % is not reproduced.
+    // aspect ratio, as the paper observes. The physics reference is the independent
+    // potential-flow estimate of DESIGN.md §7, 0 to +4 % at AR 1 (ours +1.5 %, converged
+    // over every refinement tried, docs/method.md §6); the paper's +8.1 % is not
+    // reproduced.
     let inc = |ar: &str| row(&rows, &format!("flutter.wing_body_increment.ar{ar}")).ours;
-    assert!(inc("1") > 0.5 && inc("1") < 3.0, "AR 1: {}", inc("1"));
+    assert!(inc("1") > 0.0 && inc("1") < 4.0, "AR 1: {}", inc("1"));
     assert!(inc("1") > inc("2") && inc("2") > inc("7"), "{} {} {}", inc("1"), inc("2"), inc("7"));
+    // At AR 7 the body is 3 % of the span: "the same" (the paper), below 0.1 %.
     assert!(inc("7").abs() < 0.1, "AR 7: {}", inc("7"));
     // Case A: as the wing alone, above the strip-theory limit 2.2635 that the paper's
-    // 2.23 lies below; the paper's mesh within 0.5 % of the coarse one.
+    // 2.23 lies below (no finite wing can be under it), on the auto and the paper's mesh.
     let auto = row(&rows, "flutter.case_a.auto").ours;
     let paper_mesh = row(&rows, "flutter.case_a.16×50 (paper's)").ours;
     assert!(auto > 2.2635 && paper_mesh > 2.2635, "{auto} {paper_mesh}");
