@@ -91,5 +91,31 @@ impl fmt::Display for Error {
 
 impl std::error::Error for Error {}
 
+/// A number as a message shows it: Rust's shortest round-trip form while that is short
+/// (`0.1`, `2000`, `-1`, `NaN`), else seven significant digits in exponent form
+/// (`1e-308`, `1.797693e308`), so that a message never echoes a 309-digit input.
+pub fn short(v: f64) -> String {
+    let plain = format!("{v}");
+    if plain.len() <= 20 {
+        return plain;
+    }
+    let exp = format!("{v:.6e}");
+    match exp.split_once('e') {
+        Some((mantissa, power)) if mantissa.contains('.') => {
+            format!("{}e{power}", mantissa.trim_end_matches('0').trim_end_matches('.'))
+        }
+        _ => exp,
+    }
+}
+
+/// A text a user gave, quoted as a message shows it: cut after 40 characters.
+pub fn quoted(text: &str) -> String {
+    if text.chars().count() > 40 {
+        format!("{:?}…", text.chars().take(40).collect::<String>())
+    } else {
+        format!("{text:?}")
+    }
+}
+
 /// The crate's result type.
 pub type Result<T> = std::result::Result<T, Error>;

@@ -82,3 +82,22 @@ fn wing_body_configuration_round_trips_and_counts_its_body_panels() {
     let e = body.validate().unwrap_err();
     assert!(matches!(e, Error::MeshTooLarge { .. }), "{e}");
 }
+
+#[test]
+fn numbers_in_messages_are_short() {
+    use bemrom::error::short;
+    assert_eq!(short(0.1), "0.1");
+    assert_eq!(short(-2000.0), "-2000");
+    assert_eq!(short(1e308), "1e308");
+    assert_eq!(short(1e-308), "1e-308");
+    assert_eq!(short(f64::MAX), "1.797693e308");
+    assert_eq!(short(f64::NAN), "NaN");
+    let mut c = Config::default();
+    bemrom::schema::set(&mut c, "sigma", &format!("1{}", "0".repeat(308))).unwrap();
+    let msg = c.validate().unwrap_err().to_string();
+    assert!(msg.len() < 100 && msg.contains("got 1e308,"), "{msg}");
+    // A 309-digit count is cut, not echoed.
+    let mut c = Config::default();
+    let e = bemrom::schema::set(&mut c, "wake_rows", &"9".repeat(309)).unwrap_err();
+    assert!(e.parameter() == Some("wake_rows") && e.to_string().len() < 150, "{e}");
+}

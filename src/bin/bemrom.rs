@@ -13,6 +13,7 @@ use serde_json::json;
 use bemrom::analysis::steady_wing;
 use bemrom::analysis::{AeroModel, AeroOptions, AeroSolver};
 use bemrom::config::{schema, Config, SpeedRange};
+use bemrom::error::short;
 use bemrom::reference::validation::{
     flutter_table, markdown, steady_table, typical_section_table, unsteady_table, wing_body_table,
 };
@@ -274,7 +275,7 @@ impl Common {
     /// work with the errors of the command's own flags (`own`): every error at once.
     fn checked(&self, formats: &[&str], mut own: Vec<Error>) -> Result<(Config, String), Errors> {
         if !formats.contains(&self.format.as_str()) {
-            own.insert(0, Error::invalid("format", format!("{:?}", self.format), format!("one of {formats:?}")));
+            own.insert(0, Error::invalid("format", bemrom::error::quoted(&self.format), format!("one of {formats:?}")));
         }
         match self.config() {
             Ok(cfg) if own.is_empty() => Ok((cfg, self.format.clone())),
@@ -621,7 +622,11 @@ fn run(cli: Cli, stdout: &mut dyn Write) -> Result<(), Errors> {
                 writeln!(
                     stdout,
                     "bemrom typical-section: {aero} aerodynamics, σ {} a {} x_α {} μ̃ {} r_α {}",
-                    cfg.sigma, cfg.a, cfg.x_alpha, cfg.mass_ratio, cfg.r_alpha
+                    short(cfg.sigma),
+                    short(cfg.a),
+                    short(cfg.x_alpha),
+                    short(cfg.mass_ratio),
+                    short(cfg.r_alpha)
                 )?;
                 match &r.flutter {
                     Some(f) => writeln!(
@@ -629,7 +634,7 @@ fn run(cli: Cli, stdout: &mut dyn Write) -> Result<(), Errors> {
                         "  flutter    U_F = {:.4} bω_θ, ω_F = {:.4} ω_θ, k_F = {:.4}",
                         f.speed, f.frequency, f.reduced_frequency
                     )?,
-                    None => writeln!(stdout, "  flutter    none up to U = {}", cfg.speeds.max)?,
+                    None => writeln!(stdout, "  flutter    none up to U = {}", short(cfg.speeds.max))?,
                 }
                 match r.divergence {
                     Some(u) => writeln!(stdout, "  divergence U_D = {u:.4} bω_θ")?,

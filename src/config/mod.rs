@@ -79,9 +79,11 @@ impl MeshPreset {
             "coarse" => Ok(MeshPreset::Coarse),
             "medium" => Ok(MeshPreset::Medium),
             "paper" => Ok(MeshPreset::Paper),
-            other => {
-                Err(Error::invalid("mesh", format!("{other:?}"), "one of \"auto\", \"coarse\", \"medium\", \"paper\""))
-            }
+            other => Err(Error::invalid(
+                "mesh",
+                crate::error::quoted(other),
+                "one of \"auto\", \"coarse\", \"medium\", \"paper\"",
+            )),
         }
     }
 }

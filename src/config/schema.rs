@@ -23,7 +23,7 @@
 use serde::Serialize;
 
 use super::{Config, Linearisation, MeshPreset, MeshSpec, SpanwiseSpacing, WakeModel};
-use crate::error::{Error, Result};
+use crate::error::{quoted, short, Error, Result};
 
 /// The page's and the README's grouping of the parameters.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
@@ -275,7 +275,7 @@ impl Param {
             Access::Number { get, range, .. } => {
                 let v = get(cfg);
                 (!range.contains(cfg, v))
-                    .then(|| Error::invalid(self.key, v, self.expected("a finite number", range, cfg)))
+                    .then(|| Error::invalid(self.key, short(v), self.expected("a finite number", range, cfg)))
             }
             Access::Integer { get, range, .. } => {
                 let v = get(cfg);
@@ -310,7 +310,7 @@ fn format_number(v: f64) -> String {
     if v == v.trunc() && v.abs() < 1e15 {
         format!("{}", v as i64)
     } else {
-        format!("{v}")
+        short(v)
     }
 }
 
@@ -339,7 +339,7 @@ pub fn param(key: &str) -> Option<&'static Param> {
 pub fn set(cfg: &mut Config, key: &str, text: &str) -> Result<()> {
     let Some(p) = param(key) else {
         let keys: Vec<&str> = PARAMS.iter().map(|p| p.key).collect();
-        return Err(Error::invalid("set", format!("{key:?}"), format!("a configuration key: {}", keys.join(", "))));
+        return Err(Error::invalid("set", quoted(key), format!("a configuration key: {}", keys.join(", "))));
     };
     let text = text.trim();
     match p.access {
@@ -347,13 +347,13 @@ pub fn set(cfg: &mut Config, key: &str, text: &str) -> Result<()> {
             let v = text
                 .replace('−', "-")
                 .parse::<f64>()
-                .map_err(|_| Error::invalid(p.key, format!("{text:?}"), format!("a number in {}", range.text())))?;
+                .map_err(|_| Error::invalid(p.key, quoted(text), format!("a number in {}", range.text())))?;
             set(cfg, v);
         }
         Access::Integer { set, range, .. } => {
             let v = text
                 .parse::<usize>()
-                .map_err(|_| Error::invalid(p.key, format!("{text:?}"), format!("an integer in {}", range.text())))?;
+                .map_err(|_| Error::invalid(p.key, quoted(text), format!("an integer in {}", range.text())))?;
             set(cfg, v);
         }
         Access::Choice { set, choices, .. } => {
@@ -363,7 +363,7 @@ pub fn set(cfg: &mut Config, key: &str, text: &str) -> Result<()> {
             } else if choices.iter().any(|c| c.value == text) {
                 set(cfg, text);
             } else {
-                return Err(Error::invalid(p.key, format!("{text:?}"), format!("one of {}", p.valid())));
+                return Err(Error::invalid(p.key, quoted(text), format!("one of {}", p.valid())));
             }
         }
     }
@@ -373,11 +373,7 @@ pub fn set(cfg: &mut Config, key: &str, text: &str) -> Result<()> {
 /// Applies `key=value` (the CLI's `--set`).
 pub fn set_pair(cfg: &mut Config, pair: &str) -> Result<()> {
     let Some((key, value)) = pair.split_once('=') else {
-        return Err(Error::invalid(
-            "set",
-            format!("{pair:?}"),
-            "KEY=VALUE, e.g. beam_elements=20 or fuselage.length=8",
-        ));
+        return Err(Error::invalid("set", quoted(pair), "KEY=VALUE, e.g. beam_elements=20 or fuselage.length=8"));
     };
     set(cfg, key.trim(), value)
 }
@@ -439,8 +435,11 @@ fn r_alpha_rule(c: &Config) -> Option<Error> {
     (c.r_alpha * c.r_alpha <= c.x_alpha * c.x_alpha).then(|| {
         Error::invalid(
             "r_alpha",
-            c.r_alpha,
-            format!("r_alpha > |x_alpha| = {} (a section's inertia about its c.g. is positive)", c.x_alpha.abs()),
+            short(c.r_alpha),
+            format!(
+                "r_alpha > |x_alpha| = {} (a section's inertia about its c.g. is positive)",
+                format_number(c.x_alpha.abs())
+            ),
         )
     })
 }
@@ -457,21 +456,22 @@ fn body_rule(c: &Config) -> Option<Error> {
     if d < min_d {
         return Some(Error::invalid(
             "body_diameter_ratio",
-            d,
+            short(d),
             format!(
-                "0 (wing alone) or a diameter in [{min_d}, {}]: the root section (t/c = {}) must fit on the body's side with room to spare",
-                (2.0 * c.aspect_ratio).min(2.0),
-                c.thickness_ratio
+                "0 (wing alone) or a diameter in [{}, {}]: the root section (t/c = {}) must fit on the body's side with room to spare",
+                format_number(min_d),
+                format_number((2.0 * c.aspect_ratio).min(2.0)),
+                format_number(c.thickness_ratio)
             ),
         ));
     }
     (d > 2.0 * c.aspect_ratio).then(|| {
         Error::invalid(
             "body_diameter_ratio",
-            d,
+            short(d),
             format!(
                 "at most 2 × aspect_ratio = {}: the body may not be wider than the two exposed wings together",
-                2.0 * c.aspect_ratio
+                format_number(2.0 * c.aspect_ratio)
             ),
         )
     })
@@ -487,9 +487,9 @@ fn wing_position_rule(c: &Config) -> Option<Error> {
     (!ok).then(|| {
         Error::invalid(
             "fuselage.wing_position",
-            f.wing_position,
+            short(f.wing_position),
             if hi + slack >= lo {
-                format!("a position in [{lo}, {hi}] chords: the root chord must lie on the cylinder, behind the nose and ahead of the tail")
+                format!("a position in [{}, {}] chords: the root chord must lie on the cylinder, behind the nose and ahead of the tail", format_number(lo), format_number(hi))
             } else {
                 format!(
                     "a fuselage whose cylinder can carry the root chord: length − nose_length − tail_length is {:.4} chords here, less than 1",
@@ -504,8 +504,8 @@ fn speeds_rule(c: &Config) -> Option<Error> {
     (c.speeds.max <= c.speeds.min).then(|| {
         Error::invalid(
             "speeds.max",
-            c.speeds.max,
-            format!("a finite speed in ({}, 1000]: the range must increase", c.speeds.min),
+            short(c.speeds.max),
+            format!("a finite speed in ({}, 1000]: the range must increase", format_number(c.speeds.min)),
         )
     })
 }

@@ -94,7 +94,9 @@ impl SectionAero {
             "theodorsen" => Ok(SectionAero::Theodorsen),
             "jones" => Ok(SectionAero::Jones),
             "steady" => Ok(SectionAero::Steady),
-            other => Err(Error::invalid("aero", format!("{other:?}"), "one of \"theodorsen\", \"jones\", \"steady\"")),
+            other => {
+                Err(Error::invalid("aero", crate::error::quoted(other), "one of \"theodorsen\", \"jones\", \"steady\""))
+            }
         }
     }
 }

@@ -16,7 +16,7 @@
 use faer::{Mat, Side};
 
 use crate::config::Config;
-use crate::error::{Error, Result};
+use crate::error::{short, Error, Result};
 
 /// First root of 1 + cos β cosh β = 0: the clamped–free bending constant.
 pub const BETA1: f64 = 1.875_104_068_711_961;
@@ -115,13 +115,13 @@ impl Beam {
             ("beam.length", self.length),
         ] {
             if !(v.is_finite() && v > 0.0) {
-                return Err(Error::invalid(name, v, "a finite number > 0"));
+                return Err(Error::invalid(name, short(v), "a finite number > 0"));
             }
         }
         if !(s.unbalance.is_finite() && s.unbalance * s.unbalance < s.mass * s.inertia) {
             return Err(Error::invalid(
                 "beam.unbalance",
-                s.unbalance,
+                short(s.unbalance),
                 "|S_α| < √(m I_α): a positive inertia about the c.g.",
             ));
         }

@@ -4,7 +4,7 @@
 use serde::{Deserialize, Serialize};
 
 use crate::config::Config;
-use crate::error::{Error, Result};
+use crate::error::{short, Error, Result};
 use crate::structure::beam::BETA1;
 
 /// Checks that `value` is finite and lies in the interval (open at the ends asked for).
@@ -14,8 +14,13 @@ fn check(name: &'static str, value: f64, lo: f64, hi: f64, open_lo: bool, open_h
     if value.is_finite() && lo_ok && hi_ok {
         Ok(())
     } else {
-        let (l, r) = (if open_lo { "(" } else { "[" }, if open_hi { ")" } else { "]" });
-        Err(Error::invalid(name, value, format!("a finite number in {l}{lo}, {hi}{r}")))
+        let expected = if hi == f64::MAX {
+            format!("a finite number {} {}", if open_lo { ">" } else { "≥" }, short(lo))
+        } else {
+            let (l, r) = (if open_lo { "(" } else { "[" }, if open_hi { ")" } else { "]" });
+            format!("a finite number in {l}{}, {}{r}", short(lo), short(hi))
+        };
+        Err(Error::invalid(name, short(value), expected))
     }
 }
 
