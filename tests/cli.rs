@@ -817,7 +817,7 @@ fn bad_files_and_arguments_exit_with_2_and_say_why() {
     let bad = temp("bad-config.json");
     std::fs::write(&bad, r#"{"sigma": 0.5, "sigmaa": 1}"#).expect("write");
     let e = fails(&["flutter", "--config", path(&bad)]);
-    assert!(e.contains("could not parse") && e.contains(path(&bad)) && e.contains("`sigmaa`"), "{e}");
+    assert!(e.contains("could not parse") && e.contains(path(&bad)) && e.contains("\"sigmaa\""), "{e}");
     std::fs::write(&bad, r#"{"sigma": "#).expect("write");
     let e = fails(&["config", "--config", path(&bad)]);
     assert!(e.contains("could not parse") && e.contains(path(&bad)), "{e}");
@@ -828,7 +828,13 @@ fn bad_files_and_arguments_exit_with_2_and_say_why() {
     assert_eq!(invalid_fields(&e), ["structure.ei"], "{e}");
     std::fs::write(&bad, r#"{"ei": 84}"#).expect("write");
     let e = fails(&small_args("flutter", &["--structure", path(&bad)]));
-    assert!(e.contains("could not parse") && e.contains("missing field `gj`"), "{e}");
+    assert_eq!(invalid_fields(&e), ["structure.gj"], "{e}");
+    std::fs::write(&bad, r#"{"ei": null}"#).expect("write");
+    let e = fails(&small_args("flutter", &["--structure", path(&bad)]));
+    assert_eq!(invalid_fields(&e), ["structure.ei"], "{e}");
+    std::fs::write(&bad, r#"{"ei": 84, "eii": 1}"#).expect("write");
+    let e = fails(&small_args("flutter", &["--structure", path(&bad)]));
+    assert!(invalid_fields(&e) == ["structure"] && e.contains("eii"), "{e}");
     let _ = std::fs::remove_file(bad);
 
     // The argument parser's own errors: the same exit status.

@@ -22,8 +22,10 @@ fn json_round_trip_and_partial_input() {
     assert_eq!(partial.aspect_ratio, 1.0);
     assert_eq!(partial.panels(), (16, 50));
     assert_eq!(partial.sigma, 0.4);
-    // A typo is an error, not a silently ignored field.
-    assert!(matches!(Config::from_json(r#"{"aspect_ration": 1}"#), Err(Error::Parse { .. })));
+    // A typo is an error, not a silently ignored field, and the nearest key is suggested.
+    let e = Config::from_json(r#"{"aspect_ration": 1}"#).unwrap_err();
+    assert!(matches!(e, Error::Parse { .. }), "{e}");
+    assert!(e.to_string().contains("did you mean `aspect_ratio`"), "{e}");
 }
 
 fn field_of(c: Config) -> Option<&'static str> {
@@ -81,6 +83,89 @@ fn wing_body_configuration_round_trips_and_counts_its_body_panels() {
     assert!(body.body_panels() > alone.body_panels());
     let e = body.validate().unwrap_err();
     assert!(matches!(e, Error::MeshTooLarge { .. }), "{e}");
+}
+
+/// The field a JSON text's first error names.
+fn json_field(text: &str) -> Option<&'static str> {
+    Config::from_json(text).err().and_then(|e| e.parameter())
+}
+
+#[test]
+fn json_input_is_strict_at_every_level() {
+    // An unknown key inside a custom mesh names the mesh and the key.
+    let e = Config::from_json(r#"{"mesh": {"chordwise": 16, "spanwise": 10, "wake_rows": 80}}"#).unwrap_err();
+    assert_eq!(e.parameter(), Some("mesh"));
+    assert!(e.to_string().contains("wake_rows") && e.to_string().contains("chordwise, spanwise"), "{e}");
+    assert_eq!(json_field(r#"{"mesh": {"chordwise": 16}}"#), Some("mesh.spanwise"));
+    assert_eq!(json_field(r#"{"mesh": "custom"}"#), Some("mesh"));
+    assert_eq!(json_field(r#"{"mesh": [16, 10]}"#), Some("mesh"));
+    assert_eq!(json_field(r#"{"fuselage": {"lenght": 8}}"#), Some("fuselage"));
+    // The configuration is an object: an array is not σ, a.
+    for text in ["[0.9, 0.3]", "0.9", "\"sigma\"", "null"] {
+        let e = Config::from_json(text).unwrap_err();
+        assert!(e.to_string().contains("must be a JSON object"), "{text}: {e}");
+    }
+    // Arrays, strings and null where numbers are expected, by name.
+    assert_eq!(json_field(r#"{"speeds": [1, 5, 10]}"#), Some("speeds"));
+    assert_eq!(json_field(r#"{"sigma": [0.4]}"#), Some("sigma"));
+    assert_eq!(json_field(r#"{"sigma": "0.4"}"#), Some("sigma"));
+    assert_eq!(json_field(r#"{"speeds": {"min": 0.1, "max": 5}}"#), Some("speeds.count"));
+    assert_eq!(json_field(r#"{"wake_rows": 16.5}"#), Some("wake_rows"));
+    assert_eq!(json_field(r#"{"wake_rows": -1}"#), Some("wake_rows"));
+    assert_eq!(json_field(r#"{"wake_model": "cubic"}"#), Some("wake_model"));
+    // NaN and ±Infinity arrive as null (JSON.stringify, serde): named, and said so.
+    let e = Config::from_json(r#"{"sigma": null}"#).unwrap_err();
+    assert_eq!(e.parameter(), Some("sigma"));
+    assert!(e.to_string().contains("NaN") && !e.to_string().contains("line 1"), "{e}");
+    // Every error at once.
+    let all = Config::from_json_all(r#"{"sigma": null, "mesh": {"chordwise": 4, "x": 1}, "speeds": [1]}"#).unwrap_err();
+    let names: Vec<_> = all.iter().map(|e| e.parameter()).collect();
+    assert!(names.contains(&Some("sigma")) && names.contains(&Some("mesh")) && names.contains(&Some("speeds")));
+    // A syntax error is one error, with its place.
+    assert!(Config::from_json(r#"{"sigma": }"#).unwrap_err().to_string().contains("line 1"));
+    // What the strict reader accepts still reads: every form the configuration writes.
+    let custom = Config { mesh: MeshSpec::Custom { chordwise: 12, spanwise: 7 }, ..Config::default() };
+    assert_eq!(Config::from_json(&custom.to_json()).unwrap(), custom);
+}
+
+#[test]
+fn a_byte_order_mark_is_skipped() {
+    let c = Config::from_json("\u{feff}{\"sigma\": 0.5}").unwrap();
+    assert_eq!(c.sigma, 0.5);
+}
+
+#[test]
+fn unused_fields_are_validated_so_the_file_reads_back() {
+    // `bemrom config --fuselage-length nan` wrote a file `--config` could not read.
+    let mut c = Config::default();
+    bemrom::schema::set(&mut c, "fuselage.length", "nan").unwrap();
+    assert_eq!(c.validate().unwrap_err().parameter(), Some("fuselage.length"));
+    // …and what a NaN writes is refused by name when read.
+    assert_eq!(Config::from_json(&c.to_json()).unwrap_err().parameter(), Some("fuselage.length"));
+}
+
+#[test]
+fn files_are_read_with_a_cap() {
+    use bemrom::config::{read_file, FILE_LIMIT};
+    let start = std::time::Instant::now();
+    let e = read_file("/dev/zero").unwrap_err();
+    assert!(start.elapsed().as_secs_f64() < 5.0);
+    assert!(
+        matches!(e, Error::Io { .. }) && e.to_string().contains("/dev/zero") && e.to_string().contains("MiB"),
+        "{e}"
+    );
+    let dir = std::env::temp_dir().join(format!("bemrom-cap-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let big = dir.join("big.json");
+    std::fs::write(&big, vec![b' '; FILE_LIMIT as usize + 1]).unwrap();
+    assert!(read_file(big.to_str().unwrap()).is_err());
+    let bom = dir.join("bom.json");
+    std::fs::write(&bom, "\u{feff}{\"aspect_ratio\": 3}").unwrap();
+    assert_eq!(Config::from_json(&read_file(bom.to_str().unwrap()).unwrap()).unwrap().aspect_ratio, 3.0);
+    let binary = dir.join("binary.json");
+    std::fs::write(&binary, [b'{', 0xff, b'}']).unwrap();
+    assert!(read_file(binary.to_str().unwrap()).unwrap_err().to_string().contains("UTF-8"));
+    std::fs::remove_dir_all(&dir).unwrap();
 }
 
 #[test]

@@ -147,11 +147,18 @@ fn rules_are_checked_only_where_the_ranges_pass() {
     let cfg = Config { r_alpha: 0.05, ..Config::default() };
     let e = cfg.validate_all();
     assert!(matches!(&e[..], [Error::InvalidParameter { name: "r_alpha", .. }]), "{e:?}");
-    // Unused fields are not checked: the fuselage's without a body.
-    let cfg = Config { fuselage: bemrom::config::Fuselage { length: -1.0, ..Default::default() }, ..Config::default() };
-    assert!(cfg.validate_all().is_empty());
+    // Unused fields (the fuselage's without a body) are checked against their ranges'
+    // fixed ends, so that the configuration reads back; not against the ends that
+    // depend on other fields, nor their rules.
+    let fuselage = |f: bemrom::config::Fuselage| Config { fuselage: f, ..Config::default() };
+    let cfg = fuselage(bemrom::config::Fuselage { length: -1.0, ..Default::default() });
+    assert_eq!(cfg.validate().unwrap_err().parameter(), Some("fuselage.length"));
+    let nan = fuselage(bemrom::config::Fuselage { nose_length: f64::NAN, ..Default::default() });
+    assert_eq!(nan.validate().unwrap_err().parameter(), Some("fuselage.nose_length"));
+    let cfg = fuselage(bemrom::config::Fuselage { nose_length: 7.0, ..Default::default() });
+    assert!(cfg.validate_all().is_empty(), "{:?}", cfg.validate_all());
     let with_body = Config { body_diameter_ratio: 0.4, ..cfg };
-    assert_eq!(with_body.validate().unwrap_err().parameter(), Some("fuselage.length"));
+    assert!(with_body.validate_all().iter().any(|e| e.parameter() == Some("fuselage.nose_length")));
 }
 
 #[test]

@@ -227,10 +227,13 @@ impl Common {
     fn config(&self) -> Result<Config, Errors> {
         let mut cfg = match &self.config {
             Some(path) => {
-                let text = std::fs::read_to_string(path).map_err(|e| Error::Io { message: format!("{path}: {e}") })?;
-                Config::from_json(&text).map_err(|e| match e {
-                    Error::Parse { message } => Error::Parse { message: format!("{path}: {message}") },
-                    e => e,
+                let text = bemrom::config::read_file(path)?;
+                Config::from_json_all(&text).map_err(|errors| {
+                    let in_file = |e| match e {
+                        Error::Parse { message } => Error::Parse { message: format!("{path}: {message}") },
+                        e => e,
+                    };
+                    Errors(errors.into_iter().map(in_file).collect())
                 })?
             }
             None => Config::default(),
@@ -264,9 +267,11 @@ impl Common {
     /// The `--structure` file, with its scales.
     fn dimensional(&self) -> Result<Option<(Dimensional, Scales)>, Error> {
         let Some(path) = &self.structure else { return Ok(None) };
-        let text = std::fs::read_to_string(path).map_err(|e| Error::Io { message: format!("{path}: {e}") })?;
-        let d: Dimensional =
-            serde_json::from_str(&text).map_err(|e| Error::Parse { message: format!("{path}: {e}") })?;
+        let text = bemrom::config::read_file(path)?;
+        let d = Dimensional::from_json(&text).map_err(|e| match e {
+            Error::Parse { message } => Error::Parse { message: format!("{path}: {message}") },
+            e => e,
+        })?;
         let scales = d.apply(&Config::default())?.1;
         Ok(Some((d, scales)))
     }

@@ -18,9 +18,11 @@ use serde::{Deserialize, Serialize};
 use crate::error::{Error, Result};
 
 mod auto_mesh;
+mod json;
 pub mod schema;
 
 pub use auto_mesh::{auto_panels, coarse_mesh_warning};
+pub use json::{field_name, read_file, strip_bom, FILE_LIMIT};
 
 /// How the wake values are spread along a strip (docs/method.md §3.2).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -88,8 +90,10 @@ impl MeshPreset {
     }
 }
 
-/// The wing mesh: a preset name, or explicit panel counts per surface.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+/// The wing mesh: a preset name, or explicit panel counts per surface. Read by hand
+/// ([`MeshSpec`]'s `Deserialize`), not as an untagged enum, so that an unknown key in
+/// the counts is refused by name.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 #[serde(untagged)]
 pub enum MeshSpec {
     /// `"auto"`, `"coarse"`, `"medium"` or `"paper"`.
@@ -101,6 +105,48 @@ pub enum MeshSpec {
         /// Spanwise panels (strips) from root to tip.
         spanwise: usize,
     },
+}
+
+impl<'de> Deserialize<'de> for MeshSpec {
+    fn deserialize<D: serde::Deserializer<'de>>(deserializer: D) -> std::result::Result<Self, D::Error> {
+        struct Visitor;
+        impl<'de> serde::de::Visitor<'de> for Visitor {
+            type Value = MeshSpec;
+            fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+                f.write_str(
+                    "a mesh: \"auto\", \"coarse\", \"medium\", \"paper\" or {\"chordwise\": n, \"spanwise\": n}",
+                )
+            }
+            fn visit_str<E: serde::de::Error>(self, name: &str) -> std::result::Result<MeshSpec, E> {
+                MeshPreset::parse(name).map(MeshSpec::Preset).map_err(E::custom)
+            }
+            fn visit_map<A: serde::de::MapAccess<'de>>(self, mut map: A) -> std::result::Result<MeshSpec, A::Error> {
+                use serde::de::Error as _;
+                let (mut chordwise, mut spanwise) = (None, None);
+                while let Some(key) = map.next_key::<String>()? {
+                    let slot = match key.as_str() {
+                        "chordwise" => &mut chordwise,
+                        "spanwise" => &mut spanwise,
+                        other => {
+                            return Err(A::Error::custom(format!(
+                                "unknown key {other:?} in `mesh`: only chordwise and spanwise"
+                            )))
+                        }
+                    };
+                    if slot.is_some() {
+                        return Err(A::Error::custom(format!("`mesh.{key}` given twice")));
+                    }
+                    *slot = Some(map.next_value::<usize>()?);
+                }
+                match (chordwise, spanwise) {
+                    (Some(chordwise), Some(spanwise)) => Ok(MeshSpec::Custom { chordwise, spanwise }),
+                    (None, _) => Err(A::Error::missing_field("chordwise")),
+                    (_, None) => Err(A::Error::missing_field("spanwise")),
+                }
+            }
+        }
+        deserializer.deserialize_any(Visitor)
+    }
 }
 
 /// How the spanwise strip edges are placed between root and tip.
@@ -211,17 +257,18 @@ impl SpeedRange {
         (0..n).map(|i| self.min + (self.max - self.min) * i as f64 / (n - 1) as f64).collect()
     }
 
-    /// Parses `MIN:MAX:N`.
+    /// Parses `MIN:MAX:N`; a part that is not a number is an error of its field
+    /// (`speeds.count`).
     pub fn parse(text: &str) -> Result<Self> {
         let parts: Vec<&str> = text.split(':').collect();
-        let bad = || Error::invalid("speeds", format!("{text:?}"), "MIN:MAX:N, e.g. 0.5:5:60");
         if parts.len() != 3 {
-            return Err(bad());
+            return Err(Error::invalid("speeds", crate::error::quoted(text), "MIN:MAX:N, e.g. 0.5:5:60"));
         }
-        let min = parts[0].trim().parse::<f64>().map_err(|_| bad())?;
-        let max = parts[1].trim().parse::<f64>().map_err(|_| bad())?;
-        let count = parts[2].trim().parse::<usize>().map_err(|_| bad())?;
-        Ok(SpeedRange { min, max, count })
+        let mut cfg = Config::default();
+        for (key, part) in ["speeds.min", "speeds.max", "speeds.count"].into_iter().zip(parts) {
+            schema::set(&mut cfg, key, part)?;
+        }
+        Ok(cfg.speeds)
     }
 }
 
@@ -264,9 +311,19 @@ impl Default for Config {
 }
 
 impl Config {
-    /// Parses a JSON configuration; absent fields take their defaults.
+    /// Parses a JSON configuration; absent fields take their defaults. Strict: the text
+    /// must be an object whose keys are the parameter table's, each of the right type
+    /// (the first error of [`Config::from_json_all`]). A leading byte order mark is
+    /// skipped.
     pub fn from_json(text: &str) -> Result<Self> {
-        serde_json::from_str(text).map_err(|e| Error::Parse { message: e.to_string() })
+        Self::from_json_all(text).map_err(|mut errors| errors.swap_remove(0))
+    }
+
+    /// [`Config::from_json`] with every error of the text: each unknown key and each
+    /// value of the wrong type, named by its dotted key (`mesh.chordwise`); a syntax
+    /// error alone. Never empty on failure.
+    pub fn from_json_all(text: &str) -> std::result::Result<Self, Vec<Error>> {
+        json::parse(text)
     }
 
     /// The configuration as pretty JSON.
@@ -287,11 +344,15 @@ impl Config {
     /// Every field outside its range or breaking a rule of the parameter table
     /// ([`schema::PARAMS`]), in the table's order: ranges first, then the rules that tie
     /// fields together. Fields the configuration does not use (the fuselage's for the
-    /// wing alone) are not checked. The mesh's size is checked by
+    /// wing alone) are checked too, against their ranges' fixed ends
+    /// ([`schema::Param::unused_error`]), not their rules. The mesh's size is checked by
     /// [`Config::validate_all`].
     pub fn field_errors(&self) -> Vec<Error> {
         let active = || schema::PARAMS.iter().filter(|p| p.is_active(self));
-        let mut errors: Vec<Error> = active().filter_map(|p| p.range_error(self)).collect();
+        let mut errors: Vec<Error> = schema::PARAMS
+            .iter()
+            .filter_map(|p| if p.is_active(self) { p.range_error(self) } else { p.unused_error(self) })
+            .collect();
         let bad: Vec<&str> = errors.iter().filter_map(|e| e.parameter()).collect();
         // A rule is only checked where the field's own range passed.
         let rules: Vec<Error> = active().filter(|p| !bad.contains(&p.key)).filter_map(|p| p.rule_error(self)).collect();

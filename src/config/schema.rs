@@ -286,6 +286,31 @@ impl Param {
         }
     }
 
+    /// The error for a field the configuration does not use (the fuselage's for the
+    /// wing alone): it must still be a finite number within the range's fixed ends, so
+    /// that the configuration's file reads back and stays valid when a body is added;
+    /// the ends that depend on other fields, and the rule, are not checked.
+    pub fn unused_error(&self, cfg: &Config) -> Option<Error> {
+        let Access::Number { get, range, .. } = &self.access else { return None };
+        let v = get(cfg);
+        let end = |b: &Bound, open: bool, sign: f64| match b {
+            Bound::Value(x) => (*x, open),
+            Bound::Rule { .. } => (sign * f64::INFINITY, true),
+        };
+        let ((lo, open_lo), (hi, open_hi)) = (end(&range.lo, range.open_lo, -1.0), end(&range.hi, range.open_hi, 1.0));
+        let ok = v.is_finite() && if open_lo { v > lo } else { v >= lo } && if open_hi { v < hi } else { v <= hi };
+        (!ok).then(|| {
+            Error::invalid(
+                self.key,
+                short(v),
+                format!(
+                    "a finite number in {} (unused while body_diameter_ratio = 0, but checked: the configuration must read back)",
+                    range.text()
+                ),
+            )
+        })
+    }
+
     /// The error for this field if it breaks its rule (checked once the ranges pass).
     pub fn rule_error(&self, cfg: &Config) -> Option<Error> {
         self.check.and_then(|check| check(cfg))

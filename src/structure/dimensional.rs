@@ -61,7 +61,47 @@ pub struct Scales {
     pub speed: f64,
 }
 
+/// The fields of a structure file, each named as its errors name it.
+const FIELDS: [(&str, &str); 9] = [
+    ("ei", "structure.ei"),
+    ("gj", "structure.gj"),
+    ("mass", "structure.mass"),
+    ("inertia", "structure.inertia"),
+    ("elastic_axis", "structure.elastic_axis"),
+    ("centre_of_gravity", "structure.centre_of_gravity"),
+    ("chord", "structure.chord"),
+    ("semispan", "structure.semispan"),
+    ("density", "structure.density"),
+];
+
 impl Dimensional {
+    /// Reads a structure from JSON (a leading byte order mark skipped): an object with
+    /// every field of [`Dimensional`] a number. A wrong or missing field is an error
+    /// naming it (`structure.ei`); an unknown key names the structure.
+    pub fn from_json(text: &str) -> Result<Self> {
+        use serde_json::Value;
+        let value: Value = serde_json::from_str(crate::config::strip_bom(text))
+            .map_err(|e| Error::Parse { message: e.to_string() })?;
+        let keys = FIELDS.map(|(k, _)| k).join(", ");
+        let Value::Object(map) = &value else {
+            return Err(Error::invalid("structure", "not an object", format!("a JSON object with the keys {keys}")));
+        };
+        if let Some(k) = map.keys().find(|k| !FIELDS.iter().any(|(f, _)| f == k)) {
+            return Err(Error::invalid("structure", format!("the unknown key {k:?}"), format!("only the keys {keys}")));
+        }
+        for (key, name) in FIELDS {
+            match map.get(key) {
+                Some(Value::Number(_)) => {}
+                Some(Value::Null) => return Err(Error::invalid(name, "null", "a finite number (JSON has no NaN)")),
+                Some(_) => return Err(Error::invalid(name, "not a number", "a finite number")),
+                None => {
+                    return Err(Error::invalid(name, "nothing", format!("a number: a structure needs all of {keys}")))
+                }
+            }
+        }
+        serde_json::from_value(value).map_err(|e| Error::Parse { message: e.to_string() })
+    }
+
     /// The configuration with Table 1's parameters and the aspect ratio replaced by the
     /// ones of this structure, and the scales that convert results back to SI units:
     /// b = c/2, a = 2x_ea/c − 1, x_α = (x_cg − x_ea)/b, μ̃ = m/(πρb²), r_α = √(I_α/(m b²)),
