@@ -129,13 +129,72 @@ fn to_js<T: Serialize>(value: &T) -> Result<JsValue, JsValue> {
 
 /// Reads a configuration object through JSON, so that unknown fields (typos) are refused
 /// exactly as in a configuration file (serde-wasm-bindgen reads only the known fields).
+/// What JSON would lose is refused first, by name ([`js_value_errors`]): a NaN or
+/// ±Infinity (`JSON.stringify` writes null), a `Map` or `Set` (written as `{}`), a
+/// BigInt (a TypeError).
 fn from_js(config: JsValue) -> Result<Config, JsValue> {
     if config.is_undefined() || config.is_null() {
         return Ok(Config::default());
     }
+    let mut errors = Vec::new();
+    js_value_errors(&config, "", &mut errors);
+    if !errors.is_empty() {
+        return Err(js_errors(&errors));
+    }
     let text = js_sys::JSON::stringify(&config)
         .map_err(|_| js_error(Error::Parse { message: "the configuration is not a JSON-compatible object".into() }))?;
-    Config::from_json(&String::from(text)).map_err(js_error)
+    Config::from_json_all(&String::from(text)).map_err(|errors| js_errors(&errors))
+}
+
+/// The errors of the JavaScript values that JSON cannot carry, named by their dotted
+/// key (`speeds.max`); a key the table does not know is left to the JSON check, which
+/// refuses it by name.
+fn js_value_errors(value: &JsValue, prefix: &str, errors: &mut Vec<Error>) {
+    use wasm_bindgen::JsCast;
+    let name = crate::config::field_name(prefix);
+    let fail = |what: &str, expected: String| match name {
+        Some(key) => Error::invalid(key, what, expected),
+        None => Error::Parse { message: format!("the configuration is {what}; expected {expected}") },
+    };
+    if value.is_instance_of::<js_sys::Map>() || value.is_instance_of::<js_sys::Set>() {
+        let kind = if value.is_instance_of::<js_sys::Map>() { "a Map" } else { "a Set" };
+        errors.push(fail(kind, "a plain object (for a Map: Object.fromEntries(map))".into()));
+        return;
+    }
+    let expected = || match crate::config::schema::param(prefix) {
+        Some(p) if p.kind() == "integer" => format!("an integer in {}", p.valid()),
+        Some(p) => format!("a finite number in {}", p.valid()),
+        None => "an object".to_string(),
+    };
+    if let Some(v) = value.as_f64() {
+        if !v.is_finite() && !prefix.is_empty() {
+            let what = if v.is_nan() {
+                "NaN"
+            } else if v > 0.0 {
+                "Infinity"
+            } else {
+                "-Infinity"
+            };
+            errors.push(fail(what, expected()));
+        }
+        return;
+    }
+    if value.is_bigint() {
+        errors.push(fail("a BigInt", format!("a Number: {}", expected())));
+        return;
+    }
+    if !value.is_object() || js_sys::Array::is_array(value) || value.is_function() {
+        return;
+    }
+    let entries = js_sys::Object::entries(value.unchecked_ref());
+    for entry in entries.iter() {
+        let pair: js_sys::Array = entry.unchecked_into();
+        let Some(key) = pair.get(0).as_string() else { continue };
+        let key = if prefix.is_empty() { key } else { format!("{prefix}.{key}") };
+        if crate::config::field_name(&key).is_some() {
+            js_value_errors(&pair.get(1), &key, errors);
+        }
+    }
 }
 
 /// The default configuration: the paper's case B, wing alone, aspect ratio 2, coarse mesh.
@@ -254,12 +313,35 @@ pub fn branches_csv(
 #[wasm_bindgen(js_name = typicalSection, unchecked_return_type = "BemromSectionResult")]
 pub fn typical_section(
     #[wasm_bindgen(unchecked_param_type = "BemromConfig | undefined")] config: JsValue,
-    aero: &str,
+    #[wasm_bindgen(unchecked_param_type = "\"theodorsen\" | \"jones\" | \"steady\"")] aero: JsValue,
 ) -> Result<JsValue, JsValue> {
+    use crate::reference::typical_section::SectionAero;
     let cfg = from_js(config)?;
-    let kind = crate::reference::typical_section::SectionAero::parse(aero).map_err(js_error)?;
+    // Validated before the speed list is built: `count: 1e9` would allocate 8 GB first.
+    let errors = cfg.validate_all();
+    if !errors.is_empty() {
+        return Err(js_errors(&errors));
+    }
+    let kind = match aero.as_string() {
+        Some(name) => SectionAero::parse(&name).map_err(js_error)?,
+        None => {
+            let got = if aero.is_undefined() { "nothing".to_string() } else { js_type(&aero) };
+            return Err(js_error(Error::invalid("aero", got, "one of \"theodorsen\", \"jones\", \"steady\"")));
+        }
+    };
     let r = crate::reference::typical_section::analyze(&cfg, kind, &cfg.speeds.values()).map_err(js_error)?;
     to_js(&r)
+}
+
+/// "a number", "an object", …: what a JavaScript argument was, for an error.
+fn js_type(v: &JsValue) -> String {
+    match v.js_typeof().as_string().as_deref() {
+        Some("object") if v.is_null() => "null".into(),
+        Some("object") if js_sys::Array::is_array(v) => "an array".into(),
+        Some(t @ ("object" | "undefined")) => format!("an {t}"),
+        Some(t) => format!("a {t}"),
+        None => "a value".into(),
+    }
 }
 
 /// Component codes of [`mesh_panels`], in the order of `component_names`.

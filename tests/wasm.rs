@@ -170,10 +170,73 @@ mod wasm {
 
     #[wasm_bindgen_test]
     fn typical_section_overlay() {
-        let r = typical_section(JsValue::UNDEFINED, "theodorsen").unwrap();
+        let r = typical_section(JsValue::UNDEFINED, JsValue::from_str("theodorsen")).unwrap();
         let u = get(&r, &["flutter", "speed"]).as_f64().unwrap();
         assert!((u - 2.2162).abs() / 2.2162 < 5e-3, "{u}");
-        assert!(typical_section(JsValue::UNDEFINED, "nope").is_err());
+        assert!(typical_section(JsValue::UNDEFINED, JsValue::from_str("nope")).is_err());
+    }
+
+    /// The `parameter` of the Error a call threw.
+    fn parameter(e: &JsValue) -> Option<String> {
+        get(e, &["parameter"]).as_string()
+    }
+
+    fn message(e: &JsValue) -> String {
+        get(e, &["message"]).as_string().unwrap_or_default()
+    }
+
+    /// A JS object from `(key, value)` pairs (values JSON can not carry, like NaN).
+    fn object(pairs: &[(&str, JsValue)]) -> JsValue {
+        let o = js_sys::Object::new();
+        for (k, v) in pairs {
+            js_sys::Reflect::set(&o, &JsValue::from_str(k), v).unwrap();
+        }
+        o.into()
+    }
+
+    #[wasm_bindgen_test]
+    fn non_finite_numbers_maps_and_arrays_are_named() {
+        // NaN and ±Infinity: JSON.stringify would write null ("invalid type: null").
+        let e = validate_config(object(&[("sigma", JsValue::from_f64(f64::NAN))])).unwrap_err();
+        assert_eq!(parameter(&e).as_deref(), Some("sigma"));
+        assert!(message(&e).contains("NaN") && !message(&e).contains("line 1"), "{}", message(&e));
+        let speeds = object(&[
+            ("min", JsValue::from_f64(0.1)),
+            ("max", JsValue::from_f64(f64::INFINITY)),
+            ("count", JsValue::from_f64(10.0)),
+        ]);
+        let e = validate_config(object(&[("speeds", speeds)])).unwrap_err();
+        assert_eq!(parameter(&e).as_deref(), Some("speeds.max"));
+        assert!(message(&e).contains("Infinity"), "{}", message(&e));
+        // A Map is refused, not read as {} (the defaults).
+        let map = js_sys::Map::new();
+        map.set(&JsValue::from_str("sigma"), &JsValue::from_f64(0.9));
+        let e = validate_config(map.into()).unwrap_err();
+        assert!(message(&e).contains("Map"), "{}", message(&e));
+        // The configuration is an object: [0.9, 0.3] is not σ, a.
+        let e = validate_config(js_sys::JSON::parse("[0.9, 0.3]").unwrap()).unwrap_err();
+        assert!(message(&e).contains("must be a JSON object"), "{}", message(&e));
+        let e = validate_config(js_sys::JSON::parse(r#"{"speeds": [1, 5, 10]}"#).unwrap()).unwrap_err();
+        assert_eq!(parameter(&e).as_deref(), Some("speeds"));
+        // An unknown key inside a custom mesh names the mesh and the key.
+        let cfg = js_sys::JSON::parse(r#"{"mesh": {"chordwise": 16, "spanwise": 10, "wake_rows": 80}}"#).unwrap();
+        let e = validate_config(cfg).unwrap_err();
+        assert_eq!(parameter(&e).as_deref(), Some("mesh"));
+        assert!(message(&e).contains("wake_rows"), "{}", message(&e));
+    }
+
+    #[wasm_bindgen_test]
+    fn typical_section_checks_before_it_allocates_and_names_aero() {
+        // count 1e9 once built an 8 GB speed list before validation: a trap.
+        let cfg = js_sys::JSON::parse(r#"{"speeds": {"min": 0.1, "max": 5, "count": 1e9}}"#).unwrap();
+        let e = typical_section(cfg, JsValue::from_str("theodorsen")).unwrap_err();
+        assert_eq!(parameter(&e).as_deref(), Some("speeds.count"));
+        // An aero that is not a string: an Error naming aero, not a memory-access trap.
+        for aero in [JsValue::from_f64(5.0), js_sys::Object::new().into(), JsValue::UNDEFINED] {
+            let e = typical_section(default_config().unwrap(), aero).unwrap_err();
+            assert_eq!(parameter(&e).as_deref(), Some("aero"));
+            assert!(message(&e).contains("theodorsen"), "{}", message(&e));
+        }
     }
 
     #[wasm_bindgen_test]
