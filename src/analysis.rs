@@ -99,14 +99,7 @@ pub struct FlutterResult {
 /// fuselage side y = R = D/2 on a body), along the exposed semispan, elastic axis at
 /// x = (1 + a) b.
 pub fn beam_of(cfg: &Config) -> crate::structure::beam::Beam {
-    let chord = crate::geometry::wing::CHORD;
-    let length = cfg.aspect_ratio * chord;
-    crate::structure::beam::Beam {
-        section: crate::structure::beam::Section::from_table1(cfg, length),
-        root: 0.5 * cfg.body_diameter_ratio * chord,
-        length,
-        elements: cfg.beam_elements,
-    }
+    crate::structure::beam::Beam::of_config(cfg, crate::geometry::wing::CHORD)
 }
 
 /// The aeroelastic model of a configuration on an aerodynamic model built for it.

@@ -7,8 +7,10 @@
 //! [`crate::config`], so that the stages below this module can take it.
 
 use crate::config::{Config, ValidConfig};
+use crate::error::short;
 use crate::error::{Error, Result};
 use crate::geometry::fuselage::FuselageSpec;
+use crate::structure::beam::Beam;
 
 /// Largest memory the dense influence matrices may take, in bytes. A browser tab often
 /// has well under 2 GiB for a wasm module; refusing early beats an out-of-memory abort.
@@ -20,6 +22,9 @@ impl Config {
     /// Empty when the configuration is valid.
     pub fn validate_all(&self) -> Vec<Error> {
         let mut errors = self.field_errors();
+        if errors.is_empty() {
+            errors.extend(beam_error(self));
+        }
         if errors.is_empty() {
             if let Err(e) = check_memory(self.body_panels(), self.wake_panels()) {
                 errors.push(e);
@@ -64,4 +69,29 @@ pub fn check_memory(body_panels: usize, wake_panels: usize) -> Result<()> {
         return Err(Error::MeshTooLarge { body_panels, wake_panels, bytes, limit: MATRIX_MEMORY_LIMIT });
     }
     Ok(())
+}
+
+/// The beam of a configuration whose fields all lie in their ranges can still have a
+/// property that is not a positive finite number: an extreme value's square underflows
+/// (EI = m(σL²/β₁²)² is 0 for σ = 1e-308; m I_α − S_α² is 0 for μ̃ = 1e-308). The
+/// beam's check names its own quantities (`beam.ei`); this names the configuration
+/// field behind each.
+fn beam_error(cfg: &Config) -> Option<Error> {
+    let beam = Beam::of_config(cfg, crate::geometry::wing::CHORD);
+    let e = beam.validate().err()?;
+    let Error::InvalidParameter { name, .. } = &e else { return Some(e) };
+    let (field, v, what) = match *name {
+        "beam.mass" => ("mass_ratio", cfg.mass_ratio, "the mass per length m = μ̃π"),
+        "beam.inertia" => ("r_alpha", cfg.r_alpha, "the inertia about the elastic axis I_α = m r_α²"),
+        "beam.gj" => ("r_alpha", cfg.r_alpha, "the torsional stiffness GJ = I_α (2L/π)²"),
+        "beam.ei" => ("sigma", cfg.sigma, "the bending stiffness EI = m (σ L²/β₁²)²"),
+        "beam.unbalance" => ("mass_ratio", cfg.mass_ratio, "the inertia about the c.g. m I_α − S_α², S_α = m x_α,"),
+        "beam.length" => ("aspect_ratio", cfg.aspect_ratio, "the beam's length L = AR·c"),
+        _ => return Some(e),
+    };
+    Some(Error::invalid(
+        field,
+        short(v),
+        format!("a less extreme value: {what} is not a positive finite number in floating point here"),
+    ))
 }

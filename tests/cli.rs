@@ -805,7 +805,7 @@ fn every_invalid_field_is_named_and_the_exit_status_is_2() {
     }
     // The expected range is given beside the value.
     let e = fails(&["config", "--sigma", "9"]);
-    assert!(e.contains("got 9, expected") && e.contains("(0, 5]"), "{e}");
+    assert!(e.contains("got 9, expected") && e.contains("[0.001, 5]"), "{e}");
 }
 
 #[test]

@@ -186,3 +186,52 @@ fn numbers_in_messages_are_short() {
     let e = bemrom::schema::set(&mut c, "wake_rows", &"9".repeat(309)).unwrap_err();
     assert!(e.parameter() == Some("wake_rows") && e.to_string().len() < 150, "{e}");
 }
+
+#[test]
+fn extreme_values_name_the_users_field_not_the_beams() {
+    let d = Config::default;
+    // Inside every range, an inertia m r_α² that underflows to 0: the beam's own check
+    // (`beam.inertia`) is reported as r_alpha's.
+    let c = Config { r_alpha: 1e-161, x_alpha: 0.0, mass_ratio: 0.001, ..d() };
+    let e = c.validate().unwrap_err();
+    assert_eq!(e.parameter(), Some("r_alpha"), "{e}");
+    assert!(!e.to_string().contains("beam."), "{e}");
+    // σ and μ̃ at 1e-308 (EI and m I_α − S_α² underflow: `beam.ei`, `beam.unbalance`)
+    // are outside the ranges now, whose messages are short.
+    for (key, text) in [("sigma", "1e-308"), ("mass_ratio", "1e-308"), ("wake_first_row", "1e-300")] {
+        let mut c = d();
+        bemrom::schema::set(&mut c, key, text).unwrap();
+        let e = c.validate().unwrap_err();
+        assert_eq!(e.parameter(), Some(key));
+        assert!(e.to_string().len() < 100 && e.to_string().contains(text), "{e}");
+    }
+}
+
+#[test]
+fn the_wake_fields_are_checked_where_the_wake_works() {
+    use bemrom::config::schema::modes_errors;
+    let d = Config::default;
+    let modes = |c: Config| -> Vec<Option<&'static str>> {
+        assert!(c.validate_all().is_empty(), "{:?}", c.validate_all());
+        modes_errors(&c).iter().map(|e| e.parameter()).collect()
+    };
+    // One wake row has no aerodynamic mode: wake_rows is to blame, alone. (A steady
+    // analysis takes it: validation passes.)
+    assert_eq!(modes(Config { wake_rows: 1, ..d() }), [Some("wake_rows")]);
+    // More modes than the wake has: aero_modes, with the maximum.
+    let c = Config { wake_rows: 3, mesh: MeshSpec::Custom { chordwise: 4, spanwise: 2 }, ..d() };
+    let e = modes_errors(&c);
+    assert_eq!(e[0].parameter(), Some("aero_modes"));
+    assert!(e[0].to_string().contains("at most 4"), "{}", e[0]);
+    // The wake's eigenproblem fails below ~1e-8 chords and beyond ~500 semispans.
+    assert_eq!(modes(Config { wake_length: 1e-9, ..d() }), [Some("wake_length")]);
+    assert_eq!(modes(Config { wake_length: 2000.0, ..d() }), [Some("wake_length")]);
+    assert_eq!(modes(Config { wake_length: 100.0, aspect_ratio: 0.1, ..d() }), [Some("wake_length")]);
+    assert!(modes(Config { wake_length: 10.0, aspect_ratio: 0.1, ..d() }).is_empty());
+    assert!(modes(d()).is_empty());
+    // The pipeline checks them before any work.
+    let e = bemrom::analysis::flutter(&Config { wake_rows: 1, ..d() }, false, &mut |_| {}).unwrap_err();
+    assert_eq!(e.parameter(), Some("wake_rows"), "{e}");
+    // A first row lost in round-off: the wake's eigenvalues did not converge.
+    assert_eq!(field_of(Config { wake_first_row: 1e-300, ..d() }), Some("wake_first_row"));
+}

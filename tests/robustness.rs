@@ -60,3 +60,67 @@ fn random_configurations_give_results_or_errors_never_panics() {
     // Most of these are valid; the rest are refused (e.g. more modes than the wake has).
     assert!(results >= 30, "{results} results, {errors} errors");
 }
+
+/// The small case of the CLI tests: 4 × 2 panels a surface, 6 aerodynamic modes.
+fn small() -> Config {
+    Config { mesh: MeshSpec::Custom { chordwise: 4, spanwise: 2 }, aero_modes: 6, ..Config::default() }
+}
+
+fn with_speeds(min: f64, max: f64, count: usize) -> Config {
+    Config { speeds: bemrom::config::SpeedRange { min, max, count }, ..small() }
+}
+
+#[test]
+fn lost_branches_blame_the_sweep_and_say_how_dense() {
+    // Two speeds 1000 apart: the branches cannot be followed across the step.
+    let e = bemrom::analysis::flutter(&with_speeds(0.1, 1000.0, 2), false, &mut |_| {}).unwrap_err();
+    assert_eq!(e.parameter(), Some("speeds.count"), "{e}");
+    assert!(e.to_string().contains("201 speeds"), "{e}");
+    // The suggestion works.
+    bemrom::analysis::flutter(&with_speeds(0.1, 1000.0, 201), false, &mut |_| {}).unwrap();
+    // A grid that starts high is reached in steps, not in one from U ≈ 0.
+    bemrom::analysis::flutter(&with_speeds(999.0, 1000.0, 2), false, &mut |_| {}).unwrap();
+}
+
+#[test]
+fn the_ends_of_every_range_run_or_name_a_field() {
+    // Each number and count of the parameter table at both ends of its range (an open
+    // end approached to 1e-6), the others at the small case's values: a result, or an
+    // error that names a field, never an anonymous numerical failure. (beam_elements
+    // 1000 is left out: 18 s.)
+    use bemrom::config::schema::{Access, PARAMS};
+    let mut runs = 0;
+    for p in PARAMS.iter() {
+        let Some(range) = p.range() else { continue };
+        if p.key == "beam_elements" || p.key == "mesh.chordwise" || p.key == "mesh.spanwise" {
+            continue; // sizes: their cost is another check's
+        }
+        let base = Config { body_diameter_ratio: if p.body_only { 0.4 } else { 0.0 }, ..small() };
+        for (end, open, inward) in [(range.lo, range.open_lo, 1.0), (range.hi, range.open_hi, -1.0)] {
+            let v = end.at(&base);
+            let x = match p.access {
+                Access::Integer { .. } => v,
+                _ if open => v + inward * 1e-6 * v.abs().max(1.0),
+                _ => v,
+            };
+            let mut cfg = base.clone();
+            let text =
+                if matches!(p.access, Access::Integer { .. }) { format!("{}", x as i64) } else { format!("{x}") };
+            bemrom::schema::set(&mut cfg, p.key, &text).unwrap();
+            if p.key == "wake_first_row" {
+                cfg.wake_model = bemrom::config::WakeModel::Constant;
+            }
+            if p.key == "r_alpha" && x < 0.2 {
+                cfg.x_alpha = 0.0;
+            }
+            if p.key == "x_alpha" {
+                cfg.r_alpha = 1.0;
+            }
+            match bemrom::analysis::flutter(&cfg, false, &mut |_| {}) {
+                Ok(_) => runs += 1,
+                Err(e) => assert!(e.parameter().is_some(), "{} = {text}: {e}", p.key),
+            }
+        }
+    }
+    assert!(runs >= 30, "{runs}");
+}

@@ -72,18 +72,11 @@ impl AeroModel {
         on_stage("mesh");
         let spec = WingSpec::from_valid(cfg);
         let mesh = spec.mesh();
-        let max_modes = mesh.wake_panels() - mesh.strips();
-        if cfg.aero_modes > max_modes {
-            return Err(crate::Error::invalid(
-                "aero_modes",
-                cfg.aero_modes,
-                format!(
-                    "at most {max_modes} for this wake ({} rows × {} strips, less one z = 0 mode a strip)",
-                    mesh.wake_rows,
-                    mesh.strips()
-                ),
-            ));
+        // The wake's rules that only the modes need (a steady analysis takes any wake).
+        if let Some(e) = crate::config::schema::modes_errors(cfg).into_iter().next() {
+            return Err(e);
         }
+        debug_assert!(cfg.aero_modes <= mesh.wake_panels() - mesh.strips());
         on_stage("influence");
         let matrices = assemble(&mesh);
         on_stage("factorise");
@@ -96,7 +89,22 @@ impl AeroModel {
             cfg.aero_modes,
             options.method,
             options.max_condition,
-        )?;
+        )
+        .map_err(|e| match e {
+            // The wake's eigenproblem failed (no well-conditioned mode, no convergence).
+            // The ranges of the wake's fields are chosen so that this does not happen;
+            // should it, the wake is what to change.
+            crate::Error::Numerical { what } => crate::Error::invalid(
+                "wake_length",
+                crate::error::short(cfg.wake_length),
+                format!(
+                    "a wake nearer the paper's (10 chords in 40 rows): {what}, for a wake of {} chords in {} rows",
+                    crate::error::short(cfg.wake_length),
+                    cfg.wake_rows
+                ),
+            ),
+            e => e,
+        })?;
         on_stage("rom");
         let delta = spec.wake_layout().delta;
         let rom = crate::aero::rom::Rom::new(&mesh, &matrices, lu_c, &steady, &modes, delta);

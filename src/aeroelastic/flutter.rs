@@ -169,7 +169,11 @@ fn advance(
     }
     if depth >= 12 {
         return Err(Error::Numerical {
-            what: format!("could not follow the structural branches between U = {u0} and U = {u1} (roots too close)"),
+            what: format!(
+                "{LOST} between U = {} and U = {} (roots too close)",
+                crate::error::short(u0),
+                crate::error::short(u1)
+            ),
         });
     }
     let um = 0.5 * (u0 + u1);
@@ -207,6 +211,31 @@ fn identify(roots: &[Root], frequencies: &[f64]) -> Result<Vec<Root>> {
     Ok(out)
 }
 
+/// The start of the message when the branches cannot be followed.
+const LOST: &str = "could not follow the structural branches";
+
+/// A lost branch as an error of the field that helps: a denser sweep predicts the roots
+/// better (`0.1:1000:2` fails, `0.1:1000:201` runs).
+fn lost_as_count(e: Error, speeds: &[f64]) -> Error {
+    match e {
+        Error::Numerical { what } if what.starts_with(LOST) => {
+            let n = speeds.len();
+            let range = speeds[n - 1] - speeds[0];
+            let denser = (2 * n).max((range / 5.0).ceil() as usize + 1).min(5000);
+            let advice = if denser > n {
+                format!(
+                    "a denser sweep, e.g. {denser} speeds (a step of {:.3} bω_θ), or a smaller speeds.max",
+                    range / (denser - 1) as f64
+                )
+            } else {
+                "a smaller speeds.max or another speeds.min".to_string()
+            };
+            Error::invalid("speeds.count", n, format!("{advice}: {what}"))
+        }
+        e => e,
+    }
+}
+
 /// Checks a speed grid: finite, positive, strictly increasing, at least two points.
 pub fn check_speeds(speeds: &[f64]) -> Result<()> {
     if speeds.len() < 2 {
@@ -226,8 +255,14 @@ pub fn check_speeds(speeds: &[f64]) -> Result<()> {
 }
 
 /// Sweeps the system over `speeds` (strictly increasing) and finds the flutter crossing.
+/// A failure to follow the branches is an error of `speeds.count` (a denser sweep).
 pub fn sweep(system: &dyn StateSystem, speeds: &[f64], keep_roots: bool) -> Result<Sweep> {
     check_speeds(speeds)?;
+    sweep_grid(system, speeds, keep_roots).map_err(|e| lost_as_count(e, speeds))
+}
+
+/// [`sweep`] on a checked grid.
+fn sweep_grid(system: &dyn StateSystem, speeds: &[f64], keep_roots: bool) -> Result<Sweep> {
     let entries = system.structural_entries();
     let freqs = system.vacuum_frequencies();
     let nq = freqs.len();
@@ -237,6 +272,19 @@ pub fn sweep(system: &dyn StateSystem, speeds: &[f64], keep_roots: bool) -> Resu
     let mut current = identify(&roots_at(system, u_start, &entries)?, &freqs)?;
     let mut u_prev = u_start;
     let mut before: Option<(f64, Vec<c64>)> = None;
+    // The march up to the first speed in steps no longer than the grid's (at most 200
+    // of them): one step from U ≈ 0 to `999` loses the branches where the grid's step
+    // would not.
+    let step = (speeds[1] - speeds[0]).max((speeds[0] - u_start) / 200.0);
+    let mut u = u_start + step;
+    while u < speeds[0] - 0.5 * step {
+        let next =
+            advance(system, &entries, u_prev, &current, before.as_ref().map(|(ub, l)| (*ub, l.as_slice())), u, 0)?;
+        before = Some((u_prev, current.iter().map(|r| r.lambda).collect()));
+        current = next;
+        u_prev = u;
+        u += step;
+    }
     let mut branches: Vec<Branch> = (0..nq)
         .map(|i| Branch {
             mode: i + 1,

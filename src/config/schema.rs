@@ -196,7 +196,8 @@ pub struct Param {
     pub group: Group,
     /// Its kind, accessors and range.
     pub access: Access,
-    /// A condition beyond the range, in words (e.g. `> |x_α|`), checked by `check`.
+    /// A condition beyond the range, in words (e.g. `> |x_α|`), checked by `check`; the
+    /// wake's conditions for the aerodynamic modes by [`modes_errors`] instead.
     pub rule: Option<&'static str>,
     /// Checks the rule for a configuration whose ranges passed.
     check: Option<fn(&Config) -> Option<Error>>,
@@ -205,7 +206,8 @@ pub struct Param {
     pub body_only: bool,
     /// Older, shorter CLI flag, kept working.
     pub alias: Option<&'static str>,
-    /// A remark the page shows under a choice.
+    /// A remark: the page shows a choice's under it; a number's says why its range is
+    /// what it is.
     pub note: &'static str,
 }
 
@@ -265,10 +267,13 @@ impl Param {
 
     /// The error for this field's value in `cfg` if it lies outside its range.
     pub fn range_error(&self, cfg: &Config) -> Option<Error> {
-        // An empty interval (its ends depend on other fields) is the rule's to explain.
-        if let (Some(range), Some(check)) = (self.range(), self.check) {
-            if range.lo.at(cfg) > range.hi.at(cfg) {
-                return check(cfg);
+        // An empty interval (its ends depend on other fields) is the rule's to explain,
+        // or, without a rule, the error of the field it depends on (wake_length's end
+        // 100 AR for a negative aspect_ratio).
+        if let Some(range) = self.range() {
+            let (lo, hi) = (range.lo.at(cfg), range.hi.at(cfg));
+            if lo > hi || lo.is_nan() || hi.is_nan() {
+                return self.check.and_then(|check| check(cfg));
             }
         }
         match &self.access {
@@ -525,6 +530,55 @@ fn wing_position_rule(c: &Config) -> Option<Error> {
     })
 }
 
+/// The rules of the wake that only the aerodynamic modes need (the unsteady model:
+/// flutter, response, aero-modes), checked by [`crate::AeroModel::build`] after
+/// [`Config::validate`]: a steady analysis runs with one row of 1000 chords. Their text is
+/// in the table ([`Param::rule`] of `wake_rows`, `wake_length` and `aero_modes`).
+///
+/// * `wake_rows ≥ 2`: the wake has one z = 0 mode a strip, which the model never keeps,
+///   so at most (R − 1)·n_s modes; one row has none.
+/// * `0.01 ≤ wake_length ≤ min(5000, 100 AR)`: no mode passes the condition limit
+///   beyond 1000, 1000, 600 and 500 semispans at AR 0.1, 0.5, 2 and 10 (fewer and fewer
+///   from ~100: 21 of 20 asked at 100, 9 at 200, 3 at 500 for AR 10), and below 1e-8
+///   chords the wake's eigenproblem degenerates.
+/// * `aero_modes ≤ (R − 1)·n_s`.
+pub fn modes_errors(c: &Config) -> Vec<Error> {
+    let mut out = Vec::new();
+    if c.wake_rows < 2 {
+        out.push(Error::invalid(
+            "wake_rows",
+            c.wake_rows,
+            "at least 2 rows for the aerodynamic modes: one row's only mode a strip is z = 0, never kept",
+        ));
+    }
+    let longest = (100.0 * c.aspect_ratio).min(5000.0);
+    if !(0.01..=longest).contains(&c.wake_length) {
+        out.push(Error::invalid(
+            "wake_length",
+            short(c.wake_length),
+            format!(
+                "a wake in [0.01, {}] chords for the aerodynamic modes (up to 100 semispans, AR = {}): a longer one's \
+                 modes are ill-conditioned, a shorter one's eigenproblem degenerates",
+                format_number(longest),
+                format_number(c.aspect_ratio)
+            ),
+        ));
+    }
+    let strips = c.panels().1;
+    if c.wake_rows >= 2 && c.aero_modes > strips * (c.wake_rows - 1) {
+        out.push(Error::invalid(
+            "aero_modes",
+            c.aero_modes,
+            format!(
+                "at most {} for this wake ({} rows × {strips} strips, less one z = 0 mode a strip): fewer modes or more wake rows",
+                strips * (c.wake_rows - 1),
+                c.wake_rows
+            ),
+        ));
+    }
+    out
+}
+
 fn speeds_rule(c: &Config) -> Option<Error> {
     (c.speeds.max <= c.speeds.min).then(|| {
         Error::invalid(
@@ -627,7 +681,8 @@ use Group::{Geometry, Numerics, Speeds, Structure};
 
 /// Every configuration field, in the order the page and the README show them.
 pub static PARAMS: [Param; 28] = [
-    p("sigma", "σ", "bending/torsion frequency ratio ω_h/ω_θ", "–", Structure, number!(sigma, open_closed(0.0, 5.0))),
+    p("sigma", "σ", "bending/torsion frequency ratio ω_h/ω_θ", "–", Structure, number!(sigma, closed(0.001, 5.0)))
+        .note("below 1e-6 the bending branches cannot be told apart at U → 0"),
     p("a", "a", "elastic axis at (1 + a)b aft of the leading edge", "b", Structure, number!(a, open(-1.0, 1.0))),
     p(
         "x_alpha",
@@ -637,7 +692,8 @@ pub static PARAMS: [Param; 28] = [
         Structure,
         number!(x_alpha, open(-1.0, 1.0)),
     ),
-    p("mass_ratio", "μ̃", "mass ratio m/(πρb²)", "–", Structure, number!(mass_ratio, open_closed(0.0, 1e5))),
+    p("mass_ratio", "μ̃", "mass ratio m/(πρb²)", "–", Structure, number!(mass_ratio, closed(0.001, 1e5)))
+        .note("below ~1e-12 the branches are lost at U → 0 (a hydrofoil's is ~1)"),
     p(
         "r_alpha",
         "r_α",
@@ -823,16 +879,25 @@ pub static PARAMS: [Param; 28] = [
         ),
     ),
     p("beam_elements", "n_e", "beam finite elements", "–", Numerics, integer!(beam_elements, closed(2.0, 1000.0))),
-    p("wake_length", "L_w", "wake length", "c", Numerics, number!(wake_length, open_closed(0.0, 5000.0))),
-    p("wake_rows", "R", "wake rows: δ = L_w/R = UΔt", "–", Numerics, integer!(wake_rows, closed(1.0, 2000.0))),
+    p("wake_length", "L_w", "wake length", "c", Numerics, number!(wake_length, open_closed(0.0, 5000.0)))
+        .rule("0.01 ≤ L_w ≤ 100 AR for the aerodynamic modes", |_| None)
+        .note(
+            "the aerodynamic modes (flutter, response) need a wake of up to 100 semispans: a longer one barely \
+             reaches the wing and its modes become ill-conditioned (none is left beyond ~500 semispans); \
+             below 1e-8 chords the wake's eigenproblem degenerates. The steady lift takes any length",
+        ),
+    p("wake_rows", "R", "wake rows: δ = L_w/R = UΔt", "–", Numerics, integer!(wake_rows, closed(1.0, 2000.0)))
+        .rule("≥ 2 for the aerodynamic modes", |_| None)
+        .note("one row has no aerodynamic mode (a strip's one mode is z = 0); the steady lift takes one"),
     p(
         "wake_first_row",
         "δ_1/δ",
         "first wake row over δ (constant wake)",
         "–",
         Numerics,
-        number!(wake_first_row, open_closed(0.0, 1.0)),
-    ),
+        number!(wake_first_row, closed(0.001, 1.0)),
+    )
+    .note("below ~1e-16 the first row vanishes in round-off and the wake's eigenvalues do not converge"),
     p(
         "wake_model",
         "wake",

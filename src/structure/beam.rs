@@ -104,6 +104,19 @@ pub struct SectionMotion {
 }
 
 impl Beam {
+    /// The beam of a configuration's Table 1 parameters for a chord of `chord`: clamped
+    /// at the wing root (y = 0 for the wing alone, the fuselage side y = R = D/2 on a
+    /// body), along the exposed semispan AR·c, `beam_elements` elements.
+    pub fn of_config(cfg: &Config, chord: f64) -> Self {
+        let length = cfg.aspect_ratio * chord;
+        Beam {
+            section: Section::from_table1(cfg, length),
+            root: 0.5 * cfg.body_diameter_ratio * chord,
+            length,
+            elements: cfg.beam_elements,
+        }
+    }
+
     /// Checks the sizes.
     pub fn validate(&self) -> Result<()> {
         let s = &self.section;
