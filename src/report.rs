@@ -28,7 +28,8 @@ pub type Timing = (String, f64);
 /// Everything a flutter analysis reports.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Report {
-    /// The lowest-speed flutter crossing of the sweep, if any.
+    /// The flutter point of the sweep: in the swept range, or `None` (no crossing, or a
+    /// branch already unstable at the first speed, which a warning reports).
     pub flutter: Option<FlutterPoint>,
     /// Divergence speed U_D/(bω_θ), if the static stiffness vanishes in the sweep's range.
     pub divergence: Option<f64>,
@@ -47,7 +48,9 @@ pub struct Report {
     pub aero_states: usize,
     /// `[stage, milliseconds]` in the order the stages ran.
     pub timings: Vec<Timing>,
-    /// What the user should know about the accuracy (a mesh coarser than the auto mesh).
+    /// What the user should know about the result: a mesh coarser than the auto mesh,
+    /// fewer aerodynamic modes kept than asked for, branches already unstable at the
+    /// first speed.
     #[serde(default)]
     pub warnings: Vec<String>,
     /// The configuration analysed, completed with the defaults.
@@ -58,6 +61,7 @@ impl Report {
     /// The report of a flutter result for `config`, with stage timings in ms.
     pub fn new(result: FlutterResult, config: &Config, timings: Vec<Timing>) -> Self {
         let (chordwise, spanwise) = config.panels();
+        let warnings = warnings(&result.sweep, result.aero_states, config);
         Report {
             flutter: result.sweep.flutter,
             divergence: result.divergence,
@@ -68,7 +72,7 @@ impl Report {
             mesh: MeshSummary { body: result.panels.0, wake: result.panels.1, chordwise, spanwise },
             aero_states: result.aero_states,
             timings,
-            warnings: crate::config::coarse_mesh_warning(config).into_iter().collect(),
+            warnings,
             config: config.clone(),
         }
     }
@@ -83,6 +87,31 @@ impl Report {
     pub fn csv(&self) -> String {
         branches_csv(&self.branches)
     }
+}
+
+/// What the user should know about a result: a mesh coarser than the auto mesh, fewer
+/// aerodynamic modes kept than asked for (only the well-conditioned ones are kept,
+/// docs/method.md §3.3), branches already unstable at the first speed.
+fn warnings(sweep: &crate::aeroelastic::flutter::Sweep, aero_states: usize, config: &Config) -> Vec<String> {
+    let mut out: Vec<String> = crate::config::coarse_mesh_warning(config).into_iter().collect();
+    if aero_states < config.aero_modes {
+        out.push(format!(
+            "aero_modes = {} asked, {aero_states} kept: the wake has no more well-conditioned modes \
+             (the rest would add round-off, not accuracy); the result is that of {aero_states}",
+            config.aero_modes
+        ));
+    }
+    if !sweep.unstable_at_start.is_empty() {
+        let list: Vec<String> = sweep.unstable_at_start.iter().map(|b| b.to_string()).collect();
+        out.push(format!(
+            "branch {} already unstable at the first speed U = {}: it crossed below the swept range \
+             (not searched), so the flutter speed is below U = {}; lower speeds.min to find it",
+            list.join(", "),
+            crate::error::short(config.speeds.min),
+            crate::error::short(config.speeds.min)
+        ));
+    }
+    out
 }
 
 /// The one CSV layout of U-g and U-ω data (also the typical section's).

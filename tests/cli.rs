@@ -848,6 +848,23 @@ fn bad_files_and_arguments_exit_with_2_and_say_why() {
     assert!(e.contains("Usage:"), "{e}");
 }
 
+#[test]
+fn a_sweep_above_the_flutter_speed_has_no_flutter_point() {
+    // The small case flutters at U ≈ 2.8: swept from 3, the flutter point is below the
+    // range (it once was reported there), so there is none, and a warning says why.
+    let out = bemrom(&small_args("flutter", &["--speeds", "3:10:10"]));
+    assert!(out.status.success());
+    let stderr = String::from_utf8(out.stderr).unwrap();
+    assert!(stderr.contains("already unstable at the first speed U = 3"), "{stderr}");
+    let text = String::from_utf8(out.stdout).unwrap();
+    assert!(text.contains("flutter    below U = 3 (branch 2 already unstable there)"), "{text}");
+    let out = bemrom(&small_args("flutter", &["--speeds", "3:10:10", "--format", "json"]));
+    let r: Report = serde_json::from_slice(&out.stdout).expect("a report");
+    assert!(r.flutter.is_none(), "{:?}", r.flutter);
+    assert!(r.warnings.iter().any(|w| w.contains("already unstable")), "{:?}", r.warnings);
+    assert!(r.crossings.iter().all(|c| (3.0..=10.0).contains(&c.speed)), "{:?}", r.crossings);
+}
+
 // --- a closed standard output ----------------------------------------------------------
 
 #[test]

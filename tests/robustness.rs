@@ -71,6 +71,30 @@ fn with_speeds(min: f64, max: f64, count: usize) -> Config {
 }
 
 #[test]
+fn the_flutter_point_lies_in_the_swept_range_or_is_none() {
+    // The small case flutters at U ≈ 2.79; swept from 3 (above it) the flutter point was
+    // once the crossing of the march from U ≈ 0 up to the first speed, 2.79, outside the
+    // range.
+    let below = bemrom::analysis::flutter(&with_speeds(0.1, 10.0, 100), false, &mut |_| {}).unwrap();
+    let u_f = below.sweep.flutter.expect("flutter from 0.1").speed;
+    assert!(u_f < 3.0, "{u_f}");
+    let r = bemrom::analysis::flutter(&with_speeds(3.0, 10.0, 10), false, &mut |_| {}).unwrap();
+    assert_eq!(r.sweep.flutter, None, "{:?}", r.sweep.flutter);
+    assert_eq!(r.sweep.unstable_at_start, [below.sweep.flutter.unwrap().branch]);
+    for c in &r.sweep.crossings {
+        assert!((3.0..=10.0).contains(&c.speed), "crossing at {}", c.speed);
+    }
+    // The report says why, and what to do.
+    let report = bemrom::Report::new(r, &with_speeds(3.0, 10.0, 10), Vec::new());
+    assert!(report.flutter.is_none());
+    assert!(report.warnings.iter().any(|w| w.contains("already unstable") && w.contains("speeds.min")));
+    // Swept from below, the same flutter point as before.
+    let r = bemrom::analysis::flutter(&with_speeds(0.1, 5.0, 50), false, &mut |_| {}).unwrap();
+    assert!(r.sweep.unstable_at_start.is_empty());
+    assert!((r.sweep.flutter.unwrap().speed - u_f).abs() < 1e-6 * u_f);
+}
+
+#[test]
 fn lost_branches_blame_the_sweep_and_say_how_dense() {
     // Two speeds 1000 apart: the branches cannot be followed across the step.
     let e = bemrom::analysis::flutter(&with_speeds(0.1, 1000.0, 2), false, &mut |_| {}).unwrap_err();
@@ -80,6 +104,25 @@ fn lost_branches_blame_the_sweep_and_say_how_dense() {
     bemrom::analysis::flutter(&with_speeds(0.1, 1000.0, 201), false, &mut |_| {}).unwrap();
     // A grid that starts high is reached in steps, not in one from U ≈ 0.
     bemrom::analysis::flutter(&with_speeds(999.0, 1000.0, 2), false, &mut |_| {}).unwrap();
+}
+
+#[test]
+fn fewer_modes_kept_than_asked_is_reported() {
+    // The small case's wake has 78 modes, 52 of them well-conditioned: only those are
+    // kept (the others add round-off, docs/method.md §3.3), and the report says so.
+    let cfg = Config { aero_modes: 70, ..small() };
+    let r = bemrom::analysis::flutter(&cfg, false, &mut |_| {}).unwrap();
+    assert!(r.aero_states < 70, "{}", r.aero_states);
+    let report = bemrom::Report::new(r, &cfg, Vec::new());
+    let kept = report.aero_states.to_string();
+    assert!(
+        report.warnings.iter().any(|w| w.contains("aero_modes = 70") && w.contains(&kept)),
+        "{:?}",
+        report.warnings
+    );
+    // As many as asked: no such warning.
+    let r = bemrom::analysis::flutter(&small(), false, &mut |_| {}).unwrap();
+    assert!(bemrom::Report::new(r, &small(), Vec::new()).warnings.iter().all(|w| !w.contains("aero_modes")));
 }
 
 #[test]

@@ -62,10 +62,17 @@ pub struct FlutterPoint {
 pub struct Sweep {
     /// Structural branches.
     pub branches: Vec<Branch>,
-    /// The lowest-speed flutter crossing in the range, if any.
+    /// The flutter point: the lowest-speed crossing between the first and the last speed
+    /// when every branch is stable at the first; `None` when there is none, or when a
+    /// branch is already unstable at the first speed (the flutter speed is below the
+    /// range: [`Sweep::unstable_at_start`]).
     pub flutter: Option<FlutterPoint>,
     /// Every upward crossing found, by speed.
     pub crossings: Vec<FlutterPoint>,
+    /// The branches (their in-vacuo modes) already unstable at the first speed: they
+    /// crossed below the swept range, which is not searched.
+    #[serde(default)]
+    pub unstable_at_start: Vec<usize>,
     /// Every root at every speed of the grid (re, im), when asked for.
     pub roots: Option<Vec<Vec<[f64; 2]>>>,
 }
@@ -261,7 +268,10 @@ pub fn sweep(system: &dyn StateSystem, speeds: &[f64], keep_roots: bool) -> Resu
     sweep_grid(system, speeds, keep_roots).map_err(|e| lost_as_count(e, speeds))
 }
 
-/// [`sweep`] on a checked grid.
+/// [`sweep`] on a checked grid. Crossings are looked for between the grid's speeds only:
+/// a branch already unstable at the first speed crossed below the range (it is listed in
+/// [`Sweep::unstable_at_start`], and the flutter point is `None`). So the flutter point
+/// lies in the swept range or is `None`.
 fn sweep_grid(system: &dyn StateSystem, speeds: &[f64], keep_roots: bool) -> Result<Sweep> {
     let entries = system.structural_entries();
     let freqs = system.vacuum_frequencies();
@@ -295,13 +305,20 @@ fn sweep_grid(system: &dyn StateSystem, speeds: &[f64], keep_roots: bool) -> Res
         })
         .collect();
     let mut crossings = Vec::new();
+    let mut unstable_at_start = Vec::new();
     let mut roots = keep_roots.then(Vec::new);
-    for &u in speeds {
+    for (i, &u) in speeds.iter().enumerate() {
         let next =
             advance(system, &entries, u_prev, &current, before.as_ref().map(|(ub, l)| (*ub, l.as_slice())), u, 0)?;
         for b in 0..nq {
             let (l0, l1) = (current[b].lambda, next[b].lambda);
-            if l0.re < 0.0 && l1.re >= 0.0 {
+            if i == 0 {
+                // The march from U ≈ 0 up to the grid is not part of the range.
+                // Above round-off: at U → 0 a branch's damping is ~1e-16 |λ| either way.
+                if l1.re > 1e-12 * l1.norm() {
+                    unstable_at_start.push(b + 1);
+                }
+            } else if l0.re < 0.0 && l1.re >= 0.0 {
                 crossings.push(refine_crossing(system, &entries, b, u_prev, &current, u, l1)?);
             }
         }
@@ -320,7 +337,9 @@ fn sweep_grid(system: &dyn StateSystem, speeds: &[f64], keep_roots: bool) -> Res
         u_prev = u;
     }
     crossings.sort_by(|a, b| a.speed.total_cmp(&b.speed));
-    Ok(Sweep { branches, flutter: crossings.first().copied(), crossings, roots })
+    // Unstable at the first speed: the flutter speed lies below the range.
+    let flutter = if unstable_at_start.is_empty() { crossings.first().copied() } else { None };
+    Ok(Sweep { branches, flutter, crossings, unstable_at_start, roots })
 }
 
 /// Bisection on U along branch `b` between a stable speed `ua` and an unstable `ub`.

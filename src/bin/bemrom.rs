@@ -569,6 +569,7 @@ fn run(cli: Cli, stdout: &mut dyn Write) -> Result<(), Errors> {
                 let doc = bemrom::render::svg::to_svg(&figure);
                 std::fs::write(path, doc).map_err(|e| Error::Io { message: format!("{path}: {e}") })?;
             }
+            let unstable_at_start = r.sweep.unstable_at_start.clone();
             let report = bemrom::report::Report::new(r, &cfg, timings);
             for w in &report.warnings {
                 eprintln!("warning: {w}");
@@ -596,7 +597,18 @@ fn run(cli: Cli, stdout: &mut dyn Write) -> Result<(), Errors> {
                             f.reduced_frequency,
                             f.branch
                         )?,
-                        None => writeln!(stdout, "  flutter    none in U = {} … {}", cfg.speeds.min, cfg.speeds.max)?,
+                        None if !unstable_at_start.is_empty() => writeln!(
+                            stdout,
+                            "  flutter    below U = {} (branch {} already unstable there)",
+                            short(cfg.speeds.min),
+                            unstable_at_start.iter().map(|b| b.to_string()).collect::<Vec<_>>().join(", ")
+                        )?,
+                        None => writeln!(
+                            stdout,
+                            "  flutter    none in U = {} … {}",
+                            short(cfg.speeds.min),
+                            short(cfg.speeds.max)
+                        )?,
                     }
                     match report.divergence {
                         Some(u) => writeln!(stdout, "  divergence U_D = {u:.4} bω_θ")?,
