@@ -849,6 +849,64 @@ fn bad_files_and_arguments_exit_with_2_and_say_why() {
 }
 
 #[test]
+fn input_is_strict_and_errors_name_the_users_field() {
+    // Files are capped: /dev/zero is refused at once, by name.
+    for flag in ["--config", "--structure"] {
+        let start = std::time::Instant::now();
+        let e = fails(&["config", flag, "/dev/zero"]);
+        assert!(e.contains("/dev/zero") && e.contains("MiB"), "{e}");
+        assert!(start.elapsed().as_secs_f64() < 10.0);
+    }
+    // A byte order mark is accepted; an unknown key inside the mesh is not.
+    let file = temp("strict.json");
+    std::fs::write(&file, "\u{feff}{\"sigma\": 0.5}").expect("write");
+    let text = ok(&["config", "--config", path(&file)]);
+    assert_eq!(serde_json::from_str::<Value>(&text).unwrap()["sigma"], 0.5);
+    std::fs::write(&file, r#"{"mesh": {"chordwise": 16, "spanwise": 10, "wake_rows": 80}}"#).expect("write");
+    let e = fails(&["config", "--config", path(&file)]);
+    assert!(invalid_fields(&e) == ["mesh"] && e.contains("wake_rows"), "{e}");
+    std::fs::write(&file, "[0.9, 0.3]").expect("write");
+    let e = fails(&["config", "--config", path(&file)]);
+    assert!(e.contains("must be a JSON object"), "{e}");
+    std::fs::write(&file, r#"{"speeds": [1, 5, 10], "sigma": null}"#).expect("write");
+    let e = fails(&["config", "--config", path(&file)]);
+    assert_eq!(invalid_fields(&e), ["sigma", "speeds"], "{e}");
+    let _ = std::fs::remove_file(file);
+    // Unused fields are checked: this wrote a file --config could not read back.
+    let e = fails(&["config", "--fuselage-length", "nan"]);
+    assert_eq!(invalid_fields(&e), ["fuselage.length"], "{e}");
+    // Negative values as separate arguments reach the range check.
+    for (flag, value, field) in [
+        ("--aspect-ratio", "-1", "aspect_ratio"),
+        ("--aspect-ratio", "-inf", "aspect_ratio"),
+        ("--sigma", "-.5", "sigma"),
+        ("--wake-rows", "-3", "wake_rows"),
+        ("--speeds", "-1:5:10", "speeds.min"),
+    ] {
+        let e = fails(&["config", flag, value]);
+        assert_eq!(invalid_fields(&e), [field], "{flag} {value}: {e}");
+    }
+    // One wake row: wake_rows is to blame, not aero_modes. A wake whose modes the
+    // eigenanalysis cannot use: refused before any work, by name. (The steady lift
+    // takes both.)
+    for (flag, value) in [("--wake-rows", "1"), ("--wake-length", "1e-9"), ("--wake-length", "2000")] {
+        let e = fails(&["flutter", flag, value]);
+        let field = flag[2..].replace('-', "_");
+        assert_eq!(invalid_fields(&e), [field.as_str()], "{e}");
+        ok(&["steady", flag, value]);
+    }
+    // Numbers are printed short: not 309 digits.
+    let big = format!("1{}", "0".repeat(308));
+    let e = fails(&["config", "--sigma", &big]);
+    assert!(e.contains("got 1e308,") && e.len() < 150, "{e}");
+    let e = fails(&["config", "--wake-rows", &big]);
+    assert!(invalid_fields(&e) == ["wake_rows"] && e.len() < 150, "{e}");
+    // A sweep too coarse to follow the branches: speeds.count, with a denser one.
+    let e = fails(&small_args("flutter", &["--speeds", "0.1:1000:2"]));
+    assert!(invalid_fields(&e) == ["speeds.count"] && e.contains("201 speeds"), "{e}");
+}
+
+#[test]
 fn a_sweep_above_the_flutter_speed_has_no_flutter_point() {
     // The small case flutters at U ≈ 2.8: swept from 3, the flutter point is below the
     // range (it once was reported there), so there is none, and a warning says why.

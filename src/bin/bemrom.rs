@@ -48,7 +48,7 @@ enum Command {
         #[command(flatten)]
         common: Common,
         /// Angle of attack in degrees.
-        #[arg(long, default_value_t = 5.0, allow_negative_numbers = true)]
+        #[arg(long, default_value_t = 5.0, allow_hyphen_values = true)]
         alpha_deg: f64,
     },
     /// Aerodynamic eigenmodes: the discrete-time eigenvalues z nearest 1 and their
@@ -68,10 +68,10 @@ enum Command {
         #[arg(long, value_enum, default_value_t = MotionKind::Pitch)]
         motion: MotionKind,
         /// Reduced frequency k = ωb/U.
-        #[arg(long, default_value_t = 0.1, allow_negative_numbers = true)]
+        #[arg(long, default_value_t = 0.1, allow_hyphen_values = true)]
         reduced_frequency: f64,
         /// Pitch axis and moment reference, as a fraction of the chord from the leading edge.
-        #[arg(long, default_value_t = 0.4, allow_negative_numbers = true)]
+        #[arg(long, default_value_t = 0.4, allow_hyphen_values = true)]
         axis: f64,
         /// Which model answers: the ROM (as in flutter), its discrete-time form, or the full-order model.
         #[arg(long, value_enum, default_value_t = SolverKind::Rom)]
@@ -162,7 +162,7 @@ struct Common {
     #[arg(long = "set", value_name = "KEY=VALUE")]
     set: Vec<String>,
     /// Speeds of the sweep, MIN:MAX:N (U/(bω_θ)): speeds.min, speeds.max, speeds.count.
-    #[arg(long)]
+    #[arg(long, allow_hyphen_values = true)]
     speeds: Option<String>,
     /// A structure in SI units (JSON: ei, gj, mass, inertia, elastic_axis,
     /// centre_of_gravity, chord, semispan, density); it replaces the Table 1 parameters
@@ -204,8 +204,12 @@ impl Args for FieldFlags {
                 .long(p.flag())
                 .value_name(p.kind().to_uppercase())
                 .help(format!("{} {}{unit}: {} (default {})", p.symbol, p.meaning, p.valid(), p.default_value()))
-                .allow_negative_numbers(true)
                 .help_heading("Configuration");
+            // `--aspect-ratio -1` or `-inf` reaches the range check, which names the
+            // field, instead of clap's "unexpected argument".
+            if !matches!(p.access, schema::Access::Choice { .. }) {
+                arg = arg.allow_hyphen_values(true);
+            }
             if let Some(alias) = p.alias {
                 arg = arg.visible_alias(alias);
             }
