@@ -13,6 +13,7 @@ use serde_json::json;
 use bemrom::analysis::steady_wing;
 use bemrom::analysis::{AeroModel, AeroOptions, AeroSolver};
 use bemrom::config::{schema, Config, SpeedRange};
+use bemrom::error::short;
 use bemrom::reference::validation::{
     flutter_table, markdown, steady_table, typical_section_table, unsteady_table, wing_body_table,
 };
@@ -47,7 +48,7 @@ enum Command {
         #[command(flatten)]
         common: Common,
         /// Angle of attack in degrees.
-        #[arg(long, default_value_t = 5.0, allow_negative_numbers = true)]
+        #[arg(long, default_value_t = 5.0, allow_hyphen_values = true)]
         alpha_deg: f64,
     },
     /// Aerodynamic eigenmodes: the discrete-time eigenvalues z nearest 1 and their
@@ -67,10 +68,10 @@ enum Command {
         #[arg(long, value_enum, default_value_t = MotionKind::Pitch)]
         motion: MotionKind,
         /// Reduced frequency k = ωb/U.
-        #[arg(long, default_value_t = 0.1, allow_negative_numbers = true)]
+        #[arg(long, default_value_t = 0.1, allow_hyphen_values = true)]
         reduced_frequency: f64,
         /// Pitch axis and moment reference, as a fraction of the chord from the leading edge.
-        #[arg(long, default_value_t = 0.4, allow_negative_numbers = true)]
+        #[arg(long, default_value_t = 0.4, allow_hyphen_values = true)]
         axis: f64,
         /// Which model answers: the ROM (as in flutter), its discrete-time form, or the full-order model.
         #[arg(long, value_enum, default_value_t = SolverKind::Rom)]
@@ -161,7 +162,7 @@ struct Common {
     #[arg(long = "set", value_name = "KEY=VALUE")]
     set: Vec<String>,
     /// Speeds of the sweep, MIN:MAX:N (U/(bω_θ)): speeds.min, speeds.max, speeds.count.
-    #[arg(long)]
+    #[arg(long, allow_hyphen_values = true)]
     speeds: Option<String>,
     /// A structure in SI units (JSON: ei, gj, mass, inertia, elastic_axis,
     /// centre_of_gravity, chord, semispan, density); it replaces the Table 1 parameters
@@ -203,8 +204,12 @@ impl Args for FieldFlags {
                 .long(p.flag())
                 .value_name(p.kind().to_uppercase())
                 .help(format!("{} {}{unit}: {} (default {})", p.symbol, p.meaning, p.valid(), p.default_value()))
-                .allow_negative_numbers(true)
                 .help_heading("Configuration");
+            // `--aspect-ratio -1` or `-inf` reaches the range check, which names the
+            // field, instead of clap's "unexpected argument".
+            if !matches!(p.access, schema::Access::Choice { .. }) {
+                arg = arg.allow_hyphen_values(true);
+            }
             if let Some(alias) = p.alias {
                 arg = arg.visible_alias(alias);
             }
@@ -226,10 +231,13 @@ impl Common {
     fn config(&self) -> Result<Config, Errors> {
         let mut cfg = match &self.config {
             Some(path) => {
-                let text = std::fs::read_to_string(path).map_err(|e| Error::Io { message: format!("{path}: {e}") })?;
-                Config::from_json(&text).map_err(|e| match e {
-                    Error::Parse { message } => Error::Parse { message: format!("{path}: {message}") },
-                    e => e,
+                let text = bemrom::config::read_file(path)?;
+                Config::from_json_all(&text).map_err(|errors| {
+                    let in_file = |e| match e {
+                        Error::Parse { message } => Error::Parse { message: format!("{path}: {message}") },
+                        e => e,
+                    };
+                    Errors(errors.into_iter().map(in_file).collect())
                 })?
             }
             None => Config::default(),
@@ -263,9 +271,11 @@ impl Common {
     /// The `--structure` file, with its scales.
     fn dimensional(&self) -> Result<Option<(Dimensional, Scales)>, Error> {
         let Some(path) = &self.structure else { return Ok(None) };
-        let text = std::fs::read_to_string(path).map_err(|e| Error::Io { message: format!("{path}: {e}") })?;
-        let d: Dimensional =
-            serde_json::from_str(&text).map_err(|e| Error::Parse { message: format!("{path}: {e}") })?;
+        let text = bemrom::config::read_file(path)?;
+        let d = Dimensional::from_json(&text).map_err(|e| match e {
+            Error::Parse { message } => Error::Parse { message: format!("{path}: {message}") },
+            e => e,
+        })?;
         let scales = d.apply(&Config::default())?.1;
         Ok(Some((d, scales)))
     }
@@ -274,7 +284,7 @@ impl Common {
     /// work with the errors of the command's own flags (`own`): every error at once.
     fn checked(&self, formats: &[&str], mut own: Vec<Error>) -> Result<(Config, String), Errors> {
         if !formats.contains(&self.format.as_str()) {
-            own.insert(0, Error::invalid("format", format!("{:?}", self.format), format!("one of {formats:?}")));
+            own.insert(0, Error::invalid("format", bemrom::error::quoted(&self.format), format!("one of {formats:?}")));
         }
         match self.config() {
             Ok(cfg) if own.is_empty() => Ok((cfg, self.format.clone())),
@@ -563,6 +573,7 @@ fn run(cli: Cli, stdout: &mut dyn Write) -> Result<(), Errors> {
                 let doc = bemrom::render::svg::to_svg(&figure);
                 std::fs::write(path, doc).map_err(|e| Error::Io { message: format!("{path}: {e}") })?;
             }
+            let unstable_at_start = r.sweep.unstable_at_start.clone();
             let report = bemrom::report::Report::new(r, &cfg, timings);
             for w in &report.warnings {
                 eprintln!("warning: {w}");
@@ -590,7 +601,18 @@ fn run(cli: Cli, stdout: &mut dyn Write) -> Result<(), Errors> {
                             f.reduced_frequency,
                             f.branch
                         )?,
-                        None => writeln!(stdout, "  flutter    none in U = {} … {}", cfg.speeds.min, cfg.speeds.max)?,
+                        None if !unstable_at_start.is_empty() => writeln!(
+                            stdout,
+                            "  flutter    below U = {} (branch {} already unstable there)",
+                            short(cfg.speeds.min),
+                            unstable_at_start.iter().map(|b| b.to_string()).collect::<Vec<_>>().join(", ")
+                        )?,
+                        None => writeln!(
+                            stdout,
+                            "  flutter    none in U = {} … {}",
+                            short(cfg.speeds.min),
+                            short(cfg.speeds.max)
+                        )?,
                     }
                     match report.divergence {
                         Some(u) => writeln!(stdout, "  divergence U_D = {u:.4} bω_θ")?,
@@ -621,7 +643,11 @@ fn run(cli: Cli, stdout: &mut dyn Write) -> Result<(), Errors> {
                 writeln!(
                     stdout,
                     "bemrom typical-section: {aero} aerodynamics, σ {} a {} x_α {} μ̃ {} r_α {}",
-                    cfg.sigma, cfg.a, cfg.x_alpha, cfg.mass_ratio, cfg.r_alpha
+                    short(cfg.sigma),
+                    short(cfg.a),
+                    short(cfg.x_alpha),
+                    short(cfg.mass_ratio),
+                    short(cfg.r_alpha)
                 )?;
                 match &r.flutter {
                     Some(f) => writeln!(
@@ -629,7 +655,7 @@ fn run(cli: Cli, stdout: &mut dyn Write) -> Result<(), Errors> {
                         "  flutter    U_F = {:.4} bω_θ, ω_F = {:.4} ω_θ, k_F = {:.4}",
                         f.speed, f.frequency, f.reduced_frequency
                     )?,
-                    None => writeln!(stdout, "  flutter    none up to U = {}", cfg.speeds.max)?,
+                    None => writeln!(stdout, "  flutter    none up to U = {}", short(cfg.speeds.max))?,
                 }
                 match r.divergence {
                     Some(u) => writeln!(stdout, "  divergence U_D = {u:.4} bω_θ")?,

@@ -23,7 +23,7 @@
 use serde::Serialize;
 
 use super::{Config, Linearisation, MeshPreset, MeshSpec, SpanwiseSpacing, WakeModel};
-use crate::error::{Error, Result};
+use crate::error::{quoted, short, Error, Result};
 
 /// The page's and the README's grouping of the parameters.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
@@ -196,7 +196,8 @@ pub struct Param {
     pub group: Group,
     /// Its kind, accessors and range.
     pub access: Access,
-    /// A condition beyond the range, in words (e.g. `> |x_α|`), checked by `check`.
+    /// A condition beyond the range, in words (e.g. `> |x_α|`), checked by `check`; the
+    /// wake's conditions for the aerodynamic modes by [`modes_errors`] instead.
     pub rule: Option<&'static str>,
     /// Checks the rule for a configuration whose ranges passed.
     check: Option<fn(&Config) -> Option<Error>>,
@@ -205,7 +206,8 @@ pub struct Param {
     pub body_only: bool,
     /// Older, shorter CLI flag, kept working.
     pub alias: Option<&'static str>,
-    /// A remark the page shows under a choice.
+    /// A remark: the page shows a choice's under it; a number's says why its range is
+    /// what it is.
     pub note: &'static str,
 }
 
@@ -265,17 +267,20 @@ impl Param {
 
     /// The error for this field's value in `cfg` if it lies outside its range.
     pub fn range_error(&self, cfg: &Config) -> Option<Error> {
-        // An empty interval (its ends depend on other fields) is the rule's to explain.
-        if let (Some(range), Some(check)) = (self.range(), self.check) {
-            if range.lo.at(cfg) > range.hi.at(cfg) {
-                return check(cfg);
+        // An empty interval (its ends depend on other fields) is the rule's to explain,
+        // or, without a rule, the error of the field it depends on (wake_length's end
+        // 100 AR for a negative aspect_ratio).
+        if let Some(range) = self.range() {
+            let (lo, hi) = (range.lo.at(cfg), range.hi.at(cfg));
+            if lo > hi || lo.is_nan() || hi.is_nan() {
+                return self.check.and_then(|check| check(cfg));
             }
         }
         match &self.access {
             Access::Number { get, range, .. } => {
                 let v = get(cfg);
                 (!range.contains(cfg, v))
-                    .then(|| Error::invalid(self.key, v, self.expected("a finite number", range, cfg)))
+                    .then(|| Error::invalid(self.key, short(v), self.expected("a finite number", range, cfg)))
             }
             Access::Integer { get, range, .. } => {
                 let v = get(cfg);
@@ -284,6 +289,31 @@ impl Param {
             }
             Access::Choice { .. } => None,
         }
+    }
+
+    /// The error for a field the configuration does not use (the fuselage's for the
+    /// wing alone): it must still be a finite number within the range's fixed ends, so
+    /// that the configuration's file reads back and stays valid when a body is added;
+    /// the ends that depend on other fields, and the rule, are not checked.
+    pub fn unused_error(&self, cfg: &Config) -> Option<Error> {
+        let Access::Number { get, range, .. } = &self.access else { return None };
+        let v = get(cfg);
+        let end = |b: &Bound, open: bool, sign: f64| match b {
+            Bound::Value(x) => (*x, open),
+            Bound::Rule { .. } => (sign * f64::INFINITY, true),
+        };
+        let ((lo, open_lo), (hi, open_hi)) = (end(&range.lo, range.open_lo, -1.0), end(&range.hi, range.open_hi, 1.0));
+        let ok = v.is_finite() && if open_lo { v > lo } else { v >= lo } && if open_hi { v < hi } else { v <= hi };
+        (!ok).then(|| {
+            Error::invalid(
+                self.key,
+                short(v),
+                format!(
+                    "a finite number in {} (unused while body_diameter_ratio = 0, but checked: the configuration must read back)",
+                    range.text()
+                ),
+            )
+        })
     }
 
     /// The error for this field if it breaks its rule (checked once the ranges pass).
@@ -310,7 +340,7 @@ fn format_number(v: f64) -> String {
     if v == v.trunc() && v.abs() < 1e15 {
         format!("{}", v as i64)
     } else {
-        format!("{v}")
+        short(v)
     }
 }
 
@@ -339,7 +369,7 @@ pub fn param(key: &str) -> Option<&'static Param> {
 pub fn set(cfg: &mut Config, key: &str, text: &str) -> Result<()> {
     let Some(p) = param(key) else {
         let keys: Vec<&str> = PARAMS.iter().map(|p| p.key).collect();
-        return Err(Error::invalid("set", format!("{key:?}"), format!("a configuration key: {}", keys.join(", "))));
+        return Err(Error::invalid("set", quoted(key), format!("a configuration key: {}", keys.join(", "))));
     };
     let text = text.trim();
     match p.access {
@@ -347,13 +377,13 @@ pub fn set(cfg: &mut Config, key: &str, text: &str) -> Result<()> {
             let v = text
                 .replace('−', "-")
                 .parse::<f64>()
-                .map_err(|_| Error::invalid(p.key, format!("{text:?}"), format!("a number in {}", range.text())))?;
+                .map_err(|_| Error::invalid(p.key, quoted(text), format!("a number in {}", range.text())))?;
             set(cfg, v);
         }
         Access::Integer { set, range, .. } => {
             let v = text
                 .parse::<usize>()
-                .map_err(|_| Error::invalid(p.key, format!("{text:?}"), format!("an integer in {}", range.text())))?;
+                .map_err(|_| Error::invalid(p.key, quoted(text), format!("an integer in {}", range.text())))?;
             set(cfg, v);
         }
         Access::Choice { set, choices, .. } => {
@@ -363,7 +393,7 @@ pub fn set(cfg: &mut Config, key: &str, text: &str) -> Result<()> {
             } else if choices.iter().any(|c| c.value == text) {
                 set(cfg, text);
             } else {
-                return Err(Error::invalid(p.key, format!("{text:?}"), format!("one of {}", p.valid())));
+                return Err(Error::invalid(p.key, quoted(text), format!("one of {}", p.valid())));
             }
         }
     }
@@ -373,11 +403,7 @@ pub fn set(cfg: &mut Config, key: &str, text: &str) -> Result<()> {
 /// Applies `key=value` (the CLI's `--set`).
 pub fn set_pair(cfg: &mut Config, pair: &str) -> Result<()> {
     let Some((key, value)) = pair.split_once('=') else {
-        return Err(Error::invalid(
-            "set",
-            format!("{pair:?}"),
-            "KEY=VALUE, e.g. beam_elements=20 or fuselage.length=8",
-        ));
+        return Err(Error::invalid("set", quoted(pair), "KEY=VALUE, e.g. beam_elements=20 or fuselage.length=8"));
     };
     set(cfg, key.trim(), value)
 }
@@ -439,8 +465,11 @@ fn r_alpha_rule(c: &Config) -> Option<Error> {
     (c.r_alpha * c.r_alpha <= c.x_alpha * c.x_alpha).then(|| {
         Error::invalid(
             "r_alpha",
-            c.r_alpha,
-            format!("r_alpha > |x_alpha| = {} (a section's inertia about its c.g. is positive)", c.x_alpha.abs()),
+            short(c.r_alpha),
+            format!(
+                "r_alpha > |x_alpha| = {} (a section's inertia about its c.g. is positive)",
+                format_number(c.x_alpha.abs())
+            ),
         )
     })
 }
@@ -457,21 +486,22 @@ fn body_rule(c: &Config) -> Option<Error> {
     if d < min_d {
         return Some(Error::invalid(
             "body_diameter_ratio",
-            d,
+            short(d),
             format!(
-                "0 (wing alone) or a diameter in [{min_d}, {}]: the root section (t/c = {}) must fit on the body's side with room to spare",
-                (2.0 * c.aspect_ratio).min(2.0),
-                c.thickness_ratio
+                "0 (wing alone) or a diameter in [{}, {}]: the root section (t/c = {}) must fit on the body's side with room to spare",
+                format_number(min_d),
+                format_number((2.0 * c.aspect_ratio).min(2.0)),
+                format_number(c.thickness_ratio)
             ),
         ));
     }
     (d > 2.0 * c.aspect_ratio).then(|| {
         Error::invalid(
             "body_diameter_ratio",
-            d,
+            short(d),
             format!(
                 "at most 2 × aspect_ratio = {}: the body may not be wider than the two exposed wings together",
-                2.0 * c.aspect_ratio
+                format_number(2.0 * c.aspect_ratio)
             ),
         )
     })
@@ -487,9 +517,9 @@ fn wing_position_rule(c: &Config) -> Option<Error> {
     (!ok).then(|| {
         Error::invalid(
             "fuselage.wing_position",
-            f.wing_position,
+            short(f.wing_position),
             if hi + slack >= lo {
-                format!("a position in [{lo}, {hi}] chords: the root chord must lie on the cylinder, behind the nose and ahead of the tail")
+                format!("a position in [{}, {}] chords: the root chord must lie on the cylinder, behind the nose and ahead of the tail", format_number(lo), format_number(hi))
             } else {
                 format!(
                     "a fuselage whose cylinder can carry the root chord: length − nose_length − tail_length is {:.4} chords here, less than 1",
@@ -500,12 +530,61 @@ fn wing_position_rule(c: &Config) -> Option<Error> {
     })
 }
 
+/// The rules of the wake that only the aerodynamic modes need (the unsteady model:
+/// flutter, response, aero-modes), checked by [`crate::AeroModel::build`] after
+/// [`Config::validate`]: a steady analysis runs with one row of 1000 chords. Their text is
+/// in the table ([`Param::rule`] of `wake_rows`, `wake_length` and `aero_modes`).
+///
+/// * `wake_rows ≥ 2`: the wake has one z = 0 mode a strip, which the model never keeps,
+///   so at most (R − 1)·n_s modes; one row has none.
+/// * `0.01 ≤ wake_length ≤ min(5000, 100 AR)`: no mode passes the condition limit
+///   beyond 1000, 1000, 600 and 500 semispans at AR 0.1, 0.5, 2 and 10 (fewer and fewer
+///   from ~100: 21 of 20 asked at 100, 9 at 200, 3 at 500 for AR 10), and below 1e-8
+///   chords the wake's eigenproblem degenerates.
+/// * `aero_modes ≤ (R − 1)·n_s`.
+pub fn modes_errors(c: &Config) -> Vec<Error> {
+    let mut out = Vec::new();
+    if c.wake_rows < 2 {
+        out.push(Error::invalid(
+            "wake_rows",
+            c.wake_rows,
+            "at least 2 rows for the aerodynamic modes: one row's only mode a strip is z = 0, never kept",
+        ));
+    }
+    let longest = (100.0 * c.aspect_ratio).min(5000.0);
+    if !(0.01..=longest).contains(&c.wake_length) {
+        out.push(Error::invalid(
+            "wake_length",
+            short(c.wake_length),
+            format!(
+                "a wake in [0.01, {}] chords for the aerodynamic modes (up to 100 semispans, AR = {}): a longer one's \
+                 modes are ill-conditioned, a shorter one's eigenproblem degenerates",
+                format_number(longest),
+                format_number(c.aspect_ratio)
+            ),
+        ));
+    }
+    let strips = c.panels().1;
+    if c.wake_rows >= 2 && c.aero_modes > strips * (c.wake_rows - 1) {
+        out.push(Error::invalid(
+            "aero_modes",
+            c.aero_modes,
+            format!(
+                "at most {} for this wake ({} rows × {strips} strips, less one z = 0 mode a strip): fewer modes or more wake rows",
+                strips * (c.wake_rows - 1),
+                c.wake_rows
+            ),
+        ));
+    }
+    out
+}
+
 fn speeds_rule(c: &Config) -> Option<Error> {
     (c.speeds.max <= c.speeds.min).then(|| {
         Error::invalid(
             "speeds.max",
-            c.speeds.max,
-            format!("a finite speed in ({}, 1000]: the range must increase", c.speeds.min),
+            short(c.speeds.max),
+            format!("a finite speed in ({}, 1000]: the range must increase", format_number(c.speeds.min)),
         )
     })
 }
@@ -602,7 +681,8 @@ use Group::{Geometry, Numerics, Speeds, Structure};
 
 /// Every configuration field, in the order the page and the README show them.
 pub static PARAMS: [Param; 28] = [
-    p("sigma", "σ", "bending/torsion frequency ratio ω_h/ω_θ", "–", Structure, number!(sigma, open_closed(0.0, 5.0))),
+    p("sigma", "σ", "bending/torsion frequency ratio ω_h/ω_θ", "–", Structure, number!(sigma, closed(0.001, 5.0)))
+        .note("below 1e-6 the bending branches cannot be told apart at U → 0"),
     p("a", "a", "elastic axis at (1 + a)b aft of the leading edge", "b", Structure, number!(a, open(-1.0, 1.0))),
     p(
         "x_alpha",
@@ -612,7 +692,8 @@ pub static PARAMS: [Param; 28] = [
         Structure,
         number!(x_alpha, open(-1.0, 1.0)),
     ),
-    p("mass_ratio", "μ̃", "mass ratio m/(πρb²)", "–", Structure, number!(mass_ratio, open_closed(0.0, 1e5))),
+    p("mass_ratio", "μ̃", "mass ratio m/(πρb²)", "–", Structure, number!(mass_ratio, closed(0.001, 1e5)))
+        .note("below ~1e-12 the branches are lost at U → 0 (a hydrofoil's is ~1)"),
     p(
         "r_alpha",
         "r_α",
@@ -798,16 +879,25 @@ pub static PARAMS: [Param; 28] = [
         ),
     ),
     p("beam_elements", "n_e", "beam finite elements", "–", Numerics, integer!(beam_elements, closed(2.0, 1000.0))),
-    p("wake_length", "L_w", "wake length", "c", Numerics, number!(wake_length, open_closed(0.0, 5000.0))),
-    p("wake_rows", "R", "wake rows: δ = L_w/R = UΔt", "–", Numerics, integer!(wake_rows, closed(1.0, 2000.0))),
+    p("wake_length", "L_w", "wake length", "c", Numerics, number!(wake_length, open_closed(0.0, 5000.0)))
+        .rule("0.01 ≤ L_w ≤ 100 AR for the aerodynamic modes", |_| None)
+        .note(
+            "the aerodynamic modes (flutter, response) need a wake of up to 100 semispans: a longer one barely \
+             reaches the wing and its modes become ill-conditioned (none is left beyond ~500 semispans); \
+             below 1e-8 chords the wake's eigenproblem degenerates. The steady lift takes any length",
+        ),
+    p("wake_rows", "R", "wake rows: δ = L_w/R = UΔt", "–", Numerics, integer!(wake_rows, closed(1.0, 2000.0)))
+        .rule("≥ 2 for the aerodynamic modes", |_| None)
+        .note("one row has no aerodynamic mode (a strip's one mode is z = 0); the steady lift takes one"),
     p(
         "wake_first_row",
         "δ_1/δ",
         "first wake row over δ (constant wake)",
         "–",
         Numerics,
-        number!(wake_first_row, open_closed(0.0, 1.0)),
-    ),
+        number!(wake_first_row, closed(0.001, 1.0)),
+    )
+    .note("below ~1e-16 the first row vanishes in round-off and the wake's eigenvalues do not converge"),
     p(
         "wake_model",
         "wake",

@@ -16,7 +16,7 @@
 use faer::{Mat, Side};
 
 use crate::config::Config;
-use crate::error::{Error, Result};
+use crate::error::{short, Error, Result};
 
 /// First root of 1 + cos β cosh β = 0: the clamped–free bending constant.
 pub const BETA1: f64 = 1.875_104_068_711_961;
@@ -104,6 +104,19 @@ pub struct SectionMotion {
 }
 
 impl Beam {
+    /// The beam of a configuration's Table 1 parameters for a chord of `chord`: clamped
+    /// at the wing root (y = 0 for the wing alone, the fuselage side y = R = D/2 on a
+    /// body), along the exposed semispan AR·c, `beam_elements` elements.
+    pub fn of_config(cfg: &Config, chord: f64) -> Self {
+        let length = cfg.aspect_ratio * chord;
+        Beam {
+            section: Section::from_table1(cfg, length),
+            root: 0.5 * cfg.body_diameter_ratio * chord,
+            length,
+            elements: cfg.beam_elements,
+        }
+    }
+
     /// Checks the sizes.
     pub fn validate(&self) -> Result<()> {
         let s = &self.section;
@@ -115,13 +128,13 @@ impl Beam {
             ("beam.length", self.length),
         ] {
             if !(v.is_finite() && v > 0.0) {
-                return Err(Error::invalid(name, v, "a finite number > 0"));
+                return Err(Error::invalid(name, short(v), "a finite number > 0"));
             }
         }
         if !(s.unbalance.is_finite() && s.unbalance * s.unbalance < s.mass * s.inertia) {
             return Err(Error::invalid(
                 "beam.unbalance",
-                s.unbalance,
+                short(s.unbalance),
                 "|S_α| < √(m I_α): a positive inertia about the c.g.",
             ));
         }

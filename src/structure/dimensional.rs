@@ -4,7 +4,7 @@
 use serde::{Deserialize, Serialize};
 
 use crate::config::Config;
-use crate::error::{Error, Result};
+use crate::error::{short, Error, Result};
 use crate::structure::beam::BETA1;
 
 /// Checks that `value` is finite and lies in the interval (open at the ends asked for).
@@ -14,8 +14,13 @@ fn check(name: &'static str, value: f64, lo: f64, hi: f64, open_lo: bool, open_h
     if value.is_finite() && lo_ok && hi_ok {
         Ok(())
     } else {
-        let (l, r) = (if open_lo { "(" } else { "[" }, if open_hi { ")" } else { "]" });
-        Err(Error::invalid(name, value, format!("a finite number in {l}{lo}, {hi}{r}")))
+        let expected = if hi == f64::MAX {
+            format!("a finite number {} {}", if open_lo { ">" } else { "≥" }, short(lo))
+        } else {
+            let (l, r) = (if open_lo { "(" } else { "[" }, if open_hi { ")" } else { "]" });
+            format!("a finite number in {l}{}, {}{r}", short(lo), short(hi))
+        };
+        Err(Error::invalid(name, short(value), expected))
     }
 }
 
@@ -56,7 +61,47 @@ pub struct Scales {
     pub speed: f64,
 }
 
+/// The fields of a structure file, each named as its errors name it.
+const FIELDS: [(&str, &str); 9] = [
+    ("ei", "structure.ei"),
+    ("gj", "structure.gj"),
+    ("mass", "structure.mass"),
+    ("inertia", "structure.inertia"),
+    ("elastic_axis", "structure.elastic_axis"),
+    ("centre_of_gravity", "structure.centre_of_gravity"),
+    ("chord", "structure.chord"),
+    ("semispan", "structure.semispan"),
+    ("density", "structure.density"),
+];
+
 impl Dimensional {
+    /// Reads a structure from JSON (a leading byte order mark skipped): an object with
+    /// every field of [`Dimensional`] a number. A wrong or missing field is an error
+    /// naming it (`structure.ei`); an unknown key names the structure.
+    pub fn from_json(text: &str) -> Result<Self> {
+        use serde_json::Value;
+        let value: Value = serde_json::from_str(crate::config::strip_bom(text))
+            .map_err(|e| Error::Parse { message: e.to_string() })?;
+        let keys = FIELDS.map(|(k, _)| k).join(", ");
+        let Value::Object(map) = &value else {
+            return Err(Error::invalid("structure", "not an object", format!("a JSON object with the keys {keys}")));
+        };
+        if let Some(k) = map.keys().find(|k| !FIELDS.iter().any(|(f, _)| f == k)) {
+            return Err(Error::invalid("structure", format!("the unknown key {k:?}"), format!("only the keys {keys}")));
+        }
+        for (key, name) in FIELDS {
+            match map.get(key) {
+                Some(Value::Number(_)) => {}
+                Some(Value::Null) => return Err(Error::invalid(name, "null", "a finite number (JSON has no NaN)")),
+                Some(_) => return Err(Error::invalid(name, "not a number", "a finite number")),
+                None => {
+                    return Err(Error::invalid(name, "nothing", format!("a number: a structure needs all of {keys}")))
+                }
+            }
+        }
+        serde_json::from_value(value).map_err(|e| Error::Parse { message: e.to_string() })
+    }
+
     /// The configuration with Table 1's parameters and the aspect ratio replaced by the
     /// ones of this structure, and the scales that convert results back to SI units:
     /// b = c/2, a = 2x_ea/c − 1, x_α = (x_cg − x_ea)/b, μ̃ = m/(πρb²), r_α = √(I_α/(m b²)),
