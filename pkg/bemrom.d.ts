@@ -166,7 +166,7 @@ export function speedError(speed: number, refined: Float64Array | number[]): num
  * The 2-D typical section of the same Table 1 parameters (`aero`: "theodorsen",
  * "jones" or "steady"), for the page's overlay.
  */
-export function typicalSection(config: BemromConfig | undefined, aero: string): BemromSectionResult;
+export function typicalSection(config: BemromConfig | undefined, aero: "theodorsen" | "jones" | "steady"): BemromSectionResult;
 
 /**
  * Validates a (possibly partial) configuration and returns it completed with the
@@ -190,7 +190,7 @@ export interface InitOutput {
     readonly meshWarning: (a: any) => [number, number, number];
     readonly refinedConfigs: (a: any) => [number, number, number];
     readonly speedError: (a: number, b: number, c: number) => [number, number, number];
-    readonly typicalSection: (a: any, b: number, c: number) => [number, number, number];
+    readonly typicalSection: (a: any, b: any) => [number, number, number];
     readonly validateConfig: (a: any) => [number, number, number];
     readonly __wbindgen_malloc: (a: number, b: number) => number;
     readonly __wbindgen_realloc: (a: number, b: number, c: number, d: number) => number;

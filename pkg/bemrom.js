@@ -186,13 +186,11 @@ export function speedError(speed, refined) {
  * The 2-D typical section of the same Table 1 parameters (`aero`: "theodorsen",
  * "jones" or "steady"), for the page's overlay.
  * @param {BemromConfig | undefined} config
- * @param {string} aero
+ * @param {"theodorsen" | "jones" | "steady"} aero
  * @returns {BemromSectionResult}
  */
 export function typicalSection(config, aero) {
-    const ptr0 = passStringToWasm0(aero, wasm.__wbindgen_malloc, wasm.__wbindgen_realloc);
-    const len0 = WASM_VECTOR_LEN;
-    const ret = wasm.typicalSection(config, ptr0, len0);
+    const ret = wasm.typicalSection(config, aero);
     if (ret[2]) {
         throw takeFromExternrefTable0(ret[1]);
     }
@@ -303,6 +301,10 @@ function __wbg_get_imports() {
         __wbg___wbindgen_throw_4c88d8bf264fd984: function(arg0, arg1) {
             throw new Error(getStringFromWasm0(arg0, arg1));
         },
+        __wbg___wbindgen_typeof_ee4990276e02f607: function(arg0) {
+            const ret = typeof arg0;
+            return ret;
+        },
         __wbg_arc_df3f7eb77e59876f: function() { return handleError(function (arg0, arg1, arg2, arg3, arg4, arg5) {
             arg0.arc(arg1, arg2, arg3, arg4, arg5);
         }, arguments); },
@@ -339,6 +341,10 @@ function __wbg_get_imports() {
             const ret = arg0.done;
             return ret;
         },
+        __wbg_entries_7bb1459bd9b5c2b9: function(arg0) {
+            const ret = Object.entries(arg0);
+            return ret;
+        },
         __wbg_fillRect_e1f0b9915220348b: function(arg0, arg1, arg2, arg3, arg4) {
             arg0.fillRect(arg1, arg2, arg3, arg4);
         },
@@ -360,6 +366,10 @@ function __wbg_get_imports() {
             const ret = Reflect.get(arg0, arg1);
             return ret;
         }, arguments); },
+        __wbg_get_d7176cfb76d71114: function(arg0, arg1) {
+            const ret = arg0[arg1 >>> 0];
+            return ret;
+        },
         __wbg_get_unchecked_e6325ad374eff861: function(arg0, arg1) {
             const ret = arg0[arg1 >>> 0];
             return ret;
@@ -396,6 +406,26 @@ function __wbg_get_imports() {
             let result;
             try {
                 result = arg0 instanceof Float64Array;
+            } catch (_) {
+                result = false;
+            }
+            const ret = result;
+            return ret;
+        },
+        __wbg_instanceof_Map_0b4fc8b62e73f163: function(arg0) {
+            let result;
+            try {
+                result = arg0 instanceof Map;
+            } catch (_) {
+                result = false;
+            }
+            const ret = result;
+            return ret;
+        },
+        __wbg_instanceof_Set_7768a118d44ac511: function(arg0) {
+            let result;
+            try {
+                result = arg0 instanceof Set;
             } catch (_) {
                 result = false;
             }
