@@ -146,29 +146,21 @@ pub fn flutter_with_error(cfg: &Config, keep_roots: bool, on_stage: &mut dyn FnM
 }
 
 /// The analyses of `cfg` and the refined configurations, side by side where there are
-/// threads.
-#[cfg(not(target_arch = "wasm32"))]
+/// threads (natively; one after the other in wasm).
 fn run_refined(
     cfg: &Config,
     fine: &[Config; 2],
     keep_roots: bool,
     on_stage: &mut dyn FnMut(&str),
 ) -> (Result<FlutterResult>, Vec<Result<FlutterResult>>) {
-    std::thread::scope(|s| {
+    #[cfg(not(target_arch = "wasm32"))]
+    return std::thread::scope(|s| {
         let others: Vec<_> = fine.iter().map(|f| s.spawn(move || flutter(f, false, &mut |_| {}))).collect();
         let base = flutter(cfg, keep_roots, on_stage);
         let lost = || Err(crate::Error::Numerical { what: "a refined run of the error estimate failed".into() });
         (base, others.into_iter().map(|h| h.join().unwrap_or_else(|_| lost())).collect())
-    })
-}
-
-#[cfg(target_arch = "wasm32")]
-fn run_refined(
-    cfg: &Config,
-    fine: &[Config; 2],
-    keep_roots: bool,
-    on_stage: &mut dyn FnMut(&str),
-) -> (Result<FlutterResult>, Vec<Result<FlutterResult>>) {
+    });
+    #[cfg(target_arch = "wasm32")]
     (flutter(cfg, keep_roots, on_stage), fine.iter().map(|f| flutter(f, false, &mut |_| {})).collect())
 }
 

@@ -9,31 +9,11 @@
 //! it, with and without the error estimate.
 
 use bemrom::analysis::flutter_with_error;
+use bemrom::reference::validation::{converged_cases, ConvergedCase};
 use bemrom::Config;
 
-const STUDY: &str = include_str!("data/converged.json");
-
-#[derive(Debug)]
-struct Case {
-    thickness_ratio: f64,
-    aspect_ratio: f64,
-    body_diameter_ratio: f64,
-    converged: f64,
-}
-
-fn cases() -> Vec<Case> {
-    let v: serde_json::Value = serde_json::from_str(STUDY).expect("the study's JSON");
-    v["cases"]
-        .as_array()
-        .expect("cases")
-        .iter()
-        .map(|c| Case {
-            thickness_ratio: c["thickness_ratio"].as_f64().unwrap(),
-            aspect_ratio: c["aspect_ratio"].as_f64().unwrap(),
-            body_diameter_ratio: c["body_diameter_ratio"].as_f64().unwrap(),
-            converged: c["converged"].as_f64().unwrap(),
-        })
-        .collect()
+fn cases() -> Vec<ConvergedCase> {
+    converged_cases().expect("the study's JSON")
 }
 
 #[test]

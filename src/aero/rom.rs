@@ -163,28 +163,21 @@ impl Rom {
         });
         let xb = -lu_c.solve(&(&matrices.wake * &g));
 
-        let mut k_hat = Mat::<f64>::zeros(na, na);
         let mut input = Mat::<f64>::zeros(na, nb);
         let mut x_bar = Mat::<f64>::zeros(nb, na);
         let mut col = 0;
         for (q, &i) in reps.iter().enumerate() {
             let z = modes[i].z;
-            let (kappa, _) = continuous_rate(z, delta);
             // Row of Ŷ B̂ T̂: −z (L T).
             let row = |k: usize| -z * c64::new(lt[(2 * q, k)], lt[(2 * q + 1, k)]);
             let xv = |k: usize| c64::new(xb[(k, 2 * q)], xb[(k, 2 * q + 1)]);
             if z.im == 0.0 {
-                k_hat[(col, col)] = kappa.re;
                 for k in 0..nb {
                     input[(col, k)] = row(k).re;
                     x_bar[(k, col)] = xv(k).re;
                 }
                 col += 1;
             } else {
-                k_hat[(col, col)] = kappa.re;
-                k_hat[(col, col + 1)] = -kappa.im;
-                k_hat[(col + 1, col)] = kappa.im;
-                k_hat[(col + 1, col + 1)] = kappa.re;
                 for k in 0..nb {
                     let r = row(k);
                     input[(col, k)] = r.re;
@@ -197,8 +190,9 @@ impl Rom {
             }
         }
         balance(&mut input, &mut x_bar, &modes.iter().map(|m| m.z).collect::<Vec<_>>());
-        // The discrete-time Z and the hold factors H in the same real form: blocks
+        // K̂, the discrete-time Z and the hold factors H in the same real form: blocks
         // [[Re v, −Im v], [Im v, Re v]] (a pair's balancing scale commutes with them).
+        let k_hat = block_real(&reps, modes, na, |z| continuous_rate(z, delta).0);
         let z_real = block_real(&reps, modes, na, |z| z);
         let hold = block_real(&reps, modes, na, |z| continuous_rate(z, delta).1);
         let discrete_input = input.clone();

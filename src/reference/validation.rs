@@ -340,17 +340,44 @@ pub const PAPER_WING_CASES: [(f64, &str, f64, f64); 3] =
 /// The mesh-convergence study of U_F (`scripts/convergence.py`; docs/validation.md).
 const STUDY: &str = include_str!("../../tests/data/converged.json");
 
-/// The converged U_F of the study's case (t/c, AR, D/c), if it has it.
-pub fn converged_speed(thickness_ratio: f64, aspect_ratio: f64, body_diameter_ratio: f64) -> Option<f64> {
-    let v: serde_json::Value = serde_json::from_str(STUDY).ok()?;
-    v["cases"].as_array()?.iter().find_map(|c| {
-        let same = |k: &str, x: f64| c[k].as_f64() == Some(x);
-        (same("thickness_ratio", thickness_ratio)
-            && same("aspect_ratio", aspect_ratio)
-            && same("body_diameter_ratio", body_diameter_ratio))
-        .then(|| c["converged"].as_f64())
-        .flatten()
-    })
+/// One case of the mesh-convergence study: the wing and its mesh-converged U_F.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ConvergedCase {
+    /// t/c.
+    pub thickness_ratio: f64,
+    /// Exposed semispan over chord.
+    pub aspect_ratio: f64,
+    /// D/c (0: the wing alone).
+    pub body_diameter_ratio: f64,
+    /// The mesh-converged flutter speed U_F/(bω_θ).
+    pub converged: f64,
+}
+
+/// The cases of the mesh-convergence study (`tests/data/converged.json`), in its order.
+pub fn converged_cases() -> Result<Vec<ConvergedCase>> {
+    let bad = |what: &str| crate::Error::Parse { message: format!("tests/data/converged.json: {what}") };
+    let v: serde_json::Value = serde_json::from_str(STUDY).map_err(|e| bad(&e.to_string()))?;
+    let cases = v["cases"].as_array().ok_or_else(|| bad("no cases"))?;
+    cases
+        .iter()
+        .map(|c| {
+            let f = |k: &str| c[k].as_f64().ok_or_else(|| bad(&format!("a case without {k}")));
+            Ok(ConvergedCase {
+                thickness_ratio: f("thickness_ratio")?,
+                aspect_ratio: f("aspect_ratio")?,
+                body_diameter_ratio: f("body_diameter_ratio")?,
+                converged: f("converged")?,
+            })
+        })
+        .collect()
+}
+
+/// The converged U_F of the study's case (t/c, AR, D/c) among `cases`, if it has it.
+fn converged_speed(cases: &[ConvergedCase], thickness_ratio: f64, aspect_ratio: f64, body: f64) -> Option<f64> {
+    cases
+        .iter()
+        .find(|c| (c.thickness_ratio, c.aspect_ratio, c.body_diameter_ratio) == (thickness_ratio, aspect_ratio, body))
+        .map(|c| c.converged)
 }
 
 /// Flutter speed of a configuration (None when no flutter in its speed range).
@@ -364,6 +391,7 @@ pub fn flutter_speed(cfg: &Config) -> Result<Option<f64>> {
 pub fn flutter_table() -> Result<Vec<Row>> {
     let mut rows = Vec::new();
     let speed = |cfg: &Config| -> Result<f64> { Ok(flutter_speed(cfg)?.unwrap_or(f64::NAN)) };
+    let study = converged_cases()?;
     for &(ar, dlm) in DLM_FLUTTER_SPEED.iter().filter(|r| r.0 < 10.0) {
         let thin = Config { aspect_ratio: ar, thickness_ratio: 0.04, ..Config::default() };
         let (nc, ns) = thin.panels();
@@ -374,7 +402,7 @@ pub fn flutter_table() -> Result<Vec<Row>> {
             reference: Some(dlm),
             source: "independent doublet lattice + P-K (DESIGN.md §7)".into(),
         });
-        if let Some(u) = converged_speed(0.04, ar, 0.0) {
+        if let Some(u) = converged_speed(&study, 0.04, ar, 0.0) {
             rows.push(Row {
                 key: format!("flutter.ar{ar}.thin.converged"),
                 quantity: format!("AR {ar}, 4 % thick, mesh-converged: U_F/(bω_θ)"),
@@ -386,7 +414,7 @@ pub fn flutter_table() -> Result<Vec<Row>> {
     }
     for t in [0.04, 0.08, 0.12, 0.2] {
         for ar in [1.0, 2.0, 7.0] {
-            let Some(converged) = converged_speed(t, ar, 0.0) else { continue };
+            let Some(converged) = converged_speed(&study, t, ar, 0.0) else { continue };
             let cfg = Config { aspect_ratio: ar, thickness_ratio: t, ..Config::default() };
             let (nc, ns) = cfg.panels();
             rows.push(Row {
