@@ -373,3 +373,45 @@ fn rom_converges_to_the_full_order_model_with_the_modes() {
     // And the out-of-phase part alone within 2 % (measured 0.3 %).
     assert!((rom.im - full.im).abs() / full.im.abs() < 0.02, "ROM {rom} vs full order {full}");
 }
+
+#[test]
+fn the_outer_path_keeps_the_dense_paths_modes() {
+    // The outer path (count by the argument principle, unshifted Arnoldi, refinement;
+    // docs/method.md §3.3) against the dense eigenvalues for wings that move the rings of
+    // eigenvalues: aspect ratios 0.5 to 7, a thin and a thick section, a body, a swept
+    // tapered wing, a shorter and a longer wake. Where it is accepted it must keep the
+    // same modes: eigenvalues to 1e-12 (both refined by the same inverse iteration from
+    // candidates 1e-8 apart; the modes' condition numbers are ≤ 1e6). It must be accepted
+    // where the rings leave a gap below the well-conditioned ones (`true`); at AR 7 they
+    // merge (386 of the 390 eigenvalues lie outside the inner circle) and with 20 wake
+    // rows the radius below which no mode can be kept is 0.32, among the cluster: the
+    // dense path serves those.
+    use bemrom::aero::model::MAX_MODE_CONDITION;
+    use bemrom::aero::modes::{compute_modes_conditioned, outer_modes};
+    let d = Config::default;
+    let cases = [
+        (d(), true),
+        (Config { aspect_ratio: 0.5, ..d() }, true),
+        (Config { aspect_ratio: 1.0, ..d() }, true),
+        (Config { aspect_ratio: 7.0, ..d() }, false),
+        (Config { thickness_ratio: 0.04, ..d() }, true),
+        (Config { thickness_ratio: 0.2, ..d() }, true),
+        (Config { body_diameter_ratio: 0.4, ..d() }, true),
+        (Config { taper_ratio: 0.5, sweep_deg: 30.0, ..d() }, true),
+        (Config { wake_length: 5.0, wake_rows: 20, ..d() }, false),
+        (Config { wake_length: 20.0, wake_rows: 80, ..d() }, true),
+    ];
+    for (i, (cfg, must_accept)) in cases.iter().enumerate() {
+        let m = build(cfg);
+        let n_a = cfg.aero_modes;
+        let dense = compute_modes_conditioned(&m.pencil, n_a, EigenMethod::Dense, MAX_MODE_CONDITION).unwrap();
+        let Some(outer) = outer_modes(&m.pencil, n_a, MAX_MODE_CONDITION) else {
+            assert!(!must_accept, "case {i}: the outer path fell back to the dense one");
+            continue;
+        };
+        assert_eq!(outer.len(), dense.len(), "case {i}");
+        for (a, b) in outer.iter().zip(&dense) {
+            assert!((a.z - b.z).norm() < 1e-12, "case {i}: outer {} vs dense {}", a.z, b.z);
+        }
+    }
+}

@@ -9,12 +9,14 @@
 //! * [`pressure`]: surface velocity, C_p, forces and lift slopes;
 //! * [`discrete`]: the full-order discrete-time model (Eqs. 3–7);
 //! * [`wake_pencil`]: the block-companion wake matrix;
+//! * `contour`: its outer eigenvalues by a contour integral (the fast path of the modes);
 //! * [`modes`]: its eigenvalues nearest steady flow, the aerodynamic modes (Eq. 8);
 //! * [`rom`]: the reduced-order model in continuous time (Eqs. 9–15);
 //! * [`motion`]: the downwash of a structural motion (Eqs. 16–22);
 //! * [`unsteady_loads`]: the linearised unsteady pressure and its loads (Eqs. 24–29);
 //! * [`model`]: all of it built for a configuration, [`AeroModel`].
 
+pub(crate) mod contour;
 pub mod discrete;
 pub mod influence;
 pub mod kutta;

@@ -136,6 +136,134 @@ pub fn arnoldi_eigenvalues(pencil: &WakePencil, count: usize, krylov: usize) -> 
     Ok(z)
 }
 
+/// The Ritz values of G's leading block (its last block row and column removed, as in
+/// [`dense_eigenvalues`]) from an unshifted Arnoldi process of `krylov` steps, each with
+/// its residual estimate |h_{m+1,m}| |y_m| / ‖y‖ (‖G Q y − θ Q y‖ for the Ritz vector Q y).
+/// The outer eigenvalues (largest |z|) converge first: the well-conditioned modes.
+pub fn outer_ritz(pencil: &WakePencil, krylov: usize) -> Result<Vec<(c64, f64)>> {
+    let ns = pencil.strips();
+    let n = pencil.dim() - ns;
+    let m = krylov.min(n);
+    // The first block row [F₀ … F_{R−2}] as one n_s × n matrix.
+    let mut first = Mat::<f64>::zeros(ns, n);
+    for r in 0..pencil.rows() - 1 {
+        if let Some(fr) = pencil.f(r) {
+            first.subcols_mut(r * ns, ns).copy_from(fr);
+        }
+    }
+    let mut q = Mat::<f64>::zeros(n, m + 1);
+    let v = start_vector(n, 0x9E37_79B9_7F4A_7C15);
+    let norm = v.iter().map(|x| x * x).sum::<f64>().sqrt();
+    for (i, x) in v.iter().enumerate() {
+        q[(i, 0)] = x / norm;
+    }
+    let mut h = Mat::<f64>::zeros(m + 1, m);
+    let mut dim = m;
+    for j in 0..m {
+        // w = G q_j: the first block row, then every row moved one row downstream.
+        let mut w = Mat::<f64>::zeros(n, 1);
+        let y0 = &first * q.col(j).as_mat();
+        w.subrows_mut(0, ns).copy_from(&y0);
+        for i in ns..n {
+            w[(i, 0)] = q[(i - ns, j)];
+        }
+        // Classical Gram–Schmidt, twice (re-orthogonalisation keeps Q orthonormal).
+        for _ in 0..2 {
+            let basis = q.subcols(0, j + 1);
+            let c = basis.transpose() * &w;
+            w -= basis * &c;
+            for i in 0..=j {
+                h[(i, j)] += c[(i, 0)];
+            }
+        }
+        let beta = w.norm_l2();
+        h[(j + 1, j)] = beta;
+        if beta < 1e-14 {
+            dim = j + 1; // invariant subspace found
+            break;
+        }
+        for i in 0..n {
+            q[(i, j + 1)] = w[(i, 0)] / beta;
+        }
+    }
+    let hm = h.submatrix(0, 0, dim, dim).to_owned();
+    let e = hm.eigen().map_err(|e| Error::Numerical { what: format!("Arnoldi Ritz pairs: {e:?}") })?;
+    let beta = h[(dim, dim - 1)];
+    Ok((0..dim)
+        .map(|i| {
+            let y = e.U().col(i);
+            let ny = (0..dim).map(|k| y[k].norm_sqr()).sum::<f64>().sqrt();
+            (e.S()[i], beta * y[dim - 1].norm() / ny)
+        })
+        .collect())
+}
+
+/// The least c in cond(z) ≥ c |z|^{−(R−2)} over every computed wake mode, with a margin
+/// (measured 0.08 to 0.4 for the default case, docs/method.md §3.3): below the radius
+/// where c |z|^{−(R−2)} exceeds the largest accepted condition number no mode is kept.
+pub const CONDITION_FLOOR: f64 = 1e-3;
+
+/// Largest Ritz residual estimate of a candidate of the outer path (‖G‖ ≥ 1).
+const RITZ_TOLERANCE: f64 = 1e-8;
+
+/// The kept modes from the outer eigenvalues alone, or None when any check fails (the
+/// caller then takes the dense path). The eigenvalues that can be well-conditioned lie
+/// in the annulus r_in < |z| < 1 with r_in^{−(R−2)} [`CONDITION_FLOOR`] ≥ the largest
+/// accepted condition; the argument principle counts them ([`crate::aero::contour`]),
+/// an unshifted Arnoldi process finds them, and the selection and refinement are the
+/// dense path's ([`pick_modes`]). Accepted only when the converged Ritz values in the
+/// annulus are exactly as many as the count, and every kept mode refined onto its own
+/// candidate.
+pub fn outer_modes(pencil: &WakePencil, n_a: usize, max_condition: f64) -> Option<Vec<WakeMode>> {
+    let rows = pencil.rows();
+    let n = pencil.dim() - pencil.strips();
+    if rows < 4 || !max_condition.is_finite() {
+        return None;
+    }
+    let r_b = (max_condition / CONDITION_FLOOR).powf(-1.0 / (rows - 2) as f64);
+    // The inner circle: the first radius at or below r_b that the count trusts.
+    let inners: Vec<f64> = (0..10).map(|j| r_b * 0.98f64.powi(j)).collect();
+    let (inner, count) = crate::aero::contour::count_in_annulus(pencil, &inners, 1.0)?;
+    // The Ritz problem is dense, O(krylov³) with its vectors: beyond 2n/3 the dense
+    // path (eigenvalues only) is the cheaper.
+    let mut krylov = 2 * count + 20;
+    if 3 * krylov > 2 * n {
+        return None;
+    }
+    let candidates = loop {
+        let ritz = outer_ritz(pencil, krylov).ok()?;
+        let found: Vec<c64> =
+            ritz.iter().filter(|(z, res)| z.norm() > inner && *res <= RITZ_TOLERANCE).map(|(z, _)| *z).collect();
+        // More than the count: an ill-conditioned eigenvalue near the inner circle whose
+        // Ritz value lies on the other side of it, or a second Ritz value of one; both
+        // harmless (refinement drops a duplicate, the condition number the rest).
+        if found.len() >= count {
+            break found;
+        }
+        let limit = 2 * n / 3;
+        if krylov >= limit {
+            return None;
+        }
+        krylov = (3 * krylov / 2).min(limit);
+    };
+    let modes = pick_modes(pencil, &candidates, n_a, max_condition);
+    if modes.len() < n_a {
+        return None;
+    }
+    // Every kept mode refined onto a candidate of its own.
+    let mut used = vec![false; candidates.len()];
+    for m in &modes {
+        let (k, d) =
+            candidates.iter().enumerate().map(|(k, c)| (k, (c - m.z).norm())).min_by(|a, b| a.1.total_cmp(&b.1))?;
+        let on_it = d <= 1e-6 * m.z.norm(); // false for NaN
+        if used[k] || !on_it {
+            return None;
+        }
+        used[k] = true;
+    }
+    Some(modes)
+}
+
 /// Picks the n_a eigenvalues nearest z = 1 (by |ln z|), completing conjugate pairs,
 /// dropping z = 0. Returns them sorted, each pair as (Im > 0, Im < 0).
 pub fn select(eigenvalues: &[c64], n_a: usize) -> Vec<c64> {
@@ -247,7 +375,11 @@ pub fn compute_modes_conditioned(
         EigenMethod::Auto => n <= DENSE_LIMIT || 16 * wanted >= n,
     };
     let modes = if dense {
-        pick_modes(pencil, &dense_eigenvalues(pencil)?, n_a, max_condition)
+        let outer = if method == EigenMethod::Auto { outer_modes(pencil, n_a, max_condition) } else { None };
+        match outer {
+            Some(modes) => modes,
+            None => pick_modes(pencil, &dense_eigenvalues(pencil)?, n_a, max_condition),
+        }
     } else {
         // The Ritz values of a Krylov space a few times larger than the count converge
         // first for the wanted (largest |1/(z−1)|) end of the spectrum. When the

@@ -1,0 +1,199 @@
+//! How many eigenvalues of the wake matrix G lie in an annulus, by the argument principle
+//! (docs/method.md §3.3, "The outer modes").
+//!
+//! With x_r = z^{−r} x₀ (every wake row carries row 0's potentials one row downstream
+//! a step), G x = z x becomes the n_s × n_s nonlinear eigenproblem
+//!
+//! ```text
+//! T(z) x₀ = 0,    T(z) = z I − Σ_{r=0}^{R−2} F_r z^{−r},
+//! ```
+//!
+//! and for z ≠ 0, det(G − zI) = (−1)^{n_W} z^{n_W − n_s} det T(z) (the block elimination of
+//! [`crate::aero::wake_pencil::ShiftedSolver::solve`]), so G's nonzero eigenvalues are the
+//! zeros of det T with their multiplicities. det T is analytic for z ≠ 0, its only pole is
+//! at 0, so the number of eigenvalues with r_in < |z| < r_out is the difference of the
+//! winding numbers of det T along the two circles. det T(z̄) is the conjugate of det T(z)
+//! (the F_r are real): the upper half circle gives half the winding.
+//!
+//! The phase is followed node by node; a step of more than π/4 means that the circle
+//! passes too near an eigenvalue for N nodes, and the count is refused, not guessed.
+//! Cost: N/2 + 1 evaluations of T (O(R n_s²) each, Horner in 1/z) and n_s × n_s
+//! eliminations a circle, against the dense solver's O((R n_s)³).
+
+use faer::c64;
+
+use crate::aero::wake_pencil::WakePencil;
+
+/// T(z) and T′(z) (row-major, n_s × n_s) by Horner's rule in q = 1/z:
+/// P(q) = Σ_r F_r q^r and P′(q), so T = z I − P and T′ = I + q² P′ (d/dz = −q² d/dq).
+fn t_and_derivative(f: &[Vec<f64>], ns: usize, z: c64) -> (Vec<c64>, Vec<c64>) {
+    let q = c64::new(1.0, 0.0) / z;
+    let zero = c64::new(0.0, 0.0);
+    let mut p = vec![zero; ns * ns];
+    let mut dp = vec![zero; ns * ns];
+    for fr in f.iter().rev() {
+        for ((pi, di), &fi) in p.iter_mut().zip(dp.iter_mut()).zip(fr) {
+            *di = *di * q + *pi;
+            *pi = *pi * q + fi;
+        }
+    }
+    let q2 = q * q;
+    for (i, (pi, di)) in p.iter_mut().zip(dp.iter_mut()).enumerate() {
+        *pi = -*pi;
+        *di *= q2;
+        if i % (ns + 1) == 0 {
+            *pi += z;
+            *di += 1.0;
+        }
+    }
+    (p, dp)
+}
+
+/// tr(A⁻¹ B) for small complex matrices (row-major) by Gaussian elimination with partial
+/// pivoting; None when A is singular to working precision.
+fn trace_of_solve(mut a: Vec<c64>, mut b: Vec<c64>, n: usize) -> Option<c64> {
+    let scale = a.iter().map(|v| v.norm()).fold(0.0, f64::max);
+    for k in 0..n {
+        let p = (k..n).max_by(|&i, &j| a[i * n + k].norm().total_cmp(&a[j * n + k].norm()))?;
+        // Written so that a NaN pivot counts as singular.
+        let regular = a[p * n + k].norm() > 1e-14 * scale;
+        if !regular {
+            return None;
+        }
+        if p != k {
+            for j in 0..n {
+                a.swap(p * n + j, k * n + j);
+                b.swap(p * n + j, k * n + j);
+            }
+        }
+        let d = c64::new(1.0, 0.0) / a[k * n + k];
+        for i in k + 1..n {
+            let m = a[i * n + k] * d;
+            for j in k + 1..n {
+                let v = a[k * n + j];
+                a[i * n + j] -= m * v;
+            }
+            for j in 0..n {
+                let v = b[k * n + j];
+                b[i * n + j] -= m * v;
+            }
+        }
+    }
+    // Back substitution for the diagonal entries X_jj only needs column j of X.
+    let mut trace = c64::new(0.0, 0.0);
+    let mut x = vec![c64::new(0.0, 0.0); n];
+    for j in 0..n {
+        for i in (0..n).rev() {
+            let mut v = b[i * n + j];
+            for k in i + 1..n {
+                v -= a[i * n + k] * x[k];
+            }
+            x[i] = v / a[i * n + i];
+        }
+        trace += x[j];
+    }
+    trace.is_finite().then_some(trace)
+}
+
+/// The F_r of the pencil, row-major.
+fn blocks(pencil: &WakePencil) -> Vec<Vec<f64>> {
+    let ns = pencil.strips();
+    (0..pencil.rows())
+        .filter_map(|r| pencil.f(r))
+        .map(|fr| {
+            let mut v = vec![0.0; ns * ns];
+            for i in 0..ns {
+                for j in 0..ns {
+                    v[i * ns + j] = fr[(i, j)];
+                }
+            }
+            v
+        })
+        .collect()
+}
+
+/// Largest difference from an integer, and between the N- and N/2-node values, of a
+/// winding number that is trusted.
+const WINDING_TOLERANCE: f64 = 1e-3;
+
+/// The winding number of det T along |z| = radius, (1/2πi) ∮ tr(T⁻¹ T′) dz by the
+/// trapezoid rule on N nodes (geometric convergence, with the ratio of the radius to
+/// the nearest eigenvalue's modulus); None when the N/2-node value disagrees or either
+/// is not near an integer (an eigenvalue near the circle), or T is singular at a node.
+fn winding(f: &[Vec<f64>], ns: usize, radius: f64, nodes: usize) -> Option<i64> {
+    let (mut full, mut half) = (0.0, 0.0);
+    for j in 0..=nodes / 2 {
+        let theta = 2.0 * std::f64::consts::PI * j as f64 / nodes as f64;
+        let z = c64::from_polar(radius, theta);
+        let (t, dt) = t_and_derivative(f, ns, z);
+        // dz/(2πi) = z dθ/(2π); a node off the real axis stands for its conjugate too.
+        let g = (trace_of_solve(t, dt, ns)? * z).re;
+        let pair = if j == 0 || 2 * j == nodes { 1.0 } else { 2.0 };
+        full += pair * g / nodes as f64;
+        if j % 2 == 0 {
+            half += 2.0 * pair * g / nodes as f64;
+        }
+    }
+    let rounded = full.round();
+    let trusted = (full - rounded).abs() < WINDING_TOLERANCE && (full - half).abs() < WINDING_TOLERANCE;
+    trusted.then_some(rounded as i64)
+}
+
+/// Node counts tried on the outer circle, in turn, until its winding number is trusted.
+const OUTER_NODES: [usize; 3] = [128, 256, 512];
+
+/// Nodes on an inner circle: enough for a gap between rings of eigenvalues whose moduli
+/// differ by 15 % (the default wing's: 0.561 and 0.646) with the circle anywhere in
+/// the middle two thirds of it (an error ≈ 0.97^512 ≈ 1e-7 of the winding number).
+const INNER_NODES: usize = 512;
+
+/// The number of eigenvalues of G (with multiplicity) with |z| between the first of
+/// `inners` whose circle the count trusts and `outer`, with that radius; None when the
+/// outer circle or every inner one passes too near an eigenvalue.
+pub(crate) fn count_in_annulus(pencil: &WakePencil, inners: &[f64], outer: f64) -> Option<(f64, usize)> {
+    let f = blocks(pencil);
+    let ns = pencil.strips();
+    let out = OUTER_NODES.iter().find_map(|&nodes| winding(&f, ns, outer, nodes))?;
+    inners.iter().find_map(|&r| {
+        let inside = winding(&f, ns, r, INNER_NODES)?;
+        usize::try_from(out - inside).ok().map(|c| (r, c))
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn trace_of_solve_of_a_known_pair() {
+        // A = [[1, 2i], [3, 4]], A⁻¹ = [[4, −2i], [−3, 1]]/(4 − 6i); B = [[1, 1], [0, 2]]:
+        // tr(A⁻¹B) = (4 − 1)/(4 − 6i).
+        let a = vec![c64::new(1.0, 0.0), c64::new(0.0, 2.0), c64::new(3.0, 0.0), c64::new(4.0, 0.0)];
+        let b = vec![c64::new(1.0, 0.0), c64::new(1.0, 0.0), c64::new(0.0, 0.0), c64::new(2.0, 0.0)];
+        let tr = trace_of_solve(a, b, 2).unwrap();
+        let expected = c64::new(3.0, 0.0) / c64::new(4.0, -6.0);
+        assert!((tr - expected).norm() < 1e-14, "{tr}");
+    }
+
+    #[test]
+    fn the_count_is_the_dense_solvers() {
+        // The default wing: the annulus counts against the dense eigenvalues' moduli, for
+        // inner circles in the gaps between the rings of eigenvalues (0.62 and 0.58 between
+        // the second ring, |z| ≥ 0.646, and the third, ≤ 0.561; 0.44 above the cluster at
+        // 0.40) and one (0.55) that passes through the third ring, which must be refused
+        // or right.
+        let cfg = crate::Config::default().validate_aero().unwrap();
+        let mesh = crate::geometry::wing::WingSpec::from_valid(&cfg).mesh();
+        let m = crate::aero::influence::assemble(&mesh);
+        let st = crate::aero::steady::SteadySolver::new(&mesh, &m).unwrap();
+        let p = WakePencil::new(&st, &m.wake, mesh.wake_rows);
+        let dense = crate::aero::modes::dense_eigenvalues(&p).unwrap();
+        for inner in [0.62, 0.58, 0.55, 0.44] {
+            let expected = dense.iter().filter(|v| v.norm() > inner).count();
+            match count_in_annulus(&p, &[inner], 1.0) {
+                Some((_, c)) => assert_eq!(c, expected, "inner {inner}"),
+                None => assert_eq!(inner, 0.55, "a count refused for a circle in a gap"),
+            }
+        }
+    }
+}
