@@ -1,5 +1,5 @@
 //! How many eigenvalues of the wake matrix G lie in an annulus, by the argument principle
-//! (docs/method.md §3.3, "The outer modes").
+//! (docs/method.md §3.3, "The outer path").
 //!
 //! With x_r = z^{−r} x₀ (every wake row carries row 0's potentials one row downstream
 //! a step), G x = z x becomes the n_s × n_s nonlinear eigenproblem
@@ -8,7 +8,7 @@
 //! T(z) x₀ = 0,    T(z) = z I − Σ_{r=0}^{R−2} F_r z^{−r},
 //! ```
 //!
-//! and for z ≠ 0, det(G − zI) = (−1)^{n_W} z^{n_W − n_s} det T(z) (the block elimination of
+//! and for z ≠ 0, det(G − zI) = ± z^{n_W − n_s} det T(z) (the block elimination of
 //! [`crate::aero::wake_pencil::ShiftedSolver::solve`]), so G's nonzero eigenvalues are the
 //! zeros of det T with their multiplicities. det T is analytic for z ≠ 0, its only pole is
 //! at 0, so the number of eigenvalues with r_in < |z| < r_out is the difference of the

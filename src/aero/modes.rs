@@ -1,9 +1,12 @@
 //! Aerodynamic eigenmodes (docs/method.md §3.3, Eq. 8).
 //!
 //! The eigenvalues z of the wake matrix G ([`crate::aero::wake_pencil`]) are the nonzero
-//! eigenvalues of A X Z + B X = 0. For a small wake they come from a dense eigensolver;
-//! for a large one, shift-invert Arnoldi about z = 1 finds the wanted ones (the largest
-//! |1/(z − 1)|) with O(R n_s²) solves. Either way each kept eigenvalue is then refined by
+//! eigenvalues of A X Z + B X = 0. For a small wake they come from the outer path
+//! ([`outer_modes`]: the eigenvalues outside the radius below which no mode can be well
+//! conditioned, counted by [`crate::aero::contour`] and found by an unshifted Arnoldi
+//! process) or, when it cannot confirm its set, from a dense eigensolver; for a large one,
+//! shift-invert Arnoldi about z = 1 finds the wanted ones (the largest |1/(z − 1)|) with
+//! O(R n_s²) solves. Either way each kept eigenvalue is then refined by
 //! two-sided inverse iteration, which also gives its right eigenvector γ (the wake part
 //! of x) and left eigenvector u of G, normalised so that uᵀγ = 1 (this is Yᵀ A X = I).
 //!
