@@ -3,7 +3,7 @@
 //! The eigenvalues z of the wake matrix G ([`crate::aero::wake_pencil`]) are the nonzero
 //! eigenvalues of A X Z + B X = 0. For a small wake they come from the outer path
 //! ([`outer_modes`]: the eigenvalues outside the radius below which no mode can be well
-//! conditioned, counted by [`crate::aero::contour`] and found by an unshifted Arnoldi
+//! conditioned, counted by `aero::contour` and found by an unshifted Arnoldi
 //! process) or, when it cannot confirm its set, from a dense eigensolver; for a large one,
 //! shift-invert Arnoldi about z = 1 finds the wanted ones (the largest |1/(z − 1)|) with
 //! O(R n_s²) solves. Either way each kept eigenvalue is then refined by
@@ -212,9 +212,9 @@ const RITZ_TOLERANCE: f64 = 1e-8;
 /// The kept modes from the outer eigenvalues alone, or None when any check fails (the
 /// caller then takes the dense path). The eigenvalues that can be well-conditioned lie
 /// in the annulus r_in < |z| < 1 with r_in^{−(R−2)} [`CONDITION_FLOOR`] ≥ the largest
-/// accepted condition; the argument principle counts them ([`crate::aero::contour`]),
+/// accepted condition; the argument principle counts them (`aero::contour`),
 /// an unshifted Arnoldi process finds them, and the selection and refinement are the
-/// dense path's ([`pick_modes`]). Accepted only when the converged Ritz values in the
+/// dense path's (`pick_modes`). Accepted only when the converged Ritz values in the
 /// annulus are exactly as many as the count, and every kept mode refined onto its own
 /// candidate.
 pub fn outer_modes(pencil: &WakePencil, n_a: usize, max_condition: f64) -> Option<Vec<WakeMode>> {
