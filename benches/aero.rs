@@ -1,10 +1,11 @@
 //! Criterion benchmarks of the unsteady aerodynamic model: the wake pencil, the
-//! eigenanalysis and the whole build up to the ROM, for the coarse default and the
+//! eigenanalysis (with and without the outer path, docs/method.md §3.3) and the whole build up to the ROM, for the coarse default and the
 //! paper's mesh (16 × 50 a surface, 40 wake rows); the whole coarse flutter analysis of
 //! the wing alone and of the wing-body.
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
 
-use bemrom::aero::modes::{compute_modes, EigenMethod};
+use bemrom::aero::model::MAX_MODE_CONDITION;
+use bemrom::aero::modes::{compute_modes_conditioned, EigenMethod};
 use bemrom::aero::wake_pencil::WakePencil;
 use bemrom::analysis::{AeroModel, AeroOptions};
 use bemrom::config::{Config, MeshPreset, MeshSpec};
@@ -19,8 +20,15 @@ fn bench(c: &mut Criterion) {
         group.bench_function(BenchmarkId::new("wake_pencil", &label), |b| {
             b.iter(|| WakePencil::new(&model.steady, &model.matrices.wake, model.mesh.wake_rows))
         });
+        // As the model builds them (the outer path where it confirms its set), and by the
+        // dense eigenvalues (the coarse mesh) or Arnoldi (the paper's) alone.
+        let modes = |method| compute_modes_conditioned(&model.pencil, cfg.aero_modes, method, MAX_MODE_CONDITION);
         group.bench_function(BenchmarkId::new("eigenmodes", &label), |b| {
-            b.iter(|| compute_modes(&model.pencil, cfg.aero_modes, EigenMethod::Auto).expect("modes"))
+            b.iter(|| modes(EigenMethod::Auto).expect("modes"))
+        });
+        let fallback = if preset == MeshPreset::Coarse { EigenMethod::Dense } else { EigenMethod::Arnoldi };
+        group.bench_function(BenchmarkId::new("eigenmodes_without_outer_path", &label), |b| {
+            b.iter(|| modes(fallback).expect("modes"))
         });
         group.bench_function(BenchmarkId::new("build_to_rom", &label), |b| {
             b.iter(|| AeroModel::build(&cfg, AeroOptions::default(), &mut |_| {}).expect("builds"))

@@ -432,9 +432,15 @@ function refresh() {
 
 // ---- running -------------------------------------------------------------------------
 
+let warmUpMs; // the main worker's warm-up, in ms, once it has ended (worker.js)
+
 function newWorker() {
   worker = new Worker(new URL('./worker.js', import.meta.url), { type: 'module' });
   worker.onmessage = ({ data }) => {
+    if (data.type === 'warm-up') {
+      warmUpMs = data.ms;
+      return;
+    }
     if (modeView.onMessage(data)) return; // the mode view's root and time response
     if (!running || data.id !== running.id) return; // a cancelled run's late message
     if (data.type === 'stage') stage(data);
@@ -878,6 +884,9 @@ async function main() {
   $('estimate').checked = hashParams().get('estimate') === '1';
   showEstimate();
   newWorker();
+  // Once, as the page opens: the worker's warm-up (worker.js) so that the first run is
+  // as fast as the next. A worker started after a cancel does without.
+  worker.postMessage({ type: 'warm-up' });
   modeView.init({ send: (message) => worker.postMessage(message), changed: () => last && drawPlots($('plots'), last.analysis, overlays()) });
   for (const r of document.querySelectorAll('input[name="units"]')) r.addEventListener('change', () => switchUnits(r.value));
   studyView.init({ params: () => PARAMS, config: () => validate(), shareUrl });
@@ -989,6 +998,8 @@ window.bemromPage = {
   get validations() { return validations; },
   // The last run's times (finish()).
   get lastRun() { return lastRun; },
+  // How long the main worker's warm-up took (ms; undefined until it ends, null if it failed).
+  get warmUpMs() { return warmUpMs; },
   // The units shown, and the last siConfig result of the SI form (its structure is the
   // CLI's --structure file, its air the CLI's --altitude or --density).
   get units() { return units; },

@@ -8,7 +8,7 @@
 // analysis redoes only what the changed fields need (a Table 1 field keeps the
 // aerodynamic ROM), and the mode view's questions (`root`, `time`) are answered from it
 // without a rebuild.
-import init, { analyze, typicalSection, Model } from '../pkg/bemrom.js';
+import init, { analyze, typicalSection, Model, defaultConfig } from '../pkg/bemrom.js';
 import { cspProbe } from './csp-probe.js';
 
 const ready = init();
@@ -25,7 +25,42 @@ const plain = (e) => ({
     : null,
 });
 
+// The warm-up (the page's main worker only, once, when the page opens). V8 compiles
+// WebAssembly first with its baseline compiler and optimises a function for its later
+// calls only (there is no on-stack replacement for wasm): the first analysis of a worker
+// runs 3–4 times slower than the next (measured in Chromium: 530 ms against 131 ms for
+// the default wing). A function is optimised once it has run enough, so the short ones
+// of a structural change need several calls (a live step took 15–40 ms for its first
+// six, then 14). So the worker runs the default analysis, eight structural changes and
+// two roots, keeping nothing, while the user reads the form; a run asked meanwhile waits
+// for it (messages are handled in turn).
+function warmUp() {
+  const t0 = performance.now();
+  const base = defaultConfig();
+  const m = Model.build(base);
+  try {
+    m.analyze();
+    for (let k = 1; k <= 8; k++) m.analyze({ ...base, x_alpha: base.x_alpha + 0.01 * (k % 2) });
+    m.root(2.5, 2);
+    m.root(2.5, 1);
+  } finally {
+    m.free();
+  }
+  return performance.now() - t0;
+}
+
 self.onmessage = async ({ data }) => {
+  if (data.type === 'warm-up') {
+    await ready;
+    let ms = null;
+    try {
+      ms = warmUp();
+    } catch {
+      // A failed warm-up costs only speed; the user's run reports its own errors.
+    }
+    self.postMessage({ type: 'warm-up', ms });
+    return;
+  }
   // The e2e test's CSP probe (csp-probe.js), under this worker's own policy.
   if (data.probe) {
     self.postMessage({ type: 'probe', result: await cspProbe(self, data.probe) });

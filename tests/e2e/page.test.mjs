@@ -483,9 +483,13 @@ try {
 
   // The default case (auto mesh), against the same binary's native analysis.
   const native = JSON.parse(execFileSync(bin, ['flutter', '--format', 'json'], { encoding: 'utf8' }));
+  // The worker's warm-up (worker.js) runs as the page opens; a user reads the form first.
+  await page.waitForFunction(() => window.bemromPage.warmUpMs !== undefined, null, { timeout: 60000 });
+  const warmUpMs = await page.evaluate(() => window.bemromPage.warmUpMs);
+  assert.ok(warmUpMs !== null, 'the warm-up ran');
   const [defaultMs] = await timedClick('#run', DONE);
   const uf = Number(await page.getAttribute('#uf', 'data-value'));
-  log(`U_F = ${uf} (${defaultMs} ms click to graph, auto mesh); shown as`, await page.textContent('#uf'),
+  log(`U_F = ${uf} (${defaultMs} ms click to graph after the ${warmUpMs.toFixed(0)} ms warm-up, auto mesh); shown as`, await page.textContent('#uf'),
     `; native ${native.flutter.speed}`);
   // The wasm build agrees with native to 1e-6 (tests/wasm.rs), but a browser's wasm
   // engine may round differently again (no FMA contraction guarantees, its own Math
