@@ -227,10 +227,12 @@ pub fn outer_modes(pencil: &WakePencil, n_a: usize, max_condition: f64) -> Optio
     // The inner circle: the first radius at or below r_b that the count trusts.
     let inners: Vec<f64> = (0..10).map(|j| r_b * 0.98f64.powi(j)).collect();
     let (inner, count) = crate::aero::contour::count_in_annulus(pencil, &inners, 1.0)?;
-    // The Ritz problem is dense, O(krylov³) with its vectors: beyond 2n/3 the dense
-    // path (eigenvalues only) is the cheaper.
+    // The Ritz problem is dense, O(krylov³) with its vectors: beyond n/2 the dense path
+    // (eigenvalues only) is as fast (measured: a body's 254 vectors for n = 390, 97 ms
+    // against the dense 92 ms; the wing's 176, 27 ms against 69 ms).
+    let limit = n / 2;
     let mut krylov = 2 * count + 20;
-    if 3 * krylov > 2 * n {
+    if krylov > limit {
         return None;
     }
     let candidates = loop {
@@ -243,7 +245,6 @@ pub fn outer_modes(pencil: &WakePencil, n_a: usize, max_condition: f64) -> Optio
         if found.len() >= count {
             break found;
         }
-        let limit = 2 * n / 3;
         if krylov >= limit {
             return None;
         }
