@@ -20,6 +20,12 @@ use faer::{Mat, Side};
 
 /// Largest backward error of an accepted eigenpair (about 100 ε).
 pub const TOLERANCE: f64 = 2e-14;
+/// Relative change of a wanted Ritz value between two steps below which it stands still.
+/// Once converged the values jitter by round-off of the Rayleigh–Ritz step: up to 300 ε
+/// for the default beam's second mode at x_α = 0.11, whose backward errors were 1e-17
+/// from the 7th step on while a 16 ε test waited until the 43rd (15 ms of a live step in
+/// the page instead of 2).
+pub const STILL: f64 = 1024.0 * f64::EPSILON;
 /// Most subspace steps before giving up to the dense solver.
 pub const MAX_ITERATIONS: usize = 200;
 
@@ -214,11 +220,11 @@ pub fn lowest(k: &Mat<f64>, m: &Mat<f64>, count: usize) -> Option<(Vec<f64>, Mat
         }
         let (values, vectors) = rayleigh_ritz(&mb, &y, &mx)?;
         x = vectors;
-        // Converged when the wanted Ritz values stand still (to a few ε: they converge
+        // Converged when the wanted Ritz values stand still (to round-off: they converge
         // from above, as the squares of the vectors' errors) and each pair's backward
         // error is round-off.
         let still = previous.as_ref().is_some_and(|before| {
-            (0..count).all(|c| (before[c] - values[c]).abs() <= 16.0 * f64::EPSILON * values[c].abs())
+            (0..count).all(|c| (before[c] - values[c]).abs() <= STILL * values[c].abs())
         });
         if still && (0..count).all(|c| backward_error(&kb, &mb, values[c], &x[c]) < TOLERANCE) {
             let out = Mat::from_fn(n, count, |i, c| x[c][i]);
