@@ -223,9 +223,9 @@ pub fn lowest(k: &Mat<f64>, m: &Mat<f64>, count: usize) -> Option<(Vec<f64>, Mat
         // Converged when the wanted Ritz values stand still (to round-off: they converge
         // from above, as the squares of the vectors' errors) and each pair's backward
         // error is round-off.
-        let still = previous.as_ref().is_some_and(|before| {
-            (0..count).all(|c| (before[c] - values[c]).abs() <= STILL * values[c].abs())
-        });
+        let still = previous
+            .as_ref()
+            .is_some_and(|before| (0..count).all(|c| (before[c] - values[c]).abs() <= STILL * values[c].abs()));
         if still && (0..count).all(|c| backward_error(&kb, &mb, values[c], &x[c]) < TOLERANCE) {
             let out = Mat::from_fn(n, count, |i, c| x[c][i]);
             return Some((values[..count].to_vec(), out));
