@@ -15,10 +15,10 @@
 //! winding numbers of det T along the two circles. det T(z̄) is the conjugate of det T(z)
 //! (the F_r are real): the upper half circle gives half the winding.
 //!
-//! The phase is followed node by node; a step of more than π/4 means that the circle
-//! passes too near an eigenvalue for N nodes, and the count is refused, not guessed.
-//! Cost: N/2 + 1 evaluations of T (O(R n_s²) each, Horner in 1/z) and n_s × n_s
-//! eliminations a circle, against the dense solver's O((R n_s)³).
+//! The winding number is (1/2πi)∮ tr(T⁻¹T′) dz by the trapezoid rule; its even nodes give
+//! a second value, and a count is trusted only when both agree with an integer: a circle
+//! too near an eigenvalue is refused, not guessed. Cost: N/2 + 1 evaluations of T, T′
+//! (O(R n_s²), Horner in 1/z) and n_s × n_s solves a circle, not the dense O((R n_s)³).
 
 use faer::c64;
 
