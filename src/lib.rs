@@ -23,6 +23,7 @@
 //! * [`report`]: the one serialisable result of a flutter analysis;
 //! * [`study`]: parameter studies, U_F, ω_F and U_D against a field, on threads;
 //! * [`resources`]: the estimate of a run's peak memory and time, and its limits;
+//! * `seeded`: the fixed-seed start vectors of the iterative solvers;
 //! * [`render`]: the graphs and the mesh view as one figure, in SVG and on the canvas;
 //! * [`reference`]: analytic values, Theodorsen, the typical section, the validation table;
 //! * [`serve`]: the static file server of `bemrom serve` (std::net; it compiles for
@@ -56,6 +57,7 @@ pub mod reference;
 pub mod render;
 pub mod report;
 pub mod resources;
+pub(crate) mod seeded;
 pub mod serve;
 pub mod structure;
 pub mod study;

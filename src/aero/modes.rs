@@ -81,19 +81,6 @@ pub fn dense_eigenvalues(pencil: &WakePencil) -> Result<Vec<c64>> {
     Ok(z)
 }
 
-/// Deterministic pseudo-random start vector (xorshift), so that runs repeat exactly.
-fn start_vector(n: usize, seed: u64) -> Vec<f64> {
-    let mut s = seed.max(1);
-    (0..n)
-        .map(|_| {
-            s ^= s << 13;
-            s ^= s >> 7;
-            s ^= s << 17;
-            (s >> 11) as f64 / (1u64 << 53) as f64 - 0.5
-        })
-        .collect()
-}
-
 /// The `count` eigenvalues of G nearest z = 1 by shift-invert Arnoldi with a Krylov
 /// space of dimension `krylov`.
 pub fn arnoldi_eigenvalues(pencil: &WakePencil, count: usize, krylov: usize) -> Result<Vec<c64>> {
@@ -106,7 +93,7 @@ pub fn arnoldi_eigenvalues(pencil: &WakePencil, count: usize, krylov: usize) -> 
     };
     let mut basis: Vec<Vec<f64>> = Vec::with_capacity(m + 1);
     let mut h = Mat::<f64>::zeros(m + 1, m);
-    let mut v = start_vector(n, 0x9E37_79B9_7F4A_7C15);
+    let mut v = crate::seeded::uniform(n, 0x9E37_79B9_7F4A_7C15);
     let norm = v.iter().map(|x| x * x).sum::<f64>().sqrt();
     v.iter_mut().for_each(|x| *x /= norm);
     basis.push(v);
@@ -155,7 +142,7 @@ pub fn outer_ritz(pencil: &WakePencil, krylov: usize) -> Result<Vec<(c64, f64)>>
         }
     }
     let mut q = Mat::<f64>::zeros(n, m + 1);
-    let v = start_vector(n, 0x9E37_79B9_7F4A_7C15);
+    let v = crate::seeded::uniform(n, 0x9E37_79B9_7F4A_7C15);
     let norm = v.iter().map(|x| x * x).sum::<f64>().sqrt();
     for (i, x) in v.iter().enumerate() {
         q[(i, 0)] = x / norm;
@@ -301,7 +288,8 @@ fn dot(a: &[c64], b: &[c64]) -> c64 {
 /// Refines an eigenvalue by two-sided inverse iteration and returns the mode.
 pub fn refine(pencil: &WakePencil, z0: c64) -> WakeMode {
     let n = pencil.dim();
-    let start: Vec<c64> = start_vector(n, 0x2545_F491_4F6C_DD1D).into_iter().map(|v| c64::new(v, 0.0)).collect();
+    let start: Vec<c64> =
+        crate::seeded::uniform(n, 0x2545_F491_4F6C_DD1D).into_iter().map(|v| c64::new(v, 0.0)).collect();
     let mut x = start.clone();
     let mut u = start;
     let mut z = z0;

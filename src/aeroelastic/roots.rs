@@ -171,15 +171,10 @@ fn rows_of_product(q: &DMatrix<f64>, x: &[c64], rows: &[usize]) -> Vec<c64> {
 mod tests {
     use super::*;
 
-    /// Deterministic pseudo-random entries in [−0.5, 0.5) (xorshift, fixed seed).
+    /// Deterministic pseudo-random entries in [−0.5, 0.5), column by column.
     fn random(n: usize, seed: u64) -> Mat<f64> {
-        let mut s = seed;
-        Mat::from_fn(n, n, |_, _| {
-            s ^= s << 13;
-            s ^= s >> 7;
-            s ^= s << 17;
-            (s >> 11) as f64 / (1u64 << 53) as f64 - 0.5
-        })
+        let v = crate::seeded::uniform(n * n, seed);
+        Mat::from_fn(n, n, |i, j| v[j * n + i])
     }
 
     /// ‖A v − λ v‖ / (‖A‖ ‖v‖) for the full eigenvector of each root.

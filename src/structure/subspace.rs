@@ -131,19 +131,7 @@ impl BandCholesky {
 /// Deterministic start vectors in [−0.5, 0.5) (xorshift, fixed seed): the same modes on
 /// every run and in every build. Column c is `x[c]`.
 fn start(n: usize, p: usize) -> Vec<Vec<f64>> {
-    let mut s: u64 = 0x9E37_79B9_7F4A_7C15;
-    (0..p)
-        .map(|_| {
-            (0..n)
-                .map(|_| {
-                    s ^= s << 13;
-                    s ^= s >> 7;
-                    s ^= s << 17;
-                    (s >> 11) as f64 / (1u64 << 53) as f64 - 0.5
-                })
-                .collect()
-        })
-        .collect()
+    crate::seeded::uniform(n * p, 0x9E37_79B9_7F4A_7C15).chunks(n).map(<[f64]>::to_vec).collect()
 }
 
 fn dot(a: &[f64], b: &[f64]) -> f64 {
