@@ -202,7 +202,7 @@ const RITZ_TOLERANCE: f64 = 1e-8;
 /// accepted condition; the argument principle counts them (`aero::contour`),
 /// an unshifted Arnoldi process finds them, and the selection and refinement are the
 /// dense path's (`pick_modes`). Accepted only when the converged Ritz values in the
-/// annulus are exactly as many as the count, and every kept mode refined onto its own
+/// annulus are at least as many as the count, and every kept mode refined onto its own
 /// candidate.
 pub fn outer_modes(pencil: &WakePencil, n_a: usize, max_condition: f64) -> Option<Vec<WakeMode>> {
     let rows = pencil.rows();
