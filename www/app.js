@@ -474,15 +474,21 @@ function run(live = false) {
   const config = refresh();
   if (!config || running) return;
   history.replaceState(null, '', shareUrl());
-  resetStages();
+  modeView.hold();
   const id = ++runId;
   const t0 = performance.now();
-  running = { id, t0, pass: 'main', marks: {}, config, reference: units === 'si' ? siApplied?.reference ?? null : null };
-  running.timer = setInterval(() => ($('elapsed').textContent = `${((performance.now() - t0) / 1000).toFixed(1)} s`), 100);
-  $('run').disabled = true;
-  $('cancel').disabled = false;
-  $('pass').textContent = '';
-  setStatus('running', 'running…');
+  running = { id, t0, live, pass: 'main', marks: {}, config, reference: units === 'si' ? siApplied?.reference ?? null : null };
+  // A live step takes tens of milliseconds: the page changes nothing until its result
+  // (each change would cost a frame of style, layout and software raster, on the core
+  // the worker needs), so no stages, status or clock while it runs.
+  if (!live) {
+    resetStages();
+    running.timer = setInterval(() => ($('elapsed').textContent = `${((performance.now() - t0) / 1000).toFixed(1)} s`), 100);
+    $('run').disabled = true;
+    $('cancel').disabled = false;
+    $('pass').textContent = '';
+    setStatus('running', 'running…');
+  }
   worker.postMessage({ id, config, wingAlone: $('ov-wing').checked });
   // The estimate's two runs start at once, beside the main one (another core); a run of
   // another configuration discards the last estimate.
@@ -559,6 +565,7 @@ function makeLive(input, integer) {
 }
 
 function stage({ pass, stage: name }) {
+  if (running.live) return;
   if (pass !== running.pass) {
     running.pass = pass;
     resetStages();
@@ -582,24 +589,25 @@ function finish(data) {
   const t0 = running.t0;
   const arrived = performance.now() - t0;
   const secs = (arrived / 1000).toFixed(2);
-  for (const li of $('stages').children) li.dataset.state = 'done';
-  // Per-stage milliseconds of the main pass in the chips.
-  for (const [name, ms] of data.analysis.timings) {
-    const li = $('stages').querySelector(`[data-stage="${name}"]`);
-    if (li) li.textContent = `${name} ${ms < 10 ? ms.toFixed(1) : ms.toFixed(0)} ms`;
+  // Per-stage milliseconds of the main pass in the chips (a stage the run kept: its name).
+  const ran = new Map(data.analysis.timings);
+  for (const li of $('stages').children) {
+    const ms = ran.get(li.dataset.stage);
+    li.dataset.state = 'done';
+    li.textContent = ms === undefined ? li.dataset.stage : `${li.dataset.stage} ${ms < 10 ? ms.toFixed(1) : ms.toFixed(0)} ms`;
   }
   $('elapsed').textContent = `${secs} s`;
   $('pass').textContent = data.wing ? 'wing-body and wing alone:' : '';
-  const { config, reference } = running;
+  const { config, reference, live } = running;
   stopRun();
   last = { config, reference, analysis: data.analysis, wing: data.wing, section: data.section, sectionError: data.sectionError };
   setStatus('done', `done in ${secs} s`);
-  showResults();
+  showResults(live);
   // Where the run's time went (ms from the click or key): the worker's analysis and its
   // whole reply (with the 2-D section), the reply's arrival, the results drawn.
   lastRun = { analysis: data.wall, worker: data.total, arrived, drawn: performance.now() - t0 };
   showEstimate();
-  modeView.onResult(last);
+  modeView.onResult(last, live);
   if (livePending) {
     livePending = false;
     liveChange();
@@ -609,6 +617,7 @@ function finish(data) {
 function fail(error) {
   if (!running) return;
   livePending = false;
+  modeView.resume();
   stopRun();
   stopEstimate();
   showEstimate();
@@ -630,6 +639,7 @@ function cancel() {
   }
   worker.terminate();
   newWorker();
+  modeView.resume();
   stopRun();
   resetStages();
   $('elapsed').textContent = '–';
@@ -756,14 +766,17 @@ function overlays() {
   };
 }
 
-function redraw() {
+// `live`: the graphs only (the mode view and the free response follow when the live
+// input is still: modeview.js).
+function redraw(live = false) {
   if (last) drawPlots($('plots'), last.analysis, overlays());
+  if (live) return;
   // The mesh view shows the selected root's motion when there is one.
   if (!modeView.draw() && meshData) drawMesh($('meshview'), meshData);
   modeView.drawResponse();
 }
 
-function showResults() {
+function showResults(live = false) {
   const { analysis: r, section, wing } = last;
   const f = r.flutter;
   $('uf').textContent = f ? fmt(f.speed) : `none up to ${last.config.speeds.max}`;
@@ -789,7 +802,7 @@ function showResults() {
   $('plots-empty').hidden = true;
   $('csv').disabled = false;
   $('json').disabled = false;
-  redraw();
+  redraw(live);
 }
 
 // ---- the flutter margin and the state-space export -----------------------------------

@@ -32,6 +32,15 @@ let t0 = performance.now();
 let frame = 0;
 let onSelect = () => {};
 let timeTimer = 0;
+// While the worker runs an analysis the animation draws no frames, and after a live step
+// (a structural input as it changes) the root and the free response are asked for, and
+// the animation goes on, only once the input has been still for SETTLE_MS. On a two-core machine the animation's
+// drawing and the page's raster took the core the worker needed (a live step's analysis
+// 33 ms in the page against 15 ms in an idle one, traced), and each step's root and
+// response were computed and drawn before the next step could run.
+const SETTLE_MS = 250;
+let busy = false;
+let settleTimer = 0;
 
 /// What the graphs ring: the selected root, or null.
 export function selected() {
@@ -79,9 +88,29 @@ export function init({ send, changed }) {
   });
 }
 
+/// An analysis starts: no animation frames until its result (or failure), and a live
+/// step's pending requests are dropped (they would be the last result's).
+export function hold() {
+  busy = true;
+  clearTimeout(settleTimer);
+}
+
+/// The analysis ended without a result (an error, or cancelled).
+export function resume() {
+  busy = false;
+}
+
 /// A new result: select its flutter root (or in-vacuo mode 1) and compute the free
-/// response just past U_F (or at the middle of the range).
-export function onResult(result) {
+/// response just past U_F (or at the middle of the range); after a live step, once the
+/// input has been still for SETTLE_MS (until then the last root stays on view, still).
+export function onResult(result, live = false) {
+  clearTimeout(settleTimer);
+  if (live) settleTimer = setTimeout(() => settle(result), SETTLE_MS);
+  else settle(result);
+}
+
+function settle(result) {
+  busy = false;
   last = result;
   root = null;
   response = null;
@@ -219,8 +248,10 @@ function loop() {
   stop();
   const step = (now) => {
     if (!playing || !root || $('mode-show').value !== 'mode') return;
-    phase = ((2 * Math.PI * (now - t0)) / PERIOD_MS) % (2 * Math.PI);
-    draw();
+    if (!busy) {
+      phase = ((2 * Math.PI * (now - t0)) / PERIOD_MS) % (2 * Math.PI);
+      draw();
+    }
     frame = requestAnimationFrame(step);
   };
   frame = requestAnimationFrame(step);

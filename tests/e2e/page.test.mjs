@@ -631,6 +631,14 @@ try {
       }
       const med = (f) => { const v = steps.map(f).sort((x, y) => x - y); return v[v.length >> 1]; };
       log(`live input, 8 steps (medians, ms): key to result ${med((s) => s.key)}; in the page: reply ${med((s) => s.arrived).toFixed(0)}, drawn ${med((s) => s.drawn).toFixed(0)}; worker ${med((s) => s.worker).toFixed(0)} of which analysis ${med((s) => s.analysis).toFixed(0)} (structure ${med((s) => s.stages.structure).toFixed(1)}, coupling ${med((s) => s.stages.coupling).toFixed(1)}, sweep ${med((s) => s.stages.sweep).toFixed(1)})`);
+      // The mode view follows once the input is still (modeview.js SETTLE_MS): the root
+      // it shows is the last step's flutter root, and its free response is at that U_F.
+      const settled = await page.waitForFunction((uf) => {
+        const s = document.getElementById('mode-info').textContent;
+        const at = Number(document.getElementById('timeview').dataset.speed);
+        return s.includes(`U = ${uf.toFixed(3)}`) && at === Number(Math.min(5, 1.04 * uf).toFixed(3)) ? s : null;
+      }, prev, { timeout: 10000 }).then((h) => h.jsonValue());
+      log(`mode view followed the live input: ${settled.slice(0, 60)}…`);
     }
     // Dragging across μ̃ (20 → 24: a step of 1 every 4 px).
     const box = await page.locator('#f-mass_ratio').boundingBox();
