@@ -44,7 +44,7 @@ fn kept_modes_are_stable_eigenpairs_of_the_pencil() {
         let g = &mode.right;
         let dre = faer::Mat::from_fn(mesh.wake_panels(), 2, |w, c| if c == 0 { g[w].re } else { g[w].im });
         let dg = &m.matrices.wake * &dre;
-        let xb = faer::linalg::solvers::Solve::solve(m.steady.lu_c(), &dg);
+        let xb = m.steady.lu_c().solve(&dg);
         let xbar: Vec<c64> = (0..nb).map(|i| -c64::new(xb[(i, 0)], xb[(i, 1)])).collect();
         let mut r2 = 0.0;
         for i in 0..nb {

@@ -4,6 +4,7 @@
 //!
 //! * [`influence`]: source and doublet panel kernels and the dense influence matrices;
 //! * [`kutta`]: the Kutta condition's jump operator;
+//! * [`reflected_lu`]: C's LU, split into its even and odd halves under the z-reflection;
 //! * [`steady`]: the steady panel problem (Eq. 10);
 //! * [`surface_gradient`]: ∇_s φ on the panel grid;
 //! * [`pressure`]: surface velocity, C_p, forces and lift slopes;
@@ -24,6 +25,7 @@ pub mod model;
 pub mod modes;
 pub mod motion;
 pub mod pressure;
+pub mod reflected_lu;
 pub mod rom;
 pub mod steady;
 pub mod surface_gradient;

@@ -19,7 +19,7 @@
 //! blocks [[κ_r, −κ_i], [κ_i, κ_r]], the input rows are (Re q, Im q) and the output
 //! columns (2 Re x̄, −2 Im x̄).
 
-use faer::linalg::solvers::{PartialPivLu, Solve};
+use faer::linalg::solvers::Solve;
 use faer::{c64, Mat};
 
 use crate::aero::influence::InfluenceMatrices;
@@ -122,7 +122,7 @@ impl Rom {
     pub fn new(
         mesh: &Mesh,
         matrices: &InfluenceMatrices,
-        lu_c: &PartialPivLu<f64>,
+        lu_c: &crate::aero::reflected_lu::ReflectedLu,
         steady: &SteadySolver,
         modes: &[WakeMode],
         delta: f64,

@@ -18,6 +18,7 @@ use faer::Mat;
 
 use crate::aero::influence::InfluenceMatrices;
 use crate::aero::kutta::KuttaJump;
+use crate::aero::reflected_lu::ReflectedLu;
 use crate::error::{Error, Result};
 use crate::geometry::{Mesh, Vec3};
 
@@ -45,8 +46,8 @@ fn kutta_rows(kutta: &KuttaJump, x: &Mat<f64>) -> Mat<f64> {
 
 /// The steady system, factorised once.
 pub struct SteadySolver {
-    /// LU of C.
-    lu_c: PartialPivLu<f64>,
+    /// LU of C (split by the z-reflection when the mesh has it).
+    lu_c: ReflectedLu,
     kutta: KuttaJump,
     /// D_Σ (n_B × n_s).
     d_sum: Mat<f64>,
@@ -76,7 +77,7 @@ impl SteadySolver {
     pub fn new(mesh: &Mesh, matrices: &InfluenceMatrices) -> Result<Self> {
         let kutta = KuttaJump::new(&mesh.trailing_edges, mesh.body_panels());
         let ns = kutta.strips();
-        let lu_c = matrices.doublet.partial_piv_lu();
+        let lu_c = ReflectedLu::new(matrices.doublet.as_ref(), matrices.z_partners.as_deref());
         let d_sum = if ns > 0 { wake_sum(mesh, &matrices.wake) } else { Mat::zeros(mesh.body_panels(), 0) };
         let y = lu_c.solve(&d_sum);
         let y_t = lu_c.solve_transpose(&kutta.to_dense().transpose().to_owned());
@@ -115,7 +116,7 @@ impl SteadySolver {
     }
 
     /// The LU factorisation of C (the unsteady model's C⁻¹).
-    pub fn lu_c(&self) -> &PartialPivLu<f64> {
+    pub fn lu_c(&self) -> &ReflectedLu {
         &self.lu_c
     }
 

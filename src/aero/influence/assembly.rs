@@ -40,6 +40,10 @@ pub struct InfluenceMatrices {
     pub wake: Mat<f64>,
     /// Panel–point kernel evaluations made (mirror images included).
     pub evaluations: u64,
+    /// The z-reflection partner k̄ of every body panel when the matrices were assembled
+    /// with it ([`z_partners`]): then C_{īk̄} = C_ik holds exactly, which the reflected
+    /// factorisation of C relies on ([`crate::aero::reflected_lu`]).
+    pub z_partners: Option<Vec<usize>>,
 }
 
 /// Coefficients of `panel` at `point`, plus its mirror image's when `symmetric`.
@@ -232,5 +236,6 @@ pub fn assemble_with(mesh: &Mesh, partners: Option<&[usize]>) -> InfluenceMatric
         source: owned(b, nb),
         wake: owned(d, nw),
         evaluations: per_pair * (nb * computed_columns + rows.len() * ne) as u64,
+        z_partners: partners.map(<[usize]>::to_vec),
     }
 }
