@@ -9,15 +9,16 @@
 //!
 //! Why not faer's `eigen`: the sweep decomposes a 28 × 28 matrix at every speed, and at
 //! that size faer's general eigensolver (Hessenberg, `lahqr`, every eigenvector) takes
-//! about 230 µs on this machine against 90 µs for nalgebra's real Schur form A = Q T Qᵀ,
-//! after which an eigenvector is one back substitution in the quasi-triangular T
-//! (O(n²), as LAPACK's `trevc`) and the wanted entries of Q x (O(n × entries)). Should
-//! the Schur iteration not converge within its budget, faer's solver is used instead,
-//! so the answer never depends on the fast path's luck.
+//! about 230 µs on this machine against 115 µs for nalgebra's real Schur form A = Q T Qᵀ
+//! and 88 µs for [`crate::aeroelastic::small_schur`]'s, which forms only the rows of Q
+//! the caller's entries need. After it an eigenvector is one back substitution in
+//! the quasi-triangular T (O(n²), as LAPACK's `trevc`) and the wanted entries of Q x
+//! (O(n × entries)). Should the Schur iteration not converge within its budget, faer's
+//! solver is used instead, so the answer never depends on the fast path's luck.
 
 use faer::{c64, Mat};
-use nalgebra::DMatrix;
 
+use crate::aeroelastic::small_schur::{real_schur, SmallSchur};
 use crate::error::{Error, Result};
 
 /// An eigenvalue and the chosen entries of its eigenvector.
@@ -29,10 +30,6 @@ pub struct UpperRoot {
     pub entries: Vec<c64>,
 }
 
-/// Most QR iterations of the Schur form per unit of dimension before the fallback
-/// (LAPACK's `dhseqr` allows 30 per eigenvalue; its average is about 2–4).
-const ITERATIONS_PER_ROW: usize = 30;
-
 /// The eigenvalues of `a` in the closed upper half plane, each with the entries
 /// `entries` of its eigenvector (module docs).
 pub fn upper_roots(a: &Mat<f64>, entries: &[usize]) -> Result<Vec<UpperRoot>> {
@@ -40,12 +37,9 @@ pub fn upper_roots(a: &Mat<f64>, entries: &[usize]) -> Result<Vec<UpperRoot>> {
     if (0..n).any(|j| (0..n).any(|i| !a[(i, j)].is_finite())) {
         return Err(Error::Numerical { what: "the state matrix is not finite".into() });
     }
-    let m = DMatrix::from_fn(n, n, |i, j| a[(i, j)]);
-    match nalgebra::Schur::try_new(m, f64::EPSILON, ITERATIONS_PER_ROW * n.max(1)) {
-        Some(schur) => {
-            let (q, t) = schur.unpack();
-            Ok(from_schur(&q, &t, entries))
-        }
+    let cols: Vec<f64> = (0..n).flat_map(|j| (0..n).map(move |i| (i, j))).map(|(i, j)| a[(i, j)]).collect();
+    match real_schur(&cols, n, entries) {
+        Some(schur) => Ok(from_schur(&schur)),
         None => dense_fallback(a, entries),
     }
 }
@@ -67,12 +61,12 @@ fn is_lower(lambda: c64) -> bool {
 }
 
 /// The diagonal blocks of a quasi-triangular T: (start, size 1 or 2).
-fn blocks(t: &DMatrix<f64>) -> Vec<(usize, usize)> {
-    let n = t.nrows();
+fn blocks(s: &SmallSchur) -> Vec<(usize, usize)> {
+    let n = s.dim();
     let mut out = Vec::with_capacity(n);
     let mut i = 0;
     while i < n {
-        if i + 1 < n && t[(i + 1, i)] != 0.0 {
+        if i + 1 < n && s.t(i + 1, i) != 0.0 {
             out.push((i, 2));
             i += 2;
         } else {
@@ -97,24 +91,24 @@ fn block_eigenvalues(a: f64, b: f64, c: f64, d: f64) -> [c64; 2] {
     }
 }
 
-/// The upper roots from A = Q T Qᵀ.
-fn from_schur(q: &DMatrix<f64>, t: &DMatrix<f64>, entries: &[usize]) -> Vec<UpperRoot> {
-    let bl = blocks(t);
+/// The upper roots from A = Q T Qᵀ (the chosen rows of Q).
+fn from_schur(s: &SmallSchur) -> Vec<UpperRoot> {
+    let bl = blocks(s);
     // Below this a pivot is perturbed (LAPACK's smlnum-like guard against division by
     // zero for repeated eigenvalues).
-    let small = f64::EPSILON * t.norm().max(f64::MIN_POSITIVE);
-    let mut out = Vec::with_capacity(t.nrows());
+    let small = f64::EPSILON * s.frobenius().max(f64::MIN_POSITIVE);
+    let mut out = Vec::with_capacity(s.dim());
     for (k, &(start, size)) in bl.iter().enumerate() {
         let lambdas: Vec<c64> = if size == 1 {
-            vec![c64::new(t[(start, start)], 0.0)]
+            vec![c64::new(s.t(start, start), 0.0)]
         } else {
             let (a, b, c, d) =
-                (t[(start, start)], t[(start, start + 1)], t[(start + 1, start)], t[(start + 1, start + 1)]);
+                (s.t(start, start), s.t(start, start + 1), s.t(start + 1, start), s.t(start + 1, start + 1));
             block_eigenvalues(a, b, c, d).into_iter().filter(|l| !is_lower(*l)).collect()
         };
         for lambda in lambdas {
-            let x = quasi_triangular_vector(t, &bl, k, lambda, small);
-            out.push(UpperRoot { lambda, entries: rows_of_product(q, &x, entries) });
+            let x = quasi_triangular_vector(s, &bl, k, lambda, small);
+            out.push(UpperRoot { lambda, entries: rows_of_product(s, &x) });
         }
     }
     out
@@ -123,15 +117,16 @@ fn from_schur(q: &DMatrix<f64>, t: &DMatrix<f64>, entries: &[usize]) -> Vec<Uppe
 /// The eigenvector x of T for the eigenvalue λ of block `k`: zero below the block, the
 /// block's null vector in it, and back substitution (T_ii − λI) x_i = −Σ_j T_ij x_j for
 /// the blocks above (the complex form of LAPACK's `dtrevc`).
-fn quasi_triangular_vector(t: &DMatrix<f64>, bl: &[(usize, usize)], k: usize, lambda: c64, small: f64) -> Vec<c64> {
-    let n = t.nrows();
+fn quasi_triangular_vector(s: &SmallSchur, bl: &[(usize, usize)], k: usize, lambda: c64, small: f64) -> Vec<c64> {
+    let n = s.dim();
+    let t = |i: usize, j: usize| s.t(i, j);
     let zero = c64::new(0.0, 0.0);
     let mut x = vec![zero; n];
     let (start, size) = bl[k];
     if size == 1 {
         x[start] = c64::new(1.0, 0.0);
     } else {
-        let (a, b, c, d) = (t[(start, start)], t[(start, start + 1)], t[(start + 1, start)], t[(start + 1, start + 1)]);
+        let (a, b, c, d) = (t(start, start), t(start, start + 1), t(start + 1, start), t(start + 1, start + 1));
         // Either row of (T_kk − λI) y = 0 gives y; the larger is the better conditioned.
         let first = [c64::new(b, 0.0), lambda - a];
         let second = [lambda - d, c64::new(c, 0.0)];
@@ -141,15 +136,15 @@ fn quasi_triangular_vector(t: &DMatrix<f64>, bl: &[(usize, usize)], k: usize, la
         x[start + 1] = y[1];
     }
     let end = start + size;
-    for &(i, s) in bl[..k].iter().rev() {
-        let rhs = |r: usize| -> c64 { -(i + s..end).fold(zero, |acc, j| acc + x[j] * t[(r, j)]) };
+    for &(i, sz) in bl[..k].iter().rev() {
+        let rhs = |r: usize| -> c64 { -(i + sz..end).fold(zero, |acc, j| acc + x[j] * t(r, j)) };
         let guard = |p: c64| if p.norm() < small { c64::new(small, 0.0) } else { p };
-        if s == 1 {
-            x[i] = rhs(i) / guard(c64::new(t[(i, i)], 0.0) - lambda);
+        if sz == 1 {
+            x[i] = rhs(i) / guard(c64::new(t(i, i), 0.0) - lambda);
         } else {
             let (r0, r1) = (rhs(i), rhs(i + 1));
-            let (a, b) = (c64::new(t[(i, i)], 0.0) - lambda, c64::new(t[(i, i + 1)], 0.0));
-            let (c, d) = (c64::new(t[(i + 1, i)], 0.0), c64::new(t[(i + 1, i + 1)], 0.0) - lambda);
+            let (a, b) = (c64::new(t(i, i), 0.0) - lambda, c64::new(t(i, i + 1), 0.0));
+            let (c, d) = (c64::new(t(i + 1, i), 0.0), c64::new(t(i + 1, i + 1), 0.0) - lambda);
             let det = guard(a * d - b * c);
             x[i] = (r0 * d - b * r1) / det;
             x[i + 1] = (a * r1 - c * r0) / det;
@@ -158,12 +153,12 @@ fn quasi_triangular_vector(t: &DMatrix<f64>, bl: &[(usize, usize)], k: usize, la
     x
 }
 
-/// The entries `rows` of Q x, scaled so that ‖Q x‖ = ‖x‖ = 1 (Q is orthogonal).
-fn rows_of_product(q: &DMatrix<f64>, x: &[c64], rows: &[usize]) -> Vec<c64> {
+/// The chosen entries of Q x, scaled so that ‖Q x‖ = ‖x‖ = 1 (Q is orthogonal).
+fn rows_of_product(s: &SmallSchur, x: &[c64]) -> Vec<c64> {
     let norm = x.iter().map(|v| v.norm_sqr()).sum::<f64>().sqrt();
     let scale = if norm > 0.0 { 1.0 / norm } else { 1.0 };
-    rows.iter()
-        .map(|&r| x.iter().enumerate().fold(c64::new(0.0, 0.0), |acc, (j, v)| acc + *v * q[(r, j)]) * scale)
+    (0..s.rows())
+        .map(|r| x.iter().enumerate().fold(c64::new(0.0, 0.0), |acc, (j, v)| acc + *v * s.z(r, j)) * scale)
         .collect()
 }
 
