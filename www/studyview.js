@@ -141,11 +141,12 @@ function onPoint(w, data) {
   if (data.type === 'study-point-error') {
     job.error = data.error.message;
     showError(data.error.message);
+    draw();
   } else {
     job.results[data.index] = data.point;
     job.done++;
+    drawSoon();
   }
-  draw();
   progress();
   if (!job.cancelled && !job.error) dispatch(w, w.slot);
   if (job.inFlight === 0) finish();
@@ -160,6 +161,9 @@ function fail(message) {
 function finish() {
   if (!job || job.ms !== null) return;
   if (job.inFlight > 0 && !job.error) return;
+  clearTimeout(drawTimer);
+  drawTimer = 0;
+  if (!job.error) draw(); // (an error's points so far were drawn when it came)
   job.ms = performance.now() - job.t0;
   setRunning(false);
   $('st-csv').disabled = $('st-json').disabled = !job.result;
@@ -182,6 +186,16 @@ function progress() {
   else if (job.ms !== null && !job.error) text = `done: ${text}`;
   else if (job.cancelled) text = `cancelling (the points running finish): ${text}`;
   $('st-progress').textContent = text;
+}
+
+// While points arrive the figure is redrawn at most every DRAW_MS (and at the end):
+// each draw assembles the result in wasm and draws the canvas, a few milliseconds of
+// the main thread, and on a two-core machine that time is the workers' (the e2e's
+// 40-point mass-ratio study: 592–593 ms with a draw per point, 459–468 ms with this).
+const DRAW_MS = 150;
+let drawTimer = 0;
+function drawSoon() {
+  if (!drawTimer) drawTimer = setTimeout(() => ((drawTimer = 0), draw()), DRAW_MS);
 }
 
 function draw() {
