@@ -57,8 +57,11 @@ pub fn theodorsen(k: f64) -> c64 {
     if k.is_infinite() {
         return c64::new(0.5, 0.0);
     }
-    let h0 = c64::new(bessel_j0(k), -bessel_y0(k));
-    let h1 = c64::new(bessel_j1(k), -bessel_y1(k));
+    // The four functions at once: Miller's recurrence gives them together (one run
+    // instead of four: it was 40 % of a typical-section analysis in wasm).
+    let b = bessel01(k);
+    let h0 = c64::new(b.j0, -b.y0);
+    let h1 = c64::new(b.j1, -b.y1);
     // C = 1 / (1 + i H₀/H₁): no overflow of the ratio for small k.
     let c = c64::new(1.0, 0.0) / (c64::new(1.0, 0.0) + c64::new(0.0, 1.0) * (h0 / h1));
     if c.re.is_finite() && c.im.is_finite() {
@@ -199,6 +202,18 @@ fn series_y1(x: f64) -> f64 {
     FRAC_2_PI * ((0.5 * x).ln() + EULER_GAMMA) * series_j(x, 1) - FRAC_2_PI / x - sum / PI
 }
 
+/// J₀, J₁, Y₀, Y₁ at one x > 0, each by its own function's method (so the same values).
+fn bessel01(x: f64) -> Bessel01 {
+    if x < SERIES_LIMIT {
+        Bessel01 { j0: series_j(x, 0), j1: series_j(x, 1), y0: series_y0(x), y1: series_y1(x) }
+    } else if x < ASYMPTOTIC_LIMIT {
+        miller(x)
+    } else {
+        let ((j0, y0), (j1, y1)) = (hankel_asymptotic(x, 0), hankel_asymptotic(x, 1));
+        Bessel01 { j0, j1, y0, y1 }
+    }
+}
+
 /// J₀, J₁, Y₀, Y₁ at one x.
 struct Bessel01 {
     j0: f64,
@@ -214,7 +229,9 @@ struct Bessel01 {
 fn miller(x: f64) -> Bessel01 {
     // J_n(x) ≈ (ex/2n)ⁿ/√(2πn) is below 1e-20 of J₀ well before n = x + 45 for x < 25.
     let n_start = 2 * (((x + 45.0) as usize) / 2);
-    let mut j = vec![0.0; n_start + 2];
+    // On the stack: x < ASYMPTOTIC_LIMIT = 25 keeps n_start + 2 ≤ 72.
+    let mut buf = [0.0; 72];
+    let j = &mut buf[..n_start + 2];
     j[n_start] = 1e-30;
     let two_over_x = 2.0 / x;
     for n in (1..=n_start).rev() {
