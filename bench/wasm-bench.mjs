@@ -14,8 +14,8 @@ const median = (xs) => {
 
 const runs = Number(process.argv[2] ?? 11);
 const cases = [
-  ['default (coarse 16x10)', defaultConfig(), runs],
-  ['wing-body D/c 0.4 (coarse)', { ...defaultConfig(), body_diameter_ratio: 0.4 }, runs],
+  ['default (auto mesh, 32x10)', defaultConfig(), runs],
+  ['wing-body D/c 0.4 (auto mesh)', { ...defaultConfig(), body_diameter_ratio: 0.4 }, runs],
   ['paper mesh (16x50)', { ...defaultConfig(), mesh: 'paper' }, 3],
   ['wing-body, paper mesh, AR 7 (case A)', { ...defaultConfig(), mesh: 'paper', aspect_ratio: 7, body_diameter_ratio: 0.4 }, 3],
 ];
