@@ -478,13 +478,14 @@ function run(live = false) {
   const id = ++runId;
   const t0 = performance.now();
   running = { id, t0, live, pass: 'main', marks: {}, config, reference: units === 'si' ? siApplied?.reference ?? null : null };
-  // A live step takes tens of milliseconds: the page changes nothing until its result
-  // (each change would cost a frame of style, layout and software raster, on the core
-  // the worker needs), so no stages, status or clock while it runs.
+  // Run is disabled while any run is in flight (a click then would be dropped: run()
+  // returns while `running`). Otherwise a live step takes tens of milliseconds and the
+  // page changes nothing until its result (each change would cost a frame of style,
+  // layout and software raster, on the core the worker needs): no stages, status or clock.
+  $('run').disabled = true;
   if (!live) {
     resetStages();
     running.timer = setInterval(() => ($('elapsed').textContent = `${((performance.now() - t0) / 1000).toFixed(1)} s`), 100);
-    $('run').disabled = true;
     $('cancel').disabled = false;
     $('pass').textContent = '';
     setStatus('running', 'running…');
