@@ -6,7 +6,7 @@
 //! * doublet c(P) = (1/4π) ∫_S n·(P − Q)/|P − Q|³ dS = Ω/4π, positive on the side the
 //!   normal points to,
 //! * `panel_influence` = `near_field` within FAR_FIELD_FACTOR × diameter of the centroid
-//!   and `far_field` beyond.
+//!   and `far_field` (to the quadrupole) beyond.
 //!
 //! The references are built here from nothing but the panel's corners: an adaptive
 //! tensor Gauss–Legendre quadrature of the two integrands over the bilinear map of the
@@ -745,17 +745,19 @@ fn gauss_identity_wing() {
 }
 
 /// The assembled doublet matrix has row sums −1 (Σ_k C_ik, self term −½ included). For
-/// the sphere every panel pair is within the far-field radius (12 × diameter ≈ 3 > 2 =
-/// the sphere's diameter), so it is the exact identity, 1e-10; for the wing the far-field
-/// form enters and the row sums are off by its error: tolerance 3e-5 (measured 3.2e-6:
-/// a sum of many far-field errors, each ≤ 1e-3 of an already small term and of both
-/// signs).
+/// the 6 × 12 sphere every panel pair is within the far-field radius (6 diameters ≈ 3.6,
+/// more than the sphere's diameter 2), so it is the exact identity, 1e-10; for the finer sphere
+/// and the wing the far-field forms enter and the row sums are off by their error:
+/// tolerance 1e-5 (measured 3.3e-7 and 2.3e-7: sums of many far-field errors, each
+/// ≤ 2e-4 of an already small term and of both signs; with the point forms from 12
+/// diameters the wing's was 3.2e-6).
 #[test]
 fn assembled_doublet_row_sums() {
     for (name, mesh, tol) in [
-        ("sphere", BodySpec::sphere(1.0, 12, 24, false).mesh().unwrap(), 1e-10),
-        ("half sphere", BodySpec::sphere(1.0, 12, 12, true).mesh().unwrap(), 1e-10),
-        ("wing AR 2", wing_mesh(2.0, 12, 24).1, 3e-5),
+        ("sphere 6 × 12", BodySpec::sphere(1.0, 6, 12, false).mesh().unwrap(), 1e-10),
+        ("half sphere 6 × 6", BodySpec::sphere(1.0, 6, 6, true).mesh().unwrap(), 1e-10),
+        ("sphere 12 × 24", BodySpec::sphere(1.0, 12, 24, false).mesh().unwrap(), 1e-5),
+        ("wing AR 2", wing_mesh(2.0, 12, 24).1, 1e-5),
     ] {
         let m = assemble(&mesh);
         let n = mesh.body_panels();
@@ -830,11 +832,14 @@ fn symmetric_assembly_equals_the_full_one() {
 // 5. Far-field switch
 // ---------------------------------------------------------------------------------------
 
-/// Test 5: at r = FAR_FIELD_FACTOR × diameter, in 500 random directions, the point forms
-/// agree with the exact ones to better than 1e-3 of the kernel's scale (A/4πr for the
-/// source, A/4πr² for the doublet): that is the jump a solver sees at the switch. The
-/// difference must also fall as (D/r)² (the centroid kills the dipole term): at 2× the
-/// distance it is ≈ 4× smaller, asserted as a ratio in [3, 5.5] of the direction-maxima.
+/// Test 5: at r = FAR_FIELD_FACTOR × diameter, in 500 random directions, the far-field
+/// forms (to the quadrupole) agree with the exact ones to better than 2e-4 of the
+/// kernel's scale (A/4πr for the source, A/4πr² for the doublet): that is the jump a
+/// solver sees at the switch. The difference must also fall as (D/r)³ (the centroid kills
+/// the dipole term, the second moments the quadrupole's; a centrally symmetric panel's
+/// third moments vanish too, so its error falls as (D/r)⁴): at 2× the distance it is 8
+/// to 16 times smaller, asserted as a ratio in [6, 20] of the direction-maxima. And the
+/// quadrupole is what brings the error down: the point forms alone are ≥ 5× worse there.
 /// And `panel_influence` switches exactly there.
 #[test]
 fn far_field_switch_is_continuous() {
@@ -843,29 +848,40 @@ fn far_field_switch_is_continuous() {
     for (name, c) in test_panels() {
         let panel = Panel::new(c);
         let mut errs = [[0.0f64; 2]; 2];
+        let mut point = [0.0f64; 2];
         for (j, factor) in [FAR_FIELD_FACTOR, 2.0 * FAR_FIELD_FACTOR].into_iter().enumerate() {
             let r = factor * panel.diameter;
             for d in &dirs {
                 let p = panel.centroid + d * r;
                 let (near, far) = (near_field(&panel, &p), far_field(&panel, &p));
-                let es = (near.source - far.source).abs() / (panel.area / (4.0 * PI * r));
-                let ed = (near.doublet - far.doublet).abs() / (panel.area / (4.0 * PI * r * r));
-                errs[j][0] = errs[j][0].max(es);
-                errs[j][1] = errs[j][1].max(ed);
+                let (s_scale, d_scale) = (panel.area / (4.0 * PI * r), panel.area / (4.0 * PI * r * r));
+                errs[j][0] = errs[j][0].max((near.source - far.source).abs() / s_scale);
+                errs[j][1] = errs[j][1].max((near.doublet - far.doublet).abs() / d_scale);
+                if j == 0 {
+                    // The point source and doublet alone (the quadrupole's terms dropped).
+                    let rv = p - panel.centroid;
+                    let z = rv.dot(&panel.normal);
+                    let (ps, pd) = (panel.area / (4.0 * PI * r), panel.area * z / (4.0 * PI * r * r * r));
+                    point[0] = point[0].max((near.source - ps).abs() / s_scale);
+                    point[1] = point[1].max((near.doublet - pd).abs() / d_scale);
+                }
             }
         }
         println!(
-            "{name:16}: at {FAR_FIELD_FACTOR} D source {:.2e} doublet {:.2e}; at 2× distance ratios {:.2} {:.2}",
+            "{name:16}: at {FAR_FIELD_FACTOR} D source {:.2e} doublet {:.2e} (point forms {:.2e} {:.2e}); at 2× distance ratios {:.2} {:.2}",
             errs[0][0],
             errs[0][1],
+            point[0],
+            point[1],
             errs[0][0] / errs[1][0],
             errs[0][1] / errs[1][1]
         );
-        assert!(errs[0][0] < 1e-3, "{name}: source jump {:.3e}", errs[0][0]);
-        assert!(errs[0][1] < 1e-3, "{name}: doublet jump {:.3e}", errs[0][1]);
+        assert!(errs[0][0] < 2e-4, "{name}: source jump {:.3e}", errs[0][0]);
+        assert!(errs[0][1] < 2e-4, "{name}: doublet jump {:.3e}", errs[0][1]);
         for k in 0..2 {
             let ratio = errs[0][k] / errs[1][k];
-            assert!((3.0..5.5).contains(&ratio), "{name}: far-field error not O((D/r)²): ratio {ratio}");
+            assert!((6.0..20.0).contains(&ratio), "{name}: far-field error not O((D/r)³): ratio {ratio}");
+            assert!(point[k] > 5.0 * errs[0][k], "{name}: the quadrupole gains little: {} vs {}", point[k], errs[0][k]);
         }
         // The switch itself.
         let limit = FAR_FIELD_FACTOR * panel.diameter;

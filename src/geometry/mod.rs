@@ -41,6 +41,9 @@ pub struct Panel {
     pub diameter: f64,
     /// Corners projected on the panel plane, in the local frame (l, m) about the centroid.
     pub local: [[f64; 2]; 4],
+    /// Second moments of the (projected) area about the centroid in the local frame,
+    /// [∫x² dS, ∫xy dS, ∫y² dS]: the quadrupole of the far-field forms.
+    pub moments: [f64; 3],
 }
 
 impl Panel {
@@ -81,7 +84,16 @@ impl Panel {
                 diameter = diameter.max((corners[i] - corners[j]).norm());
             }
         }
-        Panel { corners, centroid, normal, l, m, area, diameter, local }
+        // Green's theorem over the polygon (the repeated corner of a triangle adds 0).
+        let mut moments = [0.0; 3];
+        for k in 0..4 {
+            let ([x0, y0], [x1, y1]) = (local[k], local[(k + 1) % 4]);
+            let c = x0 * y1 - x1 * y0;
+            moments[0] += c * (x0 * x0 + x0 * x1 + x1 * x1) / 12.0;
+            moments[1] += c * (x0 * y1 + 2.0 * x0 * y0 + 2.0 * x1 * y1 + x1 * y0) / 24.0;
+            moments[2] += c * (y0 * y0 + y0 * y1 + y1 * y1) / 12.0;
+        }
+        Panel { corners, centroid, normal, l, m, area, diameter, local, moments }
     }
 
     /// The same panel reflected in y = 0, corners reordered so that the normal is the

@@ -22,16 +22,20 @@
 //!
 //! In the panel plane (|z| below a round-off threshold) Ω is its principal value 0; the
 //! self-influence limit (±½) is the assembler's business. Beyond [`FAR_FIELD_FACTOR`]
-//! panel diameters the point-source and point-doublet forms are used.
+//! panel diameters the multipole forms to the quadrupole are used ([`far_field`]).
 
 use std::f64::consts::PI;
 
 use crate::geometry::{Panel, Vec3};
 
 /// Distance, in panel diameters (largest corner-to-corner distance), beyond which the
-/// far-field forms replace the exact ones. The relative error of the point forms falls as
-/// (diameter/distance)²; at 12 diameters it is below 1e-3 in every direction (tested).
-pub const FAR_FIELD_FACTOR: f64 = 12.0;
+/// far-field forms (to the quadrupole) replace the exact ones. Their relative error falls
+/// as (diameter/distance)³ (as its fourth power for a centrally symmetric panel); at 6
+/// diameters it is below 2e-4 in every direction (tests/kernels.rs). The point forms
+/// alone, which this replaced, needed 12 diameters for 1e-3 (their error falls as the
+/// square): with the quadrupole from 6 diameters U_F is nearer the all-exact
+/// coefficients' than it was (docs/method.md §3.2) and a third fewer pairs are exact.
+pub const FAR_FIELD_FACTOR: f64 = 6.0;
 
 const INV_4PI: f64 = 1.0 / (4.0 * PI);
 
@@ -64,14 +68,27 @@ pub fn panel_influence(panel: &Panel, p: &Vec3) -> Influence {
     }
 }
 
-/// Point source and point doublet of the panel's area at its centroid.
+/// The far field of the panel about its centroid to the quadrupole: with P − c = (x, y, z)
+/// in the panel's frame, S = ∫x² x² + 2∫xy xy + ∫y² y² and T = ∫x² + ∫y² (the second
+/// moments), 1/|P − Q| = 1/r + r·q/r³ + (3(r·q)² − r²q²)/(2r⁵) + O(q³/r⁴) integrated
+/// (∫q = 0 about the centroid) gives the source (A/r + (3S − r²T)/(2r⁵))/4π, and the
+/// doublet, −∂/∂z of it, z (A/r³ + T/r⁵ + 5(3S − r²T)/(2r⁷))/4π.
 #[inline]
 pub fn far_field(panel: &Panel, p: &Vec3) -> Influence {
     let r = p - panel.centroid;
-    let d2 = r.norm_squared();
-    let d = d2.sqrt();
-    let z = r.dot(&panel.normal);
-    Influence { source: panel.area * INV_4PI / d, doublet: panel.area * INV_4PI * z / (d2 * d) }
+    let (x, y, z) = (r.dot(&panel.l), r.dot(&panel.m), r.dot(&panel.normal));
+    let r2 = x * x + y * y + z * z;
+    let inv = 1.0 / r2.sqrt();
+    let inv2 = inv * inv;
+    let inv3 = inv * inv2;
+    let inv5 = inv3 * inv2;
+    let [ixx, ixy, iyy] = panel.moments;
+    let t = ixx + iyy;
+    let q = 3.0 * (ixx * x * x + 2.0 * ixy * x * y + iyy * y * y) - r2 * t;
+    Influence {
+        source: INV_4PI * (panel.area * inv + 0.5 * q * inv5),
+        doublet: INV_4PI * z * (panel.area * inv3 + t * inv5 + 2.5 * q * inv5 * inv2),
+    }
 }
 
 /// The two halves of the triangle solid angle of (a, b, c) at P, given the vectors from
