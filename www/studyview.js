@@ -147,7 +147,7 @@ function onPoint(w, data) {
     job.done++;
     drawSoon();
   }
-  progress();
+  if (job.error) progress();
   if (!job.cancelled && !job.error) dispatch(w, w.slot);
   if (job.inFlight === 0) finish();
 }
@@ -188,14 +188,16 @@ function progress() {
   $('st-progress').textContent = text;
 }
 
-// While points arrive the figure is redrawn at most every DRAW_MS (and at the end):
-// each draw assembles the result in wasm and draws the canvas, a few milliseconds of
-// the main thread, and on a two-core machine that time is the workers' (the e2e's
-// 40-point mass-ratio study: 592–593 ms with a draw per point, 459–468 ms with this).
+// While points arrive the figure and the progress line are redrawn at most every
+// DRAW_MS (and at the end): each draw assembles the result in wasm and draws the
+// canvas, a few milliseconds of the main thread, and each changed line costs a frame;
+// on a two-core machine that time is the workers' (the e2e's 40-point mass-ratio
+// study: 592–593 ms with a draw per point, 459–468 ms with the figure throttled,
+// 410–425 ms with the line too).
 const DRAW_MS = 150;
 let drawTimer = 0;
 function drawSoon() {
-  if (!drawTimer) drawTimer = setTimeout(() => ((drawTimer = 0), draw()), DRAW_MS);
+  if (!drawTimer) drawTimer = setTimeout(() => ((drawTimer = 0), draw(), progress()), DRAW_MS);
 }
 
 function draw() {
