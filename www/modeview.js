@@ -34,10 +34,10 @@ let onSelect = () => {};
 let timeTimer = 0;
 // While the worker runs an analysis the animation draws no frames, and after a live step
 // (a structural input as it changes) the root and the free response are asked for, and
-// the animation goes on, only once the input has been still for SETTLE_MS. On a two-core machine the animation's
-// drawing and the page's raster took the core the worker needed (a live step's analysis
-// 33 ms in the page against 15 ms in an idle one, traced), and each step's root and
-// response were computed and drawn before the next step could run.
+// the animation goes on, only once the input has been still for SETTLE_MS. On a two-core
+// machine the animation's drawing and the page's raster took the core the worker needed
+// (a live step's analysis 33 ms in the page against 15 ms in an idle one, traced), and
+// each step's root and response were computed and drawn before the next step could run.
 const SETTLE_MS = 250;
 let busy = false;
 let settleTimer = 0;

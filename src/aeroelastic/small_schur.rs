@@ -67,8 +67,8 @@ impl SmallSchur {
 struct Work<'a> {
     n: usize,
     h: &'a mut [f64],
+    /// The kept rows of Z, row-major (n entries each).
     z: &'a mut [f64],
-    rows: usize,
 }
 
 impl Work<'_> {
@@ -153,14 +153,20 @@ fn householder(x: [f64; 3], len: usize) -> ([f64; 3], f64, f64) {
     if tail2 == 0.0 {
         return ([1.0, 0.0, 0.0], 0.0, alpha);
     }
-    let beta = -alpha.signum() * norm2(alpha, tail2);
-    let tau = (beta - alpha) / beta;
-    let scale = 1.0 / (alpha - beta);
+    let (tau, beta, scale) = reflector(alpha, tail2);
     let mut v = [1.0, 0.0, 0.0];
     for r in 1..len {
         v[r] = x[r] * scale;
     }
     (v, tau, beta)
+}
+
+/// The reflector of x = (α, tail) with ‖tail‖² = `tail2` > 0 (`dlarfg`): (τ, β, s) with
+/// β = −sign(α) ‖x‖, τ = (β − α)/β and v = (1, s·tail), s = 1/(α − β).
+#[inline]
+fn reflector(alpha: f64, tail2: f64) -> (f64, f64, f64) {
+    let beta = -alpha.signum() * norm2(alpha, tail2);
+    ((beta - alpha) / beta, beta, 1.0 / (alpha - beta))
 }
 
 /// √(α² + τ²) from α and τ² (`dlapy2`'s value): the plain square root where the squares
@@ -184,7 +190,7 @@ pub(crate) fn real_schur(a: &[f64], n: usize, rows: &[usize]) -> Option<SmallSch
     for (i, &r) in rows.iter().enumerate() {
         z[i * n + r] = 1.0;
     }
-    let mut w = Work { n, h: &mut h, z: &mut z, rows: rows.len() };
+    let mut w = Work { n, h: &mut h, z: &mut z };
     hessenberg(&mut w);
     if !francis(&mut w) {
         return None;
@@ -195,6 +201,9 @@ pub(crate) fn real_schur(a: &[f64], n: usize, rows: &[usize]) -> Option<SmallSch
 /// Householder reduction to upper Hessenberg form, H = Pᵀ A P, Z ← Z P (`dgehd2`).
 fn hessenberg(w: &mut Work<'_>) {
     let n = w.n;
+    // The reflector's vector and H v, allocated once (a sweep reduces 57 matrices).
+    let mut buf = vec![0.0; n];
+    let mut hv = vec![0.0; n];
     for k in 0..n.saturating_sub(2) {
         // The reflector of column k below the subdiagonal, applied as a sequence of
         // full-length reflections: x = H[k+1.., k].
@@ -204,19 +213,18 @@ fn hessenberg(w: &mut Work<'_>) {
             continue;
         }
         let alpha = w.at(k + 1, k);
-        let beta = -alpha.signum() * norm2(alpha, tail2);
-        let tau = (beta - alpha) / beta;
-        let scale = 1.0 / (alpha - beta);
-        let mut v = vec![0.0; len];
+        let (tau, beta, scale) = reflector(alpha, tail2);
+        let v = &mut buf[..len];
         v[0] = 1.0;
         for (r, vr) in v.iter_mut().enumerate().skip(1) {
             *vr = w.at(k + 1 + r, k) * scale;
         }
+        let v = &*v;
         // Left: rows k+1.., columns k+1.. (column k becomes β e₀).
         for j in k + 1..n {
             let col = &mut w.h[j * n + k + 1..j * n + n];
-            let s = tau * col.iter().zip(&v).map(|(c, v)| c * v).sum::<f64>();
-            col.iter_mut().zip(&v).for_each(|(c, v)| *c -= s * v);
+            let s = tau * col.iter().zip(v).map(|(c, v)| c * v).sum::<f64>();
+            col.iter_mut().zip(v).for_each(|(c, v)| *c -= s * v);
         }
         w.set(k + 1, k, beta);
         for i in k + 2..n {
@@ -225,18 +233,18 @@ fn hessenberg(w: &mut Work<'_>) {
         // Right: every row, columns k+1.. (H v by columns, then the rank-one update); and
         // the kept rows of Z.
         let right = &mut w.h[(k + 1) * n..];
-        let mut hv = vec![0.0; n];
-        for (col, vr) in right.chunks_exact(n).zip(&v) {
+        hv.fill(0.0);
+        for (col, vr) in right.chunks_exact(n).zip(v) {
             hv.iter_mut().zip(col).for_each(|(a, c)| *a += vr * c);
         }
-        for (col, vr) in right.chunks_exact_mut(n).zip(&v) {
+        for (col, vr) in right.chunks_exact_mut(n).zip(v) {
             let f = tau * vr;
             col.iter_mut().zip(&hv).for_each(|(c, a)| *c -= f * a);
         }
-        for i in 0..w.rows {
-            let zr = &mut w.z[i * n + k + 1..i * n + n];
-            let s = tau * zr.iter().zip(&v).map(|(z, v)| z * v).sum::<f64>();
-            zr.iter_mut().zip(&v).for_each(|(z, v)| *z -= s * v);
+        for zr in w.z.chunks_exact_mut(n) {
+            let zr = &mut zr[k + 1..];
+            let s = tau * zr.iter().zip(v).map(|(z, v)| z * v).sum::<f64>();
+            zr.iter_mut().zip(v).for_each(|(z, v)| *z -= s * v);
         }
     }
 }
