@@ -16,6 +16,8 @@
 //! * [`aero`]: the panel method, the discrete-time model, its modes and the ROM;
 //! * [`structure`]: the beam and its modes, SI structures;
 //! * [`aeroelastic`]: coupling, state space, the sweep and the flutter crossing;
+//! * [`linalg`]: the small eigenproblems (the sweep's state matrices, the Ritz problem
+//!   of the wake's eigenanalysis) with only the eigenvector entries their callers use;
 //! * [`model`]: the model handle, built once and asked many questions (the sweep, the
 //!   motion of any root, the time response), rebuilding only what a change needs;
 //! * [`analysis`]: the pipelines the CLI and the page run, stage by stage;
@@ -51,6 +53,7 @@ pub mod analysis;
 pub mod config;
 pub mod error;
 pub mod geometry;
+pub mod linalg;
 pub mod mesh_error;
 pub mod model;
 pub mod reference;

@@ -131,6 +131,13 @@ pub fn arnoldi_eigenvalues(pencil: &WakePencil, count: usize, krylov: usize) -> 
 /// its residual estimate |h_{m+1,m}| |y_m| / ‖y‖ (‖G Q y − θ Q y‖ for the Ritz vector Q y).
 /// The outer eigenvalues (largest |z|) converge first: the well-conditioned modes.
 pub fn outer_ritz(pencil: &WakePencil, krylov: usize) -> Result<Vec<(c64, f64)>> {
+    let (hm, beta) = outer_arnoldi(pencil, krylov);
+    ritz_pairs(&hm, beta)
+}
+
+/// The unshifted Arnoldi process of [`outer_ritz`]: its square Hessenberg matrix and the
+/// last subdiagonal entry β.
+pub(crate) fn outer_arnoldi(pencil: &WakePencil, krylov: usize) -> (Mat<f64>, f64) {
     let ns = pencil.strips();
     let n = pencil.dim() - ns;
     let m = krylov.min(n);
@@ -176,16 +183,25 @@ pub fn outer_ritz(pencil: &WakePencil, krylov: usize) -> Result<Vec<(c64, f64)>>
             q[(i, j + 1)] = w[(i, 0)] / beta;
         }
     }
-    let hm = h.submatrix(0, 0, dim, dim).to_owned();
-    let e = hm.eigen().map_err(|e| Error::Numerical { what: format!("Arnoldi Ritz pairs: {e:?}") })?;
-    let beta = h[(dim, dim - 1)];
-    Ok((0..dim)
-        .map(|i| {
-            let y = e.U().col(i);
-            let ny = (0..dim).map(|k| y[k].norm_sqr()).sum::<f64>().sqrt();
-            (e.S()[i], beta * y[dim - 1].norm() / ny)
-        })
-        .collect())
+    (h.submatrix(0, 0, dim, dim).to_owned(), h[(dim, dim - 1)])
+}
+
+/// The eigenvalues θ of the Arnoldi process's Hessenberg `hm` with their residual
+/// estimates β |y_m| / ‖y‖: only the last entry of each Ritz vector y is needed, so the
+/// Schur form forms one row of its Schur vectors ([`crate::linalg::roots`]; 8 against
+/// 16 ms for faer's eigensolver with every vector, 176 × 176, natively).
+pub(crate) fn ritz_pairs(hm: &Mat<f64>, beta: f64) -> Result<Vec<(c64, f64)>> {
+    let dim = hm.nrows();
+    let roots = crate::linalg::roots::upper_roots(hm, &[dim - 1])?;
+    let mut out = Vec::with_capacity(dim);
+    for r in roots {
+        let res = beta * r.entries[0].norm(); // the vector is of unit norm
+        out.push((r.lambda, res));
+        if r.lambda.im > 0.0 {
+            out.push((r.lambda.conj(), res));
+        }
+    }
+    Ok(out)
 }
 
 /// The least c in cond(z) ≥ c |z|^{−(R−2)} over every computed wake mode, with a margin
@@ -446,4 +462,43 @@ fn pick_modes(pencil: &WakePencil, candidates: &[c64], n_a: usize, max_condition
         modes.push(m);
     }
     modes
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A random unreduced upper Hessenberg matrix (fixed seed), as an Arnoldi process
+    /// leaves it.
+    fn hessenberg(n: usize, seed: u64) -> Mat<f64> {
+        let v = crate::seeded::uniform(n * n, seed);
+        Mat::from_fn(n, n, |i, j| if i <= j + 1 { v[j * n + i] + if i == j + 1 { 1.0 } else { 0.0 } } else { 0.0 })
+    }
+
+    #[test]
+    fn ritz_pairs_match_the_full_eigendecomposition() {
+        // Every eigenvalue once (conjugates completed) and the residual estimate
+        // β |y_m| / ‖y‖ of faer's eigenvectors. Random matrices have well-separated
+        // eigenvalues (condition ≲ 1e3): both solvers are backward stable, so eigenvalues
+        // agree to 1e-10 of ‖H‖, and a unit vector's last entry to ε·cond/gap ≲ 1e-11
+        // absolute: the estimates to 1e-11 β plus 1e-8 relative (what the outer path
+        // compares with its tolerance of 1e-8 is far coarser).
+        for (n, seed) in [(3, 1), (20, 2), (60, 3), (176, 4)] {
+            let h = hessenberg(n, seed);
+            let beta = 0.37;
+            let ours = ritz_pairs(&h, beta).unwrap();
+            assert_eq!(ours.len(), n, "n = {n}");
+            let e = h.eigen().unwrap();
+            let scale = h.norm_l2();
+            for i in 0..n {
+                let z = e.S()[i];
+                let y = e.U().col(i);
+                let ny = (0..n).map(|k| y[k].norm_sqr()).sum::<f64>().sqrt();
+                let res = beta * y[n - 1].norm() / ny;
+                let (zo, ro) = ours.iter().min_by(|a, b| (a.0 - z).norm().total_cmp(&(b.0 - z).norm())).unwrap();
+                assert!((zo - z).norm() <= 1e-10 * scale, "n = {n}: {zo} vs {z}");
+                assert!((ro - res).abs() <= 1e-11 * beta + 1e-8 * res, "n = {n}: estimate {ro} vs {res} at {z}");
+            }
+        }
+    }
 }

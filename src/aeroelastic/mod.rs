@@ -4,8 +4,6 @@
 //!
 //! * [`coupling`]: the structural modes' displacements at the panels (E, F, S);
 //! * [`state_space`]: the state matrix A(U) = −P⁻¹R and the divergence speed;
-//! * [`roots`]: the eigenvalues of the small state matrix and their eigenvectors' entries;
-//! * `small_schur`: the real Schur form with chosen rows of its Schur vectors (for `roots`);
 //! * [`flutter`]: the P-method sweep, branch tracking and the flutter crossing;
 //! * [`mode_shape`]: the motion of the wing and the pressure of any one root;
 //! * [`time_response`]: the free response e^{At} q̄(0), exact for the linear system;
@@ -16,8 +14,6 @@ pub mod coupling;
 pub mod export;
 pub mod flutter;
 pub mod mode_shape;
-pub mod roots;
-pub(crate) mod small_schur;
 pub mod state_space;
 pub mod time_response;
 

@@ -16,7 +16,7 @@
 //! saves most of Z's updates, and a flat column-major array avoids a generic matrix's
 //! overhead. A converged 2 × 2 block is left as the iteration leaves it (not put in
 //! LAPACK's standard form): its eigenvalues and null vectors are the caller's
-//! ([`crate::aeroelastic::roots`]), from the block itself.
+//! ([`crate::linalg::roots`]), from the block itself.
 
 /// Largest number of QR steps per active row before giving up (`dlahqr`'s 30, with at
 /// least 10 rows' worth).

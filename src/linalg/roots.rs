@@ -1,5 +1,7 @@
-//! The eigenvalues of the small real state matrix A(U) and chosen entries of their
-//! eigenvectors, through the real Schur form (docs/method.md §3.8).
+//! The eigenvalues of a small real matrix and chosen entries of their eigenvectors,
+//! through the real Schur form (docs/method.md §3.3, §3.8): the sweep's state matrix
+//! A(U) (the structural entries of each root's vector) and the outer path's Ritz problem
+//! (the last entry of each Ritz vector, for its residual estimate).
 //!
 //! Contract: for a real n × n matrix A, [`upper_roots`] returns every eigenvalue λ with
 //! Im λ ≥ 0 (one of each complex-conjugate pair, every real one) and, for each, the
@@ -10,16 +12,19 @@
 //! Why not faer's `eigen`: the sweep decomposes a 28 × 28 matrix at every speed, and at
 //! that size faer's general eigensolver (Hessenberg, `lahqr`, every eigenvector) takes
 //! about 230 µs on this machine against 115 µs for nalgebra's real Schur form A = Q T Qᵀ
-//! and 88 µs for [`crate::aeroelastic::small_schur`]'s, which forms only the rows of Q
+//! and 88 µs for [`crate::linalg::small_schur`]'s, which forms only the rows of Q
 //! the caller's entries need. After it an eigenvector is one back substitution in
 //! the quasi-triangular T (O(n²), as LAPACK's `trevc`) and the wanted entries of Q x
-//! (O(n × entries)). Should the Schur iteration not converge within its budget, faer's
-//! solver is used instead, so the answer never depends on the fast path's luck.
+//! (O(n × entries)). The Ritz problem (176 × 176 for the default wing, already
+//! Hessenberg) takes 8 ms so against 16 ms for faer's `eigen` natively, and in wasm the
+//! eigenanalysis stage halves (docs/performance.md). Should the Schur iteration not
+//! converge within its budget, faer's solver is used instead, so the answer never
+//! depends on the fast path's luck.
 
 use faer::{c64, Mat};
 
-use crate::aeroelastic::small_schur::{real_schur, SmallSchur};
 use crate::error::{Error, Result};
+use crate::linalg::small_schur::{real_schur, SmallSchur};
 
 /// An eigenvalue and the chosen entries of its eigenvector.
 #[derive(Debug, Clone)]

@@ -1,0 +1,12 @@
+//! Small dense eigenproblems that the library's solvers are not shaped for
+//! (docs/method.md §3.3, §3.8).
+//!
+//! * [`roots`]: the eigenvalues of a small real matrix with chosen entries of their
+//!   eigenvectors (the sweep's state matrices, the outer path's Ritz problem);
+//! * `small_schur`: the real Schur form with chosen rows of its Schur vectors (for `roots`).
+//!
+//! faer does the rest (LU, the dense and general eigensolvers): these exist because the
+//! callers need only a few rows of the Schur vectors, which a library forms in full.
+
+pub mod roots;
+pub(crate) mod small_schur;
