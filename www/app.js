@@ -439,6 +439,7 @@ function newWorker() {
   worker.onmessage = ({ data }) => {
     if (data.type === 'warm-up') {
       warmUpMs = data.ms;
+      warmDraw(data);
       return;
     }
     if (modeView.onMessage(data)) return; // the mode view's root and time response
@@ -448,6 +449,23 @@ function newWorker() {
     else if (data.type === 'error') fail(data.error);
   };
   worker.onerror = (e) => fail({ message: `the worker failed: ${e.message}`, parameter: null, errors: null });
+}
+
+// The page's share of the warm-up: its first drawPlots took 55–70 ms in headless
+// Chromium (the drawing code compiled, the canvas's text set up), every later one 2–3
+// ms. The worker's warm-up result is drawn once on a detached canvas of the graphs' size,
+// so that the first run's graphs are drawn in the later runs' time.
+function warmDraw({ analysis, section }) {
+  if (!analysis) return;
+  const plots = $('plots');
+  const c = document.createElement('canvas');
+  c.width = plots.clientWidth || 800;
+  c.height = plots.clientHeight || 400;
+  try {
+    drawPlots(c, analysis, { section });
+  } catch {
+    // Speed only: the first run draws (and reports) for itself.
+  }
 }
 
 function resetStages() {
@@ -603,7 +621,7 @@ function finish(data) {
   stopRun();
   last = { config, reference, analysis: data.analysis, wing: data.wing, section: data.section, sectionError: data.sectionError };
   setStatus('done', `done in ${secs} s`);
-  showResults(live);
+  showResults();
   // Where the run's time went (ms from the click or key): the worker's analysis and its
   // whole reply (with the 2-D section), the reply's arrival, the results drawn.
   lastRun = { analysis: data.wall, worker: data.total, arrived, drawn: performance.now() - t0 };
@@ -767,17 +785,14 @@ function overlays() {
   };
 }
 
-// `live`: the graphs only (the mode view and the free response follow when the live
-// input is still: modeview.js).
-function redraw(live = false) {
+// The graphs. The mesh view and the free response are the mode view's: it draws them
+// when its root and response for a new result arrive (modeview.js), and the plain mesh
+// is drawn when the mesh changes (updateMesh), so a result redraws neither.
+function redraw() {
   if (last) drawPlots($('plots'), last.analysis, overlays());
-  if (live) return;
-  // The mesh view shows the selected root's motion when there is one.
-  if (!modeView.draw() && meshData) drawMesh($('meshview'), meshData);
-  modeView.drawResponse();
 }
 
-function showResults(live = false) {
+function showResults() {
   const { analysis: r, section, wing } = last;
   const f = r.flutter;
   $('uf').textContent = f ? fmt(f.speed) : `none up to ${last.config.speeds.max}`;
@@ -803,7 +818,7 @@ function showResults(live = false) {
   $('plots-empty').hidden = true;
   $('csv').disabled = false;
   $('json').disabled = false;
-  redraw(live);
+  redraw();
 }
 
 // ---- the flutter margin and the state-space export -----------------------------------

@@ -102,11 +102,12 @@ export function resume() {
 
 /// A new result: select its flutter root (or in-vacuo mode 1) and compute the free
 /// response just past U_F (or at the middle of the range); after a live step, once the
-/// input has been still for SETTLE_MS (until then the last root stays on view, still).
+/// input has been still for SETTLE_MS (until then the last root stays on view, still);
+/// after a run, in the next task, so that the graphs are on the page first (settling
+/// builds the mesh for the mode view and posts the questions: 3–8 ms of the main thread).
 export function onResult(result, live = false) {
   clearTimeout(settleTimer);
-  if (live) settleTimer = setTimeout(() => settle(result), SETTLE_MS);
-  else settle(result);
+  settleTimer = setTimeout(() => settle(result), live ? SETTLE_MS : 0);
 }
 
 function settle(result) {

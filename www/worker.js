@@ -33,32 +33,36 @@ const plain = (e) => ({
 // of a structural change need several calls (a live step took 15–40 ms for its first
 // six, then 14). So the worker runs the default analysis, eight structural changes and
 // two roots, keeping nothing, while the user reads the form; a run asked meanwhile waits
-// for it (messages are handled in turn).
+// for it (messages are handled in turn). The 2-D reference too (its first call took
+// 17 ms in the first run, 2 ms after). The default analysis and its reference go back
+// to the page, whose first drawing of the graphs is as slow (app.js, warmDraw).
 function warmUp() {
   const t0 = performance.now();
   const base = defaultConfig();
   const m = Model.build(base);
+  let analysis;
   try {
-    m.analyze();
+    analysis = m.analyze();
     for (let k = 1; k <= 8; k++) m.analyze({ ...base, x_alpha: base.x_alpha + 0.01 * (k % 2) });
     m.root(2.5, 2);
     m.root(2.5, 1);
   } finally {
     m.free();
   }
-  return performance.now() - t0;
+  const section = typicalSection(base, 'theodorsen');
+  return { ms: performance.now() - t0, analysis, section };
 }
 
 self.onmessage = async ({ data }) => {
   if (data.type === 'warm-up') {
     await ready;
-    let ms = null;
+    let warm = { ms: null };
     try {
-      ms = warmUp();
+      warm = warmUp();
     } catch {
       // A failed warm-up costs only speed; the user's run reports its own errors.
     }
-    self.postMessage({ type: 'warm-up', ms });
+    self.postMessage({ type: 'warm-up', ...warm });
     return;
   }
   // The e2e test's CSP probe (csp-probe.js), under this worker's own policy.
