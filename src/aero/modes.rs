@@ -69,14 +69,8 @@ fn distance(z: &c64) -> f64 {
 /// are A's and n_s exact zeros. The dense solver runs on A ([`WakePencil::dense_leading`]),
 /// (1 − n_s/n_W)³ of the work (7 % less for 40 rows); the zeros are appended.
 pub fn dense_eigenvalues(pencil: &WakePencil) -> Result<Vec<c64>> {
-    let mut z = if pencil.rows() > 1 {
-        pencil
-            .dense_leading()
-            .eigenvalues()
-            .map_err(|e| Error::Numerical { what: format!("wake eigenvalues: {e:?}") })?
-    } else {
-        Vec::new()
-    };
+    let mut z =
+        if pencil.rows() > 1 { crate::linalg::roots::eigenvalues(&pencil.dense_leading())? } else { Vec::new() };
     z.resize(pencil.dim(), c64::new(0.0, 0.0));
     Ok(z)
 }
@@ -118,7 +112,7 @@ pub fn arnoldi_eigenvalues(pencil: &WakePencil, count: usize, krylov: usize) -> 
         basis.push(w);
     }
     let hm = h.submatrix(0, 0, dim, dim).to_owned();
-    let theta = hm.eigenvalues().map_err(|e| Error::Numerical { what: format!("Arnoldi Ritz values: {e:?}") })?;
+    let theta = crate::linalg::roots::eigenvalues(&hm)?;
     let mut z: Vec<c64> =
         theta.iter().filter(|t| t.norm() > 1e-300).map(|t| c64::new(1.0, 0.0) + c64::new(1.0, 0.0) / t).collect();
     z.sort_by(|a, b| distance(a).total_cmp(&distance(b)));

@@ -24,7 +24,7 @@
 use faer::{c64, Mat};
 
 use crate::error::{Error, Result};
-use crate::linalg::small_schur::{real_schur, SmallSchur};
+use crate::linalg::small_schur::{real_schur, schur_blocks, SmallSchur};
 
 /// An eigenvalue and the chosen entries of its eigenvector.
 #[derive(Debug, Clone)]
@@ -47,6 +47,32 @@ pub fn upper_roots(a: &Mat<f64>, entries: &[usize]) -> Result<Vec<UpperRoot>> {
         Some(schur) => Ok(from_schur(&schur)),
         None => dense_fallback(a, entries),
     }
+}
+
+/// Every eigenvalue of `a` (both members of each complex-conjugate pair, in the Schur
+/// form's order) from the diagonal blocks of an eigenvalues-only Schur form
+/// ([`crate::linalg::small_schur::schur_blocks`]); faer's eigenvalues should it not
+/// converge.
+pub fn eigenvalues(a: &Mat<f64>) -> Result<Vec<c64>> {
+    let n = a.nrows();
+    if (0..n).any(|j| (0..n).any(|i| !a[(i, j)].is_finite())) {
+        return Err(Error::Numerical { what: "the matrix is not finite".into() });
+    }
+    let cols: Vec<f64> = (0..n).flat_map(|j| (0..n).map(move |i| (i, j))).map(|(i, j)| a[(i, j)]).collect();
+    let Some(s) = schur_blocks(&cols, n) else {
+        return a.eigenvalues().map_err(|e| Error::Numerical { what: format!("eigenvalues: {e:?}") });
+    };
+    let mut out = Vec::with_capacity(n);
+    for (start, size) in blocks(&s) {
+        if size == 1 {
+            out.push(c64::new(s.t(start, start), 0.0));
+        } else {
+            let (a, b, c, d) =
+                (s.t(start, start), s.t(start, start + 1), s.t(start + 1, start), s.t(start + 1, start + 1));
+            out.extend(block_eigenvalues(a, b, c, d));
+        }
+    }
+    Ok(out)
 }
 
 /// The roots through faer's general eigensolver.
@@ -211,6 +237,36 @@ mod tests {
             for r in &roots {
                 let d = upper.iter().map(|l| (*l - r.lambda).norm()).fold(f64::INFINITY, f64::min);
                 assert!(d < 1e-10 * a.norm_l2().max(1.0), "n = {n}: {:?} off by {d:e}", r.lambda);
+            }
+        }
+    }
+
+    #[test]
+    fn eigenvalues_alone_are_the_full_schur_forms() {
+        // The eigenvalues-only Schur form against faer's eigenvalues (a one-to-one match,
+        // each within 1e-10 ‖A‖: both backward stable, random matrices' eigenvalues well
+        // conditioned) and against the full form's roots (the same shifts on the same
+        // active blocks: within 1e-12 ‖A‖), up to the wake's Ritz sizes.
+        for (n, seed) in [(1, 11), (2, 12), (7, 13), (28, 14), (100, 15), (200, 16)] {
+            let a = random(n, seed);
+            let ours = eigenvalues(&a).unwrap();
+            let mut reference = a.eigenvalues().unwrap();
+            assert_eq!(ours.len(), n, "n = {n}");
+            let scale = a.norm_l2().max(1.0);
+            for z in &ours {
+                let (k, d) = reference
+                    .iter()
+                    .enumerate()
+                    .map(|(k, l)| (k, (*l - z).norm()))
+                    .min_by(|x, y| x.1.total_cmp(&y.1))
+                    .expect("one left");
+                assert!(d < 1e-10 * scale, "n = {n}: {z} off by {d:e}");
+                reference.swap_remove(k);
+            }
+            let full = upper_roots(&a, &[]).unwrap();
+            for r in &full {
+                let d = ours.iter().map(|z| (*z - r.lambda).norm()).fold(f64::INFINITY, f64::min);
+                assert!(d < 1e-12 * scale, "n = {n}: {} off by {d:e}", r.lambda);
             }
         }
     }

@@ -192,10 +192,25 @@ pub(crate) fn real_schur(a: &[f64], n: usize, rows: &[usize]) -> Option<SmallSch
     }
     let mut w = Work { n, h: &mut h, z: &mut z };
     hessenberg(&mut w);
-    if !francis(&mut w) {
+    if !francis(&mut w, true) {
         return None;
     }
     Some(SmallSchur { n, t: h, z })
+}
+
+/// The diagonal blocks of a Schur form of the column-major n × n `a` and nothing else
+/// (`dlahqr` without wantt: each QR step updates only the active block, about half
+/// the work): a [`SmallSchur`] whose T is right on its 1 × 1 and 2 × 2 diagonal blocks
+/// and in the subdiagonal that delimits them, and arbitrary above them; no rows of Z.
+pub(crate) fn schur_blocks(a: &[f64], n: usize) -> Option<SmallSchur> {
+    assert_eq!(a.len(), n * n, "a square matrix");
+    let mut h = a.to_vec();
+    let mut w = Work { n, h: &mut h, z: &mut [] };
+    hessenberg(&mut w);
+    if !francis(&mut w, false) {
+        return None;
+    }
+    Some(SmallSchur { n, t: h, z: Vec::new() })
 }
 
 /// Householder reduction to upper Hessenberg form, H = Pᵀ A P, Z ← Z P (`dgehd2`).
@@ -250,8 +265,11 @@ fn hessenberg(w: &mut Work<'_>) {
 }
 
 /// Francis double-shift QR on the Hessenberg H until it is quasi-triangular (`dlahqr`
-/// with wantt and wantz); false when it does not converge.
-fn francis(w: &mut Work<'_>) -> bool {
+/// with wantz, and with wantt when `full`: T updated in full; otherwise only the active
+/// block, which leaves the diagonal blocks right and the rest of T meaningless, so the
+/// kept rows of Z must then be none); false when it does not converge.
+fn francis(w: &mut Work<'_>, full: bool) -> bool {
+    debug_assert!(full || w.z.is_empty(), "Schur vectors need T in full");
     let n = w.n;
     if n == 0 {
         return true;
@@ -387,9 +405,11 @@ fn francis(w: &mut Work<'_>) -> bool {
                     continue;
                 }
                 // T in full (wantt): the rows k.. to the last column, the columns k..
-                // from the first row down to min(k + 3, i).
-                w.reflect_rows(k, vr, nr, tau, k..n);
-                w.reflect_cols(k, vr, nr, tau, 0..(k + 4).min(iu + 1));
+                // from the first row down to min(k + 3, i); else the active block's
+                // columns up to i and rows from l.
+                let (last_col, first_row) = if full { (n, 0) } else { (iu + 1, l) };
+                w.reflect_rows(k, vr, nr, tau, k..last_col);
+                w.reflect_cols(k, vr, nr, tau, first_row..(k + 4).min(iu + 1));
             }
         }
         if !converged {
