@@ -224,10 +224,12 @@ pub fn outer_modes(pencil: &WakePencil, n_a: usize, max_condition: f64) -> Optio
     // The inner circle: the first radius at or below r_b that the count trusts.
     let inners: Vec<f64> = (0..10).map(|j| r_b * 0.98f64.powi(j)).collect();
     let (inner, count) = crate::aero::contour::count_in_annulus(pencil, &inners, 1.0)?;
-    // The Ritz problem is dense, O(krylov³) with its vectors: beyond n/2 the dense path
-    // (eigenvalues only) is as fast (measured: a body's 254 vectors for n = 390, 97 ms
-    // against the dense 92 ms; the wing's 176, 27 ms against 69 ms).
-    let limit = n / 2;
+    // The Ritz problem is dense, O(krylov³): beyond about 2n/3 the dense path (eigenvalues
+    // only) is as fast. Measured natively for n = 390: the wing-body's 254 vectors, the
+    // eigenanalysis 59–65 ms against the dense path's 107; the wing's 176, 17–19 ms (with
+    // faer's Ritz problem, which formed every vector, the body's took 97 ms: the limit
+    // was n/2 then).
+    let limit = 2 * n / 3;
     let mut krylov = 2 * count + 20;
     if krylov > limit {
         return None;
