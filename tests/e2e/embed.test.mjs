@@ -22,12 +22,11 @@ import { mkdirSync, existsSync } from 'node:fs';
 import { dirname, join, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import assert from 'node:assert/strict';
-import { chromium } from 'playwright-core';
+import { launch } from './browser.mjs';
 
 const repo = resolve(dirname(fileURLToPath(import.meta.url)), '../..');
 const bin = resolve(process.argv[2] ?? join(process.env.CARGO_TARGET_DIR ?? join(repo, 'target'), 'release/bemrom'));
 const shotDir = join(repo, 'target/e2e');
-const chromiumPath = process.env.CHROMIUM ?? '/usr/bin/chromium';
 assert.ok(existsSync(bin), `no bemrom binary at ${bin} (cargo build --release first, or pass its path)`);
 mkdirSync(shotDir, { recursive: true });
 const log = (...a) => console.log('e2e embed:', ...a);
@@ -38,11 +37,7 @@ const nativeUf = (x) =>
 
 const { server, base } = await serve(bin, repo);
 
-const browser = await chromium.launch({
-  executablePath: chromiumPath,
-  args: ['--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
-    '--disable-background-networking', '--disable-component-update', '--disable-sync'],
-});
+const browser = await launch();
 
 /** Waits until element `id` is in `state` with a result other than `not` (a new run). */
 const settled = (page, id, not = null) =>

@@ -22,11 +22,10 @@ import { readFile } from 'node:fs/promises';
 import { dirname, join, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import assert from 'node:assert/strict';
-import { chromium } from 'playwright-core';
+import { launch } from './browser.mjs';
 
 const repo = resolve(dirname(fileURLToPath(import.meta.url)), '../..');
 const bin = resolve(process.argv[2] ?? join(process.env.CARGO_TARGET_DIR ?? join(repo, 'target'), 'release/bemrom'));
-const chromiumPath = process.env.CHROMIUM ?? '/usr/bin/chromium';
 assert.ok(existsSync(bin), `no bemrom binary at ${bin}`);
 const log = (...a) => console.log('e2e export:', ...a);
 
@@ -38,10 +37,7 @@ const close = (a, b, what, tol = 1e-9) => assert.ok(Math.abs(a - b) <= tol * Mat
 
 const { server, base } = await serve(bin, repo);
 
-const browser = await chromium.launch({
-  executablePath: chromiumPath,
-  args: ['--headless', '--no-sandbox', '--disable-gpu', '--no-first-run', '--disable-background-networking'],
-});
+const browser = await launch();
 let failed = false;
 try {
   const page = await browser.newPage({ viewport: { width: 1280, height: 900 } });

@@ -15,11 +15,10 @@ import { tmpdir } from 'node:os';
 import { dirname, join, resolve, extname, normalize } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import assert from 'node:assert/strict';
-import { chromium } from 'playwright-core';
+import { launch } from './browser.mjs';
 
 const repo = resolve(dirname(fileURLToPath(import.meta.url)), '../..');
 const bin = resolve(process.argv[2] ?? join(process.env.CARGO_TARGET_DIR ?? join(repo, 'target'), 'release/bemrom'));
-const chromiumPath = process.env.CHROMIUM ?? '/usr/bin/chromium';
 assert.ok(existsSync(bin), `no bemrom binary at ${bin}`);
 const log = (...a) => console.log('package:', ...a);
 const version = JSON.parse(readFileSync(join(repo, 'pkg/package.json'), 'utf8')).version;
@@ -83,7 +82,7 @@ console.log(JSON.stringify({ uf: r.flutter.speed, keys: configSchema().params.le
     res.end(readFileSync(path));
   });
   await new Promise((ok) => server.listen(0, '127.0.0.1', ok));
-  browser = await chromium.launch({ executablePath: chromiumPath, args: ['--headless', '--no-sandbox', '--disable-gpu', '--no-first-run'] });
+  browser = await launch();
   const page = await browser.newPage();
   const errors = [];
   page.on('pageerror', (e) => errors.push(`pageerror: ${e.message}`));

@@ -28,15 +28,13 @@ import { createServer } from 'node:http';
 import { dirname, join, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import assert from 'node:assert/strict';
-import { chromium } from 'playwright-core';
+import { launch } from './browser.mjs';
 import { checkUnits } from './units.mjs';
 
 const repo = resolve(dirname(fileURLToPath(import.meta.url)), '../..');
 const bin = resolve(process.argv[2] ?? join(process.env.CARGO_TARGET_DIR ?? join(repo, 'target'), 'release/bemrom'));
 const shotDir = join(repo, 'target/e2e');
-const chromiumPath = process.env.CHROMIUM ?? '/usr/bin/chromium';
 assert.ok(existsSync(bin), `no bemrom binary at ${bin} (cargo build --release first, or pass its path)`);
-assert.ok(existsSync(chromiumPath), `no Chromium at ${chromiumPath} (bash scripts/setup.sh installs it)`);
 
 const log = (...a) => console.log('e2e:', ...a);
 
@@ -255,12 +253,7 @@ async function checkGraphs(page, label, dpr) {
   return shown;
 }
 
-const browser = await chromium.launch({
-  executablePath: chromiumPath,
-  // As root in a sandbox without a GPU; no background traffic (the network is closed).
-  args: ['--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
-    '--disable-background-networking', '--disable-component-update', '--disable-sync'],
-});
+const browser = await launch();
 let failed = false;
 try {
   const context = await browser.newContext({ viewport: { width: 1280, height: 900 }, deviceScaleFactor: 1 });

@@ -20,14 +20,12 @@ import { mkdirSync, existsSync } from 'node:fs';
 import { dirname, join, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import assert from 'node:assert/strict';
-import { chromium } from 'playwright-core';
+import { launch } from './browser.mjs';
 
 const repo = resolve(dirname(fileURLToPath(import.meta.url)), '../..');
 const bin = resolve(process.argv[2] ?? join(process.env.CARGO_TARGET_DIR ?? join(repo, 'target'), 'release/bemrom'));
 const shotDir = join(repo, 'target/e2e');
-const chromiumPath = process.env.CHROMIUM ?? '/usr/bin/chromium';
 assert.ok(existsSync(bin), `no bemrom binary at ${bin} (cargo build --release first, or pass its path)`);
-assert.ok(existsSync(chromiumPath), `no Chromium at ${chromiumPath}`);
 
 const log = (...a) => console.log('e2e study:', ...a);
 
@@ -35,11 +33,7 @@ const { server, base } = await serve(bin, repo);
 
 const native = (args) => JSON.parse(execFileSync(bin, ['study', ...args, '--format', 'json'], { encoding: 'utf8' }));
 
-const browser = await chromium.launch({
-  executablePath: chromiumPath,
-  args: ['--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
-    '--disable-background-networking', '--disable-component-update', '--disable-sync'],
-});
+const browser = await launch();
 let failed = false;
 try {
   const context = await browser.newContext({ viewport: { width: 1280, height: 900 }, deviceScaleFactor: 1 });
