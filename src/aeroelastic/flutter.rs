@@ -156,7 +156,7 @@ fn roots_at(system: &dyn StateSystem, u: f64, entries: &[usize]) -> Result<Vec<R
     let a = system.state_matrix(u);
     // upper_roots refuses a matrix with any entry not finite; the speed is added here.
     let roots = crate::linalg::roots::upper_roots(&a, entries).map_err(|e| match e {
-        Error::Numerical { what } => Error::Numerical { what: format!("{what} at U = {u}") },
+        Error::Numerical { what } => Error::Numerical { what: format!("the state matrix at U = {u}: {what}") },
         e => e,
     })?;
     Ok(roots.into_iter().map(|r| Root { lambda: r.lambda, shape: r.entries }).collect())

@@ -39,10 +39,7 @@ pub struct UpperRoot {
 /// `entries` of its eigenvector (module docs).
 pub fn upper_roots(a: &Mat<f64>, entries: &[usize]) -> Result<Vec<UpperRoot>> {
     let n = a.nrows();
-    if (0..n).any(|j| (0..n).any(|i| !a[(i, j)].is_finite())) {
-        return Err(Error::Numerical { what: "the state matrix is not finite".into() });
-    }
-    let cols: Vec<f64> = (0..n).flat_map(|j| (0..n).map(move |i| (i, j))).map(|(i, j)| a[(i, j)]).collect();
+    let cols = finite_columns(a)?;
     match real_schur(&cols, n, entries) {
         Some(schur) => Ok(from_schur(&schur)),
         None => dense_fallback(a, entries),
@@ -55,10 +52,7 @@ pub fn upper_roots(a: &Mat<f64>, entries: &[usize]) -> Result<Vec<UpperRoot>> {
 /// converge.
 pub fn eigenvalues(a: &Mat<f64>) -> Result<Vec<c64>> {
     let n = a.nrows();
-    if (0..n).any(|j| (0..n).any(|i| !a[(i, j)].is_finite())) {
-        return Err(Error::Numerical { what: "the matrix is not finite".into() });
-    }
-    let cols: Vec<f64> = (0..n).flat_map(|j| (0..n).map(move |i| (i, j))).map(|(i, j)| a[(i, j)]).collect();
+    let cols = finite_columns(a)?;
     let Some(s) = schur_blocks(&cols, n) else {
         return a.eigenvalues().map_err(|e| Error::Numerical { what: format!("eigenvalues: {e:?}") });
     };
@@ -73,6 +67,16 @@ pub fn eigenvalues(a: &Mat<f64>) -> Result<Vec<c64>> {
         }
     }
     Ok(out)
+}
+
+/// The square `a` column-major, or an error if any entry is not finite (the Schur
+/// iteration would not converge on it).
+fn finite_columns(a: &Mat<f64>) -> Result<Vec<f64>> {
+    let n = a.nrows();
+    if (0..n).any(|j| (0..n).any(|i| !a[(i, j)].is_finite())) {
+        return Err(Error::Numerical { what: "the matrix is not finite".into() });
+    }
+    Ok((0..n).flat_map(|j| (0..n).map(move |i| a[(i, j)])).collect())
 }
 
 /// The roots through faer's general eigensolver.
@@ -289,5 +293,6 @@ mod tests {
         let mut a = Mat::<f64>::identity(3, 3);
         a[(1, 2)] = f64::NAN;
         assert!(upper_roots(&a, &[0]).is_err());
+        assert!(eigenvalues(&a).is_err());
     }
 }
