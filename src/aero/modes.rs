@@ -191,7 +191,9 @@ pub(crate) fn ritz_pairs(hm: &Mat<f64>, beta: f64) -> Result<Vec<(c64, f64)>> {
     for r in roots {
         let res = beta * r.entries[0].norm(); // the vector is of unit norm
         out.push((r.lambda, res));
-        if r.lambda.im > 0.0 {
+        // The partner upper_roots left out (a pair within round-off of the real axis
+        // comes as both members).
+        if crate::linalg::roots::is_lower(r.lambda.conj()) {
             out.push((r.lambda.conj(), res));
         }
     }
@@ -469,6 +471,16 @@ mod tests {
     fn hessenberg(n: usize, seed: u64) -> Mat<f64> {
         let v = crate::seeded::uniform(n * n, seed);
         Mat::from_fn(n, n, |i, j| if i <= j + 1 { v[j * n + i] + if i == j + 1 { 1.0 } else { 0.0 } } else { 0.0 })
+    }
+
+    #[test]
+    fn a_pair_within_round_off_of_the_real_axis_is_counted_once() {
+        // 1 ± 1e-14 i: upper_roots gives both members (neither is below its round-off
+        // threshold), so no conjugate is added: two Ritz values, not three.
+        let h = Mat::from_fn(2, 2, |i, j| [[1.0, 1e-14], [-1e-14, 1.0]][i][j]);
+        let ours = ritz_pairs(&h, 0.5).unwrap();
+        assert_eq!(ours.len(), 2, "{ours:?}");
+        assert!(ours.iter().all(|(z, _)| (z - c64::new(1.0, 0.0)).norm() < 1e-13));
     }
 
     #[test]

@@ -90,8 +90,9 @@ fn dense_fallback(a: &Mat<f64>, entries: &[usize]) -> Result<Vec<UpperRoot>> {
         .collect())
 }
 
-/// The conjugate of an upper-half-plane root (round-off from the real axis excepted).
-fn is_lower(lambda: c64) -> bool {
+/// The conjugate of an upper-half-plane root (round-off from the real axis excepted):
+/// what [`upper_roots`] leaves out.
+pub(crate) fn is_lower(lambda: c64) -> bool {
     lambda.im < -1e-12 * lambda.norm().max(1.0)
 }
 
