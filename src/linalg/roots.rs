@@ -56,17 +56,7 @@ pub fn eigenvalues(a: &Mat<f64>) -> Result<Vec<c64>> {
     let Some(s) = schur_blocks(&cols, n) else {
         return a.eigenvalues().map_err(|e| Error::Numerical { what: format!("eigenvalues: {e:?}") });
     };
-    let mut out = Vec::with_capacity(n);
-    for (start, size) in blocks(&s) {
-        if size == 1 {
-            out.push(c64::new(s.t(start, start), 0.0));
-        } else {
-            let (a, b, c, d) =
-                (s.t(start, start), s.t(start, start + 1), s.t(start + 1, start), s.t(start + 1, start + 1));
-            out.extend(block_eigenvalues(a, b, c, d));
-        }
-    }
-    Ok(out)
+    Ok(blocks(&s).into_iter().flat_map(|(start, size)| block_lambdas(&s, start, size)).collect())
 }
 
 /// The square `a` column-major, or an error if any entry is not finite (the Schur
@@ -127,6 +117,17 @@ fn block_eigenvalues(a: f64, b: f64, c: f64, d: f64) -> [c64; 2] {
     }
 }
 
+/// Both eigenvalues of the diagonal block of T at `start` (of `size` 1 or 2; a pair's
+/// member with Im ≥ 0 first).
+fn block_lambdas(s: &SmallSchur, start: usize, size: usize) -> Vec<c64> {
+    if size == 1 {
+        vec![c64::new(s.t(start, start), 0.0)]
+    } else {
+        let (a, b, c, d) = (s.t(start, start), s.t(start, start + 1), s.t(start + 1, start), s.t(start + 1, start + 1));
+        block_eigenvalues(a, b, c, d).to_vec()
+    }
+}
+
 /// The upper roots from A = Q T Qᵀ (the chosen rows of Q).
 fn from_schur(s: &SmallSchur) -> Vec<UpperRoot> {
     let bl = blocks(s);
@@ -135,14 +136,7 @@ fn from_schur(s: &SmallSchur) -> Vec<UpperRoot> {
     let small = f64::EPSILON * s.frobenius().max(f64::MIN_POSITIVE);
     let mut out = Vec::with_capacity(s.dim());
     for (k, &(start, size)) in bl.iter().enumerate() {
-        let lambdas: Vec<c64> = if size == 1 {
-            vec![c64::new(s.t(start, start), 0.0)]
-        } else {
-            let (a, b, c, d) =
-                (s.t(start, start), s.t(start, start + 1), s.t(start + 1, start), s.t(start + 1, start + 1));
-            block_eigenvalues(a, b, c, d).into_iter().filter(|l| !is_lower(*l)).collect()
-        };
-        for lambda in lambdas {
+        for lambda in block_lambdas(s, start, size).into_iter().filter(|l| !is_lower(*l)) {
             let x = quasi_triangular_vector(s, &bl, k, lambda, small);
             out.push(UpperRoot { lambda, entries: rows_of_product(s, &x) });
         }
