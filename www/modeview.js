@@ -283,7 +283,7 @@ export function draw() {
   return true;
 }
 
-export function drawResponse() {
+function drawResponse() {
   const c = $('timeview');
   if (!response) {
     c.getContext('2d').clearRect(0, 0, c.width, c.height);
