@@ -119,6 +119,88 @@ pub struct AeroelasticModel {
     pub k_hat: Mat<f64>,
     /// In-vacuo frequencies ω_i.
     pub frequencies: Vec<f64>,
+    /// A(U) = A₀ + U A₁ + U² A₂ ([`StatePolynomial`]), from the fields above.
+    polynomial: StatePolynomial,
+}
+
+/// The state matrix as a quadratic in the speed, A(U) = −P⁻¹R = A₀ + U A₁ + U² A₂
+/// (docs/method.md §3.7): P's last two block rows are identities in q̇ and ċ, so
+/// eliminating them leaves one n_q × n_q matrix, the speed-independent
+///
+///   M̃ = M_s + ρM_a − ρC̄_a M̂,
+///
+/// and with q̈ = M̃⁻¹ [(−C_s + ρU(C̄_a Ĉ − C_a)) q̇ − (K_s + ρU²K_a) q + ρU(C̄_a K̂ − K̄_a) c],
+/// d/dt q = q̇ and ċ = −M̂ q̈ − UĈ q̇ − UK̂ c, every block is a polynomial of degree two in
+/// U. The sweep asks for A at about 57 speeds per structural change: three scaled sums
+/// instead of an LU of the (2n_q + n_a)² matrix P and its solve with R at each.
+#[derive(Debug, Clone)]
+struct StatePolynomial {
+    a: [Mat<f64>; 3],
+}
+
+impl StatePolynomial {
+    /// A₀, A₁, A₂ of `m` (whose `polynomial` is not read).
+    fn of(m: &AeroelasticModel) -> Self {
+        let (nq, na) = (m.nq(), m.na());
+        let n = 2 * nq + na;
+        let (vel, pos, aer) = (0, nq, 2 * nq); // first rows and columns: q̇, q, c
+        let rho = m.rho;
+        let cm = &m.cbar * &m.m_hat; // C̄_a M̂ (n_q × n_q)
+        let mut mt = Mat::from_fn(nq, nq, |i, j| rho * (m.ma[(i, j)] - cm[(i, j)]));
+        for i in 0..nq {
+            mt[(i, i)] += m.ms[i];
+        }
+        let cc = &m.cbar * &m.c_hat; // C̄_a Ĉ (n_q × n_q)
+        let ck = &m.cbar * &m.k_hat; // C̄_a K̂ (n_q × n_a)
+                                     // The right-hand sides of M̃ q̈ by power of U, in the state's columns.
+        let mut rhs = [Mat::<f64>::zeros(nq, n), Mat::<f64>::zeros(nq, n), Mat::<f64>::zeros(nq, n)];
+        for i in 0..nq {
+            rhs[0][(i, vel + i)] = -m.cs[i];
+            rhs[0][(i, pos + i)] = -m.ks[i];
+            for j in 0..nq {
+                rhs[1][(i, vel + j)] = rho * (cc[(i, j)] - m.ca[(i, j)]);
+                rhs[2][(i, pos + j)] = -rho * m.ka[(i, j)];
+            }
+            for j in 0..na {
+                rhs[1][(i, aer + j)] = rho * (ck[(i, j)] - m.kbar[(i, j)]);
+            }
+        }
+        let lu = mt.partial_piv_lu();
+        let a = rhs.map(|r| {
+            let acc = lu.solve(&r); // the q̈ rows of this power of U
+            let ca = -(&m.m_hat * &acc); // ċ's part through M̂ q̈
+            let mut a = Mat::<f64>::zeros(n, n);
+            for j in 0..n {
+                for i in 0..nq {
+                    a[(vel + i, j)] = acc[(i, j)];
+                }
+                for r in 0..na {
+                    a[(aer + r, j)] = ca[(r, j)];
+                }
+            }
+            a
+        });
+        let [mut a0, mut a1, a2] = a;
+        for i in 0..nq {
+            a0[(pos + i, vel + i)] = 1.0; // d/dt q = q̇
+        }
+        for r in 0..na {
+            for j in 0..nq {
+                a1[(aer + r, vel + j)] -= m.c_hat[(r, j)];
+            }
+            for j in 0..na {
+                a1[(aer + r, aer + j)] -= m.k_hat[(r, j)];
+            }
+        }
+        StatePolynomial { a: [a0, a1, a2] }
+    }
+
+    /// A(U).
+    fn at(&self, u: f64) -> Mat<f64> {
+        let [a0, a1, a2] = &self.a;
+        let u2 = u * u;
+        Mat::from_fn(a0.nrows(), a0.ncols(), |i, j| a0[(i, j)] + u * a1[(i, j)] + u2 * a2[(i, j)])
+    }
 }
 
 impl AeroelasticModel {
@@ -164,7 +246,7 @@ impl AeroelasticModel {
         let m_hat = -(&aero.rom.input * &coupling.f);
         let c_hat = -(&aero.rom.input * &coupling.e);
         let w = &modes.frequencies;
-        AeroelasticModel {
+        let mut model = AeroelasticModel {
             rho,
             ms: modes.modal_mass.clone(),
             cs: (0..nq).map(|i| 2.0 * damping.get(i).copied().unwrap_or(0.0) * w[i] * modes.modal_mass[i]).collect(),
@@ -179,7 +261,10 @@ impl AeroelasticModel {
             c_hat,
             k_hat: aero.rom.k_hat.clone(),
             frequencies: w.clone(),
-        }
+            polynomial: StatePolynomial { a: [Mat::new(), Mat::new(), Mat::new()] },
+        };
+        model.polynomial = StatePolynomial::of(&model);
+        model
     }
 
     /// Structural modes n_q.
@@ -234,10 +319,9 @@ impl AeroelasticModel {
         (pp, rr)
     }
 
-    /// The state matrix A(U) = −P⁻¹R, so that q̄̇ = A q̄.
+    /// The state matrix A(U) = −P⁻¹R, so that q̄̇ = A q̄ (by [`StatePolynomial`]).
     pub fn state_matrix(&self, u: f64) -> Mat<f64> {
-        let (p, r) = self.p_r(u);
-        -p.partial_piv_lu().solve(&r)
+        self.polynomial.at(u)
     }
 
     /// Divergence speed: the lowest U with K_s + ρU²K_a singular (the static problem;
@@ -263,5 +347,55 @@ impl crate::aeroelastic::flutter::StateSystem for AeroelasticModel {
     }
     fn vacuum_frequencies(&self) -> Vec<f64> {
         self.frequencies.clone()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::aero::model::AeroOptions;
+    use crate::config::{Config, MeshSpec};
+
+    /// A small wing's model with structural damping (C_s ≠ 0) and the steady-flow
+    /// linearisation (P_m, Q_m ≠ 0), so that every block of P and R is filled.
+    fn model() -> AeroelasticModel {
+        let cfg = Config {
+            mesh: MeshSpec::Custom { chordwise: 6, spanwise: 3 },
+            wake_rows: 12,
+            aero_modes: 8,
+            structural_damping: 0.03,
+            ..Config::default()
+        };
+        let aero = AeroModel::build(&cfg, AeroOptions::default(), &mut |_| {}).unwrap();
+        let modes = crate::structure::beam::Beam::of_config(&cfg, crate::geometry::wing::CHORD)
+            .modes(cfg.struct_modes)
+            .unwrap();
+        let coupling = Coupling::new(&aero.mesh, &modes, 1.0 + cfg.a);
+        let damping = vec![cfg.structural_damping; modes.count()];
+        AeroelasticModel::new(&aero, &modes, &coupling, &damping, 1.0)
+    }
+
+    fn max_abs(m: &Mat<f64>) -> f64 {
+        (0..m.nrows()).flat_map(|i| (0..m.ncols()).map(move |j| m[(i, j)].abs())).fold(0.0, f64::max)
+    }
+
+    #[test]
+    fn the_quadratic_state_matrix_is_minus_p_inverse_r() {
+        // Against the LU of P itself (faer, partial pivoting) at speeds from U → 0 to the
+        // range's top: the two differ by the round-off of two elimination orders, 1e-16
+        // to 1.5e-15 of the largest entry of A here (the most at U = 1000), so 1e-13 has
+        // a margin of 70; the residual P A + R is 1e-18 to 6e-16 of ‖P‖‖A‖.
+        let m = model();
+        assert!(m.cs.iter().all(|c| *c > 0.0), "structural damping on");
+        for u in [0.0, 1e-3, 0.37, 1.0, 2.8267, 5.0, 40.0, 1000.0] {
+            let (p, r) = m.p_r(u);
+            let lu = -p.partial_piv_lu().solve(&r);
+            let a = m.state_matrix(u);
+            let d = max_abs(&(&a - &lu));
+            assert!(d <= 1e-13 * max_abs(&lu), "U = {u}: |A − (−P⁻¹R)| = {d:e} of {:e}", max_abs(&lu));
+            // P A = −R: the residual of the quadratic form itself.
+            let res = max_abs(&(&p * &a + &r));
+            assert!(res <= 1e-13 * max_abs(&p) * max_abs(&a), "U = {u}: residual {res:e}");
+        }
     }
 }
