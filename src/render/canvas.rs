@@ -31,8 +31,16 @@ fn prepare(canvas: &HtmlCanvasElement, caller: &str) -> Result<(CanvasRenderingC
         w = canvas.width().max(1) as f64;
         h = canvas.height().max(1) as f64;
     } else {
-        canvas.set_width((w * dpr).round() as u32);
-        canvas.set_height((h * dpr).round() as u32);
+        // Only when the size changed: setting either (even to its value) discards the
+        // backing store and the context's state, and `paint` covers the whole canvas
+        // and sets every state it uses anyway.
+        let (bw, bh) = ((w * dpr).round() as u32, (h * dpr).round() as u32);
+        if canvas.width() != bw {
+            canvas.set_width(bw);
+        }
+        if canvas.height() != bh {
+            canvas.set_height(bh);
+        }
     }
     let scale = canvas.width() as f64 / w;
     let ctx = canvas
@@ -69,17 +77,19 @@ fn path(ctx: &CanvasRenderingContext2d, points: &[[f64; 2]]) {
     }
 }
 
-/// A text with its subscripts, aligned by the canvas's own measure.
+/// A text with its subscripts, aligned by the canvas's own measure (each span measured
+/// once: a figure has dozens of texts, and every call crosses into JavaScript).
 fn text(ctx: &CanvasRenderingContext2d, t: &Text) {
     let size = |sub: bool| if sub { SUB_SCALE * t.size } else { t.size };
-    let width: f64 = t
+    let widths: Vec<f64> = t
         .spans
         .iter()
         .map(|s| {
             font(ctx, size(s.sub), t.bold);
             ctx.measure_text(&s.text).map(|m| m.width()).unwrap_or(0.0)
         })
-        .sum();
+        .collect();
+    let width: f64 = widths.iter().sum();
     ctx.save();
     let _ = ctx.translate(t.x, t.y);
     if t.rotate != 0.0 {
@@ -93,10 +103,13 @@ fn text(ctx: &CanvasRenderingContext2d, t: &Text) {
     ctx.set_fill_style_str(&t.colour);
     ctx.set_text_align("left");
     ctx.set_text_baseline("middle");
-    for s in &t.spans {
-        font(ctx, size(s.sub), t.bold);
+    for (k, (s, w)) in t.spans.iter().zip(&widths).enumerate() {
+        // The last span measured left the font set for a single-span text.
+        if k > 0 || t.spans.len() > 1 {
+            font(ctx, size(s.sub), t.bold);
+        }
         let _ = ctx.fill_text(&s.text, x, if s.sub { SUB_DROP * t.size } else { 0.0 });
-        x += ctx.measure_text(&s.text).map(|m| m.width()).unwrap_or(0.0);
+        x += w;
     }
     ctx.restore();
 }
