@@ -482,6 +482,18 @@ function setStatus(state, text) {
   $('status').textContent = text;
 }
 
+// A live step's link follows once the input has been still for URL_MS: Chromium commits
+// every history.replaceState through the browser process, on the cores the worker and the
+// page share (a live step drawn in 28–33 ms without it against 34–50 ms with it, medians
+// of 30 in-page steps), and it throttles a page that calls it more than about 100 times
+// in 10 s, as a long drag would.
+const URL_MS = 250;
+let urlTimer = 0;
+function shareLater() {
+  clearTimeout(urlTimer);
+  urlTimer = setTimeout(() => history.replaceState(null, '', shareUrl()), URL_MS);
+}
+
 // `live`: a run started by a structural input as it changes (see liveInputs): no error
 // estimate (its two refined runs would rebuild the aerodynamics at every step).
 function run(live = false) {
@@ -491,7 +503,11 @@ function run(live = false) {
   clearTimeout(inputTimer);
   const config = refresh();
   if (!config || running) return;
-  history.replaceState(null, '', shareUrl());
+  if (live) shareLater();
+  else {
+    clearTimeout(urlTimer);
+    history.replaceState(null, '', shareUrl());
+  }
   modeView.hold();
   const id = ++runId;
   const t0 = performance.now();

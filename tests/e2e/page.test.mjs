@@ -646,6 +646,8 @@ try {
     const dragged = await page.evaluate(() => window.bemromPage.last.analysis.timings.map(([s]) => s));
     assert.deepEqual(dragged, ['structure', 'coupling', 'sweep'], 'the drag kept the aerodynamics');
     log('drag on μ̃ 20 → 24 re-ran the structure only');
+    // The link follows a live input once it is still (app.js, URL_MS), not at every step.
+    await page.waitForFunction(() => new URLSearchParams(location.hash.slice(1)).get('mass_ratio') === '24', null, { timeout: 5000 });
     // Back to the defaults for what follows.
     await page.click('#reset');
     await page.click('#run');
