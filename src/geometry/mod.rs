@@ -44,6 +44,11 @@ pub struct Panel {
     /// Second moments of the (projected) area about the centroid in the local frame,
     /// [∫x² dS, ∫xy dS, ∫y² dS]: the quadrupole of the far-field forms.
     pub moments: [f64; 3],
+    /// Edge k (corner k → k + 1 of `local`) as [its unit direction's x, y, its length];
+    /// [0, 0, 0] for the repeated corner of a triangle (a length ≤ 1e-12 `diameter`).
+    /// The exact source coefficient's edge terms need them at every point (four square
+    /// roots and divisions an evaluation, saved).
+    pub edges: [[f64; 3]; 4],
 }
 
 impl Panel {
@@ -93,7 +98,15 @@ impl Panel {
             moments[1] += c * (x0 * y1 + 2.0 * x0 * y0 + 2.0 * x1 * y1 + x1 * y0) / 24.0;
             moments[2] += c * (y0 * y0 + y0 * y1 + y1 * y1) / 12.0;
         }
-        Panel { corners, centroid, normal, l, m, area, diameter, local, moments }
+        let mut edges = [[0.0; 3]; 4];
+        for (k, e) in edges.iter_mut().enumerate() {
+            let ([x0, y0], [x1, y1]) = (local[k], local[(k + 1) % 4]);
+            let d = (x1 - x0).hypot(y1 - y0);
+            if d > 1e-12 * diameter {
+                *e = [(x1 - x0) / d, (y1 - y0) / d, d];
+            }
+        }
+        Panel { corners, centroid, normal, l, m, area, diameter, local, moments, edges }
     }
 
     /// The same panel reflected in y = 0, corners reordered so that the normal is the

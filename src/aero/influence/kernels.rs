@@ -178,14 +178,13 @@ pub fn near_field(panel: &Panel, p: &Vec3) -> Influence {
     let mut edges = 0.0;
     for k in 0..4 {
         let k1 = (k + 1) % 4;
-        let (dx, dy) = (c[k1][0] - c[k][0], c[k1][1] - c[k][1]);
-        let d = (dx * dx + dy * dy).sqrt();
-        if d <= tiny {
+        let [ux, uy, d] = panel.edges[k];
+        if d == 0.0 {
             continue; // the repeated corner of a triangle
         }
         // Signed distance from the edge line, positive on the panel's side (left of a
         // counter-clockwise edge).
-        let h = (dx * (y - c[k][1]) - dy * (x - c[k][0])) / d;
+        let h = ux * (y - c[k][1]) - uy * (x - c[k][0]);
         let sum = rn[k] + rn[k1];
         let gap = sum - d;
         if h.abs() > tiny && gap > 0.0 {
