@@ -6,6 +6,7 @@
 import init, {
   defaultConfig, validateConfig, configSchema, branchesCsv, drawPlots, meshPanels, drawMesh,
   refinedConfigs, speedError, meshWarning, stateSpace, siSchema, siConfig, siForm, siResults,
+  typicalSection,
 } from '../pkg/bemrom.js';
 import { cspProbe } from './csp-probe.js';
 import * as modeView from './modeview.js';
@@ -452,19 +453,32 @@ function newWorker() {
 }
 
 // The page's share of the warm-up: its first drawPlots took 55–70 ms in headless
-// Chromium (the drawing code compiled, the canvas's text set up), every later one 2–3
-// ms. The worker's warm-up result is drawn once on a detached canvas of the graphs' size,
-// so that the first run's graphs are drawn in the later runs' time.
-function warmDraw({ analysis, section }) {
+// Chromium (the drawing code compiled, the canvas's text set up), every later one 1–3
+// ms, and its first 2-D reference 17 ms (2 after). The worker's warm-up result is drawn
+// once on a detached canvas of the graphs' size with the default 2-D reference, so that
+// the first run's graphs and reference take the later runs' time.
+function warmDraw({ analysis }) {
   if (!analysis) return;
   const plots = $('plots');
   const c = document.createElement('canvas');
   c.width = plots.clientWidth || 800;
   c.height = plots.clientHeight || 400;
   try {
-    drawPlots(c, analysis, { section });
+    drawPlots(c, analysis, { section: sectionOf(defaultConfig()).section });
   } catch {
     // Speed only: the first run draws (and reports) for itself.
+  }
+}
+
+// The 2-D reference of a configuration (the typical section by Theodorsen, p-k):
+// microseconds a speed, so it is always computed, here on the page while the worker runs
+// the 3-D analysis on the other core (2–5 ms that were the worker's after its analysis,
+// on the result's path). A failure must not hide the 3-D result: it is kept beside it.
+function sectionOf(config) {
+  try {
+    return { section: typicalSection(config, 'theodorsen'), sectionError: null };
+  } catch (e) {
+    return { section: null, sectionError: { message: String(e?.message ?? e) } };
   }
 }
 
@@ -530,6 +544,7 @@ function run(live = false) {
   if ($('estimate').checked && !live) startEstimate(config);
   else stopEstimate();
   showEstimate();
+  running.section = sectionOf(config);
 }
 
 // ---- live structural inputs ------------------------------------------------------------
@@ -621,9 +636,14 @@ function stopRun() {
 }
 
 function finish(data) {
-  const t0 = running.t0;
+  const { t0, config, reference, live, section } = running;
   const arrived = performance.now() - t0;
   const secs = (arrived / 1000).toFixed(2);
+  last = { config, reference, analysis: data.analysis, wing: data.wing, ...section };
+  // The graphs first: the canvas reads its size from a layout that no text of this
+  // result has changed yet (drawn after them, it forced a layout: 3 ms of a live step
+  // against 1).
+  redraw();
   // Per-stage milliseconds of the main pass in the chips (a stage the run kept: its name).
   const ran = new Map(data.analysis.timings);
   for (const li of $('stages').children) {
@@ -633,13 +653,11 @@ function finish(data) {
   }
   $('elapsed').textContent = `${secs} s`;
   $('pass').textContent = data.wing ? 'wing-body and wing alone:' : '';
-  const { config, reference, live } = running;
   stopRun();
-  last = { config, reference, analysis: data.analysis, wing: data.wing, section: data.section, sectionError: data.sectionError };
   setStatus('done', `done in ${secs} s`);
-  showResults();
+  showResults(false);
   // Where the run's time went (ms from the click or key): the worker's analysis and its
-  // whole reply (with the 2-D section), the reply's arrival, the results drawn.
+  // whole reply, the reply's arrival, the graphs and results drawn.
   lastRun = { analysis: data.wall, worker: data.total, arrived, drawn: performance.now() - t0 };
   showEstimate();
   modeView.onResult(last, live);
@@ -808,7 +826,9 @@ function redraw() {
   if (last) drawPlots($('plots'), last.analysis, overlays());
 }
 
-function showResults() {
+// The results of `last` in the panel, and the graphs unless `graphs` is false (drawn
+// already).
+function showResults(graphs = true) {
   const { analysis: r, section, wing } = last;
   const f = r.flutter;
   $('uf').textContent = f ? fmt(f.speed) : `none up to ${last.config.speeds.max}`;
@@ -834,7 +854,7 @@ function showResults() {
   $('plots-empty').hidden = true;
   $('csv').disabled = false;
   $('json').disabled = false;
-  redraw();
+  if (graphs) redraw();
 }
 
 // ---- the flutter margin and the state-space export -----------------------------------

@@ -8,7 +8,7 @@
 // analysis redoes only what the changed fields need (a Table 1 field keeps the
 // aerodynamic ROM), and the mode view's questions (`root`, `time`) are answered from it
 // without a rebuild.
-import init, { analyze, typicalSection, Model, defaultConfig } from '../pkg/bemrom.js';
+import init, { analyze, Model, defaultConfig } from '../pkg/bemrom.js';
 import { cspProbe } from './csp-probe.js';
 
 const ready = init();
@@ -33,9 +33,9 @@ const plain = (e) => ({
 // of a structural change need several calls (a live step took 15–40 ms for its first
 // six, then 14). So the worker runs the default analysis, eight structural changes and
 // two roots, keeping nothing, while the user reads the form; a run asked meanwhile waits
-// for it (messages are handled in turn). The 2-D reference too (its first call took
-// 17 ms in the first run, 2 ms after). The default analysis and its reference go back
-// to the page, whose first drawing of the graphs is as slow (app.js, warmDraw).
+// for it (messages are handled in turn). The default analysis goes back to the page,
+// whose first drawing of the graphs is as slow (app.js, warmDraw; the page computes the
+// 2-D reference itself, beside this worker's analysis).
 function warmUp() {
   const t0 = performance.now();
   const base = defaultConfig();
@@ -49,8 +49,7 @@ function warmUp() {
   } finally {
     m.free();
   }
-  const section = typicalSection(base, 'theodorsen');
-  return { ms: performance.now() - t0, analysis, section };
+  return { ms: performance.now() - t0, analysis };
 }
 
 self.onmessage = async ({ data }) => {
@@ -124,16 +123,8 @@ self.onmessage = async ({ data }) => {
     if (wingAlone && config.body_diameter_ratio > 0) {
       wing = analyze({ ...config, body_diameter_ratio: 0 }, progress('wing alone'));
     }
-    // The 2-D reference: microseconds a speed, so it is always computed; the page
-    // decides whether to draw it. A failure here must not hide the 3-D result.
-    let section = null;
-    let sectionError = null;
-    try {
-      section = typicalSection(config, 'theodorsen');
-    } catch (e) {
-      sectionError = plain(e);
-    }
-    self.postMessage({ id, type: 'result', analysis, wing, section, sectionError, wall: t1 - t0, total: performance.now() - t0 });
+    // (The 2-D reference is the page's: app.js, sectionOf.)
+    self.postMessage({ id, type: 'result', analysis, wing, wall: t1 - t0, total: performance.now() - t0 });
   } catch (e) {
     self.postMessage({ id, type: 'error', error: plain(e) });
   }
