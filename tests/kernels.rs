@@ -15,7 +15,8 @@
 use std::f64::consts::PI;
 
 use bemrom::aero::influence::{
-    assemble, assemble_with, far_field, near_field, panel_doublet, panel_influence, z_partners, FAR_FIELD_FACTOR,
+    assemble, assemble_with, far_field, near_field, panel_doublet, panel_influence, pieces_far_field, z_partners,
+    FAR_FIELD_FACTOR, PIECE_FACTOR,
 };
 use bemrom::config::{Config, MeshSpec};
 use bemrom::geometry::body::BodySpec;
@@ -891,6 +892,85 @@ fn far_field_switch_is_continuous() {
             assert_eq!(panel_influence(&panel, &inside), near_field(&panel, &inside), "{name}: near side");
             assert_eq!(panel_influence(&panel, &outside), far_field(&panel, &outside), "{name}: far side");
         }
+    }
+}
+
+/// Elongated panels, the ones the pieces are for: a 5 : 1 strip, a skewed tapered strip
+/// along the other edge pair, and a tilted sliver triangle.
+fn elongated_panels() -> Vec<(&'static str, [Vec3; 4])> {
+    let axis = v(0.3, -1.0, 0.6);
+    let sliver = [v(0.0, 0.0, 0.0), v(0.4, 0.0, 0.0), v(0.1, 3.0, 0.0), v(0.1, 3.0, 0.0)];
+    vec![
+        ("strip 5 : 1", [v(0.0, 0.0, 0.0), v(1.0, 0.0, 0.0), v(1.0, 5.0, 0.0), v(0.0, 5.0, 0.0)]),
+        ("skewed strip", [v(0.0, 0.0, 0.0), v(4.0, 0.3, 0.0), v(3.6, 1.1, 0.0), v(0.2, 0.8, 0.0)]),
+        ("tilted sliver", sliver.map(|c| rotate(&c, &axis, 0.9) + v(1.0, 2.0, -0.5))),
+    ]
+}
+
+/// Test 5b: the pieces of a panel (halves and thirds, `Panel::pieces`) partition it: at
+/// each cut their areas sum to the panel's, their first moments to its centroid's, and
+/// their second moments moved to its centroid (parallel axes) to its own, to round-off
+/// (1e-13 relative). Their far field (`pieces_far_field`), used beyond PIECE_FACTOR (10)
+/// diameters of every piece, agrees with the exact forms to the whole panel's far-field
+/// bound scaled by (6/10)³: below 5e-5 of the kernel's scale (A/4πr, A/4πr² with r the
+/// distance from the panel's centroid) at 400 random points from 1.5 to 6 diameters
+/// (measured 3.9e-7 to 1.3e-5). Every elongated panel uses both cuts somewhere, the five
+/// compact ones of `test_panels` never (their pieces reach no nearer than their own far
+/// field), and `panel_influence` is the pieces' where they apply.
+#[test]
+fn pieces_partition_the_panel_and_their_far_field_is_the_panels() {
+    let mut rng = Rng::new(0x91ece5);
+    for (name, c) in elongated_panels().into_iter().chain(test_panels()) {
+        let panel = Panel::new(c);
+        let scale = panel.diameter;
+        for (cut, pieces) in [("halves", &panel.pieces[..2]), ("thirds", &panel.pieces[2..])] {
+            let area: f64 = pieces.iter().map(|q| q.area).sum();
+            let first = pieces.iter().fold(Vec3::zeros(), |s, q| s + (q.centroid - panel.centroid) * q.area);
+            let mut second = [0.0; 3];
+            for q in pieces {
+                let d = q.centroid - panel.centroid;
+                let (dx, dy) = (d.dot(&panel.l), d.dot(&panel.m));
+                second[0] += q.moments[0] + q.area * dx * dx;
+                second[1] += q.moments[1] + q.area * dx * dy;
+                second[2] += q.moments[2] + q.area * dy * dy;
+                assert!(q.diameter > 0.0 && q.diameter <= panel.diameter * (1.0 + 1e-12), "{name} {cut}: diameter");
+                assert!(d.dot(&panel.normal).abs() <= 1e-13 * scale, "{name} {cut}: a piece off the panel's plane");
+            }
+            assert!((area - panel.area).abs() <= 1e-13 * panel.area, "{name} {cut}: area {area} vs {}", panel.area);
+            assert!(first.norm() <= 1e-13 * panel.area * scale, "{name} {cut}: centroid off by {:e}", first.norm());
+            let m2 = panel.area * scale * scale;
+            for k in 0..3 {
+                assert!((second[k] - panel.moments[k]).abs() <= 1e-13 * m2, "{name} {cut}: moment {k}");
+            }
+        }
+        let (mut worst, mut used) = ([0.0f64; 2], [0usize; 2]);
+        let mut tries = 0;
+        while used[0] + used[1] < 400 && tries < 400_000 {
+            tries += 1;
+            let r = scale * rng.range(1.5, FAR_FIELD_FACTOR);
+            let p = panel.centroid + rng.unit_vector() * r;
+            let Some(pieces) = pieces_far_field(&panel, &p) else { continue };
+            let halves = panel.pieces[..2].iter().all(|q| (p - q.centroid).norm() > PIECE_FACTOR * q.diameter);
+            used[usize::from(!halves)] += 1;
+            assert_eq!(panel_influence(&panel, &p), pieces, "{name}: panel_influence uses the pieces");
+            let exact = near_field(&panel, &p);
+            worst[0] = worst[0].max((pieces.source - exact.source).abs() / (panel.area / (4.0 * PI * r)));
+            worst[1] = worst[1].max((pieces.doublet - exact.doublet).abs() / (panel.area / (4.0 * PI * r * r)));
+        }
+        println!(
+            "{name:16}: pieces used at {} points (halves {}, thirds {}): source {:.2e} doublet {:.2e}",
+            used[0] + used[1],
+            used[0],
+            used[1],
+            worst[0],
+            worst[1]
+        );
+        if elongated_panels().iter().any(|(n, _)| *n == name) {
+            assert!(used[0] > 0 && used[1] > 0, "{name}: both cuts in use ({used:?})");
+        } else {
+            assert_eq!(used, [0, 0], "{name}: a compact panel's pieces are not tried");
+        }
+        assert!(worst[0] < 5e-5 && worst[1] < 5e-5, "{name}: the pieces' far field off by {worst:?}");
     }
 }
 

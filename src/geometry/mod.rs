@@ -49,6 +49,68 @@ pub struct Panel {
     /// The exact source coefficient's edge terms need them at every point (four square
     /// roots and divisions an evaluation, saved).
     pub edges: [[f64; 3]; 4],
+    /// The panel cut across its longer direction into two pieces ([`Panel::pieces`]
+    /// `[..2]`) and into three (`[2..]`), each piece's multipole data: what the far-field
+    /// forms of an elongated panel use nearer than its own diameter allows.
+    pub pieces: [Piece; 5],
+}
+
+/// A piece of a panel for the far-field forms: its area, area centroid, diameter and
+/// second moments about its centroid in the panel's frame (l, m), as for a whole panel.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Piece {
+    /// Area centroid (3-D, in the panel's plane).
+    pub centroid: Vec3,
+    /// Area.
+    pub area: f64,
+    /// Largest distance between two of its corners.
+    pub diameter: f64,
+    /// [∫x² dS, ∫xy dS, ∫y² dS] about `centroid`, x along l and y along m.
+    pub moments: [f64; 3],
+}
+
+/// The area, centroid and second moments about the centroid of the polygon `q` (2-D,
+/// counter-clockwise; a repeated corner adds nothing) by Green's theorem.
+fn polygon_moments(q: &[[f64; 2]]) -> (f64, [f64; 2], [f64; 3]) {
+    let n = q.len();
+    let (mut a, mut cx, mut cy) = (0.0, 0.0, 0.0);
+    for k in 0..n {
+        let ([x0, y0], [x1, y1]) = (q[k], q[(k + 1) % n]);
+        let c = x0 * y1 - x1 * y0;
+        a += 0.5 * c;
+        cx += c * (x0 + x1) / 6.0;
+        cy += c * (y0 + y1) / 6.0;
+    }
+    let centre = [cx / a, cy / a];
+    let mut moments = [0.0; 3];
+    for k in 0..n {
+        let (x0, y0) = (q[k][0] - centre[0], q[k][1] - centre[1]);
+        let (x1, y1) = (q[(k + 1) % n][0] - centre[0], q[(k + 1) % n][1] - centre[1]);
+        let c = x0 * y1 - x1 * y0;
+        moments[0] += c * (x0 * x0 + x0 * x1 + x1 * x1) / 12.0;
+        moments[1] += c * (x0 * y1 + 2.0 * x0 * y0 + 2.0 * x1 * y1 + x1 * y0) / 24.0;
+        moments[2] += c * (y0 * y0 + y0 * y1 + y1 * y1) / 12.0;
+    }
+    (a, centre, moments)
+}
+
+/// The pieces of the flat quadrilateral `local` (2-D corners about the centroid, as
+/// [`Panel::local`]) cut into `n` strips across its longer pair of opposite edges, at
+/// equal fractions of both: each piece a quadrilateral (or triangle) of the panel, the
+/// pieces its partition.
+fn cut(q: [[f64; 2]; 4], edges: &[[f64; 3]; 4], n: usize) -> impl Iterator<Item = [[f64; 2]; 4]> {
+    let lerp = |a: [f64; 2], b: [f64; 2], t: f64| [a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1])];
+    // Along edges 0 (q0 → q1) and 2 (q3 → q2) when they are the longer pair, else along
+    // edges 1 (q1 → q2) and 3 (q0 → q3); each piece counter-clockwise like the panel.
+    let along_0 = edges[0][2] + edges[2][2] >= edges[1][2] + edges[3][2];
+    (0..n).map(move |j| {
+        let (t0, t1) = (j as f64 / n as f64, (j + 1) as f64 / n as f64);
+        if along_0 {
+            [lerp(q[0], q[1], t0), lerp(q[0], q[1], t1), lerp(q[3], q[2], t1), lerp(q[3], q[2], t0)]
+        } else {
+            [lerp(q[0], q[3], t0), lerp(q[1], q[2], t0), lerp(q[1], q[2], t1), lerp(q[0], q[3], t1)]
+        }
+    })
 }
 
 impl Panel {
@@ -101,12 +163,23 @@ impl Panel {
         let mut edges = [[0.0; 3]; 4];
         for (k, e) in edges.iter_mut().enumerate() {
             let ([x0, y0], [x1, y1]) = (local[k], local[(k + 1) % 4]);
-            let d = (x1 - x0).hypot(y1 - y0);
+            let d = ((x1 - x0).powi(2) + (y1 - y0).powi(2)).sqrt();
             if d > 1e-12 * diameter {
                 *e = [(x1 - x0) / d, (y1 - y0) / d, d];
             }
         }
-        Panel { corners, centroid, normal, l, m, area, diameter, local, moments, edges }
+        let mut pieces = [Piece::default(); 5];
+        for (piece, q) in pieces.iter_mut().zip(cut(local, &edges, 2).chain(cut(local, &edges, 3))) {
+            let (a, [cx, cy], moments) = polygon_moments(&q);
+            let mut d2: f64 = 0.0;
+            for i in 0..4 {
+                for j in i + 1..4 {
+                    d2 = d2.max((q[i][0] - q[j][0]).powi(2) + (q[i][1] - q[j][1]).powi(2));
+                }
+            }
+            *piece = Piece { centroid: centroid + l * cx + m * cy, area: a, diameter: d2.sqrt(), moments };
+        }
+        Panel { corners, centroid, normal, l, m, area, diameter, local, moments, edges, pieces }
     }
 
     /// The same panel reflected in y = 0, corners reordered so that the normal is the

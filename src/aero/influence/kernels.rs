@@ -37,6 +37,14 @@ use crate::geometry::{Panel, Vec3};
 /// coefficients' than it was (docs/method.md §3.2) and a third fewer pairs are exact.
 pub const FAR_FIELD_FACTOR: f64 = 6.0;
 
+/// Distance, in a piece's own diameters, beyond which the far-field forms of a panel's
+/// halves or thirds ([`pieces_far_field`]) replace the exact ones. Their error bound is a
+/// whole panel's at the same ratio (below 2e-4 of the coefficient at 6, (6/10)³ of that
+/// here); with 10 rather than 6 the flutter speeds stay as near the all-exact
+/// coefficients' as with the whole panels' far field alone (docs/method.md §3.2: 6.1e-7
+/// against 5.3e-7 for the default wing, where 6 piece diameters gave 2.2e-6).
+pub const PIECE_FACTOR: f64 = 10.0;
+
 const INV_4PI: f64 = 1.0 / (4.0 * PI);
 
 /// Source and doublet coefficients of one panel at one point.
@@ -56,16 +64,50 @@ impl std::ops::AddAssign for Influence {
 }
 
 /// Coefficients at `p`, exact near the panel and in far-field form beyond
-/// [`FAR_FIELD_FACTOR`] diameters.
+/// [`FAR_FIELD_FACTOR`] diameters: of the whole panel, or else of its halves or thirds
+/// ([`pieces_far_field`]) when `p` lies that far from each piece.
 #[inline]
 pub fn panel_influence(panel: &Panel, p: &Vec3) -> Influence {
     let r = p - panel.centroid;
     let limit = FAR_FIELD_FACTOR * panel.diameter;
     if r.norm_squared() > limit * limit {
         far_field(panel, p)
+    } else if let Some(inf) = pieces_far_field(panel, p) {
+        inf
     } else {
         near_field(panel, p)
     }
+}
+
+/// The far field of the panel as the sum of its pieces' ([`Panel::pieces`]): the halves
+/// when `p` lies beyond [`PIECE_FACTOR`] diameters of each half, else the thirds when it
+/// lies that far from each third; `None` when neither. The pieces partition the panel,
+/// so the sum is the panel's coefficient with each piece's far-field error (the same
+/// bound relative to the piece as a whole panel's; every piece's source is positive and
+/// every piece's doublet has the sign of z, so the bound holds for the sum). An
+/// elongated panel (a spanwise strip several chordwise panels wide) is nearer to most
+/// points than its diameter admits for its own far field: the default wing's body pairs
+/// within 6 diameters are 43 % of them and the pieces take 39 % of those (the wake's,
+/// 14 % and 47 %).
+#[inline]
+pub fn pieces_far_field(panel: &Panel, p: &Vec3) -> Option<Influence> {
+    let far = |q: &crate::geometry::Piece| {
+        let limit = PIECE_FACTOR * q.diameter;
+        (p - q.centroid).norm_squared() > limit * limit
+    };
+    // A cut whose pieces are not small enough to reach nearer than the whole panel's far
+    // field (a panel less elongated than about 2.4 : 1 for halves, 1.6 : 1 for thirds,
+    // with these factors) is not tried: its points go to the exact forms at once.
+    let reach = FAR_FIELD_FACTOR * panel.diameter;
+    let pieces = [&panel.pieces[..2], &panel.pieces[2..]]
+        .into_iter()
+        .filter(|pieces| pieces.iter().all(|q| PIECE_FACTOR * q.diameter < reach))
+        .find(|pieces| pieces.iter().all(far))?;
+    let mut sum = Influence::default();
+    for q in pieces {
+        sum += multipole(panel, &q.centroid, q.area, &q.moments, p);
+    }
+    Some(sum)
 }
 
 /// The far field of the panel about its centroid to the quadrupole: with P − c = (x, y, z)
@@ -75,19 +117,26 @@ pub fn panel_influence(panel: &Panel, p: &Vec3) -> Influence {
 /// doublet, −∂/∂z of it, z (A/r³ + T/r⁵ + 5(3S − r²T)/(2r⁷))/4π.
 #[inline]
 pub fn far_field(panel: &Panel, p: &Vec3) -> Influence {
-    let r = p - panel.centroid;
+    multipole(panel, &panel.centroid, panel.area, &panel.moments, p)
+}
+
+/// [`far_field`]'s forms for an area `area` of the panel's plane with centroid `c` and
+/// second moments `moments` about it (in the panel's frame): the whole panel or a piece.
+#[inline]
+fn multipole(panel: &Panel, c: &Vec3, area: f64, moments: &[f64; 3], p: &Vec3) -> Influence {
+    let r = p - c;
     let (x, y, z) = (r.dot(&panel.l), r.dot(&panel.m), r.dot(&panel.normal));
     let r2 = x * x + y * y + z * z;
     let inv = 1.0 / r2.sqrt();
     let inv2 = inv * inv;
     let inv3 = inv * inv2;
     let inv5 = inv3 * inv2;
-    let [ixx, ixy, iyy] = panel.moments;
+    let [ixx, ixy, iyy] = *moments;
     let t = ixx + iyy;
     let q = 3.0 * (ixx * x * x + 2.0 * ixy * x * y + iyy * y * y) - r2 * t;
     Influence {
-        source: INV_4PI * (panel.area * inv + 0.5 * q * inv5),
-        doublet: INV_4PI * z * (panel.area * inv3 + t * inv5 + 2.5 * q * inv5 * inv2),
+        source: INV_4PI * (area * inv + 0.5 * q * inv5),
+        doublet: INV_4PI * z * (area * inv3 + t * inv5 + 2.5 * q * inv5 * inv2),
     }
 }
 
@@ -163,6 +212,8 @@ pub fn panel_doublet(panel: &Panel, p: &Vec3) -> f64 {
     let limit = FAR_FIELD_FACTOR * panel.diameter;
     if r.norm_squared() > limit * limit {
         far_field(panel, p).doublet
+    } else if let Some(inf) = pieces_far_field(panel, p) {
+        inf.doublet
     } else {
         let (_, _, z, rv, rn) = corner_vectors(panel, p);
         solid_angle(panel, z, &rv, &rn) * INV_4PI

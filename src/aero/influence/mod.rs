@@ -8,4 +8,6 @@ pub mod assembly;
 pub mod kernels;
 
 pub use assembly::{assemble, assemble_with, z_partners, InfluenceMatrices};
-pub use kernels::{far_field, near_field, panel_doublet, panel_influence, Influence, FAR_FIELD_FACTOR};
+pub use kernels::{
+    far_field, near_field, panel_doublet, panel_influence, pieces_far_field, Influence, FAR_FIELD_FACTOR, PIECE_FACTOR,
+};
