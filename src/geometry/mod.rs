@@ -70,28 +70,32 @@ pub struct Piece {
 }
 
 /// The area, centroid and second moments about the centroid of the polygon `q` (2-D,
-/// counter-clockwise; a repeated corner adds nothing) by Green's theorem.
+/// counter-clockwise; a repeated corner adds nothing) by Green's theorem. (The sums are
+/// scaled once at the end: a mesh builds five pieces a panel, and divisions are slow in
+/// WebAssembly.)
 fn polygon_moments(q: &[[f64; 2]]) -> (f64, [f64; 2], [f64; 3]) {
     let n = q.len();
-    let (mut a, mut cx, mut cy) = (0.0, 0.0, 0.0);
+    let (mut a2, mut cx6, mut cy6) = (0.0, 0.0, 0.0);
     for k in 0..n {
         let ([x0, y0], [x1, y1]) = (q[k], q[(k + 1) % n]);
         let c = x0 * y1 - x1 * y0;
-        a += 0.5 * c;
-        cx += c * (x0 + x1) / 6.0;
-        cy += c * (y0 + y1) / 6.0;
+        a2 += c;
+        cx6 += c * (x0 + x1);
+        cy6 += c * (y0 + y1);
     }
-    let centre = [cx / a, cy / a];
-    let mut moments = [0.0; 3];
+    let a = 0.5 * a2;
+    let inv = 1.0 / (3.0 * a2); // ∫x dS = Σ c (x0 + x1)/6, over A = a2/2
+    let centre = [cx6 * inv, cy6 * inv];
+    let (mut ixx, mut ixy, mut iyy) = (0.0, 0.0, 0.0);
     for k in 0..n {
         let (x0, y0) = (q[k][0] - centre[0], q[k][1] - centre[1]);
         let (x1, y1) = (q[(k + 1) % n][0] - centre[0], q[(k + 1) % n][1] - centre[1]);
         let c = x0 * y1 - x1 * y0;
-        moments[0] += c * (x0 * x0 + x0 * x1 + x1 * x1) / 12.0;
-        moments[1] += c * (x0 * y1 + 2.0 * x0 * y0 + 2.0 * x1 * y1 + x1 * y0) / 24.0;
-        moments[2] += c * (y0 * y0 + y0 * y1 + y1 * y1) / 12.0;
+        ixx += c * (x0 * x0 + x0 * x1 + x1 * x1);
+        ixy += c * (x0 * y1 + 2.0 * x0 * y0 + 2.0 * x1 * y1 + x1 * y0);
+        iyy += c * (y0 * y0 + y0 * y1 + y1 * y1);
     }
-    (a, centre, moments)
+    (a, centre, [ixx * (1.0 / 12.0), ixy * (1.0 / 24.0), iyy * (1.0 / 12.0)])
 }
 
 /// The pieces of the flat quadrilateral `local` (2-D corners about the centroid, as
