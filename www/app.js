@@ -72,6 +72,7 @@ let estId = 0;
 let estimate = null; // { id, key, meshes, speeds: [u_c, u_s], done, error, t0, ms }
 let meshData = null;
 let inputTimer = 0; // the debounced validation of the form as one types
+let inputEvents = 0; // the form's input events so far (stopRun: has the form changed?)
 let validations = 0; // validateConfig calls by validate(), for the e2e test
 
 // ---- the form --------------------------------------------------------------------
@@ -525,7 +526,10 @@ function run(live = false) {
   modeView.hold();
   const id = ++runId;
   const t0 = performance.now();
-  running = { id, t0, live, pass: 'main', marks: {}, config, reference: units === 'si' ? siApplied?.reference ?? null : null };
+  running = {
+    id, t0, live, pass: 'main', marks: {}, config, inputs: inputEvents,
+    reference: units === 'si' ? siApplied?.reference ?? null : null,
+  };
   // Run is disabled while any run is in flight (a click then would be dropped: run()
   // returns while `running`). Otherwise a live step takes tens of milliseconds and the
   // page changes nothing until its result (each change would cost a frame of style,
@@ -629,10 +633,14 @@ function stage({ pass, stage: name }) {
 
 function stopRun() {
   clearInterval(running.timer);
+  // A live step's form was valid when it started (run validates it); untouched since, it
+  // still is, and only Run comes back (a validation is 1–2 ms of every step).
+  const untouched = running.live && running.inputs === inputEvents;
   running = null;
   // The estimate's runs may go on: Cancel stops them.
   $('cancel').disabled = !(estimate && !estimate.done);
-  validate();
+  if (untouched) $('run').disabled = false;
+  else validate();
 }
 
 function finish(data) {
@@ -956,6 +964,7 @@ async function main() {
   for (const r of document.querySelectorAll('input[name="units"]')) r.addEventListener('change', () => switchUnits(r.value));
   studyView.init({ params: () => PARAMS, config: () => validate(), shareUrl });
   $('inputs').addEventListener('input', (e) => {
+    inputEvents++;
     if (e.target.name === 'units') return; // switchUnits
     if (e.target.name === 'si.air') showAir();
     if (siFieldOf(e.target.name)?.rebuilds === 'structure') liveChange();

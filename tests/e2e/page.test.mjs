@@ -648,6 +648,8 @@ try {
     log('drag on μ̃ 20 → 24 re-ran the structure only');
     // The link follows a live input once it is still (app.js, URL_MS), not at every step.
     await page.waitForFunction(() => new URLSearchParams(location.hash.slice(1)).get('mass_ratio') === '24', null, { timeout: 5000 });
+    // Live steps end without a validation of the untouched form (app.js, stopRun): Run is back.
+    assert.equal(await page.isDisabled('#run'), false, 'Run is enabled after the live steps');
     // Back to the defaults for what follows.
     await page.click('#reset');
     await page.click('#run');
