@@ -323,7 +323,6 @@ impl StateSpace {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::aero::model::{AeroModel, AeroOptions};
     use crate::config::{Config, MeshSpec};
 
     fn small() -> (StructuralModes, AeroelasticModel) {
@@ -333,15 +332,7 @@ mod tests {
             aero_modes: 6,
             ..Config::default()
         };
-        // Built from the stages below (the pipelines sit above this module).
-        let aero = AeroModel::build(&cfg, AeroOptions::default(), &mut |_| {}).unwrap();
-        let modes = crate::structure::beam::Beam::of_config(&cfg, crate::geometry::wing::CHORD)
-            .modes(cfg.struct_modes)
-            .unwrap();
-        let coupling = crate::aeroelastic::coupling::Coupling::new(&aero.mesh, &modes, 1.0 + cfg.a);
-        let damping = vec![cfg.structural_damping; modes.count()];
-        let model = AeroelasticModel::new(&aero, &modes, &coupling, &damping, 1.0);
-        (modes, model)
+        crate::aeroelastic::state_space::tests::model_of(&cfg)
     }
 
     fn max_abs(m: &Mat<f64>) -> f64 {

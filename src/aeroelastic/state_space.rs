@@ -351,10 +351,22 @@ impl crate::aeroelastic::flutter::StateSystem for AeroelasticModel {
 }
 
 #[cfg(test)]
-mod tests {
+pub(crate) mod tests {
     use super::*;
     use crate::aero::model::AeroOptions;
     use crate::config::{Config, MeshSpec};
+
+    /// The structural modes and the model of `cfg`, built from the stages (the pipelines
+    /// sit above this module); for this module's tests and export's.
+    pub(crate) fn model_of(cfg: &Config) -> (StructuralModes, AeroelasticModel) {
+        let aero = AeroModel::build(cfg, AeroOptions::default(), &mut |_| {}).unwrap();
+        let modes =
+            crate::structure::beam::Beam::of_config(cfg, crate::geometry::wing::CHORD).modes(cfg.struct_modes).unwrap();
+        let coupling = Coupling::new(&aero.mesh, &modes, 1.0 + cfg.a);
+        let damping = vec![cfg.structural_damping; modes.count()];
+        let model = AeroelasticModel::new(&aero, &modes, &coupling, &damping, 1.0);
+        (modes, model)
+    }
 
     /// A small wing's model with structural damping (C_s ≠ 0) and the steady-flow
     /// linearisation (P_m, Q_m ≠ 0), so that every block of P and R is filled.
@@ -366,13 +378,7 @@ mod tests {
             structural_damping: 0.03,
             ..Config::default()
         };
-        let aero = AeroModel::build(&cfg, AeroOptions::default(), &mut |_| {}).unwrap();
-        let modes = crate::structure::beam::Beam::of_config(&cfg, crate::geometry::wing::CHORD)
-            .modes(cfg.struct_modes)
-            .unwrap();
-        let coupling = Coupling::new(&aero.mesh, &modes, 1.0 + cfg.a);
-        let damping = vec![cfg.structural_damping; modes.count()];
-        AeroelasticModel::new(&aero, &modes, &coupling, &damping, 1.0)
+        model_of(&cfg).1
     }
 
     fn max_abs(m: &Mat<f64>) -> f64 {
