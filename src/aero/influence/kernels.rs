@@ -22,7 +22,9 @@
 //!
 //! In the panel plane (|z| below a round-off threshold) Ω is its principal value 0; the
 //! self-influence limit (±½) is the assembler's business. Beyond [`FAR_FIELD_FACTOR`]
-//! panel diameters the multipole forms to the quadrupole are used ([`far_field`]).
+//! panel diameters the multipole forms to the quadrupole are used ([`far_field`]), and
+//! nearer, an elongated panel's halves or thirds in the same forms beyond
+//! [`PIECE_FACTOR`] of their own diameters ([`pieces_far_field`]).
 
 use std::f64::consts::PI;
 
