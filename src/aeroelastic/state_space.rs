@@ -150,9 +150,9 @@ impl StatePolynomial {
         for i in 0..nq {
             mt[(i, i)] += m.ms[i];
         }
-        let cc = &m.cbar * &m.c_hat; // C̄_a Ĉ (n_q × n_q)
-        let ck = &m.cbar * &m.k_hat; // C̄_a K̂ (n_q × n_a)
-                                     // The right-hand sides of M̃ q̈ by power of U, in the state's columns.
+        let cc = &m.cbar * &m.c_hat; // C̄_a Ĉ (n_q × n_q), and C̄_a K̂ (n_q × n_a):
+        let ck = &m.cbar * &m.k_hat;
+        // The right-hand sides of M̃ q̈ by power of U, in the state's columns.
         let mut rhs = [Mat::<f64>::zeros(nq, n), Mat::<f64>::zeros(nq, n), Mat::<f64>::zeros(nq, n)];
         for i in 0..nq {
             rhs[0][(i, vel + i)] = -m.cs[i];

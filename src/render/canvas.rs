@@ -103,9 +103,9 @@ fn text(ctx: &CanvasRenderingContext2d, t: &Text) {
     ctx.set_fill_style_str(&t.colour);
     ctx.set_text_align("left");
     ctx.set_text_baseline("middle");
-    for (k, (s, w)) in t.spans.iter().zip(&widths).enumerate() {
+    for (s, w) in t.spans.iter().zip(&widths) {
         // The last span measured left the font set for a single-span text.
-        if k > 0 || t.spans.len() > 1 {
+        if t.spans.len() > 1 {
             font(ctx, size(s.sub), t.bold);
         }
         let _ = ctx.fill_text(&s.text, x, if s.sub { SUB_DROP * t.size } else { 0.0 });
