@@ -6,7 +6,7 @@
 //!
 //! | stage | live at its peak (f64 words; n_B body, n_W wake panels, n_e wake elements) |
 //! |---|---|
-//! | influence | 2 n_B² + n_B (n_W + max(n_e, n_B)): C, B_σ, D and one buffer being copied |
+//! | influence | 2 n_B² + n_B (n_W + n_e): C, B_σ, D and the wake elements' columns |
 //! | factorise | + 2 n_B² (faer's LU of C keeps L and U) + 3 n_B n_s (the buffer freed) |
 //! | eigenanalysis | + 2 n_s n_W (H and the blocks F_r); then the dense G and its Hessenberg form (2 n_W²) or the largest Arnoldi basis ((m + 1) n_W, m ≤ 800), or the kept modes (4 n_a n_W: two complex vectors each) |
 //! | rom | + the modes and 2 n_a n_W + 12 n_a n_B + 3 n_a² of ROM arrays |
@@ -195,7 +195,7 @@ pub fn estimate(s: &Sizes) -> Estimate {
     // and weights (measured 570).
     let mesh = 75.0 * (nb + ne);
     let influence_kept = 2.0 * nb * nb + nb * nw;
-    let influence = mesh + influence_kept + nb * ne.max(nb);
+    let influence = mesh + influence_kept + nb * ne;
     // faer's LU keeps L and U as two n_B × n_B matrices.
     let steady_kept = 2.0 * nb * nb + 3.0 * nb * ns;
     let before_eigen = mesh + influence_kept + steady_kept;
@@ -477,10 +477,10 @@ mod tests {
     use super::*;
 
     #[test]
-    fn the_influence_stage_counts_the_matrices_and_one_buffer() {
+    fn the_influence_stage_counts_the_matrices_and_the_elements_columns() {
         // 1000 body and 2000 wake panels and elements: C and B_σ (10⁶ words each), D and
-        // the buffer being copied (2·10⁶ each), the mesh's 75 words a panel, 3 % and the
-        // base.
+        // the wake elements' columns (2·10⁶ each), the mesh's 75 words a panel, 3 % and
+        // the base.
         let s = Sizes {
             body: 1000,
             wake: 2000,

@@ -15,8 +15,8 @@
 use std::f64::consts::PI;
 
 use bemrom::aero::influence::{
-    assemble, assemble_with, far_field, near_field, panel_doublet, panel_influence, pieces_far_field, z_partners,
-    FAR_FIELD_FACTOR, PIECE_FACTOR,
+    assemble, assemble_with, far_field, near_field, panel_doublet, panel_doublets, panel_influence, panel_influences,
+    pieces_far_field, z_partners, FAR_FIELD_FACTOR, PIECE_FACTOR,
 };
 use bemrom::config::{Config, MeshSpec};
 use bemrom::geometry::body::BodySpec;
@@ -827,6 +827,61 @@ fn symmetric_assembly_equals_the_full_one() {
     mesh.panels[3] = Panel::new([c[0], c[1] + v(0.0, 0.0, 1e-9), c[2], c[3]]);
     assert!(z_partners(&mesh).is_none(), "a perturbed corner breaks the symmetry");
     assert_eq!(assemble(&mesh).evaluations, assemble_with(&mesh, None).evaluations);
+}
+
+/// The assembly's batched evaluation (`panel_influences`, `panel_doublets`: the points
+/// sorted by form and evaluated four at a time in SIMD lanes) gives every coefficient
+/// exactly, to the bit, as `panel_influence` and `panel_doublet` do point by point: the
+/// lanes are independent and each form does the same operations in the same order. On
+/// the wing-body mesh (its body's compact panels, the wing's elongated ones, the tip
+/// cap's triangles) at every collocation point and mirror point, for every 7th body panel
+/// and wake element, with the slots in a scrambled order; each form is exercised (the
+/// counts are asserted) and every slot is reported once.
+#[test]
+fn batched_evaluation_is_the_pointwise_one_to_the_bit() {
+    let cfg = Config { body_diameter_ratio: 0.4, ..Config::default() };
+    let mesh = WingSpec::from_config(&cfg).unwrap().mesh();
+    let points: Vec<Vec3> = mesh.panels.iter().flat_map(|p| [p.centroid, mirror(&p.centroid)]).collect();
+    // A scrambled order of the slots (a stride coprime with the count).
+    let n = points.len();
+    let stride = (1..).map(|k| 7 * k + 3).find(|s| gcd(*s, n) == 1).unwrap();
+    let order: Vec<usize> = (0..n).map(|k| (k * stride) % n).collect();
+    let mut forms = [0usize; 3]; // far, pieces, exact
+    let panels = mesh.panels.iter().step_by(7).chain(mesh.wake_elements.iter().step_by(7).map(|e| &e.panel));
+    for panel in panels {
+        let mut seen = vec![0u8; n];
+        panel_influences(panel, order.iter().map(|&k| (k, &points[k])), |k, inf| {
+            seen[k] += 1;
+            let one = panel_influence(panel, &points[k]);
+            assert_eq!(inf.source.to_bits(), one.source.to_bits(), "source at slot {k}");
+            assert_eq!(inf.doublet.to_bits(), one.doublet.to_bits(), "doublet at slot {k}");
+        });
+        panel_doublets(panel, order.iter().map(|&k| (k, &points[k])), |k, d| {
+            seen[k] += 1;
+            assert_eq!(d.to_bits(), panel_doublet(panel, &points[k]).to_bits(), "doublet alone at slot {k}");
+        });
+        assert!(seen.iter().all(|&c| c == 2), "every slot once from each");
+        for p in &points {
+            let far = (p - panel.centroid).norm() > FAR_FIELD_FACTOR * panel.diameter;
+            forms[if far {
+                0
+            } else if pieces_far_field(panel, p).is_some() {
+                1
+            } else {
+                2
+            }] += 1;
+        }
+    }
+    println!("batched = pointwise: {forms:?} points (far, pieces, exact)");
+    assert!(forms.iter().all(|&c| c > 1000), "every form exercised: {forms:?}");
+}
+
+fn gcd(a: usize, b: usize) -> usize {
+    if b == 0 {
+        a
+    } else {
+        gcd(b, a % b)
+    }
 }
 
 // ---------------------------------------------------------------------------------------

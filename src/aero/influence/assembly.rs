@@ -24,10 +24,10 @@
 //! copies equal the computed values to round-off (the reflected panel's frame is built
 //! from its own corners).
 
-use faer::{Mat, MatRef};
+use faer::{Mat, MatMut};
 
-use super::kernels::{panel_doublet, panel_influence, Influence};
-use crate::geometry::{mirror, Mesh, Panel, Vec3};
+use super::kernels::{panel_doublets, panel_influences};
+use crate::geometry::{mirror, Mesh, Vec3};
 
 /// The influence matrices of Eq. 5.
 #[derive(Debug, Clone)]
@@ -46,46 +46,40 @@ pub struct InfluenceMatrices {
     pub z_partners: Option<Vec<usize>>,
 }
 
-/// Coefficients of `panel` at `point`, plus its mirror image's when `symmetric`.
-#[inline]
-fn coefficient(panel: &Panel, point: &Vec3, image: &Vec3, symmetric: bool) -> Influence {
-    let mut inf = panel_influence(panel, point);
-    if symmetric {
-        inf += panel_influence(panel, image);
-    }
-    inf
-}
-
-/// Fills a column-major n_rows × n_cols pair of matrices column by column, on all cores
-/// natively and on one in wasm (which has no threads here).
-fn fill_columns<F>(n_rows: usize, n_cols: usize, two: bool, f: F) -> (Vec<f64>, Vec<f64>)
+/// Fills an n_rows × n_cols matrix (and a second one beside it when `two`) column by
+/// column, `f(column, its slice, the second's slice)`, on all cores natively and on one
+/// in wasm (which has no threads here). The matrices are zeroed before (written, so
+/// that each page is the process's own before a thread adds into it: a page first read
+/// as the kernel's shared zero page is replaced at the first write with a TLB flush on
+/// every core).
+fn fill_columns<F>(n_rows: usize, n_cols: usize, two: bool, f: F) -> (Mat<f64>, Mat<f64>)
 where
     F: Fn(usize, &mut [f64], &mut [f64]) + Sync,
 {
-    let mut a = vec![0.0; n_rows * n_cols];
-    let mut b = if two { vec![0.0; n_rows * n_cols] } else { Vec::new() };
+    let mut a = Mat::zeros(n_rows, n_cols);
+    let mut b = if two { Mat::zeros(n_rows, n_cols) } else { Mat::zeros(0, 0) };
     if n_rows == 0 || n_cols == 0 {
         return (a, b);
     }
     let threads = worker_threads().min(n_cols).max(1);
     let per = n_cols.div_ceil(threads);
-    let run = |first: usize, ca: &mut [f64], cb: &mut [f64]| {
-        for (m, col) in ca.chunks_mut(n_rows).enumerate() {
-            let cbm: &mut [f64] = if two { &mut cb[m * n_rows..(m + 1) * n_rows] } else { &mut [] };
-            f(first + m, col, cbm);
+    let run = |first: usize, mut ca: MatMut<'_, f64>, mut cb: MatMut<'_, f64>| {
+        for m in 0..ca.ncols() {
+            let cbm: &mut [f64] = if two { column(cb.as_mut(), m) } else { &mut [] };
+            f(first + m, column(ca.as_mut(), m), cbm);
         }
     };
     if threads == 1 {
-        run(0, &mut a, &mut b);
+        run(0, a.as_mut(), b.as_mut());
     } else {
         std::thread::scope(|s| {
-            let mut rest_a = a.as_mut_slice();
-            let mut rest_b = b.as_mut_slice();
+            let mut rest_a = a.as_mut();
+            let mut rest_b = b.as_mut();
             let mut first = 0;
             while first < n_cols {
                 let cols = per.min(n_cols - first);
-                let (ca, ra) = rest_a.split_at_mut(cols * n_rows);
-                let (cb, rb) = if two { rest_b.split_at_mut(cols * n_rows) } else { rest_b.split_at_mut(0) };
+                let (ca, ra) = rest_a.split_at_col_mut(cols);
+                let (cb, rb) = if two { rest_b.split_at_col_mut(cols) } else { rest_b.split_at_col_mut(0) };
                 rest_a = ra;
                 rest_b = rb;
                 let run = &run;
@@ -95,6 +89,11 @@ where
         });
     }
     (a, b)
+}
+
+/// Column `j` of `m` as a slice (a faer matrix's columns are contiguous).
+fn column<'a>(m: MatMut<'a, f64>, j: usize) -> &'a mut [f64] {
+    m.col_mut(j).try_as_col_major_mut().expect("faer's columns are contiguous").as_slice_mut()
 }
 
 #[cfg(not(target_arch = "wasm32"))]
@@ -164,25 +163,28 @@ pub fn assemble_with(mesh: &Mesh, partners: Option<&[usize]>) -> InfluenceMatric
     let nb = mesh.body_panels();
     let nw = mesh.wake_panels();
     let points: Vec<Vec3> = mesh.panels.iter().map(|p| p.centroid).collect();
-    let images: Vec<Vec3> = points.iter().map(mirror).collect();
     let sym = mesh.symmetric;
+    // Every row's collocation point and, for a half model, its mirror point (where the
+    // panel's image is seen from): each coefficient is the sum over a row's targets.
+    let targets_of = |rows: &mut dyn Iterator<Item = usize>| -> Vec<(usize, Vec3)> {
+        rows.flat_map(|i| std::iter::once((i, points[i])).chain(sym.then(|| (i, mirror(&points[i]))))).collect()
+    };
     // A representative is the lower index of its pair (or a panel that is its own).
     let representative = |k: usize| partners.is_none_or(|p| k <= p[k]);
 
+    let body_targets = targets_of(&mut (0..nb));
     let (mut c, mut b) = fill_columns(nb, nb, true, |k, col_c, col_b| {
         if !representative(k) {
             return; // copied from its partner's column below
         }
-        let panel = &mesh.panels[k];
-        for i in 0..nb {
-            let mut inf = coefficient(panel, &points[i], &images[i], sym);
-            if i == k {
-                // Interior limit of the panel's own doublet (its principal value is 0).
-                inf.doublet -= 0.5;
-            }
-            col_c[i] = inf.doublet;
-            col_b[i] = inf.source;
-        }
+        // The column starts at zero, so a row's sum is its point's term plus its image's
+        // in either order: the same double.
+        panel_influences(&mesh.panels[k], body_targets.iter().map(|(i, p)| (*i, p)), |i, inf| {
+            col_c[i] += inf.doublet;
+            col_b[i] += inf.source;
+        });
+        // Interior limit of the panel's own doublet (its principal value is 0).
+        col_c[k] -= 0.5;
     });
     let mut computed_columns = nb;
     if let Some(p) = partners {
@@ -193,48 +195,42 @@ pub fn assemble_with(mesh: &Mesh, partners: Option<&[usize]>) -> InfluenceMatric
                 computed_columns += 1;
                 continue;
             }
-            let (rep, own) = (p[k] * nb, k * nb);
             for i in 0..nb {
-                c[own + p[i]] = c[rep + i];
-                b[own + p[i]] = b[rep + i];
+                c[(p[i], k)] = c[(i, p[k])];
+                b[(p[i], k)] = b[(i, p[k])];
             }
         }
     }
     // Each wake element's doublet column, then D = Σ weight · column per wake unknown.
     // Doublets only: the wake has no sources, so its edge logarithms are not computed.
     let rows: Vec<usize> = (0..nb).filter(|&i| representative(i)).collect();
+    let wake_targets = targets_of(&mut rows.iter().copied());
     let ne = mesh.wake_elements.len();
     let (de, _) = fill_columns(nb, ne, false, |w, col_d, _| {
-        let panel = &mesh.wake_elements[w].panel;
-        for &i in &rows {
-            let mut d = panel_doublet(panel, &points[i]);
-            if sym {
-                d += panel_doublet(panel, &images[i]);
-            }
-            col_d[i] = d;
-            if let Some(p) = partners {
+        panel_doublets(&mesh.wake_elements[w].panel, wake_targets.iter().map(|(i, p)| (*i, p)), |i, d| col_d[i] += d);
+        if let Some(p) = partners {
+            for &i in &rows {
                 if p[i] != i {
-                    col_d[p[i]] = -d; // D_{īw} = −D_iw
+                    col_d[p[i]] = -col_d[i]; // D_{īw} = −D_iw
                 }
             }
         }
     });
-    let mut d = vec![0.0; nb * nw];
+    let mut d = Mat::<f64>::zeros(nb, nw);
     for (w, el) in mesh.wake_elements.iter().enumerate() {
-        let src = &de[w * nb..(w + 1) * nb];
+        let src = de.col_as_slice(w);
         for &(col, weight) in &el.weights {
-            d[col * nb..(col + 1) * nb].iter_mut().zip(src).for_each(|(a, b)| *a += weight * b);
+            d.col_as_slice_mut(col).iter_mut().zip(src).for_each(|(a, b)| *a += weight * b);
         }
     }
-    // Each buffer is freed as soon as it is copied, so that the peak is 2 n_B² +
-    // n_B (n_W + max(n_e, n_B)) (crate::resources) rather than every buffer and its copy.
+    // The peak is 2 n_B² + n_B (n_W + n_e) (crate::resources): C, B_σ, the elements'
+    // columns and D.
     drop(de);
     let per_pair = if sym { 2 } else { 1 };
-    let owned = |v: Vec<f64>, cols: usize| MatRef::from_column_major_slice(&v, nb, cols).to_owned();
     InfluenceMatrices {
-        doublet: owned(c, nb),
-        source: owned(b, nb),
-        wake: owned(d, nw),
+        doublet: c,
+        source: b,
+        wake: d,
         evaluations: per_pair * (nb * computed_columns + rows.len() * ne) as u64,
         z_partners: partners.map(<[usize]>::to_vec),
     }

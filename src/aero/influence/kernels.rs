@@ -28,6 +28,7 @@
 
 use std::f64::consts::PI;
 
+use super::lanes::{self, select, F, LANES};
 use crate::geometry::{Panel, Vec3};
 
 /// Distance, in panel diameters (largest corner-to-corner distance), beyond which the
@@ -70,14 +71,202 @@ impl std::ops::AddAssign for Influence {
 /// ([`pieces_far_field`]) when `p` lies that far from each piece.
 #[inline]
 pub fn panel_influence(panel: &Panel, p: &Vec3) -> Influence {
+    far_forms(panel, p).unwrap_or_else(|| near_field(panel, p))
+}
+
+/// The far-field forms at `p` when they apply: [`far_field`] beyond [`FAR_FIELD_FACTOR`]
+/// diameters, else [`pieces_far_field`]; `None` where only the exact forms will do.
+#[inline]
+fn far_forms(panel: &Panel, p: &Vec3) -> Option<Influence> {
     let r = p - panel.centroid;
     let limit = FAR_FIELD_FACTOR * panel.diameter;
     if r.norm_squared() > limit * limit {
-        far_field(panel, p)
-    } else if let Some(inf) = pieces_far_field(panel, p) {
-        inf
+        Some(far_field(panel, p))
     } else {
-        near_field(panel, p)
+        pieces_far_field(panel, p)
+    }
+}
+
+/// [`panel_influence`] at many points: `sink(slot, coefficients)` for every `(slot,
+/// point)`, not in order. The points are sorted by the form they need (far field, the
+/// pieces' far fields, exact) and each form is evaluated [`LANES`] points at a time,
+/// which the compiler turns into SIMD arithmetic ([`lanes`]); every value is the one
+/// [`panel_influence`] gives at that point, to the bit.
+pub fn panel_influences<'a>(
+    panel: &Panel,
+    points: impl IntoIterator<Item = (usize, &'a Vec3)>,
+    sink: impl FnMut(usize, Influence),
+) {
+    batched::<true>(panel, points, sink);
+}
+
+/// [`panel_doublet`] at many points, as [`panel_influences`] does it: `sink(slot,
+/// doublet)`, not in order.
+pub fn panel_doublets<'a>(
+    panel: &Panel,
+    points: impl IntoIterator<Item = (usize, &'a Vec3)>,
+    mut sink: impl FnMut(usize, f64),
+) {
+    batched::<false>(panel, points, |slot, inf| sink(slot, inf.doublet));
+}
+
+/// [`LANES`] doubles.
+type Lanes = [f64; LANES];
+
+/// Points waiting for one form, up to [`LANES`]: their slots and, for each of up to
+/// `P` areas (the whole panel, or a cut's pieces), the point's coordinates in the panel's
+/// frame about that area's centroid.
+struct Queue<const P: usize> {
+    slots: [usize; LANES],
+    at: [[Lanes; 3]; P],
+    len: usize,
+}
+
+impl<const P: usize> Queue<P> {
+    fn new() -> Self {
+        Queue { slots: [0; LANES], at: [[[0.0; LANES]; 3]; P], len: 0 }
+    }
+
+    /// Adds a point; true when the queue is full.
+    #[inline(always)]
+    fn push(&mut self, slot: usize, at: [[f64; 3]; P]) -> bool {
+        let l = self.len;
+        self.slots[l] = slot;
+        for (j, a) in at.iter().enumerate() {
+            for c in 0..3 {
+                self.at[j][c][l] = a[c];
+            }
+        }
+        self.len += 1;
+        self.len == LANES
+    }
+
+    /// The coordinates of area `j` as lanes, the unused ones repeating the first point
+    /// (valid arguments whose results are discarded).
+    #[inline(always)]
+    fn lanes(&self, j: usize) -> [F; 3] {
+        let mut at = self.at[j];
+        for c in &mut at {
+            for l in self.len..LANES {
+                c[l] = c[0];
+            }
+        }
+        at.map(F)
+    }
+
+    /// Passes the lanes' results to `sink` and empties the queue.
+    #[inline(always)]
+    fn drain(&mut self, (source, doublet): (F, F), sink: &mut impl FnMut(usize, Influence)) {
+        for l in 0..self.len {
+            sink(self.slots[l], Influence { source: source.0[l], doublet: doublet.0[l] });
+        }
+        self.len = 0;
+    }
+}
+
+/// The cut of [`Panel::pieces`] (its range there) whose pieces all lie beyond
+/// [`PIECE_FACTOR`] of their diameters from `p`, trying the halves first; `None` when
+/// neither. A cut whose pieces are not small enough to reach nearer than the whole
+/// panel's far field (a panel less elongated than about 2.4 : 1 for halves, 1.6 : 1 for
+/// thirds, with these factors) is not tried: `cuts` says which are ([`useful_cuts`]).
+#[inline(always)]
+fn far_cut(panel: &Panel, p: &Vec3, cuts: [bool; 2]) -> Option<std::ops::Range<usize>> {
+    let far = |q: &crate::geometry::Piece| {
+        let limit = PIECE_FACTOR * q.diameter;
+        (p - q.centroid).norm_squared() > limit * limit
+    };
+    [0..2, 2..5]
+        .into_iter()
+        .zip(cuts)
+        .find(|(range, useful)| *useful && panel.pieces[range.clone()].iter().all(far))
+        .map(|(range, _)| range)
+}
+
+/// Which of the panel's two cuts (halves, thirds) can reach nearer than its own far
+/// field: each piece's [`PIECE_FACTOR`] diameters below the panel's [`FAR_FIELD_FACTOR`].
+#[inline(always)]
+fn useful_cuts(panel: &Panel) -> [bool; 2] {
+    let reach = FAR_FIELD_FACTOR * panel.diameter;
+    [0..2, 2..5].map(|range| panel.pieces[range].iter().all(|q| PIECE_FACTOR * q.diameter < reach))
+}
+
+#[inline(always)]
+fn batched<'a, const SOURCE: bool>(
+    panel: &Panel,
+    points: impl IntoIterator<Item = (usize, &'a Vec3)>,
+    mut sink: impl FnMut(usize, Influence),
+) {
+    let cuts = useful_cuts(panel);
+    let limit = FAR_FIELD_FACTOR * panel.diameter;
+    let whole = PieceLanes::of(&[panel.area], &[panel.moments]);
+    let (mut far, mut exact) = (Queue::<1>::new(), Queue::<1>::new());
+    let mut halves = Queue::<2>::new();
+    let mut thirds = Queue::<3>::new();
+    let halves_lanes = PieceLanes::of(
+        &[panel.pieces[0].area, panel.pieces[1].area],
+        &[panel.pieces[0].moments, panel.pieces[1].moments],
+    );
+    let thirds_lanes = PieceLanes::of(
+        &[panel.pieces[2].area, panel.pieces[3].area, panel.pieces[4].area],
+        &[panel.pieces[2].moments, panel.pieces[3].moments, panel.pieces[4].moments],
+    );
+    for (slot, p) in points {
+        if (p - panel.centroid).norm_squared() > limit * limit {
+            if far.push(slot, [local_about(panel, &panel.centroid, p)]) {
+                far.drain(whole.far_field(&far), &mut sink);
+            }
+        } else if let Some(range) = far_cut(panel, p, cuts) {
+            if range.len() == 2 {
+                let at = [0, 1].map(|j| local_about(panel, &panel.pieces[j].centroid, p));
+                if halves.push(slot, at) {
+                    halves.drain(halves_lanes.far_field(&halves), &mut sink);
+                }
+            } else {
+                let at = [2, 3, 4].map(|j| local_about(panel, &panel.pieces[j].centroid, p));
+                if thirds.push(slot, at) {
+                    thirds.drain(thirds_lanes.far_field(&thirds), &mut sink);
+                }
+            }
+        } else if exact.push(slot, [local_about(panel, &panel.centroid, p)]) {
+            exact.drain(exact_lanes::<SOURCE>(panel, exact.lanes(0)), &mut sink);
+        }
+    }
+    if far.len > 0 {
+        far.drain(whole.far_field(&far), &mut sink);
+    }
+    if halves.len > 0 {
+        halves.drain(halves_lanes.far_field(&halves), &mut sink);
+    }
+    if thirds.len > 0 {
+        thirds.drain(thirds_lanes.far_field(&thirds), &mut sink);
+    }
+    if exact.len > 0 {
+        exact.drain(exact_lanes::<SOURCE>(panel, exact.lanes(0)), &mut sink);
+    }
+}
+
+/// The areas and second moments of `P` areas of a panel (the whole, or a cut's pieces),
+/// for the lanes' far-field forms.
+struct PieceLanes<const P: usize> {
+    area: [f64; P],
+    moments: [[f64; 3]; P],
+}
+
+impl<const P: usize> PieceLanes<P> {
+    fn of(area: &[f64; P], moments: &[[f64; 3]; P]) -> Self {
+        PieceLanes { area: *area, moments: *moments }
+    }
+
+    /// The sum of the areas' far fields at the queue's points, area by area as
+    /// [`pieces_far_field`] adds them.
+    #[inline(always)]
+    fn far_field(&self, queue: &Queue<P>) -> (F, F) {
+        let (mut source, mut doublet) = multipole(queue.lanes(0), self.area[0], &self.moments[0]);
+        for j in 1..P {
+            let (s, d) = multipole(queue.lanes(j), self.area[j], &self.moments[j]);
+            (source, doublet) = (source + s, doublet + d);
+        }
+        (source, doublet)
     }
 }
 
@@ -93,23 +282,15 @@ pub fn panel_influence(panel: &Panel, p: &Vec3) -> Influence {
 /// 14 % and 47 %).
 #[inline]
 pub fn pieces_far_field(panel: &Panel, p: &Vec3) -> Option<Influence> {
-    let far = |q: &crate::geometry::Piece| {
-        let limit = PIECE_FACTOR * q.diameter;
-        (p - q.centroid).norm_squared() > limit * limit
-    };
-    // A cut whose pieces are not small enough to reach nearer than the whole panel's far
-    // field (a panel less elongated than about 2.4 : 1 for halves, 1.6 : 1 for thirds,
-    // with these factors) is not tried: its points go to the exact forms at once.
-    let reach = FAR_FIELD_FACTOR * panel.diameter;
-    let pieces = [&panel.pieces[..2], &panel.pieces[2..]]
-        .into_iter()
-        .filter(|pieces| pieces.iter().all(|q| PIECE_FACTOR * q.diameter < reach))
-        .find(|pieces| pieces.iter().all(far))?;
-    let mut sum = Influence::default();
-    for q in pieces {
-        sum += multipole(panel, &q.centroid, q.area, &q.moments, p);
-    }
-    Some(sum)
+    let range = far_cut(panel, p, useful_cuts(panel))?;
+    let terms = panel.pieces[range].iter().map(|q| {
+        let (s, d) = multipole(local_about(panel, &q.centroid, p).map(F::splat), q.area, &q.moments);
+        Influence { source: s.0[0], doublet: d.0[0] }
+    });
+    terms.reduce(|mut sum, term| {
+        sum += term;
+        sum
+    })
 }
 
 /// The far field of the panel about its centroid to the quadrupole: with P − c = (x, y, z)
@@ -119,15 +300,15 @@ pub fn pieces_far_field(panel: &Panel, p: &Vec3) -> Option<Influence> {
 /// doublet, −∂/∂z of it, z (A/r³ + T/r⁵ + 5(3S − r²T)/(2r⁷))/4π.
 #[inline]
 pub fn far_field(panel: &Panel, p: &Vec3) -> Influence {
-    multipole(panel, &panel.centroid, panel.area, &panel.moments, p)
+    let (s, d) = multipole(local_about(panel, &panel.centroid, p).map(F::splat), panel.area, &panel.moments);
+    Influence { source: s.0[0], doublet: d.0[0] }
 }
 
-/// [`far_field`]'s forms for an area `area` of the panel's plane with centroid `c` and
-/// second moments `moments` about it (in the panel's frame): the whole panel or a piece.
-#[inline]
-fn multipole(panel: &Panel, c: &Vec3, area: f64, moments: &[f64; 3], p: &Vec3) -> Influence {
-    let r = p - c;
-    let (x, y, z) = (r.dot(&panel.l), r.dot(&panel.m), r.dot(&panel.normal));
+/// [`far_field`]'s forms at [`LANES`] points (x, y, z) given in the panel's frame about
+/// the centroid of an area `area` of its plane with second moments `moments` about that
+/// centroid: the whole panel or a piece. Returns (source, doublet).
+#[inline(always)]
+fn multipole([x, y, z]: [F; 3], area: f64, moments: &[f64; 3]) -> (F, F) {
     let r2 = x * x + y * y + z * z;
     let inv = 1.0 / r2.sqrt();
     let inv2 = inv * inv;
@@ -136,21 +317,26 @@ fn multipole(panel: &Panel, c: &Vec3, area: f64, moments: &[f64; 3], p: &Vec3) -
     let [ixx, ixy, iyy] = *moments;
     let t = ixx + iyy;
     let q = 3.0 * (ixx * x * x + 2.0 * ixy * x * y + iyy * y * y) - r2 * t;
-    Influence {
-        source: INV_4PI * (area * inv + 0.5 * q * inv5),
-        doublet: INV_4PI * z * (area * inv3 + t * inv5 + 2.5 * q * inv5 * inv2),
-    }
+    (INV_4PI * (area * inv + 0.5 * q * inv5), INV_4PI * z * (area * inv3 + t * inv5 + 2.5 * q * inv5 * inv2))
+}
+
+/// The coordinates of `p` in the panel's frame (l, m, n) about `c` (its centroid or a
+/// piece's).
+#[inline(always)]
+fn local_about(panel: &Panel, c: &Vec3, p: &Vec3) -> [f64; 3] {
+    let rel = p - c;
+    [rel.dot(&panel.l), rel.dot(&panel.m), rel.dot(&panel.normal)]
 }
 
 /// The two halves of the triangle solid angle of (a, b, c) at P, given the vectors from
 /// the corners to the point (R = P − Q): van Oosterom & Strackee (1983),
 /// tan(Ω/2) = triple / denom. Returned as (triple, denom), so that the panel's two
 /// triangles need one atan2 between them ([`quad_solid_angle`]).
-#[inline]
-fn triangle_half_angle(r1: &[f64; 3], r2: &[f64; 3], r3: &[f64; 3], n1: f64, n2: f64, n3: f64) -> (f64, f64) {
+#[inline(always)]
+fn triangle_half_angle(r1: &[F; 3], r2: &[F; 3], r3: &[F; 3], n1: F, n2: F, n3: F) -> (F, F) {
     let triple = r1[0] * (r2[1] * r3[2] - r2[2] * r3[1]) - r1[1] * (r2[0] * r3[2] - r2[2] * r3[0])
         + r1[2] * (r2[0] * r3[1] - r2[1] * r3[0]);
-    let dot = |a: &[f64; 3], b: &[f64; 3]| a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+    let dot = |a: &[F; 3], b: &[F; 3]| a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
     let denom = n1 * n2 * n3 + dot(r1, r2) * n3 + dot(r1, r3) * n2 + dot(r2, r3) * n1;
     (triple, denom)
 }
@@ -162,46 +348,20 @@ fn triangle_half_angle(r1: &[f64; 3], r2: &[f64; 3], r3: &[f64; 3], n1: f64, n2:
 /// is it up to one turn: when both args have the same sign (the triple products' signs)
 /// and the product's has the other, a turn is added back. The product has no
 /// cancellation that the two atan2 would not have: its angle's absolute error is a few
-/// ulps, and where Ω is small (far points) its imaginary part is a sum of like-signed terms.
-#[inline]
-fn quad_solid_angle(rv: &[[f64; 3]; 4], rn: &[f64; 4]) -> f64 {
+/// ulps, and where Ω is small (far points) its imaginary part is a sum of like-signed
+/// terms. In the panel plane (where w₁ w₂ may be 0) the caller discards the value.
+#[inline(always)]
+fn quad_solid_angle(rv: &[[F; 3]; 4], rn: &[F; 4]) -> F {
     let (t1, d1) = triangle_half_angle(&rv[0], &rv[1], &rv[2], rn[0], rn[1], rn[2]);
     let (t2, d2) = triangle_half_angle(&rv[0], &rv[2], &rv[3], rn[0], rn[2], rn[3]);
     let re = d1 * d2 - t1 * t2;
     let im = d1 * t2 + t1 * d2;
-    let mut half = im.atan2(re);
-    if t1 >= 0.0 && t2 >= 0.0 && half < 0.0 {
-        half += 2.0 * PI;
-    } else if t1 <= 0.0 && t2 <= 0.0 && half > 0.0 {
-        half -= 2.0 * PI;
-    }
+    let half = lanes::atan2(im, re);
+    let zero = F::splat(0.0);
+    let up = t1.ge(zero) & t2.ge(zero) & half.lt(zero);
+    let down = t1.le(zero) & t2.le(zero) & half.gt(zero);
+    let half = select(up, half + 2.0 * PI, select(down, half - 2.0 * PI, half));
     2.0 * half
-}
-
-/// The panel-local coordinates of P, the vectors from the (projected) corners to P and
-/// their lengths.
-#[inline]
-fn corner_vectors(panel: &Panel, p: &Vec3) -> (f64, f64, f64, [[f64; 3]; 4], [f64; 4]) {
-    let rel = p - panel.centroid;
-    let (x, y, z) = (rel.dot(&panel.l), rel.dot(&panel.m), rel.dot(&panel.normal));
-    let c = &panel.local;
-    let mut rv = [[0.0; 3]; 4];
-    let mut rn = [0.0; 4];
-    for k in 0..4 {
-        rv[k] = [x - c[k][0], y - c[k][1], z];
-        rn[k] = (rv[k][0] * rv[k][0] + rv[k][1] * rv[k][1] + z * z).sqrt();
-    }
-    (x, y, z, rv, rn)
-}
-
-/// The solid angle Ω of the flat panel at P (0 in its plane: the principal value).
-#[inline]
-fn solid_angle(panel: &Panel, z: f64, rv: &[[f64; 3]; 4], rn: &[f64; 4]) -> f64 {
-    if z.abs() <= 1e-12 * panel.diameter {
-        0.0 // in the panel plane: the principal value
-    } else {
-        quad_solid_angle(rv, rn)
-    }
 }
 
 /// The doublet coefficient alone, exact near the panel and in far-field form beyond
@@ -210,39 +370,47 @@ fn solid_angle(panel: &Panel, z: f64, rv: &[[f64; 3]; 4], rn: &[f64; 4]) -> f64 
 /// `panel_influence(panel, p).doublet`.
 #[inline]
 pub fn panel_doublet(panel: &Panel, p: &Vec3) -> f64 {
-    let r = p - panel.centroid;
-    let limit = FAR_FIELD_FACTOR * panel.diameter;
-    if r.norm_squared() > limit * limit {
-        far_field(panel, p).doublet
-    } else if let Some(inf) = pieces_far_field(panel, p) {
-        inf.doublet
-    } else {
-        let (_, _, z, rv, rn) = corner_vectors(panel, p);
-        solid_angle(panel, z, &rv, &rn) * INV_4PI
+    match far_forms(panel, p) {
+        Some(inf) => inf.doublet,
+        None => near_field(panel, p).doublet,
     }
 }
 
-/// Exact coefficients of the flat panel (its corners projected on its mean plane).
+/// Exact coefficients of the flat panel (its corners projected on its mean plane): the
+/// first lane of [`exact_lanes`] (one point in every lane).
 pub fn near_field(panel: &Panel, p: &Vec3) -> Influence {
-    let (x, y, z, rv, rn) = corner_vectors(panel, p);
+    let (source, doublet) = exact_lanes::<true>(panel, local_about(panel, &panel.centroid, p).map(F::splat));
+    Influence { source: source.0[0], doublet: doublet.0[0] }
+}
+
+/// The exact (source, doublet) coefficients at [`LANES`] panel-local points (x, y, z),
+/// the source only when `SOURCE` (else 0). Branch-free lane arithmetic ([`lanes`]): a
+/// test is a mask and a choice a select.
+#[inline(never)]
+fn exact_lanes<const SOURCE: bool>(panel: &Panel, [x, y, z]: [F; 3]) -> (F, F) {
     let c = &panel.local;
-    let tiny = 1e-12 * panel.diameter;
-    let omega = solid_angle(panel, z, &rv, &rn);
-    let mut edges = 0.0;
+    let rv: [[F; 3]; 4] = std::array::from_fn(|k| [x - c[k][0], y - c[k][1], z]);
+    let rn: [F; 4] = std::array::from_fn(|k| (rv[k][0] * rv[k][0] + rv[k][1] * rv[k][1] + z * z).sqrt());
+    let tiny = F::splat(1e-12 * panel.diameter);
+    // In the panel plane Ω is its principal value 0.
+    let omega = select(z.abs().le(tiny), F::splat(0.0), quad_solid_angle(&rv, &rn));
+    let doublet = omega * INV_4PI;
+    if !SOURCE {
+        return (F::splat(0.0), doublet);
+    }
+    let mut edges = F::splat(0.0);
     for k in 0..4 {
         let k1 = (k + 1) % 4;
+        // [0, 0, 0] for a triangle's repeated corner: h = 0, so the term is skipped.
         let [ux, uy, d] = panel.edges[k];
-        if d == 0.0 {
-            continue; // the repeated corner of a triangle
-        }
         // Signed distance from the edge line, positive on the panel's side (left of a
         // counter-clockwise edge).
         let h = ux * (y - c[k][1]) - uy * (x - c[k][0]);
         let sum = rn[k] + rn[k1];
         let gap = sum - d;
-        if h.abs() > tiny && gap > 0.0 {
-            edges += h * ((sum + d) / gap).ln();
-        }
+        let on_edge_line = h.abs().le(tiny) | gap.le(F::splat(0.0));
+        let ratio = select(on_edge_line, F::splat(1.0), (sum + d) / gap);
+        edges = edges + select(on_edge_line, F::splat(0.0), h * lanes::ln(ratio));
     }
-    Influence { source: (edges - z * omega) * INV_4PI, doublet: omega * INV_4PI }
+    ((edges - z * omega) * INV_4PI, doublet)
 }

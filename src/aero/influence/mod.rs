@@ -6,8 +6,10 @@
 
 pub mod assembly;
 pub mod kernels;
+mod lanes;
 
 pub use assembly::{assemble, assemble_with, z_partners, InfluenceMatrices};
 pub use kernels::{
-    far_field, near_field, panel_doublet, panel_influence, pieces_far_field, Influence, FAR_FIELD_FACTOR, PIECE_FACTOR,
+    far_field, near_field, panel_doublet, panel_doublets, panel_influence, panel_influences, pieces_far_field,
+    Influence, FAR_FIELD_FACTOR, PIECE_FACTOR,
 };
