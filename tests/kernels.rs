@@ -16,7 +16,7 @@ use std::f64::consts::PI;
 
 use bemrom::aero::influence::{
     assemble, assemble_with, far_field, near_field, panel_doublet, panel_doublets, panel_influence, panel_influences,
-    pieces_far_field, z_partners, FAR_FIELD_FACTOR, PIECE_FACTOR,
+    pieces_far_field, z_partners, Targets, FAR_FIELD_FACTOR, PIECE_FACTOR,
 };
 use bemrom::config::{Config, MeshSpec};
 use bemrom::geometry::body::BodySpec;
@@ -829,36 +829,37 @@ fn symmetric_assembly_equals_the_full_one() {
     assert_eq!(assemble(&mesh).evaluations, assemble_with(&mesh, None).evaluations);
 }
 
-/// The assembly's batched evaluation (`panel_influences`, `panel_doublets`: the points
-/// sorted by form and evaluated four at a time in SIMD lanes) gives every coefficient
-/// exactly, to the bit, as `panel_influence` and `panel_doublet` do point by point: the
-/// lanes are independent and each form does the same operations in the same order. On
-/// the wing-body mesh (its body's compact panels, the wing's elongated ones, the tip
-/// cap's triangles) at every collocation point and mirror point, for every 7th body panel
-/// and wake element, with the slots in a scrambled order; each form is exercised (the
-/// counts are asserted) and every slot is reported once.
+/// The assembly's batched evaluation (`panel_influences`, `panel_doublets`: the far-field
+/// test and forms four targets at a time, the others queued by form and evaluated four
+/// at a time, all in SIMD lanes) gives every coefficient exactly as `panel_influence`
+/// and `panel_doublet` do point by point: the same double, equal by `==` (the lanes' dot
+/// products may give a zero the other sign; nothing else may differ, as the lanes are
+/// independent and each form does the same operations in the same order). On the
+/// wing-body mesh (its body's compact panels, the wing's elongated ones, the tip cap's
+/// triangles) at every collocation point and mirror point, for every 7th body panel and
+/// wake element, with the slots in a scrambled order; each form is exercised (the counts
+/// are asserted) and every slot is reported once.
 #[test]
-fn batched_evaluation_is_the_pointwise_one_to_the_bit() {
+fn batched_evaluation_is_the_pointwise_one() {
     let cfg = Config { body_diameter_ratio: 0.4, ..Config::default() };
     let mesh = WingSpec::from_config(&cfg).unwrap().mesh();
     let points: Vec<Vec3> = mesh.panels.iter().flat_map(|p| [p.centroid, mirror(&p.centroid)]).collect();
     // A scrambled order of the slots (a stride coprime with the count).
     let n = points.len();
     let stride = (1..).map(|k| 7 * k + 3).find(|s| gcd(*s, n) == 1).unwrap();
-    let order: Vec<usize> = (0..n).map(|k| (k * stride) % n).collect();
+    let targets = Targets::new((0..n).map(|k| (k * stride) % n).map(|k| (k, points[k])));
     let mut forms = [0usize; 3]; // far, pieces, exact
     let panels = mesh.panels.iter().step_by(7).chain(mesh.wake_elements.iter().step_by(7).map(|e| &e.panel));
     for panel in panels {
         let mut seen = vec![0u8; n];
-        panel_influences(panel, order.iter().map(|&k| (k, &points[k])), |k, inf| {
+        panel_influences(panel, &targets, |k, inf| {
             seen[k] += 1;
             let one = panel_influence(panel, &points[k]);
-            assert_eq!(inf.source.to_bits(), one.source.to_bits(), "source at slot {k}");
-            assert_eq!(inf.doublet.to_bits(), one.doublet.to_bits(), "doublet at slot {k}");
+            assert!(inf.source == one.source && inf.doublet == one.doublet, "slot {k}: {inf:?} against {one:?}");
         });
-        panel_doublets(panel, order.iter().map(|&k| (k, &points[k])), |k, d| {
+        panel_doublets(panel, &targets, |k, d| {
             seen[k] += 1;
-            assert_eq!(d.to_bits(), panel_doublet(panel, &points[k]).to_bits(), "doublet alone at slot {k}");
+            assert_eq!(d, panel_doublet(panel, &points[k]), "doublet alone at slot {k}");
         });
         assert!(seen.iter().all(|&c| c == 2), "every slot once from each");
         for p in &points {

@@ -26,7 +26,7 @@
 
 use faer::{Mat, MatMut};
 
-use super::kernels::{panel_doublets, panel_influences};
+use super::kernels::{panel_doublets, panel_influences, Targets};
 use crate::geometry::{mirror, Mesh, Vec3};
 
 /// The influence matrices of Eq. 5.
@@ -166,8 +166,8 @@ pub fn assemble_with(mesh: &Mesh, partners: Option<&[usize]>) -> InfluenceMatric
     let sym = mesh.symmetric;
     // Every row's collocation point and, for a half model, its mirror point (where the
     // panel's image is seen from): each coefficient is the sum over a row's targets.
-    let targets_of = |rows: &mut dyn Iterator<Item = usize>| -> Vec<(usize, Vec3)> {
-        rows.flat_map(|i| std::iter::once((i, points[i])).chain(sym.then(|| (i, mirror(&points[i]))))).collect()
+    let targets_of = |rows: &mut dyn Iterator<Item = usize>| {
+        Targets::new(rows.flat_map(|i| std::iter::once((i, points[i])).chain(sym.then(|| (i, mirror(&points[i]))))))
     };
     // A representative is the lower index of its pair (or a panel that is its own).
     let representative = |k: usize| partners.is_none_or(|p| k <= p[k]);
@@ -179,7 +179,7 @@ pub fn assemble_with(mesh: &Mesh, partners: Option<&[usize]>) -> InfluenceMatric
         }
         // The column starts at zero, so a row's sum is its point's term plus its image's
         // in either order: the same double.
-        panel_influences(&mesh.panels[k], body_targets.iter().map(|(i, p)| (*i, p)), |i, inf| {
+        panel_influences(&mesh.panels[k], &body_targets, |i, inf| {
             col_c[i] += inf.doublet;
             col_b[i] += inf.source;
         });
@@ -207,7 +207,7 @@ pub fn assemble_with(mesh: &Mesh, partners: Option<&[usize]>) -> InfluenceMatric
     let wake_targets = targets_of(&mut rows.iter().copied());
     let ne = mesh.wake_elements.len();
     let (de, _) = fill_columns(nb, ne, false, |w, col_d, _| {
-        panel_doublets(&mesh.wake_elements[w].panel, wake_targets.iter().map(|(i, p)| (*i, p)), |i, d| col_d[i] += d);
+        panel_doublets(&mesh.wake_elements[w].panel, &wake_targets, |i, d| col_d[i] += d);
         if let Some(p) = partners {
             for &i in &rows {
                 if p[i] != i {

@@ -87,27 +87,71 @@ fn far_forms(panel: &Panel, p: &Vec3) -> Option<Influence> {
     }
 }
 
-/// [`panel_influence`] at many points: `sink(slot, coefficients)` for every `(slot,
-/// point)`, not in order. The points are sorted by the form they need (far field, the
-/// pieces' far fields, exact) and each form is evaluated [`LANES`] points at a time,
-/// which the compiler turns into SIMD arithmetic ([`lanes`]); every value is the one
-/// [`panel_influence`] gives at that point, to the bit.
-pub fn panel_influences<'a>(
-    panel: &Panel,
-    points: impl IntoIterator<Item = (usize, &'a Vec3)>,
-    sink: impl FnMut(usize, Influence),
-) {
-    batched::<true>(panel, points, sink);
+/// The points at which [`panel_influences`] and [`panel_doublets`] evaluate, each with
+/// a slot (what the sink is told), held as coordinate arrays padded to whole lanes so
+/// that the far-field test and forms run [`LANES`] points at a time.
+#[derive(Debug, Clone)]
+pub struct Targets {
+    slots: Vec<usize>,
+    xyz: [Vec<f64>; 3],
 }
 
-/// [`panel_doublet`] at many points, as [`panel_influences`] does it: `sink(slot,
+impl Targets {
+    /// The points `(slot, point)`, in this order.
+    pub fn new(points: impl IntoIterator<Item = (usize, Vec3)>) -> Self {
+        let (mut slots, mut xyz) = (Vec::new(), [Vec::new(), Vec::new(), Vec::new()]);
+        for (slot, p) in points {
+            slots.push(slot);
+            for c in 0..3 {
+                xyz[c].push(p[c]);
+            }
+        }
+        // Padding repeats the first point: valid arguments whose results are dropped.
+        let padded = slots.len().next_multiple_of(LANES);
+        for v in &mut xyz {
+            let first = v.first().copied().unwrap_or(0.0);
+            v.resize(padded, first);
+        }
+        Targets { slots, xyz }
+    }
+
+    /// How many points.
+    pub fn len(&self) -> usize {
+        self.slots.len()
+    }
+
+    /// True when there are none.
+    pub fn is_empty(&self) -> bool {
+        self.slots.is_empty()
+    }
+
+    /// Point `i`.
+    fn point(&self, i: usize) -> Vec3 {
+        Vec3::new(self.xyz[0][i], self.xyz[1][i], self.xyz[2][i])
+    }
+
+    /// Points `first..first + LANES` as lanes.
+    #[inline(always)]
+    fn lanes(&self, first: usize) -> [F; 3] {
+        self.xyz.each_ref().map(|v| F(v[first..first + LANES].try_into().expect("padded to whole lanes")))
+    }
+}
+
+/// [`panel_influence`] at every target: `sink(slot, coefficients)` for each, not in
+/// order. The far-field test and forms run [`LANES`] targets at a time; the targets that
+/// need the pieces' far fields or the exact forms wait in queues of [`LANES`], so that
+/// those forms run in lanes too ([`lanes`]: the compiler's SIMD arithmetic). Every value
+/// is the one [`panel_influence`] gives at that point, to the last bit but for the sign
+/// of a zero (the lanes' dot products add their first term to nothing, nalgebra's to
+/// zero).
+pub fn panel_influences(panel: &Panel, targets: &Targets, sink: impl FnMut(usize, Influence)) {
+    batched::<true>(panel, targets, sink);
+}
+
+/// [`panel_doublet`] at every target, as [`panel_influences`] does it: `sink(slot,
 /// doublet)`, not in order.
-pub fn panel_doublets<'a>(
-    panel: &Panel,
-    points: impl IntoIterator<Item = (usize, &'a Vec3)>,
-    mut sink: impl FnMut(usize, f64),
-) {
-    batched::<false>(panel, points, |slot, inf| sink(slot, inf.doublet));
+pub fn panel_doublets(panel: &Panel, targets: &Targets, mut sink: impl FnMut(usize, f64)) {
+    batched::<false>(panel, targets, |slot, inf| sink(slot, inf.doublet));
 }
 
 /// [`LANES`] doubles.
@@ -191,17 +235,10 @@ fn useful_cuts(panel: &Panel) -> [bool; 2] {
 }
 
 #[inline(always)]
-fn batched<'a, const SOURCE: bool>(
-    panel: &Panel,
-    points: impl IntoIterator<Item = (usize, &'a Vec3)>,
-    mut sink: impl FnMut(usize, Influence),
-) {
+fn batched<const SOURCE: bool>(panel: &Panel, targets: &Targets, mut sink: impl FnMut(usize, Influence)) {
     let cuts = useful_cuts(panel);
     let limit = FAR_FIELD_FACTOR * panel.diameter;
-    let whole = PieceLanes::of(&[panel.area], &[panel.moments]);
-    let (mut far, mut exact) = (Queue::<1>::new(), Queue::<1>::new());
-    let mut halves = Queue::<2>::new();
-    let mut thirds = Queue::<3>::new();
+    let (mut exact, mut halves, mut thirds) = (Queue::<1>::new(), Queue::<2>::new(), Queue::<3>::new());
     let halves_lanes = PieceLanes::of(
         &[panel.pieces[0].area, panel.pieces[1].area],
         &[panel.pieces[0].moments, panel.pieces[1].moments],
@@ -210,29 +247,43 @@ fn batched<'a, const SOURCE: bool>(
         &[panel.pieces[2].area, panel.pieces[3].area, panel.pieces[4].area],
         &[panel.pieces[2].moments, panel.pieces[3].moments, panel.pieces[4].moments],
     );
-    for (slot, p) in points {
-        if (p - panel.centroid).norm_squared() > limit * limit {
-            if far.push(slot, [local_about(panel, &panel.centroid, p)]) {
-                far.drain(whole.far_field(&far), &mut sink);
+    let c = panel.centroid;
+    let frame = [panel.l, panel.m, panel.normal];
+    for first in (0..targets.len()).step_by(LANES) {
+        let [px, py, pz] = targets.lanes(first);
+        let (rx, ry, rz) = (px - c.x, py - c.y, pz - c.z);
+        // The far-field test and forms for all lanes (the panel's local coordinates as
+        // `local_about` forms them); the lanes that are not far are then sorted.
+        let far = (rx * rx + ry * ry + rz * rz).gt(F::splat(limit * limit));
+        let at = frame.map(|e| rx * e.x + ry * e.y + rz * e.z);
+        let (source, doublet) = multipole(at, panel.area, &panel.moments);
+        for l in 0..LANES.min(targets.len() - first) {
+            let slot = targets.slots[first + l];
+            if far.lane(l) {
+                sink(slot, Influence { source: source.0[l], doublet: doublet.0[l] });
+                continue;
             }
-        } else if let Some(range) = far_cut(panel, p, cuts) {
-            if range.len() == 2 {
-                let at = [0, 1].map(|j| local_about(panel, &panel.pieces[j].centroid, p));
-                if halves.push(slot, at) {
-                    halves.drain(halves_lanes.far_field(&halves), &mut sink);
+            let p = targets.point(first + l);
+            match far_cut(panel, &p, cuts) {
+                Some(range) if range.len() == 2 => {
+                    let at = [0, 1].map(|j| local_about(panel, &panel.pieces[j].centroid, &p));
+                    if halves.push(slot, at) {
+                        halves.drain(halves_lanes.far_field(&halves), &mut sink);
+                    }
                 }
-            } else {
-                let at = [2, 3, 4].map(|j| local_about(panel, &panel.pieces[j].centroid, p));
-                if thirds.push(slot, at) {
-                    thirds.drain(thirds_lanes.far_field(&thirds), &mut sink);
+                Some(_) => {
+                    let at = [2, 3, 4].map(|j| local_about(panel, &panel.pieces[j].centroid, &p));
+                    if thirds.push(slot, at) {
+                        thirds.drain(thirds_lanes.far_field(&thirds), &mut sink);
+                    }
+                }
+                None => {
+                    if exact.push(slot, [[at[0].0[l], at[1].0[l], at[2].0[l]]]) {
+                        exact.drain(exact_lanes::<SOURCE>(panel, exact.lanes(0)), &mut sink);
+                    }
                 }
             }
-        } else if exact.push(slot, [local_about(panel, &panel.centroid, p)]) {
-            exact.drain(exact_lanes::<SOURCE>(panel, exact.lanes(0)), &mut sink);
         }
-    }
-    if far.len > 0 {
-        far.drain(whole.far_field(&far), &mut sink);
     }
     if halves.len > 0 {
         halves.drain(halves_lanes.far_field(&halves), &mut sink);

@@ -28,6 +28,14 @@ pub(crate) struct F(pub(crate) [f64; LANES]);
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub(crate) struct Mask([u64; LANES]);
 
+impl Mask {
+    /// Lane `l`'s truth.
+    #[inline(always)]
+    pub(crate) fn lane(self, l: usize) -> bool {
+        self.0[l] != 0
+    }
+}
+
 impl F {
     /// Every lane `v`.
     #[inline(always)]
