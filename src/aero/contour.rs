@@ -24,27 +24,36 @@ use faer::c64;
 
 use crate::aero::wake_pencil::WakePencil;
 
-/// T(z) and T′(z) (row-major, n_s × n_s) by Horner's rule in q = 1/z:
-/// P(q) = Σ_r F_r q^r and P′(q), so T = z I − P and T′ = I + q² P′ (d/dz = −q² d/dq).
+/// T(z) and T′(z) (row-major, n_s × n_s) in q = 1/z: P(q) = Σ_r F_r q^r and
+/// P′(q) = Σ_r r F_r q^{r−1}, so T = z I − P and T′ = I + q² P′ (d/dz = −q² d/dq). The
+/// F_r are real, so each term is a real matrix times the complex scalars q^r and
+/// r q^{r−1}: four real products an entry, where Horner's rule in complex arithmetic
+/// takes sixteen operations, in loops that vectorise.
 fn t_and_derivative(f: &[Vec<f64>], ns: usize, z: c64) -> (Vec<c64>, Vec<c64>) {
     let q = c64::new(1.0, 0.0) / z;
-    let zero = c64::new(0.0, 0.0);
-    let mut p = vec![zero; ns * ns];
-    let mut dp = vec![zero; ns * ns];
-    for fr in f.iter().rev() {
-        for ((pi, di), &fi) in p.iter_mut().zip(dp.iter_mut()).zip(fr) {
-            *di = *di * q + *pi;
-            *pi = *pi * q + fi;
+    let nn = ns * ns;
+    let (mut p_re, mut p_im, mut d_re, mut d_im) = (vec![0.0; nn], vec![0.0; nn], vec![0.0; nn], vec![0.0; nn]);
+    // q^r and r q^{r−1} at the r-th block.
+    let (mut power, mut slope) = (c64::new(1.0, 0.0), c64::new(0.0, 0.0));
+    for (r, fr) in f.iter().enumerate() {
+        let (a, b, c, d) = (power.re, power.im, slope.re, slope.im);
+        let sums = p_re.iter_mut().zip(&mut p_im).zip(d_re.iter_mut().zip(&mut d_im));
+        for (((pr, pi), (dr, di)), &v) in sums.zip(fr) {
+            *pr += v * a;
+            *pi += v * b;
+            *dr += v * c;
+            *di += v * d;
         }
+        slope = power * (r + 1) as f64;
+        power *= q;
     }
     let q2 = q * q;
-    for (i, (pi, di)) in p.iter_mut().zip(dp.iter_mut()).enumerate() {
-        *pi = -*pi;
-        *di *= q2;
-        if i % (ns + 1) == 0 {
-            *pi += z;
-            *di += 1.0;
-        }
+    let mut p = Vec::with_capacity(nn);
+    let mut dp = Vec::with_capacity(nn);
+    for k in 0..nn {
+        let diagonal = k % (ns + 1) == 0;
+        p.push(if diagonal { z } else { c64::new(0.0, 0.0) } - c64::new(p_re[k], p_im[k]));
+        dp.push(q2 * c64::new(d_re[k], d_im[k]) + if diagonal { 1.0 } else { 0.0 });
     }
     (p, dp)
 }
@@ -163,6 +172,44 @@ pub(crate) fn count_in_annulus(pencil: &WakePencil, inners: &[f64], outer: f64) 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// T and T′ against Horner's rule in complex arithmetic (the form this replaced, an
+    /// independent evaluation order), for 40 blocks of 3 × 3 with fixed pseudo-random
+    /// entries in [−1, 1], at |z| 0.44 (the smallest inner circle: terms up to 1e14
+    /// times T's, so the scale is the largest term's), 0.8 and 1: relative to that
+    /// scale, 1e-14 for T and 40 times that for T′ (each sum of 40 terms rounds at about
+    /// 40 ulps, T′'s terms carry r ≤ 40 too; measured 1.3e-16 and 2.1e-15).
+    #[test]
+    fn t_and_its_derivative_are_horners() {
+        let (ns, rows) = (3, 40);
+        let mut seed = 0x7a11_u64;
+        let mut next = || {
+            seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            (seed >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
+        };
+        let f: Vec<Vec<f64>> = (0..rows).map(|_| (0..ns * ns).map(|_| next()).collect()).collect();
+        for z in [c64::from_polar(0.44, 0.3), c64::from_polar(0.8, 2.0), c64::new(1.0, 0.0)] {
+            let q = c64::new(1.0, 0.0) / z;
+            let (mut p, mut dp) = (vec![c64::new(0.0, 0.0); ns * ns], vec![c64::new(0.0, 0.0); ns * ns]);
+            for fr in f.iter().rev() {
+                for k in 0..ns * ns {
+                    dp[k] = dp[k] * q + p[k];
+                    p[k] = p[k] * q + fr[k];
+                }
+            }
+            let scale = q.norm().powi(rows as i32) * rows as f64;
+            let (t, dt) = t_and_derivative(&f, ns, z);
+            let mut worst = (0.0f64, 0.0f64);
+            for k in 0..ns * ns {
+                let diagonal = if k % (ns + 1) == 0 { 1.0 } else { 0.0 };
+                let (t_ref, dt_ref) = (z * diagonal - p[k], q * q * dp[k] + diagonal);
+                worst = (worst.0.max((t[k] - t_ref).norm() / scale), worst.1.max((dt[k] - dt_ref).norm() / scale));
+                assert!((t[k] - t_ref).norm() <= 1e-14 * scale, "T at {z}: {} vs {t_ref}", t[k]);
+                assert!((dt[k] - dt_ref).norm() <= 1e-14 * scale * rows as f64, "T′ at {z}");
+            }
+            println!("T, T′ at {z}: {:.1e}, {:.1e} of the scale", worst.0, worst.1);
+        }
+    }
 
     #[test]
     fn trace_of_solve_of_a_known_pair() {
