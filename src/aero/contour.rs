@@ -181,7 +181,7 @@ mod tests {
     /// 40 ulps, T′'s terms carry r ≤ 40 too; measured 1.3e-16 and 2.1e-15).
     #[test]
     fn t_and_its_derivative_are_horners() {
-        let (ns, rows) = (3, 40);
+        let (ns, rows) = (3, 40usize);
         let mut seed = 0x7a11_u64;
         let mut next = || {
             seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
