@@ -129,6 +129,10 @@ pub fn outer_ritz(pencil: &WakePencil, krylov: usize) -> Result<Vec<(c64, f64)>>
     ritz_pairs(&hm, beta)
 }
 
+/// ARPACK's re-orthogonalisation threshold (dnaitr: 0.717 ≈ 1/√2, Daniel, Gragg, Kaufman
+/// and Stewart's test).
+const DGKS: f64 = 0.717;
+
 /// The unshifted Arnoldi process of [`outer_ritz`]: its square Hessenberg matrix and the
 /// last subdiagonal entry β.
 pub(crate) fn outer_arnoldi(pencil: &WakePencil, krylov: usize) -> (Mat<f64>, f64) {
@@ -158,7 +162,11 @@ pub(crate) fn outer_arnoldi(pencil: &WakePencil, krylov: usize) -> (Mat<f64>, f6
         for i in ns..n {
             w[(i, 0)] = q[(i - ns, j)];
         }
-        // Classical Gram–Schmidt, twice (re-orthogonalisation keeps Q orthonormal).
+        // Classical Gram–Schmidt with the DGKS test (ARPACK's dnaitr): a second pass only
+        // when the first removed more than 1 − 0.717 of w's norm, where cancellation can
+        // leave w visibly non-orthogonal to Q; otherwise one pass is as orthogonal as two.
+        let mut before = w.norm_l2();
+        let mut beta = before;
         for _ in 0..2 {
             let basis = q.subcols(0, j + 1);
             let c = basis.transpose() * &w;
@@ -166,8 +174,12 @@ pub(crate) fn outer_arnoldi(pencil: &WakePencil, krylov: usize) -> (Mat<f64>, f6
             for i in 0..=j {
                 h[(i, j)] += c[(i, 0)];
             }
+            beta = w.norm_l2();
+            if beta > DGKS * before {
+                break;
+            }
+            before = beta;
         }
-        let beta = w.norm_l2();
         h[(j + 1, j)] = beta;
         if beta < 1e-14 {
             dim = j + 1; // invariant subspace found

@@ -482,7 +482,9 @@ try {
   assert.ok(warmUpMs !== null, 'the warm-up ran');
   const [defaultMs] = await timedClick('#run', DONE);
   const uf = Number(await page.getAttribute('#uf', 'data-value'));
-  log(`U_F = ${uf} (${defaultMs} ms click to graph after the ${warmUpMs.toFixed(0)} ms warm-up, auto mesh); shown as`, await page.textContent('#uf'),
+  // The worker's stages of that run, for the record: "mesh 1 influence 40 …" (ms).
+  const firstStages = await page.evaluate(() => window.bemromPage.last.analysis.timings.map(([s, ms]) => `${s} ${Math.round(ms)}`).join(' '));
+  log(`U_F = ${uf} (${defaultMs} ms click to graph after the ${warmUpMs.toFixed(0)} ms warm-up, auto mesh; the worker's ${firstStages} ms); shown as`, await page.textContent('#uf'),
     `; native ${native.flutter.speed}`);
   // The wasm build agrees with native to 1e-6 (tests/wasm.rs), but a browser's wasm
   // engine may round differently again (no FMA contraction guarantees, its own Math
