@@ -9,8 +9,10 @@
 //! Contract: for positive normal values, [`ln`] is FreeBSD's `e_log.c` (musl's `log`,
 //! which Rust's wasm target uses), error below 1 ulp; for finite `y`, `x`, not both
 //! zero, [`atan2`] is FreeBSD's `e_atan2.c` over `s_atan.c` (musl's), error below 1 ulp,
-//! with the same signs of zero and the same quadrants. The tests compare both with
-//! `std` over wide ranges (at most 1 ulp apart). No special values (zero, subnormal,
+//! with the same signs of zero and the same quadrants. The tests find both equal to the
+//! `libm` crate's (musl's) bit for bit, and within 1 ulp of the platform's `std`, over
+//! wide ranges; so the wasm build's coefficients are what its libm calls gave, and the
+//! native build's moved by the last bit of glibc's. No special values (zero, subnormal,
 //! infinity, NaN) are handled: the kernels never pass them where the result is used
 //! (their logarithms' arguments are ratios of distances ≥ 1, and the solid angle's
 //! complex product is non-zero off the panel plane).
@@ -242,17 +244,17 @@ const AT: [f64; 11] = [
     f64::from_bits(0x3f90ad3a_e322da11),
 ];
 const PI: f64 = std::f64::consts::PI;
-const TWO_TO_64: f64 = 18_446_744_073_709_551_616.0;
 const PI_LO: f64 = f64::from_bits(0x3ca1a626_33145c07);
 
 /// atan a for a ≥ 0 (FreeBSD s_atan.c without its special cases): the argument reduced
 /// to |t| < 7/16 about 0, ½, 1, 3/2 or ∞ (the bounds 7/16, 11/16, 19/16, 39/16), each
-/// reduction t = (α a + β)/(γ a + δ) with its table's atan chosen by selects.
+/// reduction t = (α a − γ)/(γ a + α) with its table's atan chosen by selects.
 #[inline(always)]
 fn atan_nonnegative(a: F) -> F {
     let bounds = [0.4375, 0.6875, 1.1875, 2.4375];
     let at_least = bounds.map(|b| a.ge(F::splat(b)));
-    // s_atan.c's reductions: a; (2a − 1)/(2 + a); (a − 1)/(a + 1); (a − 1.5)/(1 + 1.5a); −1/a.
+    // s_atan.c's reductions a; (2a − 1)/(2 + a); (a − 1)/(a + 1); (a − 1.5)/(1 + 1.5a);
+    // −1/a are all (α a − γ)/(γ a + α).
     let pick = |v: [f64; 5]| {
         let mut r = F::splat(v[0]);
         for j in 0..4 {
@@ -260,13 +262,12 @@ fn atan_nonnegative(a: F) -> F {
         }
         r
     };
-    let (alpha, beta) = (pick([1.0, 2.0, 1.0, 1.0, 0.0]), pick([0.0, -1.0, -1.0, -1.5, -1.0]));
-    let (gamma, delta) = (pick([0.0, 1.0, 1.0, 1.5, 1.0]), pick([1.0, 2.0, 1.0, 1.0, 0.0]));
+    let (alpha, gamma) = (pick([1.0, 2.0, 1.0, 1.0, 0.0]), pick([0.0, 1.0, 1.0, 1.5, 1.0]));
     let hi = pick([0.0, ATAN_HI[0], ATAN_HI[1], ATAN_HI[2], ATAN_HI[3]]);
     let lo = pick([0.0, ATAN_LO[0], ATAN_LO[1], ATAN_LO[2], ATAN_LO[3]]);
-    // Exact: the products by 0, 1, 2 and the sums with 0 round nothing, so t is the
-    // quotient s_atan.c forms (1 + 1.5a as 1.5a + 1, the same double).
-    let t = (alpha * a + beta) / (gamma * a + delta);
+    // Exact to s_atan.c's quotient: the products by 0, 1, 2 and the sums with 0 round
+    // nothing (1 + 1.5a as 1.5a + 1, a − 1 as a + (−1): the same doubles).
+    let t = (alpha * a - gamma) / (gamma * a + alpha);
     let z = t * t;
     let w = z * z;
     let s1 = z * (AT[0] + w * (AT[2] + w * (AT[4] + w * (AT[6] + w * (AT[8] + w * AT[10])))));
@@ -281,13 +282,15 @@ fn atan_nonnegative(a: F) -> F {
 pub(crate) fn atan2(y: F, x: F) -> F {
     let ratio = (y / x).abs();
     let negative_x = x.lt(F::splat(0.0));
-    // e_atan2.c: beyond about 2^64 the angle is ±π/2; for x < 0 and a ratio below about
-    // 2^-64 the magnitude is 0 before the quadrant's π (it tests the exponents; either
-    // way the result rounds the same). Otherwise atan of the ratio.
-    let huge = ratio.gt(F::splat(TWO_TO_64));
-    let tiny = negative_x & ratio.lt(F::splat(1.0 / TWO_TO_64));
-    let z = select(huge, F::splat(0.5 * PI), select(tiny, F::splat(0.0), atan_nonnegative(ratio)));
-    select(negative_x, PI - (z - PI_LO), z).copysign(y)
+    // e_atan2.c's tests on the high words' exponents: |y/x| beyond about 2^64 is ±π/2
+    // whatever x's sign; for x < 0 and |y/x| below about 2^-64 the magnitude is 0
+    // before the quadrant's π. Otherwise atan of the ratio.
+    let high = |v: F| v.bits().map(|b| (b >> 32) & 0x7fff_ffff);
+    let (hx, hy) = (high(x), high(y));
+    let huge = Mask(std::array::from_fn(|i| if hx[i] + (64 << 20) < hy[i] { u64::MAX } else { 0 }));
+    let tiny = negative_x & Mask(std::array::from_fn(|i| if hy[i] + (64 << 20) < hx[i] { u64::MAX } else { 0 }));
+    let z = select(tiny, F::splat(0.0), atan_nonnegative(ratio));
+    select(huge, F::splat(0.5 * PI), select(negative_x, PI - (z - PI_LO), z)).copysign(y)
 }
 
 #[cfg(test)]
@@ -333,6 +336,28 @@ mod tests {
             assert_eq!(ln(F::splat(x)).0[0], x.ln(), "2^{k}");
         }
         assert_eq!(ln(F::splat(1.0)).0[0], 0.0);
+    }
+
+    /// ln and atan2 are musl's (the `libm` crate's, FreeBSD's algorithms, which Rust's
+    /// wasm32 std uses) bit for bit, over the samples of the two tests below: only
+    /// their special cases are left out, and no sample needs them.
+    #[test]
+    fn ln_and_atan2_are_musls_to_the_bit() {
+        let mut u = uniform(0x1b1a);
+        for _ in 0..100_000 {
+            for x in [1.0 + 1e-12 * u(), 1.0 + 1e-6 * u(), 1e6f64.powf(u()), 1e300f64.powf(2.0 * u() - 1.0)] {
+                assert_eq!(ln(F::splat(x)).0[0].to_bits(), libm::log(x).to_bits(), "ln {x:e}");
+            }
+            let (r, t) = (1e20f64.powf(2.0 * u() - 1.0), u());
+            let bounds = [0.4375, 0.6875, 1.1875, 2.4375][(4.0 * u()) as usize] * (1.0 + 1e-15 * (u() - 0.5));
+            for (y, x) in [(r * t, t), (bounds, 1.0), (0.0, t), (t, 0.0)] {
+                for (sy, sx) in [(1.0, 1.0), (1.0, -1.0), (-1.0, 1.0), (-1.0, -1.0)] {
+                    let (y, x) = (sy * y, sx * x);
+                    let ours = atan2(F::splat(y), F::splat(x)).0[0];
+                    assert_eq!(ours.to_bits(), libm::atan2(y, x).to_bits(), "atan2({y:e}, {x:e})");
+                }
+            }
+        }
     }
 
     /// atan2 agrees with the platform's to 1 ulp in all four quadrants and on the axes
