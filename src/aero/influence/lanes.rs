@@ -244,6 +244,7 @@ const AT: [f64; 11] = [
     f64::from_bits(0x3f90ad3a_e322da11),
 ];
 const PI: f64 = std::f64::consts::PI;
+const TWO_TO_64: f64 = 18_446_744_073_709_551_616.0;
 const PI_LO: f64 = f64::from_bits(0x3ca1a626_33145c07);
 
 /// atan a for a ≥ 0 (FreeBSD s_atan.c without its special cases): the argument reduced
@@ -284,11 +285,14 @@ pub(crate) fn atan2(y: F, x: F) -> F {
     let negative_x = x.lt(F::splat(0.0));
     // e_atan2.c's tests on the high words' exponents: |y/x| beyond about 2^64 is ±π/2
     // whatever x's sign; for x < 0 and |y/x| below about 2^-64 the magnitude is 0
-    // before the quadrant's π. Otherwise atan of the ratio.
-    let high = |v: F| v.bits().map(|b| (b >> 32) & 0x7fff_ffff);
-    let (hx, hy) = (high(x), high(y));
-    let huge = Mask(std::array::from_fn(|i| if hx[i] + (64 << 20) < hy[i] { u64::MAX } else { 0 }));
-    let tiny = negative_x & Mask(std::array::from_fn(|i| if hy[i] + (64 << 20) < hx[i] { u64::MAX } else { 0 }));
+    // before the quadrant's π. Otherwise atan of the ratio. Its test hx + (64 << 20) < hy
+    // on the high words of |x|, |y| is, for normal values, the high word of 2^64 |x|
+    // below |y|'s, and positive doubles order as their bits: a comparison of doubles
+    // with their low words cleared (SIMD has no unsigned 64-bit comparison).
+    let high = |v: F| F::from_bits(v.bits().map(|b| b & 0x7fff_ffff_0000_0000));
+    let (ax, ay) = (x.abs(), y.abs());
+    let huge = high(ax * TWO_TO_64).lt(high(ay));
+    let tiny = negative_x & high(ay * TWO_TO_64).lt(high(ax));
     let z = select(tiny, F::splat(0.0), atan_nonnegative(ratio));
     select(huge, F::splat(0.5 * PI), select(negative_x, PI - (z - PI_LO), z)).copysign(y)
 }
