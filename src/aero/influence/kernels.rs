@@ -25,6 +25,11 @@
 //! panel diameters the multipole forms to the quadrupole are used ([`far_field`]), and
 //! nearer, an elongated panel's halves or thirds in the same forms beyond
 //! [`PIECE_FACTOR`] of their own diameters ([`pieces_far_field`]).
+//!
+//! Every form is written once, on [`LANES`] points at a time (`super::lanes`): the
+//! assembly's [`panel_influences`] and [`panel_doublets`] fill the lanes with different
+//! points, and the one-point functions ([`panel_influence`], [`near_field`], …) put their
+//! point in every lane and read the first, so both give the same doubles.
 
 use std::f64::consts::PI;
 
