@@ -32,9 +32,10 @@
 //! point in every lane and read the first, so both give the same doubles.
 
 use std::f64::consts::PI;
+use std::ops::Range;
 
 use super::lanes::{self, select, F, LANES};
-use crate::geometry::{Panel, Vec3};
+use crate::geometry::{Panel, Piece, Vec3};
 
 /// Distance, in panel diameters (largest corner-to-corner distance), beyond which the
 /// far-field forms (to the quadrupole) replace the exact ones. Their relative error falls
@@ -203,6 +204,12 @@ impl<const P: usize> Queue<P> {
         at.map(F)
     }
 
+    /// The far field of `pieces` (a cut of `P` pieces) at the queued points.
+    #[inline(always)]
+    fn far_field_of(&self, pieces: &[Piece]) -> (F, F) {
+        pieces_multipole(pieces, |j| self.lanes(j))
+    }
+
     /// Passes the lanes' results to `sink` and empties the queue.
     #[inline(always)]
     fn drain(&mut self, (source, doublet): (F, F), sink: &mut impl FnMut(usize, Influence)) {
@@ -219,13 +226,12 @@ impl<const P: usize> Queue<P> {
 /// panel's far field (a panel less elongated than about 2.4 : 1 for halves, 1.6 : 1 for
 /// thirds, with these factors) is not tried: `cuts` says which are ([`useful_cuts`]).
 #[inline(always)]
-fn far_cut(panel: &Panel, p: &Vec3, cuts: [bool; 2]) -> Option<std::ops::Range<usize>> {
-    let far = |q: &crate::geometry::Piece| {
+fn far_cut(panel: &Panel, p: &Vec3, cuts: [bool; 2]) -> Option<Range<usize>> {
+    let far = |q: &Piece| {
         let limit = PIECE_FACTOR * q.diameter;
         (p - q.centroid).norm_squared() > limit * limit
     };
-    [0..2, 2..5]
-        .into_iter()
+    CUTS.into_iter()
         .zip(cuts)
         .find(|(range, useful)| *useful && panel.pieces[range.clone()].iter().all(far))
         .map(|(range, _)| range)
@@ -236,7 +242,22 @@ fn far_cut(panel: &Panel, p: &Vec3, cuts: [bool; 2]) -> Option<std::ops::Range<u
 #[inline(always)]
 fn useful_cuts(panel: &Panel) -> [bool; 2] {
     let reach = FAR_FIELD_FACTOR * panel.diameter;
-    [0..2, 2..5].map(|range| panel.pieces[range].iter().all(|q| PIECE_FACTOR * q.diameter < reach))
+    CUTS.map(|range| panel.pieces[range].iter().all(|q| PIECE_FACTOR * q.diameter < reach))
+}
+
+/// The two cuts of [`Panel::pieces`], halves then thirds, as ranges of it.
+const CUTS: [Range<usize>; 2] = [0..2, 2..5];
+
+/// The sum of the far fields of `pieces` (a cut of the panel), piece by piece in order,
+/// with `at(j)` the lanes' coordinates about piece j's centroid in the panel's frame:
+/// the assembly's queues and [`pieces_far_field`]'s one point alike.
+#[inline(always)]
+fn pieces_multipole(pieces: &[Piece], at: impl Fn(usize) -> [F; 3]) -> (F, F) {
+    let term = |j: usize| multipole(at(j), pieces[j].area, &pieces[j].moments);
+    (1..pieces.len()).fold(term(0), |(source, doublet), j| {
+        let (s, d) = term(j);
+        (source + s, doublet + d)
+    })
 }
 
 #[inline(always)]
@@ -244,14 +265,7 @@ fn batched<const SOURCE: bool>(panel: &Panel, targets: &Targets, mut sink: impl 
     let cuts = useful_cuts(panel);
     let limit = FAR_FIELD_FACTOR * panel.diameter;
     let (mut exact, mut halves, mut thirds) = (Queue::<1>::new(), Queue::<2>::new(), Queue::<3>::new());
-    let halves_lanes = PieceLanes::of(
-        &[panel.pieces[0].area, panel.pieces[1].area],
-        &[panel.pieces[0].moments, panel.pieces[1].moments],
-    );
-    let thirds_lanes = PieceLanes::of(
-        &[panel.pieces[2].area, panel.pieces[3].area, panel.pieces[4].area],
-        &[panel.pieces[2].moments, panel.pieces[3].moments, panel.pieces[4].moments],
-    );
+    let [halves_of, thirds_of] = CUTS.map(|range| &panel.pieces[range]);
     let c = panel.centroid;
     let frame = [panel.l, panel.m, panel.normal];
     for first in (0..targets.len()).step_by(LANES) {
@@ -270,16 +284,16 @@ fn batched<const SOURCE: bool>(panel: &Panel, targets: &Targets, mut sink: impl 
             }
             let p = targets.point(first + l);
             match far_cut(panel, &p, cuts) {
-                Some(range) if range.len() == 2 => {
-                    let at = [0, 1].map(|j| local_about(panel, &panel.pieces[j].centroid, &p));
+                Some(range) if range == CUTS[0] => {
+                    let at = std::array::from_fn(|j| local_about(panel, &halves_of[j].centroid, &p));
                     if halves.push(slot, at) {
-                        halves.drain(halves_lanes.far_field(&halves), &mut sink);
+                        halves.drain(halves.far_field_of(halves_of), &mut sink);
                     }
                 }
                 Some(_) => {
-                    let at = [2, 3, 4].map(|j| local_about(panel, &panel.pieces[j].centroid, &p));
+                    let at = std::array::from_fn(|j| local_about(panel, &thirds_of[j].centroid, &p));
                     if thirds.push(slot, at) {
-                        thirds.drain(thirds_lanes.far_field(&thirds), &mut sink);
+                        thirds.drain(thirds.far_field_of(thirds_of), &mut sink);
                     }
                 }
                 None => {
@@ -291,38 +305,13 @@ fn batched<const SOURCE: bool>(panel: &Panel, targets: &Targets, mut sink: impl 
         }
     }
     if halves.len > 0 {
-        halves.drain(halves_lanes.far_field(&halves), &mut sink);
+        halves.drain(halves.far_field_of(halves_of), &mut sink);
     }
     if thirds.len > 0 {
-        thirds.drain(thirds_lanes.far_field(&thirds), &mut sink);
+        thirds.drain(thirds.far_field_of(thirds_of), &mut sink);
     }
     if exact.len > 0 {
         exact.drain(exact_lanes::<SOURCE>(panel, exact.lanes(0)), &mut sink);
-    }
-}
-
-/// The areas and second moments of `P` areas of a panel (the whole, or a cut's pieces),
-/// for the lanes' far-field forms.
-struct PieceLanes<const P: usize> {
-    area: [f64; P],
-    moments: [[f64; 3]; P],
-}
-
-impl<const P: usize> PieceLanes<P> {
-    fn of(area: &[f64; P], moments: &[[f64; 3]; P]) -> Self {
-        PieceLanes { area: *area, moments: *moments }
-    }
-
-    /// The sum of the areas' far fields at the queue's points, area by area as
-    /// [`pieces_far_field`] adds them.
-    #[inline(always)]
-    fn far_field(&self, queue: &Queue<P>) -> (F, F) {
-        let (mut source, mut doublet) = multipole(queue.lanes(0), self.area[0], &self.moments[0]);
-        for j in 1..P {
-            let (s, d) = multipole(queue.lanes(j), self.area[j], &self.moments[j]);
-            (source, doublet) = (source + s, doublet + d);
-        }
-        (source, doublet)
     }
 }
 
@@ -338,15 +327,9 @@ impl<const P: usize> PieceLanes<P> {
 /// 14 % and 47 %).
 #[inline]
 pub fn pieces_far_field(panel: &Panel, p: &Vec3) -> Option<Influence> {
-    let range = far_cut(panel, p, useful_cuts(panel))?;
-    let terms = panel.pieces[range].iter().map(|q| {
-        let (s, d) = multipole(local_about(panel, &q.centroid, p).map(F::splat), q.area, &q.moments);
-        Influence { source: s.0[0], doublet: d.0[0] }
-    });
-    terms.reduce(|mut sum, term| {
-        sum += term;
-        sum
-    })
+    let pieces = &panel.pieces[far_cut(panel, p, useful_cuts(panel))?];
+    let (s, d) = pieces_multipole(pieces, |j| local_about(panel, &pieces[j].centroid, p).map(F::splat));
+    Some(Influence { source: s.0[0], doublet: d.0[0] })
 }
 
 /// The far field of the panel about its centroid to the quadrupole: with P − c = (x, y, z)

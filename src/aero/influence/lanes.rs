@@ -17,7 +17,7 @@
 //! (their logarithms' arguments are ratios of distances ≥ 1, and the solid angle's
 //! complex product is non-zero off the panel plane).
 
-use std::ops::{Add, BitAnd, BitOr, Div, Mul, Neg, Not, Sub};
+use std::ops::{Add, BitAnd, BitOr, Div, Mul, Sub};
 
 /// Values evaluated together: 4 (two 128-bit registers natively and in wasm).
 pub(crate) const LANES: usize = 4;
@@ -150,14 +150,6 @@ lane_op!(Sub, sub, -);
 lane_op!(Mul, mul, *);
 lane_op!(Div, div, /);
 
-impl Neg for F {
-    type Output = F;
-    #[inline(always)]
-    fn neg(self) -> F {
-        self.map(|a| -a)
-    }
-}
-
 impl BitAnd for Mask {
     type Output = Mask;
     #[inline(always)]
@@ -171,14 +163,6 @@ impl BitOr for Mask {
     #[inline(always)]
     fn bitor(self, o: Mask) -> Mask {
         Mask(std::array::from_fn(|i| self.0[i] | o.0[i]))
-    }
-}
-
-impl Not for Mask {
-    type Output = Mask;
-    #[inline(always)]
-    fn not(self) -> Mask {
-        Mask(std::array::from_fn(|i| !self.0[i]))
     }
 }
 
