@@ -7,7 +7,7 @@
 //! | stage | live at its peak (f64 words; n_B body, n_W wake panels, n_e wake elements) |
 //! |---|---|
 //! | influence | 2 n_B² + n_B (n_W + n_e): C, B_σ, D and the wake elements' columns |
-//! | factorise | + 2 n_B² (faer's LU of C keeps L and U) + 3 n_B n_s (the buffer freed) |
+//! | factorise | + 2 n_B² (faer's LU of C keeps L and U; with the z-reflection less: ¾ n_B² for the blocks' LUs and B_σ's odd block) + 3 n_B n_s (the buffer freed) |
 //! | eigenanalysis | + 2 n_s n_W (H and the blocks F_r); then the dense G and its Hessenberg form (2 n_W²) or the largest Arnoldi basis ((m + 1) n_W, m ≤ 800), or the kept modes (4 n_a n_W: two complex vectors each) |
 //! | rom | + the modes and 2 n_a n_W + 12 n_a n_B + 3 n_a² of ROM arrays |
 //! | structure | + 11 (3 n_e,beam)² (the beam's dense M, K, their factors and eigenvectors) |
@@ -121,7 +121,7 @@ impl Sizes {
     /// Whether the wake's eigenvalues come from the dense solver (the rule of
     /// [`crate::aero::modes::compute_modes_conditioned`] with the default method).
     pub fn dense_eigen(&self) -> bool {
-        self.wake <= DENSE_LIMIT || 16 * (self.aero_modes + 2) >= self.wake
+        self.wake <= DENSE_LIMIT || self.aero_modes.saturating_add(2).saturating_mul(16) >= self.wake
     }
 
     /// Dimension of the state space, 2 n_q + n_a (a conjugate pair split by the cut
@@ -196,7 +196,9 @@ pub fn estimate(s: &Sizes) -> Estimate {
     let mesh = 75.0 * (nb + ne);
     let influence_kept = 2.0 * nb * nb + nb * nw;
     let influence = mesh + influence_kept + nb * ne;
-    // faer's LU keeps L and U as two n_B × n_B matrices.
+    // faer's LU keeps L and U as two n_B × n_B matrices. A mesh with the z-reflection
+    // keeps less: the LUs of the even and odd blocks (n_B²/2) and B_σ's odd block
+    // (n_B²/4, crate::aero::reflected_lu).
     let steady_kept = 2.0 * nb * nb + 3.0 * nb * ns;
     let before_eigen = mesh + influence_kept + steady_kept;
     let factorise = before_eigen;

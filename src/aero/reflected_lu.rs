@@ -27,8 +27,113 @@
 //! D⁻¹ Eᵀ D with D = diag(2 for a pair, 1 for a fixed point): the transposed solve is
 //! a = D⁻¹ E⁻ᵀ (D r). The odd block has D = 2I, so Cᵀ's is Oᵀ.
 
+//!
+//! **Odd right-hand sides.** Every modal downwash of a symmetric wing is odd (a plunge or
+//! a twist moves the upper and the lower surface alike while their normals' z flip, so
+//! n₀·e_r and x̂·(e_θ × n₀) change sign), and so are the wake's columns (D_{īw} = −D_iw),
+//! the Kutta rows (upper minus lower) and everything built from them: the lifting
+//! problem lives in the odd half. [`ReflectedLu::solve_odd`] solves only O for such b
+//! (a quarter of a whole solve's work, half of [`ReflectedLu::solve`]'s), and
+//! [`OddBlock`] multiplies an odd b by a matrix with the same reflection through its
+//! odd block alone (n²/4 multiply–adds instead of n², e.g. B_σ w for the coupling's
+//! downwash, [`crate::aero::steady::SteadySolver::apply_t_odd`]). Their results are
+//! exactly odd (x_k̄ = −x_k, zero at the fixed points); what b has of an even part, the
+//! round-off of a mesh mirrored to a few ulps, is dropped.
+
 use faer::linalg::solvers::{PartialPivLu, Solve};
 use faer::{Mat, MatRef};
+
+/// The pairs (k, k̄), k < k̄, and the fixed points (p[f] = f) of a reflection p.
+#[derive(Debug, Clone)]
+struct Reflection {
+    pairs: Vec<(usize, usize)>,
+    fixed: Vec<usize>,
+}
+
+impl Reflection {
+    fn of(p: &[usize]) -> Self {
+        let n = p.len();
+        Reflection {
+            pairs: (0..n).filter(|&k| k < p[k]).map(|k| (k, p[k])).collect(),
+            fixed: (0..n).filter(|&k| k == p[k]).collect(),
+        }
+    }
+
+    fn len(&self) -> usize {
+        2 * self.pairs.len() + self.fixed.len()
+    }
+
+    /// The odd block of a matrix A with this reflection (A[p i, p k] = A[i, k]):
+    /// O[r, s] = A[k_r, l_s] − A[k_r, l̄_s] (module docs).
+    fn odd_block(&self, a: MatRef<'_, f64>) -> Mat<f64> {
+        let np = self.pairs.len();
+        Mat::from_fn(np, np, |r, s| {
+            let (k, (l, lbar)) = (self.pairs[r].0, self.pairs[s]);
+            a[(k, l)] - a[(k, lbar)]
+        })
+    }
+
+    /// The odd part of the columns of b on the pairs, ½(b_k − b_k̄) (n_p × m); for an odd
+    /// b (checked in debug builds, to a margin over a mirrored mesh's round-off) it is
+    /// b_k exactly.
+    fn odd_half(&self, b: &Mat<f64>) -> Mat<f64> {
+        assert_eq!(b.nrows(), self.len(), "right-hand sides of the wrong length");
+        debug_assert!(self.is_odd(b), "an odd right-hand side");
+        Mat::from_fn(self.pairs.len(), b.ncols(), |r, j| {
+            let (k, kbar) = self.pairs[r];
+            0.5 * (b[(k, j)] - b[(kbar, j)])
+        })
+    }
+
+    /// b_k̄ = −b_k and b_f = 0 to 1e-9 of b's largest entry.
+    fn is_odd(&self, b: &Mat<f64>) -> bool {
+        let scale = (0..b.ncols())
+            .flat_map(|j| (0..b.nrows()).map(move |i| (i, j)))
+            .map(|(i, j)| b[(i, j)].abs())
+            .fold(0.0, f64::max);
+        let tol = 1e-9 * scale;
+        (0..b.ncols()).all(|j| {
+            self.pairs.iter().all(|&(k, kbar)| (b[(k, j)] + b[(kbar, j)]).abs() <= tol)
+                && self.fixed.iter().all(|&f| b[(f, j)].abs() <= tol)
+        })
+    }
+
+    /// The odd vectors with the values `o` (n_p × m) on the pairs' first members.
+    fn odd_full(&self, o: &Mat<f64>) -> Mat<f64> {
+        let mut x = Mat::zeros(self.len(), o.ncols());
+        for j in 0..o.ncols() {
+            for (r, &(k, kbar)) in self.pairs.iter().enumerate() {
+                x[(k, j)] = o[(r, j)];
+                x[(kbar, j)] = -o[(r, j)];
+            }
+        }
+        x
+    }
+}
+
+/// A b and Aᵀ b for odd b (module docs), A a matrix with the z-reflection of a
+/// [`ReflectedLu`], through its odd block alone.
+#[derive(Debug)]
+pub struct OddBlock {
+    reflection: Reflection,
+    /// The odd block O (n_p × n_p).
+    block: Mat<f64>,
+}
+
+impl OddBlock {
+    /// A b for the odd columns of b (n × m): exactly odd.
+    pub fn mul(&self, b: &Mat<f64>) -> Mat<f64> {
+        let r = &self.reflection;
+        r.odd_full(&(&self.block * r.odd_half(b)))
+    }
+
+    /// Aᵀ b for the odd columns of b: (Aᵀ b)_l = Σ_k (A[k, l] − A[k̄, l]) b_k over the
+    /// pairs, and A[k̄, l] = A[k, l̄]: Oᵀ on the pairs.
+    pub fn mul_transpose(&self, b: &Mat<f64>) -> Mat<f64> {
+        let r = &self.reflection;
+        r.odd_full(&(self.block.transpose() * r.odd_half(b)))
+    }
+}
 
 /// C⁻¹ and C⁻ᵀ of a doublet matrix, split by its reflection when it has one (module docs).
 #[derive(Debug)]
@@ -41,10 +146,10 @@ pub struct ReflectedLu {
 enum Split {
     /// No reflection: the LU of C.
     Whole(PartialPivLu<f64>),
-    /// The pairs (k, k̄), k < k̄, the fixed points, and the LUs of the even block E (the
+    /// The reflection's pairs and fixed points, and the LUs of the even block E (the
     /// pairs' unknowns first, then the fixed points') and of the odd block O (`None`
     /// without pairs).
-    Reflected { pairs: Vec<(usize, usize)>, fixed: Vec<usize>, even: PartialPivLu<f64>, odd: Option<PartialPivLu<f64>> },
+    Reflected { reflection: Reflection, even: PartialPivLu<f64>, odd: Option<PartialPivLu<f64>> },
 }
 
 impl ReflectedLu {
@@ -55,9 +160,9 @@ impl ReflectedLu {
         let Some(p) = partners.filter(|p| p.len() == n && n > 0) else {
             return ReflectedLu { n, split: Split::Whole(c.partial_piv_lu()) };
         };
-        let pairs: Vec<(usize, usize)> = (0..n).filter(|&k| k < p[k]).map(|k| (k, p[k])).collect();
-        let fixed: Vec<usize> = (0..n).filter(|&k| k == p[k]).collect();
         debug_assert!((0..n).all(|k| p[p[k]] == k));
+        let reflection = Reflection::of(p);
+        let (pairs, fixed) = (&reflection.pairs, &reflection.fixed);
         debug_assert!((0..n).all(|i| (0..n).all(|k| c[(p[i], p[k])] == c[(i, k)])));
         let (np, nf) = (pairs.len(), fixed.len());
         // Row (or column) r of the even block: pair r, or fixed point r − n_p.
@@ -71,14 +176,46 @@ impl ReflectedLu {
                 c[(i, fixed[s - np])]
             }
         });
-        let odd = (np > 0).then(|| {
-            Mat::from_fn(np, np, |r, s| {
-                let (k, (l, lbar)) = (pairs[r].0, pairs[s]);
-                c[(k, l)] - c[(k, lbar)]
-            })
-            .partial_piv_lu()
-        });
-        ReflectedLu { n, split: Split::Reflected { pairs, fixed, even: even.partial_piv_lu(), odd } }
+        let odd = (np > 0).then(|| reflection.odd_block(c).partial_piv_lu());
+        ReflectedLu { n, split: Split::Reflected { even: even.partial_piv_lu(), odd, reflection } }
+    }
+
+    /// The odd block of `a`, a matrix with C's reflection (A[p i, p k] = A[i, k]), for
+    /// products with odd vectors; `None` when C has no reflection.
+    pub fn odd_block_of(&self, a: MatRef<'_, f64>) -> Option<OddBlock> {
+        match &self.split {
+            Split::Whole(_) => None,
+            Split::Reflected { reflection, .. } => {
+                Some(OddBlock { block: reflection.odd_block(a), reflection: reflection.clone() })
+            }
+        }
+    }
+
+    /// C⁻¹ B for odd columns of B (module docs): the odd block's solve alone; exactly odd.
+    pub fn solve_odd(&self, b: &Mat<f64>) -> Mat<f64> {
+        self.apply_odd(b, false)
+    }
+
+    /// C⁻ᵀ B for odd columns of B (Cᵀ's odd block is Oᵀ).
+    pub fn solve_odd_transpose(&self, b: &Mat<f64>) -> Mat<f64> {
+        self.apply_odd(b, true)
+    }
+
+    fn apply_odd(&self, b: &Mat<f64>, transpose: bool) -> Mat<f64> {
+        match &self.split {
+            Split::Whole(lu) => {
+                if transpose {
+                    lu.solve_transpose(b)
+                } else {
+                    lu.solve(b)
+                }
+            }
+            Split::Reflected { reflection, odd: None, .. } => Mat::zeros(reflection.len(), b.ncols()),
+            Split::Reflected { reflection, odd: Some(lu), .. } => {
+                let ro = reflection.odd_half(b);
+                reflection.odd_full(&if transpose { lu.solve_transpose(&ro) } else { lu.solve(&ro) })
+            }
+        }
     }
 
     /// C⁻¹ B for the columns of B (n × m).
@@ -95,7 +232,7 @@ impl ReflectedLu {
         assert_eq!(b.nrows(), self.n, "right-hand sides of the wrong length");
         let (pairs, fixed, even, odd) = match &self.split {
             Split::Whole(lu) => return if transpose { lu.solve_transpose(b) } else { lu.solve(b) },
-            Split::Reflected { pairs, fixed, even, odd } => (pairs, fixed, even, odd),
+            Split::Reflected { reflection, even, odd } => (&reflection.pairs, &reflection.fixed, even, odd),
         };
         let (np, nf, m) = (pairs.len(), fixed.len(), b.ncols());
         // The even and odd parts of the right-hand sides (the even one scaled by D for
@@ -211,6 +348,56 @@ mod tests {
                 );
             }
         }
+    }
+
+    /// Odd columns (b_k̄ = −b_k, zero at the fixed points) of n × m, from fixed seeds.
+    fn odd(p: &[usize], m: usize, seed: u64) -> Mat<f64> {
+        let r = crate::seeded::uniform(p.len() * m, seed);
+        Mat::from_fn(p.len(), m, |i, j| match i.cmp(&p[i]) {
+            std::cmp::Ordering::Less => r[i * m + j] - 0.5,
+            std::cmp::Ordering::Greater => 0.5 - r[p[i] * m + j],
+            std::cmp::Ordering::Equal => 0.0,
+        })
+    }
+
+    /// For odd right-hand sides the odd block alone gives the whole answer: the odd
+    /// solves equal the split's full solves, and the odd block's products A b and Aᵀ b
+    /// the whole matrix's, to round-off (1e3 ε of the largest entry: the same
+    /// operations in another order; fixed seeds), and every result is exactly odd.
+    #[test]
+    fn odd_right_hand_sides_need_the_odd_block_alone() {
+        for (n, fixed) in [(61, 3), (40, 0), (7, 7)] {
+            let p = involution(n, fixed);
+            let c = reflected(&p, 3 + n as u64);
+            let a = reflected(&p, 5 + n as u64);
+            let b = odd(&p, 3, 13);
+            let lu = ReflectedLu::new(c.as_ref(), Some(&p));
+            let block = lu.odd_block_of(a.as_ref()).expect("a reflection");
+            let cases = [
+                ("solve", lu.solve_odd(&b), lu.solve(&b)),
+                ("solve_transpose", lu.solve_odd_transpose(&b), lu.solve_transpose(&b)),
+                ("mul", block.mul(&b), &a * &b),
+                ("mul_transpose", block.mul_transpose(&b), a.transpose() * &b),
+            ];
+            for (what, x, whole) in cases {
+                let diff = max_abs(&(&x - &whole)) / max_abs(&whole).max(f64::MIN_POSITIVE);
+                assert!(diff < 1e3 * f64::EPSILON, "n {n} fixed {fixed} {what}: {diff:e}");
+                let exactly_odd = (0..n).all(|i| (0..3).all(|j| x[(i, j)] == -x[(p[i], j)]));
+                assert!(exactly_odd, "n {n} fixed {fixed} {what}: not exactly odd");
+            }
+        }
+    }
+
+    /// Without a reflection the odd paths are the whole matrix's.
+    #[test]
+    fn without_a_reflection_the_odd_paths_are_the_whole_ones() {
+        let p = involution(20, 2);
+        let c = reflected(&p, 17);
+        let b = odd(&p, 2, 19);
+        let lu = ReflectedLu::new(c.as_ref(), None);
+        assert_eq!(lu.solve_odd(&b), lu.solve(&b));
+        assert_eq!(lu.solve_odd_transpose(&b), lu.solve_transpose(&b));
+        assert!(lu.odd_block_of(c.as_ref()).is_none());
     }
 
     /// The doublet matrix of a symmetric mesh: the split solves its steady problem to

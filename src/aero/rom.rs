@@ -150,7 +150,9 @@ impl Rom {
                 l[(2 * q + 1, e.lower)] -= ubar.im;
             }
         }
-        let lt = steady.left_apply_t(matrices, &l);
+        // L's rows are odd (upper minus lower of each trailing edge), and so are the wake's
+        // columns D γ: the odd halves of the solves alone (crate::aero::reflected_lu).
+        let lt = steady.left_apply_t_odd(matrices, &l);
         // X̄ = −C⁻¹ D γ for the representatives, real and imaginary parts.
         let nw = mesh.wake_panels();
         let g = Mat::from_fn(nw, 2 * reps.len(), |w, c| {
@@ -161,7 +163,7 @@ impl Rom {
                 v.im
             }
         });
-        let xb = -lu_c.solve(&(&matrices.wake * &g));
+        let xb = -lu_c.solve_odd(&(&matrices.wake * &g));
 
         let mut input = Mat::<f64>::zeros(na, nb);
         let mut x_bar = Mat::<f64>::zeros(nb, na);

@@ -18,7 +18,7 @@ use faer::Mat;
 
 use crate::aero::influence::InfluenceMatrices;
 use crate::aero::kutta::KuttaJump;
-use crate::aero::reflected_lu::ReflectedLu;
+use crate::aero::reflected_lu::{OddBlock, ReflectedLu};
 use crate::error::{Error, Result};
 use crate::geometry::{Mesh, Vec3};
 
@@ -57,6 +57,9 @@ pub struct SteadySolver {
     y_t: Mat<f64>,
     /// LU of the capacitance S = I + K Y (n_s × n_s).
     capacitance: PartialPivLu<f64>,
+    /// B_σ's odd block when C has the reflection, for the odd downwash of the lifting
+    /// problem ([`SteadySolver::apply_t_odd`]).
+    source_odd: Option<OddBlock>,
 }
 
 /// The steady potential for one freestream.
@@ -79,19 +82,31 @@ impl SteadySolver {
         let ns = kutta.strips();
         let lu_c = ReflectedLu::new(matrices.doublet.as_ref(), matrices.z_partners.as_deref());
         let d_sum = if ns > 0 { wake_sum(mesh, &matrices.wake) } else { Mat::zeros(mesh.body_panels(), 0) };
-        let y = lu_c.solve(&d_sum);
-        let y_t = lu_c.solve_transpose(&kutta.to_dense().transpose().to_owned());
+        // D_Σ and Kᵀ are odd (D_{īw} = −D_iw; a trailing edge's upper and lower panels
+        // are partners): the odd block's solves alone (reflected_lu's module docs).
+        let y = lu_c.solve_odd(&d_sum);
+        let y_t = lu_c.solve_odd_transpose(&kutta.to_dense().transpose().to_owned());
         let mut s = kutta_rows(&kutta, &y);
         for j in 0..ns {
             s[(j, j)] += 1.0;
         }
         let capacitance = s.partial_piv_lu();
-        Ok(SteadySolver { lu_c, kutta, d_sum, y, y_t, capacitance })
+        let source_odd = lu_c.odd_block_of(matrices.source.as_ref());
+        Ok(SteadySolver { lu_c, kutta, d_sum, y, y_t, capacitance, source_odd })
     }
 
     /// (C + D_Σ K)⁻¹ b for the columns of b.
     fn solve_a(&self, b: &Mat<f64>) -> Mat<f64> {
-        let mut x = self.lu_c.solve(b);
+        self.correct(self.lu_c.solve(b))
+    }
+
+    /// [`SteadySolver::solve_a`] for odd b: Y is odd, so the result is.
+    fn solve_a_odd(&self, b: &Mat<f64>) -> Mat<f64> {
+        self.correct(self.lu_c.solve_odd(b))
+    }
+
+    /// x − Y S⁻¹ K x (x = C⁻¹ b): the Kutta condition's rank-n_s correction.
+    fn correct(&self, mut x: Mat<f64>) -> Mat<f64> {
         if self.kutta.strips() > 0 {
             let t = self.capacitance.solve(&kutta_rows(&self.kutta, &x));
             x -= &self.y * &t;
@@ -101,7 +116,16 @@ impl SteadySolver {
 
     /// (C + D_Σ K)⁻ᵀ b = z − C⁻ᵀKᵀ S⁻ᵀ D_Σᵀ z with z = C⁻ᵀ b.
     fn solve_a_transpose(&self, b: &Mat<f64>) -> Mat<f64> {
-        let mut z = self.lu_c.solve_transpose(b);
+        self.correct_transpose(self.lu_c.solve_transpose(b))
+    }
+
+    /// [`SteadySolver::solve_a_transpose`] for odd b (C⁻ᵀKᵀ is odd).
+    fn solve_a_transpose_odd(&self, b: &Mat<f64>) -> Mat<f64> {
+        self.correct_transpose(self.lu_c.solve_odd_transpose(b))
+    }
+
+    /// z − C⁻ᵀKᵀ S⁻ᵀ D_Σᵀ z (z = C⁻ᵀ b).
+    fn correct_transpose(&self, mut z: Mat<f64>) -> Mat<f64> {
         if self.kutta.strips() > 0 {
             let t = self.capacitance.solve_transpose(&(self.d_sum.transpose() * &z));
             z -= &self.y_t * &t;
@@ -151,10 +175,33 @@ impl SteadySolver {
         self.solve_a(&(&matrices.source * w))
     }
 
+    /// T w for odd columns w: every modal downwash of a symmetric wing
+    /// ([`crate::aero::reflected_lu`]'s module docs, checked in debug builds): B_σ's odd
+    /// block and C's odd LU only, a third of [`SteadySolver::apply_t`]'s work. Without
+    /// the reflection it is [`SteadySolver::apply_t`].
+    pub fn apply_t_odd(&self, matrices: &InfluenceMatrices, w: &Mat<f64>) -> Mat<f64> {
+        match &self.source_odd {
+            Some(source) => self.solve_a_odd(&source.mul(w)),
+            None => self.apply_t(matrices, w),
+        }
+    }
+
     /// L T = (B_σᵀ (C + D_Σ K)⁻ᵀ Lᵀ)ᵀ for the rows of L (m × n_B), without forming T.
     pub fn left_apply_t(&self, matrices: &InfluenceMatrices, l: &Mat<f64>) -> Mat<f64> {
         let v = self.solve_a_transpose(&l.transpose().to_owned());
         (matrices.source.transpose() * &v).transpose().to_owned()
+    }
+
+    /// L T for rows of L that are odd (the Kutta jumps' combinations), as
+    /// [`SteadySolver::apply_t_odd`].
+    pub fn left_apply_t_odd(&self, matrices: &InfluenceMatrices, l: &Mat<f64>) -> Mat<f64> {
+        match &self.source_odd {
+            Some(source) => {
+                let v = self.solve_a_transpose_odd(&l.transpose().to_owned());
+                source.mul_transpose(&v).transpose().to_owned()
+            }
+            None => self.left_apply_t(matrices, l),
+        }
     }
 
     /// The Kutta jump operator used.

@@ -49,8 +49,12 @@ impl PanelLoads {
     pub fn new(aero: &AeroModel, coupling: &Coupling) -> Self {
         let nq = coupling.motions.len();
         let nb = aero.mesh.body_panels();
-        let tf = aero.steady.apply_t(&aero.matrices, &coupling.f);
-        let te = aero.steady.apply_t(&aero.matrices, &coupling.e);
+        // F and E are odd under the z-reflection (a symmetric wing's modal downwash,
+        // crate::aero::reflected_lu): one odd apply of T to both, F's columns first.
+        let fe = Mat::from_fn(nb, 2 * nq, |i, j| if j < nq { coupling.f[(i, j)] } else { coupling.e[(i, j - nq)] });
+        let t = aero.steady.apply_t_odd(&aero.matrices, &fe);
+        let tf = t.subcols(0, nq).to_owned();
+        let te = t.subcols(nq, nq).to_owned();
         let mut pm = Mat::<f64>::zeros(nb, nq);
         let mut qm = Mat::<f64>::zeros(nb, nq);
         if aero.config.pressure_linearisation == Linearisation::Steady {
@@ -402,6 +406,43 @@ pub(crate) mod tests {
             // P A = −R: the residual of the quadratic form itself.
             let res = max_abs(&(&p * &a + &r));
             assert!(res <= 1e-13 * max_abs(&p) * max_abs(&a), "U = {u}: residual {res:e}");
+        }
+    }
+
+    /// The lifting problem is odd under the z-reflection (crate::aero::reflected_lu):
+    /// the modal downwash F, E of a symmetric wing, unswept and swept and tapered, alone
+    /// and on a body, changes sign between partners to round-off (1e-12 of its largest
+    /// entry; measured at most 1.2e-15, the swept wing's: its mirrored corners agree to
+    /// a few ulps), and T through the odd blocks alone equals T of the whole matrices
+    /// (1e-12 of the largest entry; measured at most 4e-15: two orders of the same
+    /// operations, condition O(10)).
+    #[test]
+    fn the_modal_downwash_is_odd_and_t_of_it_needs_the_odd_blocks_alone() {
+        let mesh = MeshSpec::Custom { chordwise: 8, spanwise: 4 };
+        for cfg in [
+            Config { mesh, ..Config::default() },
+            Config { mesh, sweep_deg: 30.0, taper_ratio: 0.5, ..Config::default() },
+            Config { mesh, body_diameter_ratio: 0.4, ..Config::default() },
+        ] {
+            let aero = AeroModel::build(&cfg, AeroOptions::default(), &mut |_| {}).unwrap();
+            let p = aero.matrices.z_partners.as_deref().expect("a symmetric configuration");
+            let modes = crate::structure::beam::Beam::of_config(&cfg, crate::geometry::wing::CHORD)
+                .modes(cfg.struct_modes)
+                .unwrap();
+            let coupling = Coupling::new(&aero.mesh, &modes, 1.0 + cfg.a);
+            for (name, w) in [("F", &coupling.f), ("E", &coupling.e)] {
+                let scale = max_abs(w);
+                assert!(scale > 0.0, "{name} is not zero");
+                let even = (0..w.nrows())
+                    .flat_map(|i| (0..w.ncols()).map(move |j| (i, j)))
+                    .map(|(i, j)| (w[(i, j)] + w[(p[i], j)]).abs())
+                    .fold(0.0, f64::max);
+                assert!(even <= 1e-12 * scale, "{name}: even part {:e} of {scale:e}", even);
+                let whole = aero.steady.apply_t(&aero.matrices, w);
+                let odd = aero.steady.apply_t_odd(&aero.matrices, w);
+                let d = max_abs(&(&odd - &whole));
+                assert!(d <= 1e-12 * max_abs(&whole), "T {name}: {d:e} of {:e}", max_abs(&whole));
+            }
         }
     }
 }

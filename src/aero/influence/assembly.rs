@@ -188,9 +188,18 @@ pub fn assemble_with(mesh: &Mesh, partners: Option<&[usize]>) -> InfluenceMatric
     });
     let mut computed_columns = nb;
     if let Some(p) = partners {
-        // C_{īk̄} = C_ik: column k̄ is column k with its rows permuted.
+        // C_{īk̄} = C_ik: column k̄ is column k with its rows permuted. A panel that is
+        // its own (k̄ = k, the tip cap) has C_{īk} = C_ik within its column: the second
+        // row of each pair is copied from the first, so that it holds to the bit there
+        // too (computed, the two differ in the last bit).
         computed_columns = 0;
         for k in 0..nb {
+            if p[k] == k {
+                for i in (0..nb).filter(|&i| i < p[i]) {
+                    c[(p[i], k)] = c[(i, k)];
+                    b[(p[i], k)] = b[(i, k)];
+                }
+            }
             if representative(k) {
                 computed_columns += 1;
                 continue;
