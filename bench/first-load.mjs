@@ -19,6 +19,7 @@ import { spawn } from 'node:child_process';
 import { existsSync } from 'node:fs';
 import { createRequire } from 'node:module';
 import { join, resolve } from 'node:path';
+import { median } from './common.mjs';
 
 const [bin, root, runsArg] = process.argv.slice(2);
 const runs = Number(runsArg ?? 5);
@@ -91,12 +92,6 @@ async function open(context, spec) {
   await page.close();
   return { bytes, ms, ...marks, requests: counted.length };
 }
-
-const median = (xs) => {
-  const s = [...xs].sort((a, b) => a - b);
-  const m = s.length >> 1;
-  return s.length % 2 ? s[m] : 0.5 * (s[m - 1] + s[m]);
-};
 
 for (const [name, spec] of Object.entries(pages)) {
   if (!existsSync(join(root, spec.path))) continue;

@@ -3,14 +3,9 @@
 // paper's mesh, wing alone and wing-body. Run: node bench/wasm-bench.mjs [runs]
 import { readFileSync } from 'node:fs';
 import { initSync, analyze, defaultConfig } from '../pkg/bemrom.js';
+import { median } from './common.mjs';
 
 initSync({ module: readFileSync(new URL('../pkg/bemrom_bg.wasm', import.meta.url)) });
-
-const median = (xs) => {
-  const s = [...xs].sort((a, b) => a - b);
-  const m = s.length >> 1;
-  return s.length % 2 ? s[m] : 0.5 * (s[m - 1] + s[m]);
-};
 
 const runs = Number(process.argv[2] ?? 11);
 const cases = [

@@ -3,28 +3,12 @@
 // load falls on both alike), printing the median of each stage's time (the analysis's own
 // `timings`) and of the whole run, for A, for B, and B/A.
 //   node bench/wasm-stages.mjs a.wasm b.wasm [rounds] [case…]   (cases: default, wb, paper, a)
-import { readFileSync, mkdtempSync, copyFileSync } from 'node:fs';
-import { tmpdir } from 'node:os';
-import { join } from 'node:path';
-import { pathToFileURL } from 'node:url';
+import { median, loadBuild } from './common.mjs';
 
 const [a, b] = process.argv.slice(2, 4);
 const rounds = Number(process.argv[4] ?? 9);
 const only = process.argv.slice(5);
-const glue = new URL('../pkg/bemrom.js', import.meta.url);
-const load = async (wasm) => {
-  const dir = mkdtempSync(join(tmpdir(), 'bemrom-ab-'));
-  copyFileSync(glue, join(dir, 'bemrom.js'));
-  const m = await import(pathToFileURL(join(dir, 'bemrom.js')).href);
-  m.initSync({ module: readFileSync(wasm) });
-  return m;
-};
-const [A, B] = [await load(a), await load(b)];
-const median = (xs) => {
-  const s = [...xs].sort((x, y) => x - y);
-  const m = s.length >> 1;
-  return s.length % 2 ? s[m] : 0.5 * (s[m - 1] + s[m]);
-};
+const [A, B] = [await loadBuild(a), await loadBuild(b)];
 const cases = [
   ['default', {}, rounds],
   ['wb', { body_diameter_ratio: 0.4 }, rounds],

@@ -4,13 +4,9 @@
 // after the first two (V8 tiers up code that has run). Run: node bench/wasm-structural.mjs [steps]
 import { readFileSync } from 'node:fs';
 import { initSync, Model, defaultConfig } from '../pkg/bemrom.js';
+import { median } from './common.mjs';
 
 initSync({ module: readFileSync(new URL('../pkg/bemrom_bg.wasm', import.meta.url)) });
-const median = (xs) => {
-  const s = [...xs].sort((a, b) => a - b);
-  const m = s.length >> 1;
-  return s.length % 2 ? s[m] : 0.5 * (s[m - 1] + s[m]);
-};
 const steps = Number(process.argv[2] ?? 21);
 const base = defaultConfig();
 const model = Model.build(base);

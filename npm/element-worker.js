@@ -3,17 +3,9 @@
 // is cloned to a worker, not recompiled from its bytes), then runs analyses, one at a
 // time, and returns each result (and the mesh's panels when asked) as plain data.
 import { initSync, analyze, meshPanels } from './bemrom.js';
+import { plainError as plain } from './plain-error.js';
 
 let ready = null;
-
-// An Error's `parameter` and `errors` do not survive a structured clone: copied by hand.
-const plain = (e) => ({
-  message: String(e?.message ?? e),
-  parameter: e?.parameter ?? null,
-  errors: Array.isArray(e?.errors)
-    ? e.errors.map((x) => ({ parameter: x?.parameter ?? null, message: String(x?.message ?? x) }))
-    : null,
-});
 
 self.onmessage = ({ data }) => {
   if (data.module) {

@@ -26,7 +26,7 @@ const out = {
     './package.json': './package.json',
   },
   files: ['bemrom.js', 'bemrom.d.ts', 'bemrom_bg.wasm', 'bemrom_bg.wasm.d.ts', 'element.js', 'element.d.ts',
-    'element-worker.js', 'schema.json', 'README.md'],
+    'element-worker.js', 'plain-error.js', 'schema.json', 'README.md'],
   sideEffects: ['./element.js'],
   engines: { node: '>=18' },
 };

@@ -18,7 +18,7 @@ if [ "${BEMROM_WASM_OPT:-1}" != 0 ]; then
   fi
   "$opt" -O3 pkg/bemrom_bg.wasm -o pkg/bemrom_bg.wasm
 fi
-cp npm/element.js npm/element-worker.js npm/element.d.ts npm/README.md pkg/
+cp npm/element.js npm/element-worker.js npm/plain-error.js npm/element.d.ts npm/README.md pkg/
 # configSchema() and defaultConfig() as JSON: the page builds its form from it while the
 # wasm compiles (and a documentation tool can read the parameter table without it).
 node npm/schema.mjs pkg/schema.json

@@ -9,21 +9,13 @@
 // aerodynamic ROM), and the mode view's questions (`root`, `time`) are answered from it
 // without a rebuild.
 import init, { analyze, Model, defaultConfig } from '../pkg/bemrom.js';
+// Errors cross postMessage as plain data (the fields the page marks kept).
+import { plainError as plain } from '../pkg/plain-error.js';
 import { cspProbe } from './csp-probe.js';
 
 const ready = init();
 let model = null;
 let studyModel = null; // a study pool worker's model (studyview.js)
-
-// Errors cross postMessage as plain data: a structured clone of an Error drops the
-// `parameter` and `errors` properties the page needs to mark the fields.
-const plain = (e) => ({
-  message: String(e?.message ?? e),
-  parameter: e?.parameter ?? null,
-  errors: Array.isArray(e?.errors)
-    ? e.errors.map((x) => ({ parameter: x?.parameter ?? null, message: String(x?.message ?? x) }))
-    : null,
-});
 
 // The warm-up (the page's main worker only, once, when the page opens). V8 compiles
 // WebAssembly first with its baseline compiler and optimises a function for its later

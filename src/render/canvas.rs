@@ -16,6 +16,7 @@ use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement};
 use super::figure::{Anchor, Figure, Primitive, Shape, Stroke, Text, FONT, SUB_DROP, SUB_SCALE};
 use super::graphs::{plan, ug_uw_figure, Curve, Curves, Kind, Mark, Overlays, Selected};
 use super::mesh::mesh_figure;
+use crate::aeroelastic::flutter::Branch;
 
 fn err(message: &str) -> JsValue {
     js_sys::Error::new(message).into()
@@ -192,18 +193,6 @@ pub fn paint(ctx: &CanvasRenderingContext2d, fig: &Figure) {
     let _ = ctx.set_line_dash(&js_sys::Array::new());
 }
 
-/// A branch as the page passes it: the fields of a `BemromBranch` or a section branch.
-#[derive(Deserialize, Default)]
-#[serde(default)]
-struct CurveData {
-    mode: usize,
-    speed: Vec<f64>,
-    damping: Vec<f64>,
-    frequency: Vec<f64>,
-    /// The typical section's p-k flags.
-    converged: Vec<bool>,
-}
-
 #[derive(Deserialize, Clone, Copy)]
 struct PointData {
     speed: f64,
@@ -216,7 +205,8 @@ struct PointData {
 #[serde(default)]
 struct CurvesData {
     flutter: Option<PointData>,
-    branches: Vec<CurveData>,
+    /// A `BemromBranch` or a section branch each.
+    branches: Vec<Branch>,
     frequencies: Vec<f64>,
     /// An analysis's flutter margin: its V_D is marked.
     margin: Option<MarginData>,
@@ -232,17 +222,7 @@ impl CurvesData {
     /// in-vacuo mode from 1).
     fn curves(&self) -> Curves<'_> {
         Curves {
-            branches: self
-                .branches
-                .iter()
-                .map(|b| Curve {
-                    mode: b.mode,
-                    speed: &b.speed,
-                    damping: &b.damping,
-                    frequency: &b.frequency,
-                    converged: &b.converged,
-                })
-                .collect(),
+            branches: self.branches.iter().map(Curve::from).collect(),
             flutter: self.flutter.map(|p| Mark { speed: p.speed, frequency: p.frequency }),
             frequencies: &self.frequencies,
             design_dive_speed: self.margin.map(|m| m.design_dive_speed),

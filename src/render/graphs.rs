@@ -26,6 +26,12 @@ pub struct Curve<'a> {
     pub converged: &'a [bool],
 }
 
+impl<'a> From<&'a Branch> for Curve<'a> {
+    fn from(b: &'a Branch) -> Self {
+        Curve { mode: b.mode, speed: &b.speed, damping: &b.damping, frequency: &b.frequency, converged: &b.converged }
+    }
+}
+
 /// A flutter point: where it is marked.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Mark {
@@ -67,16 +73,7 @@ impl<'a> Curves<'a> {
     /// The branches and flutter point of a sweep.
     pub fn sweep(branches: &'a [Branch], flutter: Option<&FlutterPoint>) -> Self {
         Curves {
-            branches: branches
-                .iter()
-                .map(|b| Curve {
-                    mode: b.mode,
-                    speed: &b.speed,
-                    damping: &b.damping,
-                    frequency: &b.frequency,
-                    converged: &b.converged,
-                })
-                .collect(),
+            branches: branches.iter().map(Curve::from).collect(),
             flutter: flutter.map(|f| Mark { speed: f.speed, frequency: f.frequency }),
             frequencies: &[],
             design_dive_speed: None,

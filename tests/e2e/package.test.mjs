@@ -37,7 +37,7 @@ try {
   const [info] = JSON.parse(pack.stdout);
   const files = info.files.map((f) => f.path).sort();
   assert.deepEqual(files, ['README.md', 'bemrom.d.ts', 'bemrom.js', 'bemrom_bg.wasm', 'bemrom_bg.wasm.d.ts',
-    'element-worker.js', 'element.d.ts', 'element.js', 'package.json', 'schema.json'], 'the tarball\'s files');
+    'element-worker.js', 'element.d.ts', 'element.js', 'package.json', 'plain-error.js', 'schema.json'], 'the tarball\'s files');
   log(`${info.filename}: ${info.size} bytes packed, ${info.unpackedSize} unpacked`);
 
   // Installed offline from the file into an empty project.
