@@ -536,11 +536,10 @@ function run(live = false) {
   // layout and software raster, on the core the worker needs): no stages, status or clock.
   $('run').disabled = true;
   if (!live) {
-    resetStages();
-    running.timer = setInterval(() => ($('elapsed').textContent = `${((performance.now() - t0) / 1000).toFixed(1)} s`), 100);
     $('cancel').disabled = false;
-    $('pass').textContent = '';
     setStatus('running', 'running…');
+    // The stage chips and the clock only for a run still going after PROGRESS_MS.
+    running.progress = setTimeout(showProgress, PROGRESS_MS);
   }
   worker.postMessage({ id, config, wingAlone: $('ov-wing').checked });
   // The estimate's two runs start at once, beside the main one (another core); a run of
@@ -618,8 +617,27 @@ function makeLive(input, integer) {
   }
 }
 
-function stage({ pass, stage: name }) {
+// A run's stage chips and clock appear only once it has taken PROGRESS_MS: a shorter run
+// (the default case takes about 0.1 s) goes from the click to its result with no frame
+// between (each stage's chips and status, and each tick of the clock, cost a frame of
+// style, layout and software raster, on the two cores the worker shares with the page),
+// and a progress display that would flash for a tenth of a second tells nothing.
+const PROGRESS_MS = 150;
+function showProgress() {
+  if (!running || running.live) return;
+  running.shown = true;
+  resetStages();
+  $('pass').textContent = '';
+  const t0 = running.t0;
+  running.timer = setInterval(() => ($('elapsed').textContent = `${((performance.now() - t0) / 1000).toFixed(1)} s`), 100);
+  if (running.stage) stage(running.stage);
+}
+
+function stage(data) {
+  const { pass, stage: name } = data;
   if (running.live) return;
+  running.stage = data;
+  if (!running.shown) return;
   if (pass !== running.pass) {
     running.pass = pass;
     resetStages();
@@ -632,6 +650,7 @@ function stage({ pass, stage: name }) {
 }
 
 function stopRun() {
+  clearTimeout(running.progress);
   clearInterval(running.timer);
   // A live step's form was valid when it started (run validates it); untouched since, it
   // still is, and only Run comes back (a validation is 1–2 ms of every step).
