@@ -43,6 +43,19 @@
 use faer::linalg::solvers::{PartialPivLu, Solve};
 use faer::{Mat, MatRef};
 
+/// a() and b(), b on a thread of its own natively (the even and odd blocks' LUs: the
+/// factorisation's wall time is the larger block's), one after the other in wasm.
+fn side_by_side<A: Send, B: Send>(a: impl FnOnce() -> A + Send, b: impl FnOnce() -> B + Send) -> (A, B) {
+    #[cfg(not(target_arch = "wasm32"))]
+    return std::thread::scope(|s| {
+        let other = s.spawn(b);
+        let first = a();
+        (first, other.join().unwrap_or_else(|panic| std::panic::resume_unwind(panic)))
+    });
+    #[cfg(target_arch = "wasm32")]
+    (a(), b())
+}
+
 /// The pairs (k, k̄), k < k̄, and the fixed points (p[f] = f) of a reflection p.
 #[derive(Debug, Clone)]
 struct Reflection {
@@ -167,17 +180,22 @@ impl ReflectedLu {
         let (np, nf) = (pairs.len(), fixed.len());
         // Row (or column) r of the even block: pair r, or fixed point r − n_p.
         let rep = |r: usize| if r < np { pairs[r].0 } else { fixed[r - np] };
-        let even = Mat::from_fn(np + nf, np + nf, |r, s| {
-            let i = rep(r);
-            if s < np {
-                let (l, lbar) = pairs[s];
-                c[(i, l)] + c[(i, lbar)]
-            } else {
-                c[(i, fixed[s - np])]
-            }
-        });
-        let odd = (np > 0).then(|| reflection.odd_block(c).partial_piv_lu());
-        ReflectedLu { n, split: Split::Reflected { even: even.partial_piv_lu(), odd, reflection } }
+        let even = || {
+            Mat::from_fn(np + nf, np + nf, |r, s| {
+                let i = rep(r);
+                if s < np {
+                    let (l, lbar) = pairs[s];
+                    c[(i, l)] + c[(i, lbar)]
+                } else {
+                    c[(i, fixed[s - np])]
+                }
+            })
+            .partial_piv_lu()
+        };
+        let odd = || (np > 0).then(|| reflection.odd_block(c).partial_piv_lu());
+        // The two blocks are independent: on two cores where there are threads.
+        let (even, odd) = side_by_side(even, odd);
+        ReflectedLu { n, split: Split::Reflected { even, odd, reflection } }
     }
 
     /// The odd block of `a`, a matrix with C's reflection (A[p i, p k] = A[i, k]), for
