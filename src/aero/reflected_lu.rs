@@ -26,7 +26,6 @@
 //! The basis is not orthonormal (a pair's vector has norm √2), so Cᵀ's even block is
 //! D⁻¹ Eᵀ D with D = diag(2 for a pair, 1 for a fixed point): the transposed solve is
 //! a = D⁻¹ E⁻ᵀ (D r). The odd block has D = 2I, so Cᵀ's is Oᵀ.
-
 //!
 //! **Odd right-hand sides.** Every modal downwash of a symmetric wing is odd (a plunge or
 //! a twist moves the upper and the lower surface alike while their normals' z flip, so
@@ -54,6 +53,15 @@ fn side_by_side<A: Send, B: Send>(a: impl FnOnce() -> A + Send, b: impl FnOnce()
     });
     #[cfg(target_arch = "wasm32")]
     (a(), b())
+}
+
+/// A⁻¹ b, or A⁻ᵀ b when `transpose`, from A's LU.
+fn lu_solve(lu: &PartialPivLu<f64>, b: &Mat<f64>, transpose: bool) -> Mat<f64> {
+    if transpose {
+        lu.solve_transpose(b)
+    } else {
+        lu.solve(b)
+    }
 }
 
 /// The pairs (k, k̄), k < k̄, and the fixed points (p[f] = f) of a reflection p.
@@ -92,6 +100,11 @@ impl Reflection {
     fn odd_half(&self, b: &Mat<f64>) -> Mat<f64> {
         assert_eq!(b.nrows(), self.len(), "right-hand sides of the wrong length");
         debug_assert!(self.is_odd(b), "an odd right-hand side");
+        self.half_difference(b)
+    }
+
+    /// ½(b_k − b_k̄) on the pairs (n_p × m), for any b: its odd part.
+    fn half_difference(&self, b: &Mat<f64>) -> Mat<f64> {
         Mat::from_fn(self.pairs.len(), b.ncols(), |r, j| {
             let (k, kbar) = self.pairs[r];
             0.5 * (b[(k, j)] - b[(kbar, j)])
@@ -221,17 +234,10 @@ impl ReflectedLu {
 
     fn apply_odd(&self, b: &Mat<f64>, transpose: bool) -> Mat<f64> {
         match &self.split {
-            Split::Whole(lu) => {
-                if transpose {
-                    lu.solve_transpose(b)
-                } else {
-                    lu.solve(b)
-                }
-            }
+            Split::Whole(lu) => lu_solve(lu, b, transpose),
             Split::Reflected { reflection, odd: None, .. } => Mat::zeros(reflection.len(), b.ncols()),
             Split::Reflected { reflection, odd: Some(lu), .. } => {
-                let ro = reflection.odd_half(b);
-                reflection.odd_full(&if transpose { lu.solve_transpose(&ro) } else { lu.solve(&ro) })
+                reflection.odd_full(&lu_solve(lu, &reflection.odd_half(b), transpose))
             }
         }
     }
@@ -248,10 +254,11 @@ impl ReflectedLu {
 
     fn apply(&self, b: &Mat<f64>, transpose: bool) -> Mat<f64> {
         assert_eq!(b.nrows(), self.n, "right-hand sides of the wrong length");
-        let (pairs, fixed, even, odd) = match &self.split {
-            Split::Whole(lu) => return if transpose { lu.solve_transpose(b) } else { lu.solve(b) },
-            Split::Reflected { reflection, even, odd } => (&reflection.pairs, &reflection.fixed, even, odd),
+        let (reflection, even, odd) = match &self.split {
+            Split::Whole(lu) => return lu_solve(lu, b, transpose),
+            Split::Reflected { reflection, even, odd } => (reflection, even, odd),
         };
+        let (pairs, fixed) = (&reflection.pairs, &reflection.fixed);
         let (np, nf, m) = (pairs.len(), fixed.len(), b.ncols());
         // The even and odd parts of the right-hand sides (the even one scaled by D for
         // the transposed solve: a pair's row by 2, so its half-sum becomes the sum).
@@ -264,18 +271,8 @@ impl ReflectedLu {
                 b[(fixed[r - np], j)]
             }
         });
-        let ae = if transpose { even.solve_transpose(&re) } else { even.solve(&re) };
-        let ao = odd.as_ref().map(|lu| {
-            let ro = Mat::from_fn(np, m, |r, j| {
-                let (k, kbar) = pairs[r];
-                0.5 * (b[(k, j)] - b[(kbar, j)])
-            });
-            if transpose {
-                lu.solve_transpose(&ro)
-            } else {
-                lu.solve(&ro)
-            }
-        });
+        let ae = lu_solve(even, &re, transpose);
+        let ao = odd.as_ref().map(|lu| lu_solve(lu, &reflection.half_difference(b), transpose));
         let mut x = Mat::zeros(self.n, m);
         for j in 0..m {
             for (r, &(k, kbar)) in pairs.iter().enumerate() {
