@@ -26,6 +26,7 @@
 //! * [`study`]: parameter studies, U_F, ω_F and U_D against a field, on threads;
 //! * [`resources`]: the estimate of a run's peak memory and time, and its limits;
 //! * `seeded`: the fixed-seed start vectors of the iterative solvers;
+//! * `simd`: the crate's own lane loops compiled for AVX2 when the CPU has it;
 //! * [`render`]: the graphs and the mesh view as one figure, in SVG and on the canvas;
 //! * [`reference`]: analytic values, Theodorsen, the typical section, the validation table;
 //! * [`serve`]: the static file server of `bemrom serve` (std::net; it compiles for
@@ -62,6 +63,7 @@ pub mod report;
 pub mod resources;
 pub(crate) mod seeded;
 pub mod serve;
+pub(crate) mod simd;
 pub mod structure;
 pub mod study;
 pub mod validated;

@@ -834,7 +834,10 @@ fn symmetric_assembly_equals_the_full_one() {
 /// at a time, all in SIMD lanes) gives every coefficient exactly as `panel_influence`
 /// and `panel_doublet` do point by point: the same double, equal by `==` (the lanes' dot
 /// products may give a zero the other sign; nothing else may differ, as the lanes are
-/// independent and each form does the same operations in the same order). On the
+/// independent and each form does the same operations in the same order). The batched
+/// loops run compiled for AVX2 where the CPU has it (`crate::simd`), the point-by-point
+/// functions as built (SSE2 on x86-64): so this also shows the two instruction sets give
+/// the same doubles. On the
 /// wing-body mesh (its body's compact panels, the wing's elongated ones, the tip cap's
 /// triangles) at every collocation point and mirror point, for every 7th body panel and
 /// wake element, with the slots in a scrambled order; each form is exercised (the counts
@@ -851,16 +854,21 @@ fn batched_evaluation_is_the_pointwise_one() {
     let mut forms = [0usize; 3]; // far, pieces, exact
     let panels = mesh.panels.iter().step_by(7).chain(mesh.wake_elements.iter().step_by(7).map(|e| &e.panel));
     for panel in panels {
+        // Collected first and compared after: the sinks run inside the batched loops
+        // (compiled for AVX2 where the CPU has it), the point-by-point calls outside.
+        let (mut both, mut alone) = (Vec::new(), Vec::new());
+        panel_influences(panel, &targets, |k, inf| both.push((k, inf)));
+        panel_doublets(panel, &targets, |k, d| alone.push((k, d)));
         let mut seen = vec![0u8; n];
-        panel_influences(panel, &targets, |k, inf| {
+        for (k, inf) in both {
             seen[k] += 1;
             let one = panel_influence(panel, &points[k]);
             assert!(inf.source == one.source && inf.doublet == one.doublet, "slot {k}: {inf:?} against {one:?}");
-        });
-        panel_doublets(panel, &targets, |k, d| {
+        }
+        for (k, d) in alone {
             seen[k] += 1;
             assert_eq!(d, panel_doublet(panel, &points[k]), "doublet alone at slot {k}");
-        });
+        }
         assert!(seen.iter().all(|&c| c == 2), "every slot once from each");
         for p in &points {
             let far = (p - panel.centroid).norm() > FAR_FIELD_FACTOR * panel.diameter;

@@ -29,6 +29,7 @@ use crate::aero::wake_pencil::WakePencil;
 /// F_r are real, so each term is a real matrix times the complex scalars q^r and
 /// r q^{r−1}: four real products an entry, where Horner's rule in complex arithmetic
 /// takes sixteen operations, in loops that vectorise.
+#[cfg_attr(not(target_arch = "wasm32"), inline(always))]
 fn t_and_derivative(f: &[Vec<f64>], ns: usize, z: c64) -> (Vec<c64>, Vec<c64>) {
     let q = c64::new(1.0, 0.0) / z;
     let nn = ns * ns;
@@ -60,6 +61,7 @@ fn t_and_derivative(f: &[Vec<f64>], ns: usize, z: c64) -> (Vec<c64>, Vec<c64>) {
 
 /// tr(A⁻¹ B) for small complex matrices (row-major) by Gaussian elimination with partial
 /// pivoting; None when A is singular to working precision.
+#[cfg_attr(not(target_arch = "wasm32"), inline(always))]
 fn trace_of_solve(mut a: Vec<c64>, mut b: Vec<c64>, n: usize) -> Option<c64> {
     let scale = a.iter().map(|v| v.norm()).fold(0.0, f64::max);
     for k in 0..n {
@@ -129,6 +131,7 @@ const WINDING_TOLERANCE: f64 = 1e-3;
 /// trapezoid rule on N nodes (geometric convergence, with the ratio of the radius to
 /// the nearest eigenvalue's modulus); None when the N/2-node value disagrees or either
 /// is not near an integer (an eigenvalue near the circle), or T is singular at a node.
+#[cfg_attr(not(target_arch = "wasm32"), inline(always))]
 fn winding(f: &[Vec<f64>], ns: usize, radius: f64, nodes: usize) -> Option<i64> {
     let (mut full, mut half) = (0.0, 0.0);
     for j in 0..=nodes / 2 {
@@ -162,11 +165,17 @@ const INNER_NODES: usize = 512;
 pub(crate) fn count_in_annulus(pencil: &WakePencil, inners: &[f64], outer: f64) -> Option<(f64, usize)> {
     let f = blocks(pencil);
     let ns = pencil.strips();
-    let out = OUTER_NODES.iter().find_map(|&nodes| winding(&f, ns, outer, nodes))?;
-    inners.iter().find_map(|&r| {
-        let inside = winding(&f, ns, r, INNER_NODES)?;
-        usize::try_from(out - inside).ok().map(|c| (r, c))
-    })
+    // The nodes' loops compiled for the CPU's widest lanes (crate::simd: the same doubles).
+    crate::simd::widest(
+        #[inline(always)]
+        || {
+            let out = OUTER_NODES.iter().find_map(|&nodes| winding(&f, ns, outer, nodes))?;
+            inners.iter().find_map(|&r| {
+                let inside = winding(&f, ns, r, INNER_NODES)?;
+                usize::try_from(out - inside).ok().map(|c| (r, c))
+            })
+        },
+    )
 }
 
 #[cfg(test)]

@@ -40,8 +40,14 @@ pub struct UpperRoot {
 pub fn upper_roots(a: &Mat<f64>, entries: &[usize]) -> Result<Vec<UpperRoot>> {
     let n = a.nrows();
     let cols = finite_columns(a)?;
-    match real_schur(&cols, n, entries) {
-        Some(schur) => Ok(from_schur(&schur)),
+    // The Schur form and the back substitutions compiled for the CPU's widest lanes
+    // (crate::simd: the same doubles; the Ritz problem ×0.8 natively with AVX2).
+    let roots = crate::simd::widest(
+        #[inline(always)]
+        || real_schur(&cols, n, entries).map(|schur| from_schur(&schur)),
+    );
+    match roots {
+        Some(roots) => Ok(roots),
         None => dense_fallback(a, entries),
     }
 }
@@ -53,7 +59,10 @@ pub fn upper_roots(a: &Mat<f64>, entries: &[usize]) -> Result<Vec<UpperRoot>> {
 pub fn eigenvalues(a: &Mat<f64>) -> Result<Vec<c64>> {
     let n = a.nrows();
     let cols = finite_columns(a)?;
-    let Some(s) = schur_blocks(&cols, n) else {
+    let Some(s) = crate::simd::widest(
+        #[inline(always)]
+        || schur_blocks(&cols, n),
+    ) else {
         return a.eigenvalues().map_err(|e| Error::Numerical { what: format!("eigenvalues: {e:?}") });
     };
     Ok(blocks(&s).into_iter().flat_map(|(start, size)| block_lambdas(&s, start, size)).collect())
@@ -87,6 +96,7 @@ pub(crate) fn is_lower(lambda: c64) -> bool {
 }
 
 /// The diagonal blocks of a quasi-triangular T: (start, size 1 or 2).
+#[cfg_attr(not(target_arch = "wasm32"), inline(always))]
 fn blocks(s: &SmallSchur) -> Vec<(usize, usize)> {
     let n = s.dim();
     let mut out = Vec::with_capacity(n);
@@ -104,6 +114,7 @@ fn blocks(s: &SmallSchur) -> Vec<(usize, usize)> {
 }
 
 /// The eigenvalues of the 2 × 2 block [[a, b], [c, d]], the one with Im ≥ 0 first.
+#[cfg_attr(not(target_arch = "wasm32"), inline(always))]
 fn block_eigenvalues(a: f64, b: f64, c: f64, d: f64) -> [c64; 2] {
     let mean = 0.5 * (a + d);
     let half = 0.5 * (a - d);
@@ -119,6 +130,7 @@ fn block_eigenvalues(a: f64, b: f64, c: f64, d: f64) -> [c64; 2] {
 
 /// Both eigenvalues of the diagonal block of T at `start` (of `size` 1 or 2; a pair's
 /// member with Im ≥ 0 first).
+#[cfg_attr(not(target_arch = "wasm32"), inline(always))]
 fn block_lambdas(s: &SmallSchur, start: usize, size: usize) -> Vec<c64> {
     if size == 1 {
         vec![c64::new(s.t(start, start), 0.0)]
@@ -129,6 +141,7 @@ fn block_lambdas(s: &SmallSchur, start: usize, size: usize) -> Vec<c64> {
 }
 
 /// The upper roots from A = Q T Qᵀ (the chosen rows of Q).
+#[cfg_attr(not(target_arch = "wasm32"), inline(always))]
 fn from_schur(s: &SmallSchur) -> Vec<UpperRoot> {
     let bl = blocks(s);
     // Below this a pivot is perturbed (LAPACK's smlnum-like guard against division by
@@ -147,6 +160,7 @@ fn from_schur(s: &SmallSchur) -> Vec<UpperRoot> {
 /// The eigenvector x of T for the eigenvalue λ of block `k`: zero below the block, the
 /// block's null vector in it, and back substitution (T_ii − λI) x_i = −Σ_j T_ij x_j for
 /// the blocks above (the complex form of LAPACK's `dtrevc`).
+#[cfg_attr(not(target_arch = "wasm32"), inline(always))]
 fn quasi_triangular_vector(s: &SmallSchur, bl: &[(usize, usize)], k: usize, lambda: c64, small: f64) -> Vec<c64> {
     let n = s.dim();
     let t = |i: usize, j: usize| s.t(i, j);
@@ -184,6 +198,7 @@ fn quasi_triangular_vector(s: &SmallSchur, bl: &[(usize, usize)], k: usize, lamb
 }
 
 /// The chosen entries of Q x, scaled so that ‖Q x‖ = ‖x‖ = 1 (Q is orthogonal).
+#[cfg_attr(not(target_arch = "wasm32"), inline(always))]
 fn rows_of_product(s: &SmallSchur, x: &[c64]) -> Vec<c64> {
     let norm = x.iter().map(|v| v.norm_sqr()).sum::<f64>().sqrt();
     let scale = if norm > 0.0 { 1.0 / norm } else { 1.0 };
@@ -267,6 +282,39 @@ mod tests {
                 let d = ours.iter().map(|z| (*z - r.lambda).norm()).fold(f64::INFINITY, f64::min);
                 assert!(d < 1e-12 * scale, "n = {n}: {} off by {d:e}", r.lambda);
             }
+        }
+    }
+
+    /// The widened path (`crate::simd`: AVX2 where the CPU has it) gives the same doubles
+    /// as the same functions compiled for the baseline (called here directly, outside
+    /// any widened closure): every eigenvalue and entry bit for bit, for the sweep's size
+    /// and the Ritz problem's, a random matrix and an upper Hessenberg one (as Arnoldi's).
+    #[test]
+    fn the_widened_schur_forms_are_the_baselines() {
+        let bits = |z: c64| (z.re.to_bits(), z.im.to_bits());
+        for (n, seed, hessenberg) in [(28, 21, false), (176, 22, true), (176, 23, false)] {
+            let mut a = random(n, seed);
+            if hessenberg {
+                for j in 0..n {
+                    for i in j + 2..n {
+                        a[(i, j)] = 0.0;
+                    }
+                }
+            }
+            let entries = [0, n / 2, n - 1];
+            let cols = finite_columns(&a).unwrap();
+            let base = crate::simd::baseline(|| from_schur(&real_schur(&cols, n, &entries).unwrap()));
+            let wide = upper_roots(&a, &entries).unwrap();
+            assert_eq!(wide.len(), base.len(), "n = {n}");
+            for (w, b) in wide.iter().zip(&base) {
+                assert_eq!(bits(w.lambda), bits(b.lambda), "n = {n}");
+                assert!(w.entries.iter().zip(&b.entries).all(|(x, y)| bits(*x) == bits(*y)), "n = {n}");
+            }
+            let s = crate::simd::baseline(|| schur_blocks(&cols, n).unwrap());
+            let base: Vec<c64> =
+                blocks(&s).into_iter().flat_map(|(start, size)| block_lambdas(&s, start, size)).collect();
+            let wide = eigenvalues(&a).unwrap();
+            assert!(wide.iter().zip(&base).all(|(x, y)| bits(*x) == bits(*y)) && wide.len() == n, "n = {n}");
         }
     }
 

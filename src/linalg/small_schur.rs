@@ -183,6 +183,9 @@ fn norm2(alpha: f64, tail2: f64) -> f64 {
 }
 
 /// The Schur form of the column-major n × n `a` (module docs), with the rows `rows` of Z.
+/// Inlined with all it calls, so that it runs on the caller's instruction set
+/// ([`crate::linalg::roots`] widens it: `crate::simd`).
+#[cfg_attr(not(target_arch = "wasm32"), inline(always))]
 pub(crate) fn real_schur(a: &[f64], n: usize, rows: &[usize]) -> Option<SmallSchur> {
     assert_eq!(a.len(), n * n, "a square matrix");
     let mut h = a.to_vec();
@@ -202,6 +205,8 @@ pub(crate) fn real_schur(a: &[f64], n: usize, rows: &[usize]) -> Option<SmallSch
 /// (`dlahqr` without wantt: each QR step updates only the active block, about half
 /// the work): a [`SmallSchur`] whose T is right on its 1 × 1 and 2 × 2 diagonal blocks
 /// and in the subdiagonal that delimits them, and arbitrary above them; no rows of Z.
+/// Inlined as [`real_schur`] is.
+#[cfg_attr(not(target_arch = "wasm32"), inline(always))]
 pub(crate) fn schur_blocks(a: &[f64], n: usize) -> Option<SmallSchur> {
     assert_eq!(a.len(), n * n, "a square matrix");
     let mut h = a.to_vec();
@@ -214,6 +219,7 @@ pub(crate) fn schur_blocks(a: &[f64], n: usize) -> Option<SmallSchur> {
 }
 
 /// Householder reduction to upper Hessenberg form, H = Pᵀ A P, Z ← Z P (`dgehd2`).
+#[cfg_attr(not(target_arch = "wasm32"), inline(always))]
 fn hessenberg(w: &mut Work<'_>) {
     let n = w.n;
     // The reflector's vector and H v, allocated once (a sweep reduces 57 matrices).
@@ -268,6 +274,7 @@ fn hessenberg(w: &mut Work<'_>) {
 /// with wantz, and with wantt when `full`: T updated in full; otherwise only the active
 /// block, which leaves the diagonal blocks right and the rest of T meaningless, so the
 /// kept rows of Z must then be none); false when it does not converge.
+#[cfg_attr(not(target_arch = "wasm32"), inline(always))]
 fn francis(w: &mut Work<'_>, full: bool) -> bool {
     debug_assert!(full || w.z.is_empty(), "Schur vectors need T in full");
     let n = w.n;

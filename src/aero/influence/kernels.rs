@@ -151,13 +151,19 @@ impl Targets {
 /// of a zero (the lanes' dot products add their first term to nothing, nalgebra's to
 /// zero).
 pub fn panel_influences(panel: &Panel, targets: &Targets, sink: impl FnMut(usize, Influence)) {
-    batched::<true>(panel, targets, sink);
+    crate::simd::widest(
+        #[inline(always)]
+        || batched::<true>(panel, targets, sink),
+    );
 }
 
 /// [`panel_doublet`] at every target, as [`panel_influences`] does it: `sink(slot,
 /// doublet)`, not in order.
 pub fn panel_doublets(panel: &Panel, targets: &Targets, mut sink: impl FnMut(usize, f64)) {
-    batched::<false>(panel, targets, |slot, inf| sink(slot, inf.doublet));
+    crate::simd::widest(
+        #[inline(always)]
+        || batched::<false>(panel, targets, |slot, inf| sink(slot, inf.doublet)),
+    );
 }
 
 /// [`LANES`] doubles.
@@ -207,7 +213,11 @@ impl<const P: usize> Queue<P> {
     /// The far field of `pieces` (a cut of `P` pieces) at the queued points.
     #[inline(always)]
     fn far_field_of(&self, pieces: &[Piece]) -> (F, F) {
-        pieces_multipole(pieces, |j| self.lanes(j))
+        pieces_multipole(
+            pieces,
+            #[inline(always)]
+            |j| self.lanes(j),
+        )
     }
 
     /// Passes the lanes' results to `sink` and empties the queue.
@@ -227,14 +237,23 @@ impl<const P: usize> Queue<P> {
 /// thirds, with these factors) is not tried: `cuts` says which are ([`useful_cuts`]).
 #[inline(always)]
 fn far_cut(panel: &Panel, p: &Vec3, cuts: [bool; 2]) -> Option<Range<usize>> {
-    let far = |q: &Piece| {
-        let limit = PIECE_FACTOR * q.diameter;
-        (p - q.centroid).norm_squared() > limit * limit
-    };
-    CUTS.into_iter()
-        .zip(cuts)
-        .find(|(range, useful)| *useful && panel.pieces[range.clone()].iter().all(far))
-        .map(|(range, _)| range)
+    // Plain loops, not iterator adaptors: these are inlined into the assembly's loop and
+    // so compiled with its instruction set (crate::simd), which an adaptor's closures
+    // were not.
+    for (range, useful) in CUTS.into_iter().zip(cuts) {
+        if !useful {
+            continue;
+        }
+        let mut all_far = true;
+        for q in &panel.pieces[range.clone()] {
+            let limit = PIECE_FACTOR * q.diameter;
+            all_far &= (p - q.centroid).norm_squared() > limit * limit;
+        }
+        if all_far {
+            return Some(range);
+        }
+    }
+    None
 }
 
 /// Which of the panel's two cuts (halves, thirds) can reach nearer than its own far
@@ -253,11 +272,12 @@ const CUTS: [Range<usize>; 2] = [0..2, 2..5];
 /// the assembly's queues and [`pieces_far_field`]'s one point alike.
 #[inline(always)]
 fn pieces_multipole(pieces: &[Piece], at: impl Fn(usize) -> [F; 3]) -> (F, F) {
-    let term = |j: usize| multipole(at(j), pieces[j].area, &pieces[j].moments);
-    (1..pieces.len()).fold(term(0), |(source, doublet), j| {
-        let (s, d) = term(j);
-        (source + s, doublet + d)
-    })
+    let (mut source, mut doublet) = multipole(at(0), pieces[0].area, &pieces[0].moments);
+    for (j, piece) in pieces.iter().enumerate().skip(1) {
+        let (s, d) = multipole(at(j), piece.area, &piece.moments);
+        (source, doublet) = (source + s, doublet + d);
+    }
+    (source, doublet)
 }
 
 #[inline(always)]
@@ -424,8 +444,12 @@ pub fn near_field(panel: &Panel, p: &Vec3) -> Influence {
 
 /// The exact (source, doublet) coefficients at [`LANES`] panel-local points (x, y, z),
 /// the source only when `SOURCE` (else 0). Branch-free lane arithmetic ([`lanes`]): a
-/// test is a mask and a choice a select.
-#[inline(never)]
+/// test is a mask and a choice a select. Natively inlined into the assembly's loop, so
+/// that it is compiled with the loop's instruction set (`crate::simd`); in wasm a call of
+/// its own, which V8 runs 10 % faster than the inlined loop (the default's influence
+/// stage, Node, A/B).
+#[cfg_attr(not(target_arch = "wasm32"), inline(always))]
+#[cfg_attr(target_arch = "wasm32", inline(never))]
 fn exact_lanes<const SOURCE: bool>(panel: &Panel, [x, y, z]: [F; 3]) -> (F, F) {
     let c = &panel.local;
     let rv: [[F; 3]; 4] = std::array::from_fn(|k| [x - c[k][0], y - c[k][1], z]);
