@@ -25,6 +25,7 @@
 //! * [`report`]: the one serialisable result of a flutter analysis;
 //! * [`study`]: parameter studies, U_F, ω_F and U_D against a field, on threads;
 //! * [`resources`]: the estimate of a run's peak memory and time, and its limits;
+//! * `parallel`: a stage's work on the cores natively, in turn in wasm;
 //! * `seeded`: the fixed-seed start vectors of the iterative solvers;
 //! * `simd`: the crate's own lane loops compiled for AVX2 when the CPU has it;
 //! * [`render`]: the graphs and the mesh view as one figure, in SVG and on the canvas;
@@ -57,6 +58,7 @@ pub mod geometry;
 pub mod linalg;
 pub mod mesh_error;
 pub mod model;
+pub(crate) mod parallel;
 pub mod reference;
 pub mod render;
 pub mod report;

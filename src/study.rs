@@ -501,7 +501,7 @@ fn run_threads<'a>(
 /// points, and no more than the memory limit holds side by side (each point's peak
 /// estimate, [`crate::resources::MEMORY_LIMIT`]).
 pub fn threads_for(plan: &Plan) -> usize {
-    let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
+    let cores = crate::parallel::threads();
     let peak = plan.points.iter().map(|p| crate::resources::estimate_config(&p.config).bytes()).max().unwrap_or(1);
     let by_memory = (crate::resources::MEMORY_LIMIT / peak.max(1)).max(1) as usize;
     cores.min(by_memory).min(plan.points.len()).max(1)

@@ -169,11 +169,23 @@ pub(crate) fn count_in_annulus(pencil: &WakePencil, inners: &[f64], outer: f64) 
     crate::simd::widest(
         #[inline(always)]
         || {
-            let out = OUTER_NODES.iter().find_map(|&nodes| winding(&f, ns, outer, nodes))?;
-            inners.iter().find_map(|&r| {
-                let inside = winding(&f, ns, r, INNER_NODES)?;
-                usize::try_from(out - inside).ok().map(|c| (r, c))
-            })
+            // Plain loops: an adaptor's closure would not be inlined into the widened code.
+            let mut out = None;
+            for &nodes in &OUTER_NODES {
+                out = winding(&f, ns, outer, nodes);
+                if out.is_some() {
+                    break;
+                }
+            }
+            let out = out?;
+            for &r in inners {
+                if let Some(inside) = winding(&f, ns, r, INNER_NODES) {
+                    if let Ok(c) = usize::try_from(out - inside) {
+                        return Some((r, c));
+                    }
+                }
+            }
+            None
         },
     )
 }

@@ -42,19 +42,6 @@
 use faer::linalg::solvers::{PartialPivLu, Solve};
 use faer::{Mat, MatRef};
 
-/// a() and b(), b on a thread of its own natively (the even and odd blocks' LUs: the
-/// factorisation's wall time is the larger block's), one after the other in wasm.
-fn side_by_side<A: Send, B: Send>(a: impl FnOnce() -> A + Send, b: impl FnOnce() -> B + Send) -> (A, B) {
-    #[cfg(not(target_arch = "wasm32"))]
-    return std::thread::scope(|s| {
-        let other = s.spawn(b);
-        let first = a();
-        (first, other.join().unwrap_or_else(|panic| std::panic::resume_unwind(panic)))
-    });
-    #[cfg(target_arch = "wasm32")]
-    (a(), b())
-}
-
 /// A⁻¹ b, or A⁻ᵀ b when `transpose`, from A's LU.
 fn lu_solve(lu: &PartialPivLu<f64>, b: &Mat<f64>, transpose: bool) -> Mat<f64> {
     if transpose {
@@ -207,7 +194,7 @@ impl ReflectedLu {
         };
         let odd = || (np > 0).then(|| reflection.odd_block(c).partial_piv_lu());
         // The two blocks are independent: on two cores where there are threads.
-        let (even, odd) = side_by_side(even, odd);
+        let (even, odd) = crate::parallel::join(even, odd);
         ReflectedLu { n, split: Split::Reflected { even, odd, reflection } }
     }
 

@@ -82,7 +82,7 @@ impl Work<'_> {
     }
 
     /// H ← (I − τ v vᵀ) H on rows k.., columns `cols`; v = [1, v1, v2][..len].
-    #[inline]
+    #[cfg_attr(not(target_arch = "wasm32"), inline(always))]
     fn reflect_rows(&mut self, k: usize, v: [f64; 3], len: usize, tau: f64, cols: std::ops::Range<usize>) {
         let n = self.n;
         let (t1, t2, t3) = (tau, tau * v[1], tau * v[2]);
@@ -105,7 +105,7 @@ impl Work<'_> {
     }
 
     /// H ← H (I − τ v vᵀ) on columns k.., rows `rows`, and the kept rows of Z alike.
-    #[inline]
+    #[cfg_attr(not(target_arch = "wasm32"), inline(always))]
     fn reflect_cols(&mut self, k: usize, v: [f64; 3], len: usize, tau: f64, rows: std::ops::Range<usize>) {
         let n = self.n;
         let (t1, t2, t3) = (tau, tau * v[1], tau * v[2]);

@@ -61,7 +61,7 @@ where
     if n_rows == 0 || n_cols == 0 {
         return (a, b);
     }
-    let threads = worker_threads().min(n_cols).max(1);
+    let threads = crate::parallel::threads().min(n_cols).max(1);
     let per = n_cols.div_ceil(threads);
     let run = |first: usize, mut ca: MatMut<'_, f64>, mut cb: MatMut<'_, f64>| {
         for m in 0..ca.ncols() {
@@ -94,16 +94,6 @@ where
 /// Column `j` of `m` as a slice (a faer matrix's columns are contiguous).
 fn column<'a>(m: MatMut<'a, f64>, j: usize) -> &'a mut [f64] {
     m.col_mut(j).try_as_col_major_mut().expect("faer's columns are contiguous").as_slice_mut()
-}
-
-#[cfg(not(target_arch = "wasm32"))]
-fn worker_threads() -> usize {
-    std::thread::available_parallelism().map(|n| n.get()).unwrap_or(1)
-}
-
-#[cfg(target_arch = "wasm32")]
-fn worker_threads() -> usize {
-    1
 }
 
 /// The reflection partner k̄ of every body panel in z = 0, if the mesh is symmetric: each
