@@ -166,20 +166,21 @@ pub(crate) fn outer_arnoldi(pencil: &WakePencil, krylov: usize) -> (Mat<f64>, f6
         // when the first removed more than 1 − 0.717 of w's norm, where cancellation can
         // leave w visibly non-orthogonal to Q; otherwise one pass is as orthogonal as two.
         let mut before = w.norm_l2();
-        let mut beta = before;
-        for _ in 0..2 {
+        let mut passes = 0;
+        let beta = loop {
             let basis = q.subcols(0, j + 1);
             let c = basis.transpose() * &w;
             w -= basis * &c;
             for i in 0..=j {
                 h[(i, j)] += c[(i, 0)];
             }
-            beta = w.norm_l2();
-            if beta > DGKS * before {
-                break;
+            let after = w.norm_l2();
+            passes += 1;
+            if after > DGKS * before || passes == 2 {
+                break after;
             }
-            before = beta;
-        }
+            before = after;
+        };
         h[(j + 1, j)] = beta;
         if beta < 1e-14 {
             dim = j + 1; // invariant subspace found

@@ -18,4 +18,4 @@ pub mod state_space;
 pub mod time_response;
 
 pub use flutter::{Branch, FlutterPoint, Sweep};
-pub use state_space::AeroelasticModel;
+pub use state_space::{AeroelasticMatrices, AeroelasticModel};

@@ -92,9 +92,12 @@ impl SteadyLoads {
     }
 }
 
-/// The speed-independent matrices of the aeroelastic model.
+/// The speed-independent matrices of the aeroelastic model, read through
+/// [`AeroelasticModel`] (which derefs to them: `model.ka`). They are not writable
+/// there: its state matrix A(U) is computed from them once ([`StatePolynomial`]), and a
+/// changed field would leave it stale.
 #[derive(Debug, Clone)]
-pub struct AeroelasticModel {
+pub struct AeroelasticMatrices {
     /// Air density ρ.
     pub rho: f64,
     /// Diagonal M_s, C_s, K_s (Eq. 2).
@@ -123,8 +126,40 @@ pub struct AeroelasticModel {
     pub k_hat: Mat<f64>,
     /// In-vacuo frequencies ω_i.
     pub frequencies: Vec<f64>,
-    /// A(U) = A₀ + U A₁ + U² A₂ ([`StatePolynomial`]), from the fields above.
+}
+
+impl AeroelasticMatrices {
+    /// Structural modes n_q.
+    pub fn nq(&self) -> usize {
+        self.ms.len()
+    }
+
+    /// Aerodynamic states n_a.
+    pub fn na(&self) -> usize {
+        self.k_hat.nrows()
+    }
+}
+
+/// The aeroelastic model: its matrices ([`AeroelasticMatrices`], read-only through
+/// `Deref`) and the state matrix A(U) = A₀ + U A₁ + U² A₂ formed from them once. A
+/// matrix cannot be changed under the state matrix:
+///
+/// ```compile_fail
+/// fn stiffen(model: &mut bemrom::aeroelastic::AeroelasticModel) {
+///     model.rho = 2.0; // error: AeroelasticModel has no DerefMut
+/// }
+/// ```
+#[derive(Debug, Clone)]
+pub struct AeroelasticModel {
+    matrices: AeroelasticMatrices,
     polynomial: StatePolynomial,
+}
+
+impl std::ops::Deref for AeroelasticModel {
+    type Target = AeroelasticMatrices;
+    fn deref(&self) -> &AeroelasticMatrices {
+        &self.matrices
+    }
 }
 
 /// The state matrix as a quadratic in the speed, A(U) = −P⁻¹R = A₀ + U A₁ + U² A₂
@@ -143,8 +178,8 @@ struct StatePolynomial {
 }
 
 impl StatePolynomial {
-    /// A₀, A₁, A₂ of `m` (whose `polynomial` is not read).
-    fn of(m: &AeroelasticModel) -> Self {
+    /// A₀, A₁, A₂ of the matrices `m`.
+    fn of(m: &AeroelasticMatrices) -> Self {
         let (nq, na) = (m.nq(), m.na());
         let n = 2 * nq + na;
         let (vel, pos, aer) = (0, nq, 2 * nq); // first rows and columns: q̇, q, c
@@ -250,7 +285,7 @@ impl AeroelasticModel {
         let m_hat = -(&aero.rom.input * &coupling.f);
         let c_hat = -(&aero.rom.input * &coupling.e);
         let w = &modes.frequencies;
-        let mut model = AeroelasticModel {
+        let matrices = AeroelasticMatrices {
             rho,
             ms: modes.modal_mass.clone(),
             cs: (0..nq).map(|i| 2.0 * damping.get(i).copied().unwrap_or(0.0) * w[i] * modes.modal_mass[i]).collect(),
@@ -265,20 +300,9 @@ impl AeroelasticModel {
             c_hat,
             k_hat: aero.rom.k_hat.clone(),
             frequencies: w.clone(),
-            polynomial: StatePolynomial { a: [Mat::new(), Mat::new(), Mat::new()] },
         };
-        model.polynomial = StatePolynomial::of(&model);
-        model
-    }
-
-    /// Structural modes n_q.
-    pub fn nq(&self) -> usize {
-        self.ms.len()
-    }
-
-    /// Aerodynamic states n_a.
-    pub fn na(&self) -> usize {
-        self.k_hat.nrows()
+        let polynomial = StatePolynomial::of(&matrices);
+        AeroelasticModel { matrices, polynomial }
     }
 
     /// P and R of Eq. 33 at speed U.
