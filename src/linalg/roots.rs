@@ -182,7 +182,8 @@ fn quasi_triangular_vector(s: &SmallSchur, bl: &[(usize, usize)], k: usize, lamb
     let end = start + size;
     for &(i, sz) in bl[..k].iter().rev() {
         let rhs = |r: usize| -> c64 { -(i + sz..end).fold(zero, |acc, j| acc + x[j] * t(r, j)) };
-        let guard = |p: c64| if p.norm() < small { c64::new(small, 0.0) } else { p };
+        // |re| + |im| (LAPACK's cabs1) for the size: no hypot per pivot.
+        let guard = |p: c64| if p.re.abs() + p.im.abs() < small { c64::new(small, 0.0) } else { p };
         if sz == 1 {
             x[i] = rhs(i) / guard(c64::new(t(i, i), 0.0) - lambda);
         } else {
