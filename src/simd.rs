@@ -4,17 +4,18 @@
 //! The release build targets the architecture's baseline (SSE2 on x86-64) so that one
 //! binary runs on any machine of it; faer's kernels choose AVX2 or AVX-512 at run time
 //! themselves, ours did not. [`widest`] runs a closure compiled a second time with AVX2
-//! enabled when the CPU reports it (`is_x86_feature_detected!`, a cached flag), the
-//! baseline code otherwise; on other targets (wasm32: simd128 is a build flag,
+//! enabled when the CPU reports it (std's feature detection, cached), the baseline code
+//! otherwise; on other targets (wasm32: simd128 is a build flag,
 //! `.cargo/config.toml`) it just runs the closure. The dispatch is pulp's (faer's own,
 //! `pulp::Arch`, a dependency on x86-64 only): its x86-64-v3 level is AVX2 with FMA, BMI
 //! and the rest of that level, and the crate keeps `unsafe_code = "forbid"`.
 //!
 //! Contract: the results are the same doubles either way. AVX2 widens the lanes of the
-//! same IEEE operations (add, multiply, divide, square root, compares, bit operations),
-//! and no fused multiply–add is enabled, so none can be formed (Rust does not contract
-//! a·b + c without it being asked for); the test below and tests/kernels.rs compare the
-//! two paths bit for bit.
+//! same IEEE operations (add, multiply, divide, square root, compares, bit operations);
+//! the level enables fused multiply–add too, but none is formed (Rust never contracts
+//! a·b + c into one unless `mul_add` is called, and the widened code does not call it).
+//! The test below, `tests/kernels.rs` (the batched kernels against the point-by-point
+//! ones) and `linalg::roots`' tests (the Schur forms) compare the two paths bit for bit.
 //!
 //! What the closure reaches is compiled for AVX2 only where it is inlined into it: the
 //! closure is `#[inline(always)]` at the call site and so is every function on its hot
@@ -49,7 +50,11 @@ mod tests {
     #[test]
     fn widened_loops_give_the_same_doubles() {
         let x: Vec<f64> = (1..=4099).map(|i| (i as f64 * 0.7316).sin() * 1e3).collect();
-        let work = |x: &[f64]| -> Vec<f64> { x.iter().map(|v| (v * v + 1.0).sqrt() / (v + 2e3) - v * 1e-3).collect() };
+        // v · v + 1 is what a fused multiply–add would contract, were it formed.
+        #[inline(always)]
+        fn work(x: &[f64]) -> Vec<f64> {
+            x.iter().map(|v| (v * v + 1.0).sqrt() / (v + 2e3) - v * 1e-3).collect()
+        }
         let wide = widest(
             #[inline(always)]
             || work(&x),
