@@ -60,12 +60,11 @@ fn t_and_derivative(f: &[Vec<f64>], ns: usize, z: c64) -> (Vec<c64>, Vec<c64>) {
 }
 
 /// tr(A⁻¹ B) for small complex matrices (row-major) by Gaussian elimination with partial
-/// pivoting; None when A is singular to working precision. Sizes are |re| + |im|
-/// (LAPACK's `cabs1`, as `izamax` pivots by): within √2 of the modulus, without the
-/// `hypot` of each entry (a third of the count's time in wasm).
+/// pivoting; None when A is singular to working precision. Sizes are `cabs1`
+/// (|re| + |im|): without a `hypot` for each entry, the wasm eigenanalysis stage ×0.97.
 #[cfg_attr(not(target_arch = "wasm32"), inline(always))]
 fn trace_of_solve(mut a: Vec<c64>, mut b: Vec<c64>, n: usize) -> Option<c64> {
-    let size = |v: c64| v.re.abs() + v.im.abs();
+    let size = crate::linalg::cabs1;
     let scale = a.iter().map(|&v| size(v)).fold(0.0, f64::max);
     for k in 0..n {
         let p = (k..n).max_by(|&i, &j| size(a[i * n + k]).total_cmp(&size(a[j * n + k])))?;

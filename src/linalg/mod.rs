@@ -10,3 +10,10 @@
 
 pub mod roots;
 pub(crate) mod small_schur;
+
+/// |re z| + |im z|, LAPACK's `cabs1`: a complex number's size for pivoting and tiny-pivot
+/// tests (within √2 of |z|, as `izamax` pivots by), without the `hypot` of |z|.
+#[inline(always)]
+pub(crate) fn cabs1(z: faer::c64) -> f64 {
+    z.re.abs() + z.im.abs()
+}
