@@ -382,12 +382,12 @@ fn the_outer_path_keeps_the_dense_paths_modes() {
     // tapered wing, a shorter and a longer wake. Where it is accepted it must keep the
     // same modes: eigenvalues to 1e-12 (both refined by the same inverse iteration from
     // candidates 1e-8 apart; the modes' condition numbers are ≤ 1e6). It must be accepted
-    // where the rings leave a gap below the well-conditioned ones and at most 120 lie
-    // outside it (a Krylov space of at most 2n/3 = 260 vectors; `true`): the body and the
-    // swept tapered wing have 117 outside (254 vectors). At AR 7 the rings merge (386 of
-    // the 390 eigenvalues lie outside the inner circle), and with 20 wake rows the radius
-    // below which no mode can be kept is 0.32, among the cluster: the dense path serves
-    // those.
+    // where the rings leave a gap below the well-conditioned ones (`true`): its Krylov
+    // space of the count plus a ring (R + 10 vectors, from the filtered start vector)
+    // fits in 2n/3 = 260 vectors with up to 210 outside; the body and the swept tapered
+    // wing have 117 (167 vectors); the 20-row wake is accepted too. At AR 7 the rings
+    // merge (386 of the 390 eigenvalues lie outside the inner circle): the dense path
+    // serves it.
     use bemrom::aero::model::MAX_MODE_CONDITION;
     use bemrom::aero::modes::{compute_modes_conditioned, outer_modes};
     let d = Config::default;
@@ -400,7 +400,7 @@ fn the_outer_path_keeps_the_dense_paths_modes() {
         (Config { thickness_ratio: 0.2, ..d() }, true),
         (Config { body_diameter_ratio: 0.4, ..d() }, true),
         (Config { taper_ratio: 0.5, sweep_deg: 30.0, ..d() }, true),
-        (Config { wake_length: 5.0, wake_rows: 20, ..d() }, false),
+        (Config { wake_length: 5.0, wake_rows: 20, ..d() }, true),
         (Config { wake_length: 20.0, wake_rows: 80, ..d() }, true),
     ];
     for (i, (cfg, must_accept)) in cases.iter().enumerate() {

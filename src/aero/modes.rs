@@ -121,21 +121,62 @@ pub fn arnoldi_eigenvalues(pencil: &WakePencil, count: usize, krylov: usize) -> 
 }
 
 /// The Ritz values of G's leading block (its last block row and column removed, as in
-/// [`dense_eigenvalues`]) from an unshifted Arnoldi process of `krylov` steps, each with
+/// [`dense_eigenvalues`]) from an unshifted Arnoldi process of `krylov` steps started
+/// from a seeded vector filtered by G^`filter` ([`start_filter`]; 0: unfiltered), each with
 /// its residual estimate |h_{m+1,m}| |y_m| / ‖y‖ (‖G Q y − θ Q y‖ for the Ritz vector Q y).
 /// The outer eigenvalues (largest |z|) converge first: the well-conditioned modes.
-pub fn outer_ritz(pencil: &WakePencil, krylov: usize) -> Result<Vec<(c64, f64)>> {
-    let (hm, beta) = outer_arnoldi(pencil, krylov);
+pub fn outer_ritz(pencil: &WakePencil, krylov: usize, filter: usize) -> Result<Vec<(c64, f64)>> {
+    let (hm, beta) = outer_arnoldi(pencil, krylov, filter);
     ritz_pairs(&hm, beta)
+}
+
+/// How far below the unit circle's the start vector may push the components of the
+/// wanted eigenvectors ([`start_filter`]): 10⁻¹², four digits above round-off.
+const START_FILTER_FLOOR: f64 = 1e-12;
+
+/// The power p of the start vector's filter G^p for an annulus of inner radius `inner`
+/// with `rows` wake rows: the largest that keeps every eigenvalue of the annulus
+/// (|z| > inner) at `START_FILTER_FLOOR` or more of the unit circle's weight,
+/// p = ⌊ln 10⁻¹² / ln r_in⌋, and at most 2R. Every eigenvalue inside the inner circle is
+/// damped by (|z|/r_in)^p against the annulus's weakest: the cluster of nearly defective
+/// modes at |z| ≈ 0.4 by 10⁻⁸ for the default (r_in = 0.58, p = 50), and the z = 0
+/// modes (G's nilpotent shift of the wake rows) vanish once p ≥ R. So the Krylov space
+/// spends its vectors on the wanted eigenvalues: measured over the default's
+/// neighbours (AR 0.5–3, t/c 0.04, the body, sweep, taper, 20 and 60 rows), it reaches
+/// the count's eigenvalues with 15–45 vectors beyond the count, against 25–120 from the
+/// unfiltered vector; a stronger filter (p = 2R) starves the eigenvalues near the inner
+/// circle below round-off and needs more vectors whenever the annulus holds three rings.
+pub(crate) fn start_filter(inner: f64, rows: usize) -> usize {
+    let p = (START_FILTER_FLOOR.ln() / inner.ln()).floor();
+    // inner in (0, 1) gives a positive p; NaN or anything else none.
+    if p.is_finite() && p > 0.0 {
+        (p as usize).min(2 * rows)
+    } else {
+        0
+    }
+}
+
+/// w = A x for the leading block A of G (the wake without its last row): the first block
+/// row [F₀ … F_{R−2}] times x, then every row of x moved one row downstream.
+fn leading_times(first: &Mat<f64>, x: faer::ColRef<'_, f64>) -> Mat<f64> {
+    let (ns, n) = (first.nrows(), x.nrows());
+    let mut w = Mat::<f64>::zeros(n, 1);
+    let y0 = first * x.as_mat();
+    w.subrows_mut(0, ns).copy_from(&y0);
+    for i in ns..n {
+        w[(i, 0)] = x[i - ns];
+    }
+    w
 }
 
 /// ARPACK's re-orthogonalisation threshold (dnaitr: 0.717 ≈ 1/√2, Daniel, Gragg, Kaufman
 /// and Stewart's test).
 const DGKS: f64 = 0.717;
 
-/// The unshifted Arnoldi process of [`outer_ritz`]: its square Hessenberg matrix and the
-/// last subdiagonal entry β.
-pub(crate) fn outer_arnoldi(pencil: &WakePencil, krylov: usize) -> (Mat<f64>, f64) {
+/// The unshifted Arnoldi process of [`outer_ritz`] from the seeded vector filtered by
+/// G^`filter` ([`start_filter`]): its square Hessenberg matrix and the last subdiagonal
+/// entry β.
+pub(crate) fn outer_arnoldi(pencil: &WakePencil, krylov: usize, filter: usize) -> (Mat<f64>, f64) {
     let ns = pencil.strips();
     let n = pencil.dim() - ns;
     let m = krylov.min(n);
@@ -147,21 +188,23 @@ pub(crate) fn outer_arnoldi(pencil: &WakePencil, krylov: usize) -> (Mat<f64>, f6
         }
     }
     let mut q = Mat::<f64>::zeros(n, m + 1);
-    let v = crate::seeded::uniform(n, 0x9E37_79B9_7F4A_7C15);
-    let norm = v.iter().map(|x| x * x).sum::<f64>().sqrt();
-    for (i, x) in v.iter().enumerate() {
-        q[(i, 0)] = x / norm;
+    let seed = crate::seeded::uniform(n, 0x9E37_79B9_7F4A_7C15);
+    let mut v = Mat::<f64>::from_fn(n, 1, |i, _| seed[i]);
+    // Normalised at every step: G^p's norm can under- or overflow for large p.
+    for _ in 0..filter {
+        v = leading_times(&first, v.col(0));
+        let norm = v.norm_l2();
+        v /= faer::Scale(norm);
+    }
+    let norm = v.norm_l2();
+    for i in 0..n {
+        q[(i, 0)] = v[(i, 0)] / norm;
     }
     let mut h = Mat::<f64>::zeros(m + 1, m);
     let mut dim = m;
     for j in 0..m {
-        // w = G q_j: the first block row, then every row moved one row downstream.
-        let mut w = Mat::<f64>::zeros(n, 1);
-        let y0 = &first * q.col(j).as_mat();
-        w.subrows_mut(0, ns).copy_from(&y0);
-        for i in ns..n {
-            w[(i, 0)] = q[(i - ns, j)];
-        }
+        // w = G q_j (its leading block's rows: G's last block column is zero).
+        let mut w = leading_times(&first, q.col(j));
         // Classical Gram–Schmidt with the DGKS test (ARPACK's dnaitr): a second pass only
         // when the first removed more than 1 − 0.717 of w's norm, where cancellation can
         // leave w visibly non-orthogonal to Q; otherwise one pass is as orthogonal as two.
@@ -245,12 +288,16 @@ pub fn outer_modes(pencil: &WakePencil, n_a: usize, max_condition: f64) -> Optio
     // faer's Ritz problem, which formed every vector, the body's took 97 ms: the limit
     // was n/2 then).
     let limit = 2 * n / 3;
-    let mut krylov = 2 * count + 20;
-    if krylov > limit {
+    // From the filtered start vector (`start_filter`), a ring's worth of vectors (R − 1
+    // eigenvalues lie on each ring) and ten beyond the count: 15–45 were needed in the
+    // measured cases (docs/method.md §3.3).
+    let mut krylov = (count + rows + 10).min(limit);
+    if krylov < count + 10 {
         return None;
     }
+    let filter = start_filter(inner, rows);
     let candidates = loop {
-        let ritz = outer_ritz(pencil, krylov).ok()?;
+        let ritz = outer_ritz(pencil, krylov, filter).ok()?;
         let found: Vec<c64> =
             ritz.iter().filter(|(z, res)| z.norm() > inner && *res <= RITZ_TOLERANCE).map(|(z, _)| *z).collect();
         // More than the count: an ill-conditioned eigenvalue near the inner circle whose
@@ -520,6 +567,45 @@ mod tests {
                 assert!((zo - z).norm() <= 1e-10 * scale, "n = {n}: {zo} vs {z}");
                 assert!((ro - res).abs() <= 1e-11 * beta + 1e-8 * res, "n = {n}: estimate {ro} vs {res} at {z}");
             }
+        }
+    }
+
+    /// The filter is what lets the outer path's Krylov space stop at the count plus a
+    /// ring: on the default wing (78 eigenvalues in the annulus, 40 rows, 128 vectors)
+    /// the filtered start converges every one of them (residual estimates ≤ 10⁻⁸), the
+    /// unfiltered one, with the same number of vectors, fewer (measured: 39 at 120,
+    /// 78 only from 158 on).
+    #[test]
+    fn the_filtered_start_vector_converges_the_annulus_with_a_ring_beyond_the_count() {
+        let cfg = crate::config::Config::default();
+        let model = crate::analysis::AeroModel::build(&cfg, crate::analysis::AeroOptions::default(), &mut |_| {})
+            .expect("the default model");
+        let pencil = &model.pencil;
+        let rows = pencil.rows();
+        let r_b = (crate::aero::model::MAX_MODE_CONDITION / CONDITION_FLOOR).powf(-1.0 / (rows - 2) as f64);
+        let (inner, count) = crate::aero::contour::count_in_annulus(pencil, &[r_b], 1.0).expect("a trusted count");
+        let krylov = count + rows + 10;
+        let converged = |filter| {
+            let ritz = outer_ritz(pencil, krylov, filter).expect("Ritz values");
+            ritz.iter().filter(|(z, res)| z.norm() > inner && *res <= RITZ_TOLERANCE).count()
+        };
+        let filter = start_filter(inner, rows);
+        assert!(filter > rows && filter <= 2 * rows, "p = {filter} for r_in = {inner}");
+        assert!(converged(filter) >= count, "filtered: {} of {count}", converged(filter));
+        assert!(converged(0) < count, "unfiltered: {} of {count}", converged(0));
+    }
+
+    #[test]
+    fn the_filter_keeps_the_annulus_above_its_floor() {
+        // r_in^p ≥ 10⁻¹² > r_in^(p+1) where the cap 2R does not bind; none for r ∉ (0, 1).
+        for (inner, rows) in [(0.58, 40), (0.264, 20), (0.7, 60), (0.806, 120)] {
+            let p = start_filter(inner, rows) as i32;
+            assert!(inner.powi(p) >= START_FILTER_FLOOR * (1.0 - 1e-12), "{inner}: p = {p}");
+            assert!(inner.powi(p + 1) < START_FILTER_FLOOR || p as usize == 2 * rows, "{inner}: p = {p}");
+        }
+        assert_eq!(start_filter(0.99, 40), 80, "capped at 2R");
+        for bad in [0.0, 1.0, 1.5, f64::NAN] {
+            assert_eq!(start_filter(bad, 40), 0, "{bad}");
         }
     }
 }
