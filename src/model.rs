@@ -47,6 +47,11 @@ pub struct FlutterResult {
     pub aero_states: usize,
 }
 
+/// The beam's n_q lowest modes of `cfg` ([`beam_of`]).
+fn beam_modes(cfg: &Config) -> Result<StructuralModes> {
+    beam_of(cfg).modes(cfg.struct_modes)
+}
+
 /// The beam of a configuration: clamped at the wing root (y = 0 for the wing alone, the
 /// fuselage side y = R = D/2 on a body), along the exposed semispan, elastic axis at
 /// x = (1 + a) b.
@@ -77,7 +82,19 @@ impl Structure {
     /// `coupling`).
     fn new(aero: &AeroModel, steady: &SteadyLoads, cfg: &Config, on_stage: &mut dyn FnMut(&str)) -> Result<Self> {
         on_stage("structure");
-        let modes = beam_of(cfg).modes(cfg.struct_modes)?;
+        Self::coupled(aero, steady, cfg, beam_modes(cfg), on_stage)
+    }
+
+    /// [`Structure::new`] with the beam's modes already computed (beside the
+    /// aerodynamics, [`Model::build`]), after the `structure` stage was announced.
+    fn coupled(
+        aero: &AeroModel,
+        steady: &SteadyLoads,
+        cfg: &Config,
+        modes: Result<StructuralModes>,
+        on_stage: &mut dyn FnMut(&str),
+    ) -> Result<Self> {
+        let modes = modes?;
         on_stage("coupling");
         let x_ea = 1.0 + cfg.a;
         let coupling = Coupling::new(&aero.mesh, &modes, x_ea);
@@ -112,9 +129,16 @@ impl Model {
         let config = cfg.validate()?;
         let mut ran = Vec::new();
         let mut stage = recording(&mut ran, on_stage);
-        let aero = AeroModel::build_valid(&config, AeroOptions::default(), &mut stage)?;
+        // The beam knows nothing of the air: its modes on another core meanwhile (the
+        // aerodynamics' error, if any, still comes first).
+        let (aero, modes) = crate::parallel::join(
+            || AeroModel::build_valid(&config, AeroOptions::default(), &mut stage),
+            || beam_modes(&config),
+        );
+        let aero = aero?;
         let steady = SteadyLoads::new(&aero);
-        let structure = Structure::new(&aero, &steady, &config, &mut stage)?;
+        stage("structure");
+        let structure = Structure::coupled(&aero, &steady, &config, modes, &mut stage)?;
         drop(stage);
         Ok(Model { config, aero, steady, structure, ran })
     }
@@ -130,9 +154,14 @@ impl Model {
         let mut stage = recording(&mut ran, on_stage);
         match rebuilds_between(&self.config, &config) {
             Some(Rebuilds::Aerodynamics) => {
-                let aero = AeroModel::build_valid(&config, AeroOptions::default(), &mut stage)?;
+                let (aero, modes) = crate::parallel::join(
+                    || AeroModel::build_valid(&config, AeroOptions::default(), &mut stage),
+                    || beam_modes(&config),
+                );
+                let aero = aero?;
                 let steady = SteadyLoads::new(&aero);
-                let structure = Structure::new(&aero, &steady, &config, &mut stage)?;
+                stage("structure");
+                let structure = Structure::coupled(&aero, &steady, &config, modes, &mut stage)?;
                 self.aero = aero;
                 self.steady = steady;
                 self.structure = structure;

@@ -2,7 +2,9 @@
 //! threads here). [`threads`] is the one count of them: the assembly (columns filled in
 //! place) and the study's pool of points size their own threads by it, the error
 //! estimate's three runs are threads of their own (`crate::analysis`), and the reflected
-//! LU's two blocks go through [`join`].
+//! LU's two blocks, the beam's modes beside the aerodynamics (`crate::model`) and the
+//! steady surface flow beside the wake's eigenanalysis (`crate::aero::model`) go through
+//! [`join`].
 //!
 //! Contract: the results are what the sequential calls would give, to the bit: each is
 //! computed by the same code whichever thread runs it, and nothing is reduced across
@@ -17,8 +19,9 @@ pub(crate) fn threads() -> usize {
     1
 }
 
-/// `a()` and `b()`, `b` on a thread of its own natively, one after the other in wasm.
-pub(crate) fn join<A: Send, B: Send>(a: impl FnOnce() -> A + Send, b: impl FnOnce() -> B + Send) -> (A, B) {
+/// `a()` and `b()`, `b` on a thread of its own natively (so only `b` need be `Send`:
+/// `a` runs on the caller's), one after the other in wasm and on one core.
+pub(crate) fn join<A, B: Send>(a: impl FnOnce() -> A, b: impl FnOnce() -> B + Send) -> (A, B) {
     if threads() < 2 {
         return (a(), b());
     }

@@ -85,13 +85,30 @@ impl AeroModel {
         let lu_c = steady.lu_c();
         on_stage("eigenanalysis");
         let pencil = crate::aero::wake_pencil::WakePencil::new(&steady, &matrices.wake, mesh.wake_rows);
-        let modes = crate::aero::modes::compute_modes_conditioned(
-            &pencil,
-            cfg.aero_modes,
-            options.method,
-            options.max_condition,
-        )
-        .map_err(|e| match e {
+        // The steady surface flow and its pressure operator need no wake mode: on another
+        // core meanwhile.
+        let (modes, flow) = crate::parallel::join(
+            || {
+                crate::aero::modes::compute_modes_conditioned(
+                    &pencil,
+                    cfg.aero_modes,
+                    options.method,
+                    options.max_condition,
+                )
+            },
+            || -> Result<_> {
+                let gradient = SurfaceGradient::new(&mesh);
+                let sol = steady.solve(&mesh, &matrices, &[Vec3::x()])?.remove(0);
+                let steady_velocity = surface_velocity(&mesh, &gradient, &sol);
+                let pressure = crate::aero::unsteady_loads::PressureOperator::new(
+                    &gradient,
+                    &steady_velocity,
+                    cfg.pressure_linearisation,
+                );
+                Ok((gradient, steady_velocity, pressure))
+            },
+        );
+        let modes = modes.map_err(|e| match e {
             // The wake's eigenproblem failed (no well-conditioned mode, no convergence).
             // The ranges of the wake's fields are chosen so that this does not happen;
             // should it, the wake is what to change.
@@ -109,11 +126,7 @@ impl AeroModel {
         on_stage("rom");
         let delta = spec.wake_layout().delta;
         let rom = crate::aero::rom::Rom::new(&mesh, &matrices, lu_c, &steady, &modes, delta);
-        let gradient = SurfaceGradient::new(&mesh);
-        let sol = steady.solve(&mesh, &matrices, &[Vec3::x()])?.remove(0);
-        let steady_velocity = surface_velocity(&mesh, &gradient, &sol);
-        let pressure =
-            crate::aero::unsteady_loads::PressureOperator::new(&gradient, &steady_velocity, cfg.pressure_linearisation);
+        let (gradient, steady_velocity, pressure) = flow?;
         Ok(AeroModel {
             config: cfg.clone(),
             mesh,
