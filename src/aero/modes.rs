@@ -126,7 +126,9 @@ pub fn arnoldi_eigenvalues(pencil: &WakePencil, count: usize, krylov: usize) -> 
 /// its residual estimate |h_{m+1,m}| |y_m| / ‖y‖ (‖G Q y − θ Q y‖ for the Ritz vector Q y).
 /// The outer eigenvalues (largest |z|) converge first: the well-conditioned modes.
 pub fn outer_ritz(pencil: &WakePencil, krylov: usize, filter: usize) -> Result<Vec<(c64, f64)>> {
-    let (hm, beta) = outer_arnoldi(pencil, krylov, filter);
+    let mut arnoldi = OuterArnoldi::new(pencil, filter, krylov);
+    arnoldi.run_to(krylov);
+    let (hm, beta) = arnoldi.hessenberg(krylov);
     ritz_pairs(&hm, beta)
 }
 
@@ -174,37 +176,68 @@ fn leading_times(first: &Mat<f64>, x: faer::ColRef<'_, f64>) -> Mat<f64> {
 const DGKS: f64 = 0.717;
 
 /// The unshifted Arnoldi process of [`outer_ritz`] from the seeded vector filtered by
-/// G^`filter` ([`start_filter`]): its square Hessenberg matrix and the last subdiagonal
-/// entry β.
-pub(crate) fn outer_arnoldi(pencil: &WakePencil, krylov: usize, filter: usize) -> (Mat<f64>, f64) {
-    let ns = pencil.strips();
-    let n = pencil.dim() - ns;
-    let m = krylov.min(n);
-    // The first block row [F₀ … F_{R−2}] as one n_s × n matrix.
-    let mut first = Mat::<f64>::zeros(ns, n);
-    for r in 0..pencil.rows() - 1 {
-        if let Some(fr) = pencil.f(r) {
-            first.subcols_mut(r * ns, ns).copy_from(fr);
+/// G^`filter` ([`start_filter`]), one step at a time. Each step depends only on the
+/// steps before it, so the first m are the same doubles however far the process goes:
+/// the outer path's retry extends it rather than starting again, and its first steps can
+/// run on another core while the count decides how many are needed ([`outer_modes`]).
+pub(crate) struct OuterArnoldi {
+    /// The first block row [F₀ … F_{R−2}] of G's leading block, n_s × n.
+    first: Mat<f64>,
+    /// The orthonormal basis, n × (capacity + 1); columns 0..=steps are set.
+    q: Mat<f64>,
+    /// The Hessenberg matrix, (capacity + 1) × capacity; columns 0..steps are set.
+    h: Mat<f64>,
+    steps: usize,
+    /// An invariant subspace was found (β < 10⁻¹⁴): no further step.
+    invariant: bool,
+    filter: usize,
+}
+
+impl OuterArnoldi {
+    /// The start vector, room for `capacity` steps (at most n).
+    pub(crate) fn new(pencil: &WakePencil, filter: usize, capacity: usize) -> Self {
+        let ns = pencil.strips();
+        let n = pencil.dim() - ns;
+        let mut first = Mat::<f64>::zeros(ns, n);
+        for r in 0..pencil.rows() - 1 {
+            if let Some(fr) = pencil.f(r) {
+                first.subcols_mut(r * ns, ns).copy_from(fr);
+            }
         }
-    }
-    let mut q = Mat::<f64>::zeros(n, m + 1);
-    let seed = crate::seeded::uniform(n, 0x9E37_79B9_7F4A_7C15);
-    let mut v = Mat::<f64>::from_fn(n, 1, |i, _| seed[i]);
-    // Normalised at every step: G^p's norm can under- or overflow for large p.
-    for _ in 0..filter {
-        v = leading_times(&first, v.col(0));
+        let capacity = capacity.min(n);
+        let mut q = Mat::<f64>::zeros(n, capacity + 1);
+        let seed = crate::seeded::uniform(n, 0x9E37_79B9_7F4A_7C15);
+        let mut v = Mat::<f64>::from_fn(n, 1, |i, _| seed[i]);
+        // Normalised at every step: G^p's norm can under- or overflow for large p.
+        for _ in 0..filter {
+            v = leading_times(&first, v.col(0));
+            let norm = v.norm_l2();
+            v /= faer::Scale(norm);
+        }
         let norm = v.norm_l2();
-        v /= faer::Scale(norm);
+        for i in 0..n {
+            q[(i, 0)] = v[(i, 0)] / norm;
+        }
+        let h = Mat::<f64>::zeros(capacity + 1, capacity);
+        OuterArnoldi { first, q, h, steps: 0, invariant: false, filter }
     }
-    let norm = v.norm_l2();
-    for i in 0..n {
-        q[(i, 0)] = v[(i, 0)] / norm;
+
+    /// Steps taken.
+    pub(crate) fn steps(&self) -> usize {
+        self.steps
     }
-    let mut h = Mat::<f64>::zeros(m + 1, m);
-    let mut dim = m;
-    for j in 0..m {
+
+    /// One more step; false (and nothing done) when the process cannot go on: an
+    /// invariant subspace found, or no room (`reserve`).
+    pub(crate) fn step(&mut self) -> bool {
+        let j = self.steps;
+        if self.invariant || j >= self.h.ncols() {
+            return false;
+        }
+        let n = self.q.nrows();
+        let (q, h) = (&mut self.q, &mut self.h);
         // w = G q_j (its leading block's rows: G's last block column is zero).
-        let mut w = leading_times(&first, q.col(j));
+        let mut w = leading_times(&self.first, q.col(j));
         // Classical Gram–Schmidt with the DGKS test (ARPACK's dnaitr): a second pass only
         // when the first removed more than 1 − 0.717 of w's norm, where cancellation can
         // leave w visibly non-orthogonal to Q; otherwise one pass is as orthogonal as two.
@@ -225,15 +258,43 @@ pub(crate) fn outer_arnoldi(pencil: &WakePencil, krylov: usize, filter: usize) -
             before = after;
         };
         h[(j + 1, j)] = beta;
+        self.steps += 1;
         if beta < 1e-14 {
-            dim = j + 1; // invariant subspace found
-            break;
+            self.invariant = true;
+            return true;
         }
         for i in 0..n {
             q[(i, j + 1)] = w[(i, 0)] / beta;
         }
+        true
     }
-    (h.submatrix(0, 0, dim, dim).to_owned(), h[(dim, dim - 1)])
+
+    /// Room for `capacity` steps (at most n): the basis and H copied into larger
+    /// matrices (the same column layout, so the same doubles in the steps after).
+    pub(crate) fn reserve(&mut self, capacity: usize) {
+        let capacity = capacity.min(self.q.nrows());
+        if capacity <= self.h.ncols() {
+            return;
+        }
+        let mut q = Mat::<f64>::zeros(self.q.nrows(), capacity + 1);
+        q.subcols_mut(0, self.steps + 1).copy_from(self.q.subcols(0, self.steps + 1));
+        let mut h = Mat::<f64>::zeros(capacity + 1, capacity);
+        h.submatrix_mut(0, 0, self.steps + 1, self.steps).copy_from(self.h.submatrix(0, 0, self.steps + 1, self.steps));
+        (self.q, self.h) = (q, h);
+    }
+
+    /// Steps until there are `m` (or the process stops).
+    pub(crate) fn run_to(&mut self, m: usize) {
+        self.reserve(m);
+        while self.steps < m && self.step() {}
+    }
+
+    /// The square Hessenberg matrix of the first min(m, steps) steps and its last
+    /// subdiagonal entry β.
+    pub(crate) fn hessenberg(&self, m: usize) -> (Mat<f64>, f64) {
+        let d = m.min(self.steps);
+        (self.h.submatrix(0, 0, d, d).to_owned(), self.h[(d, d - 1)])
+    }
 }
 
 /// The eigenvalues θ of the Arnoldi process's Hessenberg `hm` with their residual
@@ -281,23 +342,62 @@ pub fn outer_modes(pencil: &WakePencil, n_a: usize, max_condition: f64) -> Optio
     let r_b = (max_condition / CONDITION_FLOOR).powf(-1.0 / (rows - 2) as f64);
     // The inner circle: the first radius at or below r_b that the count trusts.
     let inners: Vec<f64> = (0..10).map(|j| r_b * 0.98f64.powi(j)).collect();
-    let (inner, count) = crate::aero::contour::count_in_annulus(pencil, &inners, 1.0)?;
-    // The Ritz problem is dense, O(krylov³): beyond about 2n/3 the dense path (eigenvalues
-    // only) is as fast. Measured natively for n = 390: the wing-body's 254 vectors, the
-    // eigenanalysis 59–65 ms against the dense path's 107; the wing's 176, 17–19 ms (with
-    // faer's Ritz problem, which formed every vector, the body's took 97 ms: the limit
-    // was n/2 then).
+    // The Ritz problem is dense, O(krylov³): beyond about 2n/3 vectors the dense path
+    // (eigenvalues only) is as fast (measured natively for n = 390 from the unfiltered
+    // start: the wing-body's 254 vectors, the eigenanalysis 59–65 ms against the dense
+    // path's 107). From the filtered start vector (`start_filter`): a ring's worth of
+    // vectors (R − 1 eigenvalues lie on each ring) and ten beyond the count, where 15–45
+    // were needed in the measured cases (docs/method.md §3.3).
     let limit = 2 * n / 3;
-    // From the filtered start vector (`start_filter`), a ring's worth of vectors (R − 1
-    // eigenvalues lie on each ring) and ten beyond the count: 15–45 were needed in the
-    // measured cases (docs/method.md §3.3).
-    let mut krylov = (count + rows + 10).min(limit);
+    let krylov_for = |count: usize| (count + rows + 10).min(limit);
+    // With a second core the Arnoldi process runs ahead from the first radius's filter
+    // while the count decides how many steps it needs; the count stops it there (or at
+    // once, should it trust another radius, whose filter may differ).
+    let (counted, ahead) = if crate::parallel::threads() > 1 {
+        let target = std::sync::atomic::AtomicUsize::new(usize::MAX);
+        let target = &target;
+        let (counted, ahead) = crate::parallel::join(
+            || {
+                let counted = crate::aero::contour::count_in_annulus(pencil, &inners, 1.0);
+                let steps = counted.map_or(0, |(inner, count)| if inner == inners[0] { krylov_for(count) } else { 0 });
+                target.store(steps, std::sync::atomic::Ordering::Release);
+                counted
+            },
+            || {
+                // Room for four rings at first (the default needs 128 steps),
+                // doubled as needed up to the limit.
+                let mut room = limit.min(4 * rows);
+                let mut arnoldi = OuterArnoldi::new(pencil, start_filter(inners[0], rows), room);
+                while arnoldi.steps() < target.load(std::sync::atomic::Ordering::Acquire) {
+                    if arnoldi.steps() == room && room < limit {
+                        room = limit.min(2 * room);
+                        arnoldi.reserve(room);
+                    }
+                    if !arnoldi.step() {
+                        break;
+                    }
+                }
+                arnoldi
+            },
+        );
+        (counted, Some(ahead))
+    } else {
+        (crate::aero::contour::count_in_annulus(pencil, &inners, 1.0), None)
+    };
+    let (inner, count) = counted?;
+    let mut krylov = krylov_for(count);
     if krylov < count + 10 {
         return None;
     }
     let filter = start_filter(inner, rows);
+    let mut arnoldi = match ahead {
+        Some(ahead) if ahead.filter == filter => ahead,
+        _ => OuterArnoldi::new(pencil, filter, krylov),
+    };
     let candidates = loop {
-        let ritz = outer_ritz(pencil, krylov, filter).ok()?;
+        arnoldi.run_to(krylov);
+        let (hm, beta) = arnoldi.hessenberg(krylov);
+        let ritz = ritz_pairs(&hm, beta).ok()?;
         let found: Vec<c64> =
             ritz.iter().filter(|(z, res)| z.norm() > inner && *res <= RITZ_TOLERANCE).map(|(z, _)| *z).collect();
         // More than the count: an ill-conditioned eigenvalue near the inner circle whose
@@ -607,5 +707,38 @@ mod tests {
         for bad in [0.0, 1.0, 1.5, f64::NAN] {
             assert_eq!(start_filter(bad, 40), 0, "{bad}");
         }
+    }
+
+    /// The process's steps are the same doubles however it gets there: a fresh run of 128
+    /// steps, one of 50 extended (its room reserved) to 128, and one of 200 read at 50
+    /// and 128 all give the same Hessenberg matrices and β, to the bit (what lets the
+    /// count's thread run it ahead and the retry extend it).
+    #[test]
+    fn the_arnoldi_steps_are_the_same_stopped_extended_or_run_ahead() {
+        let cfg = crate::config::Config::default();
+        let model = crate::analysis::AeroModel::build(&cfg, crate::analysis::AeroOptions::default(), &mut |_| {})
+            .expect("the default model");
+        let pencil = &model.pencil;
+        let filter = start_filter(0.58, pencil.rows());
+        let run = |capacity: usize, m: usize| {
+            let mut a = OuterArnoldi::new(pencil, filter, capacity);
+            a.run_to(m);
+            a
+        };
+        let fresh = run(128, 128);
+        let mut extended = run(50, 50);
+        extended.reserve(128);
+        extended.run_to(128);
+        let ahead = run(200, 200);
+        let bits = |(h, beta): (Mat<f64>, f64)| {
+            (
+                h.col_iter().flat_map(|c| c.iter().map(|x| x.to_bits()).collect::<Vec<_>>()).collect::<Vec<_>>(),
+                beta.to_bits(),
+            )
+        };
+        assert_eq!(fresh.steps(), 128);
+        assert_eq!(bits(extended.hessenberg(128)), bits(fresh.hessenberg(128)));
+        assert_eq!(bits(ahead.hessenberg(128)), bits(fresh.hessenberg(128)));
+        assert_eq!(bits(ahead.hessenberg(50)), bits(run(50, 50).hessenberg(50)));
     }
 }
