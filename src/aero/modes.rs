@@ -678,7 +678,7 @@ mod tests {
     #[test]
     fn the_filtered_start_vector_converges_the_annulus_with_a_ring_beyond_the_count() {
         let cfg = crate::config::Config::default();
-        let model = crate::analysis::AeroModel::build(&cfg, crate::analysis::AeroOptions::default(), &mut |_| {})
+        let model = crate::aero::model::AeroModel::build(&cfg, crate::aero::model::AeroOptions::default(), &mut |_| {})
             .expect("the default model");
         let pencil = &model.pencil;
         let rows = pencil.rows();
@@ -716,7 +716,7 @@ mod tests {
     #[test]
     fn the_arnoldi_steps_are_the_same_stopped_extended_or_run_ahead() {
         let cfg = crate::config::Config::default();
-        let model = crate::analysis::AeroModel::build(&cfg, crate::analysis::AeroOptions::default(), &mut |_| {})
+        let model = crate::aero::model::AeroModel::build(&cfg, crate::aero::model::AeroOptions::default(), &mut |_| {})
             .expect("the default model");
         let pencil = &model.pencil;
         let filter = start_filter(0.58, pencil.rows());
