@@ -305,14 +305,12 @@ fn batched<const SOURCE: bool>(panel: &Panel, targets: &Targets, mut sink: impl 
             let p = targets.point(first + l);
             match far_cut(panel, &p, cuts) {
                 Some(range) if range == CUTS[0] => {
-                    let at = std::array::from_fn(|j| local_about(panel, &halves_of[j].centroid, &p));
-                    if halves.push(slot, at) {
+                    if halves.push(slot, locals_about(panel, halves_of, &p)) {
                         halves.drain(halves.far_field_of(halves_of), &mut sink);
                     }
                 }
                 Some(_) => {
-                    let at = std::array::from_fn(|j| local_about(panel, &thirds_of[j].centroid, &p));
-                    if thirds.push(slot, at) {
+                    if thirds.push(slot, locals_about(panel, thirds_of, &p)) {
                         thirds.drain(thirds.far_field_of(thirds_of), &mut sink);
                     }
                 }
@@ -377,6 +375,19 @@ fn multipole([x, y, z]: [F; 3], area: f64, moments: &[f64; 3]) -> (F, F) {
     let t = ixx + iyy;
     let q = 3.0 * (ixx * x * x + 2.0 * ixy * x * y + iyy * y * y) - r2 * t;
     (INV_4PI * (area * inv + 0.5 * q * inv5), INV_4PI * z * (area * inv3 + t * inv5 + 2.5 * q * inv5 * inv2))
+}
+
+/// [`local_about`] each of the `P` pieces' centroids. A plain loop, not `array::from_fn`:
+/// the thirds' closure was not inlined into the assembly's loop (a call into the baseline
+/// instruction set for each of 78 000 points, 5 % of the default assembly's instructions
+/// under callgrind).
+#[inline(always)]
+fn locals_about<const P: usize>(panel: &Panel, pieces: &[Piece], p: &Vec3) -> [[f64; 3]; P] {
+    let mut at = [[0.0; 3]; P];
+    for (a, piece) in at.iter_mut().zip(pieces) {
+        *a = local_about(panel, &piece.centroid, p);
+    }
+    at
 }
 
 /// The coordinates of `p` in the panel's frame (l, m, n) about `c` (its centroid or a
