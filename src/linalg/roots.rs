@@ -44,7 +44,13 @@ pub fn upper_roots(a: &Mat<f64>, entries: &[usize]) -> Result<Vec<UpperRoot>> {
     // (crate::simd: the same doubles; the 176 × 176 Ritz problem 9.9 → 9.2 ms natively).
     let roots = crate::simd::widest(
         #[inline(always)]
-        || real_schur(&cols, n, entries).map(|schur| from_schur(&schur)),
+        // A match, not Option::map: map's closure was not inlined here, so the back
+        // substitutions ran in the baseline instruction set (callgrind: a call for each
+        // of the sweep's Schur forms and the Ritz problem's).
+        || match real_schur(&cols, n, entries) {
+            Some(schur) => Some(from_schur(&schur)),
+            None => None,
+        },
     );
     match roots {
         Some(roots) => Ok(roots),
@@ -181,7 +187,17 @@ fn quasi_triangular_vector(s: &SmallSchur, bl: &[(usize, usize)], k: usize, lamb
     }
     let end = start + size;
     for &(i, sz) in bl[..k].iter().rev() {
-        let rhs = |r: usize| -> c64 { -(i + sz..end).fold(zero, |acc, j| acc + x[j] * t(r, j)) };
+        // Plain loops, not iterator adaptors, here and in `rows_of_product`: a fold's
+        // closure was not inlined into the widened Schur code (crate::simd), a call into
+        // the baseline instruction set for every row (4 % of the default run's
+        // instructions under callgrind, with the sum below).
+        let rhs = |r: usize| -> c64 {
+            let mut acc = zero;
+            for j in i + sz..end {
+                acc = acc + x[j] * t(r, j);
+            }
+            -acc
+        };
         let guard = |p: c64| if crate::linalg::cabs1(p) < small { c64::new(small, 0.0) } else { p };
         if sz == 1 {
             x[i] = rhs(i) / guard(c64::new(t(i, i), 0.0) - lambda);
@@ -200,11 +216,21 @@ fn quasi_triangular_vector(s: &SmallSchur, bl: &[(usize, usize)], k: usize, lamb
 /// The chosen entries of Q x, scaled so that ‖Q x‖ = ‖x‖ = 1 (Q is orthogonal).
 #[cfg_attr(not(target_arch = "wasm32"), inline(always))]
 fn rows_of_product(s: &SmallSchur, x: &[c64]) -> Vec<c64> {
-    let norm = x.iter().map(|v| v.norm_sqr()).sum::<f64>().sqrt();
+    let mut norm2 = 0.0;
+    for v in x {
+        norm2 += v.norm_sqr();
+    }
+    let norm = norm2.sqrt();
     let scale = if norm > 0.0 { 1.0 / norm } else { 1.0 };
-    (0..s.rows())
-        .map(|r| x.iter().enumerate().fold(c64::new(0.0, 0.0), |acc, (j, v)| acc + *v * s.z(r, j)) * scale)
-        .collect()
+    let mut out = Vec::with_capacity(s.rows());
+    for r in 0..s.rows() {
+        let mut acc = c64::new(0.0, 0.0);
+        for (j, v) in x.iter().enumerate() {
+            acc = acc + *v * s.z(r, j);
+        }
+        out.push(acc * scale);
+    }
+    out
 }
 
 #[cfg(test)]
