@@ -44,12 +44,12 @@ pub fn upper_roots(a: &Mat<f64>, entries: &[usize]) -> Result<Vec<UpperRoot>> {
     // (crate::simd: the same doubles; the 176 × 176 Ritz problem 9.9 → 9.2 ms natively).
     let roots = crate::simd::widest(
         #[inline(always)]
-        // A match, not Option::map: map's closure was not inlined here, so the back
+        // `?`, not Option::map: map's closure was not inlined here, so the back
         // substitutions ran in the baseline instruction set (callgrind: a call for each
         // of the sweep's Schur forms and the Ritz problem's).
-        || match real_schur(&cols, n, entries) {
-            Some(schur) => Some(from_schur(&schur)),
-            None => None,
+        || {
+            let schur = real_schur(&cols, n, entries)?;
+            Some(from_schur(&schur))
         },
     );
     match roots {
@@ -194,7 +194,7 @@ fn quasi_triangular_vector(s: &SmallSchur, bl: &[(usize, usize)], k: usize, lamb
         let rhs = |r: usize| -> c64 {
             let mut acc = zero;
             for j in i + sz..end {
-                acc = acc + x[j] * t(r, j);
+                acc += x[j] * t(r, j);
             }
             -acc
         };
@@ -226,7 +226,7 @@ fn rows_of_product(s: &SmallSchur, x: &[c64]) -> Vec<c64> {
     for r in 0..s.rows() {
         let mut acc = c64::new(0.0, 0.0);
         for (j, v) in x.iter().enumerate() {
-            acc = acc + *v * s.z(r, j);
+            acc += *v * s.z(r, j);
         }
         out.push(acc * scale);
     }
