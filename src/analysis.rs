@@ -118,15 +118,14 @@ fn run_refined(
     keep_roots: bool,
     on_stage: &mut dyn FnMut(&str),
 ) -> (Result<FlutterResult>, Vec<Result<FlutterResult>>) {
-    #[cfg(not(target_arch = "wasm32"))]
-    return std::thread::scope(|s| {
-        let others: Vec<_> = fine.iter().map(|f| s.spawn(move || flutter(f, false, &mut |_| {}))).collect();
-        let base = flutter(cfg, keep_roots, on_stage);
-        let lost = || Err(crate::Error::Numerical { what: "a refined run of the error estimate failed".into() });
-        (base, others.into_iter().map(|h| h.join().unwrap_or_else(|_| lost())).collect())
-    });
-    #[cfg(target_arch = "wasm32")]
-    (flutter(cfg, keep_roots, on_stage), fine.iter().map(|f| flutter(f, false, &mut |_| {})).collect())
+    // The base run on the caller's thread (its stages are announced), the refined two on
+    // threads of their own (crate::parallel).
+    let refined = |f: &Config| flutter(f, false, &mut |_| {});
+    let (base, (first, second)) = crate::parallel::join(
+        || flutter(cfg, keep_roots, on_stage),
+        || crate::parallel::join(|| refined(&fine[0]), || refined(&fine[1])),
+    );
+    (base, vec![first, second])
 }
 
 /// The whole analysis: aerodynamic ROM, beam, coupling and the stability sweep; a

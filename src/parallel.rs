@@ -1,10 +1,10 @@
 //! Work on the machine's cores natively and one after the other in wasm (which has no
 //! threads here). [`threads`] is the one count of them: the assembly (columns filled in
-//! place) and the study's pool of points size their own threads by it, the error
-//! estimate's three runs are threads of their own (`crate::analysis`), and the reflected
-//! LU's two blocks, the beam's modes beside the aerodynamics (`crate::model`) and the
-//! steady surface flow beside the wake's eigenanalysis (`crate::aero::model`) go through
-//! [`join`].
+//! place) and the study's pool of points size their own threads by it; the error
+//! estimate's three runs (`crate::analysis`), the reflected LU's two blocks, the beam's
+//! modes beside the aerodynamics (`crate::model`), the steady surface flow beside the
+//! wake's eigenanalysis (`crate::aero::model`) and the outer path's Arnoldi steps beside
+//! its count (`crate::aero::modes`) go through [`join`].
 //!
 //! Contract: the results are what the sequential calls would give, to the bit: each is
 //! computed by the same code whichever thread runs it, and nothing is reduced across
