@@ -670,6 +670,13 @@ mod tests {
         }
     }
 
+    /// The default wing's aerodynamic model (its wake pencil for the outer path's tests).
+    fn default_model() -> crate::aero::model::AeroModel {
+        let cfg = crate::config::Config::default();
+        crate::aero::model::AeroModel::build(&cfg, crate::aero::model::AeroOptions::default(), &mut |_| {})
+            .expect("the default model")
+    }
+
     /// The filter is what lets the outer path's Krylov space stop at the count plus a
     /// ring: on the default wing (78 eigenvalues in the annulus, 40 rows, 128 vectors)
     /// the filtered start converges every one of them (residual estimates ≤ 10⁻⁸), the
@@ -677,9 +684,7 @@ mod tests {
     /// 78 only from 158 on).
     #[test]
     fn the_filtered_start_vector_converges_the_annulus_with_a_ring_beyond_the_count() {
-        let cfg = crate::config::Config::default();
-        let model = crate::aero::model::AeroModel::build(&cfg, crate::aero::model::AeroOptions::default(), &mut |_| {})
-            .expect("the default model");
+        let model = default_model();
         let pencil = &model.pencil;
         let rows = pencil.rows();
         let r_b = (crate::aero::model::MAX_MODE_CONDITION / CONDITION_FLOOR).powf(-1.0 / (rows - 2) as f64);
@@ -715,9 +720,7 @@ mod tests {
     /// count's thread run it ahead and the retry extend it).
     #[test]
     fn the_arnoldi_steps_are_the_same_stopped_extended_or_run_ahead() {
-        let cfg = crate::config::Config::default();
-        let model = crate::aero::model::AeroModel::build(&cfg, crate::aero::model::AeroOptions::default(), &mut |_| {})
-            .expect("the default model");
+        let model = default_model();
         let pencil = &model.pencil;
         let filter = start_filter(0.58, pencil.rows());
         let run = |capacity: usize, m: usize| {
