@@ -105,6 +105,19 @@ impl Structure {
     }
 }
 
+/// The aerodynamics, their steady loads and the coupled structure of `cfg`. The beam
+/// knows nothing of the air: its modes on another core meanwhile (the aerodynamics'
+/// error, if any, still comes first).
+fn build_all(cfg: &ValidConfig, on_stage: &mut dyn FnMut(&str)) -> Result<(AeroModel, SteadyLoads, Structure)> {
+    let (aero, modes) =
+        crate::parallel::join(|| AeroModel::build_valid(cfg, AeroOptions::default(), on_stage), || beam_modes(cfg));
+    let aero = aero?;
+    let steady = SteadyLoads::new(&aero);
+    on_stage("structure");
+    let structure = Structure::coupled(&aero, &steady, cfg, modes, on_stage)?;
+    Ok((aero, steady, structure))
+}
+
 /// `on_stage` that also writes down the stages announced (for [`Model::stages_run`]).
 fn recording<'a>(ran: &'a mut Vec<String>, on_stage: &'a mut dyn FnMut(&str)) -> impl FnMut(&str) + 'a {
     move |s: &str| {
@@ -129,16 +142,7 @@ impl Model {
         let config = cfg.validate()?;
         let mut ran = Vec::new();
         let mut stage = recording(&mut ran, on_stage);
-        // The beam knows nothing of the air: its modes on another core meanwhile (the
-        // aerodynamics' error, if any, still comes first).
-        let (aero, modes) = crate::parallel::join(
-            || AeroModel::build_valid(&config, AeroOptions::default(), &mut stage),
-            || beam_modes(&config),
-        );
-        let aero = aero?;
-        let steady = SteadyLoads::new(&aero);
-        stage("structure");
-        let structure = Structure::coupled(&aero, &steady, &config, modes, &mut stage)?;
+        let (aero, steady, structure) = build_all(&config, &mut stage)?;
         drop(stage);
         Ok(Model { config, aero, steady, structure, ran })
     }
@@ -154,14 +158,7 @@ impl Model {
         let mut stage = recording(&mut ran, on_stage);
         match rebuilds_between(&self.config, &config) {
             Some(Rebuilds::Aerodynamics) => {
-                let (aero, modes) = crate::parallel::join(
-                    || AeroModel::build_valid(&config, AeroOptions::default(), &mut stage),
-                    || beam_modes(&config),
-                );
-                let aero = aero?;
-                let steady = SteadyLoads::new(&aero);
-                stage("structure");
-                let structure = Structure::coupled(&aero, &steady, &config, modes, &mut stage)?;
+                let (aero, steady, structure) = build_all(&config, &mut stage)?;
                 self.aero = aero;
                 self.steady = steady;
                 self.structure = structure;

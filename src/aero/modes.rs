@@ -227,14 +227,17 @@ impl OuterArnoldi {
         self.steps
     }
 
-    /// One more step; false (and nothing done) when the process cannot go on: an
-    /// invariant subspace found, or no room (`reserve`).
+    /// One more step, its room doubled when full (`reserve`); false (and nothing done)
+    /// when the process cannot go on: an invariant subspace found, or n steps taken.
     pub(crate) fn step(&mut self) -> bool {
         let j = self.steps;
-        if self.invariant || j >= self.h.ncols() {
+        let n = self.q.nrows();
+        if self.invariant || j >= n {
             return false;
         }
-        let n = self.q.nrows();
+        if j == self.h.ncols() {
+            self.reserve(2 * j.max(1));
+        }
         let (q, h) = (&mut self.q, &mut self.h);
         // w = G q_j (its leading block's rows: G's last block column is zero).
         let mut w = leading_times(&self.first, q.col(j));
@@ -353,36 +356,29 @@ pub fn outer_modes(pencil: &WakePencil, n_a: usize, max_condition: f64) -> Optio
     // With a second core the Arnoldi process runs ahead from the first radius's filter
     // while the count decides how many steps it needs; the count stops it there (or at
     // once, should it trust another radius, whose filter may differ).
+    let count = || crate::aero::contour::count_in_annulus(pencil, &inners, 1.0);
     let (counted, ahead) = if crate::parallel::threads() > 1 {
         let target = std::sync::atomic::AtomicUsize::new(usize::MAX);
         let target = &target;
         let (counted, ahead) = crate::parallel::join(
             || {
-                let counted = crate::aero::contour::count_in_annulus(pencil, &inners, 1.0);
+                let counted = count();
                 let steps = counted.map_or(0, |(inner, count)| if inner == inners[0] { krylov_for(count) } else { 0 });
                 target.store(steps, std::sync::atomic::Ordering::Release);
                 counted
             },
             || {
-                // Room for four rings at first (the default needs 128 steps),
-                // doubled as needed up to the limit.
-                let mut room = limit.min(4 * rows);
-                let mut arnoldi = OuterArnoldi::new(pencil, start_filter(inners[0], rows), room);
-                while arnoldi.steps() < target.load(std::sync::atomic::Ordering::Acquire) {
-                    if arnoldi.steps() == room && room < limit {
-                        room = limit.min(2 * room);
-                        arnoldi.reserve(room);
-                    }
-                    if !arnoldi.step() {
-                        break;
-                    }
+                // Room for four rings at first (the default needs 128 steps); never
+                // beyond the limit, whatever the count says.
+                let mut arnoldi = OuterArnoldi::new(pencil, start_filter(inners[0], rows), limit.min(4 * rows));
+                while arnoldi.steps() < target.load(std::sync::atomic::Ordering::Acquire).min(limit) && arnoldi.step() {
                 }
                 arnoldi
             },
         );
         (counted, Some(ahead))
     } else {
-        (crate::aero::contour::count_in_annulus(pencil, &inners, 1.0), None)
+        (count(), None)
     };
     let (inner, count) = counted?;
     let mut krylov = krylov_for(count);
