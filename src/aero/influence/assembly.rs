@@ -48,10 +48,11 @@ pub struct InfluenceMatrices {
 
 /// Fills an n_rows × n_cols matrix (and a second one beside it when `two`) column by
 /// column, `f(column, its slice, the second's slice)`, on all cores natively and on one
-/// in wasm (which has no threads here). The matrices are zeroed before (written, so
-/// that each page is the process's own before a thread adds into it: a page first read
-/// as the kernel's shared zero page is replaced at the first write with a TLB flush on
-/// every core).
+/// in wasm (which has no threads here): the columns are handed out [`CHUNK`] at a time
+/// (`crate::parallel::for_each`), so that a core slowed by other work fills fewer. The
+/// matrices are zeroed before (written, so that each page is the process's own before a
+/// thread adds into it: a page first read as the kernel's shared zero page is replaced at
+/// the first write with a TLB flush on every core).
 fn fill_columns<F>(n_rows: usize, n_cols: usize, two: bool, f: F) -> (Mat<f64>, Mat<f64>)
 where
     F: Fn(usize, &mut [f64], &mut [f64]) + Sync,
@@ -61,35 +62,30 @@ where
     if n_rows == 0 || n_cols == 0 {
         return (a, b);
     }
-    let threads = crate::parallel::threads().min(n_cols).max(1);
-    let per = n_cols.div_ceil(threads);
-    let run = |first: usize, mut ca: MatMut<'_, f64>, mut cb: MatMut<'_, f64>| {
+    let mut chunks = Vec::with_capacity(n_cols.div_ceil(CHUNK));
+    let (mut rest_a, mut rest_b) = (a.as_mut(), b.as_mut());
+    let mut first = 0;
+    while first < n_cols {
+        let cols = CHUNK.min(n_cols - first);
+        let (ca, ra) = rest_a.split_at_col_mut(cols);
+        let (cb, rb) = rest_b.split_at_col_mut(if two { cols } else { 0 });
+        (rest_a, rest_b) = (ra, rb);
+        chunks.push((first, ca, cb));
+        first += cols;
+    }
+    crate::parallel::for_each(chunks, |(first, mut ca, mut cb): (usize, MatMut<'_, f64>, MatMut<'_, f64>)| {
         for m in 0..ca.ncols() {
             let cbm: &mut [f64] = if two { column(cb.as_mut(), m) } else { &mut [] };
             f(first + m, column(ca.as_mut(), m), cbm);
         }
-    };
-    if threads == 1 {
-        run(0, a.as_mut(), b.as_mut());
-    } else {
-        std::thread::scope(|s| {
-            let mut rest_a = a.as_mut();
-            let mut rest_b = b.as_mut();
-            let mut first = 0;
-            while first < n_cols {
-                let cols = per.min(n_cols - first);
-                let (ca, ra) = rest_a.split_at_col_mut(cols);
-                let (cb, rb) = if two { rest_b.split_at_col_mut(cols) } else { rest_b.split_at_col_mut(0) };
-                rest_a = ra;
-                rest_b = rb;
-                let run = &run;
-                s.spawn(move || run(first, ca, cb));
-                first += cols;
-            }
-        });
-    }
+    });
     (a, b)
 }
+
+/// Columns handed out at a time by [`fill_columns`]: 84 pieces of the default wing's 672
+/// body columns (half of them copies, skipped), a few microseconds of work each at the
+/// least, against a lock's fraction of one.
+const CHUNK: usize = 8;
 
 /// Column `j` of `m` as a slice (a faer matrix's columns are contiguous).
 fn column<'a>(m: MatMut<'a, f64>, j: usize) -> &'a mut [f64] {
