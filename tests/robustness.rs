@@ -308,6 +308,10 @@ fn a_sweep_whose_steps_keep_halving_stops_at_its_budget() {
     let speeds = cfg.speeds.values();
     let e = sweep(&system, &speeds, false).unwrap_err();
     assert_eq!(e.parameter(), Some("speeds.count"), "{e}");
+    // The model itself, whose grid roots are computed ahead on a second core (Counting
+    // cannot be shared, so it runs on one thread): the same halvings, the same budget
+    // and the same error, to the speed where the branches were lost.
+    assert_eq!(sweep(&model, &speeds, false).unwrap_err().to_string(), e.to_string());
     assert!(e.to_string().contains("denser sweep"), "{e}");
     let (planned, budget) = (planned_evaluations(6, speeds[0], speeds[5]), evaluation_budget(6, speeds[0], speeds[5]));
     assert_eq!(planned, 6 + 1 + 120);
@@ -317,8 +321,14 @@ fn a_sweep_whose_steps_keep_halving_stops_at_its_budget() {
     let dense = bemrom::config::SpeedRange { count: 52, ..cfg.speeds };
     let speeds = dense.values();
     system.calls.set(0);
-    if let Err(e) = sweep(&system, &speeds, false) {
+    let dense_result = sweep(&system, &speeds, false);
+    if let Err(e) = &dense_result {
         assert_eq!(e.parameter(), Some("speeds.count"), "{e}");
     }
+    let text = |r: &bemrom::Result<bemrom::aeroelastic::flutter::Sweep>| match r {
+        Ok(s) => serde_json::to_string(s).expect("serialises"),
+        Err(e) => e.to_string(),
+    };
+    assert_eq!(text(&sweep(&model, &speeds, false)), text(&dense_result));
     assert!(system.calls.get() <= evaluation_budget(52, speeds[0], speeds[51]), "{}", system.calls.get());
 }

@@ -20,7 +20,7 @@
 
 use std::sync::OnceLock;
 
-use bemrom::aeroelastic::flutter::{sweep, Sweep};
+use bemrom::aeroelastic::flutter::{branch_roots_at, sweep, StateSystem, Sweep};
 use bemrom::aeroelastic::state_space::AeroelasticModel;
 use bemrom::analysis::{aeroelastic_model, flutter, AeroModel, AeroOptions};
 use bemrom::Config;
@@ -252,4 +252,40 @@ fn divergence_is_where_a_real_root_of_the_state_matrix_crosses_zero() {
     // And the analysis reports the same.
     let analysis = flutter(&Config::default(), false, &mut |_| {}).expect("the default runs");
     assert_eq!(analysis.divergence, Some(reported));
+}
+
+/// The model without [`StateSystem::shared`]: every root on the sweep's own thread.
+struct OneThread<'a>(&'a AeroelasticModel);
+
+impl StateSystem for OneThread<'_> {
+    fn state_matrix(&self, u: f64) -> faer::Mat<f64> {
+        self.0.state_matrix(u)
+    }
+    fn structural_entries(&self) -> Vec<usize> {
+        self.0.structural_entries()
+    }
+    fn vacuum_frequencies(&self) -> Vec<f64> {
+        self.0.vacuum_frequencies()
+    }
+}
+
+/// With a second core the grid's roots are computed ahead, from the last speed down,
+/// while the sweep follows the branches up (`flutter.rs`' `Ahead`): the same sweep to
+/// the bit as on one thread (the roots at a speed are a function of the speed alone),
+/// for the fine grid, the default one with every root kept, and the branches followed
+/// to a speed between the grid's. On a one-core machine both sides run on one thread
+/// and the comparison still holds.
+#[test]
+fn the_roots_computed_ahead_on_a_second_core_give_the_same_sweep() {
+    let s = setup();
+    let json = |sw: &Sweep| serde_json::to_string(sw).expect("a sweep serialises");
+    let one = sweep(&OneThread(&s.model), &s.speeds, false).expect("the fine sweep runs on one thread");
+    assert_eq!(json(&one), json(&s.fine));
+    let default: Vec<f64> = Config::default().speeds.values();
+    let (ahead, alone) = (sweep(&s.model, &default, true), sweep(&OneThread(&s.model), &default, true));
+    assert_eq!(json(&ahead.expect("runs")), json(&alone.expect("runs")));
+    let (ahead, alone) =
+        (branch_roots_at(&s.model, &default, 2.345), branch_roots_at(&OneThread(&s.model), &default, 2.345));
+    let bits = |r: Vec<c64>| r.iter().map(|z| (z.re.to_bits(), z.im.to_bits())).collect::<Vec<_>>();
+    assert_eq!(bits(ahead.expect("follows")), bits(alone.expect("follows")));
 }

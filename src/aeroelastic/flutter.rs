@@ -9,6 +9,9 @@
 //! Flutter is a structural branch's Re λ crossing zero upward, refined by bisection on U
 //! along the tracked branch. The U-g and U-ω graphs are Re λ/ω_θ and Im λ/ω_θ (ω_θ = 1).
 
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::{Mutex, PoisonError};
+
 use faer::{c64, Mat};
 use serde::{Deserialize, Serialize};
 
@@ -92,6 +95,12 @@ pub trait StateSystem {
     fn exhausted(&self) -> bool {
         false
     }
+    /// The same system as one that other threads may use, when it can be shared: the
+    /// sweep then computes the grid's roots ahead on a second core (`Ahead`). `None`
+    /// (the default): every root on the caller's thread.
+    fn shared(&self) -> Option<&(dyn StateSystem + Sync)> {
+        None
+    }
 }
 
 /// Below this fraction of the highest in-vacuo frequency a crossing's ω is zero: a real
@@ -122,10 +131,32 @@ pub fn evaluation_budget(count: usize, min: f64, max: f64) -> usize {
     planned_evaluations(count, min, max).saturating_mul(3).saturating_add(count)
 }
 
-/// A system that counts the state matrices asked of it against a budget.
+/// A system that counts the state matrices asked of it against a budget, with the
+/// grid's roots computed ahead when there are.
 struct Counted<'a> {
     system: &'a dyn StateSystem,
     left: std::cell::Cell<usize>,
+    ahead: Option<&'a Ahead<'a>>,
+}
+
+impl Counted<'_> {
+    /// The roots at `u`, counted against the budget as a state matrix asked for (so the
+    /// budget means the same whether they were computed ahead or here).
+    fn roots(&self, u: f64, entries: &[usize]) -> Result<Vec<Root>> {
+        if self.exhausted() {
+            return Err(Error::Numerical {
+                what: format!(
+                    "{LOST} within the sweep's budget of eigen decompositions (halving the steps near U = {})",
+                    crate::error::short(u)
+                ),
+            });
+        }
+        self.left.set(self.left.get().saturating_sub(1));
+        match self.ahead.and_then(|a| a.take(u)) {
+            Some(found) => found,
+            None => roots_at(self.system, u, entries),
+        }
+    }
 }
 
 impl StateSystem for Counted<'_> {
@@ -144,15 +175,83 @@ impl StateSystem for Counted<'_> {
     }
 }
 
-fn roots_at(system: &dyn StateSystem, u: f64, entries: &[usize]) -> Result<Vec<Root>> {
-    if system.exhausted() {
-        return Err(Error::Numerical {
-            what: format!(
-                "{LOST} within the sweep's budget of eigen decompositions (halving the steps near U = {})",
-                crate::error::short(u)
-            ),
-        });
+/// The roots at the grid's speeds computed on a second core while the sweep follows the
+/// branches: from the last speed down, while the sweep goes up from the first, each
+/// speed claimed by one side, so that none is computed twice but the one where they
+/// meet (the sweep does not wait for it: it computes it too). The roots at a speed are
+/// a function of the speed alone ([`roots_at`]), so the sweep's result is the same to
+/// the bit whichever side computed them. Those not yet used are kept: at most the
+/// grid's upper part, a few kilobytes a speed.
+struct Ahead<'a> {
+    speeds: &'a [f64],
+    slots: Vec<Slot>,
+    /// Set when the sweep is over (or failed): the other side stops.
+    over: AtomicBool,
+}
+
+/// One speed of [`Ahead`]: whether a side has claimed it, and its roots once the other
+/// side has computed them (taken when used).
+#[derive(Default)]
+struct Slot {
+    claimed: AtomicBool,
+    roots: Mutex<Option<Result<Vec<Root>>>>,
+}
+
+impl<'a> Ahead<'a> {
+    fn new(speeds: &'a [f64]) -> Self {
+        Ahead { speeds, slots: speeds.iter().map(|_| Slot::default()).collect(), over: AtomicBool::new(false) }
     }
+
+    /// The other side: the roots from the last speed down to where the sweep has come.
+    fn fill(&self, system: &(dyn StateSystem + Sync), entries: &[usize]) {
+        for (slot, &u) in self.slots.iter().zip(self.speeds).rev() {
+            if self.over.load(Ordering::Acquire) || slot.claimed.swap(true, Ordering::AcqRel) {
+                return;
+            }
+            let roots = roots_at(system, u, entries);
+            *slot.roots.lock().unwrap_or_else(PoisonError::into_inner) = Some(roots);
+        }
+    }
+
+    /// The sweep's side at `u`: the roots computed ahead, if `u` is a speed of the grid
+    /// and they are ready; else `None` (the speed claimed, if it was not), for the
+    /// caller to compute. Ready roots are taken: asked for again (a halved step returns
+    /// to its end), they are computed again, as without this.
+    fn take(&self, u: f64) -> Option<Result<Vec<Root>>> {
+        let i = self.speeds.binary_search_by(|s| s.total_cmp(&u)).ok()?;
+        let slot = &self.slots[i];
+        if !slot.claimed.swap(true, Ordering::AcqRel) {
+            return None;
+        }
+        slot.roots.lock().unwrap_or_else(PoisonError::into_inner).take()
+    }
+}
+
+/// [`sweep_grid`] on a checked grid, within its [`evaluation_budget`], with the grid's
+/// roots computed ahead on a second core when the system can be shared and there is one.
+fn sweep_counted(system: &dyn StateSystem, speeds: &[f64], keep_roots: bool, crossings_too: bool) -> Result<Sweep> {
+    let (n, first, last) = (speeds.len(), speeds[0], speeds[speeds.len() - 1]);
+    let left = std::cell::Cell::new(evaluation_budget(n, first, last));
+    let Some(shared) = system.shared().filter(|_| crate::parallel::threads() > 1) else {
+        return sweep_grid(&Counted { system, left, ahead: None }, speeds, keep_roots, crossings_too);
+    };
+    let ahead = Ahead::new(speeds);
+    let entries = system.structural_entries();
+    let (swept, ()) = crate::parallel::join(
+        || {
+            let counted = Counted { system, left, ahead: Some(&ahead) };
+            let swept = sweep_grid(&counted, speeds, keep_roots, crossings_too);
+            ahead.over.store(true, Ordering::Release);
+            swept
+        },
+        || ahead.fill(shared, &entries),
+    );
+    swept
+}
+
+/// The roots at `u`: the eigenvalues of A(U) with the structural entries of their
+/// eigenvectors (`crate::linalg::roots`), a function of `u` alone.
+fn roots_at(system: &dyn StateSystem, u: f64, entries: &[usize]) -> Result<Vec<Root>> {
     let a = system.state_matrix(u);
     // upper_roots refuses a matrix with any entry not finite; the speed is added here.
     let roots = crate::linalg::roots::upper_roots(&a, entries).map_err(|e| match e {
@@ -208,7 +307,7 @@ fn assign(prev: &[Root], predicted: &[c64], cands: &[Root]) -> Option<Vec<usize>
 /// Follows the branches from speed `u0` (roots `at0`, previous eigenvalues `before` for
 /// the prediction) to `u1`, halving the step where the match is not clear.
 fn advance(
-    system: &dyn StateSystem,
+    system: &Counted<'_>,
     entries: &[usize],
     u0: f64,
     at0: &[Root],
@@ -216,7 +315,7 @@ fn advance(
     u1: f64,
     depth: usize,
 ) -> Result<Vec<Root>> {
-    let cands = roots_at(system, u1, entries)?;
+    let cands = system.roots(u1, entries)?;
     let predicted: Vec<c64> = match before {
         Some((ub, lb)) if (u0 - ub).abs() > 0.0 => {
             let t = (u1 - u0) / (u0 - ub);
@@ -318,9 +417,7 @@ pub fn check_speeds(speeds: &[f64]) -> Result<()> {
 /// A failure to follow the branches is an error of `speeds.count` (a denser sweep).
 pub fn sweep(system: &dyn StateSystem, speeds: &[f64], keep_roots: bool) -> Result<Sweep> {
     check_speeds(speeds)?;
-    let (n, first, last) = (speeds.len(), speeds[0], speeds[speeds.len() - 1]);
-    let counted = Counted { system, left: std::cell::Cell::new(evaluation_budget(n, first, last)) };
-    sweep_grid(&counted, speeds, keep_roots, true).map_err(|e| lost_as_count(e, speeds))
+    sweep_counted(system, speeds, keep_roots, true).map_err(|e| lost_as_count(e, speeds))
 }
 
 /// The roots of every branch at one speed `u` > 0, followed as the sweep follows them:
@@ -348,9 +445,7 @@ pub fn branch_roots_at(system: &dyn StateSystem, speeds: &[f64], u: f64) -> Resu
     }
     // The branches only: no crossing is refined (that was most of a root's cost).
     check_speeds(&grid)?;
-    let (n, first, last) = (grid.len(), grid[0], grid[grid.len() - 1]);
-    let counted = Counted { system, left: std::cell::Cell::new(evaluation_budget(n, first, last)) };
-    let swept = sweep_grid(&counted, &grid, false, false).map_err(|e| lost_as_count(e, &grid))?;
+    let swept = sweep_counted(system, &grid, false, false).map_err(|e| lost_as_count(e, &grid))?;
     Ok(swept
         .branches
         .iter()
@@ -363,14 +458,14 @@ pub fn branch_roots_at(system: &dyn StateSystem, speeds: &[f64], u: f64) -> Resu
 /// a branch already unstable at the first speed crossed below the range (it is listed in
 /// [`Sweep::unstable_at_start`], and the flutter point is `None`). So the flutter point
 /// lies in the swept range or is `None`.
-fn sweep_grid(system: &dyn StateSystem, speeds: &[f64], keep_roots: bool, crossings_too: bool) -> Result<Sweep> {
+fn sweep_grid(system: &Counted<'_>, speeds: &[f64], keep_roots: bool, crossings_too: bool) -> Result<Sweep> {
     let entries = system.structural_entries();
     let freqs = system.vacuum_frequencies();
     let nq = freqs.len();
     // Start near U = 0, where the structural roots are the in-vacuo modes, and march to
     // the first speed of the grid.
     let u_start = (0.01 * freqs.iter().cloned().fold(f64::INFINITY, f64::min)).min(0.5 * speeds[0]);
-    let mut current = identify(&roots_at(system, u_start, &entries)?, &freqs)?;
+    let mut current = identify(&system.roots(u_start, &entries)?, &freqs)?;
     let mut u_prev = u_start;
     let mut before: Option<(f64, Vec<c64>)> = None;
     // The march up to the first speed in steps no longer than the grid's (at most 200
@@ -444,7 +539,7 @@ fn sweep_grid(system: &dyn StateSystem, speeds: &[f64], keep_roots: bool, crossi
 /// 34 of bisection for the default case). It stops, like bisection, when the bracket is
 /// narrower than 1e-10 U, so the speed is the same to that width.
 fn refine_crossing(
-    system: &dyn StateSystem,
+    system: &Counted<'_>,
     entries: &[usize],
     b: usize,
     ua: f64,

@@ -376,6 +376,9 @@ impl crate::aeroelastic::flutter::StateSystem for AeroelasticModel {
     fn vacuum_frequencies(&self) -> Vec<f64> {
         self.frequencies.clone()
     }
+    fn shared(&self) -> Option<&(dyn crate::aeroelastic::flutter::StateSystem + Sync)> {
+        Some(self)
+    }
 }
 
 #[cfg(test)]
