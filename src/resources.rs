@@ -11,7 +11,7 @@
 //! | eigenanalysis | + 2 n_s n_W (H and the blocks F_r); then the dense G and its Hessenberg form (2 n_W²) or the largest Arnoldi basis ((m + 1) n_W, m ≤ 800), or the kept modes (4 n_a n_W: two complex vectors each) |
 //! | rom | + the modes and 2 n_a n_W + 12 n_a n_B + 3 n_a² of ROM arrays |
 //! | structure | + 11 (3 n_e,beam)² (the beam's dense M, K, their factors and eigenvectors) |
-//! | sweep | + 12 n² for n = 2 n_q + n_a + 1 (P, R, A(U), its Schur form and complex eigenvectors), + the stored roots |
+//! | sweep | + 12 n² for n = 2 n_q + n_a + 1 (P, R, A(U), its Schur form and complex eigenvectors), + the stored roots, + the roots of up to 32 speeds computed ahead on a second core |
 //!
 //! and 3 % and [`BASE_BYTES`] on top, for what the process holds besides (measured:
 //! docs/limits.md).
@@ -27,7 +27,7 @@
 //! its modes and responses) is held to the estimate of its own stages ([`Scope::Aero`]).
 
 use crate::aero::modes::{DENSE_LIMIT, KRYLOV_LIMIT};
-use crate::aeroelastic::flutter::planned_evaluations;
+use crate::aeroelastic::flutter::{planned_evaluations, AHEAD};
 use crate::config::{Config, MeshSpec, ValidConfig};
 use crate::error::{Error, Result};
 
@@ -246,9 +246,12 @@ pub fn estimate(s: &Sizes) -> Estimate {
     // step halving where branches are unclear is not counted: it may take the sweep to
     // its budget, three times this ([`crate::aeroelastic::flutter::evaluation_budget`]).
     // The ROM may keep fewer modes than asked (the ill-conditioned are left out): n
-    // counts all. Each speed keeps its roots.
+    // counts all. Each speed keeps its roots; natively, up to AHEAD speeds' roots are
+    // computed ahead of the sweep, each n eigenvalues with their 2 n_q structural
+    // entries (complex, and a vector's three words).
     let solves = planned_evaluations(s.speeds, s.speed_min, s.speed_max) as f64;
-    let sweep = coupling + 12.0 * n * n + 2.0 * speeds * n;
+    let ahead = speeds.min(AHEAD as f64) * n * (5.0 + 4.0 * nq);
+    let sweep = coupling + 12.0 * n * n + 2.0 * speeds * n + ahead;
     let sweep_seconds = solves * (SPEED_SECONDS * n * n + EIGEN_SECONDS * n.powi(3));
 
     // What the system sees: the live bytes, 3 % for the arrays not counted (measured:

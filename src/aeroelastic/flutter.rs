@@ -9,7 +9,7 @@
 //! Flutter is a structural branch's Re λ crossing zero upward, refined by bisection on U
 //! along the tracked branch. The U-g and U-ω graphs are Re λ/ω_θ and Im λ/ω_θ (ω_θ = 1).
 
-use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 use std::sync::{Mutex, PoisonError};
 
 use faer::{c64, Mat};
@@ -176,18 +176,26 @@ impl StateSystem for Counted<'_> {
 }
 
 /// The roots at the grid's speeds computed on a second core while the sweep follows the
-/// branches: from the last speed down, while the sweep goes up from the first, each
-/// speed claimed by one side, so that none is computed twice but the one where they
-/// meet (the sweep does not wait for it: it computes it too). The roots at a speed are
-/// a function of the speed alone ([`roots_at`]), so the sweep's result is the same to
-/// the bit whichever side computed them. Those not yet used are kept: at most the
-/// grid's upper part, a few kilobytes a speed.
+/// branches up from the first speed: the other side takes the [`AHEAD`] speeds above the
+/// highest the sweep has asked for and computes them from the top down, so that the two
+/// meet in the middle, each speed claimed by one side; then the next block. None is
+/// computed twice but the one where they meet (the sweep does not wait for it: it
+/// computes it too). The roots at a speed are a function of the speed alone
+/// ([`roots_at`]), so the sweep's result is the same to the bit whichever side computed
+/// them.
 struct Ahead<'a> {
     speeds: &'a [f64],
     slots: Vec<Slot>,
+    /// The highest index of `speeds` the sweep has asked for.
+    reached: AtomicUsize,
     /// Set when the sweep is over (or failed): the other side stops.
     over: AtomicBool,
 }
+
+/// How many speeds above the sweep's the other side of [`Ahead`] may compute: a bound
+/// on the roots held (each speed's n eigenvalues with their structural entries,
+/// [`crate::resources`]).
+pub const AHEAD: usize = 32;
 
 /// One speed of [`Ahead`]: whether a side has claimed it, and its roots once the other
 /// side has computed them (taken when used).
@@ -199,17 +207,36 @@ struct Slot {
 
 impl<'a> Ahead<'a> {
     fn new(speeds: &'a [f64]) -> Self {
-        Ahead { speeds, slots: speeds.iter().map(|_| Slot::default()).collect(), over: AtomicBool::new(false) }
+        Ahead {
+            speeds,
+            slots: speeds.iter().map(|_| Slot::default()).collect(),
+            reached: AtomicUsize::new(0),
+            over: AtomicBool::new(false),
+        }
     }
 
-    /// The other side: the roots from the last speed down to where the sweep has come.
+    /// The other side: block by block, the unclaimed speeds below [`AHEAD`] above the
+    /// sweep's, from the top down to the first claimed one; waiting (a short sleep) while
+    /// the sweep has not moved on; done when every speed is claimed or the sweep is over.
     fn fill(&self, system: &(dyn StateSystem + Sync), entries: &[usize]) {
-        for (slot, &u) in self.slots.iter().zip(self.speeds).rev() {
-            if self.over.load(Ordering::Acquire) || slot.claimed.swap(true, Ordering::AcqRel) {
-                return;
+        let n = self.speeds.len();
+        while !self.over.load(Ordering::Acquire) {
+            let top = (self.reached.load(Ordering::Acquire) + AHEAD).min(n);
+            let mut computed = false;
+            for (slot, &u) in self.slots[..top].iter().zip(self.speeds).rev() {
+                if self.over.load(Ordering::Acquire) || slot.claimed.swap(true, Ordering::AcqRel) {
+                    break;
+                }
+                let roots = roots_at(system, u, entries);
+                *slot.roots.lock().unwrap_or_else(PoisonError::into_inner) = Some(roots);
+                computed = true;
             }
-            let roots = roots_at(system, u, entries);
-            *slot.roots.lock().unwrap_or_else(PoisonError::into_inner) = Some(roots);
+            if !computed {
+                if top == n {
+                    return;
+                }
+                std::thread::sleep(std::time::Duration::from_micros(50));
+            }
         }
     }
 
@@ -219,6 +246,7 @@ impl<'a> Ahead<'a> {
     /// to its end), they are computed again, as without this.
     fn take(&self, u: f64) -> Option<Result<Vec<Root>>> {
         let i = self.speeds.binary_search_by(|s| s.total_cmp(&u)).ok()?;
+        self.reached.fetch_max(i, Ordering::AcqRel);
         let slot = &self.slots[i];
         if !slot.claimed.swap(true, Ordering::AcqRel) {
             return None;
