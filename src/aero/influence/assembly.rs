@@ -62,6 +62,18 @@ where
     if n_rows == 0 || n_cols == 0 {
         return (a, b);
     }
+    let fill = |first: usize, mut ca: MatMut<'_, f64>, mut cb: MatMut<'_, f64>| {
+        for m in 0..ca.ncols() {
+            let cbm: &mut [f64] = if two { column(cb.as_mut(), m) } else { &mut [] };
+            f(first + m, column(ca.as_mut(), m), cbm);
+        }
+    };
+    if crate::parallel::threads() < 2 {
+        // Called directly where there is one thread (wasm): through `for_each`'s loop V8
+        // ran the default's influence stage 15 % slower (Node, A/B both orders).
+        fill(0, a.as_mut(), b.as_mut());
+        return (a, b);
+    }
     let mut chunks = Vec::with_capacity(n_cols.div_ceil(CHUNK));
     let (mut rest_a, mut rest_b) = (a.as_mut(), b.as_mut());
     let mut first = 0;
@@ -73,18 +85,13 @@ where
         chunks.push((first, ca, cb));
         first += cols;
     }
-    crate::parallel::for_each(chunks, |(first, mut ca, mut cb): (usize, MatMut<'_, f64>, MatMut<'_, f64>)| {
-        for m in 0..ca.ncols() {
-            let cbm: &mut [f64] = if two { column(cb.as_mut(), m) } else { &mut [] };
-            f(first + m, column(ca.as_mut(), m), cbm);
-        }
-    });
+    crate::parallel::for_each(chunks, |(first, ca, cb)| fill(first, ca, cb));
     (a, b)
 }
 
 /// Columns handed out at a time by [`fill_columns`]: 84 pieces of the default wing's 672
-/// body columns (half of them copies, skipped), a few microseconds of work each at the
-/// least, against a lock's fraction of one.
+/// body columns (half of them copies, skipped) and 77 of its 610 wake elements', 50–150 µs
+/// of work each, against a lock's fraction of a microsecond.
 const CHUNK: usize = 8;
 
 /// Column `j` of `m` as a slice (a faer matrix's columns are contiguous).
