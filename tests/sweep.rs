@@ -289,3 +289,37 @@ fn the_roots_computed_ahead_on_a_second_core_give_the_same_sweep() {
     let bits = |r: Vec<c64>| r.iter().map(|z| (z.re.to_bits(), z.im.to_bits())).collect::<Vec<_>>();
     assert_eq!(bits(ahead.expect("follows")), bits(alone.expect("follows")));
 }
+
+/// The model, shared with the sweep's second core, whose state matrix panics above
+/// U = 1 on the thread that calls the sweep only.
+struct PanicsHere<'a> {
+    model: &'a AeroelasticModel,
+    here: std::thread::ThreadId,
+}
+
+impl StateSystem for PanicsHere<'_> {
+    fn state_matrix(&self, u: f64) -> faer::Mat<f64> {
+        assert!(u <= 1.0 || std::thread::current().id() != self.here, "the sweep's own thread at U = {u}");
+        self.model.state_matrix(u)
+    }
+    fn structural_entries(&self) -> Vec<usize> {
+        self.model.structural_entries()
+    }
+    fn vacuum_frequencies(&self) -> Vec<f64> {
+        self.model.vacuum_frequencies()
+    }
+    fn shared(&self) -> Option<&(dyn StateSystem + Sync)> {
+        Some(self)
+    }
+}
+
+/// A panic in the sweep reaches its caller, and the second core's side stops rather
+/// than wait for the sweep to move on (before, this test hung).
+#[test]
+fn a_panic_in_the_sweep_reaches_the_caller_with_the_roots_ahead() {
+    let s = setup();
+    let system = PanicsHere { model: &s.model, here: std::thread::current().id() };
+    let speeds = Config::default().speeds.values();
+    let caught = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| sweep(&system, &speeds, false)));
+    assert!(caught.is_err(), "the sweep's panic is resumed on the caller");
+}

@@ -255,6 +255,15 @@ impl<'a> Ahead<'a> {
     }
 }
 
+/// Sets its flag when dropped.
+struct Over<'a>(&'a AtomicBool);
+
+impl Drop for Over<'_> {
+    fn drop(&mut self) {
+        self.0.store(true, Ordering::Release);
+    }
+}
+
 /// [`sweep_grid`] on a checked grid, within its [`evaluation_budget`], with the grid's
 /// roots computed ahead on a second core when the system can be shared and there is one.
 fn sweep_counted(system: &dyn StateSystem, speeds: &[f64], keep_roots: bool, crossings_too: bool) -> Result<Sweep> {
@@ -267,10 +276,10 @@ fn sweep_counted(system: &dyn StateSystem, speeds: &[f64], keep_roots: bool, cro
     let entries = system.structural_entries();
     let (swept, ()) = crate::parallel::join(
         || {
-            let counted = Counted { system, left, ahead: Some(&ahead) };
-            let swept = sweep_grid(&counted, speeds, keep_roots, crossings_too);
-            ahead.over.store(true, Ordering::Release);
-            swept
+            // `over` is set however the sweep ends, a panic included: the other side
+            // would otherwise wait for it to move on, and the join for the other side.
+            let _over = Over(&ahead.over);
+            sweep_grid(&Counted { system, left, ahead: Some(&ahead) }, speeds, keep_roots, crossings_too)
         },
         || ahead.fill(shared, &entries),
     );
