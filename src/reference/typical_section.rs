@@ -411,7 +411,13 @@ impl Model {
 
     /// The p-k residual det(p²M + pB(C) + K(C)) / det M with C = C(Im p · b/U).
     fn pk_residual(&self, u: f64, p: c64) -> c64 {
-        let (mass, damp, stiff) = self.pk_matrices(u, theodorsen(p.im / u));
+        self.pk_residual_with(u, p, theodorsen(p.im / u))
+    }
+
+    /// [`Model::pk_residual`] with C given: for a p whose Im p is the one C was
+    /// evaluated at (Newton's real-direction differences), the same double.
+    fn pk_residual_with(&self, u: f64, p: c64, c: c64) -> c64 {
+        let (mass, damp, stiff) = self.pk_matrices(u, c);
         let d = |r: usize, col: usize| p * p * mass[r][col] + p * damp[r][col] + stiff[r][col];
         let det_m = mass[0][0] * mass[1][1] - mass[0][1] * mass[1][0];
         (d(0, 0) * d(1, 1) - d(0, 1) * d(1, 0)) / det_m
@@ -428,11 +434,14 @@ impl Model {
         let mut p = p0;
         let mut converged = false;
         for _ in 0..40 {
-            let f = self.pk_residual(u, p);
+            // C(k) once for p and its real-direction neighbours (the same Im p, so the
+            // same k: two of the five Theodorsen evaluations of a Newton step saved).
+            let c = theodorsen(p.im / u);
+            let f = self.pk_residual_with(u, p, c);
             let h = 1e-6 * p.norm().max(1.0);
             let hr = c64::new(h, 0.0);
             let hi = c64::new(0.0, h);
-            let fs = (self.pk_residual(u, p + hr) - self.pk_residual(u, p - hr)) / (2.0 * h);
+            let fs = (self.pk_residual_with(u, p + hr, c) - self.pk_residual_with(u, p - hr, c)) / (2.0 * h);
             let fw = (self.pk_residual(u, p + hi) - self.pk_residual(u, p - hi)) / (2.0 * h);
             // [Re fs, Re fw; Im fs, Im fw] (dσ, dω) = −(Re f, Im f)
             let det = fs.re * fw.im - fw.re * fs.im;
