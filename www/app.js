@@ -547,7 +547,11 @@ function run(live = false) {
   if ($('estimate').checked && !live) startEstimate(config);
   else stopEstimate();
   showEstimate();
-  running.section = sectionOf(config);
+  // A live step's 2-D reference waits until its result is drawn (finish): computed here,
+  // beside the worker, it took the core the worker needed on a loaded machine (a step
+  // drawn in 20.5 ms against 17.7 with a busy loop on the second core, 30 steps in the
+  // page). A run's is computed here, while the worker builds the aerodynamics.
+  running.section = live && last ? null : sectionOf(config);
 }
 
 // ---- live structural inputs ------------------------------------------------------------
@@ -666,7 +670,9 @@ function finish(data) {
   const { t0, config, reference, live, section } = running;
   const arrived = performance.now() - t0;
   const secs = (arrived / 1000).toFixed(2);
-  last = { config, reference, analysis: data.analysis, wing: data.wing, ...section };
+  // Until a live step's own 2-D reference is computed (below), the last one stays.
+  const shown = section ?? { section: last.section, sectionError: last.sectionError };
+  last = { config, reference, analysis: data.analysis, wing: data.wing, ...shown };
   // The graphs first: the canvas reads its size from a layout that no text of this
   // result has changed yet (drawn after them, it forced a layout: 3 ms of a live step
   // against 1).
@@ -688,6 +694,14 @@ function finish(data) {
   lastRun = { analysis: data.wall, worker: data.total, arrived, drawn: performance.now() - t0 };
   showEstimate();
   modeView.onResult(last, live);
+  if (!section) {
+    setTimeout(() => {
+      if (last.config !== config) return; // a newer result has its own
+      Object.assign(last, sectionOf(config));
+      redraw();
+      showResults(false);
+    });
+  }
   if (livePending) {
     livePending = false;
     liveChange();

@@ -609,6 +609,13 @@ try {
     const nativeLive = JSON.parse(execFileSync(bin, ['flutter', '--x-alpha', '0.11', '--format', 'json'], { encoding: 'utf8' }));
     assert.ok(Math.abs(live.a.flutter.speed - nativeLive.flutter.speed) <= 1e-4 * nativeLive.flutter.speed,
       `live U_F ${live.a.flutter.speed} vs native ${nativeLive.flutter.speed}`);
+    // The step's 2-D reference follows its drawing (app.js, finish): the typical section
+    // of x_α 0.11, as the CLI computes it (the same p-k iteration; 1e-9 for libm's last bits).
+    const native2d = JSON.parse(execFileSync(bin, ['typical-section', '--x-alpha', '0.11', '--format', 'json'], { encoding: 'utf8' }));
+    await page.waitForFunction((u) => {
+      const s = window.bemromPage.last.section;
+      return s && s.flutter && Math.abs(s.flutter.speed - u) <= 1e-9 * u;
+    }, native2d.flutter.speed, { timeout: 5000 });
     log(`live input: x_α 0.1 → 0.11 re-ran in ${liveMs} ms (key to result; stages ${live.a.timings.map(([s, ms]) => `${s} ${ms.toFixed(0)}`).join(', ')}); U_F ${before} → ${live.a.flutter.speed}`);
     // A drag is many such steps: eight more (down and up in turn), each awaited. The
     // first call of new code in a tab runs in V8's baseline tier, so the steps after it
