@@ -11,7 +11,7 @@
 //! | eigenanalysis | + 2 n_s n_W (H and the blocks F_r); then the dense G and its Hessenberg form (2 n_W²) or the largest Arnoldi basis ((m + 1) n_W, m ≤ 800), or the kept modes (4 n_a n_W: two complex vectors each) |
 //! | rom | + the modes and 2 n_a n_W + 12 n_a n_B + 3 n_a² of ROM arrays |
 //! | structure | + 11 (3 n_e,beam)² (the beam's dense M, K, their factors and eigenvectors) |
-//! | sweep | + 12 n² for n = 2 n_q + n_a + 1 (P, R, A(U), its Schur form and complex eigenvectors), + the stored roots, + the roots of up to 32 speeds computed ahead on a second core |
+//! | sweep | + 12 n² for n = 2 n_q + n_a + 1 (P, R, A(U), its Schur form and complex eigenvectors), + the stored roots, + the roots of up to [`AHEAD`] speeds computed ahead on a second core |
 //!
 //! and 3 % and [`BASE_BYTES`] on top, for what the process holds besides (measured:
 //! docs/limits.md).

@@ -548,9 +548,9 @@ function run(live = false) {
   else stopEstimate();
   showEstimate();
   // A live step's 2-D reference waits until its result is drawn (finish): computed here,
-  // beside the worker, it took the core the worker needed on a loaded machine (a step
-  // drawn in 20.5 ms against 17.7 with a busy loop on the second core, 30 steps in the
-  // page). A run's is computed here, while the worker builds the aerodynamics.
+  // beside the worker, it took the core the worker needed on a loaded machine (30 steps
+  // in the page with a busy loop on the second core: drawn in 20.4–20.6 ms, 18.6–19.3
+  // after). A run's is computed here, while the worker builds the aerodynamics.
   running.section = live && last ? null : sectionOf(config);
 }
 

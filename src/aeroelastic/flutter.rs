@@ -192,7 +192,7 @@ struct Ahead<'a> {
     over: AtomicBool,
 }
 
-/// How many speeds above the sweep's the other side of [`Ahead`] may compute: a bound
+/// How many speeds above the sweep's the other side of `Ahead` may compute: a bound
 /// on the roots held (each speed's n eigenvalues with their structural entries,
 /// [`crate::resources`]).
 pub const AHEAD: usize = 32;
@@ -223,7 +223,7 @@ impl<'a> Ahead<'a> {
         while !self.over.load(Ordering::Acquire) {
             let top = (self.reached.load(Ordering::Acquire) + AHEAD).min(n);
             let mut computed = false;
-            for (slot, &u) in self.slots[..top].iter().zip(self.speeds).rev() {
+            for (slot, &u) in self.slots[..top].iter().zip(&self.speeds[..top]).rev() {
                 if self.over.load(Ordering::Acquire) || slot.claimed.swap(true, Ordering::AcqRel) {
                     break;
                 }
