@@ -16,7 +16,9 @@ fn bench(c: &mut Criterion) {
     for preset in [MeshPreset::Coarse, MeshPreset::Paper] {
         let cfg = Config { mesh: MeshSpec::Preset(preset), ..Config::default() };
         let label = format!("{preset:?}").to_lowercase();
-        let model = AeroModel::build(&cfg, AeroOptions::default(), &mut |_| {}).expect("builds");
+        let model = bemrom::Case::of_purpose(&cfg, bemrom::Purpose::Aero)
+            .and_then(|case| AeroModel::build(case.wing(), case.config(), AeroOptions::default(), &mut |_| {}))
+            .expect("builds");
         group.bench_function(BenchmarkId::new("wake_pencil", &label), |b| {
             b.iter(|| WakePencil::new(&model.steady, &model.matrices.wake, model.mesh.wake_rows))
         });
@@ -31,14 +33,22 @@ fn bench(c: &mut Criterion) {
             b.iter(|| modes(fallback).expect("modes"))
         });
         group.bench_function(BenchmarkId::new("build_to_rom", &label), |b| {
-            b.iter(|| AeroModel::build(&cfg, AeroOptions::default(), &mut |_| {}).expect("builds"))
+            b.iter(|| {
+                bemrom::Case::of_purpose(&cfg, bemrom::Purpose::Aero)
+                    .and_then(|case| AeroModel::build(case.wing(), case.config(), AeroOptions::default(), &mut |_| {}))
+                    .expect("builds")
+            })
         });
     }
     // The whole flutter analysis, wing alone and wing-body (D/c 0.4), coarse mesh.
     for (label, d) in [("wing_alone", 0.0), ("wing_body", 0.4)] {
         let cfg = Config { body_diameter_ratio: d, ..Config::default() };
         group.bench_function(BenchmarkId::new("flutter_coarse", label), |b| {
-            b.iter(|| bemrom::analysis::flutter(&cfg, false, &mut |_| {}).expect("flutter"))
+            b.iter(|| {
+                bemrom::Case::of(&cfg)
+                    .and_then(|case| bemrom::analysis::flutter(&case, false, &mut |_| {}))
+                    .expect("flutter")
+            })
         });
     }
     group.finish();

@@ -5,7 +5,6 @@ use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Through
 use bemrom::aero::influence::{assemble, assemble_with};
 use bemrom::aero::steady::SteadySolver;
 use bemrom::config::{Config, MeshSpec};
-use bemrom::geometry::wing::WingSpec;
 use bemrom::geometry::Vec3;
 
 fn config(chordwise: usize, spanwise: usize) -> Config {
@@ -16,7 +15,7 @@ fn bench(c: &mut Criterion) {
     let mut group = c.benchmark_group("steady");
     group.sample_size(10);
     for (nc, ns) in [(8, 10), (32, 10), (16, 50)] {
-        let mesh = WingSpec::from_config(&config(nc, ns)).expect("valid mesh").mesh();
+        let mesh = bemrom::Case::of(&config(nc, ns)).map(|c| c.wing().clone()).expect("valid mesh").mesh();
         let label = format!("{}x{}", nc, ns);
         let m = assemble(&mesh);
         group.throughput(Throughput::Elements(m.evaluations));

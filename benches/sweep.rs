@@ -12,7 +12,7 @@ fn bench(c: &mut Criterion) {
     group.sample_size(20);
     let cfg = Config::default();
     let moved = Config { x_alpha: cfg.x_alpha + 0.01, ..cfg.clone() };
-    let mut model = Model::build(&cfg, &mut |_| {}).expect("builds");
+    let mut model = bemrom::Case::of(&cfg).and_then(|case| Model::build(&case, &mut |_| {})).expect("builds");
     group.bench_function("beam_modes", |b| {
         let beam = bemrom::model::beam_of(&cfg);
         b.iter(|| beam.modes(cfg.struct_modes).expect("modes"))
@@ -21,20 +21,24 @@ fn bench(c: &mut Criterion) {
         let mut flip = false;
         b.iter(|| {
             flip = !flip;
-            model.update(if flip { &moved } else { &cfg }, &mut |_| {}).expect("updates")
+            bemrom::Case::of(if flip { &moved } else { &cfg })
+                .and_then(|case| model.update(&case, &mut |_| {}))
+                .expect("updates")
         })
     });
-    model.update(&cfg, &mut |_| {}).expect("updates");
+    bemrom::Case::of(&cfg).and_then(|case| model.update(&case, &mut |_| {})).expect("updates");
     group.bench_function("sweep", |b| b.iter(|| model.analyze(false, &mut |_| {}).expect("sweeps")));
     group.bench_function("update_and_sweep", |b| {
         let mut flip = false;
         b.iter(|| {
             flip = !flip;
-            model.update(if flip { &moved } else { &cfg }, &mut |_| {}).expect("updates");
+            bemrom::Case::of(if flip { &moved } else { &cfg })
+                .and_then(|case| model.update(&case, &mut |_| {}))
+                .expect("updates");
             model.analyze(false, &mut |_| {}).expect("sweeps")
         })
     });
-    model.update(&cfg, &mut |_| {}).expect("updates");
+    bemrom::Case::of(&cfg).and_then(|case| model.update(&case, &mut |_| {})).expect("updates");
     group.bench_function("branch_roots", |b| b.iter(|| model.branch_roots(2.5).expect("roots")));
     group.finish();
 }

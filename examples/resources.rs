@@ -66,13 +66,14 @@ fn main() {
         marks.push((s.to_string(), peak_since_last(), cpu_seconds()));
     };
     // Past validation: measure whatever the model is asked about.
-    let valid = cfg.validate_ignoring_limits().unwrap_or_else(|e| panic!("{e}"));
+    let case =
+        bemrom::Case::ignoring_limits(cfg.clone(), bemrom::Purpose::Flutter).unwrap_or_else(|e| panic!("{}", e[0]));
     let r = (|| {
         use bemrom::analysis::{aeroelastic_model, AeroModel, AeroOptions};
-        let aero = AeroModel::build_valid(&valid, AeroOptions::default(), &mut on_stage)?;
-        let (_, model) = aeroelastic_model(&aero, &mut on_stage)?;
+        let aero = AeroModel::build(case.wing(), case.config(), AeroOptions::default(), &mut on_stage)?;
+        let (_, model) = aeroelastic_model(&case, &aero, &mut on_stage)?;
         on_stage("sweep");
-        bemrom::aeroelastic::flutter::sweep(&model, &valid.speeds.values(), false)
+        bemrom::aeroelastic::flutter::sweep(&model, &case.config().speeds.values(), false)
     })();
     marks.push(("end".into(), peak_since_last(), cpu_seconds()));
     let total_wall = wall.elapsed().as_secs_f64();

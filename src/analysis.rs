@@ -9,9 +9,8 @@ use crate::aero::pressure::{
 };
 use crate::aero::steady::SteadySolver;
 use crate::aero::surface_gradient::SurfaceGradient;
-use crate::config::Config;
+use crate::case::Case;
 use crate::error::Result;
-use crate::geometry::wing::WingSpec;
 use crate::geometry::{Mesh, Vec3};
 
 pub use crate::aero::model::{step_response, AeroModel, AeroOptions, AeroSolver, HarmonicLoads, AERO_STAGES};
@@ -38,14 +37,20 @@ pub struct SteadyResult {
     pub evaluations: u64,
 }
 
-/// Meshes the wing of `cfg`, solves the steady problem at α = 0 (x̂ and ẑ freestreams)
-/// and reports C_L at `alpha_deg` and the lift slopes.
-pub fn steady_wing(cfg: &Config, alpha_deg: f64, on_stage: &mut dyn FnMut(&str)) -> Result<SteadyResult> {
+/// The check of a steady analysis's angle of attack, before any work.
+pub fn check_alpha(alpha_deg: f64) -> Result<()> {
     if !(alpha_deg.is_finite() && alpha_deg.abs() <= 30.0) {
         return Err(crate::Error::invalid("alpha_deg", alpha_deg, "a finite angle in [-30, 30] degrees"));
     }
+    Ok(())
+}
+
+/// Meshes the wing of `case`, solves the steady problem at α = 0 (x̂ and ẑ freestreams)
+/// and reports C_L at `alpha_deg` and the lift slopes.
+pub fn steady_wing(case: &Case, alpha_deg: f64, on_stage: &mut dyn FnMut(&str)) -> Result<SteadyResult> {
+    check_alpha(alpha_deg)?;
     on_stage("mesh");
-    let mesh = WingSpec::from_config(cfg)?.mesh();
+    let mesh = case.wing().mesh();
     on_stage("influence");
     let matrices = assemble(&mesh);
     steady_on_mesh(mesh, &matrices, alpha_deg, on_stage)
@@ -83,24 +88,13 @@ pub const FLUTTER_STAGES: [&str; 8] =
 pub use crate::model::{aeroelastic_model, beam_of, FlutterResult};
 
 /// [`flutter`], and the estimated discretisation error of its flutter speed from two
-/// more analyses on the refined meshes of [`crate::mesh_error::refined`], stored in
+/// more analyses on the refined meshes of [`Case::refined`], stored in
 /// `sweep.flutter.speed_error`. Natively the three run on threads; `on_stage` reports
 /// the first run's stages. The refined runs must fit the limits too, and the three
 /// together ([`crate::resources::check_together`]): an error there names the mesh.
-pub fn flutter_with_error(cfg: &Config, keep_roots: bool, on_stage: &mut dyn FnMut(&str)) -> Result<FlutterResult> {
-    let fine = crate::mesh_error::refined(cfg);
-    for f in &fine {
-        if let Err(e) = f.validate() {
-            let (nc, ns) = f.panels();
-            return Err(crate::Error::invalid(
-                "mesh",
-                format!("{nc} × {ns} (a refined mesh of the error estimate)"),
-                format!("a mesh whose 1.5× refinements fit ({e}); use fewer panels or no error estimate"),
-            ));
-        }
-    }
-    crate::resources::check_together(cfg, &fine)?;
-    let (base, refined) = run_refined(cfg, &fine, keep_roots, on_stage);
+pub fn flutter_with_error(case: &Case, keep_roots: bool, on_stage: &mut dyn FnMut(&str)) -> Result<FlutterResult> {
+    let fine = case.refined()?;
+    let (base, refined) = run_refined(case, &fine, keep_roots, on_stage);
     let mut base = base?;
     let speeds: Vec<Option<f64>> =
         refined.into_iter().map(|r| r.map(|r| r.sweep.flutter.map(|f| f.speed))).collect::<Result<_>>()?;
@@ -113,16 +107,16 @@ pub fn flutter_with_error(cfg: &Config, keep_roots: bool, on_stage: &mut dyn FnM
 /// The analyses of `cfg` and the refined configurations, side by side where there are
 /// threads (natively; one after the other in wasm).
 fn run_refined(
-    cfg: &Config,
-    fine: &[Config; 2],
+    case: &Case,
+    fine: &[Case; 2],
     keep_roots: bool,
     on_stage: &mut dyn FnMut(&str),
 ) -> (Result<FlutterResult>, Vec<Result<FlutterResult>>) {
     // The base run on the caller's thread (its stages are announced), the refined two on
     // threads of their own (crate::parallel).
-    let refined = |f: &Config| flutter(f, false, &mut |_| {});
+    let refined = |f: &Case| flutter(f, false, &mut |_| {});
     let (base, (first, second)) = crate::parallel::join(
-        || flutter(cfg, keep_roots, on_stage),
+        || flutter(case, keep_roots, on_stage),
         || crate::parallel::join(|| refined(&fine[0]), || refined(&fine[1])),
     );
     (base, vec![first, second])
@@ -130,25 +124,37 @@ fn run_refined(
 
 /// The whole analysis: aerodynamic ROM, beam, coupling and the stability sweep; a
 /// [`crate::Model`] built and analysed once.
-pub fn flutter(cfg: &Config, keep_roots: bool, on_stage: &mut dyn FnMut(&str)) -> Result<FlutterResult> {
-    crate::Model::build(cfg, on_stage)?.analyze(keep_roots, on_stage)
+pub fn flutter(case: &Case, keep_roots: bool, on_stage: &mut dyn FnMut(&str)) -> Result<FlutterResult> {
+    crate::Model::build(case, on_stage)?.analyze(keep_roots, on_stage)
 }
 
-/// The aeroelastic system of `cfg` at `speed` (U/(bω_θ)) as a state space with named
+/// The aeroelastic system of `case` at `speed` (U/(bω_θ)) as a state space with named
 /// states, inputs and outputs ([`crate::aeroelastic::export`]) of its [`crate::Model`];
-/// without a speed, at the flutter speed of the configuration's sweep (an error of
-/// `speed` when it has none). The speed is checked before any work.
+/// without a speed, at the flutter speed of the case's sweep (an error of `speed` when
+/// it has none). The speed is checked before any work.
 pub fn state_space(
-    cfg: &Config,
+    case: &Case,
     speed: Option<f64>,
     on_stage: &mut dyn FnMut(&str),
 ) -> Result<crate::aeroelastic::export::StateSpace> {
     if let Some(u) = speed {
         crate::aeroelastic::export::check_speed(u)?;
     }
-    let model = crate::Model::build(cfg, on_stage)?;
+    state_space_of(&crate::Model::build(case, on_stage)?, speed, on_stage)
+}
+
+/// [`state_space`] of a model already built (the page's worker holds one).
+pub fn state_space_of(
+    model: &crate::Model,
+    speed: Option<f64>,
+    on_stage: &mut dyn FnMut(&str),
+) -> Result<crate::aeroelastic::export::StateSpace> {
+    let cfg = model.config();
     let u = match speed {
-        Some(u) => u,
+        Some(u) => {
+            crate::aeroelastic::export::check_speed(u)?;
+            u
+        }
         None => model.analyze(false, on_stage)?.sweep.flutter.map(|f| f.speed).ok_or_else(|| {
             crate::Error::invalid(
                 "speed",

@@ -62,6 +62,16 @@ pub enum Error {
 }
 
 impl Error {
+    /// The first of a list of errors that is never empty ([`crate::Case::new`]'s), for a
+    /// caller that reports one.
+    pub fn first(mut errors: Vec<Error>) -> Error {
+        if errors.is_empty() {
+            Error::Numerical { what: "an error without a message".into() }
+        } else {
+            errors.swap_remove(0)
+        }
+    }
+
     /// Shorthand for [`Error::InvalidParameter`].
     pub fn invalid(name: &'static str, value: impl fmt::Display, expected: impl Into<String>) -> Self {
         Error::InvalidParameter { name, value: value.to_string(), expected: expected.into() }

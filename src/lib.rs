@@ -52,6 +52,8 @@
 pub mod aero;
 pub mod aeroelastic;
 pub mod analysis;
+pub mod audit;
+pub mod case;
 pub mod config;
 pub mod error;
 pub mod geometry;
@@ -68,14 +70,14 @@ pub mod serve;
 pub(crate) mod simd;
 pub mod structure;
 pub mod study;
-pub mod validated;
 #[cfg(target_arch = "wasm32")]
 pub mod wasm;
 
 pub use aero::AeroModel;
 pub use aeroelastic::{Branch, FlutterPoint};
 pub use analysis::{flutter, FlutterResult};
-pub use config::{schema, Config, MeshPreset, MeshSpec, ValidConfig};
+pub use case::{Case, Purpose, Sources};
+pub use config::{schema, Config, MeshPreset, MeshSpec};
 pub use error::{Error, Result};
 pub use model::Model;
 pub use reference::typical_section::SectionResult;

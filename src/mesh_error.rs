@@ -19,21 +19,18 @@
 //! aerodynamic modes of the ROM are held, and their errors are stated separately
 //! (docs/validation.md).
 
-use crate::config::{Config, MeshSpec};
-
 /// Refinement ratio of the second mesh, in both directions.
 pub const REFINEMENT: f64 = 1.5;
 
 /// The assumed order of convergence of U_F in the mesh size.
 pub const ORDER: f64 = 1.0;
 
-/// The configurations of the two extra runs: the same with the chordwise panels, and
-/// with the spanwise strips, refined by [`REFINEMENT`] (rounded up).
-pub fn refined(cfg: &Config) -> [Config; 2] {
-    let (chordwise, spanwise) = cfg.panels();
+/// The panel counts (chordwise, spanwise) of the two extra runs: the same with the
+/// chordwise panels, and with the spanwise strips, refined by [`REFINEMENT`] (rounded
+/// up). [`crate::Case::refined`] makes their cases.
+pub fn refined_counts((chordwise, spanwise): (usize, usize)) -> [(usize, usize); 2] {
     let up = |n: usize| (n as f64 * REFINEMENT).ceil() as usize;
-    let with = |chordwise, spanwise| Config { mesh: MeshSpec::Custom { chordwise, spanwise }, ..cfg.clone() };
-    [with(up(chordwise), spanwise), with(chordwise, up(spanwise))]
+    [(up(chordwise), spanwise), (chordwise, up(spanwise))]
 }
 
 /// The estimated error of `speed` (absolute, in the speeds' unit) from the flutter
@@ -64,8 +61,6 @@ mod tests {
 
     #[test]
     fn refining_rounds_the_counts_up() {
-        let cfg = Config { mesh: MeshSpec::Custom { chordwise: 17, spanwise: 10 }, ..Config::default() };
-        let [c, s] = refined(&cfg);
-        assert_eq!((c.panels(), s.panels()), ((26, 10), (17, 15)));
+        assert_eq!(refined_counts((17, 10)), [(26, 10), (17, 15)]);
     }
 }

@@ -5,16 +5,18 @@
 //! panels and the aeroelastic state space. Then [`Model::analyze`] runs the sweep,
 //! [`Model::root`] gives the motion and pressure of any root at any speed, and
 //! [`Model::time_response`] the free response at a speed. [`Model::update`] takes a
-//! changed configuration and redoes only what the change needs
+//! changed case and redoes only what the change needs
 //! ([`crate::config::schema::Rebuilds`]): a Table 1 parameter keeps the aerodynamics.
+//! It takes a [`Case`], checked once where it was made, and checks nothing again.
 //!
 //! ```
-//! use bemrom::{Config, Model, MeshSpec};
+//! use bemrom::{Case, Config, Model, MeshSpec};
 //! let cfg = Config { mesh: MeshSpec::Custom { chordwise: 8, spanwise: 4 }, ..Config::default() };
-//! let mut model = Model::build(&cfg, &mut |_| {}).unwrap();
+//! let mut model = Model::build(&Case::new(cfg.clone()).unwrap(), &mut |_| {}).unwrap();
 //! let before = model.analyze(false, &mut |_| {}).unwrap().sweep.flutter.unwrap().speed;
 //! // Move the c.g. aft: the structure is rebuilt, the aerodynamic ROM kept.
-//! let ran = model.update(&Config { x_alpha: 0.3, ..cfg }, &mut |_| {}).unwrap();
+//! let aft = Case::new(Config { x_alpha: 0.3, ..cfg }).unwrap();
+//! let ran = model.update(&aft, &mut |_| {}).unwrap();
 //! assert_eq!(ran, ["structure", "coupling"]);
 //! let after = model.analyze(false, &mut |_| {}).unwrap().sweep.flutter.unwrap().speed;
 //! assert!(after < before);
@@ -27,8 +29,9 @@ use crate::aeroelastic::coupling::Coupling;
 use crate::aeroelastic::mode_shape::{root_mode, RootContext, RootMode};
 use crate::aeroelastic::state_space::{AeroelasticModel, PanelLoads, SteadyLoads};
 use crate::aeroelastic::time_response::{free_response, TimeResponse, TimeResponseSpec};
+use crate::case::Case;
 use crate::config::schema::{rebuilds_between, Rebuilds};
-use crate::config::{Config, ValidConfig};
+use crate::config::Config;
 use crate::error::{Error, Result};
 use crate::structure::beam::StructuralModes;
 
@@ -47,25 +50,25 @@ pub struct FlutterResult {
     pub aero_states: usize,
 }
 
-/// The beam's n_q lowest modes of `cfg` ([`beam_of`]).
-fn beam_modes(cfg: &Config) -> Result<StructuralModes> {
-    beam_of(cfg).modes(cfg.struct_modes)
+/// The beam's n_q lowest modes of a case.
+fn beam_modes(case: &Case) -> Result<StructuralModes> {
+    case.beam().modes(case.config().struct_modes)
 }
 
 /// The beam of a configuration: clamped at the wing root (y = 0 for the wing alone, the
 /// fuselage side y = R = D/2 on a body), along the exposed semispan, elastic axis at
-/// x = (1 + a) b.
+/// x = (1 + a) b. A [`Case`] holds its own ([`Case::beam`]).
 pub fn beam_of(cfg: &Config) -> crate::structure::beam::Beam {
-    crate::structure::beam::Beam::of_config(cfg, crate::geometry::wing::CHORD)
+    crate::structure::beam::Beam::of_config(cfg, crate::geometry::CHORD)
 }
 
-/// The aeroelastic model of a configuration on an aerodynamic model built for it (its
-/// structure from `aero.config`).
+/// The aeroelastic model of a case on an aerodynamic model built for it.
 pub fn aeroelastic_model(
+    case: &Case,
     aero: &AeroModel,
     on_stage: &mut dyn FnMut(&str),
 ) -> Result<(StructuralModes, AeroelasticModel)> {
-    let s = Structure::new(aero, &SteadyLoads::new(aero), &aero.config, on_stage)?;
+    let s = Structure::new(aero, &SteadyLoads::new(aero), case, on_stage)?;
     Ok((s.modes, s.system))
 }
 
@@ -78,11 +81,11 @@ struct Structure {
 }
 
 impl Structure {
-    /// The beam's modes of `cfg` coupled to the aerodynamics (stages `structure`,
+    /// The beam's modes of `case` coupled to the aerodynamics (stages `structure`,
     /// `coupling`).
-    fn new(aero: &AeroModel, steady: &SteadyLoads, cfg: &Config, on_stage: &mut dyn FnMut(&str)) -> Result<Self> {
+    fn new(aero: &AeroModel, steady: &SteadyLoads, case: &Case, on_stage: &mut dyn FnMut(&str)) -> Result<Self> {
         on_stage("structure");
-        Self::coupled(aero, steady, cfg, beam_modes(cfg), on_stage)
+        Self::coupled(aero, steady, case.config(), beam_modes(case), on_stage)
     }
 
     /// [`Structure::new`] with the beam's modes already computed (beside the
@@ -105,16 +108,18 @@ impl Structure {
     }
 }
 
-/// The aerodynamics, their steady loads and the coupled structure of `cfg`. The beam
+/// The aerodynamics, their steady loads and the coupled structure of `case`. The beam
 /// knows nothing of the air: its modes on another core meanwhile (the aerodynamics'
 /// error, if any, still comes first).
-fn build_all(cfg: &ValidConfig, on_stage: &mut dyn FnMut(&str)) -> Result<(AeroModel, SteadyLoads, Structure)> {
-    let (aero, modes) =
-        crate::parallel::join(|| AeroModel::build_valid(cfg, AeroOptions::default(), on_stage), || beam_modes(cfg));
+fn build_all(case: &Case, on_stage: &mut dyn FnMut(&str)) -> Result<(AeroModel, SteadyLoads, Structure)> {
+    let (aero, modes) = crate::parallel::join(
+        || AeroModel::build(case.wing(), case.config(), AeroOptions::default(), on_stage),
+        || beam_modes(case),
+    );
     let aero = aero?;
     let steady = SteadyLoads::new(&aero);
     on_stage("structure");
-    let structure = Structure::coupled(&aero, &steady, cfg, modes, on_stage)?;
+    let structure = Structure::coupled(&aero, &steady, case.config(), modes, on_stage)?;
     Ok((aero, steady, structure))
 }
 
@@ -128,7 +133,7 @@ fn recording<'a>(ran: &'a mut Vec<String>, on_stage: &'a mut dyn FnMut(&str)) ->
 
 /// A built aeroelastic model of one configuration (module docs).
 pub struct Model {
-    config: ValidConfig,
+    case: Case,
     aero: AeroModel,
     steady: SteadyLoads,
     structure: Structure,
@@ -136,47 +141,48 @@ pub struct Model {
 }
 
 impl Model {
-    /// Validates `cfg` and builds its model, announcing the stages mesh … coupling of
+    /// Builds the model of a case, announcing the stages mesh … coupling of
     /// [`crate::analysis::FLUTTER_STAGES`].
-    pub fn build(cfg: &Config, on_stage: &mut dyn FnMut(&str)) -> Result<Self> {
-        let config = cfg.validate()?;
+    pub fn build(case: &Case, on_stage: &mut dyn FnMut(&str)) -> Result<Self> {
         let mut ran = Vec::new();
         let mut stage = recording(&mut ran, on_stage);
-        let (aero, steady, structure) = build_all(&config, &mut stage)?;
+        let (aero, steady, structure) = build_all(case, &mut stage)?;
         drop(stage);
-        Ok(Model { config, aero, steady, structure, ran })
+        Ok(Model { case: case.clone(), aero, steady, structure, ran })
     }
 
-    /// Makes this the model of `cfg`, redoing only what the changed fields need: the
+    /// Makes this the model of `case`, redoing only what the changed fields need: the
     /// geometry and the aerodynamic numerics rebuild everything, the structure (Table 1,
     /// n_q, n_e) the beam and the coupling, the speeds nothing before the sweep. Returns
     /// the stages that ran (empty when only the speeds changed, or nothing). On an error
     /// the model is unchanged.
-    pub fn update(&mut self, cfg: &Config, on_stage: &mut dyn FnMut(&str)) -> Result<Vec<String>> {
-        let config = cfg.validate()?;
+    pub fn update(&mut self, case: &Case, on_stage: &mut dyn FnMut(&str)) -> Result<Vec<String>> {
         let mut ran = Vec::new();
         let mut stage = recording(&mut ran, on_stage);
-        match rebuilds_between(&self.config, &config) {
+        match rebuilds_between(self.case.config(), case.config()) {
             Some(Rebuilds::Aerodynamics) => {
-                let (aero, steady, structure) = build_all(&config, &mut stage)?;
+                let (aero, steady, structure) = build_all(case, &mut stage)?;
                 self.aero = aero;
                 self.steady = steady;
                 self.structure = structure;
             }
-            Some(Rebuilds::Structure) => {
-                self.structure = Structure::new(&self.aero, &self.steady, &config, &mut stage)?
-            }
+            Some(Rebuilds::Structure) => self.structure = Structure::new(&self.aero, &self.steady, case, &mut stage)?,
             Some(Rebuilds::Sweep) | None => {}
         }
         drop(stage);
-        self.config = config;
+        self.case = case.clone();
         self.ran = ran.clone();
         Ok(ran)
     }
 
+    /// The case the model is of.
+    pub fn case(&self) -> &Case {
+        &self.case
+    }
+
     /// The configuration the model is of.
     pub fn config(&self) -> &Config {
-        &self.config
+        self.case.config()
     }
 
     /// The stages the last [`Model::build`] or [`Model::update`] ran.
@@ -204,7 +210,7 @@ impl Model {
     pub fn analyze(&self, keep_roots: bool, on_stage: &mut dyn FnMut(&str)) -> Result<FlutterResult> {
         on_stage("sweep");
         let system = &self.structure.system;
-        let sweep = crate::aeroelastic::flutter::sweep(system, &self.config.speeds.values(), keep_roots)?;
+        let sweep = crate::aeroelastic::flutter::sweep(system, &self.case.config().speeds.values(), keep_roots)?;
         Ok(FlutterResult {
             frequencies: self.structure.modes.frequencies.clone(),
             sweep,
@@ -217,7 +223,7 @@ impl Model {
     /// The branches' roots at speed `u` > 0, followed from U ≈ 0 over the
     /// configuration's speeds as the sweep follows them (λ/ω_θ; entry b is mode b + 1).
     pub fn branch_roots(&self, u: f64) -> Result<Vec<c64>> {
-        crate::aeroelastic::flutter::branch_roots_at(&self.structure.system, &self.config.speeds.values(), u)
+        crate::aeroelastic::flutter::branch_roots_at(&self.structure.system, &self.case.config().speeds.values(), u)
     }
 
     /// The root of `branch` (its in-vacuo mode, 1 = the lowest) at speed `u`: its
@@ -262,7 +268,7 @@ impl Model {
             modes: &s.modes,
             coupling: &s.coupling,
             loads: &s.loads,
-            x_ea: 1.0 + self.config.a,
+            x_ea: 1.0 + self.case.config().a,
         };
         Ok(root_mode(&ctx, u, branch, lambda, &x, beam.root + eta * beam.length))
     }

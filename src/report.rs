@@ -198,9 +198,11 @@ impl SiResults {
 }
 
 impl Report {
-    /// The report of a flutter result for `config`, with stage timings in ms.
-    pub fn new(result: FlutterResult, config: &Config, timings: Vec<Timing>) -> Self {
-        let (chordwise, spanwise) = config.panels();
+    /// The report of a flutter result for `case`, with stage timings in ms; with its
+    /// results also in SI units when the case is of a structure in SI units.
+    pub fn new(result: FlutterResult, case: &crate::Case, timings: Vec<Timing>) -> Self {
+        let config = case.config();
+        let (chordwise, spanwise) = case.panels();
         let warnings = warnings(&result.sweep, result.aero_states, config);
         let margin = Margin::of(
             result.sweep.flutter.as_ref(),
@@ -208,7 +210,7 @@ impl Report {
             result.divergence,
             config,
         );
-        Report {
+        let mut report = Report {
             flutter: result.sweep.flutter,
             divergence: result.divergence,
             frequencies: result.frequencies,
@@ -222,14 +224,9 @@ impl Report {
             margin,
             si: None,
             config: config.clone(),
-        }
-    }
-
-    /// The report with its results also in SI units (a structure in SI units analysed,
-    /// `reference` its b, ω_θ and air).
-    pub fn with_si(mut self, reference: &SiReference) -> Self {
-        self.si = Some(SiResults::of(&self, reference));
-        self
+        };
+        report.si = case.si().map(|reference| SiResults::of(&report, reference));
+        report
     }
 
     /// The report as pretty JSON.

@@ -28,7 +28,7 @@
 
 use crate::aero::modes::{DENSE_LIMIT, KRYLOV_LIMIT};
 use crate::aeroelastic::flutter::{planned_evaluations, AHEAD};
-use crate::config::{Config, MeshSpec, ValidConfig};
+use crate::config::{Config, MeshSpec};
 use crate::error::{Error, Result};
 
 /// Largest estimated peak memory of a run, in bytes. Natively 1.5 GiB: a run beside a
@@ -101,8 +101,7 @@ pub struct Sizes {
 impl Sizes {
     /// The sizes of a configuration whose fields lie in their ranges.
     pub fn of(cfg: &Config) -> Sizes {
-        let valid = ValidConfig::assume_valid(cfg.clone());
-        let spec = crate::geometry::wing::WingSpec::from_valid(&valid);
+        let spec = crate::geometry::wing::WingSpec::resolve(cfg);
         let strips = cfg.panels().1;
         Sizes {
             body: cfg.body_panels(),

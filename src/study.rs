@@ -30,6 +30,7 @@
 use serde::{Deserialize, Serialize};
 
 use crate::aeroelastic::flutter::FlutterPoint;
+use crate::case::Case;
 use crate::config::schema::{self, Access, Param, Rebuilds};
 use crate::config::Config;
 use crate::error::{short, Error, Result};
@@ -112,8 +113,24 @@ pub struct PlannedPoint {
     pub series: Option<f64>,
     /// Where it is, in words (`aspect_ratio = 0.5, body_diameter_ratio = 0.4`).
     pub label: String,
-    /// The configuration analysed (validated).
+    /// The configuration analysed.
     pub config: Config,
+    /// Its case, checked when the plan was made (absent in a point read back from JSON,
+    /// which [`point`] checks then).
+    #[serde(skip)]
+    pub case: Option<Case>,
+}
+
+impl PlannedPoint {
+    /// The point's case: the plan's, or (read back from JSON) its configuration's.
+    fn case(&self) -> Result<std::borrow::Cow<'_, Case>> {
+        match &self.case {
+            Some(case) => Ok(std::borrow::Cow::Borrowed(case)),
+            None => Case::new(self.config.clone())
+                .map(std::borrow::Cow::Owned)
+                .map_err(|e| at_point(Error::first(e), &self.label)),
+        }
+    }
 }
 
 /// A checked study: the fields and every point's configuration in the work order.
@@ -319,7 +336,8 @@ fn field(p: &Param, base: &Config, values: Vec<f64>) -> Field {
 /// Checks `spec` on the (valid) base configuration `base`: the fields, their values,
 /// every point's configuration (the first error names its field and range), the count
 /// and the estimated time; returns the points in the work order.
-pub fn plan(base: &Config, spec: &StudySpec) -> Result<Plan> {
+pub fn plan(base_case: &Case, spec: &StudySpec) -> Result<Plan> {
+    let base = base_case.config();
     let p = numeric_param(&spec.param, "study.param")?;
     let values = values_of(&spec.values, p, "study.values")?;
     let series = match &spec.series {
@@ -376,10 +394,8 @@ pub fn plan(base: &Config, spec: &StudySpec) -> Result<Plan> {
         if let (Some((q, _)), Some(s)) = (&series, s) {
             label.push_str(&format!(", {} = {}", q.key, short(s)));
         }
-        if let Some(e) = cfg.validate_all().into_iter().next() {
-            return Err(at_point(e, &label));
-        }
-        points.push(PlannedPoint { value: v, series: s, label, config: cfg });
+        let case = base_case.with_config(cfg.clone()).map_err(|e| at_point(Error::first(e), &label))?;
+        points.push(PlannedPoint { value: v, series: s, label, config: cfg, case: Some(case) });
     }
     let seconds = estimated_seconds(&points);
     if seconds > STUDY_TIME_LIMIT {
@@ -425,7 +441,7 @@ pub fn point(model: &mut Option<Model>, planned: &PlannedPoint) -> Result<StudyP
         Some(m) => point_on(m, planned, Vec::new()),
         None => {
             let mut built = Vec::new();
-            let m = Model::build(&planned.config, &mut |s| built.push(s.to_string()))
+            let m = Model::build(planned.case()?.as_ref(), &mut |s| built.push(s.to_string()))
                 .map_err(|e| at_point(e, &planned.label))?;
             point_on(model.insert(m), planned, built)
         }
@@ -436,13 +452,13 @@ pub fn point(model: &mut Option<Model>, planned: &PlannedPoint) -> Result<StudyP
 /// what the change needs is redone); `built` lists the stages that built the model for
 /// this point, if it was (the JS API's `Model.build` just before).
 pub fn point_on(model: &mut Model, planned: &PlannedPoint, built: Vec<String>) -> Result<StudyPoint> {
-    let cfg = &planned.config;
+    let case = planned.case()?;
     let mut stages = built;
-    stages.extend(model.update(cfg, &mut |_| {}).map_err(|e| at_point(e, &planned.label))?);
+    stages.extend(model.update(&case, &mut |_| {}).map_err(|e| at_point(e, &planned.label))?);
     let m = &*model;
     stages.push("sweep".into());
     let r = m.analyze(false, &mut |_| {}).map_err(|e| at_point(e, &planned.label))?;
-    let report = crate::Report::new(r, cfg, Vec::new());
+    let report = crate::Report::new(r, &case, Vec::new());
     Ok(StudyPoint {
         value: planned.value,
         series: planned.series,
@@ -508,7 +524,7 @@ pub fn threads_for(plan: &Plan) -> usize {
 }
 
 /// Plans and runs a study of `spec` on `base` (natively on [`threads_for`] threads).
-pub fn run(base: &Config, spec: &StudySpec) -> Result<StudyResult> {
+pub fn run(base: &Case, spec: &StudySpec) -> Result<StudyResult> {
     let plan = plan(base, spec)?;
     run_plan(&plan, threads_for(&plan))
 }
@@ -637,7 +653,7 @@ mod tests {
 
     #[test]
     fn the_spec_s_errors_name_the_field() {
-        let base = Config::default();
+        let base = Case::new(Config::default()).unwrap();
         let e = plan(&base, &spec("aspect_ration", Values::List(vec![1.0]))).unwrap_err();
         assert!(
             matches!(&e, Error::UnknownKey { key, hint } if key == "aspect_ration" && hint.contains("did you mean `aspect_ratio`")),
@@ -652,7 +668,7 @@ mod tests {
 
     #[test]
     fn a_structural_study_runs_curve_by_curve_and_costs_one_rom_a_curve() {
-        let base = Config::default();
+        let base = Case::new(Config::default()).unwrap();
         let s = StudySpec {
             param: "mass_ratio".into(),
             values: Values::Text("5:20:4".into()),

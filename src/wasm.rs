@@ -215,6 +215,12 @@ fn from_js(config: JsValue) -> Result<Config, JsValue> {
     Config::from_json_all(&String::from(text)).map_err(|errors| js_errors(&errors))
 }
 
+/// The case of a configuration object ([`from_js`], then [`crate::Case::new`]): every
+/// error at once.
+fn case_from_js(config: JsValue) -> Result<crate::Case, JsValue> {
+    crate::Case::new(from_js(config)?).map_err(|errors| js_errors(&errors))
+}
+
 /// The errors of the JavaScript values that JSON cannot carry, named by their dotted
 /// key (`speeds.max`); a key the table does not know is left to the JSON check, which
 /// refuses it by name.
@@ -317,11 +323,11 @@ pub fn analyze(
         js_sys::Function,
     >,
 ) -> Result<JsValue, JsValue> {
-    let cfg = from_js(config)?;
+    let case = case_from_js(config)?;
     let mut marks: Vec<(String, f64)> = Vec::new();
-    let r = flutter(&cfg, false, &mut marking(&mut marks, &on_progress)).map_err(js_error)?;
+    let r = flutter(&case, false, &mut marking(&mut marks, &on_progress)).map_err(js_error)?;
     let timings = crate::report::stage_durations(&marks, now());
-    to_js(&crate::report::Report::new(r, &cfg, timings))
+    to_js(&crate::report::Report::new(r, &case, timings))
 }
 
 /// The two configurations whose flutter speeds give the error estimate of `config`'s
@@ -331,8 +337,8 @@ pub fn analyze(
 pub fn refined_configs(
     #[wasm_bindgen(unchecked_param_type = "BemromConfig | undefined")] config: JsValue,
 ) -> Result<JsValue, JsValue> {
-    let cfg = from_js(config)?;
-    to_js(&crate::mesh_error::refined(&cfg))
+    let fine = case_from_js(config)?.refined().map_err(js_error)?;
+    to_js(&fine.map(|c| c.config().clone()))
 }
 
 /// The estimated discretisation error of a flutter speed (absolute, in bω_θ) from the
@@ -423,14 +429,14 @@ fn component_code(c: crate::geometry::Component) -> u8 {
 pub fn mesh_panels(
     #[wasm_bindgen(unchecked_param_type = "BemromConfig | undefined")] config: JsValue,
 ) -> Result<JsValue, JsValue> {
-    let cfg = from_js(config)?;
-    // The same mesh as the analysis builds (AeroModel::build); from_config validates.
-    let mesh = crate::geometry::wing::WingSpec::from_config(&cfg).map_err(js_error)?.mesh();
+    let case = case_from_js(config)?;
+    // The same mesh as the analysis builds (AeroModel::build).
+    let mesh = case.wing().mesh();
     let corners: Vec<f64> = mesh.panels.iter().flat_map(|p| p.corners.iter().flat_map(|c| [c.x, c.y, c.z])).collect();
     let components: Vec<u8> = mesh.components.iter().map(|c| component_code(*c)).collect();
     let out = js_sys::Object::new();
     let set = |k: &str, v: &JsValue| js_sys::Reflect::set(&out, &JsValue::from_str(k), v).map(|_| ());
-    let (chordwise, spanwise) = cfg.panels();
+    let (chordwise, spanwise) = case.panels();
     set("count", &JsValue::from_f64(mesh.panels.len() as f64))?;
     set("corners", &js_sys::Float64Array::from(corners.as_slice()).into())?;
     set("components", &js_sys::Uint8Array::from(components.as_slice()).into())?;
@@ -484,13 +490,9 @@ impl JsModel {
             js_sys::Function,
         >,
     ) -> Result<JsModel, JsValue> {
-        let cfg = from_js(config)?;
-        let errors = cfg.validate_all();
-        if !errors.is_empty() {
-            return Err(js_errors(&errors));
-        }
+        let case = case_from_js(config)?;
         let mut pending = Vec::new();
-        let inner = crate::Model::build(&cfg, &mut marking(&mut pending, &on_progress)).map_err(js_error)?;
+        let inner = crate::Model::build(&case, &mut marking(&mut pending, &on_progress)).map_err(js_error)?;
         Ok(JsModel { inner, pending })
     }
 
@@ -508,16 +510,12 @@ impl JsModel {
     ) -> Result<JsValue, JsValue> {
         let mut marks = std::mem::take(&mut self.pending);
         if !(config.is_undefined() || config.is_null()) {
-            let cfg = from_js(config)?;
-            let errors = cfg.validate_all();
-            if !errors.is_empty() {
-                return Err(js_errors(&errors));
-            }
-            self.inner.update(&cfg, &mut marking(&mut marks, &on_progress)).map_err(js_error)?;
+            let case = case_from_js(config)?;
+            self.inner.update(&case, &mut marking(&mut marks, &on_progress)).map_err(js_error)?;
         }
         let r = self.inner.analyze(false, &mut marking(&mut marks, &on_progress)).map_err(js_error)?;
         let timings = crate::report::stage_durations(&marks, now());
-        to_js(&crate::report::Report::new(r, self.inner.config(), timings))
+        to_js(&crate::report::Report::new(r, self.inner.case(), timings))
     }
 
     /// The configuration the model is of, completed with the defaults.
@@ -636,8 +634,8 @@ pub fn state_space(
     #[wasm_bindgen(unchecked_param_type = "BemromConfig | undefined")] config: JsValue,
     speed: f64,
 ) -> Result<JsValue, JsValue> {
-    let cfg = from_js(config)?;
-    let s = crate::analysis::state_space(&cfg, Some(speed), &mut |_| {}).map_err(js_error)?;
+    let case = case_from_js(config)?;
+    let s = crate::analysis::state_space(&case, Some(speed), &mut |_| {}).map_err(js_error)?;
     to_js(&s)
 }
 
@@ -872,12 +870,8 @@ pub fn study_plan(
     #[wasm_bindgen(unchecked_param_type = "BemromConfig | undefined")] config: JsValue,
     #[wasm_bindgen(unchecked_param_type = "BemromStudySpec")] spec: JsValue,
 ) -> Result<JsValue, JsValue> {
-    let cfg = from_js(config)?;
-    let errors = cfg.validate_all();
-    if !errors.is_empty() {
-        return Err(js_errors(&errors));
-    }
-    to_js(&crate::study::plan(&cfg, &study_spec_from_js(spec)?).map_err(js_error)?)
+    let case = case_from_js(config)?;
+    to_js(&crate::study::plan(&case, &study_spec_from_js(spec)?).map_err(js_error)?)
 }
 
 /// The result of the study of `config` and `spec` from its points' results (in the
@@ -889,8 +883,8 @@ pub fn study_result(
     #[wasm_bindgen(unchecked_param_type = "BemromStudySpec")] spec: JsValue,
     #[wasm_bindgen(unchecked_param_type = "(BemromStudyPoint | null)[]")] points: JsValue,
 ) -> Result<JsValue, JsValue> {
-    let cfg = from_js(config)?;
-    let plan = crate::study::plan(&cfg, &study_spec_from_js(spec)?).map_err(js_error)?;
+    let case = case_from_js(config)?;
+    let plan = crate::study::plan(&case, &study_spec_from_js(spec)?).map_err(js_error)?;
     let text = js_sys::JSON::stringify(&points).ok().and_then(|t| t.as_string()).unwrap_or_default();
     let results: Vec<Option<crate::study::StudyPoint>> = serde_json::from_str(&text).map_err(|e| {
         js_error(Error::invalid("points", "not study points", format!("an array of studyPoint results: {e}")))

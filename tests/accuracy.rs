@@ -40,7 +40,12 @@ fn auto_mesh_is_within_one_and_a_half_per_cent_and_inside_its_error_estimate() {
             body_diameter_ratio: case.body_diameter_ratio,
             ..Config::default()
         };
-        let f = flutter_with_error(&cfg, false, &mut |_| {}).unwrap().sweep.flutter.expect("flutter in range");
+        let f = bemrom::Case::of(&cfg)
+            .and_then(|case| flutter_with_error(&case, false, &mut |_| {}))
+            .unwrap()
+            .sweep
+            .flutter
+            .expect("flutter in range");
         let error = f.speed / case.converged - 1.0;
         let estimate = f.speed_error.expect("an estimate");
         println!(

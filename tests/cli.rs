@@ -29,7 +29,6 @@ use std::process::{Command, Output, Stdio};
 use bemrom::aero::motion;
 use bemrom::analysis::{AeroModel, AeroOptions, AeroSolver, AERO_STAGES, FLUTTER_STAGES, STEADY_STAGES};
 use bemrom::config::{schema, Fuselage};
-use bemrom::geometry::wing::WingSpec;
 use bemrom::geometry::Component;
 use bemrom::reference::typical_section::{analyze, SectionAero};
 use bemrom::report::Report;
@@ -244,7 +243,9 @@ fn steady_text_and_json_are_the_library_s_lift() {
         if !extra.is_empty() {
             cfg.body_diameter_ratio = 0.4;
         }
-        let r = bemrom::analysis::steady_wing(&cfg, 3.0, &mut |_| {}).expect("library steady");
+        let r = bemrom::Case::of_purpose(&cfg, bemrom::Purpose::Steady)
+            .and_then(|case| bemrom::analysis::steady_wing(&case, 3.0, &mut |_| {}))
+            .expect("library steady");
         let mut flags = extra.to_vec();
         flags.extend(["--alpha-deg", "3"]);
         let mut j_flags = flags.clone();
@@ -286,7 +287,9 @@ fn steady_text_and_json_are_the_library_s_lift() {
 #[test]
 fn aero_modes_lists_the_model_s_kept_modes_then_the_rejected_ones() {
     let cfg = small();
-    let model = AeroModel::build(&cfg, AeroOptions::default(), &mut |_| {}).expect("library model");
+    let model = bemrom::Case::of_purpose(&cfg, bemrom::Purpose::Aero)
+        .and_then(|case| AeroModel::build(case.wing(), case.config(), AeroOptions::default(), &mut |_| {}))
+        .expect("library model");
     let extra = 3;
     let j = json(&small_args("aero-modes", &["--extra", "3", "--format", "json"]));
     let delta = model.delta;
@@ -348,7 +351,9 @@ fn aero_modes_lists_the_model_s_kept_modes_then_the_rejected_ones() {
 #[test]
 fn response_is_the_library_s_harmonic_loads() {
     let cfg = small();
-    let model = AeroModel::build(&cfg, AeroOptions::default(), &mut |_| {}).expect("library model");
+    let model = bemrom::Case::of_purpose(&cfg, bemrom::Purpose::Aero)
+        .and_then(|case| AeroModel::build(case.wing(), case.config(), AeroOptions::default(), &mut |_| {}))
+        .expect("library model");
     let (k, axis) = (0.3, 0.25);
     let x = axis * model.mesh.chord;
     for (name, solver_flag, solver) in [
@@ -396,7 +401,9 @@ fn response_is_the_library_s_harmonic_loads() {
 
 /// A flutter report compared with the library's analysis of `cfg`.
 fn check_report(report: &Report, cfg: &Config, keep_roots: bool) {
-    let lib = bemrom::analysis::flutter(cfg, keep_roots, &mut |_| {}).expect("library flutter");
+    let lib = bemrom::Case::of(cfg)
+        .and_then(|case| bemrom::analysis::flutter(&case, keep_roots, &mut |_| {}))
+        .expect("library flutter");
     same_point(report.flutter.as_ref(), lib.sweep.flutter.as_ref(), "flutter point");
     same_option(report.divergence, lib.divergence, "divergence");
     same_all(&report.frequencies, &lib.frequencies, "in-vacuo frequencies");
@@ -605,7 +612,7 @@ fn typical_section_is_the_library_s_for_each_aerodynamics() {
 fn mesh_text_json_svg_and_obj_count_the_library_s_panels() {
     for (body, extra) in [(false, &[][..]), (true, &["--body-diameter-ratio", "0.4"][..])] {
         let cfg = Config { body_diameter_ratio: if body { 0.4 } else { 0.0 }, ..small() };
-        let mesh = WingSpec::from_config(&cfg).expect("library mesh").mesh();
+        let mesh = bemrom::Case::of(&cfg).map(|c| c.wing().clone()).expect("library mesh").mesh();
         let count = |c: Component| mesh.components.iter().filter(|x| **x == c).count();
         let (wing, cap, fuselage) = (count(Component::Wing), count(Component::TipCap), count(Component::Body));
         assert_eq!((wing, cap), (2 * 4 * 2, 4), "4 × 2 a surface, a tip cap of 4");
@@ -1016,7 +1023,7 @@ fn validate_markdown_is_the_json_table_and_its_rows_are_the_library_s() {
 fn mode_prints_the_library_root_in_every_format() {
     // `bemrom mode` at a given speed and branch is Model::root on the same case: its
     // eigenvalue, phase and per-panel arrays exactly; the CSV a row per panel corner.
-    let model = bemrom::Model::build(&small(), &mut |_| {}).unwrap();
+    let model = bemrom::Case::of(&small()).and_then(|case| bemrom::Model::build(&case, &mut |_| {})).unwrap();
     let want = model.root(2.0, 2, Some(0.5)).unwrap();
     let v = json(&small_args("mode", &["--speed", "2", "--branch", "2", "--station", "0.5", "--format", "json"]));
     same_all(&floats(&v["eigenvalue"]), &want.eigenvalue, "eigenvalue");
@@ -1046,7 +1053,7 @@ fn mode_prints_the_library_root_in_every_format() {
 
 #[test]
 fn time_response_prints_the_library_response_in_every_format() {
-    let model = bemrom::Model::build(&small(), &mut |_| {}).unwrap();
+    let model = bemrom::Case::of(&small()).and_then(|case| bemrom::Model::build(&case, &mut |_| {})).unwrap();
     let spec = bemrom::aeroelastic::time_response::TimeResponseSpec {
         speed: 2.0,
         duration: 3.0,
@@ -1214,7 +1221,8 @@ fn study_gives_points_as_single_runs_and_its_series() {
     assert_eq!(floats(&v["series"]["values"]), [0.0, 0.4]);
     for p in points {
         let cfg = Config { mass_ratio: f(&p["value"]), body_diameter_ratio: f(&p["series"]), ..small() };
-        let once = bemrom::analysis::flutter(&cfg, false, &mut |_| {}).unwrap();
+        let once =
+            bemrom::Case::of(&cfg).and_then(|case| bemrom::analysis::flutter(&case, false, &mut |_| {})).unwrap();
         let want: FlutterPoint = once.sweep.flutter.expect("the small case flutters");
         let got: FlutterPoint = serde_json::from_value(p["flutter"].clone()).expect("a flutter point");
         same(got.speed, want.speed, "U_F");

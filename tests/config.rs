@@ -63,8 +63,12 @@ fn too_large_a_mesh_is_refused_before_allocation() {
     assert!(matches!(e, Error::TooCostly { .. }), "{e}");
     assert_eq!(e.parameter(), Some("mesh"));
     // The pipeline refuses it too, without a panic.
-    assert!(bemrom::analysis::steady_wing(&c, 0.0, &mut |_| {}).is_err());
-    assert!(bemrom::analysis::steady_wing(&Config::default(), f64::NAN, &mut |_| {}).is_err());
+    assert!(bemrom::Case::of_purpose(&c, bemrom::Purpose::Steady)
+        .and_then(|case| bemrom::analysis::steady_wing(&case, 0.0, &mut |_| {}))
+        .is_err());
+    assert!(bemrom::Case::of_purpose(&Config::default(), bemrom::Purpose::Steady)
+        .and_then(|case| bemrom::analysis::steady_wing(&case, f64::NAN, &mut |_| {}))
+        .is_err());
 }
 
 #[test]
@@ -234,7 +238,9 @@ fn the_wake_fields_are_checked_where_the_wake_works() {
     assert!(modes(Config { wake_length: 10.0, aspect_ratio: 0.1, ..d() }).is_empty());
     assert!(modes(d()).is_empty());
     // The pipeline checks them before any work.
-    let e = bemrom::analysis::flutter(&Config { wake_rows: 1, ..d() }, false, &mut |_| {}).unwrap_err();
+    let e = bemrom::Case::of(&Config { wake_rows: 1, ..d() })
+        .and_then(|case| bemrom::analysis::flutter(&case, false, &mut |_| {}))
+        .unwrap_err();
     assert_eq!(e.parameter(), Some("wake_rows"), "{e}");
     // A first row lost in round-off: the wake's eigenvalues did not converge.
     assert_eq!(field_of(Config { wake_first_row: 1e-300, ..d() }), Some("wake_first_row"));

@@ -12,7 +12,13 @@ use faer::Mat;
 const STRIP_THEORY: f64 = 2.2635;
 
 fn speed(cfg: &Config) -> f64 {
-    flutter(cfg, false, &mut |_| {}).unwrap().sweep.flutter.expect("flutter in range").speed
+    bemrom::Case::of(cfg)
+        .and_then(|case| flutter(&case, false, &mut |_| {}))
+        .unwrap()
+        .sweep
+        .flutter
+        .expect("flutter in range")
+        .speed
 }
 
 #[test]
@@ -22,7 +28,9 @@ fn rigid_pitch_and_plunge_give_the_steady_lift() {
     // plunge mode = lift: Ξ₀ = q∞ S C_L. So a pitch θ must give −ρU²K_a[0][1] θ =
     // ½ρU² S C_Lα θ and a plunge velocity −ρU C_a[0][0] ḣ = ½ρU² S C_Lα (−ḣ/U).
     let cfg = Config::default();
-    let aero = AeroModel::build(&cfg, AeroOptions::default(), &mut |_| {}).unwrap();
+    let aero = bemrom::Case::of_purpose(&cfg, bemrom::Purpose::Aero)
+        .and_then(|case| AeroModel::build(case.wing(), case.config(), AeroOptions::default(), &mut |_| {}))
+        .unwrap();
     let mesh = &aero.mesh;
     let motions = vec![plunge(mesh), pitch(mesh, 0.8)];
     let nb = mesh.body_panels();
@@ -40,7 +48,11 @@ fn rigid_pitch_and_plunge_give_the_steady_lift() {
     let coupling = Coupling { motions, e, f, s, w0: freestream_downwash(mesh) };
     let modes = beam_of(&cfg).modes(2).unwrap();
     let model = AeroelasticModel::new(&aero, &modes, &coupling, &[0.0, 0.0], 1.0);
-    let cla = steady_wing(&cfg, 0.0, &mut |_| {}).unwrap().slope.wing;
+    let cla = bemrom::Case::of_purpose(&cfg, bemrom::Purpose::Steady)
+        .and_then(|case| steady_wing(&case, 0.0, &mut |_| {}))
+        .unwrap()
+        .slope
+        .wing;
     let expect = 0.5 * mesh.reference_area * cla;
     // 0.1 %: the steady solver's −C_F,x(0) term is the only difference.
     assert!((-model.ka[(0, 1)] - expect).abs() / expect < 1e-3, "pitch: {} vs {expect}", -model.ka[(0, 1)]);
@@ -112,7 +124,11 @@ fn divergence_approaches_the_two_dimensional_value() {
     let d: Vec<f64> = [2.0, 20.0, 100.0]
         .iter()
         .map(|&ar| {
-            flutter(&Config { aspect_ratio: ar, ..Config::default() }, false, &mut |_| {}).unwrap().divergence.unwrap()
+            bemrom::Case::of(&Config { aspect_ratio: ar, ..Config::default() })
+                .and_then(|case| flutter(&case, false, &mut |_| {}))
+                .unwrap()
+                .divergence
+                .unwrap()
         })
         .collect();
     assert!(d[0] > d[1] && d[1] > d[2] && d[2] > 2.8868, "{d:?}");
@@ -124,18 +140,23 @@ fn divergence_approaches_the_two_dimensional_value() {
 #[test]
 fn bad_configurations_give_clear_errors() {
     let base = Config::default();
-    let e =
-        flutter(&Config { speeds: SpeedRange { min: 3.0, max: 1.0, count: 10 }, ..base.clone() }, false, &mut |_| {})
-            .unwrap_err();
+    let e = bemrom::Case::of(&Config { speeds: SpeedRange { min: 3.0, max: 1.0, count: 10 }, ..base.clone() })
+        .and_then(|case| flutter(&case, false, &mut |_| {}))
+        .unwrap_err();
     assert_eq!(e.parameter(), Some("speeds.max"), "{e}");
-    let e = flutter(&Config { aero_modes: 100_000, ..base.clone() }, false, &mut |_| {}).unwrap_err();
+    let e = bemrom::Case::of(&Config { aero_modes: 100_000, ..base.clone() })
+        .and_then(|case| flutter(&case, false, &mut |_| {}))
+        .unwrap_err();
     assert_eq!(e.parameter(), Some("aero_modes"), "{e}");
-    let e = flutter(&Config { struct_modes: 0, ..base.clone() }, false, &mut |_| {}).unwrap_err();
+    let e = bemrom::Case::of(&Config { struct_modes: 0, ..base.clone() })
+        .and_then(|case| flutter(&case, false, &mut |_| {}))
+        .unwrap_err();
     assert_eq!(e.parameter(), Some("struct_modes"), "{e}");
     assert!(matches!(e, Error::InvalidParameter { .. }));
     // No flutter below 2: a clean None, not an error.
-    let r =
-        flutter(&Config { speeds: SpeedRange { min: 0.2, max: 2.0, count: 10 }, ..base }, false, &mut |_| {}).unwrap();
+    let r = bemrom::Case::of(&Config { speeds: SpeedRange { min: 0.2, max: 2.0, count: 10 }, ..base })
+        .and_then(|case| flutter(&case, false, &mut |_| {}))
+        .unwrap();
     assert!(r.sweep.flutter.is_none());
     assert_eq!(r.sweep.branches.len(), 4);
     assert!(r.sweep.branches.iter().all(|b| b.speed.len() == 10 && b.damping.iter().all(|g| *g < 0.0)));
@@ -149,7 +170,7 @@ fn a_real_root_crossing_is_divergence_not_flutter() {
     // an independent calculation (1e-9 relative: the crossing is refined to a bracket of
     // 1e-10 U), and the flutter point the oscillatory crossing above it.
     let cfg = Config { x_alpha: -0.1, ..Config::default() };
-    let r = flutter(&cfg, false, &mut |_| {}).unwrap();
+    let r = bemrom::Case::of(&cfg).and_then(|case| flutter(&case, false, &mut |_| {})).unwrap();
     let u_d = r.divergence.expect("diverges");
     let real: Vec<_> = r.sweep.crossings.iter().filter(|c| c.frequency == 0.0).collect();
     assert_eq!(real.len(), 1, "{:?}", r.sweep.crossings);

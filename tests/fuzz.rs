@@ -296,8 +296,10 @@ fn check(text: &str, tally: &mut Tally, check_time: bool) -> Result<(), String> 
     tally.runs += 1;
     let before = start_peak();
     let start = cpu_seconds();
-    let result = catch_unwind(AssertUnwindSafe(|| bemrom::analysis::flutter(&cfg, false, &mut |_| {})))
-        .map_err(|_| "panic in the analysis".to_string())?;
+    let result = catch_unwind(AssertUnwindSafe(|| {
+        bemrom::Case::of(&cfg).and_then(|case| bemrom::analysis::flutter(&case, false, &mut |_| {}))
+    }))
+    .map_err(|_| "panic in the analysis".to_string())?;
     let (cpu, grown) = (cpu_seconds() - start, status_bytes("VmHWM").saturating_sub(before));
     within_estimate(&est, grown, cpu, check_time)?;
     match result {

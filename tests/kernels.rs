@@ -705,7 +705,7 @@ fn gauss_identity_sphere_and_ellipsoid() {
 
 fn wing_mesh(aspect_ratio: f64, chordwise: usize, spanwise: usize) -> (WingSpec, Mesh) {
     let cfg = Config { aspect_ratio, mesh: MeshSpec::Custom { chordwise, spanwise }, ..Config::default() };
-    let spec = WingSpec::from_config(&cfg).unwrap();
+    let spec = bemrom::Case::of(&cfg).map(|c| c.wing().clone()).unwrap();
     let mesh = spec.mesh();
     (spec, mesh)
 }
@@ -805,7 +805,7 @@ fn symmetric_assembly_equals_the_full_one() {
         ("swept tapered AR 7", Config { aspect_ratio: 7.0, taper_ratio: 0.5, sweep_deg: 30.0, ..Config::default() }),
     ];
     for (name, cfg) in cases {
-        let mesh = WingSpec::from_config(&cfg).unwrap().mesh();
+        let mesh = bemrom::Case::of(&cfg).map(|c| c.wing().clone()).unwrap().mesh();
         let partners = z_partners(&mesh).unwrap_or_else(|| panic!("{name}: symmetric"));
         let self_paired = partners.iter().enumerate().filter(|&(k, &p)| p == k).count();
         assert!(self_paired < mesh.body_panels() / 4, "{name}: {self_paired} panels their own partners");
@@ -822,7 +822,7 @@ fn symmetric_assembly_equals_the_full_one() {
         assert!(fast.evaluations < full.evaluations * 6 / 10, "{name}: {} of {}", fast.evaluations, full.evaluations);
     }
     // One corner moved off the reflection: no pairs, the full assembly.
-    let mut mesh = WingSpec::from_config(&Config::default()).unwrap().mesh();
+    let mut mesh = bemrom::Case::of(&Config::default()).map(|c| c.wing().clone()).unwrap().mesh();
     let c = mesh.panels[3].corners;
     mesh.panels[3] = Panel::new([c[0], c[1] + v(0.0, 0.0, 1e-9), c[2], c[3]]);
     assert!(z_partners(&mesh).is_none(), "a perturbed corner breaks the symmetry");
@@ -845,7 +845,7 @@ fn symmetric_assembly_equals_the_full_one() {
 #[test]
 fn batched_evaluation_is_the_pointwise_one() {
     let cfg = Config { body_diameter_ratio: 0.4, ..Config::default() };
-    let mesh = WingSpec::from_config(&cfg).unwrap().mesh();
+    let mesh = bemrom::Case::of(&cfg).map(|c| c.wing().clone()).unwrap().mesh();
     let points: Vec<Vec3> = mesh.panels.iter().flat_map(|p| [p.centroid, mirror(&p.centroid)]).collect();
     // A scrambled order of the slots (a stride coprime with the count).
     let n = points.len();

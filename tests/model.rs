@@ -23,10 +23,11 @@ fn flutter_speed(r: &bemrom::FlutterResult) -> f64 {
 fn build_then_analyze_equals_the_one_shot_analysis() {
     let cfg = Config::default();
     let mut stages = Vec::new();
-    let model = Model::build(&cfg, &mut |s| stages.push(s.to_string())).unwrap();
+    let model =
+        bemrom::Case::of(&cfg).and_then(|case| Model::build(&case, &mut |s| stages.push(s.to_string()))).unwrap();
     let via = model.analyze(false, &mut |s| stages.push(s.to_string())).unwrap();
     assert_eq!(stages, bemrom::analysis::FLUTTER_STAGES);
-    let once = bemrom::analysis::flutter(&cfg, false, &mut |_| {}).unwrap();
+    let once = bemrom::Case::of(&cfg).and_then(|case| bemrom::analysis::flutter(&case, false, &mut |_| {})).unwrap();
     let (a, b) = (via.sweep.flutter.unwrap(), once.sweep.flutter.unwrap());
     // 1e-12: the same arithmetic in the same order (the bound); bit-identical in practice.
     assert!((a.speed - b.speed).abs() <= 1e-12 * b.speed, "{} vs {}", a.speed, b.speed);
@@ -61,30 +62,36 @@ fn a_structural_change_keeps_the_aerodynamics_and_gives_a_fresh_analysis() {
     let base = small();
     let structural: Vec<&str> = PARAMS.iter().filter(|p| p.rebuilds() == Rebuilds::Structure).map(|p| p.key).collect();
     assert!(structural.len() >= 8, "the Table 1 structure, γ, n_q and n_e: {structural:?}");
-    let mut model = Model::build(&base, &mut |_| {}).unwrap();
+    let mut model = bemrom::Case::of(&base).and_then(|case| Model::build(&case, &mut |_| {})).unwrap();
     for key in structural {
         let cfg = changed(&base, key);
-        let ran = model.update(&cfg, &mut |_| {}).unwrap();
+        let ran = bemrom::Case::of(&cfg).and_then(|case| model.update(&case, &mut |_| {})).unwrap();
         assert_eq!(ran, ["structure", "coupling"], "{key}");
         let via = model.analyze(false, &mut |_| {}).unwrap();
-        let fresh = bemrom::analysis::flutter(&cfg, false, &mut |_| {}).unwrap();
+        let fresh =
+            bemrom::Case::of(&cfg).and_then(|case| bemrom::analysis::flutter(&case, false, &mut |_| {})).unwrap();
         match (via.sweep.flutter, fresh.sweep.flutter) {
             (Some(a), Some(b)) => {
                 assert!((a.speed - b.speed).abs() <= 1e-12 * b.speed, "{key}: {} vs {}", a.speed, b.speed)
             }
             (a, b) => assert_eq!(a.is_some(), b.is_some(), "{key}"),
         }
-        model.update(&base, &mut |_| {}).unwrap();
+        bemrom::Case::of(&base).and_then(|case| model.update(&case, &mut |_| {})).unwrap();
     }
     // The speeds keep everything but the sweep; a geometry change rebuilds all.
     let speeds = Config { speeds: bemrom::config::SpeedRange { min: 0.2, max: 4.0, count: 39 }, ..base.clone() };
-    assert!(model.update(&speeds, &mut |_| {}).unwrap().is_empty());
-    let fresh = bemrom::analysis::flutter(&speeds, false, &mut |_| {}).unwrap();
+    assert!(bemrom::Case::of(&speeds).and_then(|case| model.update(&case, &mut |_| {})).unwrap().is_empty());
+    let fresh =
+        bemrom::Case::of(&speeds).and_then(|case| bemrom::analysis::flutter(&case, false, &mut |_| {})).unwrap();
     assert_eq!(flutter_speed(&model.analyze(false, &mut |_| {}).unwrap()), flutter_speed(&fresh));
-    let ran = model.update(&Config { aspect_ratio: 3.0, ..base.clone() }, &mut |_| {}).unwrap();
+    let ran = bemrom::Case::of(&Config { aspect_ratio: 3.0, ..base.clone() })
+        .and_then(|case| model.update(&case, &mut |_| {}))
+        .unwrap();
     assert_eq!(ran, &bemrom::analysis::FLUTTER_STAGES[..7]);
     // An invalid change is refused by name and leaves the model as it was.
-    let e = model.update(&Config { mass_ratio: -1.0, ..base }, &mut |_| {}).unwrap_err();
+    let e = bemrom::Case::of(&Config { mass_ratio: -1.0, ..base })
+        .and_then(|case| model.update(&case, &mut |_| {}))
+        .unwrap_err();
     assert_eq!(e.parameter(), Some("mass_ratio"));
     assert_eq!(model.config().aspect_ratio, 3.0);
 }
@@ -92,7 +99,7 @@ fn a_structural_change_keeps_the_aerodynamics_and_gives_a_fresh_analysis() {
 #[test]
 fn the_flutter_root_is_neutral_at_the_flutter_frequency() {
     let cfg = Config::default();
-    let model = Model::build(&cfg, &mut |_| {}).unwrap();
+    let model = bemrom::Case::of(&cfg).and_then(|case| Model::build(&case, &mut |_| {})).unwrap();
     let f = model.analyze(false, &mut |_| {}).unwrap().sweep.flutter.unwrap();
     let m = model.root(f.speed, f.branch, None).unwrap();
     // The crossing is bisected to 1e-10 U_F; Re λ there is ~|dRe λ/dU| 1e-10 U_F.
@@ -143,7 +150,7 @@ fn in_vacuo_roots_are_the_beam_modes() {
     // At U = 0 the root of branch b is the beam's mode b: its frequency and, at the tip,
     // its plunge and twist in the beam's own ratio (mode shapes of src/structure/beam.rs).
     let cfg = small();
-    let model = Model::build(&cfg, &mut |_| {}).unwrap();
+    let model = bemrom::Case::of(&cfg).and_then(|case| Model::build(&case, &mut |_| {})).unwrap();
     let modes = model.modes();
     let tip = modes.beam.length; // the tip station along the beam
     for b in 1..=modes.count() {
@@ -194,7 +201,7 @@ fn the_free_response_grows_and_decays_at_the_least_stable_rate() {
     // peak's sampling error ~(π·ω/100)²/2 < 0.5 % of a peak, and it does not drift).
     // 1 %: the bound; measured 0.0006 % at 0.8 U_F and 0.015 % at 1.1 U_F.
     let cfg = Config::default();
-    let model = Model::build(&cfg, &mut |_| {}).unwrap();
+    let model = bemrom::Case::of(&cfg).and_then(|case| Model::build(&case, &mut |_| {})).unwrap();
     let uf = flutter_speed(&model.analyze(false, &mut |_| {}).unwrap());
     for (u, periods) in [(0.8 * uf, 120.0), (1.1 * uf, 40.0)] {
         let roots = model.branch_roots(u).unwrap();
@@ -226,7 +233,7 @@ fn the_free_response_grows_and_decays_at_the_least_stable_rate() {
 
 #[test]
 fn the_time_response_request_is_checked_by_field() {
-    let model = Model::build(&small(), &mut |_| {}).unwrap();
+    let model = bemrom::Case::of(&small()).and_then(|case| Model::build(&case, &mut |_| {})).unwrap();
     let bad = |spec: TimeResponseSpec| -> Vec<String> {
         model.time_response(&spec).unwrap_err().iter().map(|e| e.parameter().unwrap_or("?").to_string()).collect()
     };

@@ -6,7 +6,7 @@
 
 use bemrom::aeroelastic::coupling::modal_motion;
 use bemrom::config::MeshSpec;
-use bemrom::geometry::wing::{WingSpec, CHORD};
+use bemrom::geometry::CHORD;
 use bemrom::geometry::{Component, Vec3};
 use bemrom::reference::analytic::PLANFORM_VLM_CL_ALPHA;
 use bemrom::reference::validation::{
@@ -21,7 +21,7 @@ fn small(cfg: Config) -> Config {
 #[test]
 fn the_mesh_follows_the_planform_and_stays_closed() {
     let cfg = small(Config { taper_ratio: 0.4, sweep_deg: 35.0, ..Config::default() });
-    let spec = WingSpec::from_config(&cfg).unwrap();
+    let spec = bemrom::Case::of(&cfg).map(|c| c.wing().clone()).unwrap();
     let mesh = spec.mesh();
     let plan = spec.planform();
     let s = spec.semispan();
@@ -55,7 +55,7 @@ fn the_beam_lies_along_the_swept_elastic_axis() {
     // from the planform, its length s/cos Λ_ea.
     let cfg = small(Config { taper_ratio: 0.5, sweep_deg: 30.0, a: -0.2, ..Config::default() });
     let beam = bemrom::analysis::beam_of(&cfg);
-    let spec = WingSpec::from_config(&cfg).unwrap();
+    let spec = bemrom::Case::of(&cfg).map(|c| c.wing().clone()).unwrap();
     let plan = spec.planform();
     let s = spec.semispan();
     let f = 0.5 * (1.0 + cfg.a);
@@ -83,7 +83,7 @@ fn a_point_moves_with_the_beam_section_through_it() {
         mesh: MeshSpec::Custom { chordwise: 8, spanwise: 16 },
         ..small(Config { sweep_deg: 40.0, ..Config::default() })
     };
-    let mesh = WingSpec::from_config(&cfg).unwrap().mesh();
+    let mesh = bemrom::Case::of(&cfg).map(|c| c.wing().clone()).unwrap().mesh();
     let modes = bemrom::analysis::beam_of(&cfg).modes(2).unwrap();
     let x_ea = 1.0 + cfg.a;
     let (es, en) = modes.beam.axes();
@@ -128,7 +128,15 @@ fn the_straight_wing_is_the_limit_of_small_taper_and_sweep() {
     // by less than 1e-4 (linear in the sweep: dU_F/dΛ ~ 0.2 % per degree near 0, see
     // the sweep trend; 0.05° is 1e-4 of it), and with opposite signs for ±Λ.
     let base = small(Config::default());
-    let speed = |cfg: &Config| bemrom::analysis::flutter(cfg, false, &mut |_| {}).unwrap().sweep.flutter.unwrap().speed;
+    let speed = |cfg: &Config| {
+        bemrom::Case::of(cfg)
+            .and_then(|case| bemrom::analysis::flutter(&case, false, &mut |_| {}))
+            .unwrap()
+            .sweep
+            .flutter
+            .unwrap()
+            .speed
+    };
     let u0 = speed(&base);
     let up = speed(&Config { sweep_deg: 0.05, ..base.clone() });
     let down = speed(&Config { sweep_deg: -0.05, ..base.clone() });
@@ -329,7 +337,7 @@ fn the_cli_draws_and_exports_a_tapered_swept_wing_body() {
     let text = std::fs::read_to_string(&svg).unwrap();
     assert!(text.contains("λ 0.4, Λ 35°"), "the SVG's title");
     let cfg = Config { taper_ratio: 0.4, sweep_deg: 35.0, body_diameter_ratio: 0.4, ..Config::default() };
-    let mesh = WingSpec::from_config(&cfg).unwrap().mesh();
+    let mesh = bemrom::Case::of(&cfg).map(|c| c.wing().clone()).unwrap().mesh();
     let faces = std::fs::read_to_string(&obj).unwrap().lines().filter(|l| l.starts_with("f ")).count();
     assert_eq!(faces, 2 * mesh.body_panels());
     let out = std::process::Command::new(env!("CARGO_BIN_EXE_bemrom"))

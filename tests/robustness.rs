@@ -41,7 +41,9 @@ fn random_configurations_give_results_or_errors_never_panics() {
         cfg.speeds.max = 2.0 + 6.0 * r();
         cfg.speeds.count = 5 + (r() * 30.0) as usize;
         let json = cfg.to_json();
-        let outcome = std::panic::catch_unwind(|| bemrom::analysis::flutter(&cfg, false, &mut |_| {}));
+        let outcome = std::panic::catch_unwind(|| {
+            bemrom::Case::of(&cfg).and_then(|case| bemrom::analysis::flutter(&case, false, &mut |_| {}))
+        });
         match outcome {
             Ok(Ok(r)) => {
                 if let Some(f) = r.sweep.flutter {
@@ -75,21 +77,27 @@ fn the_flutter_point_lies_in_the_swept_range_or_is_none() {
     // The small case flutters at U ≈ 2.79; swept from 3 (above it) the flutter point was
     // once the crossing of the march from U ≈ 0 up to the first speed, 2.79, outside the
     // range.
-    let below = bemrom::analysis::flutter(&with_speeds(0.1, 10.0, 100), false, &mut |_| {}).unwrap();
+    let below = bemrom::Case::of(&with_speeds(0.1, 10.0, 100))
+        .and_then(|case| bemrom::analysis::flutter(&case, false, &mut |_| {}))
+        .unwrap();
     let u_f = below.sweep.flutter.expect("flutter from 0.1").speed;
     assert!(u_f < 3.0, "{u_f}");
-    let r = bemrom::analysis::flutter(&with_speeds(3.0, 10.0, 10), false, &mut |_| {}).unwrap();
+    let r = bemrom::Case::of(&with_speeds(3.0, 10.0, 10))
+        .and_then(|case| bemrom::analysis::flutter(&case, false, &mut |_| {}))
+        .unwrap();
     assert_eq!(r.sweep.flutter, None, "{:?}", r.sweep.flutter);
     assert_eq!(r.sweep.unstable_at_start, [below.sweep.flutter.unwrap().branch]);
     for c in &r.sweep.crossings {
         assert!((3.0..=10.0).contains(&c.speed), "crossing at {}", c.speed);
     }
     // The report says why, and what to do.
-    let report = bemrom::Report::new(r, &with_speeds(3.0, 10.0, 10), Vec::new());
+    let report = bemrom::Report::new(r, &bemrom::Case::of(&with_speeds(3.0, 10.0, 10)).unwrap(), Vec::new());
     assert!(report.flutter.is_none());
     assert!(report.warnings.iter().any(|w| w.contains("already unstable") && w.contains("speeds.min")));
     // Swept from below, the same flutter point as before.
-    let r = bemrom::analysis::flutter(&with_speeds(0.1, 5.0, 50), false, &mut |_| {}).unwrap();
+    let r = bemrom::Case::of(&with_speeds(0.1, 5.0, 50))
+        .and_then(|case| bemrom::analysis::flutter(&case, false, &mut |_| {}))
+        .unwrap();
     assert!(r.sweep.unstable_at_start.is_empty());
     assert!((r.sweep.flutter.unwrap().speed - u_f).abs() < 1e-6 * u_f);
 }
@@ -97,13 +105,19 @@ fn the_flutter_point_lies_in_the_swept_range_or_is_none() {
 #[test]
 fn lost_branches_blame_the_sweep_and_say_how_dense() {
     // Two speeds 1000 apart: the branches cannot be followed across the step.
-    let e = bemrom::analysis::flutter(&with_speeds(0.1, 1000.0, 2), false, &mut |_| {}).unwrap_err();
+    let e = bemrom::Case::of(&with_speeds(0.1, 1000.0, 2))
+        .and_then(|case| bemrom::analysis::flutter(&case, false, &mut |_| {}))
+        .unwrap_err();
     assert_eq!(e.parameter(), Some("speeds.count"), "{e}");
     assert!(e.to_string().contains("201 speeds"), "{e}");
     // The suggestion works.
-    bemrom::analysis::flutter(&with_speeds(0.1, 1000.0, 201), false, &mut |_| {}).unwrap();
+    bemrom::Case::of(&with_speeds(0.1, 1000.0, 201))
+        .and_then(|case| bemrom::analysis::flutter(&case, false, &mut |_| {}))
+        .unwrap();
     // A grid that starts high is reached in steps, not in one from U ≈ 0.
-    bemrom::analysis::flutter(&with_speeds(999.0, 1000.0, 2), false, &mut |_| {}).unwrap();
+    bemrom::Case::of(&with_speeds(999.0, 1000.0, 2))
+        .and_then(|case| bemrom::analysis::flutter(&case, false, &mut |_| {}))
+        .unwrap();
 }
 
 #[test]
@@ -111,9 +125,9 @@ fn fewer_modes_kept_than_asked_is_reported() {
     // The small case's wake has 78 modes, 52 of them well-conditioned: only those are
     // kept (the others add round-off, docs/method.md §3.3), and the report says so.
     let cfg = Config { aero_modes: 70, ..small() };
-    let r = bemrom::analysis::flutter(&cfg, false, &mut |_| {}).unwrap();
+    let r = bemrom::Case::of(&cfg).and_then(|case| bemrom::analysis::flutter(&case, false, &mut |_| {})).unwrap();
     assert!(r.aero_states < 70, "{}", r.aero_states);
-    let report = bemrom::Report::new(r, &cfg, Vec::new());
+    let report = bemrom::Report::new(r, &bemrom::Case::of(&cfg).unwrap(), Vec::new());
     let kept = report.aero_states.to_string();
     assert!(
         report.warnings.iter().any(|w| w.contains("aero_modes = 70") && w.contains(&kept)),
@@ -121,8 +135,11 @@ fn fewer_modes_kept_than_asked_is_reported() {
         report.warnings
     );
     // As many as asked: no such warning.
-    let r = bemrom::analysis::flutter(&small(), false, &mut |_| {}).unwrap();
-    assert!(bemrom::Report::new(r, &small(), Vec::new()).warnings.iter().all(|w| !w.contains("aero_modes")));
+    let r = bemrom::Case::of(&small()).and_then(|case| bemrom::analysis::flutter(&case, false, &mut |_| {})).unwrap();
+    assert!(bemrom::Report::new(r, &bemrom::Case::of(&small()).unwrap(), Vec::new())
+        .warnings
+        .iter()
+        .all(|w| !w.contains("aero_modes")));
 }
 
 #[test]
@@ -159,7 +176,7 @@ fn the_ends_of_every_range_run_or_name_a_field() {
             if p.key == "x_alpha" {
                 cfg.r_alpha = 1.0;
             }
-            match bemrom::analysis::flutter(&cfg, false, &mut |_| {}) {
+            match bemrom::Case::of(&cfg).and_then(|case| bemrom::analysis::flutter(&case, false, &mut |_| {})) {
                 Ok(_) => runs += 1,
                 Err(e) => assert!(e.parameter().is_some(), "{} = {text}: {e}", p.key),
             }
@@ -224,7 +241,10 @@ fn runs_too_large_for_memory_or_time_are_refused_before_anything_is_allocated() 
         assert!(!estimate_config(&fitted).fits(), "{pairs:?}: {key} = {}", n + 1);
         // The pipeline refuses it the same way, at once.
         let start = std::time::Instant::now();
-        assert_eq!(bemrom::analysis::flutter(&cfg, false, &mut |_| {}).unwrap_err(), e);
+        assert_eq!(
+            bemrom::Case::of(&cfg).and_then(|case| bemrom::analysis::flutter(&case, false, &mut |_| {})).unwrap_err(),
+            e
+        );
         assert!(start.elapsed().as_secs_f64() < 1.0, "{pairs:?}: refused after {:?}", start.elapsed());
     }
 }
@@ -246,9 +266,8 @@ fn the_configurations_in_use_fit_the_limits() {
         for (chordwise, spanwise) in [(128, 20), (64, 30)] {
             configs.push(Config { mesh: MeshSpec::Custom { chordwise, spanwise }, ..base.clone() });
         }
-        let fine = bemrom::mesh_error::refined(&base);
-        bemrom::resources::check_together(&base, &fine).unwrap();
-        configs.extend(fine);
+        let fine = bemrom::Case::new(base.clone()).unwrap().refined().unwrap();
+        configs.extend(fine.map(|c| c.config().clone()));
         configs.push(base);
     }
     configs.push(Config {
@@ -268,7 +287,7 @@ fn the_configurations_in_use_fit_the_limits() {
     // aerodynamic stages' estimate), a flutter sweep of its 709 states would not fit.
     use bemrom::config::WakeModel;
     let long = bemrom::reference::validation::long_wing(15.0, 360, WakeModel::Linear, 700);
-    long.validate_aero().unwrap();
+    bemrom::Case::of_purpose(&long, bemrom::Purpose::Aero).unwrap();
     let e = long.validate().unwrap_err();
     assert_eq!(e.parameter(), Some("aero_modes"), "{e}");
 }
@@ -302,8 +321,9 @@ fn a_sweep_whose_steps_keep_halving_stops_at_its_budget() {
     let text = r#"{"fuselage":{"tail_length":5.0},"speeds":{"count":6,"max":252.7188875292601,"min":0.39816300305017494},
         "struct_modes":18,"wake_first_row":0.27695828498398306,"x_alpha":0.24479703044542034}"#;
     let cfg = Config::from_json(text).unwrap();
-    let aero = bemrom::AeroModel::build(&cfg, Default::default(), &mut |_| {}).unwrap();
-    let (_, model) = bemrom::analysis::aeroelastic_model(&aero, &mut |_| {}).unwrap();
+    let case = bemrom::Case::of_purpose(&cfg, bemrom::Purpose::Aero).unwrap();
+    let aero = bemrom::AeroModel::build(case.wing(), case.config(), Default::default(), &mut |_| {}).unwrap();
+    let (_, model) = bemrom::analysis::aeroelastic_model(&case, &aero, &mut |_| {}).unwrap();
     let system = Counting { model: &model, calls: std::cell::Cell::new(0) };
     let speeds = cfg.speeds.values();
     let e = sweep(&system, &speeds, false).unwrap_err();

@@ -97,8 +97,12 @@ fn thin_section_limit_approaches_lifting_surface() {
 #[test]
 fn lift_is_linear_and_odd_in_alpha() {
     let cfg = Config::default();
-    let r5 = bemrom::analysis::steady_wing(&cfg, 2.0, &mut |_| {}).unwrap();
-    let rm = bemrom::analysis::steady_wing(&cfg, -2.0, &mut |_| {}).unwrap();
+    let r5 = bemrom::Case::of_purpose(&cfg, bemrom::Purpose::Steady)
+        .and_then(|case| bemrom::analysis::steady_wing(&case, 2.0, &mut |_| {}))
+        .unwrap();
+    let rm = bemrom::Case::of_purpose(&cfg, bemrom::Purpose::Steady)
+        .and_then(|case| bemrom::analysis::steady_wing(&case, -2.0, &mut |_| {}))
+        .unwrap();
     // Symmetric section: C_L(−α) = −C_L(α) to round-off.
     assert!((r5.cl + rm.cl).abs() < 1e-10, "{} vs {}", r5.cl, rm.cl);
     // Small α: C_L ≈ C_Lα α within the quadratic Bernoulli term (< 1 % at 2°).
@@ -116,7 +120,7 @@ fn steady_operator_residuals_through_the_woodbury_form() {
     use faer::Mat;
     for d in [0.0, 0.4] {
         let cfg = Config { body_diameter_ratio: d, ..Config::default() };
-        let mesh = bemrom::geometry::wing::WingSpec::from_config(&cfg).unwrap().mesh();
+        let mesh = bemrom::Case::of(&cfg).map(|c| c.wing().clone()).unwrap().mesh();
         let m = assemble(&mesh);
         let solver = SteadySolver::new(&mesh, &m).unwrap();
         let mut a = m.doublet.clone();
@@ -152,7 +156,11 @@ fn ten_chord_wake_costs_little_lift_in_three_dimensions() {
     // AR 2, 2.7 % at AR 20 (towards the 2-D loss as the span grows).
     let slope = |ar: f64, length: f64| {
         let cfg = Config { aspect_ratio: ar, wake_length: length, ..Config::default() };
-        bemrom::analysis::steady_wing(&cfg, 0.0, &mut |_| {}).unwrap().slope.wing
+        bemrom::Case::of_purpose(&cfg, bemrom::Purpose::Steady)
+            .and_then(|case| bemrom::analysis::steady_wing(&case, 0.0, &mut |_| {}))
+            .unwrap()
+            .slope
+            .wing
     };
     let short = 1.0 - slope(2.0, 10.0) / slope(2.0, 1000.0);
     let long = 1.0 - slope(20.0, 10.0) / slope(20.0, 1000.0);
@@ -169,7 +177,10 @@ fn lift_gap(thickness_ratio: f64, chordwise: usize, spanwise: usize) -> f64 {
         mesh: MeshSpec::Custom { chordwise, spanwise },
         ..Config::default()
     };
-    let s = bemrom::analysis::steady_wing(&cfg, 0.0, &mut |_| {}).unwrap().slope;
+    let s = bemrom::Case::of_purpose(&cfg, bemrom::Purpose::Steady)
+        .and_then(|case| bemrom::analysis::steady_wing(&case, 0.0, &mut |_| {}))
+        .unwrap()
+        .slope;
     s.wing / s.circulation - 1.0
 }
 

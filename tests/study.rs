@@ -23,7 +23,7 @@ fn spec(param: &str, values: &str) -> StudySpec {
 
 /// The point's numbers against a single run of `cfg`, to 1e-12.
 fn assert_single_run(p: &StudyPoint, cfg: &Config) {
-    let once = bemrom::analysis::flutter(cfg, false, &mut |_| {}).unwrap();
+    let once = bemrom::Case::of(cfg).and_then(|case| bemrom::analysis::flutter(&case, false, &mut |_| {})).unwrap();
     let close = |a: f64, b: f64, what: &str| assert!((a - b).abs() <= 1e-12, "{what} at {}: {a} vs {b}", p.value);
     match (&p.flutter, &once.sweep.flutter) {
         (Some(a), Some(b)) => {
@@ -44,7 +44,7 @@ fn assert_single_run(p: &StudyPoint, cfg: &Config) {
 #[test]
 fn an_aerodynamic_study_s_points_equal_single_runs() {
     let base = small();
-    let plan = study::plan(&base, &spec("aspect_ratio", "1.5:3:3")).unwrap();
+    let plan = bemrom::Case::of(&base).and_then(|case| study::plan(&case, &spec("aspect_ratio", "1.5:3:3"))).unwrap();
     let r = study::run_plan(&plan, 2).unwrap();
     assert_eq!(r.points.len(), 3);
     assert!(r.series.is_none());
@@ -64,7 +64,7 @@ fn a_structural_study_keeps_the_rom_and_equals_fresh_analyses() {
         values: Values::Text("5:25:5".into()),
         series: Some(SeriesSpec { param: "body_diameter_ratio".into(), values: Values::List(vec![0.0, 0.4]) }),
     };
-    let plan = study::plan(&base, &s).unwrap();
+    let plan = bemrom::Case::of(&base).and_then(|case| study::plan(&case, &s)).unwrap();
     let r = study::run_plan(&plan, 2).unwrap();
     assert_eq!(r.points.len(), 10);
     // The points are curve by curve in the result, whatever the work order.
@@ -86,7 +86,7 @@ fn a_structural_study_keeps_the_rom_and_equals_fresh_analyses() {
 #[test]
 fn threads_give_the_sequential_numbers() {
     let base = small();
-    let plan = study::plan(&base, &spec("x_alpha", "0.05:0.3:6")).unwrap();
+    let plan = bemrom::Case::of(&base).and_then(|case| study::plan(&case, &spec("x_alpha", "0.05:0.3:6"))).unwrap();
     let (one, two) = (study::run_plan(&plan, 1).unwrap(), study::run_plan(&plan, 2).unwrap());
     let numbers =
         |r: &study::StudyResult| -> Vec<_> { r.points.iter().map(|p| (p.value, p.flutter, p.divergence)).collect() };
@@ -97,7 +97,7 @@ fn threads_give_the_sequential_numbers() {
 #[test]
 fn a_bad_spec_is_an_error_naming_the_field() {
     let base = small();
-    let err = |s: StudySpec| study::plan(&base, &s).unwrap_err();
+    let err = |s: StudySpec| bemrom::Case::of(&base).and_then(|case| study::plan(&case, &s)).unwrap_err();
     // An unknown key: the configuration's own error, with the nearest key.
     match err(spec("mas_ratio", "1:2:2")) {
         Error::UnknownKey { key, hint } => assert!(key == "mas_ratio" && hint.contains("`mass_ratio`"), "{hint}"),
@@ -111,7 +111,7 @@ fn a_bad_spec_is_an_error_naming_the_field() {
     assert!(e.to_string().contains("[0.001, 100000]") && e.to_string().contains("mass_ratio = -1"), "{e}");
     // A count takes integers: a list's fractions are refused, a range's rounded.
     assert_eq!(err(spec("beam_elements", "10,12.5")).parameter(), Some("study.values"));
-    let plan = study::plan(&base, &spec("beam_elements", "10:12:5")).unwrap();
+    let plan = bemrom::Case::of(&base).and_then(|case| study::plan(&case, &spec("beam_elements", "10:12:5"))).unwrap();
     assert_eq!(plan.param.values, [10.0, 11.0, 12.0]);
     // Not MIN:MAX:N; a NaN; too many points; the series on the study's own field.
     assert_eq!(err(spec("sigma", "0.1:0.5")).parameter(), Some("study.values"));
@@ -124,7 +124,7 @@ fn a_bad_spec_is_an_error_naming_the_field() {
     assert_eq!(err(own).parameter(), Some("study.series"));
     // A study that would take too long: the cost model's estimate, the count advised.
     let fine = Config { mesh: MeshSpec::Custom { chordwise: 40, spanwise: 40 }, ..Config::default() };
-    match study::plan(&fine, &spec("aspect_ratio", "1:7:400")).unwrap_err() {
+    match bemrom::Case::of(&fine).and_then(|case| study::plan(&case, &spec("aspect_ratio", "1:7:400"))).unwrap_err() {
         Error::TooCostly { parameter, advice, .. } => {
             assert_eq!(parameter, "study.values");
             assert!(advice.contains("at most"), "{advice}");
@@ -138,7 +138,7 @@ fn the_branch_switch_lies_between_the_points_whose_branches_differ() {
     // The default wing: as the c.g. moves aft of x_α ≈ 0.35 the flutter crossing moves
     // from the second branch (torsion-like) to the first (bending-like).
     let base = Config::default();
-    let r = study::run(&base, &spec("x_alpha", "0.3:0.45:4")).unwrap();
+    let r = bemrom::Case::of(&base).and_then(|case| study::run(&case, &spec("x_alpha", "0.3:0.45:4"))).unwrap();
     let branches: Vec<usize> = r.points.iter().map(|p| p.flutter.expect("flutters").branch).collect();
     assert_eq!(branches, [2, 2, 1, 1]);
     assert_eq!(r.switches.len(), 1, "{:?}", r.switches);
@@ -146,14 +146,16 @@ fn the_branch_switch_lies_between_the_points_whose_branches_differ() {
     assert_eq!((s.between, s.from, s.to), ([0.35, 0.4], 2, 1));
     // The two neighbours, run on their own, flutter on those branches.
     for (x, b) in [(0.35, 2), (0.4, 1)] {
-        let once = bemrom::analysis::flutter(&Config { x_alpha: x, ..base.clone() }, false, &mut |_| {}).unwrap();
+        let once = bemrom::Case::of(&Config { x_alpha: x, ..base.clone() })
+            .and_then(|case| bemrom::analysis::flutter(&case, false, &mut |_| {}))
+            .unwrap();
         assert_eq!(once.sweep.flutter.unwrap().branch, b, "x_α = {x}");
     }
 }
 
 #[test]
 fn json_and_csv_carry_every_point() {
-    let r = study::run(&small(), &spec("sigma", "0.3,0.5")).unwrap();
+    let r = bemrom::Case::of(&small()).and_then(|case| study::run(&case, &spec("sigma", "0.3,0.5"))).unwrap();
     let json: serde_json::Value = serde_json::from_str(&r.to_json()).unwrap();
     assert_eq!(json["points"].as_array().unwrap().len(), 2);
     assert_eq!(json["points"][1]["value"], 0.5);

@@ -42,11 +42,14 @@ fn setup() -> &'static Setup {
     static SETUP: OnceLock<Setup> = OnceLock::new();
     SETUP.get_or_init(|| {
         let cfg = Config::default();
-        let aero = AeroModel::build(&cfg, AeroOptions::default(), &mut |_| {}).expect("the default builds");
-        let (_, model) = aeroelastic_model(&aero, &mut |_| {}).expect("the default couples");
+        let case = bemrom::Case::of(&cfg).expect("the default is valid");
+        let aero = AeroModel::build(case.wing(), case.config(), AeroOptions::default(), &mut |_| {})
+            .expect("the default builds");
+        let (_, model) = aeroelastic_model(&case, &aero, &mut |_| {}).expect("the default couples");
         let speeds: Vec<f64> = (1..=200).map(|i| H * i as f64).collect();
         let fine = sweep(&model, &speeds, false).expect("the fine sweep runs");
-        let default = flutter(&cfg, false, &mut |_| {}).expect("the default runs");
+        let default =
+            bemrom::Case::of(&cfg).and_then(|case| flutter(&case, false, &mut |_| {})).expect("the default runs");
         let default_speed = default.sweep.flutter.expect("the default flutters").speed;
         Setup { model, speeds, fine, default_speed }
     })
@@ -250,7 +253,9 @@ fn divergence_is_where_a_real_root_of_the_state_matrix_crosses_zero() {
     // aerodynamic stiffness term, c ≠ 0 at rest) would move U_D by orders more.
     assert!((root - reported).abs() <= 1e-9 * reported, "state matrix {root} vs divergence_speed {reported}");
     // And the analysis reports the same.
-    let analysis = flutter(&Config::default(), false, &mut |_| {}).expect("the default runs");
+    let analysis = bemrom::Case::of(&Config::default())
+        .and_then(|case| flutter(&case, false, &mut |_| {}))
+        .expect("the default runs");
     assert_eq!(analysis.divergence, Some(reported));
 }
 

@@ -9,7 +9,9 @@ use bemrom::reference::validation::{lift_deficiency, long_wing};
 use faer::c64;
 
 fn build(cfg: &Config) -> AeroModel {
-    AeroModel::build(cfg, AeroOptions::default(), &mut |_| {}).expect("model builds")
+    bemrom::Case::of_purpose(cfg, bemrom::Purpose::Aero)
+        .and_then(|case| AeroModel::build(case.wing(), case.config(), AeroOptions::default(), &mut |_| {}))
+        .expect("model builds")
 }
 
 /// Relative difference of two complex numbers.
@@ -229,7 +231,11 @@ fn rom_with_twenty_modes_against_the_full_order_model() {
 #[test]
 fn unsteady_lift_at_zero_frequency_is_the_steady_lift() {
     let cfg = Config::default();
-    let steady = steady_wing(&cfg, 0.0, &mut |_| {}).unwrap().slope.wing;
+    let steady = bemrom::Case::of_purpose(&cfg, bemrom::Purpose::Steady)
+        .and_then(|case| steady_wing(&case, 0.0, &mut |_| {}))
+        .unwrap()
+        .slope
+        .wing;
     let m = build(&cfg);
     let k = 1e-5;
     // A rigid pitch θ is α = θ; a plunge velocity ḣ is α = −ḣ/U.
@@ -284,7 +290,11 @@ fn step_response_follows_wagner() {
         wake_model: WakeModel::Constant,
         ..cfg.clone()
     };
-    let a0 = steady_wing(&steady_cfg, 0.0, &mut |_| {}).unwrap().slope.sections[0];
+    let a0 = bemrom::Case::of_purpose(&steady_cfg, bemrom::Purpose::Steady)
+        .and_then(|case| steady_wing(&case, 0.0, &mut |_| {}))
+        .unwrap()
+        .slope
+        .sections[0];
     let r = step_response(&m, &pitch(&m.mesh, 1.0), (55.0 / m.delta) as usize);
     for &(s, phi) in WAGNER.iter().skip(1) {
         let (_, _, sec) = r.iter().min_by(|x, y| (x.0 - s).abs().total_cmp(&(y.0 - s).abs())).unwrap();

@@ -24,7 +24,8 @@ fn relative_gap(a: &[f64], b: &[f64]) -> f64 {
 #[cfg(not(target_arch = "wasm32"))]
 #[test]
 fn native_time_response_reference_is_current() {
-    let model = bemrom::Model::build(&bemrom::Config::default(), &mut |_| {}).unwrap();
+    let model =
+        bemrom::Case::of(&bemrom::Config::default()).and_then(|case| bemrom::Model::build(&case, &mut |_| {})).unwrap();
     let spec = bemrom::aeroelastic::time_response::TimeResponseSpec { speed: 3.0, duration: 5.0, ..Default::default() };
     let r = model.time_response(&spec).unwrap();
     // Regenerate with the command in TIME_RESPONSE's doc if the model changes on purpose.
@@ -48,7 +49,7 @@ fn reference(key: &str) -> f64 {
 #[test]
 fn native_wing_body_reference_is_current() {
     let cfg = bemrom::Config { body_diameter_ratio: 0.4, ..bemrom::Config::default() };
-    let r = bemrom::analysis::flutter(&cfg, false, &mut |_| {}).unwrap();
+    let r = bemrom::Case::of(&cfg).and_then(|case| bemrom::analysis::flutter(&case, false, &mut |_| {})).unwrap();
     let f = r.sweep.flutter.unwrap();
     // Regenerate with: bemrom flutter --body-diameter-ratio 0.4 --format json.
     assert!((f.speed - value(WING_BODY, "speed")).abs() < 1e-9 * f.speed, "{}", f.speed);
@@ -59,7 +60,9 @@ fn native_wing_body_reference_is_current() {
 #[cfg(not(target_arch = "wasm32"))]
 #[test]
 fn native_reference_is_current() {
-    let r = bemrom::analysis::flutter(&bemrom::Config::default(), false, &mut |_| {}).unwrap();
+    let r = bemrom::Case::of(&bemrom::Config::default())
+        .and_then(|case| bemrom::analysis::flutter(&case, false, &mut |_| {}))
+        .unwrap();
     let f = r.sweep.flutter.unwrap();
     // Regenerate with: bemrom flutter --format json (keys flutter.speed, flutter.frequency,
     // divergence) if the model changes on purpose.
@@ -409,8 +412,9 @@ mod wasm {
     fn state_space_is_the_core_s_export() {
         let cfg = js_sys::JSON::parse(SMALL).unwrap();
         let s = bemrom::wasm::state_space(cfg.clone(), 2.5).unwrap();
-        let native =
-            bemrom::analysis::state_space(&bemrom::Config::from_json(SMALL).unwrap(), Some(2.5), &mut |_| {}).unwrap();
+        let native = bemrom::Case::of(&bemrom::Config::from_json(SMALL).unwrap())
+            .and_then(|case| bemrom::analysis::state_space(&case, Some(2.5), &mut |_| {}))
+            .unwrap();
         let text = js_sys::JSON::stringify(&s).unwrap().as_string().unwrap();
         let back: bemrom::aeroelastic::export::StateSpace = serde_json::from_str(&text).unwrap();
         assert_eq!(back, native);

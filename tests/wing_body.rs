@@ -5,7 +5,6 @@ use std::collections::HashMap;
 
 use bemrom::config::Config;
 use bemrom::geometry::fuselage::{FuselageSpec, Seam};
-use bemrom::geometry::wing::WingSpec;
 use bemrom::geometry::{Component, Mesh, Vec3};
 use bemrom::reference::analytic::ellipsoid_potential_factor;
 use bemrom::reference::validation::ellipsoid_errors;
@@ -15,7 +14,7 @@ fn wing_body(aspect_ratio: f64, diameter: f64) -> Config {
 }
 
 fn mesh_of(cfg: &Config) -> Mesh {
-    WingSpec::from_config(cfg).unwrap().mesh()
+    bemrom::Case::of(cfg).map(|c| c.wing().clone()).unwrap().mesh()
 }
 
 /// An edge as the bit patterns of its end points, in a fixed order.
@@ -84,7 +83,7 @@ fn wing_body_surface_is_closed_and_watertight() {
 #[test]
 fn junction_nodes_lie_on_the_cylinder_and_the_section() {
     let cfg = wing_body(2.0, 0.4);
-    let spec = WingSpec::from_config(&cfg).unwrap();
+    let spec = bemrom::Case::of(&cfg).map(|c| c.wing().clone()).unwrap();
     let mesh = spec.mesh();
     let r = spec.root_y();
     assert!((r - 0.4).abs() < 1e-15, "R = D/2 = 0.4 mesh units (c = 2)");
@@ -142,7 +141,7 @@ fn wetted_area_converges_under_refinement() {
             mesh: bemrom::config::MeshSpec::Custom { chordwise: nc, spanwise: 4 },
             ..Config::default()
         };
-        let mut spec = WingSpec::from_config(&cfg).unwrap();
+        let mut spec = bemrom::Case::of(&cfg).map(|c| c.wing().clone()).unwrap();
         if let Some(b) = spec.body.as_mut() {
             b.cap_panels = nc / 4;
             b.side_panels = nc / 4;
@@ -165,7 +164,7 @@ fn wetted_area_converges_under_refinement() {
 #[test]
 fn wake_root_edge_runs_along_the_body_side_line() {
     let cfg = wing_body(2.0, 0.4);
-    let spec = WingSpec::from_config(&cfg).unwrap();
+    let spec = bemrom::Case::of(&cfg).map(|c| c.wing().clone()).unwrap();
     let mesh = spec.mesh();
     let f = spec.body.clone().unwrap();
     let r = f.radius;
@@ -222,7 +221,9 @@ fn wake_root_edge_runs_along_the_body_side_line() {
 
 /// C_Lα by pressure integration and from the Trefftz-plane circulation, per radian.
 fn lift_slopes(aspect_ratio: f64, diameter: f64) -> (f64, f64) {
-    let r = bemrom::analysis::steady_wing(&wing_body(aspect_ratio, diameter), 0.0, &mut |_| {}).unwrap();
+    let r = bemrom::Case::of_purpose(&wing_body(aspect_ratio, diameter), bemrom::Purpose::Steady)
+        .and_then(|case| bemrom::analysis::steady_wing(&case, 0.0, &mut |_| {}))
+        .unwrap();
     (r.slope.wing, r.slope.circulation)
 }
 
@@ -294,7 +295,7 @@ fn bad_wing_body_geometry_is_refused_with_the_parameter_named() {
     for (cfg, name) in cases {
         let err = cfg.validate().expect_err(name);
         assert_eq!(err.parameter(), Some(name), "{err}");
-        assert!(WingSpec::from_config(&cfg).is_err());
+        assert!(bemrom::Case::of(&cfg).map(|c| c.wing().clone()).is_err());
     }
     // The fuselage's lengths do not matter for the wing alone.
     let ok =
@@ -303,7 +304,16 @@ fn bad_wing_body_geometry_is_refused_with_the_parameter_named() {
 }
 
 fn aero_model(cfg: &Config) -> bemrom::analysis::AeroModel {
-    bemrom::analysis::AeroModel::build(cfg, bemrom::analysis::AeroOptions::default(), &mut |_| {}).unwrap()
+    bemrom::Case::of_purpose(cfg, bemrom::Purpose::Aero)
+        .and_then(|case| {
+            bemrom::analysis::AeroModel::build(
+                case.wing(),
+                case.config(),
+                bemrom::analysis::AeroOptions::default(),
+                &mut |_| {},
+            )
+        })
+        .unwrap()
 }
 
 #[test]
@@ -311,7 +321,11 @@ fn unsteady_wing_body_lift_at_zero_frequency_is_the_steady_lift() {
     use bemrom::analysis::AeroSolver;
     use faer::c64;
     let cfg = wing_body(2.0, 0.4);
-    let steady = bemrom::analysis::steady_wing(&cfg, 0.0, &mut |_| {}).unwrap().slope.wing;
+    let steady = bemrom::Case::of_purpose(&cfg, bemrom::Purpose::Steady)
+        .and_then(|case| bemrom::analysis::steady_wing(&case, 0.0, &mut |_| {}))
+        .unwrap()
+        .slope
+        .wing;
     let m = aero_model(&cfg);
     // The whole configuration (body too) pitching or plunging slowly: α = θ, α = −ḣ/U,
     // through the wake pencil, the ROM and the pressure of the wing and the body.

@@ -252,8 +252,8 @@ mod tests {
         // the second ring, |z| ≥ 0.646, and the third, ≤ 0.561; 0.44 above the cluster at
         // 0.40) and one (0.55) that passes through the third ring, which must be refused
         // or right.
-        let cfg = crate::Config::default().validate_aero().unwrap();
-        let mesh = crate::geometry::wing::WingSpec::from_valid(&cfg).mesh();
+        let case = crate::Case::of_purpose(&crate::Config::default(), crate::Purpose::Aero).unwrap();
+        let mesh = case.wing().mesh();
         let m = crate::aero::influence::assemble(&mesh);
         let st = crate::aero::steady::SteadySolver::new(&mesh, &m).unwrap();
         let p = WakePencil::new(&st, &m.wake, mesh.wake_rows);

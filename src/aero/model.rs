@@ -7,7 +7,7 @@ use crate::aero::influence::{assemble, InfluenceMatrices};
 use crate::aero::pressure::surface_velocity;
 use crate::aero::steady::SteadySolver;
 use crate::aero::surface_gradient::SurfaceGradient;
-use crate::config::{Config, ValidConfig};
+use crate::config::Config;
 use crate::error::Result;
 use crate::geometry::wing::WingSpec;
 use crate::geometry::{Mesh, Vec3};
@@ -35,7 +35,7 @@ impl Default for AeroOptions {
 /// and the pressure operator O.
 pub struct AeroModel {
     /// The configuration it was built from.
-    pub config: ValidConfig,
+    pub config: Config,
     /// The mesh.
     pub mesh: Mesh,
     /// C, B_σ, D.
@@ -62,21 +62,15 @@ pub struct AeroModel {
 pub const AERO_STAGES: [&str; 5] = ["mesh", "influence", "factorise", "eigenanalysis", "rom"];
 
 impl AeroModel {
-    /// Builds the model of `cfg` (validated here, once, with the resource limits of the
-    /// aerodynamic stages: [`Config::validate_aero`]), announcing each stage.
-    pub fn build(cfg: &Config, options: AeroOptions, on_stage: &mut dyn FnMut(&str)) -> Result<Self> {
-        Self::build_valid(&cfg.validate_aero()?, options, on_stage)
-    }
-
-    /// Builds the model of a validated configuration, announcing each stage.
-    pub fn build_valid(cfg: &ValidConfig, options: AeroOptions, on_stage: &mut dyn FnMut(&str)) -> Result<Self> {
+    /// Builds the model of the wing `spec` of `cfg`, announcing each stage.
+    ///
+    /// Contract: `cfg` is a checked case's and `spec` its wing, with the wake's rules of
+    /// the modes ([`crate::config::schema::modes_errors`]): a [`crate::Case`] for
+    /// anything but the steady lift alone gives both ([`crate::Case::wing`],
+    /// [`crate::Case::config`]). Nothing is checked again here.
+    pub fn build(spec: &WingSpec, cfg: &Config, options: AeroOptions, on_stage: &mut dyn FnMut(&str)) -> Result<Self> {
         on_stage("mesh");
-        let spec = WingSpec::from_valid(cfg);
         let mesh = spec.mesh();
-        // The wake's rules that only the modes need (a steady analysis takes any wake).
-        if let Some(e) = crate::config::schema::modes_errors(cfg).into_iter().next() {
-            return Err(e);
-        }
         debug_assert!(cfg.aero_modes <= mesh.wake_panels() - mesh.strips());
         on_stage("influence");
         let matrices = assemble(&mesh);

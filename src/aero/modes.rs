@@ -669,7 +669,15 @@ mod tests {
     /// The default wing's aerodynamic model (its wake pencil for the outer path's tests).
     fn default_model() -> crate::aero::model::AeroModel {
         let cfg = crate::config::Config::default();
-        crate::aero::model::AeroModel::build(&cfg, crate::aero::model::AeroOptions::default(), &mut |_| {})
+        crate::Case::of_purpose(&cfg, crate::Purpose::Aero)
+            .and_then(|case| {
+                crate::aero::model::AeroModel::build(
+                    case.wing(),
+                    case.config(),
+                    crate::aero::model::AeroOptions::default(),
+                    &mut |_| {},
+                )
+            })
             .expect("the default model")
     }
 

@@ -410,7 +410,7 @@ mod tests {
             mesh: crate::config::MeshSpec::Custom { chordwise: 8, spanwise: 4 },
             ..crate::Config::default()
         };
-        let mesh = crate::geometry::wing::WingSpec::from_config(&cfg).expect("mesh").mesh();
+        let mesh = crate::Case::of(&cfg).map(|c| c.wing().clone()).expect("mesh").mesh();
         let m = crate::aero::influence::assemble(&mesh);
         let p = m.z_partners.as_deref().expect("the default wing is symmetric about z = 0");
         assert!(p.iter().enumerate().any(|(k, &j)| j == k), "the tip cap's panels are fixed points");

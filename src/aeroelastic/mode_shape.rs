@@ -215,7 +215,7 @@ mod tests {
         // x_ea moves a point at x by w = −θ (x − x_ea): the leading edge (x = 0) up by
         // θ x_ea and the trailing edge down. A mode with θ only (x_α = 0 decouples).
         let cfg = Config { x_alpha: 0.0, ..Config::default() };
-        let modes = crate::structure::beam::Beam::of_config(&cfg, crate::geometry::wing::CHORD).modes(4).unwrap();
+        let modes = crate::structure::beam::Beam::of_config(&cfg, crate::geometry::CHORD).modes(4).unwrap();
         let tip = modes.beam.root + modes.beam.length;
         let torsion = (0..4).find(|&i| modes.at(i, tip).theta.abs() > 1e-6).unwrap();
         let mut q = vec![c64::new(0.0, 0.0); 4];
@@ -237,7 +237,7 @@ mod tests {
     #[test]
     fn phase_is_that_of_twist_over_plunge() {
         let cfg = Config::default();
-        let modes = crate::structure::beam::Beam::of_config(&cfg, crate::geometry::wing::CHORD).modes(2).unwrap();
+        let modes = crate::structure::beam::Beam::of_config(&cfg, crate::geometry::CHORD).modes(2).unwrap();
         let tip = modes.beam.root + modes.beam.length;
         // Mode 1 plunging and mode 2 a quarter period later: the phase is that of
         // θ/w, which the two mode shapes at the tip fix.

@@ -390,9 +390,11 @@ pub(crate) mod tests {
     /// The structural modes and the model of `cfg`, built from the stages (the pipelines
     /// sit above this module); for this module's tests and export's.
     pub(crate) fn model_of(cfg: &Config) -> (StructuralModes, AeroelasticModel) {
-        let aero = AeroModel::build(cfg, AeroOptions::default(), &mut |_| {}).unwrap();
+        let aero = crate::Case::of_purpose(cfg, crate::Purpose::Aero)
+            .and_then(|case| AeroModel::build(case.wing(), case.config(), AeroOptions::default(), &mut |_| {}))
+            .unwrap();
         let modes =
-            crate::structure::beam::Beam::of_config(cfg, crate::geometry::wing::CHORD).modes(cfg.struct_modes).unwrap();
+            crate::structure::beam::Beam::of_config(cfg, crate::geometry::CHORD).modes(cfg.struct_modes).unwrap();
         let coupling = Coupling::new(&aero.mesh, &modes, 1.0 + cfg.a);
         let damping = vec![cfg.structural_damping; modes.count()];
         let model = AeroelasticModel::new(&aero, &modes, &coupling, &damping, 1.0);
@@ -451,11 +453,12 @@ pub(crate) mod tests {
             Config { mesh, sweep_deg: 30.0, taper_ratio: 0.5, ..Config::default() },
             Config { mesh, body_diameter_ratio: 0.4, ..Config::default() },
         ] {
-            let aero = AeroModel::build(&cfg, AeroOptions::default(), &mut |_| {}).unwrap();
-            let p = aero.matrices.z_partners.as_deref().expect("a symmetric configuration");
-            let modes = crate::structure::beam::Beam::of_config(&cfg, crate::geometry::wing::CHORD)
-                .modes(cfg.struct_modes)
+            let aero = crate::Case::of_purpose(&cfg, crate::Purpose::Aero)
+                .and_then(|case| AeroModel::build(case.wing(), case.config(), AeroOptions::default(), &mut |_| {}))
                 .unwrap();
+            let p = aero.matrices.z_partners.as_deref().expect("a symmetric configuration");
+            let modes =
+                crate::structure::beam::Beam::of_config(&cfg, crate::geometry::CHORD).modes(cfg.struct_modes).unwrap();
             let coupling = Coupling::new(&aero.mesh, &modes, 1.0 + cfg.a);
             for (name, w) in [("F", &coupling.f), ("E", &coupling.e)] {
                 let scale = max_abs(w);

@@ -12,14 +12,14 @@ use serde_json::json;
 
 use bemrom::analysis::steady_wing;
 use bemrom::analysis::{AeroModel, AeroOptions, AeroSolver};
-use bemrom::config::{schema, Config, SpeedRange};
+use bemrom::case::SiStructure;
+use bemrom::config::{schema, Config};
 use bemrom::error::short;
 use bemrom::reference::validation::{
     flutter_table, markdown, planform_table, steady_table, typical_section_table, unsteady_table, wing_body_table,
 };
 use bemrom::structure::air::{structure_in_air, Air, SiReference};
-use bemrom::structure::dimensional::Dimensional;
-use bemrom::Error;
+use bemrom::{Case, Error, Purpose, Sources};
 
 #[derive(Parser)]
 #[command(
@@ -322,10 +322,10 @@ impl Args for FieldFlags {
 }
 
 impl Common {
-    /// The configuration: defaults, the file, the field flags, `--set`, `--speeds`,
-    /// `--structure`; then every error at once.
-    fn config(&self) -> Result<Config, Errors> {
-        let mut cfg = match &self.config {
+    /// The case: defaults or the file, the field flags, `--set`, `--speeds`,
+    /// `--structure` in its air; every error at once ([`Case::from_sources`]).
+    fn case(&self, purpose: Purpose) -> Result<Case, Errors> {
+        let config = match &self.config {
             Some(path) => {
                 let text = bemrom::config::read_file(path)?;
                 Config::from_json_all(&text).map_err(|errors| {
@@ -341,42 +341,21 @@ impl Common {
             }
             None => Config::default(),
         };
-        let mut errors = Vec::new();
-        for (key, text) in &self.fields.given {
-            errors.extend(schema::set(&mut cfg, key, text).err());
-        }
-        for pair in &self.set {
-            errors.extend(schema::set_pair(&mut cfg, pair).err());
-        }
-        if let Some(s) = &self.speeds {
-            match SpeedRange::parse(s) {
-                Ok(speeds) => cfg.speeds = speeds,
-                Err(e) => errors.push(e),
-            }
-        }
-        if errors.is_empty() {
-            if let Some((d, reference)) = self.dimensional(&cfg)? {
-                cfg = d.apply(&cfg)?.0;
-                if let Some(eas) = self.dive_speed_eas {
-                    if !(eas.is_finite() && eas > 0.0) {
-                        return Err(Error::invalid("dive_speed_eas", short(eas), "a finite speed > 0 in m/s").into());
-                    }
-                    cfg.design_dive_speed = reference.from_eas(eas);
-                }
-            }
-            errors = cfg.validate_all();
-        }
-        if errors.is_empty() {
-            Ok(cfg)
-        } else {
-            Err(Errors(errors))
-        }
+        let sources = Sources {
+            config,
+            fields: self.fields.given.iter().map(|(k, v)| (k.to_string(), v.clone())).collect(),
+            pairs: self.set.clone(),
+            speeds: self.speeds.clone(),
+            structure: self.structure()?,
+            purpose,
+        };
+        Case::from_sources(&sources).map_err(Errors)
     }
 
     /// The `--structure` file in the air of `--altitude` or `--density` (else its own
-    /// density), with the reference that converts results to SI units: its ω_θ is the
-    /// one of the beam along `base`'s swept elastic axis (the configuration's planform).
-    fn dimensional(&self, base: &Config) -> Result<Option<(Dimensional, SiReference)>, Error> {
+    /// density), with `--dive-speed-eas`; the air's flags without a structure are an
+    /// error of theirs.
+    fn structure(&self) -> Result<Option<SiStructure>, Error> {
         let air = Air::from_fields(self.altitude, self.density)?;
         let Some(path) = &self.structure else {
             let flag = match (air, self.dive_speed_eas) {
@@ -395,22 +374,21 @@ impl Common {
             };
         };
         let text = bemrom::config::read_file(path)?;
-        let (d, atmosphere) = structure_in_air(&text, air).map_err(|e| match e {
+        let (structure, atmosphere) = structure_in_air(&text, air).map_err(|e| match e {
             Error::Parse { message } => Error::Parse { message: format!("{path}: {message}") },
             e => e,
         })?;
-        let scales = d.convert(base)?.1;
-        Ok(Some((d, SiReference::new(&scales, d.density, atmosphere))))
+        Ok(Some(SiStructure { structure, atmosphere, dive_speed_eas: self.dive_speed_eas }))
     }
 
-    /// The configuration and the output format (one of `formats`), checked before any
-    /// work with the errors of the command's own flags (`own`): every error at once.
-    fn checked(&self, formats: &[&str], mut own: Vec<Error>) -> Result<(Config, String), Errors> {
+    /// The case and the output format (one of `formats`), checked before any work with
+    /// the errors of the command's own flags (`own`): every error at once.
+    fn checked(&self, formats: &[&str], mut own: Vec<Error>, purpose: Purpose) -> Result<(Case, String), Errors> {
         if !formats.contains(&self.format.as_str()) {
             own.insert(0, Error::invalid("format", bemrom::error::quoted(&self.format), format!("one of {formats:?}")));
         }
-        match self.config() {
-            Ok(cfg) if own.is_empty() => Ok((cfg, self.format.clone())),
+        match self.case(purpose) {
+            Ok(case) if own.is_empty() => Ok((case, self.format.clone())),
             Ok(_) => Err(Errors(own)),
             Err(Errors(mut errors)) => {
                 errors.extend(own);
@@ -482,11 +460,12 @@ fn run(cli: Cli, stdout: &mut dyn Write) -> Result<(), Errors> {
     match cli.command {
         Command::Serve { port, root } => serve(stdout, port, root)?,
         Command::Steady { common, alpha_deg } => {
-            let (cfg, format) = common.checked(&["text", "json"], Vec::new())?;
+            let (case, format) = common.checked(&["text", "json"], Vec::new(), Purpose::Steady)?;
+            let cfg = case.config();
             let mut timer = StageTimer::new();
-            let r = steady_wing(&cfg, alpha_deg, &mut |s| timer.stage(s))?;
+            let r = steady_wing(&case, alpha_deg, &mut |s| timer.stage(s))?;
             let timings = timer.finish();
-            let (nc, ns) = cfg.panels();
+            let (nc, ns) = case.panels();
             let total = timings.last().map(|t| t.1).unwrap_or(0.0);
             let assembly = timings.iter().find(|t| t.0 == "influence").map(|t| t.1).unwrap_or(f64::NAN);
             match format.as_str() {
@@ -514,7 +493,7 @@ fn run(cli: Cli, stdout: &mut dyn Write) -> Result<(), Errors> {
                     writeln!(
                         stdout,
                         "bemrom steady: {}, aspect ratio {} (semispan/chord)",
-                        describe(&cfg),
+                        case.describe(),
                         cfg.aspect_ratio
                     )?;
                     writeln!(
@@ -553,9 +532,9 @@ fn run(cli: Cli, stdout: &mut dyn Write) -> Result<(), Errors> {
             }
         }
         Command::AeroModes { common, extra } => {
-            let (cfg, format) = common.checked(&["text", "json"], Vec::new())?;
+            let (case, format) = common.checked(&["text", "json"], Vec::new(), Purpose::Aero)?;
             let mut timer = StageTimer::new();
-            let model = AeroModel::build(&cfg, AeroOptions::default(), &mut |s| timer.stage(s))?;
+            let model = AeroModel::build(case.wing(), case.config(), AeroOptions::default(), &mut |s| timer.stage(s))?;
             let timings = timer.finish();
             let delta = model.delta;
             let kept: Vec<faer::c64> = model.modes.iter().map(|m| m.z).collect();
@@ -637,8 +616,8 @@ fn run(cli: Cli, stdout: &mut dyn Write) -> Result<(), Errors> {
             if !(axis.is_finite() && (-1.0..=2.0).contains(&axis)) {
                 own.push(Error::invalid("axis", axis, "a chord fraction in [-1, 2]"));
             }
-            let (cfg, format) = common.checked(&["text", "json"], own)?;
-            let model = AeroModel::build(&cfg, AeroOptions::default(), &mut |_| {})?;
+            let (case, format) = common.checked(&["text", "json"], own, Purpose::Aero)?;
+            let model = AeroModel::build(case.wing(), case.config(), AeroOptions::default(), &mut |_| {})?;
             let x = axis * model.mesh.chord;
             let m = match motion {
                 MotionKind::Pitch => bemrom::aero::motion::pitch(&model.mesh, x),
@@ -682,31 +661,29 @@ fn run(cli: Cli, stdout: &mut dyn Write) -> Result<(), Errors> {
             }
         }
         Command::Flutter { common, all_roots, svg, error_estimate } => {
-            let (cfg, format) = common.checked(&["text", "json", "csv"], Vec::new())?;
+            let (case, format) = common.checked(&["text", "json", "csv"], Vec::new(), Purpose::Flutter)?;
+            let cfg = case.config();
             let mut timer = StageTimer::new();
             let run = if error_estimate { bemrom::analysis::flutter_with_error } else { bemrom::analysis::flutter };
-            let r = run(&cfg, all_roots, &mut |s| timer.stage(s))?;
+            let r = run(&case, all_roots, &mut |s| timer.stage(s))?;
             let timings = timer.finish();
-            let (nc, ns) = cfg.panels();
+            let (nc, ns) = case.panels();
             if let Some(path) = &svg {
-                let title = format!("{}, aspect ratio {}, {} × {} panels", describe(&cfg), cfg.aspect_ratio, nc, ns);
+                let title = format!("{}, aspect ratio {}, {} × {} panels", case.describe(), cfg.aspect_ratio, nc, ns);
                 let vd = Some(cfg.design_dive_speed);
                 let curves = bemrom::render::Curves::sweep(&r.sweep.branches, r.sweep.flutter.as_ref())
                     .with_frequencies(&r.frequencies)
                     .with_design_dive_speed(vd);
                 // A structure in SI units: the speed axis in m/s TAS.
-                let speed_axis = common.dimensional(&cfg)?.and_then(|(_, rf)| bemrom::render::SpeedAxis::tas(&rf));
+                let speed_axis = case.si().and_then(bemrom::render::SpeedAxis::tas);
                 let overlays = bemrom::render::Overlays { speed_axis, ..Default::default() };
                 let figure = bemrom::render::ug_uw_figure(&curves, &overlays, 1000.0, 460.0, Some(&title));
                 let doc = bemrom::render::svg::to_svg(&figure);
                 std::fs::write(path, doc).map_err(|e| Error::Io { message: format!("{path}: {e}") })?;
             }
             let unstable_at_start = r.sweep.unstable_at_start.clone();
-            let mut report = bemrom::report::Report::new(r, &cfg, timings);
-            let reference = common.dimensional(&cfg)?.map(|(_, reference)| reference);
-            if let Some(reference) = &reference {
-                report = report.with_si(reference);
-            }
+            let report = bemrom::report::Report::new(r, &case, timings);
+            let reference = case.si();
             for w in &report.warnings {
                 eprintln!("warning: {w}");
             }
@@ -716,7 +693,7 @@ fn run(cli: Cli, stdout: &mut dyn Write) -> Result<(), Errors> {
                 _ => {
                     writeln!(stdout,
                         "bemrom flutter: {}, aspect ratio {}, {} × {} panels a surface ({} body, {} wake), {} aerodynamic states",
-                        describe(&cfg), cfg.aspect_ratio, nc, ns, report.mesh.body, report.mesh.wake, report.aero_states
+                        case.describe(), cfg.aspect_ratio, nc, ns, report.mesh.body, report.mesh.wake, report.aero_states
                     )?;
                     writeln!(
                         stdout,
@@ -798,15 +775,15 @@ fn run(cli: Cli, stdout: &mut dyn Write) -> Result<(), Errors> {
                     None
                 }
             };
-            let (cfg, format) = common.checked(&["text", "json", "csv"], own)?;
+            let (case, format) = common.checked(&["text", "json", "csv"], own, Purpose::Flutter)?;
             let spec = StudySpec { param, values: Values::Text(values), series };
             let start = Instant::now();
-            let plan = bemrom::study::plan(&cfg, &spec)?;
+            let plan = bemrom::study::plan(&case, &spec)?;
             let threads = bemrom::study::threads_for(&plan);
             let r = bemrom::study::run_plan(&plan, threads)?;
             let elapsed = start.elapsed().as_secs_f64();
             if let Some(path) = &svg {
-                let title = format!("{}, {}", describe(&cfg), bemrom::study::describe(&r));
+                let title = format!("{}, {}", case.describe(), bemrom::study::describe(&r));
                 let figure = bemrom::render::study_figure(&r, 1000.0, 560.0, Some(&title));
                 let doc = bemrom::render::svg::to_svg(&figure);
                 std::fs::write(path, doc).map_err(|e| Error::Io { message: format!("{path}: {e}") })?;
@@ -854,8 +831,8 @@ fn run(cli: Cli, stdout: &mut dyn Write) -> Result<(), Errors> {
         }
         Command::StateSpace { common, speed, output } => {
             let own = speed.and_then(|u| bemrom::aeroelastic::export::check_speed(u).err()).into_iter().collect();
-            let (cfg, format) = common.checked(&["text", "json", "matlab", "python"], own)?;
-            let s = bemrom::analysis::state_space(&cfg, speed, &mut |_| {})?;
+            let (case, format) = common.checked(&["text", "json", "matlab", "python"], own, Purpose::Flutter)?;
+            let s = bemrom::analysis::state_space(&case, speed, &mut |_| {})?;
             let text = match format.as_str() {
                 "json" => s.to_json() + "\n",
                 "matlab" => s.to_matlab(),
@@ -869,7 +846,9 @@ fn run(cli: Cli, stdout: &mut dyn Write) -> Result<(), Errors> {
         }
         Command::TypicalSection { common, aero } => {
             let kind = bemrom::reference::typical_section::SectionAero::parse(&aero);
-            let (cfg, format) = common.checked(&["text", "json"], kind.clone().err().into_iter().collect())?;
+            let (case, format) =
+                common.checked(&["text", "json"], kind.clone().err().into_iter().collect(), Purpose::Steady)?;
+            let cfg = case.config();
             let kind = kind?;
             let r = bemrom::reference::typical_section::analyze(&cfg, kind, &cfg.speeds.values())?;
             if format == "json" {
@@ -899,7 +878,7 @@ fn run(cli: Cli, stdout: &mut dyn Write) -> Result<(), Errors> {
                     Some(u) => writeln!(stdout, "  divergence U_D = {u:.4} bω_θ")?,
                     None => writeln!(stdout, "  divergence none")?,
                 }
-                if let (Some((_, reference)), Some(f)) = (common.dimensional(&cfg)?, &r.flutter) {
+                if let (Some(reference), Some(f)) = (case.si(), &r.flutter) {
                     si(stdout, f, &reference)?;
                 }
             }
@@ -912,8 +891,8 @@ fn run(cli: Cli, stdout: &mut dyn Write) -> Result<(), Errors> {
             if !(scale.is_finite() && scale > 0.0 && scale <= 100.0) {
                 own.push(Error::invalid("scale", short(scale), "a displacement in (0, 100] semichords"));
             }
-            let (cfg, format) = common.checked(&["text", "json", "csv"], own)?;
-            let model = bemrom::Model::build(&cfg, &mut |_| {})?;
+            let (case, format) = common.checked(&["text", "json", "csv"], own, Purpose::Flutter)?;
+            let model = bemrom::Model::build(&case, &mut |_| {})?;
             let (speed, branch) = match (speed, branch) {
                 (Some(u), Some(b)) => (u, b),
                 _ => {
@@ -988,11 +967,11 @@ fn run(cli: Cli, stdout: &mut dyn Write) -> Result<(), Errors> {
                 samples_per_period,
             };
             let own = spec.check().err().unwrap_or_default();
-            let (cfg, format) = common.checked(&["text", "json", "csv"], own)?;
-            let model = bemrom::Model::build(&cfg, &mut |_| {})?;
+            let (case, format) = common.checked(&["text", "json", "csv"], own, Purpose::Flutter)?;
+            let model = bemrom::Model::build(&case, &mut |_| {})?;
             let r = model.time_response(&spec).map_err(Errors)?;
             if let Some(path) = &svg {
-                let title = format!("{}, U = {} bω_θ, from {}", describe(&cfg), short(speed), r.initial);
+                let title = format!("{}, U = {} bω_θ, from {}", case.describe(), short(speed), r.initial);
                 let figure = bemrom::render::time_response_figure(&r, 1000.0, 420.0, Some(&title));
                 std::fs::write(path, bemrom::render::svg::to_svg(&figure))
                     .map_err(|e| Error::Io { message: format!("{path}: {e}") })?;
@@ -1032,8 +1011,9 @@ fn run(cli: Cli, stdout: &mut dyn Write) -> Result<(), Errors> {
             }
         }
         Command::Mesh { common, svg, obj } => {
-            let (cfg, format) = common.checked(&["text", "json"], Vec::new())?;
-            let mesh = bemrom::geometry::wing::WingSpec::from_config(&cfg)?.mesh();
+            let (case, format) = common.checked(&["text", "json"], Vec::new(), Purpose::Steady)?;
+            let cfg = case.config();
+            let mesh = case.wing().mesh();
             let count = |c: bemrom::geometry::Component| mesh.components.iter().filter(|x| **x == c).count();
             use bemrom::geometry::Component::{Body, TipCap, Wing};
             let closure = mesh.closure().norm() / mesh.wetted_area();
@@ -1064,9 +1044,9 @@ fn run(cli: Cli, stdout: &mut dyn Write) -> Result<(), Errors> {
                 )?;
             }
             let title = if cfg.body_diameter_ratio > 0.0 {
-                format!("wing-body: AR {}{}, D/c {}", cfg.aspect_ratio, planform(&cfg), cfg.body_diameter_ratio)
+                format!("wing-body: AR {}{}, D/c {}", cfg.aspect_ratio, case.planform_text(), cfg.body_diameter_ratio)
             } else {
-                format!("wing alone: AR {}{}", cfg.aspect_ratio, planform(&cfg))
+                format!("wing alone: AR {}{}", cfg.aspect_ratio, case.planform_text())
             };
             if let Some(path) = svg {
                 let (corners, components) = bemrom::render::mesh_arrays(&mesh);
@@ -1082,7 +1062,11 @@ fn run(cli: Cli, stdout: &mut dyn Write) -> Result<(), Errors> {
         }
         Command::Config { common } => {
             // JSON whatever the format (text, the default, or json).
-            writeln!(stdout, "{}", common.checked(&["text", "json"], Vec::new())?.0.to_json())?;
+            writeln!(
+                stdout,
+                "{}",
+                common.checked(&["text", "json"], Vec::new(), Purpose::Steady)?.0.config().to_json()
+            )?;
         }
         Command::Parameters => write!(stdout, "{}", schema::markdown_table())?,
         Command::Validate { format } => {
@@ -1175,29 +1159,6 @@ fn state_space_summary(s: &bemrom::aeroelastic::export::StateSpace) -> String {
     }
     out.push_str("  --format json, matlab or python writes the matrices (--output FILE)\n");
     out
-}
-
-/// ", λ 0.5, Λ 30°" for a tapered or swept planform, "" for the rectangular wing.
-fn planform(cfg: &Config) -> String {
-    let mut s = String::new();
-    if cfg.taper_ratio != 1.0 {
-        s.push_str(&format!(", λ {}", cfg.taper_ratio));
-    }
-    if cfg.sweep_deg != 0.0 {
-        s.push_str(&format!(", Λ {}°", cfg.sweep_deg));
-    }
-    s
-}
-
-/// "NACA 0012 wing", or "NACA 0012 wing on a D/c 0.4 body" (with its taper and sweep
-/// when it has them: "NACA 0012 wing, λ 0.5, Λ 30°").
-fn describe(cfg: &Config) -> String {
-    let wing = format!("NACA 00{:02.0} wing{}", 100.0 * cfg.thickness_ratio, planform(cfg));
-    if cfg.body_diameter_ratio > 0.0 {
-        format!("{wing} on a D/c {} body", cfg.body_diameter_ratio)
-    } else {
-        wing
-    }
 }
 
 /// Every error of a run: an invalid configuration reports all of its fields at once.

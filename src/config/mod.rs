@@ -4,8 +4,8 @@
 //! (Table 1, docs/method.md §2 and §6). Each field's name, symbol, unit and valid range
 //! are written once, in the parameter table of [`schema`]; [`Config::field_errors`]
 //! checks them all. The full check, with the size of the mesh, is
-//! [`Config::validate_all`] (in [`crate::validated`], above the geometry), which gives
-//! the [`crate::ValidConfig`] the pipeline takes.
+//! [`Config::validate_all`], and a [`crate::Case`] is the checked configuration the
+//! pipeline takes (both in [`crate::case`], above the geometry).
 //!
 //! Units: the structure is dimensionless as in Table 1 (semichord b = 1, ρ = 1,
 //! ω_θ = 1); lengths of the geometry are in chords, so the chord is c = 2b = 2.
@@ -397,34 +397,5 @@ impl Config {
         let rules: Vec<Error> = active().filter(|p| !bad.contains(&p.key)).filter_map(|p| p.rule_error(self)).collect();
         errors.extend(rules);
         errors
-    }
-}
-
-/// A configuration that passed [`Config::validate`] (defined in [`crate::validated`]):
-/// the type the pipeline's stages take, so that they need not check again.
-#[derive(Debug, Clone, PartialEq)]
-pub struct ValidConfig(Config);
-
-impl std::ops::Deref for ValidConfig {
-    type Target = Config;
-    fn deref(&self) -> &Config {
-        &self.0
-    }
-}
-
-impl ValidConfig {
-    /// Wraps a configuration known to be valid: only [`Config::validate`] calls this.
-    pub(crate) fn assume_valid(cfg: Config) -> Self {
-        ValidConfig(cfg)
-    }
-
-    /// The configuration.
-    pub fn config(&self) -> &Config {
-        &self.0
-    }
-
-    /// Gives the configuration back.
-    pub fn into_inner(self) -> Config {
-        self.0
     }
 }

@@ -148,7 +148,7 @@ impl FuselageSpec {
     /// panels above and below the wing, and [`BODY_CAP_PANELS`] on the nose and on the
     /// tail.
     pub fn from_config(cfg: &Config) -> Self {
-        let chord = super::wing::CHORD;
+        let chord = super::CHORD;
         let (nc, _) = cfg.panels();
         let f = &cfg.fuselage;
         let contour = super::naca::section_contour(nc.max(2), cfg.thickness_ratio);

@@ -14,6 +14,10 @@ pub mod wing;
 
 use nalgebra::Vector3;
 
+/// Root chord in the mesh's length unit: the unit convention of the whole crate (the root
+/// semichord b = 1, so c = 2b = 2; docs/method.md §2).
+pub const CHORD: f64 = 2.0;
+
 /// A 3-D point or vector.
 pub type Vec3 = Vector3<f64>;
 

@@ -17,12 +17,8 @@ use super::fuselage::FuselageSpec;
 use super::naca::{cosine_stations, section_contour};
 use super::planform::Planform;
 use super::wake::{flat_wake, wake_elements, WakeLayout, WakeModel};
-use super::{Component, GridLine, Mesh, Neighbour, Panel, Stencil, TrailingEdge, Vec3};
-use crate::config::{Config, SpanwiseSpacing, ValidConfig};
-use crate::error::Result;
-
-/// Root chord in the mesh's length unit (root semichord b = 1).
-pub const CHORD: f64 = 2.0;
+use super::{Component, GridLine, Mesh, Neighbour, Panel, Stencil, TrailingEdge, Vec3, CHORD};
+use crate::config::{Config, SpanwiseSpacing};
 
 /// Geometry of a wing mesh, independent of the structural parameters.
 #[derive(Debug, Clone, PartialEq)]
@@ -55,13 +51,9 @@ pub struct WingSpec {
 }
 
 impl WingSpec {
-    /// The wing described by a configuration, which is validated first.
-    pub fn from_config(cfg: &Config) -> Result<Self> {
-        Ok(Self::from_valid(&cfg.validate()?))
-    }
-
-    /// The wing described by a validated configuration.
-    pub fn from_valid(cfg: &ValidConfig) -> Self {
+    /// The wing of a configuration whose fields lie in their ranges (a [`crate::Case`]
+    /// holds its case's; the resource estimate counts its panels).
+    pub(crate) fn resolve(cfg: &Config) -> Self {
         let (chordwise, spanwise) = cfg.panels();
         WingSpec {
             aspect_ratio: cfg.aspect_ratio,

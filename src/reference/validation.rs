@@ -9,9 +9,10 @@ use crate::aero::influence::assemble;
 use crate::aero::pressure::{pressure_coefficient, surface_velocity};
 use crate::aero::steady::SteadySolver;
 use crate::aero::surface_gradient::SurfaceGradient;
-use crate::analysis::steady_wing;
+use crate::analysis::{steady_wing, SteadyResult};
+use crate::case::{Case, Purpose};
 use crate::config::{Config, MeshSpec};
-use crate::error::Result;
+use crate::error::{Error, Result};
 use crate::geometry::body::BodySpec;
 use crate::geometry::{Mesh, Vec3};
 use crate::reference::analytic::{
@@ -107,7 +108,7 @@ pub fn two_dimensional_limit(chordwise: usize) -> Result<TwoDimensionalLimit> {
             wake_model: crate::config::WakeModel::Constant,
             ..Config::default()
         };
-        let r = steady_wing(&cfg, 0.0, &mut |_| {})?;
+        let r = steady(&cfg)?;
         cla[n] = r.slope.sections[0];
         let root = &r.mesh.sections[0];
         let k = *root.iter().min_by(|a, b| r.cp0[**a].total_cmp(&r.cp0[**b])).expect("a section has panels");
@@ -120,10 +121,16 @@ pub fn two_dimensional_limit(chordwise: usize) -> Result<TwoDimensionalLimit> {
     Ok(TwoDimensionalLimit { cl_alpha: cla, aspect_ratios: ars, extrapolated, cp_min, x_cp_min: x_min })
 }
 
+/// The steady analysis at α = 0 of a configuration (any wake: a steady case).
+fn steady(cfg: &Config) -> Result<SteadyResult> {
+    let case = Case::for_purpose(cfg.clone(), Purpose::Steady).map_err(Error::first)?;
+    steady_wing(&case, 0.0, &mut |_| {})
+}
+
 /// C_Lα (pressure integration and circulation) of a wing with the default wake.
 pub fn wing_lift_slope(aspect_ratio: f64, chordwise: usize, spanwise: usize) -> Result<(f64, f64)> {
     let cfg = Config { aspect_ratio, mesh: MeshSpec::Custom { chordwise, spanwise }, ..Config::default() };
-    let r = steady_wing(&cfg, 0.0, &mut |_| {})?;
+    let r = steady(&cfg)?;
     Ok((r.slope.wing, r.slope.circulation))
 }
 
@@ -136,7 +143,7 @@ pub fn thin_section_lift_slope(aspect_ratio: f64) -> Result<f64> {
         mesh: MeshSpec::Custom { chordwise: 32, spanwise: 30 },
         ..Config::default()
     };
-    Ok(steady_wing(&cfg, 0.0, &mut |_| {})?.slope.circulation)
+    Ok(steady(&cfg)?.slope.circulation)
 }
 
 /// Wing meshes of the convergence study (chordwise × spanwise per surface).
@@ -234,7 +241,7 @@ pub fn steady_table() -> Result<Vec<Row>> {
     for ar in [2.0, 20.0] {
         let slope = |length: f64| -> Result<f64> {
             let cfg = Config { aspect_ratio: ar, wake_length: length, ..Config::default() };
-            Ok(steady_wing(&cfg, 0.0, &mut |_| {})?.slope.wing)
+            Ok(steady(&cfg)?.slope.wing)
         };
         push(
             format!("wake_length.cl_alpha.ar{ar}"),
@@ -355,7 +362,7 @@ pub struct ConvergedCase {
 
 /// The cases of the mesh-convergence study (`tests/data/converged.json`), in its order.
 pub fn converged_cases() -> Result<Vec<ConvergedCase>> {
-    let bad = |what: &str| crate::Error::Parse { message: format!("tests/data/converged.json: {what}") };
+    let bad = |what: &str| Error::Parse { message: format!("tests/data/converged.json: {what}") };
     let v: serde_json::Value = serde_json::from_str(STUDY).map_err(|e| bad(&e.to_string()))?;
     let cases = v["cases"].as_array().ok_or_else(|| bad("no cases"))?;
     cases
@@ -382,7 +389,7 @@ fn converged_speed(cases: &[ConvergedCase], thickness_ratio: f64, aspect_ratio: 
 
 /// Flutter speed of a configuration (None when no flutter in its speed range).
 pub fn flutter_speed(cfg: &Config) -> Result<Option<f64>> {
-    Ok(crate::analysis::flutter(cfg, false, &mut |_| {})?.sweep.flutter.map(|f| f.speed))
+    Ok(crate::analysis::flutter(&Case::of(cfg)?, false, &mut |_| {})?.sweep.flutter.map(|f| f.speed))
 }
 
 /// The flutter rows of the validation table: physics first (the independent doublet
@@ -472,7 +479,10 @@ pub fn unsteady_table() -> Result<Vec<Row>> {
     use crate::aero::model::{AeroModel, AeroOptions, AeroSolver};
     use crate::config::WakeModel;
     let mut rows = Vec::new();
-    let build = |cfg: &Config| AeroModel::build(cfg, AeroOptions::default(), &mut |_| {});
+    let build = |cfg: &Config| {
+        let case = Case::for_purpose(cfg.clone(), Purpose::Aero).map_err(Error::first)?;
+        AeroModel::build(case.wing(), case.config(), AeroOptions::default(), &mut |_| {})
+    };
     for (label, cfg) in [
         ("linear wake 15c/360 rows", long_wing(15.0, 360, WakeModel::Linear, 700)),
         ("default wake 10c/40 rows", long_wing(10.0, 40, WakeModel::Linear, 20)),
@@ -510,7 +520,7 @@ pub fn typical_section_table() -> Result<Vec<Row>> {
         (SectionAero::Steady, "steady, P-method", 1.8791, 0.5567),
     ] {
         let r = analyze(&cfg, aero, &speeds)?;
-        let f = r.flutter.ok_or_else(|| crate::Error::Numerical { what: format!("no {name} flutter") })?;
+        let f = r.flutter.ok_or_else(|| Error::Numerical { what: format!("no {name} flutter") })?;
         rows.push(Row {
             key: format!("section.{name}.speed"),
             quantity: format!("typical section, {name}: U_F/(bω_θ)"),
@@ -566,9 +576,8 @@ pub fn wing_body_table() -> Result<Vec<Row>> {
     });
     let d = PAPER_BODY_DIAMETER;
     for ar in [1.0, 2.0, 7.0] {
-        let alone = steady_wing(&Config { aspect_ratio: ar, ..Config::default() }, 0.0, &mut |_| {})?;
-        let body =
-            steady_wing(&Config { aspect_ratio: ar, body_diameter_ratio: d, ..Config::default() }, 0.0, &mut |_| {})?;
+        let alone = steady(&Config { aspect_ratio: ar, ..Config::default() })?;
+        let body = steady(&Config { aspect_ratio: ar, body_diameter_ratio: d, ..Config::default() })?;
         rows.push(Row {
             key: format!("wing_body.lift.ar{ar}"),
             quantity: format!("C_Lα wing-body / wing alone, D/c {d}, AR {ar}, auto mesh"),
@@ -616,7 +625,7 @@ pub const PLANFORM_THICKNESS: f64 = 0.04;
 /// t/c 0.04 wing of the given planform on the auto mesh.
 pub fn planform_lift_slope(aspect_ratio: f64, taper_ratio: f64, sweep_deg: f64) -> Result<f64> {
     let cfg = Config { aspect_ratio, taper_ratio, sweep_deg, thickness_ratio: PLANFORM_THICKNESS, ..Config::default() };
-    Ok(steady_wing(&cfg, 0.0, &mut |_| {})?.slope.wing)
+    Ok(steady(&cfg)?.slope.wing)
 }
 
 /// The Helmbold–Diederich (DATCOM) C_Lα of a thin trapezoidal half wing of

@@ -390,7 +390,7 @@ mod tests {
         // In the wing-body picture the triad is off the body.
         let cfg: crate::Config =
             crate::Config::from_json(r#"{"aspect_ratio": 1, "body_diameter_ratio": 0.4}"#).expect("valid");
-        let mesh = crate::geometry::wing::WingSpec::from_config(&cfg).expect("valid").mesh();
+        let mesh = crate::Case::of(&cfg).map(|c| c.wing().clone()).expect("valid").mesh();
         let (c, k) = mesh_arrays(&mesh);
         let fig = mesh_figure(&c, &k, 900.0, fitted_height(&c, &k, 900.0, "t"), "t");
         let shapes: Vec<&Vec<[f64; 2]>> = fig
@@ -438,7 +438,7 @@ mod tests {
             r#"{"aspect_ratio": 1, "body_diameter_ratio": 0.4, "mesh": {"chordwise": 4, "spanwise": 2}}"#,
         )
         .expect("valid");
-        let mesh = crate::geometry::wing::WingSpec::from_config(&cfg).expect("valid").mesh();
+        let mesh = crate::Case::of(&cfg).map(|c| c.wing().clone()).expect("valid").mesh();
         assert!(mesh.symmetric);
         let obj = mesh_obj(&mesh);
         // Read back: groups in order, each face's four vertices.
@@ -477,7 +477,7 @@ mod tests {
     #[test]
     fn arrays_and_obj_of_a_wing_mesh() {
         let cfg = crate::Config::default();
-        let mesh = crate::geometry::wing::WingSpec::from_config(&cfg).expect("default is valid").mesh();
+        let mesh = crate::Case::of(&cfg).map(|c| c.wing().clone()).expect("default is valid").mesh();
         let (corners, components) = mesh_arrays(&mesh);
         assert_eq!(corners.len(), 12 * mesh.panels.len());
         assert_eq!(components.len(), mesh.panels.len());

@@ -169,6 +169,7 @@ impl Dimensional {
     /// page's SI form has `validateConfig` name every out-of-range Table 1 value at once):
     /// only this structure's own fields are checked.
     pub fn convert(&self, base: &Config) -> Result<(Config, Scales)> {
+        crate::audit::si_conversion();
         for (name, v) in [
             ("structure.ei", self.ei),
             ("structure.gj", self.gj),

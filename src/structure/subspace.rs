@@ -306,7 +306,7 @@ mod tests {
             ..Config::default()
         };
         for cfg in [Config::default(), tapered] {
-            let beam = crate::structure::Beam::of_config(&cfg, crate::geometry::wing::CHORD);
+            let beam = crate::structure::Beam::of_config(&cfg, crate::geometry::CHORD);
             let (m, k) = beam.matrices();
             let (n, count) = (m.nrows(), cfg.struct_modes);
             let (fast, x) = lowest(&k, &m, count).expect("converges");
