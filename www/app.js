@@ -11,6 +11,8 @@ import init, {
 import { cspProbe } from './csp-probe.js';
 import * as modeView from './modeview.js';
 import * as studyView from './studyview.js';
+import { $, copyLink, download } from './dom.js';
+import { fmt, plain } from './format.js';
 
 // Filled from configSchema() at load: the parameters in the order the form shows them,
 // the fixed mesh presets' panel counts (shown in the count fields while a preset is
@@ -39,19 +41,11 @@ let siApplied = null;
 // An SI field by its key or by its control's name (si.<key>).
 const siFieldOf = (key) => SI?.fields.find((f) => f.key === key || `si.${f.key}` === key);
 
-const $ = (id) => document.getElementById(id);
 const getPath = (obj, path) => path.split('.').reduce((o, k) => (o == null ? undefined : o[k]), obj);
 const setPath = (obj, path, v) => {
   const ks = path.split('.');
   const last = ks.pop();
   ks.reduce((o, k) => (o[k] ??= {}), obj)[last] = v;
-};
-const fmt = (v, d = 4) => (v == null || !Number.isFinite(v) ? '–' : v.toFixed(d));
-// The schema's HTML (symbols with <sub>) as plain text, for messages.
-const plain = (html) => {
-  const t = document.createElement('template');
-  t.innerHTML = html;
-  return t.content.textContent;
 };
 
 // Anything the CSP refuses (an eval, an external script) is recorded for the e2e test.
@@ -936,17 +930,6 @@ function downloadStateSpace() {
   }, 20);
 }
 
-function download(name, type, text) {
-  const url = URL.createObjectURL(new Blob([text], { type }));
-  const a = document.createElement('a');
-  a.href = url;
-  a.download = name;
-  document.body.append(a);
-  a.click();
-  a.remove();
-  setTimeout(() => URL.revokeObjectURL(url), 1000);
-}
-
 // ---- start ---------------------------------------------------------------------------
 
 async function main() {
@@ -1045,17 +1028,7 @@ async function main() {
     showEstimate();
     history.replaceState(null, '', shareUrl());
   });
-  $('share').addEventListener('click', async () => {
-    const url = shareUrl();
-    history.replaceState(null, '', url);
-    try {
-      await navigator.clipboard.writeText(url);
-      $('share').textContent = 'Link copied';
-    } catch {
-      $('share').textContent = 'Link in address bar';
-    }
-    setTimeout(() => ($('share').textContent = 'Copy link'), 1500);
-  });
+  $('share').addEventListener('click', () => copyLink($('share'), shareUrl()));
   // Redraw at the new size (and devicePixelRatio) when the window or layout changes.
   let pending = 0;
   const later = () => {

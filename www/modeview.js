@@ -11,9 +11,8 @@
 // Everything is computed by the worker's kept model (Model.root, Model.timeResponse:
 // no rebuild) and drawn by the wasm module (drawMode, drawSection, drawTimeResponse).
 import { drawMode, drawSection, drawTimeResponse, meshPanels, lastPlotsFigure } from '../pkg/bemrom.js';
-
-const $ = (id) => document.getElementById(id);
-const fmt = (v, d = 3) => (v == null || !Number.isFinite(v) ? '–' : v.toFixed(d));
+import { $ } from './dom.js';
+import { fmt } from './format.js';
 // One period of the animation on screen, whatever the root's frequency.
 const PERIOD_MS = 2000;
 
@@ -134,14 +133,14 @@ function settle(result) {
   $('tr-speed-value').value = start.toFixed(3);
   // U_F marked on the speed control: a tick (the datalist) and its label.
   $('tr-ticks').replaceChildren(...(f ? [Object.assign(document.createElement('option'), { value: String(f.speed), label: 'U_F' })] : []));
-  $('tr-uf').textContent = f ? `U_F = ${fmt(f.speed)}` : 'no U_F in the range';
+  $('tr-uf').textContent = f ? `U_F = ${fmt(f.speed, 3)}` : 'no U_F in the range';
   $('tr-at-uf').disabled = !f;
   const initial = $('tr-initial');
   const keep = initial.value;
   initial.replaceChildren(
     new Option('tip twist (static, under a tip torque)', 'tip-twist'),
     new Option('tip plunge (static, under a tip force)', 'tip-plunge'),
-    ...result.analysis.frequencies.map((w, i) => new Option(`in-vacuo mode ${i + 1} (ω = ${fmt(w)})`, `mode:${i + 1}`)),
+    ...result.analysis.frequencies.map((w, i) => new Option(`in-vacuo mode ${i + 1} (ω = ${fmt(w, 3)})`, `mode:${i + 1}`)),
   );
   if ([...initial.options].some((o) => o.value === keep)) initial.value = keep;
   requestTime(0);
@@ -200,7 +199,7 @@ export function onMessage(data) {
 function select(speed, branch, why) {
   if (!last || !post) return;
   pendingRoot = ++reqId;
-  $('mode-info').textContent = `computing the root of branch ${branch} at U = ${fmt(speed)} (${why})…`;
+  $('mode-info').textContent = `computing the root of branch ${branch} at U = ${fmt(speed, 3)} (${why})…`;
   post({ type: 'root', id: pendingRoot, speed, branch });
 }
 
@@ -232,11 +231,11 @@ function describe() {
   const t = root.tip;
   const amp = (v) => Math.hypot(v[0], v[1]);
   const [re, im] = root.eigenvalue;
-  const where = root.speed === 0 ? `in-vacuo mode ${root.branch}` : `branch ${root.branch} at U = ${fmt(root.speed)} bω_θ`;
+  const where = root.speed === 0 ? `in-vacuo mode ${root.branch}` : `branch ${root.branch} at U = ${fmt(root.speed, 3)} bω_θ`;
   info.innerHTML =
     `<b>${where}</b>: λ = ${fmt(re, 4)} ${im < 0 ? '−' : '+'} ${fmt(Math.abs(im), 4)}i ω<sub>θ</sub>` +
     ` (${root.speed === 0 ? 'no air' : re < 0 ? 'decays' : re > 1e-9 ? 'grows' : 'neutral'}); ` +
-    `tip: plunge |h| = ${fmt(amp(t.plunge))} b, twist |θ| = ${fmt((amp(t.twist) * 180) / Math.PI, 1)}°, ` +
+    `tip: plunge |h| = ${fmt(amp(t.plunge), 3)} b, twist |θ| = ${fmt((amp(t.twist) * 180) / Math.PI, 1)}°, ` +
     `<span id="mode-phase" data-value="${t.phase_deg}">twist leads plunge by ${fmt(t.phase_deg, 0)}°</span>`;
 }
 

@@ -14,8 +14,9 @@
 // study.values (MIN:MAX:N) and study.series (KEY=V1,V2) added; a page opened from it
 // fills this view (press Run study).
 import { studyPlan, studyResult, studyCsv, drawStudy } from '../pkg/bemrom.js';
+import { $, copyLink, download } from './dom.js';
+import { plain } from './format.js';
 
-const $ = (id) => document.getElementById(id);
 const MAX_WORKERS = 4;
 // The paper's conclusion (§V): the flutter speed against the aspect ratio, wing alone
 // and with the D/c 0.4 body.
@@ -27,16 +28,11 @@ let job = null; // the study running or last run
 let runs = 0;
 
 const numeric = () => opts.params().filter((p) => p.kind !== 'choice');
-const textOf = (html) => {
-  const t = document.createElement('template');
-  t.innerHTML = html;
-  return t.content.textContent;
-};
 
 function options(select, withNone) {
   select.replaceChildren();
   if (withNone) select.append(new Option('(none)', ''));
-  for (const p of numeric()) select.append(new Option(`${textOf(p.symbol_html)} — ${p.key}`, p.key));
+  for (const p of numeric()) select.append(new Option(`${plain(p.symbol_html)} — ${p.key}`, p.key));
 }
 
 // Sensible ends for a field: half to one and a half times its current value, within its
@@ -218,14 +214,6 @@ function draw() {
     (sw.length ? `; flutter branch switches: ${sw.join('; ')}` : '; the flutter branch does not switch') + '.';
 }
 
-function download(name, type, text) {
-  const a = document.createElement('a');
-  a.href = URL.createObjectURL(new Blob([text], { type }));
-  a.download = name;
-  a.click();
-  setTimeout(() => URL.revokeObjectURL(a.href), 1000);
-}
-
 // The page's link with the study in its hash.
 function link() {
   const url = new URL(opts.shareUrl());
@@ -289,17 +277,7 @@ export function init(o) {
   $('st-csv').addEventListener('click', () => job?.result && download('bemrom-study.csv', 'text/csv', studyCsv(job.result)));
   $('st-json').addEventListener('click', () =>
     job?.result && download('bemrom-study.json', 'application/json', JSON.stringify(job.result, null, 2)));
-  $('st-share').addEventListener('click', async () => {
-    const url = link();
-    history.replaceState(null, '', url);
-    try {
-      await navigator.clipboard.writeText(url);
-      $('st-share').textContent = 'Link copied';
-    } catch {
-      $('st-share').textContent = 'Link in address bar';
-    }
-    setTimeout(() => ($('st-share').textContent = 'Copy link'), 1500);
-  });
+  $('st-share').addEventListener('click', () => copyLink($('st-share'), link()));
   window.addEventListener('hashchange', fromHash);
   new ResizeObserver(() => job?.result && drawStudy($('studyview'), job.result)).observe($('studyview'));
   $('st-run').disabled = false;

@@ -1,8 +1,9 @@
 // Offline copy of the page and the wasm package. Network first, so that a rebuilt
 // pkg/ or an edited page is seen at once while the server runs; the cache answers
 // only when the network does not (offline, server stopped).
-const CACHE = 'bemrom-v5';
-const FILES = ['./', './index.html', './style.css', './app.js', './worker.js', './csp-probe.js', './modeview.js', './studyview.js', '../pkg/bemrom.js', '../pkg/bemrom_bg.wasm', '../pkg/plain-error.js', '../pkg/schema.json'];
+const CACHE = 'bemrom-v6';
+const FILES = ['./', './index.html', './style.css', './app.js', './worker.js', './csp-probe.js', './modeview.js', './studyview.js',
+  './format.js', './dom.js', '../pkg/bemrom.js', '../pkg/bemrom_bg.wasm', '../pkg/plain-error.js', '../pkg/schema.json'];
 
 self.addEventListener('install', (e) => {
   e.waitUntil(caches.open(CACHE).then((c) => c.addAll(FILES)).then(() => self.skipWaiting()));
