@@ -8,21 +8,21 @@
 // the free response at a chosen speed (U_F marked on the control): tip deflection and
 // twist against time, growing or decaying at the least-stable root's rate.
 //
-// Everything is computed by the worker's kept model (Model.root, Model.timeResponse:
-// no rebuild) and drawn by the wasm module (drawMode, drawSection, drawTimeResponse).
+// Everything is computed by the analysis worker's kept model (pool.js; Model.root,
+// Model.timeResponse: no rebuild) and drawn by the wasm module (drawMode, drawSection,
+// drawTimeResponse).
 import { drawMode, drawSection, drawTimeResponse, meshPanels, lastPlotsFigure } from '../pkg/bemrom.js';
 import { $ } from './dom.js';
 import { fmt } from './format.js';
+import { ANALYSIS, post } from './pool.js';
 // One period of the animation on screen, whatever the root's frequency.
 const PERIOD_MS = 2000;
 
-let post = null; // (message) => void: to the main worker
 let last = null; // the page's last result { config, analysis, ... }
 let mesh = null; // meshPanels(last.config)
 let root = null; // the selected root (Model.root)
 let rootError = null;
 let response = null; // the last time response
-let reqId = 0;
 let pendingRoot = 0;
 let pendingTime = 0;
 let playing = true;
@@ -47,9 +47,8 @@ export function selected() {
   return { speed: root.speed, damping: root.eigenvalue[0], frequency: root.eigenvalue[1] };
 }
 
-/// The page's hooks: `send` posts to the worker, `changed` redraws the graphs (the ring).
-export function init({ send, changed }) {
-  post = send;
+/// `changed()` redraws the graphs (the ring).
+export function init({ changed }) {
   onSelect = changed;
   $('mode-play').addEventListener('click', () => {
     playing = !playing;
@@ -157,10 +156,11 @@ export function clear() {
   $('mode-info').textContent = '';
 }
 
-/// The worker's answers; true when the message was the mode view's.
-export function onMessage(data) {
+// The worker's answers (a request lost to a cancel is not answered: the last root and
+// response stay on view).
+function onReply(data) {
   if (data.type === 'root' || data.type === 'root-error') {
-    if (data.id !== pendingRoot) return true;
+    if (data.id !== pendingRoot) return;
     if (data.type === 'root') {
       root = data.root;
       rootError = null;
@@ -172,10 +172,10 @@ export function onMessage(data) {
     onSelect();
     if ($('mode-show').value === 'mode' && playing) loop();
     draw();
-    return true;
+    return;
   }
   if (data.type === 'time' || data.type === 'time-error') {
-    if (data.id !== pendingTime) return true;
+    if (data.id !== pendingTime) return;
     if (data.type === 'time') {
       response = data.response;
       $('tr-error').textContent = '';
@@ -191,34 +191,29 @@ export function onMessage(data) {
       $('tr-info').textContent = '';
     }
     drawResponse();
-    return true;
   }
-  return false;
 }
 
 function select(speed, branch, why) {
-  if (!last || !post) return;
-  pendingRoot = ++reqId;
+  if (!last) return;
   $('mode-info').textContent = `computing the root of branch ${branch} at U = ${fmt(speed, 3)} (${why})…`;
-  post({ type: 'root', id: pendingRoot, speed, branch });
+  pendingRoot = post(ANALYSIS, { type: 'root', speed, branch }, onReply);
 }
 
 function requestTime(delay) {
   clearTimeout(timeTimer);
   timeTimer = setTimeout(() => {
-    if (!last || !post) return;
+    if (!last) return;
     // The number field holds the speed (the slider snaps to its steps).
     const speed = Number($('tr-speed-value').value);
     if (!(speed > 0)) {
       $('tr-error').textContent = 'the speed must be above 0';
       return;
     }
-    pendingTime = ++reqId;
-    post({
+    pendingTime = post(ANALYSIS, {
       type: 'time',
-      id: pendingTime,
       spec: { speed, duration: Number($('tr-duration').value), initial: $('tr-initial').value, amplitude: Math.PI / 180 },
-    });
+    }, onReply);
   }, delay);
 }
 

@@ -1,14 +1,16 @@
 // The study view: U_F, ω_F and U_D against any numeric field of the form, one curve for
 // each value of an optional second field, the form's current value and each flutter
 // branch switch marked. The study is checked and planned by the core (studyPlan: the
-// field's range, the point count and the estimated time); its points run in a pool of
-// Web Workers (navigator.hardwareConcurrency, at most 4), each keeping one Model, so
-// that a structural field's study builds the aerodynamic ROM once per worker; the
+// field's range, the point count and the estimated time); its points run on the page's
+// pool's study workers (pool.js: navigator.hardwareConcurrency of them, at most 4), each
+// keeping one Model, so that a structural field's study builds the aerodynamic ROM once
+// per worker; the
 // points are handed out in contiguous runs of the plan's order (neighbours share the
 // ROM) and an idle worker takes from the end of the longest run left. Cancel stops
 // handing out points: the ones running finish, the pool goes idle, and the points done
-// stay drawn. The result (studyResult), its CSV (studyCsv) and the figure (drawStudy)
-// are the CLI's `bemrom study`'s.
+// stay drawn; a point whose worker was stopped (the error estimate's, discarded) is
+// handed out again. The result (studyResult), its CSV (studyCsv) and the figure
+// (drawStudy) are the CLI's `bemrom study`'s.
 //
 // The link: the page's shared configuration (app.js's shareUrl) with study.param,
 // study.values (MIN:MAX:N) and study.series (KEY=V1,V2) added; a page opened from it
@@ -16,16 +18,14 @@
 import { studyPlan, studyResult, studyCsv, drawStudy } from '../pkg/bemrom.js';
 import { $, copyLink, download } from './dom.js';
 import { plain } from './format.js';
-
-const MAX_WORKERS = 4;
+import { MAX_STUDY, post, size as poolSize, studySlot } from './pool.js';
 // The paper's conclusion (§V): the flutter speed against the aspect ratio, wing alone
 // and with the D/c 0.4 body.
 const PRESET = { param: 'aspect_ratio', min: 0.5, max: 7, count: 20, series: 'body_diameter_ratio', seriesValues: '0, 0.4' };
 
 let opts = null; // { params: () => PARAMS, config: () => valid config | null, shareUrl: () => string }
-let pool = []; // [{ worker, busy }]
+let busy = []; // the points in flight on each of the study's workers
 let job = null; // the study running or last run
-let runs = 0;
 
 const numeric = () => opts.params().filter((p) => p.kind !== 'choice');
 
@@ -74,15 +74,6 @@ function setRunning(on) {
   $('st-cancel').disabled = !on;
 }
 
-function ensurePool(n) {
-  while (pool.length < n) {
-    const w = { worker: new Worker(new URL('./worker.js', import.meta.url), { type: 'module' }), busy: false };
-    w.worker.onmessage = ({ data }) => onPoint(w, data);
-    w.worker.onerror = (e) => fail(`a study worker failed: ${e.message}`);
-    pool.push(w);
-  }
-}
-
 // Starts the study of the form's configuration.
 function run() {
   showError(null);
@@ -100,21 +91,21 @@ function run() {
     return;
   }
   const n = plan.points.length;
-  const workers = Math.max(1, Math.min(navigator.hardwareConcurrency || 2, MAX_WORKERS, n));
-  ensurePool(workers);
+  const workers = Math.max(1, Math.min(navigator.hardwareConcurrency || 2, MAX_STUDY, n));
+  while (busy.length < workers) busy.push(0);
   // Contiguous runs of the plan's order, one a worker.
   const queues = Array.from({ length: workers }, (_, k) => plan.points.slice((k * n) / workers | 0, ((k + 1) * n) / workers | 0)
     .map((point, i) => ({ point, index: ((k * n) / workers | 0) + i })));
-  job = { id: ++runs, config, spec: s, plan, queues, results: new Array(n).fill(null), done: 0, inFlight: 0,
+  job = { config, spec: s, plan, queues, results: new Array(n).fill(null), done: 0, inFlight: 0,
     cancelled: false, error: null, t0: performance.now(), ms: null, result: null, workers };
   setRunning(true);
   progress();
-  for (let k = 0; k < workers; k++) dispatch(pool[k], k);
+  for (let k = 0; k < workers; k++) dispatch(k);
   history.replaceState(null, '', link());
 }
 
-// The next point for worker `w` (its own run first, else the end of the longest).
-function dispatch(w, k) {
+// The next point for study worker `k` (its own run first, else the end of the longest).
+function dispatch(k) {
   if (!job || job.cancelled || job.error) return;
   let q = job.queues[k] ?? [];
   let item = q.shift();
@@ -123,18 +114,24 @@ function dispatch(w, k) {
     item = q.pop();
   }
   if (!item) return;
-  w.busy = true;
-  w.slot = k;
+  busy[k]++;
   job.inFlight++;
-  w.worker.postMessage({ type: 'study-point', id: job.id, index: item.index, point: item.point });
+  const mine = job;
+  post(studySlot(k), { type: 'study-point', index: item.index, point: item.point }, (data) => onPoint(mine, k, item, data));
 }
 
-function onPoint(w, data) {
-  if (data.type !== 'study-point' && data.type !== 'study-point-error') return;
-  w.busy = false;
-  if (!job || data.id !== job.id) return; // a point of an earlier study
+function onPoint(mine, k, item, data) {
+  busy[k]--;
+  if (job !== mine) return; // a point of an earlier study
   job.inFlight--;
-  if (data.type === 'study-point-error') {
+  if (data.type === 'failed') {
+    fail(`a study worker failed: ${data.error.message}`);
+    return;
+  }
+  if (data.type === 'lost') {
+    // Its worker was stopped: the point goes back to the worker's run.
+    job.queues[k].unshift(item);
+  } else if (data.type === 'study-point-error') {
     job.error = data.error.message;
     showError(data.error.message);
     draw();
@@ -144,7 +141,7 @@ function onPoint(w, data) {
     drawSoon();
   }
   if (job.error) progress();
-  if (!job.cancelled && !job.error) dispatch(w, w.slot);
+  if (!job.cancelled && !job.error) dispatch(k);
   if (job.inFlight === 0) finish();
 }
 
@@ -284,12 +281,13 @@ export function init(o) {
   $('st-preset').disabled = false;
 }
 
-// For the end-to-end test and the console: the study's state, and the pool's.
+// For the end-to-end test and the console: the study's state, and the pool's (its
+// workers busy with the study's points; the page's workers).
 window.bemromStudy = {
   get job() { return job && { done: job.done, total: job.plan.points.length, cancelled: job.cancelled, error: job.error, ms: job.ms, workers: job.workers }; },
   get result() { return job?.result ?? null; },
   get plan() { return job?.plan ?? null; },
-  get busyWorkers() { return pool.filter((w) => w.busy).length; },
-  get poolSize() { return pool.length; },
+  get busyWorkers() { return busy.filter((n) => n > 0).length; },
+  get poolSize() { return poolSize(); },
   link: () => link(),
 };

@@ -2,8 +2,12 @@
 // pkg/ or an edited page is seen at once while the server runs; the cache answers
 // only when the network does not (offline, server stopped).
 const CACHE = 'bemrom-v6';
-const FILES = ['./', './index.html', './style.css', './app.js', './worker.js', './csp-probe.js', './modeview.js', './studyview.js',
-  './format.js', './dom.js', '../pkg/bemrom.js', '../pkg/bemrom_bg.wasm', '../pkg/plain-error.js', '../pkg/schema.json'];
+// The page's modules (every one app.js imports, directly or not), its worker and pkg/.
+const MODULES = ['app.js', 'csp-probe.js', 'dom.js', 'estimate.js', 'form.js', 'format.js', 'live.js', 'marks.js',
+  'meshview.js', 'modeview.js', 'pool.js', 'progress.js', 'results.js', 'runner.js', 'share.js', 'studyview.js',
+  'units.js', 'worker.js'];
+const FILES = ['./', './index.html', './style.css', ...MODULES.map((m) => `./${m}`),
+  '../pkg/bemrom.js', '../pkg/bemrom_bg.wasm', '../pkg/plain-error.js', '../pkg/schema.json'];
 
 self.addEventListener('install', (e) => {
   e.waitUntil(caches.open(CACHE).then((c) => c.addAll(FILES)).then(() => self.skipWaiting()));

@@ -1,8 +1,9 @@
 // The analysis runs here, in a module worker, so that the page never freezes: a
-// default case takes about a second, the paper's mesh seconds. The page cancels a run
-// by terminating this worker and starting a fresh one (the wasm call cannot be
-// interrupted from inside). The error estimate's two refined runs go to a second
-// instance of this worker, beside the main run.
+// default case takes about a second, the paper's mesh seconds. Every instance is one of
+// the page's pool (pool.js): the analysis worker, the error estimate's (beside it) and a
+// study's. The page cancels a run by terminating this worker and starting a fresh one
+// (the wasm call cannot be interrupted from inside). Every reply carries the `id` of the
+// message it answers (the pool routes it by that).
 //
 // The worker keeps the model of its last analysis (the JS API's Model handle): the next
 // analysis redoes only what the changed fields need (a Table 1 field keeps the
@@ -15,7 +16,7 @@ import { cspProbe } from './csp-probe.js';
 
 const ready = init();
 let model = null;
-let studyModel = null; // a study pool worker's model (studyview.js)
+let studyModel = null; // the model of a study's points (studyview.js)
 
 // The warm-up (the page's main worker only, once, when the page opens). V8 compiles
 // WebAssembly first with its baseline compiler and optimises a function for its later
@@ -26,7 +27,7 @@ let studyModel = null; // a study pool worker's model (studyview.js)
 // six, then 14). So the worker runs the default analysis, eight structural changes and
 // two roots, keeping nothing, while the user reads the form; a run asked meanwhile waits
 // for it (messages are handled in turn). The default analysis goes back to the page,
-// whose first drawing of the graphs is as slow (app.js, warmDraw; the page computes the
+// whose first drawing of the graphs is as slow (results.js, warmDraw; the page computes the
 // 2-D reference itself, beside this worker's analysis).
 function warmUp() {
   const t0 = performance.now();
@@ -53,16 +54,16 @@ self.onmessage = async ({ data }) => {
     } catch {
       // A failed warm-up costs only speed; the user's run reports its own errors.
     }
-    self.postMessage({ type: 'warm-up', ...warm });
+    self.postMessage({ id: data.id, type: 'warm-up', ...warm });
     return;
   }
   // The e2e test's CSP probe (csp-probe.js), under this worker's own policy.
   if (data.probe) {
-    self.postMessage({ type: 'probe', result: await cspProbe(self, data.probe) });
+    self.postMessage({ id: data.id, type: 'probe', result: await cspProbe(self, data.probe) });
     return;
   }
-  // A point of a parameter study (studyview.js): this worker is one of the study's pool
-  // and keeps its own model, built on its first point and then updated point by point
+  // A point of a parameter study (studyview.js): this worker is one of the study's
+  // and keeps a model for them, built on its first point and then updated point by point
   // (a structural field keeps the aerodynamic ROM).
   if (data.type === 'study-point') {
     await ready;
@@ -115,7 +116,7 @@ self.onmessage = async ({ data }) => {
     if (wingAlone && config.body_diameter_ratio > 0) {
       wing = analyze({ ...config, body_diameter_ratio: 0 }, progress('wing alone'));
     }
-    // (The 2-D reference is the page's: app.js, sectionOf.)
+    // (The 2-D reference is the page's: results.js, sectionOf.)
     self.postMessage({ id, type: 'result', analysis, wing, wall: t1 - t0, total: performance.now() - t0 });
   } catch (e) {
     self.postMessage({ id, type: 'error', error: plain(e) });
