@@ -609,7 +609,7 @@ try {
     const nativeLive = JSON.parse(execFileSync(bin, ['flutter', '--x-alpha', '0.11', '--format', 'json'], { encoding: 'utf8' }));
     assert.ok(Math.abs(live.a.flutter.speed - nativeLive.flutter.speed) <= 1e-4 * nativeLive.flutter.speed,
       `live U_F ${live.a.flutter.speed} vs native ${nativeLive.flutter.speed}`);
-    // The step's 2-D reference follows its drawing (app.js, finish): the typical section
+    // The step's 2-D reference follows its drawing (app.js, the run's `show` hook): the typical section
     // of x_α 0.11, as the CLI computes it (the same p-k iteration; 1e-9 for libm's last bits).
     const native2d = JSON.parse(execFileSync(bin, ['typical-section', '--x-alpha', '0.11', '--format', 'json'], { encoding: 'utf8' }));
     await page.waitForFunction((u) => {
@@ -655,9 +655,9 @@ try {
     const dragged = await page.evaluate(() => window.bemromPage.last.analysis.timings.map(([s]) => s));
     assert.deepEqual(dragged, ['structure', 'coupling', 'sweep'], 'the drag kept the aerodynamics');
     log('drag on μ̃ 20 → 24 re-ran the structure only');
-    // The link follows a live input once it is still (app.js, URL_MS), not at every step.
+    // The link follows a live input once it is still (share.js, URL_MS), not at every step.
     await page.waitForFunction(() => new URLSearchParams(location.hash.slice(1)).get('mass_ratio') === '24', null, { timeout: 5000 });
-    // Live steps end without a validation of the untouched form (app.js, stopRun): Run is back.
+    // Live steps end without a validation of the untouched form (app.js, the run's `ended` hook): Run is back.
     assert.equal(await page.isDisabled('#run'), false, 'Run is enabled after the live steps');
     // Back to the defaults for what follows.
     await page.click('#reset');
