@@ -10,12 +10,12 @@
 //! computed by the same code whichever thread runs it, and nothing is reduced across
 //! threads. A panic on a thread is resumed on the caller's.
 //!
-//! Why work is handed out rather than split in fixed shares: this machine's second core
-//! is often shared with another tenant, invisibly (the load does not show in `vmstat`).
-//! A fixed half on a core running at half speed made the assembly on two cores slower
-//! than on one (23.2 against 19.4 ms for the default wing); handed out piece by piece,
-//! the free core takes what the busy one has not reached, and [`join`]'s caller runs the
-//! other half itself when its thread has not yet begun it.
+//! Why work is handed out rather than split in fixed shares: a core may be shared with
+//! another program, invisibly (on a virtual machine the load does not show in `vmstat`).
+//! With fixed halves the faster thread waits for the slower, and a core running at half
+//! speed makes two cores slower than one (docs/performance.md); handed out piece by
+//! piece, the free core takes what the busy one has not reached, and [`join`]'s caller
+//! runs the other half itself when its thread has not yet begun it.
 
 use std::sync::{Mutex, PoisonError};
 

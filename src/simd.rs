@@ -1,5 +1,5 @@
 //! The widest vector instructions the running CPU has, for the crate's own arithmetic
-//! loops (docs/performance.md, "What changed in session 13").
+//! loops (docs/performance.md, "AVX2 chosen at run time").
 //!
 //! The release build targets the architecture's baseline (SSE2 on x86-64) so that one
 //! binary runs on any machine of it; faer's kernels choose AVX2 or AVX-512 at run time
@@ -21,8 +21,8 @@
 //! closure is `#[inline(always)]` at the call site and so is every function on its hot
 //! path (the lane arithmetic of `aero::influence::lanes` is, by design). The larger
 //! ones are so natively only (`#[cfg_attr(not(target_arch = "wasm32"), inline(always))]`):
-//! in wasm, with one instruction set, forcing them inline made V8 5–10 % slower (the
-//! influence and eigenanalysis stages, Node, A/B), so there the compiler decides.
+//! in wasm there is one instruction set, so nothing to gain, and V8 runs the forced
+//! inlining slower (docs/performance.md), so there the compiler decides.
 
 /// Runs `f`, compiled for AVX2 when the CPU has it (x86-64), else as built. `f` should be
 /// `#[inline(always)]` (and what it calls inlined), or only the call is widened.

@@ -453,9 +453,9 @@ function newWorker() {
   worker.onerror = (e) => fail({ message: `the worker failed: ${e.message}`, parameter: null, errors: null });
 }
 
-// The page's share of the warm-up: its first drawPlots took 55–70 ms in headless
-// Chromium (the drawing code compiled, the canvas's text set up), every later one 1–3
-// ms, and its first 2-D reference 17 ms (2 after). The worker's warm-up result is drawn
+// The page's share of the warm-up: the first drawPlots and the first 2-D reference are
+// many times slower than the later ones (the drawing code compiled, the canvas's text
+// set up; docs/performance.md). The worker's warm-up result is drawn
 // once on a detached canvas of the graphs' size with the default 2-D reference, so that
 // the first run's graphs and reference take the later runs' time.
 function warmDraw({ analysis }) {
@@ -473,8 +473,8 @@ function warmDraw({ analysis }) {
 
 // The 2-D reference of a configuration (the typical section by Theodorsen, p-k):
 // microseconds a speed, so it is always computed, here on the page while the worker runs
-// the 3-D analysis on the other core (2–5 ms that were the worker's after its analysis,
-// on the result's path). A failure must not hide the 3-D result: it is kept beside it.
+// the 3-D analysis on the other core, off the result's path. A failure must not hide
+// the 3-D result: it is kept beside it.
 function sectionOf(config) {
   try {
     return { section: typicalSection(config, 'theodorsen'), sectionError: null };
@@ -499,9 +499,8 @@ function setStatus(state, text) {
 
 // A live step's link follows once the input has been still for URL_MS: Chromium commits
 // every history.replaceState through the browser process, on the cores the worker and the
-// page share (a live step drawn in 28–33 ms without it against 34–50 ms with it, medians
-// of 30 in-page steps), and it throttles a page that calls it more than about 100 times
-// in 10 s, as a long drag would.
+// page share, which slows the step (docs/performance.md), and it throttles a page that
+// calls it more than about 100 times in 10 s, as a long drag would.
 const URL_MS = 250;
 let urlTimer = 0;
 function shareLater() {
@@ -548,9 +547,9 @@ function run(live = false) {
   else stopEstimate();
   showEstimate();
   // A live step's 2-D reference waits until its result is drawn (finish): computed here,
-  // beside the worker, it took the core the worker needed on a loaded machine (30 steps
-  // in the page with a busy loop on the second core: drawn in 20.4–20.6 ms, 18.6–19.3
-  // after). A run's is computed here, while the worker builds the aerodynamics.
+  // beside the worker, it takes the core the worker needs when another program holds
+  // the second (docs/performance.md). A run's is computed here, while the worker builds
+  // the aerodynamics.
   running.section = live && last ? null : sectionOf(config);
 }
 
@@ -622,7 +621,7 @@ function makeLive(input, integer) {
 }
 
 // A run's stage chips and clock appear only once it has taken PROGRESS_MS: a shorter run
-// (the default case takes about 0.1 s) goes from the click to its result with no frame
+// (the default case is one) goes from the click to its result with no frame
 // between (each stage's chips and status, and each tick of the clock, cost a frame of
 // style, layout and software raster, on the two cores the worker shares with the page),
 // and a progress display that would flash for a tenth of a second tells nothing.
@@ -657,7 +656,7 @@ function stopRun() {
   clearTimeout(running.progress);
   clearInterval(running.timer);
   // A live step's form was valid when it started (run validates it); untouched since, it
-  // still is, and only Run comes back (a validation is 1–2 ms of every step).
+  // still is, and only Run comes back (a validation would add to every step).
   const untouched = running.live && running.inputs === inputEvents;
   running = null;
   // The estimate's runs may go on: Cancel stops them.
@@ -674,8 +673,7 @@ function finish(data) {
   const shown = section ?? { section: last.section, sectionError: last.sectionError };
   last = { config, reference, analysis: data.analysis, wing: data.wing, ...shown };
   // The graphs first: the canvas reads its size from a layout that no text of this
-  // result has changed yet (drawn after them, it forced a layout: 3 ms of a live step
-  // against 1).
+  // result has changed yet (drawn after them, it would force a layout).
   redraw();
   // Per-stage milliseconds of the main pass in the chips (a stage the run kept: its name).
   const ran = new Map(data.analysis.timings);

@@ -35,9 +35,9 @@ let timeTimer = 0;
 // While the worker runs an analysis the animation draws no frames, and after a live step
 // (a structural input as it changes) the root and the free response are asked for, and
 // the animation goes on, only once the input has been still for SETTLE_MS. On a two-core
-// machine the animation's drawing and the page's raster took the core the worker needed
-// (a live step's analysis 33 ms in the page against 15 ms in an idle one, traced), and
-// each step's root and response were computed and drawn before the next step could run.
+// machine the animation's drawing and the page's raster take the core the worker needs,
+// and each step's root and response would be computed and drawn before the next step
+// could run.
 const SETTLE_MS = 250;
 let busy = false;
 let settleTimer = 0;
@@ -104,7 +104,7 @@ export function resume() {
 /// response just past U_F (or at the middle of the range); after a live step, once the
 /// input has been still for SETTLE_MS (until then the last root stays on view, still);
 /// after a run, in the next task, so that the graphs are on the page first (settling
-/// builds the mesh for the mode view and posts the questions: 3–8 ms of the main thread).
+/// builds the mesh for the mode view and posts the questions, work of the main thread).
 export function onResult(result, live = false) {
   clearTimeout(settleTimer);
   settleTimer = setTimeout(() => settle(result), live ? SETTLE_MS : 0);

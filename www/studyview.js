@@ -191,9 +191,7 @@ function progress() {
 // While points arrive the figure and the progress line are redrawn at most every
 // DRAW_MS (and at the end): each draw assembles the result in wasm and draws the
 // canvas, a few milliseconds of the main thread, and each changed line costs a frame;
-// on a two-core machine that time is the workers' (the e2e's 40-point mass-ratio
-// study: 592–593 ms with a draw per point, 459–468 ms with the figure throttled,
-// 410–425 ms with the line too).
+// on a two-core machine that time is the workers' (docs/performance.md).
 const DRAW_MS = 150;
 let drawTimer = 0;
 function drawSoon() {

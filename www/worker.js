@@ -20,10 +20,9 @@ let studyModel = null; // a study pool worker's model (studyview.js)
 // The warm-up (the page's main worker only, once, when the page opens). V8 compiles
 // WebAssembly first with its baseline compiler and optimises a function for its later
 // calls only (there is no on-stack replacement for wasm): the first analysis of a worker
-// runs 3–4 times slower than the next (measured in Chromium: 530 ms against 131 ms for
-// the default wing). A function is optimised once it has run enough, so the short ones
-// of a structural change need several calls (a live step took 15–40 ms for its first
-// six, then 14). So the worker runs the default analysis, eight structural changes and
+// runs several times slower than the next (docs/performance.md). A function is
+// optimised once it has run enough, so the short ones of a structural change need
+// several calls. So the worker runs the default analysis, eight structural changes and
 // two roots, keeping nothing, while the user reads the form; a run asked meanwhile waits
 // for it (messages are handled in turn). The default analysis goes back to the page,
 // whose first drawing of the graphs is as slow (app.js, warmDraw; the page computes the

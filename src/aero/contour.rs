@@ -61,7 +61,8 @@ fn t_and_derivative(f: &[Vec<f64>], ns: usize, z: c64) -> (Vec<c64>, Vec<c64>) {
 
 /// tr(A⁻¹ B) for small complex matrices (row-major) by Gaussian elimination with partial
 /// pivoting; None when A is singular to working precision. Sizes are `cabs1`
-/// (|re| + |im|): without a `hypot` for each entry, the wasm eigenanalysis stage ×0.97.
+/// (|re| + |im|, what LAPACK's `izamax` pivots by): only comparisons need them, and a
+/// `hypot` for each entry is slow in wasm (musl's).
 #[cfg_attr(not(target_arch = "wasm32"), inline(always))]
 fn trace_of_solve(mut a: Vec<c64>, mut b: Vec<c64>, n: usize) -> Option<c64> {
     let size = crate::linalg::cabs1;

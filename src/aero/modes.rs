@@ -20,9 +20,9 @@ use crate::error::{Error, Result};
 
 /// Largest wake (n_W) for which the eigenvalues come from the dense solver by default
 /// (beyond it the dense solver is still used when the Krylov space would be over half
-/// of n_W). Arnoldi would be faster for the coarse default (45 ms against 100 ms for
-/// n_W = 400), but its Krylov space of 8(n_a + 2) vectors does not reach all the
-/// well-conditioned modes there (13 of the 21 at aspect ratio 1, U_F +0.5 %).
+/// of n_W). Shift-invert Arnoldi would be cheaper for the coarse default (n_W = 400),
+/// but its Krylov space of 8(n_a + 2) vectors does not reach all the well-conditioned
+/// modes there (13 of the 21 at aspect ratio 1, U_F +0.5 %).
 pub const DENSE_LIMIT: usize = 1500;
 
 /// How the eigenvalues are found.
@@ -302,8 +302,8 @@ impl OuterArnoldi {
 
 /// The eigenvalues θ of the Arnoldi process's Hessenberg `hm` with their residual
 /// estimates β |y_m| / ‖y‖: only the last entry of each Ritz vector y is needed, so the
-/// Schur form forms one row of its Schur vectors ([`crate::linalg::roots`]; 8 against
-/// 16 ms for faer's eigensolver with every vector, 176 × 176, natively).
+/// Schur form forms one row of its Schur vectors ([`crate::linalg::roots`]), where faer's
+/// eigensolver would form every vector.
 pub(crate) fn ritz_pairs(hm: &Mat<f64>, beta: f64) -> Result<Vec<(c64, f64)>> {
     let dim = hm.nrows();
     let roots = crate::linalg::roots::upper_roots(hm, &[dim - 1])?;
@@ -346,11 +346,10 @@ pub fn outer_modes(pencil: &WakePencil, n_a: usize, max_condition: f64) -> Optio
     // The inner circle: the first radius at or below r_b that the count trusts.
     let inners: Vec<f64> = (0..10).map(|j| r_b * 0.98f64.powi(j)).collect();
     // The Ritz problem is dense, O(krylov³): beyond about 2n/3 vectors the dense path
-    // (eigenvalues only) is as fast (measured natively for n = 390 from the unfiltered
-    // start: the wing-body's 254 vectors, the eigenanalysis 59–65 ms against the dense
-    // path's 107). From the filtered start vector (`start_filter`): a ring's worth of
-    // vectors (R − 1 eigenvalues lie on each ring) and ten beyond the count, where 15–45
-    // were needed in the measured cases (docs/method.md §3.3).
+    // (eigenvalues only) is as fast (docs/performance.md). From the filtered start
+    // vector (`start_filter`): a ring's worth of vectors (R − 1 eigenvalues lie on each
+    // ring) and ten beyond the count, where 15–45 were needed in the measured cases
+    // (docs/method.md §3.3).
     let limit = 2 * n / 3;
     let krylov_for = |count: usize| (count + rows + 10).min(limit);
     // With a second core the Arnoldi process runs ahead from the first radius's filter

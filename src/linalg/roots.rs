@@ -9,15 +9,14 @@
 //! entries, its phase arbitrary). The sweep compares eigenvectors by the modal assurance
 //! criterion only, which ignores scale and phase.
 //!
-//! Why not faer's `eigen`: the sweep decomposes a 28 × 28 matrix at every speed, and at
-//! that size faer's general eigensolver (Hessenberg, `lahqr`, every eigenvector) takes
-//! about 230 µs on this machine against 115 µs for nalgebra's real Schur form A = Q T Qᵀ
-//! and 88 µs for [`crate::linalg::small_schur`]'s, which forms only the rows of Q
-//! the caller's entries need. After it an eigenvector is one back substitution in
-//! the quasi-triangular T (O(n²), as LAPACK's `trevc`) and the wanted entries of Q x
-//! (O(n × entries)). The Ritz problem (176 × 176 for the default wing, already
-//! Hessenberg) takes 8 ms so against 16 ms for faer's `eigen` natively, and in wasm the
-//! eigenanalysis stage halves (docs/performance.md). Should the Schur iteration not
+//! Why not faer's `eigen`: the sweep decomposes a 28 × 28 matrix at every speed and
+//! needs a few entries of each eigenvector, where faer's general eigensolver (Hessenberg,
+//! `lahqr`) forms every eigenvector in full. [`crate::linalg::small_schur`]'s real Schur
+//! form A = Q T Qᵀ forms only the rows of Q the caller's entries need; after it an
+//! eigenvector is one back substitution in the quasi-triangular T (O(n²), as LAPACK's
+//! `trevc`) and the wanted entries of Q x (O(n × entries)). The Ritz problem (176 × 176
+//! for the default wing, already Hessenberg) needs one entry of each vector, so it gains
+//! the same way (docs/performance.md has the figures). Should the Schur iteration not
 //! converge within its budget, faer's solver is used instead, so the answer never
 //! depends on the fast path's luck.
 
@@ -41,12 +40,11 @@ pub fn upper_roots(a: &Mat<f64>, entries: &[usize]) -> Result<Vec<UpperRoot>> {
     let n = a.nrows();
     let cols = finite_columns(a)?;
     // The Schur form and the back substitutions compiled for the CPU's widest lanes
-    // (crate::simd: the same doubles; the 176 × 176 Ritz problem 9.9 → 9.2 ms natively).
+    // (crate::simd: the same doubles).
     let roots = crate::simd::widest(
         #[inline(always)]
-        // `?`, not Option::map: map's closure was not inlined here, so the back
-        // substitutions ran in the baseline instruction set (callgrind: a call for each
-        // of the sweep's Schur forms and the Ritz problem's).
+        // `?`, not Option::map: map's closure is not inlined here, so the back
+        // substitutions would run in the baseline instruction set.
         || {
             let schur = real_schur(&cols, n, entries)?;
             Some(from_schur(&schur))
@@ -188,9 +186,8 @@ fn quasi_triangular_vector(s: &SmallSchur, bl: &[(usize, usize)], k: usize, lamb
     let end = start + size;
     for &(i, sz) in bl[..k].iter().rev() {
         // Plain loops, not iterator adaptors, here and in `rows_of_product`: a fold's
-        // closure was not inlined into the widened Schur code (crate::simd), a call into
-        // the baseline instruction set for every row (4 % of the default run's
-        // instructions under callgrind, with the sum below).
+        // closure is not inlined into the widened Schur code (crate::simd), and every row
+        // would call into the baseline instruction set (so would the sum below).
         let rhs = |r: usize| -> c64 {
             let mut acc = zero;
             for j in i + sz..end {

@@ -171,7 +171,7 @@ fn reflector(alpha: f64, tail2: f64) -> (f64, f64, f64) {
 
 /// √(α² + τ²) from α and τ² (`dlapy2`'s value): the plain square root where the squares
 /// neither overflow nor underflow, which is every state matrix's case, `hypot` otherwise
-/// (glibc's `hypot` took 8 % of the Schur form's time).
+/// (`hypot`'s guard against overflow is costly, and only needed there).
 #[inline]
 fn norm2(alpha: f64, tail2: f64) -> f64 {
     let sum = alpha * alpha + tail2;

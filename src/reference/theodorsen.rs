@@ -58,7 +58,7 @@ pub fn theodorsen(k: f64) -> c64 {
         return c64::new(0.5, 0.0);
     }
     // The four functions at once: Miller's recurrence gives them together (one run
-    // instead of four: it was 40 % of a typical-section analysis in wasm).
+    // instead of four: the page computes a typical section at every live step).
     let b = bessel01(k);
     let h0 = c64::new(b.j0, -b.y0);
     let h1 = c64::new(b.j1, -b.y1);

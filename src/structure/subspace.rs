@@ -10,7 +10,7 @@
 //! within [`MAX_ITERATIONS`]), and the caller uses the dense solver.
 //!
 //! Why: the beam's 3 n_e = 150 degrees of freedom by default would need a dense
-//! reduction L⁻¹ K L⁻ᵀ and a full symmetric eigendecomposition (O(n³), about 2 ms) for
+//! reduction L⁻¹ K L⁻ᵀ and a full symmetric eigendecomposition (O(n³)) for
 //! the four modes the model keeps. Here each step is one banded solve K Y = M X
 //! (O(n w p)) and a Rayleigh–Ritz projection onto the p = max(2 count, count + 8)
 //! columns; the i-th vector converges by the factor λ_i/λ_{p+1} a step, which for a
@@ -22,9 +22,9 @@ use faer::{Mat, Side};
 pub const TOLERANCE: f64 = 2e-14;
 /// Relative change of a wanted Ritz value between two steps below which it stands still.
 /// Once converged the values jitter by round-off of the Rayleigh–Ritz step: up to 300 ε
-/// for the default beam's second mode at x_α = 0.11, whose backward errors were 1e-17
-/// from the 7th step on while a 16 ε test waited until the 43rd (15 ms of a live step in
-/// the page instead of 2).
+/// for the default beam's second mode at x_α = 0.11, whose backward errors are 1e-17
+/// from the 7th step on while a 16 ε test would wait until the 43rd: a live step's time
+/// spent on steps that change nothing.
 pub const STILL: f64 = 1024.0 * f64::EPSILON;
 /// Most subspace steps before giving up to the dense solver.
 pub const MAX_ITERATIONS: usize = 200;

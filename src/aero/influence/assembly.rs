@@ -69,8 +69,8 @@ where
         }
     };
     if crate::parallel::threads() < 2 {
-        // Called directly where there is one thread (wasm): through `for_each`'s loop V8
-        // ran the default's influence stage 15 % slower (Node, A/B both orders).
+        // Called directly where there is one thread (wasm): V8 optimises the fill less
+        // well through `for_each`'s loop (docs/performance.md).
         fill(0, a.as_mut(), b.as_mut());
         return (a, b);
     }

@@ -378,9 +378,8 @@ fn multipole([x, y, z]: [F; 3], area: f64, moments: &[f64; 3]) -> (F, F) {
 }
 
 /// [`local_about`] each of the `P` pieces' centroids. A plain loop, not `array::from_fn`:
-/// the thirds' closure was not inlined into the assembly's loop (a call into the baseline
-/// instruction set for each of 78 000 points, 5 % of the default assembly's instructions
-/// under callgrind).
+/// the thirds' closure is not inlined into the assembly's loop, and each point would call
+/// into the baseline instruction set (`crate::simd`).
 #[inline(always)]
 fn locals_about<const P: usize>(panel: &Panel, pieces: &[Piece], p: &Vec3) -> [[f64; 3]; P] {
     let mut at = [[0.0; 3]; P];
@@ -456,9 +455,9 @@ pub fn near_field(panel: &Panel, p: &Vec3) -> Influence {
 /// The exact (source, doublet) coefficients at [`LANES`] panel-local points (x, y, z),
 /// the source only when `SOURCE` (else 0). Branch-free lane arithmetic ([`lanes`]): a
 /// test is a mask and a choice a select. Natively inlined into the assembly's loop, so
-/// that it is compiled with the loop's instruction set (`crate::simd`); in wasm a call of
-/// its own, which V8 runs 10 % faster than the inlined loop (the default's influence
-/// stage, Node, A/B).
+/// that it is compiled with the loop's instruction set (`crate::simd`); in wasm, with one
+/// instruction set, a call of its own, which V8 optimises better than the inlined loop
+/// (docs/performance.md).
 #[cfg_attr(not(target_arch = "wasm32"), inline(always))]
 #[cfg_attr(target_arch = "wasm32", inline(never))]
 fn exact_lanes<const SOURCE: bool>(panel: &Panel, [x, y, z]: [F; 3]) -> (F, F) {
