@@ -205,7 +205,7 @@ pub struct Config {
     /// (default), or `"constant"` rows with a short first row (docs/method.md §2; with
     /// `wake_first_row = 1` the paper's wake). The constant wake's unsteady lift depends
     /// on the first-row length even as δ → 0 once the trailing-edge panels are smaller
-    /// than δ; the linear one converges (README, "Unsteady validation").
+    /// than δ; the linear one converges (docs/method.md §2, the linear wake).
     pub wake_model: WakeModel,
     /// Aerodynamic modes n_a kept in the reduced-order model (paper: 20); a complex pair
     /// split by the cut is kept whole, so one more may be kept.
