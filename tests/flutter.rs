@@ -75,7 +75,7 @@ fn flutter_speed_falls_toward_strip_theory_as_the_span_grows() {
 
 #[test]
 fn thin_section_limit_matches_the_doublet_lattice_reference() {
-    // DESIGN.md §7: an independent doublet-lattice + P-K computation (flat plate, ±0.5 %)
+    // docs/method.md §7: an independent doublet-lattice + P-K computation (flat plate, ±0.5 %)
     // gives 3.308 (AR 1), 2.837 (AR 2), 2.416 (AR 7). A 4 % section on the auto mesh
     // within 3 %: measured −1.1 %, +1.2 %, +2.4 %. The gap grows with the aspect ratio;
     // about 1 % of it at AR 7 is the 20-mode ROM (120 modes: −1.1 %), see

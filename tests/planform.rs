@@ -171,7 +171,7 @@ fn sweep_trend_of_the_flutter_speed_against_modified_strip_theory() {
     // 4 % at 45° (measured: 0.0 % at 15°, −0.8 % at 30°, −2.5 % at 45°, −1 % at −15°).
     // Both give the sweep's signature: U_F rises for sweep back and for sweep forward.
     let (zero, zero_strip) = sweep_trend_point(0.0).unwrap();
-    // The strip theory's unswept point is the strip-theory limit of DESIGN §7.
+    // The strip theory's unswept point is the strip-theory limit of docs/method.md §7.
     assert!((zero_strip - 2.2635).abs() < 1e-3, "{zero_strip}");
     for sweep in SWEEP_TREND_ANGLES {
         let (ours, strip) = sweep_trend_point(sweep).unwrap();

@@ -68,7 +68,7 @@ fn wing_body_rows() {
     assert!(e[0] < 0.02 && e[0] < e[1] && e[1] < e[2], "{e:?}");
     // The wing-body minus wing-alone flutter speed: positive and shrinking with the
     // aspect ratio, as the paper observes. The physics reference is the independent
-    // potential-flow estimate of DESIGN.md §7, 0 to +4 % at AR 1 (ours +1.5 %, converged
+    // potential-flow estimate of docs/method.md §7, 0 to +4 % at AR 1 (ours +1.5 %, converged
     // over every refinement tried, docs/method.md §6); the paper's +8.1 % is not
     // reproduced.
     let inc = |ar: &str| row(&rows, &format!("flutter.wing_body_increment.ar{ar}")).ours;

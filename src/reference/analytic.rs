@@ -38,12 +38,12 @@ pub const THIN_WING_CL_ALPHA: [(f64, f64); 2] = [(1.0, 2.473), (3.5, 4.418)];
 
 /// 12 % NACA 0012 wings on a reflection plane, an independent source–doublet panel code
 /// (circulation lift, extrapolated in the mesh), C_Lα per radian by our aspect ratio:
-/// 1 → 2.667, 2 → 3.866, 3.5 → 4.723 (DESIGN.md §7).
+/// 1 → 2.667, 2 → 3.866, 3.5 → 4.723 (docs/method.md §7).
 pub const THICK_WING_CL_ALPHA: [(f64, f64); 3] = [(1.0, 2.667), (2.0, 3.866), (3.5, 4.723)];
 
 /// Flat-plate flutter speeds U_F/(bω_θ) of the Table 1 wing by our aspect ratio, from an
 /// independent doublet lattice + P-K (4 modes, reflection plane, extrapolated in the
-/// spanwise box count, ±0.5 %; DESIGN.md §7), and the strip-theory limit.
+/// spanwise box count, ±0.5 %; docs/method.md §7), and the strip-theory limit.
 pub const DLM_FLUTTER_SPEED: [(f64, f64); 4] = [(1.0, 3.308), (2.0, 2.837), (7.0, 2.416), (28.0, 2.285)];
 
 /// Strip theory with Theodorsen on the Table 1 cantilever: U_F/(bω_θ) as AR → ∞.

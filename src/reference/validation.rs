@@ -400,7 +400,7 @@ pub fn flutter_table() -> Result<Vec<Row>> {
             quantity: format!("AR {ar}, 4 % thick (flat-plate limit), auto {nc}×{ns}: U_F/(bω_θ)"),
             ours: speed(&thin)?,
             reference: Some(dlm),
-            source: "independent doublet lattice + P-K (DESIGN.md §7)".into(),
+            source: "independent doublet lattice + P-K (docs/method.md §7)".into(),
         });
         if let Some(u) = converged_speed(&study, 0.04, ar, 0.0) {
             rows.push(Row {
@@ -408,7 +408,7 @@ pub fn flutter_table() -> Result<Vec<Row>> {
                 quantity: format!("AR {ar}, 4 % thick, mesh-converged: U_F/(bω_θ)"),
                 ours: u,
                 reference: Some(dlm),
-                source: "independent doublet lattice + P-K (DESIGN.md §7)".into(),
+                source: "independent doublet lattice + P-K (docs/method.md §7)".into(),
             });
         }
     }
