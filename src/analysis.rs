@@ -40,7 +40,7 @@ pub struct SteadyResult {
 /// The check of a steady analysis's angle of attack, before any work.
 pub fn check_alpha(alpha_deg: f64) -> Result<()> {
     if !(alpha_deg.is_finite() && alpha_deg.abs() <= 30.0) {
-        return Err(crate::Error::invalid("alpha_deg", alpha_deg, "a finite angle in [-30, 30] degrees"));
+        return Err(crate::error::Error::invalid("alpha_deg", alpha_deg, "a finite angle in [-30, 30] degrees"));
     }
     Ok(())
 }
@@ -123,13 +123,13 @@ fn run_refined(
 }
 
 /// The whole analysis: aerodynamic ROM, beam, coupling and the stability sweep; a
-/// [`crate::Model`] built and analysed once.
+/// [`crate::model::Model`] built and analysed once.
 pub fn flutter(case: &Case, keep_roots: bool, on_stage: &mut dyn FnMut(&str)) -> Result<FlutterResult> {
-    crate::Model::build(case, on_stage)?.analyze(keep_roots, on_stage)
+    crate::model::Model::build(case, on_stage)?.analyze(keep_roots, on_stage)
 }
 
 /// The aeroelastic system of `case` at `speed` (U/(bω_θ)) as a state space with named
-/// states, inputs and outputs ([`crate::aeroelastic::export`]) of its [`crate::Model`];
+/// states, inputs and outputs ([`crate::aeroelastic::export`]) of its [`crate::model::Model`];
 /// without a speed, at the flutter speed of the case's sweep (an error of `speed` when
 /// it has none). The speed is checked before any work.
 pub fn state_space(
@@ -140,12 +140,12 @@ pub fn state_space(
     if let Some(u) = speed {
         crate::aeroelastic::export::check_speed(u)?;
     }
-    state_space_of(&crate::Model::build(case, on_stage)?, speed, on_stage)
+    state_space_of(&crate::model::Model::build(case, on_stage)?, speed, on_stage)
 }
 
 /// [`state_space`] of a model already built (the page's worker holds one).
 pub fn state_space_of(
-    model: &crate::Model,
+    model: &crate::model::Model,
     speed: Option<f64>,
     on_stage: &mut dyn FnMut(&str),
 ) -> Result<crate::aeroelastic::export::StateSpace> {
@@ -156,7 +156,7 @@ pub fn state_space_of(
             u
         }
         None => model.analyze(false, on_stage)?.sweep.flutter.map(|f| f.speed).ok_or_else(|| {
-            crate::Error::invalid(
+            crate::error::Error::invalid(
                 "speed",
                 "none given",
                 format!(

@@ -1,5 +1,5 @@
 //! Counts of the work a run must do once, for the tests that hold it to that: the
-//! configuration's check ([`crate::Case`], [`crate::Config::validate_all`]) and the
+//! configuration's check ([`crate::case::Case`], [`crate::config::Config::validate_all`]) and the
 //! conversion of an SI structure ([`crate::structure::dimensional::Dimensional::convert`]).
 //!
 //! Only with the `audit` feature, which the crate's own tests and the binary they run

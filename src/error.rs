@@ -62,7 +62,7 @@ pub enum Error {
 }
 
 impl Error {
-    /// The first of a list of errors that is never empty ([`crate::Case::new`]'s), for a
+    /// The first of a list of errors that is never empty ([`crate::case::Case::new`]'s), for a
     /// caller that reports one.
     pub fn first(mut errors: Vec<Error>) -> Error {
         if errors.is_empty() {

@@ -27,7 +27,7 @@ pub const ORDER: f64 = 1.0;
 
 /// The panel counts (chordwise, spanwise) of the two extra runs: the same with the
 /// chordwise panels, and with the spanwise strips, refined by [`REFINEMENT`] (rounded
-/// up). [`crate::Case::refined`] makes their cases.
+/// up). [`crate::case::Case::refined`] makes their cases.
 pub fn refined_counts((chordwise, spanwise): (usize, usize)) -> [(usize, usize); 2] {
     let up = |n: usize| (n as f64 * REFINEMENT).ceil() as usize;
     [(up(chordwise), spanwise), (chordwise, up(spanwise))]

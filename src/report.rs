@@ -200,7 +200,7 @@ impl SiResults {
 impl Report {
     /// The report of a flutter result for `case`, with stage timings in ms; with its
     /// results also in SI units when the case is of a structure in SI units.
-    pub fn new(result: FlutterResult, case: &crate::Case, timings: Vec<Timing>) -> Self {
+    pub fn new(result: FlutterResult, case: &crate::case::Case, timings: Vec<Timing>) -> Self {
         let config = case.config();
         let (chordwise, spanwise) = case.panels();
         let warnings = warnings(&result.sweep, result.aero_states, config);

@@ -21,9 +21,9 @@
 //! docs/limits.md has the calibration, measured against estimated). Natively the
 //! influence matrices are filled on every core, so the wall time is shorter there.
 //!
-//! [`Config::validate_all`](crate::Config::validate_all) refuses a configuration whose
+//! [`Config::validate_all`](crate::config::Config::validate_all) refuses a configuration whose
 //! estimate exceeds [`MEMORY_LIMIT`] or [`TIME_LIMIT`], naming the field that brings it
-//! within them ([`check`]); the aerodynamic model alone ([`crate::AeroModel::build`]:
+//! within them ([`check`]); the aerodynamic model alone ([`crate::aero::AeroModel::build`]:
 //! its modes and responses) is held to the estimate of its own stages ([`Scope::Aero`]).
 
 use crate::aero::modes::{DENSE_LIMIT, KRYLOV_LIMIT};

@@ -13,8 +13,8 @@
 //! * Each point is the base configuration with the field (and the series' field) set,
 //!   analysed exactly as `bemrom flutter` analyses it ([`crate::analysis::flutter`],
 //!   docs/method.md §5–§7): its `flutter` is the report's flutter point
-//!   ([`crate::Report`]), its `divergence` U_D.
-//! * Points are run through a [`crate::Model`] kept from one point to the next
+//!   ([`crate::report::Report`]), its `divergence` U_D.
+//! * Points are run through a [`crate::model::Model`] kept from one point to the next
 //!   ([`Model::update`] redoes only what the change needs, [`Param::rebuilds`]): a study
 //!   of a structural field (Table 1, n_q, n_e) or of the speeds builds the aerodynamic
 //!   ROM once per run of points that share it. The work order puts such points next to
@@ -34,7 +34,7 @@ use crate::case::Case;
 use crate::config::schema::{self, Access, Param, Rebuilds};
 use crate::config::Config;
 use crate::error::{short, Error, Result};
-use crate::Model;
+use crate::model::Model;
 
 /// Most points of a study (all series together).
 pub const MAX_POINTS: usize = 400;
@@ -458,7 +458,7 @@ pub fn point_on(model: &mut Model, planned: &PlannedPoint, built: Vec<String>) -
     let m = &*model;
     stages.push("sweep".into());
     let r = m.analyze(false, &mut |_| {}).map_err(|e| at_point(e, &planned.label))?;
-    let report = crate::Report::new(r, &case, Vec::new());
+    let report = crate::report::Report::new(r, &case, Vec::new());
     Ok(StudyPoint {
         value: planned.value,
         series: planned.series,

@@ -2,7 +2,7 @@
 //! documentation pages that embed bemrom as a JavaScript module.
 //!
 //! Configurations and results cross the boundary as plain JavaScript objects
-//! (serde-wasm-bindgen); every [`crate::Error`] becomes a `js_sys::Error` whose message
+//! (serde-wasm-bindgen); every [`crate::error::Error`] becomes a `js_sys::Error` whose message
 //! names the parameter and whose `parameter` property holds the field's name, so that
 //! the page can mark it. Nothing here panics on bad input.
 
@@ -12,7 +12,7 @@ use wasm_bindgen::prelude::*;
 use crate::aeroelastic::flutter::Branch;
 use crate::analysis::flutter;
 use crate::config::Config;
-use crate::Error;
+use crate::error::Error;
 
 pub use crate::render::canvas::{
     draw_mesh, draw_mode, draw_plots, draw_section, draw_study, draw_time_response, last_plots_figure,
@@ -215,10 +215,10 @@ fn from_js(config: JsValue) -> Result<Config, JsValue> {
     Config::from_json_all(&String::from(text)).map_err(|errors| js_errors(&errors))
 }
 
-/// The case of a configuration object ([`from_js`], then [`crate::Case::new`]): every
+/// The case of a configuration object ([`from_js`], then [`crate::case::Case::new`]): every
 /// error at once.
-fn case_from_js(config: JsValue) -> Result<crate::Case, JsValue> {
-    crate::Case::new(from_js(config)?).map_err(|errors| js_errors(&errors))
+fn case_from_js(config: JsValue) -> Result<crate::case::Case, JsValue> {
+    crate::case::Case::new(from_js(config)?).map_err(|errors| js_errors(&errors))
 }
 
 /// The errors of the JavaScript values that JSON cannot carry, named by their dotted
@@ -454,7 +454,7 @@ pub fn mesh_panels(
 /// `free()` releases it. The one-shot `analyze` is `Model.build(c).analyze()`.
 #[wasm_bindgen(js_name = Model)]
 pub struct JsModel {
-    inner: crate::Model,
+    inner: crate::model::Model,
     /// The build's stage marks, reported with the first analysis.
     pending: Vec<(String, f64)>,
 }
@@ -492,7 +492,7 @@ impl JsModel {
     ) -> Result<JsModel, JsValue> {
         let case = case_from_js(config)?;
         let mut pending = Vec::new();
-        let inner = crate::Model::build(&case, &mut marking(&mut pending, &on_progress)).map_err(js_error)?;
+        let inner = crate::model::Model::build(&case, &mut marking(&mut pending, &on_progress)).map_err(js_error)?;
         Ok(JsModel { inner, pending })
     }
 

@@ -1,6 +1,10 @@
 //! The module graph has no cycles: the stages follow the data flow, configuration at the
 //! bottom. Edges are read from the source (every `crate::module` path outside comments,
-//! at the granularity of the top-level modules of src/lib.rs).
+//! at the granularity of the top-level modules of src/lib.rs), and within each folder
+//! between its files (`super::file`, `crate::folder::file`). Inside the crate a path names
+//! the module that defines a thing, never the crate root's re-export of it: `lib.rs`'s
+//! `pub use` list is the surface for callers outside, and an import through it would be
+//! an arrow from a stage to whatever module lib.rs took the name from.
 
 use std::collections::{BTreeMap, BTreeSet};
 use std::path::Path;
@@ -14,6 +18,56 @@ fn rust_files(dir: &Path, out: &mut Vec<std::path::PathBuf>) {
             out.push(path);
         }
     }
+}
+
+/// The names `line` reaches through `prefix` (`prefix::name` or `prefix::{a, b::c}`).
+fn names_after(line: &str, prefix: &str) -> Vec<String> {
+    let ident = |s: &str| -> String { s.chars().take_while(|c| c.is_alphanumeric() || *c == '_').collect() };
+    let mut out = Vec::new();
+    for (i, _) in line.match_indices(prefix) {
+        // `xcrate::` or `foo_super::` is not the prefix.
+        if line[..i].chars().next_back().is_some_and(|c| c.is_alphanumeric() || c == '_') {
+            continue;
+        }
+        let rest = &line[i + prefix.len()..];
+        if let Some(inner) = rest.strip_prefix('{') {
+            let inner = &inner[..inner.find('}').unwrap_or(inner.len())];
+            out.extend(inner.split(',').map(|p| ident(p.trim())).filter(|n| !n.is_empty()));
+        } else {
+            let n = ident(rest);
+            if !n.is_empty() {
+                out.push(n);
+            }
+        }
+    }
+    out
+}
+
+/// The code lines of a file: comments (`//`, `//!`, `///`) left out, and the unit tests
+/// (from the first `#[cfg(test)]` on), which may use any module of the crate.
+fn code_lines(text: &str) -> impl Iterator<Item = &str> {
+    numbered_code_lines(text).map(|(_, l)| l)
+}
+
+/// [`code_lines`] with their line numbers (from 1).
+fn numbered_code_lines(text: &str) -> impl Iterator<Item = (usize, &str)> {
+    text.lines()
+        .map(str::trim_start)
+        .enumerate()
+        .take_while(|(_, l)| !l.starts_with("#[cfg(test)]"))
+        .filter(|(_, l)| !l.starts_with("//"))
+        .map(|(i, l)| (i + 1, l))
+}
+
+/// The modules `lib.rs` declares (`mod x;`, `pub mod x;`, `pub(crate) mod x;`).
+fn declared_modules(text: &str) -> BTreeSet<String> {
+    code_lines(text)
+        .filter_map(|l| {
+            l.split_once("mod ").filter(|(before, _)| before.trim().is_empty() || before.trim().starts_with("pub"))
+        })
+        .map(|(_, after)| after.trim_end_matches(';').trim().to_string())
+        .filter(|m| m.chars().all(|c| c.is_alphanumeric() || c == '_'))
+        .collect()
 }
 
 /// Top-level module → the top-level modules its code names.
@@ -31,26 +85,48 @@ fn graph() -> BTreeMap<String, BTreeSet<String>> {
         let module = first.trim_end_matches(".rs").to_string();
         let text = std::fs::read_to_string(&file).unwrap();
         let targets = edges.entry(module.clone()).or_default();
-        for line in text.lines().map(str::trim_start).filter(|l| !l.starts_with("//")) {
-            for (i, _) in line.match_indices("crate::") {
-                let rest = &line[i + "crate::".len()..];
-                let name: String = rest.chars().take_while(|c| c.is_alphanumeric() || *c == '_').collect();
-                // `use crate::{a, b}` lists several.
-                if name.is_empty() && rest.starts_with('{') {
-                    let inner = &rest[1..rest.find('}').unwrap_or(rest.len())];
-                    for part in inner.split(',') {
-                        let n: String = part.trim().chars().take_while(|c| c.is_alphanumeric() || *c == '_').collect();
-                        if !n.is_empty() && n != module {
-                            targets.insert(n);
-                        }
-                    }
-                } else if !name.is_empty() && name != module {
-                    targets.insert(name);
-                }
-            }
+        for line in code_lines(&text) {
+            targets.extend(names_after(line, "crate::").into_iter().filter(|n| *n != module));
         }
     }
     edges
+}
+
+/// Every folder of src/ (but bin/) → its files' graph: file module → the sibling file
+/// modules it names (`super::x` from a file, `self::x` or `crate::folder::x` from any).
+/// `mod.rs` is the folder's own surface, as lib.rs is the crate's, and is left out.
+fn folder_graphs() -> BTreeMap<String, BTreeMap<String, BTreeSet<String>>> {
+    let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("src");
+    let mut files = Vec::new();
+    rust_files(&src, &mut files);
+    let mut graphs: BTreeMap<String, BTreeMap<String, BTreeSet<String>>> = BTreeMap::new();
+    for file in &files {
+        let rel = file.strip_prefix(&src).unwrap();
+        let Some(folder) = rel.parent().filter(|f| !f.as_os_str().is_empty()) else { continue };
+        if rel.starts_with("bin") {
+            continue;
+        }
+        let stem = rel.file_stem().unwrap().to_string_lossy().to_string();
+        if stem == "mod" {
+            continue;
+        }
+        let folder_path = folder.to_string_lossy().replace('/', "::");
+        let siblings: BTreeSet<String> = std::fs::read_dir(src.join(folder))
+            .unwrap()
+            .map(|e| e.unwrap().path())
+            .map(|p| p.file_stem().unwrap().to_string_lossy().to_string())
+            .filter(|s| s != "mod")
+            .collect();
+        let text = std::fs::read_to_string(file).unwrap();
+        let mut targets = BTreeSet::new();
+        for line in code_lines(&text) {
+            let named =
+                names_after(line, "super::").into_iter().chain(names_after(line, &format!("crate::{folder_path}::")));
+            targets.extend(named.filter(|n| *n != stem && siblings.contains(n)));
+        }
+        graphs.entry(folder_path).or_default().insert(stem, targets);
+    }
+    graphs
 }
 
 /// A cycle through `start`, if any (depth-first search).
@@ -98,6 +174,39 @@ fn no_import_cycles() {
 }
 
 #[test]
+fn no_import_cycles_between_the_files_of_a_folder() {
+    let graphs = folder_graphs();
+    assert!(graphs.contains_key("geometry") && graphs["geometry"].len() > 3, "{graphs:?}");
+    for (folder, edges) in &graphs {
+        if let Some(c) = cycle(edges) {
+            panic!("import cycle in src/{folder}: {}", c.join(" → "));
+        }
+    }
+}
+
+#[test]
+fn no_import_through_the_crate_root() {
+    let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("src");
+    let modules = declared_modules(&std::fs::read_to_string(src.join("lib.rs")).unwrap());
+    assert!(modules.contains("config") && modules.contains("case"), "{modules:?}");
+    let mut files = Vec::new();
+    rust_files(&src, &mut files);
+    let mut through_root = Vec::new();
+    for file in files.iter().filter(|f| !f.starts_with(src.join("bin"))) {
+        let text = std::fs::read_to_string(file).unwrap();
+        for (n, line) in numbered_code_lines(&text) {
+            for name in names_after(line, "crate::") {
+                // `crate::self` and macros aside, a root path names a declared module.
+                if !modules.contains(&name) && name != "self" {
+                    through_root.push(format!("{}:{}: crate::{name}", file.strip_prefix(&src).unwrap().display(), n));
+                }
+            }
+        }
+    }
+    assert!(through_root.is_empty(), "imports through the crate root:\n{}", through_root.join("\n"));
+}
+
+#[test]
 fn configuration_is_at_the_bottom() {
     let edges = graph();
     let config = &edges["config"];
@@ -120,4 +229,13 @@ fn the_cycle_finder_finds_a_cycle() {
     assert_eq!(cycle(&edges).map(|c| c.len()), Some(4));
     edges.get_mut("c").unwrap().clear();
     assert_eq!(cycle(&edges), None);
+}
+
+#[test]
+fn the_path_reader_reads_groups_and_skips_longer_words() {
+    assert_eq!(names_after("use crate::{error::Error, model};", "crate::"), ["error", "model"]);
+    assert_eq!(names_after("x = super::wing::f(mycrate::a)", "super::"), ["wing"]);
+    assert!(names_after("let a = my_super::b;", "super::").is_empty());
+    let lib = "pub mod a;\npub(crate) mod b;\n// mod c;\n#[cfg(x)]\nmod d;\npub use a::X;";
+    assert_eq!(declared_modules(lib).into_iter().collect::<Vec<_>>(), ["a", "b", "d"]);
 }

@@ -253,7 +253,8 @@ mod tests {
         // the second ring, |z| ≥ 0.646, and the third, ≤ 0.561; 0.44 above the cluster at
         // 0.40) and one (0.55) that passes through the third ring, which must be refused
         // or right.
-        let case = crate::Case::of_purpose(&crate::Config::default(), crate::Purpose::Aero).unwrap();
+        let case =
+            crate::case::Case::of_purpose(&crate::config::Config::default(), crate::case::Purpose::Aero).unwrap();
         let mesh = case.wing().mesh();
         let m = crate::aero::influence::assemble(&mesh);
         let st = crate::aero::steady::SteadySolver::new(&mesh, &m).unwrap();

@@ -65,9 +65,9 @@ impl AeroModel {
     /// Builds the model of the wing `spec` of `cfg`, announcing each stage.
     ///
     /// Contract: `cfg` is a checked case's and `spec` its wing, with the wake's rules of
-    /// the modes ([`crate::config::schema::modes_errors`]): a [`crate::Case`] for
-    /// anything but the steady lift alone gives both ([`crate::Case::wing`],
-    /// [`crate::Case::config`]). Nothing is checked again here.
+    /// the modes ([`crate::config::schema::modes_errors`]): a [`crate::case::Case`] for
+    /// anything but the steady lift alone gives both ([`crate::case::Case::wing`],
+    /// [`crate::case::Case::config`]). Nothing is checked again here.
     pub fn build(spec: &WingSpec, cfg: &Config, options: AeroOptions, on_stage: &mut dyn FnMut(&str)) -> Result<Self> {
         on_stage("mesh");
         let mesh = spec.mesh();
@@ -106,7 +106,7 @@ impl AeroModel {
             // The wake's eigenproblem failed (no well-conditioned mode, no convergence).
             // The ranges of the wake's fields are chosen so that this does not happen;
             // should it, the wake is what to change.
-            crate::Error::Numerical { what } => crate::Error::invalid(
+            crate::error::Error::Numerical { what } => crate::error::Error::invalid(
                 "wake_length",
                 crate::error::short(cfg.wake_length),
                 format!(

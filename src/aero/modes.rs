@@ -668,7 +668,7 @@ mod tests {
     /// The default wing's aerodynamic model (its wake pencil for the outer path's tests).
     fn default_model() -> crate::aero::model::AeroModel {
         let cfg = crate::config::Config::default();
-        crate::Case::of_purpose(&cfg, crate::Purpose::Aero)
+        crate::case::Case::of_purpose(&cfg, crate::case::Purpose::Aero)
             .and_then(|case| {
                 crate::aero::model::AeroModel::build(
                     case.wing(),

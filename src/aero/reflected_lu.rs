@@ -406,11 +406,11 @@ mod tests {
     /// the whole LU's round-off.
     #[test]
     fn the_default_wings_doublet_matrix() {
-        let cfg = crate::Config {
+        let cfg = crate::config::Config {
             mesh: crate::config::MeshSpec::Custom { chordwise: 8, spanwise: 4 },
-            ..crate::Config::default()
+            ..crate::config::Config::default()
         };
-        let mesh = crate::Case::of(&cfg).map(|c| c.wing().clone()).expect("mesh").mesh();
+        let mesh = crate::case::Case::of(&cfg).map(|c| c.wing().clone()).expect("mesh").mesh();
         let m = crate::aero::influence::assemble(&mesh);
         let p = m.z_partners.as_deref().expect("the default wing is symmetric about z = 0");
         assert!(p.iter().enumerate().any(|(k, &j)| j == k), "the tip cap's panels are fixed points");

@@ -390,7 +390,7 @@ pub(crate) mod tests {
     /// The structural modes and the model of `cfg`, built from the stages (the pipelines
     /// sit above this module); for this module's tests and export's.
     pub(crate) fn model_of(cfg: &Config) -> (StructuralModes, AeroelasticModel) {
-        let aero = crate::Case::of_purpose(cfg, crate::Purpose::Aero)
+        let aero = crate::case::Case::of_purpose(cfg, crate::case::Purpose::Aero)
             .and_then(|case| AeroModel::build(case.wing(), case.config(), AeroOptions::default(), &mut |_| {}))
             .unwrap();
         let modes =
@@ -453,7 +453,7 @@ pub(crate) mod tests {
             Config { mesh, sweep_deg: 30.0, taper_ratio: 0.5, ..Config::default() },
             Config { mesh, body_diameter_ratio: 0.4, ..Config::default() },
         ] {
-            let aero = crate::Case::of_purpose(&cfg, crate::Purpose::Aero)
+            let aero = crate::case::Case::of_purpose(&cfg, crate::case::Purpose::Aero)
                 .and_then(|case| AeroModel::build(case.wing(), case.config(), AeroOptions::default(), &mut |_| {}))
                 .unwrap();
             let p = aero.matrices.z_partners.as_deref().expect("a symmetric configuration");

@@ -4,7 +4,7 @@
 //! (Table 1, docs/method.md §2 and §6). Each field's name, symbol, unit and valid range
 //! are written once, in the parameter table of [`schema`]; [`Config::field_errors`]
 //! checks them all. The full check, with the size of the mesh, is
-//! [`Config::validate_all`], and a [`crate::Case`] is the checked configuration the
+//! [`Config::validate_all`], and a [`crate::case::Case`] is the checked configuration the
 //! pipeline takes (both in [`crate::case`], above the geometry).
 //!
 //! Units: the structure is dimensionless as in Table 1 (semichord b = 1, ρ = 1,

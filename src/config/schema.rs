@@ -4,7 +4,7 @@
 //! configuration), symbol, meaning, unit, group, kind and valid range. Everything else
 //! that describes a field is derived from this table:
 //!
-//! * validation: [`crate::Config::validate_all`] checks every range here, then the
+//! * validation: [`crate::config::Config::validate_all`] checks every range here, then the
 //!   rules that tie fields together ([`Param::rule`]);
 //! * the CLI: one `--flag` per parameter (its key with `-` for `.` and `_`) and
 //!   `--set key=value` for any of them, both parsed by [`set`];
@@ -42,7 +42,7 @@ pub enum Group {
 /// The groups in the order they are shown.
 pub const GROUPS: [Group; 4] = [Structure, Geometry, Numerics, Speeds];
 
-/// What a change of a parameter makes a built model ([`crate::Model`]) redo: the stages
+/// What a change of a parameter makes a built model ([`crate::model::Model`]) redo: the stages
 /// of [`crate::analysis::FLUTTER_STAGES`] from the first one it invalidates. None of the
 /// Table 1 parameters touches the aerodynamics: they change the beam, the coupling and
 /// the sweep only, so the aerodynamic ROM (the costly part) is kept.
@@ -595,7 +595,7 @@ fn wing_position_rule(c: &Config) -> Option<Error> {
 }
 
 /// The rules of the wake that only the aerodynamic modes need (the unsteady model:
-/// flutter, response, aero-modes), checked by [`crate::AeroModel::build`] after
+/// flutter, response, aero-modes), checked by [`crate::aero::AeroModel::build`] after
 /// [`Config::validate`]: a steady analysis runs with one row of 1000 chords. Their text is
 /// in the table ([`Param::rule`] of `wake_rows`, `wake_length` and `aero_modes`).
 ///

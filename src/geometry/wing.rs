@@ -51,7 +51,7 @@ pub struct WingSpec {
 }
 
 impl WingSpec {
-    /// The wing of a configuration whose fields lie in their ranges (a [`crate::Case`]
+    /// The wing of a configuration whose fields lie in their ranges (a [`crate::case::Case`]
     /// holds its case's; the resource estimate counts its panels).
     pub(crate) fn resolve(cfg: &Config) -> Self {
         let (chordwise, spanwise) = cfg.panels();

@@ -388,9 +388,9 @@ mod tests {
         // Both lower corners covered: upper right.
         assert_eq!(at(&[square(0.0, 200.0), square(300.0, 200.0)]), [400.0 - b[2], -b[1]]);
         // In the wing-body picture the triad is off the body.
-        let cfg: crate::Config =
-            crate::Config::from_json(r#"{"aspect_ratio": 1, "body_diameter_ratio": 0.4}"#).expect("valid");
-        let mesh = crate::Case::of(&cfg).map(|c| c.wing().clone()).expect("valid").mesh();
+        let cfg: crate::config::Config =
+            crate::config::Config::from_json(r#"{"aspect_ratio": 1, "body_diameter_ratio": 0.4}"#).expect("valid");
+        let mesh = crate::case::Case::of(&cfg).map(|c| c.wing().clone()).expect("valid").mesh();
         let (c, k) = mesh_arrays(&mesh);
         let fig = mesh_figure(&c, &k, 900.0, fitted_height(&c, &k, 900.0, "t"), "t");
         let shapes: Vec<&Vec<[f64; 2]>> = fig
@@ -434,11 +434,11 @@ mod tests {
 
     #[test]
     fn the_obj_of_a_wing_body_has_each_panel_and_its_mirror_image_in_its_component_s_group() {
-        let cfg = crate::Config::from_json(
+        let cfg = crate::config::Config::from_json(
             r#"{"aspect_ratio": 1, "body_diameter_ratio": 0.4, "mesh": {"chordwise": 4, "spanwise": 2}}"#,
         )
         .expect("valid");
-        let mesh = crate::Case::of(&cfg).map(|c| c.wing().clone()).expect("valid").mesh();
+        let mesh = crate::case::Case::of(&cfg).map(|c| c.wing().clone()).expect("valid").mesh();
         assert!(mesh.symmetric);
         let obj = mesh_obj(&mesh);
         // Read back: groups in order, each face's four vertices.
@@ -476,8 +476,8 @@ mod tests {
 
     #[test]
     fn arrays_and_obj_of_a_wing_mesh() {
-        let cfg = crate::Config::default();
-        let mesh = crate::Case::of(&cfg).map(|c| c.wing().clone()).expect("default is valid").mesh();
+        let cfg = crate::config::Config::default();
+        let mesh = crate::case::Case::of(&cfg).map(|c| c.wing().clone()).expect("default is valid").mesh();
         let (corners, components) = mesh_arrays(&mesh);
         assert_eq!(corners.len(), 12 * mesh.panels.len());
         assert_eq!(components.len(), mesh.panels.len());
