@@ -2,6 +2,20 @@
 //! CSV and the JS API's `analyze` all give, so that every front end shows the same
 //! fields, numbered the same way (branches and crossings by in-vacuo mode, 1 = the
 //! lowest) in the same units (dimensionless as in Table 1; timings in milliseconds).
+//!
+//! ```
+//! use bemrom::{analysis, Case, Config, MeshSpec, Report};
+//! let cfg = Config { mesh: MeshSpec::Custom { chordwise: 8, spanwise: 4 }, ..Config::default() };
+//! let case = Case::new(cfg).unwrap();
+//! let result = analysis::flutter(&case, false, &mut |_| {}).unwrap();
+//! let report = Report::new(result, &case, Vec::new());
+//! let flutter = report.flutter.as_ref().unwrap();
+//! // Numbered by in-vacuo mode from 1, and the JSON carries the same numbers.
+//! assert!(flutter.branch >= 1 && flutter.branch <= report.frequencies.len());
+//! let back: Report = serde_json::from_str(&report.to_json()).unwrap();
+//! assert_eq!(back, report);
+//! assert_eq!(report.mesh.chordwise, 8);
+//! ```
 
 use serde::{Deserialize, Serialize};
 

@@ -26,6 +26,20 @@
 //!   result in the same way.
 //! * A *branch switch* is where the flutter branch (its in-vacuo mode) changes between
 //!   two neighbouring points of a curve: the switch lies between them ([`Switch`]).
+//!
+//! ```
+//! use bemrom::study::{self, StudySpec, Values};
+//! use bemrom::{Case, Config, MeshSpec};
+//! let cfg = Config { mesh: MeshSpec::Custom { chordwise: 8, spanwise: 4 }, ..Config::default() };
+//! let spec = StudySpec { param: "x_alpha".into(), values: Values::Text("0.1:0.3:3".into()), series: None };
+//! let result = study::run(&Case::new(cfg).unwrap(), &spec).unwrap();
+//! let speeds: Vec<f64> = result.points.iter().map(|p| p.flutter.as_ref().unwrap().speed).collect();
+//! // The c.g. further aft of the elastic axis lowers the flutter speed.
+//! assert!(speeds.windows(2).all(|w| w[1] < w[0]), "{speeds:?}");
+//! // A field out of its range is the user's field's error.
+//! let bad = StudySpec { param: "x_alpha".into(), values: Values::Text("0.1:9:3".into()), series: None };
+//! assert!(study::run(&Case::new(Config::default()).unwrap(), &bad).is_err());
+//! ```
 
 use serde::{Deserialize, Serialize};
 
