@@ -10,13 +10,15 @@
 //! The modules follow the data flow, each stage a folder:
 //!
 //! * [`config`]: the one configuration and its parameter table ([`config::schema`]),
-//!   at the bottom of the module graph; [`validated`] checks it once into a
-//!   [`ValidConfig`], the type the stages take;
+//!   at the bottom of the module graph;
+//! * [`case`]: the [`Case`], a configuration checked once and resolved (panel counts,
+//!   wing and fuselage, beam, SI reference): what the stages, the model, the report, the
+//!   study and the error estimate take;
 //! * [`geometry`]: NACA 00xx wings, bodies of revolution, the fuselage, the wake;
 //! * [`aero`]: the panel method, the discrete-time model, its modes and the ROM;
 //! * [`structure`]: the beam and its modes, SI structures;
 //! * [`aeroelastic`]: coupling, state space, the sweep and the flutter crossing;
-//! * [`linalg`]: the small eigenproblems (the sweep's state matrices, the Ritz problem
+//! * `linalg`: the small eigenproblems (the sweep's state matrices, the Ritz problem
 //!   of the wake's eigenanalysis) with only the eigenvector entries their callers use;
 //! * [`model`]: the model handle, built once and asked many questions (the sweep, the
 //!   motion of any root, the time response), rebuilding only what a change needs;
@@ -33,11 +35,18 @@
 //! * [`serve`]: the static file server of `bemrom serve` (std::net; it compiles for
 //!   wasm32, where binding a socket fails at run time, so that the CLI builds there for
 //!   `wasm-pack test`);
+//! * [`audit`]: counts of the checks a run makes, for the tests that a run validates
+//!   once (compiled in under the `audit` feature only);
 //! * `wasm` (wasm32 only): the JS binding, a thin layer over the rest.
 //!
+//! The modules inside a stage that only its neighbours use (the kernels' assembly, the
+//! Kutta condition, the discrete-time march, the planform's trapezoids, the small
+//! eigenproblems) are `pub(crate)`, tested beside their code.
+//!
 //! The curated surface below is what most callers need: build a [`Config`] (or read one
-//! with [`Config::from_json`]), check it with [`Config::validate_all`], run
-//! [`analysis::flutter`] and turn it into a [`Report`].
+//! with [`Config::from_json`]), resolve it into a [`Case`] (every error at once, each
+//! naming its field), build a [`Model`] or run [`analysis::flutter`], and turn the result
+//! into a [`Report`]; [`study::run`] varies one field.
 //!
 //! ```
 //! use bemrom::{schema, Config};
@@ -57,7 +66,7 @@ pub mod case;
 pub mod config;
 pub mod error;
 pub mod geometry;
-pub mod linalg;
+pub(crate) mod linalg;
 pub mod mesh_error;
 pub mod model;
 pub(crate) mod parallel;
@@ -70,6 +79,8 @@ pub mod serve;
 pub(crate) mod simd;
 pub mod structure;
 pub mod study;
+#[cfg(test)]
+mod testing;
 #[cfg(target_arch = "wasm32")]
 pub mod wasm;
 

@@ -14,7 +14,7 @@
 //! same IEEE operations (add, multiply, divide, square root, compares, bit operations);
 //! the level enables fused multiply–add too, but none is formed (Rust never contracts
 //! a·b + c into one unless `mul_add` is called, and the widened code does not call it).
-//! The test below, `tests/kernels.rs` (the batched kernels against the point-by-point
+//! The test below, `src/aero/influence/tests.rs` (the batched kernels against the point-by-point
 //! ones) and `linalg::roots`' tests (the Schur forms) compare the two paths bit for bit.
 //!
 //! What the closure reaches is compiled for AVX2 only where it is inlined into it: the

@@ -44,7 +44,8 @@ fn names_after(line: &str, prefix: &str) -> Vec<String> {
 }
 
 /// The code lines of a file: comments (`//`, `//!`, `///`) left out, and the unit tests
-/// (from the first `#[cfg(test)]` on), which may use any module of the crate.
+/// (from the first `#[cfg(test)]` on, and files named `tests.rs`: see [`is_unit_tests`]),
+/// which may use any module of the crate.
 fn code_lines(text: &str) -> impl Iterator<Item = &str> {
     numbered_code_lines(text).map(|(_, l)| l)
 }
@@ -61,13 +62,20 @@ fn numbered_code_lines(text: &str) -> impl Iterator<Item = (usize, &str)> {
 
 /// The modules `lib.rs` declares (`mod x;`, `pub mod x;`, `pub(crate) mod x;`).
 fn declared_modules(text: &str) -> BTreeSet<String> {
-    code_lines(text)
+    text.lines()
+        .map(str::trim_start)
+        .filter(|l| !l.starts_with("//"))
         .filter_map(|l| {
             l.split_once("mod ").filter(|(before, _)| before.trim().is_empty() || before.trim().starts_with("pub"))
         })
         .map(|(_, after)| after.trim_end_matches(';').trim().to_string())
         .filter(|m| m.chars().all(|c| c.is_alphanumeric() || c == '_'))
         .collect()
+}
+
+/// A file of unit tests (`mod tests;` beside the code), which may use any module.
+fn is_unit_tests(file: &Path) -> bool {
+    file.file_name().is_some_and(|n| n == "tests.rs" || n == "testing.rs")
 }
 
 /// Top-level module → the top-level modules its code names.
@@ -79,7 +87,7 @@ fn graph() -> BTreeMap<String, BTreeSet<String>> {
     for file in files {
         let rel = file.strip_prefix(&src).unwrap();
         let first = rel.components().next().unwrap().as_os_str().to_string_lossy().to_string();
-        if first == "bin" || first == "lib.rs" {
+        if first == "bin" || first == "lib.rs" || is_unit_tests(&file) {
             continue;
         }
         let module = first.trim_end_matches(".rs").to_string();
@@ -107,7 +115,7 @@ fn folder_graphs() -> BTreeMap<String, BTreeMap<String, BTreeSet<String>>> {
             continue;
         }
         let stem = rel.file_stem().unwrap().to_string_lossy().to_string();
-        if stem == "mod" {
+        if stem == "mod" || is_unit_tests(file) {
             continue;
         }
         let folder_path = folder.to_string_lossy().replace('/', "::");
@@ -236,6 +244,6 @@ fn the_path_reader_reads_groups_and_skips_longer_words() {
     assert_eq!(names_after("use crate::{error::Error, model};", "crate::"), ["error", "model"]);
     assert_eq!(names_after("x = super::wing::f(mycrate::a)", "super::"), ["wing"]);
     assert!(names_after("let a = my_super::b;", "super::").is_empty());
-    let lib = "pub mod a;\npub(crate) mod b;\n// mod c;\n#[cfg(x)]\nmod d;\npub use a::X;";
+    let lib = "pub mod a;\npub(crate) mod b;\n// mod c;\n#[cfg(test)]\nmod d;\npub use a::X;";
     assert_eq!(declared_modules(lib).into_iter().collect::<Vec<_>>(), ["a", "b", "d"]);
 }

@@ -50,13 +50,6 @@ impl<'a> DiscreteModel<'a> {
         DiscreteState { phi: vec![0.0; self.mesh.body_panels()], wake: vec![0.0; self.mesh.wake_panels()] }
     }
 
-    /// The steady state for a constant downwash w (every row the Kutta jump).
-    pub fn steady_state(&self, phi: Vec<f64>) -> DiscreteState {
-        let jump = self.kutta.apply(&phi);
-        let wake = (0..self.mesh.wake_panels()).map(|i| jump[i % jump.len()]).collect();
-        DiscreteState { phi, wake }
-    }
-
     /// One step: the state at n+1 from the state at n and the downwash w^{n+1}.
     pub fn step(&self, state: &DiscreteState, w_next: &[f64]) -> DiscreteState {
         let nb = self.mesh.body_panels();

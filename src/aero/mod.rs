@@ -18,17 +18,17 @@
 //! * [`model`]: all of it built for a configuration, [`AeroModel`].
 
 pub(crate) mod contour;
-pub mod discrete;
+pub(crate) mod discrete;
 pub mod influence;
-pub mod kutta;
+pub(crate) mod kutta;
 pub mod model;
 pub mod modes;
 pub mod motion;
-pub mod pressure;
-pub mod reflected_lu;
+pub(crate) mod pressure;
+pub(crate) mod reflected_lu;
 pub mod rom;
 pub mod steady;
-pub mod surface_gradient;
+pub(crate) mod surface_gradient;
 pub mod unsteady_loads;
 pub mod wake_pencil;
 

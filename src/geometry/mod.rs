@@ -8,7 +8,7 @@
 pub mod body;
 pub mod fuselage;
 pub mod naca;
-pub mod planform;
+pub(crate) mod planform;
 pub mod wake;
 pub mod wing;
 
@@ -348,3 +348,6 @@ impl Mesh {
         self.panels.iter().map(|p| p.area).sum()
     }
 }
+
+#[cfg(test)]
+mod tests;

@@ -9,7 +9,7 @@
 //! * [`validation`]: the rows of the validation table.
 
 pub mod analytic;
-pub mod swept_strip;
+pub(crate) mod swept_strip;
 pub mod theodorsen;
 pub mod typical_section;
 pub mod validation;

@@ -34,7 +34,7 @@
 
 #[cfg(target_arch = "wasm32")]
 pub mod canvas;
-pub mod figure;
+pub(crate) mod figure;
 mod graphs;
 mod mesh;
 mod mode;

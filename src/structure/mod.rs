@@ -13,7 +13,7 @@ pub mod atmosphere;
 pub mod beam;
 pub mod dimensional;
 pub mod si_form;
-pub mod subspace;
+pub(crate) mod subspace;
 
 pub use beam::{Beam, StructuralModes};
 pub use dimensional::{Dimensional, Scales};

@@ -5,8 +5,8 @@
 //! branch-free ln and atan2); [`assembly`] fills the dense influence matrices of a mesh,
 //! adding the mirror image of every panel for a half model.
 
-pub mod assembly;
-pub mod kernels;
+pub(crate) mod assembly;
+pub(crate) mod kernels;
 mod lanes;
 
 pub use assembly::{assemble, assemble_with, z_partners, InfluenceMatrices};
@@ -14,3 +14,6 @@ pub use kernels::{
     far_field, near_field, panel_doublet, panel_doublets, panel_influence, panel_influences, pieces_far_field,
     Influence, Targets, FAR_FIELD_FACTOR, PIECE_FACTOR,
 };
+
+#[cfg(test)]
+mod tests;

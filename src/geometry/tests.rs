@@ -4,16 +4,15 @@
 
 use std::f64::consts::PI;
 
-use bemrom::config::{Config, MeshSpec, SpanwiseSpacing};
-use bemrom::geometry::body::BodySpec;
-use bemrom::geometry::naca::{cosine_stations, half_thickness, section_contour};
-use bemrom::geometry::wake::WakeModel;
-use bemrom::geometry::wing::WingSpec;
-use bemrom::geometry::CHORD;
-use bemrom::geometry::{mirror, Component, Mesh, Panel, Vec3};
+use crate::config::{Config, MeshSpec, SpanwiseSpacing};
+use crate::geometry::body::BodySpec;
+use crate::geometry::naca::{cosine_stations, half_thickness, section_contour};
+use crate::geometry::wake::WakeModel;
+use crate::geometry::wing::WingSpec;
+use crate::geometry::CHORD;
+use crate::geometry::{mirror, Component, Mesh, Panel, Vec3};
 
-mod common;
-use common::gauss_legendre;
+use crate::testing::gauss_legendre;
 
 // ---------------------------------------------------------------------------------------
 // Helpers
@@ -25,7 +24,7 @@ fn v(x: f64, y: f64, z: f64) -> Vec3 {
 
 fn wing(aspect_ratio: f64, chordwise: usize, spanwise: usize) -> (WingSpec, Mesh) {
     let cfg = Config { aspect_ratio, mesh: MeshSpec::Custom { chordwise, spanwise }, ..Config::default() };
-    let spec = bemrom::Case::of(&cfg).map(|c| c.wing().clone()).unwrap();
+    let spec = crate::case::Case::of(&cfg).map(|c| c.wing().clone()).unwrap();
     let mesh = spec.mesh();
     (spec, mesh)
 }
@@ -194,7 +193,7 @@ fn meshes() -> Vec<(String, Mesh)> {
         }
     }
     let cfg = Config { spanwise_spacing: SpanwiseSpacing::Uniform, thickness_ratio: 0.2, ..Config::default() };
-    out.push(("wing 20 % uniform".to_string(), bemrom::Case::of(&cfg).map(|c| c.wing().clone()).unwrap().mesh()));
+    out.push(("wing 20 % uniform".to_string(), crate::case::Case::of(&cfg).map(|c| c.wing().clone()).unwrap().mesh()));
     out
 }
 
@@ -368,7 +367,7 @@ fn wake_strips_line_up_with_the_trailing_edge() {
         },
     ];
     for cfg in &configs {
-        let spec = bemrom::Case::of(cfg).map(|c| c.wing().clone()).unwrap();
+        let spec = crate::case::Case::of(cfg).map(|c| c.wing().clone()).unwrap();
         let mesh = spec.mesh();
         let (nc, ns) = cfg.panels();
         let s = spec.semispan();
@@ -480,7 +479,7 @@ fn linear_wake_elements_tile_the_strips() {
             wake_length: length,
             ..Config::default()
         };
-        let spec = bemrom::Case::of(&cfg).map(|c| c.wing().clone()).unwrap();
+        let spec = crate::case::Case::of(&cfg).map(|c| c.wing().clone()).unwrap();
         let mesh = spec.mesh();
         let delta = length * CHORD / rows as f64;
         let xs = cosine_stations(nc);

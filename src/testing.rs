@@ -1,4 +1,4 @@
-//! Helpers shared by the integration tests.
+//! Helpers shared by the unit tests.
 
 use std::f64::consts::PI;
 

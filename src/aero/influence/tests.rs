@@ -1,6 +1,6 @@
 //! Panel kernels against independent computations (docs/method.md §2, §5.2, §7).
 //!
-//! Contract under test (src/influence/kernels.rs):
+//! Contract under test (kernels.rs):
 //!
 //! * source  b(P) = (1/4π) ∫_S 1/|P − Q| dS,
 //! * doublet c(P) = (1/4π) ∫_S n·(P − Q)/|P − Q|³ dS = Ω/4π, positive on the side the
@@ -14,17 +14,16 @@
 
 use std::f64::consts::PI;
 
-use bemrom::aero::influence::{
+use crate::aero::influence::{
     assemble, assemble_with, far_field, near_field, panel_doublet, panel_doublets, panel_influence, panel_influences,
     pieces_far_field, z_partners, Targets, FAR_FIELD_FACTOR, PIECE_FACTOR,
 };
-use bemrom::config::{Config, MeshSpec};
-use bemrom::geometry::body::BodySpec;
-use bemrom::geometry::wing::WingSpec;
-use bemrom::geometry::{mirror, Mesh, Panel, Vec3};
+use crate::config::{Config, MeshSpec};
+use crate::geometry::body::BodySpec;
+use crate::geometry::wing::WingSpec;
+use crate::geometry::{mirror, Mesh, Panel, Vec3};
 
-mod common;
-use common::gauss_legendre;
+use crate::testing::gauss_legendre;
 
 // ---------------------------------------------------------------------------------------
 // Helpers
@@ -705,7 +704,7 @@ fn gauss_identity_sphere_and_ellipsoid() {
 
 fn wing_mesh(aspect_ratio: f64, chordwise: usize, spanwise: usize) -> (WingSpec, Mesh) {
     let cfg = Config { aspect_ratio, mesh: MeshSpec::Custom { chordwise, spanwise }, ..Config::default() };
-    let spec = bemrom::Case::of(&cfg).map(|c| c.wing().clone()).unwrap();
+    let spec = crate::case::Case::of(&cfg).map(|c| c.wing().clone()).unwrap();
     let mesh = spec.mesh();
     (spec, mesh)
 }
@@ -805,7 +804,7 @@ fn symmetric_assembly_equals_the_full_one() {
         ("swept tapered AR 7", Config { aspect_ratio: 7.0, taper_ratio: 0.5, sweep_deg: 30.0, ..Config::default() }),
     ];
     for (name, cfg) in cases {
-        let mesh = bemrom::Case::of(&cfg).map(|c| c.wing().clone()).unwrap().mesh();
+        let mesh = crate::case::Case::of(&cfg).map(|c| c.wing().clone()).unwrap().mesh();
         let partners = z_partners(&mesh).unwrap_or_else(|| panic!("{name}: symmetric"));
         let self_paired = partners.iter().enumerate().filter(|&(k, &p)| p == k).count();
         assert!(self_paired < mesh.body_panels() / 4, "{name}: {self_paired} panels their own partners");
@@ -822,7 +821,7 @@ fn symmetric_assembly_equals_the_full_one() {
         assert!(fast.evaluations < full.evaluations * 6 / 10, "{name}: {} of {}", fast.evaluations, full.evaluations);
     }
     // One corner moved off the reflection: no pairs, the full assembly.
-    let mut mesh = bemrom::Case::of(&Config::default()).map(|c| c.wing().clone()).unwrap().mesh();
+    let mut mesh = crate::case::Case::of(&Config::default()).map(|c| c.wing().clone()).unwrap().mesh();
     let c = mesh.panels[3].corners;
     mesh.panels[3] = Panel::new([c[0], c[1] + v(0.0, 0.0, 1e-9), c[2], c[3]]);
     assert!(z_partners(&mesh).is_none(), "a perturbed corner breaks the symmetry");
@@ -845,7 +844,7 @@ fn symmetric_assembly_equals_the_full_one() {
 #[test]
 fn batched_evaluation_is_the_pointwise_one() {
     let cfg = Config { body_diameter_ratio: 0.4, ..Config::default() };
-    let mesh = bemrom::Case::of(&cfg).map(|c| c.wing().clone()).unwrap().mesh();
+    let mesh = crate::case::Case::of(&cfg).map(|c| c.wing().clone()).unwrap().mesh();
     let points: Vec<Vec3> = mesh.panels.iter().flat_map(|p| [p.centroid, mirror(&p.centroid)]).collect();
     // A scrambled order of the slots (a stride coprime with the count).
     let n = points.len();
