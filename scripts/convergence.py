@@ -4,7 +4,7 @@
 For each case of a grid of thickness ratios, aspect ratios and bodies, runs `bemrom
 flutter` on a chordwise sequence at 20 spanwise strips (where the spanwise error has
 settled on fine chordwise meshes) and a spanwise check at 64 x 30, and writes
-tests/data/converged.json: U_F at every mesh, the converged value (Richardson in the
+src/reference/converged.json: U_F at every mesh, the converged value (Richardson in the
 chordwise count, plus the 20 -> 30 strip change) and the error of each candidate mesh the
 auto rule may choose. Refining both counts together was tried first and rejected: the
 chordwise error is positive and the spanwise one changes sign with the chordwise count,
@@ -89,7 +89,7 @@ def richardson(levels):
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--bemrom", default="target/release/bemrom")
-    ap.add_argument("--out", default="tests/data/converged.json")
+    ap.add_argument("--out", default="src/reference/converged.json")
     ap.add_argument("--only", help="run only the cases t,ar,d;t,ar,d (for a partial rerun)")
     args = ap.parse_args()
     cases = [(t, ar, 0.0) for t in THICKNESS for ar in ASPECT] + [(t, ar, d) for d, t, ar in BODIES] + ENDS

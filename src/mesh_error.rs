@@ -12,7 +12,7 @@
 //! is 3 (|U − U_c| + |U − U_s|). Why the directions apart: refined together they cancel
 //! (the chordwise error is positive, the spanwise one of either sign), and a single run
 //! on a 1.5× mesh gave ±0.0003 where the error is 0.012. The study
-//! (`tests/data/converged.json`) and `tests/accuracy.rs` check that the converged value
+//! (`src/reference/converged.json`) and `tests/accuracy.rs` check that the converged value
 //! lies within U ± estimate on the auto mesh over its whole grid.
 //!
 //! The estimate covers the panel mesh only: the wake (rows, length) and the number of

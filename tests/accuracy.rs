@@ -1,7 +1,7 @@
 //! The accuracy of what the page shows (issue "numbers a user can trust";
 //! docs/validation.md, "Mesh accuracy").
 //!
-//! `tests/data/converged.json` holds a mesh-convergence study of U_F (made by
+//! `src/reference/converged.json` holds a mesh-convergence study of U_F (made by
 //! `python3 scripts/convergence.py`, the command stored in the file): for each case of a
 //! grid of thickness ratios, aspect ratios and bodies, U_F on chordwise sequences up to
 //! 128 × 20 and the converged value (Richardson in the chordwise count plus the 20 → 30

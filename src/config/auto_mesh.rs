@@ -4,7 +4,7 @@
 //! flutter speed on the auto mesh lies within 1.5 % of its mesh-converged value (the
 //! default wake and ROM otherwise), at the least cost we found. The rule is calibrated on
 //! the convergence study of `scripts/convergence.py`, whose results are stored in
-//! `tests/data/converged.json` and checked by `tests/accuracy.rs`
+//! `src/reference/converged.json` and checked by `tests/accuracy.rs`
 //! (docs/validation.md, "Mesh accuracy").
 //!
 //! Why chordwise before spanwise: chordwise panels cost little (the panel system is

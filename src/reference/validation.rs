@@ -345,7 +345,7 @@ pub const PAPER_WING_CASES: [(f64, &str, f64, f64); 3] =
     [(2.0, "B", 2.93, 2.91), (1.0, "C", 3.38, 3.38), (7.0, "A (wing alone)", 2.23, 2.23)];
 
 /// The mesh-convergence study of U_F (`scripts/convergence.py`; docs/validation.md).
-const STUDY: &str = include_str!("../../tests/data/converged.json");
+const STUDY: &str = include_str!("converged.json");
 
 /// One case of the mesh-convergence study: the wing and its mesh-converged U_F.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -360,9 +360,9 @@ pub struct ConvergedCase {
     pub converged: f64,
 }
 
-/// The cases of the mesh-convergence study (`tests/data/converged.json`), in its order.
+/// The cases of the mesh-convergence study (`src/reference/converged.json`), in its order.
 pub fn converged_cases() -> Result<Vec<ConvergedCase>> {
-    let bad = |what: &str| Error::Parse { message: format!("tests/data/converged.json: {what}") };
+    let bad = |what: &str| Error::Parse { message: format!("src/reference/converged.json: {what}") };
     let v: serde_json::Value = serde_json::from_str(STUDY).map_err(|e| bad(&e.to_string()))?;
     let cases = v["cases"].as_array().ok_or_else(|| bad("no cases"))?;
     cases
@@ -429,7 +429,7 @@ pub fn flutter_table() -> Result<Vec<Row>> {
                 quantity: format!("t/c {t}, AR {ar}, auto {nc}×{ns}: U_F/(bω_θ)"),
                 ours: speed(&cfg)?,
                 reference: Some(converged),
-                source: "the mesh-converged value (tests/data/converged.json)".into(),
+                source: "the mesh-converged value (src/reference/converged.json)".into(),
             });
         }
     }
