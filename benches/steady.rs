@@ -14,7 +14,7 @@ fn config(chordwise: usize, spanwise: usize) -> Config {
 fn bench(c: &mut Criterion) {
     let mut group = c.benchmark_group("steady");
     group.sample_size(10);
-    for (nc, ns) in [(8, 10), (32, 10), (16, 50)] {
+    for (nc, ns) in [(16, 10), (32, 10), (16, 50)] {
         let mesh = bemrom::Case::of(&config(nc, ns)).map(|c| c.wing().clone()).expect("valid mesh").mesh();
         let label = format!("{}x{}", nc, ns);
         let m = assemble(&mesh);
