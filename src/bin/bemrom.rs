@@ -850,7 +850,7 @@ fn run(cli: Cli, stdout: &mut dyn Write) -> Result<(), Errors> {
                 common.checked(&["text", "json"], kind.clone().err().into_iter().collect(), Purpose::Steady)?;
             let cfg = case.config();
             let kind = kind?;
-            let r = bemrom::reference::typical_section::analyze(&cfg, kind, &cfg.speeds.values())?;
+            let r = bemrom::reference::typical_section::analyze(cfg, kind, &cfg.speeds.values())?;
             if format == "json" {
                 // The same branch and flutter types, numbered alike, as `flutter`'s report.
                 let out =
@@ -879,7 +879,7 @@ fn run(cli: Cli, stdout: &mut dyn Write) -> Result<(), Errors> {
                     None => writeln!(stdout, "  divergence none")?,
                 }
                 if let (Some(reference), Some(f)) = (case.si(), &r.flutter) {
-                    si(stdout, f, &reference)?;
+                    si(stdout, f, reference)?;
                 }
             }
         }
