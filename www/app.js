@@ -107,7 +107,7 @@ function run(live = false) {
   else estimate.stop();
   estimate.show();
   // A live step's 2-D reference waits until its result is drawn (the `show` hook):
-  // computed here, beside the worker, it took the core the worker needed on a loaded
+  // computed here, beside the worker, it would take the core the worker needs on a loaded
   // machine. A run's is computed here, while the worker builds the aerodynamics.
   started.section = live && results.current() ? null : results.sectionOf(config);
 }
@@ -133,7 +133,7 @@ const onRun = {
   },
   ended(r) {
     // A live step's form was valid when it started (run validates it); untouched since, it
-    // still is, and only Run comes back (a validation is 1–2 ms of every step).
+    // still is, and only Run comes back: a validation would add its own time to every step.
     const untouched = r.live && r.inputs === typing.events;
     updateCancel();
     if (untouched) $('run').disabled = false;

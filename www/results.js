@@ -31,11 +31,11 @@ export function sectionOf(config) {
   }
 }
 
-/// The page's share of the warm-up: its first drawPlots took 55–70 ms in headless
-/// Chromium (the drawing code compiled, the canvas's text set up), every later one 1–3
-/// ms, and its first 2-D reference 17 ms (2 after). The worker's warm-up result is drawn
-/// once on a detached canvas of the graphs' size with the default 2-D reference, so that
-/// the first run's graphs and reference take the later runs' time.
+/// The page's share of the warm-up: the first drawPlots of a page and its first 2-D
+/// reference are many times slower than the later ones (the drawing code compiled, the
+/// canvas's text set up; docs/performance.md, "The page's warm-up"). The worker's warm-up
+/// result is drawn once on a detached canvas of the graphs' size with the default 2-D
+/// reference, so that the first run's graphs and reference take the later runs' time.
 export function warmDraw(analysis) {
   if (!analysis) return;
   const plots = $('plots');
