@@ -1248,3 +1248,28 @@ fn study_gives_points_as_single_runs_and_its_series() {
     let e = fails(&small_args("study", &["--param", "sigma", "--values", "0.3:0.5"]));
     assert!(e.contains("`study.values`") && e.contains("MIN:MAX:N"), "{e}");
 }
+
+// --- the work a run does once (src/audit.rs) ----------------------------------------------
+
+/// The counts of `bemrom args` with `BEMROM_AUDIT` set, from the `audit:` line it writes
+/// last on stderr: (checks of the configuration, conversions of an SI structure).
+fn audit_counts(args: &[&str]) -> (usize, usize) {
+    let out = Command::new(env!("CARGO_BIN_EXE_bemrom")).args(args).env("BEMROM_AUDIT", "1").output().expect("runs");
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(out.status.success(), "bemrom {args:?}: {:?}\n{stderr}", out.status);
+    let line = stderr.lines().last().and_then(|l| l.strip_prefix("audit: ")).unwrap_or_else(|| panic!("{stderr}"));
+    let count = |key: &str| -> usize {
+        let field = line.split(' ').find_map(|f| f.strip_prefix(key)?.strip_prefix('='));
+        field.and_then(|n| n.parse().ok()).unwrap_or_else(|| panic!("no {key} in {line:?}"))
+    };
+    (count("validations"), count("si_conversions"))
+}
+
+#[test]
+fn a_run_checks_its_case_once_and_converts_its_structure_once() {
+    // The case is resolved once and every stage takes it: the configuration is checked
+    // once, the SI structure converted once (not again for the SI results).
+    let file = concat!(env!("CARGO_MANIFEST_DIR"), "/examples/tailplane.json");
+    assert_eq!(audit_counts(&["flutter", "--structure", file, "--altitude", "3"]), (1, 1));
+    assert_eq!(audit_counts(&["flutter"]), (1, 0));
+}

@@ -128,7 +128,7 @@ fn main() -> ExitCode {
     // a closed pipe).
     let mut stdout = std::io::stdout().lock();
     let result = run(Cli::parse(), &mut stdout).and_then(|()| Ok(stdout.flush()?));
-    match result {
+    let code = match result {
         Ok(()) => ExitCode::SUCCESS,
         // The reader has gone: nothing more to say, and no one to say it to.
         Err(Errors(errors)) if errors.is_empty() => ExitCode::SUCCESS,
@@ -138,5 +138,19 @@ fn main() -> ExitCode {
             }
             ExitCode::from(2)
         }
+    };
+    #[cfg(feature = "audit")]
+    audit();
+    code
+}
+
+/// With `BEMROM_AUDIT` set, the counts of [`bemrom::audit`] as the last line on stderr:
+/// tests/cli.rs holds a run to one check of its case and one conversion of its SI
+/// structure.
+#[cfg(feature = "audit")]
+fn audit() {
+    if std::env::var_os("BEMROM_AUDIT").is_some() {
+        let c = bemrom::audit::counts();
+        eprintln!("audit: validations={} si_conversions={}", c.validations, c.si_conversions);
     }
 }
