@@ -30,9 +30,6 @@
 //! * `simd`: the crate's own lane loops compiled for AVX2 when the CPU has it;
 //! * [`render`]: the graphs and the mesh view as one figure, in SVG and on the canvas;
 //! * [`reference`]: analytic values, Theodorsen, the typical section, the validation table;
-//! * [`serve`]: the static file server of `bemrom serve` (std::net; it compiles for
-//!   wasm32, where binding a socket fails at run time, so that the CLI builds there for
-//!   `wasm-pack test`);
 //! * `wasm` (wasm32 only): the JS binding, a thin layer over the rest.
 //!
 //! The curated surface below is what most callers need: build a [`Config`] (or read one
@@ -66,7 +63,6 @@ pub mod render;
 pub mod report;
 pub mod resources;
 pub(crate) mod seeded;
-pub mod serve;
 pub(crate) mod simd;
 pub mod structure;
 pub mod study;

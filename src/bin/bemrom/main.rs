@@ -23,7 +23,7 @@
 //! * [`mesh`]: the panel mesh's counts and areas, drawn in SVG, exported in OBJ;
 //! * [`config`]: the resolved configuration as JSON, and the parameter table;
 //! * [`validate`]: the validation table;
-//! * [`serve`]: the web calculator on 127.0.0.1.
+//! * [`serve`]: the web calculator on 127.0.0.1, with its static file server and gzip.
 
 use std::io::Write;
 use std::process::ExitCode;

@@ -61,7 +61,7 @@ use std::sync::mpsc::{self, Receiver, TrySendError};
 use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant, UNIX_EPOCH};
 
-pub mod gzip;
+use super::gzip;
 
 /// The directories served, by their first path segment.
 pub const SERVED: [&str; 2] = ["www", "pkg"];

@@ -1,4 +1,5 @@
-//! `bemrom serve`: the web calculator (the repository's www/ and pkg/) on 127.0.0.1.
+//! `bemrom serve`: the web calculator (the repository's www/ and pkg/) on 127.0.0.1,
+//! served by [`server`] (std::net alone), its gzip in [`gzip`].
 
 use std::io::Write;
 use std::path::PathBuf;
@@ -8,6 +9,11 @@ use clap::Args;
 use bemrom::Error;
 
 use crate::errors::Errors;
+
+pub mod gzip;
+pub mod server;
+#[cfg(test)]
+mod tests;
 
 #[derive(Args)]
 pub struct Flags {
@@ -34,7 +40,7 @@ pub fn run(flags: Flags, out: &mut dyn Write) -> Result<(), Errors> {
             PathBuf::from(".")
         }
     });
-    for dir in bemrom::serve::SERVED {
+    for dir in server::SERVED {
         if !root.join(dir).is_dir() {
             return Err(Error::Io {
                 message: format!("{}: no {dir}/ directory to serve (use --root)", root.display()),
@@ -43,7 +49,7 @@ pub fn run(flags: Flags, out: &mut dyn Write) -> Result<(), Errors> {
         }
     }
     let io = |e: std::io::Error| Error::Io { message: format!("serve on 127.0.0.1:{port}: {e}") };
-    let listener = bemrom::serve::bind(port).map_err(io)?;
+    let listener = server::bind(port).map_err(io)?;
     let port = listener.local_addr().map_err(io)?.port();
     writeln!(
         out,
@@ -51,5 +57,5 @@ pub fn run(flags: Flags, out: &mut dyn Write) -> Result<(), Errors> {
         root.display()
     )?;
     out.flush()?;
-    Ok(bemrom::serve::run(listener, root).map_err(io)?)
+    Ok(server::run(listener, root).map_err(io)?)
 }
