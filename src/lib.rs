@@ -32,9 +32,6 @@
 //! * `simd`: the crate's own lane loops compiled for AVX2 when the CPU has it;
 //! * [`render`]: the graphs and the mesh view as one figure, in SVG and on the canvas;
 //! * [`reference`]: analytic values, Theodorsen, the typical section, the validation table;
-//! * [`serve`]: the static file server of `bemrom serve` (std::net; it compiles for
-//!   wasm32, where binding a socket fails at run time, so that the CLI builds there for
-//!   `wasm-pack test`);
 //! * [`audit`]: counts of the checks a run makes, for the tests that a run validates
 //!   once (compiled in under the `audit` feature only);
 //! * `wasm` (wasm32 only): the JS binding, a thin layer over the rest.
@@ -75,7 +72,6 @@ pub mod render;
 pub mod report;
 pub mod resources;
 pub(crate) mod seeded;
-pub mod serve;
 pub(crate) mod simd;
 pub mod structure;
 pub mod study;
