@@ -1,5 +1,5 @@
-//! The accuracy of what the page shows (issue "numbers a user can trust";
-//! docs/validation.md, "Mesh accuracy").
+//! The accuracy of what the page shows: U_F on the default mesh within 1.5 % of its
+//! mesh-converged value (docs/validation.md, "Mesh accuracy").
 //!
 //! `src/reference/converged.json` holds a mesh-convergence study of U_F (made by
 //! `python3 scripts/convergence.py`, the command stored in the file): for each case of a
@@ -58,7 +58,8 @@ fn auto_mesh_is_within_one_and_a_half_per_cent_and_inside_its_error_estimate() {
             100.0 * error,
             estimate
         );
-        // The issue's bound: 1.5 % (measured at most 1.19 %).
+        // 1.5 %: the accuracy the auto mesh's counts are chosen for (docs/method.md §2,
+        // mesh presets: the cheapest counts within it; measured at most 1.19 %).
         failures.extend((error.abs() >= 0.015).then(|| format!("{case:?}: error {error}")));
         // The estimate holds the converged value (measured: the true error is 0.19–0.97 of
         // it) and is not vacuous: below 2.5 % of U_F (measured at most 2.0 %).

@@ -916,7 +916,7 @@ fn input_is_strict_and_errors_name_the_users_field() {
 #[test]
 fn a_sweep_above_the_flutter_speed_has_no_flutter_point() {
     // The small case flutters at U ≈ 2.8: swept from 3, the flutter point is below the
-    // range (it once was reported there), so there is none, and a warning says why.
+    // range, so none is reported in it, and a warning says why.
     let out = bemrom(&small_args("flutter", &["--speeds", "3:10:10"]));
     assert!(out.status.success());
     let stderr = String::from_utf8(out.stderr).unwrap();
@@ -1099,9 +1099,9 @@ fn time_response_prints_the_library_response_in_every_format() {
 
 #[test]
 fn runs_over_the_memory_or_time_limits_are_refused_at_once() {
-    // The runs: 4.6 GB and 152 s, over 6 GB and 300 s, 2.24 GB before the
-    // resource model. Each now exits 2 at once (10 s: a hang, not a speed), naming a
-    // count and what fits.
+    // Runs far over the limits (unchecked they would take 4.6 GB and 152 s, over 6 GB
+    // and 300 s, 2.24 GB). Each exits 2 at once (the 10 s bound catches a hang, not a
+    // speed), naming a count and what fits.
     for (args, blamed) in [
         (&["--chordwise", "2", "--spanwise", "150", "--wake-rows", "2000"][..], &["mesh", "wake_rows"][..]),
         (&["--wake-rows", "2000", "--aero-modes", "4000"][..], &["aero_modes"][..]),
@@ -1184,9 +1184,9 @@ fn the_readme_si_example_gives_u_f_in_m_per_s_and_the_margin() {
     }
 }
 
-/// Was: the SI reference of a swept wing's `--structure` came from the unswept beam
-/// (ω_θ with L = s), while σ used the beam along the swept elastic axis (L = s/cos Λ):
-/// its m/s were too high by 1/cos Λ. A straight-tapered wing of taper 1 has every chord
+/// The SI reference of a swept wing's `--structure` comes from the beam along the swept
+/// elastic axis (L = s/cos Λ), as σ does: ω_θ of the unswept beam (L = s) would make its
+/// m/s too high by 1/cos Λ. A straight-tapered wing of taper 1 has every chord
 /// line at the quarter-chord's sweep, so Λ_ea = 30°.
 #[test]
 fn the_si_reference_of_a_swept_wing_is_its_swept_beams() {

@@ -205,7 +205,7 @@ fn extreme_values_name_the_users_field_not_the_beams() {
     assert_eq!(e.parameter(), Some("r_alpha"), "{e}");
     assert!(!e.to_string().contains("beam."), "{e}");
     // σ and μ̃ at 1e-308 (EI and m I_α − S_α² underflow: `beam.ei`, `beam.unbalance`)
-    // are outside the ranges now, whose messages are short.
+    // are outside the ranges, whose messages are short.
     for (key, text) in [("sigma", "1e-308"), ("mass_ratio", "1e-308"), ("wake_first_row", "1e-300")] {
         let mut c = d();
         bemrom::schema::set(&mut c, key, text).unwrap();

@@ -5,7 +5,8 @@
 //! Tolerances:
 //! * 1e-9 relative (to max(1, |λ|)) between the eigenvalues of the exported A and the
 //!   sweep's roots: both are eigenvalues of A(U) computed by faer from the same matrix
-//!   (the JSON keeps every bit), so they agree to round-off; 1e-9 is the bound.
+//!   (the JSON keeps every bit), so they agree to round-off; 1e-9, far above it, still
+//!   tells a wrong matrix or a wrong speed at once.
 //! * Between numpy's eigenvalues and faer's: two LAPACK-style QR algorithms on the same
 //!   bits differ by ~1e-15·‖A‖·(condition of the eigenvalue); 1e-9 leaves room for the
 //!   aerodynamic states' worse conditioning.

@@ -29,7 +29,9 @@ fn build_then_analyze_equals_the_one_shot_analysis() {
     assert_eq!(stages, bemrom::analysis::FLUTTER_STAGES);
     let once = bemrom::Case::of(&cfg).and_then(|case| bemrom::analysis::flutter(&case, false, &mut |_| {})).unwrap();
     let (a, b) = (via.sweep.flutter.unwrap(), once.sweep.flutter.unwrap());
-    // 1e-12: the same arithmetic in the same order (the bound); bit-identical in practice.
+    // The same arithmetic in the same order, so bit-identical in practice; 1e-12 admits
+    // round-off only (the native and wasm builds, whose eigenvectors round differently,
+    // are ~1e-9 apart: docs/method.md §3.9).
     assert!((a.speed - b.speed).abs() <= 1e-12 * b.speed, "{} vs {}", a.speed, b.speed);
     assert!((a.frequency - b.frequency).abs() <= 1e-12);
     for (x, y) in via.sweep.branches.iter().zip(&once.sweep.branches) {
@@ -199,7 +201,8 @@ fn the_free_response_grows_and_decays_at_the_least_stable_rate() {
     // response starts from the in-vacuo mode of that root's branch, so that the other
     // roots start small and die out; peaks are sampled 100 times a torsion period (the
     // peak's sampling error ~(π·ω/100)²/2 < 0.5 % of a peak, and it does not drift).
-    // 1 %: the bound; measured 0.0006 % at 0.8 U_F and 0.015 % at 1.1 U_F.
+    // 1 %: room for the peaks' sampling error and what is left of the other roots;
+    // measured 0.0006 % at 0.8 U_F and 0.015 % at 1.1 U_F.
     let cfg = Config::default();
     let model = bemrom::Case::of(&cfg).and_then(|case| Model::build(&case, &mut |_| {})).unwrap();
     let uf = flutter_speed(&model.analyze(false, &mut |_| {}).unwrap());

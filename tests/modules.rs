@@ -219,8 +219,11 @@ fn configuration_is_at_the_bottom() {
     let edges = graph();
     let config = &edges["config"];
     assert!(config.iter().all(|m| m == "error"), "config imports {config:?}");
-    // The two cycles there were: aeroelastic ↔ analysis (through AeroModel, now in
-    // aero::model) and config ↔ geometry ↔ beam (FuselageSpec, WakeModel, BETA1).
+    // A type two modules share lives in the lower one, so that no two import each other:
+    // AeroModel is aero::model's (aeroelastic ↔ analysis otherwise), and the configuration
+    // holds plain data of its own (WakeModel, Fuselage), which geometry reads, while
+    // FuselageSpec and BETA1 belong to geometry and the beam (config ↔ geometry ↔ beam
+    // otherwise).
     assert!(edges["aeroelastic"].contains("aero") && !edges["aeroelastic"].contains("analysis"));
     assert!(edges["geometry"].contains("config") && edges["analysis"].contains("model"));
     // The model handle sits between the stages and the pipelines: it takes the

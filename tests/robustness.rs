@@ -197,7 +197,7 @@ fn with(pairs: &[(&str, &str)]) -> Config {
 #[test]
 fn runs_too_large_for_memory_or_time_are_refused_before_anything_is_allocated() {
     use bemrom::resources::{estimate_config, MEMORY_LIMIT, TIME_LIMIT};
-    // The issue's runs (measured before the resource model: 4.6 GB and 152 s; > 6 GB and
+    // Runs far over the limits (unchecked they would take 4.6 GB and 152 s; > 6 GB and
     // 300 s; 10 GB; 2.24 GB), each refused, naming a count that fits.
     // (the configuration's fields, the fields the refusal may blame)
     type Case<'a> = (&'a [(&'a str, &'a str)], &'a [&'a str]);
@@ -314,9 +314,10 @@ impl bemrom::aeroelastic::flutter::StateSystem for Counting<'_> {
 #[test]
 fn a_sweep_whose_steps_keep_halving_stops_at_its_budget() {
     // Fuzz finding (seed 0x18f1c48ed01b8b1b): 6 speeds over 0.4…253 with 18 structural
-    // modes halved its steps for 3.6 s against an estimate of 0.2 s (1559 eigen
-    // decompositions where 127 were planned, then lost a branch). The sweep now stops at
-    // its budget, three times the planned ones, with the same error of speeds.count.
+    // modes make the sweep halve its steps; unbounded, that takes 3.6 s against an
+    // estimate of 0.2 s (1559 eigen decompositions where 127 are planned) and then loses
+    // a branch. The sweep stops at its budget, three times the planned ones, with the
+    // error of any sweep that cannot follow its branches: speeds.count (a denser one).
     use bemrom::aeroelastic::flutter::{evaluation_budget, planned_evaluations, sweep};
     let text = r#"{"fuselage":{"tail_length":5.0},"speeds":{"count":6,"max":252.7188875292601,"min":0.39816300305017494},
         "struct_modes":18,"wake_first_row":0.27695828498398306,"x_alpha":0.24479703044542034}"#;
@@ -336,7 +337,7 @@ fn a_sweep_whose_steps_keep_halving_stops_at_its_budget() {
     let (planned, budget) = (planned_evaluations(6, speeds[0], speeds[5]), evaluation_budget(6, speeds[0], speeds[5]));
     assert_eq!(planned, 6 + 1 + 120);
     assert!(system.calls.get() <= budget, "{} eigen decompositions, budget {budget}", system.calls.get());
-    // Without the budget it failed too, after 1559 (a lost branch at U = 94 with the
+    // Without the budget it fails too, after 1559 (a lost branch at U = 94 with the
     // suggested 52 speeds, after 678). With it the denser grid stops within its budget.
     let dense = bemrom::config::SpeedRange { count: 52, ..cfg.speeds };
     let speeds = dense.values();

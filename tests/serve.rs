@@ -1,7 +1,7 @@
 //! `bemrom serve`'s file server over real sockets: routes, MIME types, refusals, the
-//! policy header, caching, and each of issue 16's reproductions (a slow client, a full
-//! pool, over-long heads, a large PUT, bytes that are not a request, an open redirect,
-//! dotfiles, accept failing with EMFILE).
+//! policy header, caching, and the hostile clients and failures it must outlast (a slow
+//! client, a full pool, over-long heads, a large PUT, bytes that are not a request, an
+//! open redirect, dotfiles, accept failing with EMFILE).
 #![cfg(not(target_arch = "wasm32"))]
 
 use std::io::{BufRead, BufReader, Read, Write};
@@ -123,12 +123,12 @@ fn serves_over_tcp() {
 #[test]
 fn no_open_redirect_and_escaped_location() {
     let port = start(tree("redirect"), quick());
-    // Was: `Location: //www/`, which a browser reads as the host `www`.
+    // Not `Location: //www/`, which a browser would read as the host `www`.
     let r = get(port, "GET //www HTTP/1.1\r\n\r\n");
     assert!(r.starts_with("HTTP/1.1 302") && header(&r, "Location") == Some("/www/"), "{r}");
     let r = get(port, "GET //www//sub?x=%22y HTTP/1.1\r\n\r\n");
     assert_eq!(header(&r, "Location"), Some("/www/sub/?x=%22y"), "{r}");
-    // Was: the decoded path, raw, in the header.
+    // The path percent-encoded in the header, as sent, never decoded into it.
     let r = get(port, "GET /www/%C3%BC HTTP/1.1\r\n\r\n");
     assert_eq!(header(&r, "Location"), Some("/www/%C3%BC/"), "{r}");
     let r = get(port, "GET /www/%0D%0ASet-Cookie:%20a=b HTTP/1.1\r\n\r\n");
@@ -153,7 +153,7 @@ fn validators_and_304() {
     assert!(etag.starts_with("\"8-") && etag.ends_with('"'), "{etag}");
     assert!(modified.ends_with(" GMT"), "{modified}");
     assert_eq!(header(&r, "Cache-Control"), Some("no-cache"));
-    // Was: the whole file again, every time.
+    // A matching validator gets 304, not the whole file again.
     for (h, v) in [("If-None-Match", etag.as_str()), ("If-None-Match", "\"x\", *"), ("If-Modified-Since", &modified)] {
         for method in ["GET", "HEAD"] {
             let r = get(port, &format!("{method} /pkg/bemrom_bg.wasm HTTP/1.1\r\n{h}: {v}\r\n\r\n"));
@@ -202,7 +202,7 @@ fn page_policy_header_matches_the_page() {
 #[test]
 fn refusals_are_answered() {
     let port = start(tree("refusals"), quick());
-    // Was: truncated at 16 KiB and served.
+    // An over-long request line is refused, not truncated and served.
     let long = format!("GET /www/index.html?{} HTTP/1.1\r\n\r\n", "a".repeat(10_000));
     let r = get(port, &long);
     assert!(r.starts_with("HTTP/1.1 414 URI Too Long\r\n") && !r.contains("<title>"), "{}", &r[..r.len().min(200)]);
@@ -215,7 +215,7 @@ fn refusals_are_answered() {
         assert!(r.starts_with("HTTP/1.1 405 Method Not Allowed\r\n"), "{method}: {r}");
         assert_eq!(header(&r, "Allow"), Some("GET, HEAD"), "{r}");
     }
-    // Was: no answer at all.
+    // Bytes that are not a request get a 400 at once, not silence until the deadline.
     for bad in [
         &b"GET /www/\xff HTTP/1.1\r\n\r\n"[..],
         b"GET /www/ HTTP/1.1\r\nX: \xff\xfe\r\n\r\n",
@@ -335,7 +335,7 @@ fn accept_failures_back_off() {
     let root = tree("emfile");
     let log = root.join("stderr.log");
     // 20 descriptors: fewer than the 8 workers and 32 queued connections need, so that
-    // accept fails with EMFILE (the issue's `ulimit -n 64`, scaled to the pool).
+    // accept fails with EMFILE (as `ulimit -n 64` does for the default pool).
     let mut child = Command::new("sh")
         .args(["-c", "ulimit -n 20 && exec \"$0\" serve --port 0 --root \"$1\" 2>\"$2\""])
         .arg(env!("CARGO_BIN_EXE_bemrom"))
@@ -355,8 +355,9 @@ fn accept_failures_back_off() {
     let (after, threads) = cpu_and_threads(pid);
     let logged = std::fs::read_to_string(&log).unwrap();
     eprintln!("EMFILE for 2 s: {} CPU ticks, {threads} threads, {} log bytes", after - before, logged.len());
-    // Was: 81 % of a core and 20 MB of log a second. Now asleep: the retries are at most
-    // a second apart (ticks are 10 ms), and one line says what happened.
+    // Retrying at once would spin (81 % of a core and 20 MB of log a second); the
+    // retries back off to at most a second apart, so 2 s cost at most 20 ticks of 10 ms,
+    // and one line says what happened.
     assert!(after - before <= 20, "{} ticks of CPU in 2 s", after - before);
     assert_eq!(logged.lines().count(), 1, "{logged}");
     assert!(logged.contains("accept failed") && logged.contains("pen files"), "{logged}");

@@ -12,7 +12,9 @@ fn sphere_potential_and_pressure_converge() {
     // Half sphere on the symmetry plane (tests the mirror images too).
     let coarse = body_errors(&BodySpec::sphere(1.0, 12, 12, true)).unwrap();
     let fine = body_errors(&BodySpec::sphere(1.0, 24, 24, true)).unwrap();
-    // The issue's bounds: φ within 1 % of ½Ux, C_p within 0.02 away from the poles.
+    // φ within 1 % of ½Ux, C_p within 0.02 away from the poles: above the coarse mesh's
+    // discretisation error (0.83 % and 0.0054, docs/validation.md), which a wrong sign or
+    // a missing mirror image would exceed by far.
     assert!(coarse.potential < 0.01, "coarse potential error {}", coarse.potential);
     assert!(coarse.cp < 0.02, "coarse C_p error {}", coarse.cp);
     assert!(fine.potential < 0.01 && fine.cp < 0.02, "{fine:?}");
@@ -47,7 +49,8 @@ fn prolate_ellipsoid_against_analytic_flow() {
 #[test]
 fn thick_two_dimensional_limit() {
     // Root section of wings of aspect ratio 40 and 80, extrapolated in 1/AR; 48 panels a
-    // surface. The issue asks for 2 % of the 2-D reference values.
+    // surface. Within 2 % of the 2-D reference values (docs/method.md §7): room for the
+    // 48-panel section's and the extrapolation's error (c_lα −1.3 %, docs/validation.md).
     let l = two_dimensional_limit(48).unwrap();
     let err = (l.extrapolated - NACA0012_CL_ALPHA_2D).abs() / NACA0012_CL_ALPHA_2D;
     assert!(err < 0.02, "c_lα {} vs {NACA0012_CL_ALPHA_2D}: {l:?}", l.extrapolated);

@@ -11,9 +11,10 @@ fn beam(cfg: &Config, elements: usize) -> Beam {
 #[test]
 fn uncoupled_cantilever_frequencies() {
     // x_α = 0 decouples bending and torsion. Bending: β_n² √(EI/mL⁴) with β L = 1.8751,
-    // 4.6941, 7.8548; torsion: (2n − 1)π/2 · √(GJ/(I_α L²)). Within 0.1 % (the issue's
-    // bound) with the default 50 elements: Hermite bending converges as h⁴, linear
-    // torsion as h² (measured 0.1 % at the third torsion mode, less below).
+    // 4.6941, 7.8548; torsion: (2n − 1)π/2 · √(GJ/(I_α L²)). Within 0.1 % with the
+    // default 50 elements, so that the beam's share of U_F's error stays far below the
+    // panel mesh's (0.2–1.2 %, docs/validation.md): Hermite bending converges as h⁴,
+    // linear torsion as h² (measured 0.1 % at the third torsion mode, less below).
     let cfg = Config { x_alpha: 0.0, ..Config::default() };
     let b = beam_of(&cfg);
     let s = b.section;

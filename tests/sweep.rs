@@ -319,7 +319,7 @@ impl StateSystem for PanicsHere<'_> {
 }
 
 /// A panic in the sweep reaches its caller, and the second core's side stops rather
-/// than wait for the sweep to move on (before, this test hung).
+/// than wait for the sweep to move on (a side that waited would hang this test).
 #[test]
 fn a_panic_in_the_sweep_reaches_the_caller_with_the_roots_ahead() {
     let s = setup();

@@ -198,7 +198,7 @@ fn rom_with_all_modes_is_the_discrete_model() {
 
 #[test]
 fn rom_with_twenty_modes_against_the_full_order_model() {
-    // The default case (aspect ratio 2, coarse mesh, 10-chord wake in 40 rows).
+    // The default case (aspect ratio 2, auto mesh, 10-chord wake in 40 rows).
     let m = build(&Config::default());
     for (name, mo) in [("pitch", pitch(&m.mesh, 0.8)), ("plunge", plunge(&m.mesh))] {
         let mut errors = Vec::new();
@@ -213,9 +213,10 @@ fn rom_with_twenty_modes_against_the_full_order_model() {
         // k = 0 is exact (the static correction); the rest is the truncation to 20 modes,
         // as measured (docs/validation.md), with headroom for rounding: < 1 % at k ≤ 0.1,
         // < 5 % at k ≤ 0.5, < 15 % at k = 1. (The paper's Euler form of the continuous
-        // ROM, K̂ = (I − Z)/δ, was closer here — 3 % and 8 % — by an error of its own that
-        // happened to offset the truncation's; with more modes it does not converge to
-        // the full-order model: `rom_converges_to_the_full_order_model_with_the_modes`.)
+        // ROM, K̂ = (I − Z)/δ, is closer here — 3 % and 8 % — by an error of its own that
+        // offsets part of the truncation's (docs/method.md §3.4); with more modes it does
+        // not converge to the full-order model:
+        // `rom_converges_to_the_full_order_model_with_the_modes`.)
         for (k, e) in errors {
             let bound = match k {
                 k if k <= 0.0 => 1e-12,

@@ -1,7 +1,7 @@
 //! The WebAssembly binding under `wasm-pack test --node`: the same default analysis as
 //! natively, the configuration round trip and the errors. `tests/data/default_flutter.json`
 //! holds the native run's numbers; `native_reference_is_current` (native) fails when
-//! the code no longer reproduces them, so the wasm comparison is against the live code.
+//! the code does not reproduce them, so the wasm comparison is against the live code.
 
 const REFERENCE: &str = include_str!("data/default_flutter.json");
 /// The free response of the default case at U = 3 from a unit tip twist over 5 periods
@@ -121,7 +121,8 @@ mod wasm {
         assert_eq!(stages, &bemrom::analysis::FLUTTER_STAGES[..7]);
         let via = model.analyze(JsValue::UNDEFINED, None).unwrap();
         let once = analyze(JsValue::UNDEFINED, None).unwrap();
-        // The same arithmetic: the same numbers (1e-12, the issue's bound).
+        // The same arithmetic: the same numbers (1e-12 admits round-off only; the native
+        // and wasm builds are ~1e-9 apart, docs/method.md §3.9).
         let (a, b) =
             (get(&via, &["flutter", "speed"]).as_f64().unwrap(), get(&once, &["flutter", "speed"]).as_f64().unwrap());
         assert!((a - b).abs() <= 1e-12 * b, "{a} vs {b}");
@@ -338,7 +339,7 @@ mod wasm {
 
     #[wasm_bindgen_test]
     fn typical_section_checks_before_it_allocates_and_names_aero() {
-        // count 1e9 once built an 8 GB speed list before validation: a trap.
+        // count 1e9 is refused before the speed list is built (8 GB: a trap).
         let cfg = js_sys::JSON::parse(r#"{"speeds": {"min": 0.1, "max": 5, "count": 1e9}}"#).unwrap();
         let e = typical_section(cfg, JsValue::from_str("theodorsen")).unwrap_err();
         assert_eq!(parameter(&e).as_deref(), Some("speeds.count"));
@@ -391,7 +392,7 @@ mod wasm {
         assert_eq!(parameter(&e).as_deref(), Some("mesh"));
         let m = message(&e);
         assert!(m.contains("1.0 GiB") && m.contains("fits with at most"), "{m}");
-        // The issue's 76 × 50 (2.2 GB of wasm memory and 59 s in Node before) likewise.
+        // 76 × 50 (unchecked, 2.2 GB of wasm memory and 59 s in Node) likewise.
         let cfg = js_sys::JSON::parse(r#"{"mesh": {"chordwise": 76, "spanwise": 50}}"#).unwrap();
         assert_eq!(parameter(&analyze(cfg, None).unwrap_err()).as_deref(), Some("mesh"));
     }

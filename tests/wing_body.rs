@@ -1,4 +1,4 @@
-//! Wing-body configurations (issue 5): the fuselage mesh, its junction with the wing,
+//! Wing-body configurations: the fuselage mesh, its junction with the wing,
 //! the wake's root edge along the body, and the steady flow.
 
 use std::collections::HashMap;

@@ -6,11 +6,12 @@
 import { ANALYSIS, post, restart } from './pool.js';
 import * as progress from './progress.js';
 
-// A run's stage chips and clock appear only once it has taken PROGRESS_MS: a shorter run
-// (the default case takes about 0.1 s) goes from the click to its result with no frame
-// between (each stage's chips and status, and each tick of the clock, cost a frame of
-// style, layout and software raster, on the two cores the worker shares with the page),
-// and a progress display that would flash for a tenth of a second tells nothing.
+// A run's stage chips and clock appear only once it has taken PROGRESS_MS, the page's
+// target for the default analysis from click to drawn graphs (docs/performance.md,
+// Targets): a run within it goes from the click to its result with no frame between
+// (each stage's chips and status, and each tick of the clock, cost a frame of style,
+// layout and software raster, on the two cores the worker shares with the page), and a
+// progress display that would flash for a few frames tells nothing.
 const PROGRESS_MS = 150;
 
 let hooks = null;

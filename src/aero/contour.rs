@@ -197,7 +197,7 @@ pub(crate) fn count_in_annulus(pencil: &WakePencil, inners: &[f64], outer: f64) 
 mod tests {
     use super::*;
 
-    /// T and T′ against Horner's rule in complex arithmetic (the form this replaced, an
+    /// T and T′ against Horner's rule in complex arithmetic (an
     /// independent evaluation order), for 40 blocks of 3 × 3 with fixed pseudo-random
     /// entries in [−1, 1], at |z| 0.44 (the smallest inner circle: terms up to 1e14
     /// times T's, so the scale is the largest term's), 0.8 and 1: relative to that

@@ -173,10 +173,10 @@ fn line_derivative(
 /// centroids' positions along the edge and h their distances from it); the straight
 /// distance otherwise. Why over the edge: across the nose of a thin section the two
 /// leading-edge panels meet at 60° on 16 panels (t/c 0.04), and the chord between their
-/// centroids is half the path along them; it doubled dφ/ds there (C_Lα +19 %). Why the
+/// centroids is half the path along them; it doubles dφ/ds there (C_Lα +19 %). Why the
 /// shortest path, not the one through the edge's midpoint: on a tapered wing the
 /// chordwise panels are trapezoids whose centroids lie inboard of their shared edge's
-/// midpoint, and on a coarse spanwise mesh the path through it was 40 % longer than the
+/// midpoint, and on a coarse spanwise mesh the path through it is 40 % longer than the
 /// panels' distance (C_Lα −6 % at λ = 0.5). Where the centroids face each other across
 /// the edge's midpoint (a rectangular wing) the two agree.
 fn surface_step(ca: &Vec3, a: &[Vec3; 4], cb: &Vec3, b: &[Vec3; 4]) -> f64 {

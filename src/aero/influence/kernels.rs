@@ -41,9 +41,9 @@ use crate::geometry::{Panel, Piece, Vec3};
 /// far-field forms (to the quadrupole) replace the exact ones. Their relative error falls
 /// as (diameter/distance)³ (as its fourth power for a centrally symmetric panel); at 6
 /// diameters it is below 2e-4 in every direction (src/aero/influence/tests.rs). The point forms
-/// alone, which this replaced, needed 12 diameters for 1e-3 (their error falls as the
-/// square): with the quadrupole from 6 diameters U_F is nearer the all-exact
-/// coefficients' than it was (docs/method.md §3.2) and a third fewer pairs are exact.
+/// alone need 12 diameters for 1e-3 (their error falls as the square): with the
+/// quadrupole from 6 diameters U_F is nearer the all-exact coefficients' than with them
+/// (docs/method.md §3.2) and a third fewer pairs are exact.
 pub const FAR_FIELD_FACTOR: f64 = 6.0;
 
 /// Distance, in a piece's own diameters, beyond which the far-field forms of a panel's

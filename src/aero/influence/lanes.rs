@@ -11,8 +11,9 @@
 //! zero, [`atan2`] is FreeBSD's `e_atan2.c` over `s_atan.c` (musl's), error below 1 ulp,
 //! with the same signs of zero and the same quadrants. The tests find both equal to the
 //! `libm` crate's (musl's) bit for bit, and within 1 ulp of the platform's `std`, over
-//! wide ranges; so the wasm build's coefficients are what its libm calls gave, and the
-//! native build's moved by the last bit of glibc's. No special values (zero, subnormal,
+//! wide ranges; so the wasm build's coefficients are those that calls into its std
+//! would give, and the native build's differ from those of glibc's calls only through
+//! glibc's last bit. No special values (zero, subnormal,
 //! infinity, NaN) are handled: the kernels never pass them where the result is used
 //! (their logarithms' arguments are ratios of distances ≥ 1, and the solid angle's
 //! complex product is non-zero off the panel plane).

@@ -748,9 +748,9 @@ fn gauss_identity_wing() {
 /// the 6 × 12 sphere every panel pair is within the far-field radius (6 diameters ≈ 3.6,
 /// more than the sphere's diameter 2), so it is the exact identity, 1e-10; for the finer sphere
 /// and the wing the far-field forms enter and the row sums are off by their error:
-/// tolerance 1e-5 (measured 3.3e-7 and 2.3e-7: sums of many far-field errors, each
-/// ≤ 2e-4 of an already small term and of both signs; with the point forms from 12
-/// diameters the wing's was 3.2e-6).
+/// tolerance 1e-5 (measured 3.3e-7 and 2.4e-7: sums of many far-field errors, each
+/// ≤ 2e-4 of an already small term and of both signs; the point forms from 12 diameters
+/// give the wing 3.2e-6).
 #[test]
 fn assembled_doublet_row_sums() {
     for (name, mesh, tol) in [
