@@ -1,5 +1,5 @@
 //! `bemrom serve` under a limit of 20 file descriptors: accept failing with EMFILE
-//! (issue 16's reproduction) backs off and is logged once, and the server serves again
+//! backs off and is logged once, and the server serves again
 //! once descriptors are free. The rest of the server's tests are the binary's unit tests
 //! (src/bin/bemrom/serve/tests.rs).
 #![cfg(target_os = "linux")]
@@ -64,7 +64,7 @@ fn accept_failures_back_off() {
     let root = tree("emfile");
     let log = root.join("stderr.log");
     // 20 descriptors: fewer than the 8 workers and 32 queued connections need, so that
-    // accept fails with EMFILE (the issue's `ulimit -n 64`, scaled to the pool).
+    // accept fails with EMFILE (as `ulimit -n 64` does for the default pool).
     let mut child = Command::new("sh")
         .args(["-c", "ulimit -n 20 && exec \"$0\" serve --port 0 --root \"$1\" 2>\"$2\""])
         .arg(env!("CARGO_BIN_EXE_bemrom"))
@@ -84,8 +84,9 @@ fn accept_failures_back_off() {
     let (after, threads) = cpu_and_threads(pid);
     let logged = std::fs::read_to_string(&log).unwrap();
     eprintln!("EMFILE for 2 s: {} CPU ticks, {threads} threads, {} log bytes", after - before, logged.len());
-    // Was: 81 % of a core and 20 MB of log a second. Now asleep: the retries are at most
-    // a second apart (ticks are 10 ms), and one line says what happened.
+    // Retrying at once would spin (81 % of a core and 20 MB of log a second); the
+    // retries back off to at most a second apart, so 2 s cost at most 20 ticks of 10 ms,
+    // and one line says what happened.
     assert!(after - before <= 20, "{} ticks of CPU in 2 s", after - before);
     assert_eq!(logged.lines().count(), 1, "{logged}");
     assert!(logged.contains("accept failed") && logged.contains("pen files"), "{logged}");

@@ -1,5 +1,5 @@
 //! The file server over real sockets: routes, MIME types, refusals, the policy header,
-//! caching, and each of issue 16's reproductions (a slow client, a full pool, over-long
+//! caching, and the hostile clients it must outlast (a slow client, a full pool, over-long
 //! heads, a large PUT, bytes that are not a request, an open redirect, dotfiles). Accept
 //! failing with EMFILE needs the binary under a descriptor limit: tests/serve.rs.
 
@@ -122,12 +122,12 @@ fn serves_over_tcp() {
 #[test]
 fn no_open_redirect_and_escaped_location() {
     let port = start(tree("redirect"), quick());
-    // Was: `Location: //www/`, which a browser reads as the host `www`.
+    // Not `Location: //www/`, which a browser would read as the host `www`.
     let r = get(port, "GET //www HTTP/1.1\r\n\r\n");
     assert!(r.starts_with("HTTP/1.1 302") && header(&r, "Location") == Some("/www/"), "{r}");
     let r = get(port, "GET //www//sub?x=%22y HTTP/1.1\r\n\r\n");
     assert_eq!(header(&r, "Location"), Some("/www/sub/?x=%22y"), "{r}");
-    // Was: the decoded path, raw, in the header.
+    // The path percent-encoded in the header, as sent, never decoded into it.
     let r = get(port, "GET /www/%C3%BC HTTP/1.1\r\n\r\n");
     assert_eq!(header(&r, "Location"), Some("/www/%C3%BC/"), "{r}");
     let r = get(port, "GET /www/%0D%0ASet-Cookie:%20a=b HTTP/1.1\r\n\r\n");
@@ -152,7 +152,7 @@ fn validators_and_304() {
     assert!(etag.starts_with("\"8-") && etag.ends_with('"'), "{etag}");
     assert!(modified.ends_with(" GMT"), "{modified}");
     assert_eq!(header(&r, "Cache-Control"), Some("no-cache"));
-    // Was: the whole file again, every time.
+    // A matching validator gets 304, not the whole file again.
     for (h, v) in [("If-None-Match", etag.as_str()), ("If-None-Match", "\"x\", *"), ("If-Modified-Since", &modified)] {
         for method in ["GET", "HEAD"] {
             let r = get(port, &format!("{method} /pkg/bemrom_bg.wasm HTTP/1.1\r\n{h}: {v}\r\n\r\n"));
@@ -201,7 +201,7 @@ fn page_policy_header_matches_the_page() {
 #[test]
 fn refusals_are_answered() {
     let port = start(tree("refusals"), quick());
-    // Was: truncated at 16 KiB and served.
+    // An over-long request line is refused, not truncated and served.
     let long = format!("GET /www/index.html?{} HTTP/1.1\r\n\r\n", "a".repeat(10_000));
     let r = get(port, &long);
     assert!(r.starts_with("HTTP/1.1 414 URI Too Long\r\n") && !r.contains("<title>"), "{}", &r[..r.len().min(200)]);
@@ -214,7 +214,7 @@ fn refusals_are_answered() {
         assert!(r.starts_with("HTTP/1.1 405 Method Not Allowed\r\n"), "{method}: {r}");
         assert_eq!(header(&r, "Allow"), Some("GET, HEAD"), "{r}");
     }
-    // Was: no answer at all.
+    // Bytes that are not a request get a 400 at once, not silence until the deadline.
     for bad in [
         &b"GET /www/\xff HTTP/1.1\r\n\r\n"[..],
         b"GET /www/ HTTP/1.1\r\nX: \xff\xfe\r\n\r\n",
