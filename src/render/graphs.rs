@@ -614,8 +614,8 @@ mod tests {
         }
     }
 
-    /// Was: a panic (`clamp` with min > max) placing the flutter point's label in a
-    /// graph lower than the label, e.g. an embedded element 200 px high.
+    /// A graph lower than the flutter point's label (an embedded element 200 px high)
+    /// places the label without a panic (`clamp` with min > max would panic).
     #[test]
     fn small_sheets_draw_without_a_panic() {
         let (branches, f) = (sweep(false), flutter());
