@@ -33,7 +33,7 @@ use crate::config::{Config, MeshSpec, SpeedRange};
 use crate::error::{short, Error, Result};
 use crate::geometry::fuselage::FuselageSpec;
 use crate::geometry::wing::WingSpec;
-use crate::geometry::CHORD;
+use crate::geometry::{Component, CHORD};
 use crate::resources::Scope;
 use crate::structure::air::SiReference;
 use crate::structure::atmosphere::Atmosphere;
@@ -250,7 +250,7 @@ impl Case {
 
     /// ", λ 0.5, Λ 30°" for a tapered or swept planform, "" for the rectangular wing.
     pub fn planform_text(&self) -> String {
-        planform_text(&self.config)
+        planform_text(&self.config, "λ", "Λ")
     }
 
     /// "NACA 0012 wing", or "NACA 0012 wing on a D/c 0.4 body", with the planform's
@@ -274,16 +274,48 @@ impl Case {
             format!("wing alone: AR {}{}", cfg.aspect_ratio, self.planform_text())
         }
     }
+
+    /// The page's mesh-view caption of this case's mesh, whose panels' components are
+    /// `components`: "Panel mesh: 672 surface panels (wing 640, tip cap 32), 32 chordwise
+    /// × 10 spanwise a wing surface; wing alone on the reflection plane y = 0, exposed
+    /// semispan 4.00 b (AR 2); the half model, mirrored in y = 0.", with a fuselage's
+    /// diameter and the planform in words (", taper λ 0.5, quarter-chord sweep Λ 30°").
+    pub fn mesh_view_caption(&self, components: &[Component]) -> String {
+        let cfg = &self.config;
+        let kinds = [(Component::Wing, "wing"), (Component::TipCap, "tip cap"), (Component::Body, "body")];
+        let counts: Vec<String> = kinds
+            .iter()
+            .map(|(kind, name)| (name, components.iter().filter(|c| *c == kind).count()))
+            .filter(|(_, n)| *n > 0)
+            .map(|(name, n)| format!("{name} {n}"))
+            .collect();
+        let (nc, ns) = self.panels();
+        let on = if cfg.body_diameter_ratio > 0.0 {
+            format!("wing on a fuselage of diameter {} c", cfg.body_diameter_ratio)
+        } else {
+            "wing alone on the reflection plane y = 0".to_string()
+        };
+        format!(
+            "Panel mesh: {} surface panels ({}), {nc} chordwise × {ns} spanwise a wing surface; {on}, exposed \
+             semispan {:.2} b (AR {}){}; the half model, mirrored in y = 0.",
+            components.len(),
+            counts.join(", "),
+            2.0 * cfg.aspect_ratio,
+            cfg.aspect_ratio,
+            planform_text(cfg, "taper λ", "quarter-chord sweep Λ"),
+        )
+    }
 }
 
-/// ", λ 0.5, Λ 30°" for a tapered or swept planform of `cfg`, "" for the rectangular wing.
-fn planform_text(cfg: &Config) -> String {
+/// ", λ 0.5, Λ 30°" for a tapered or swept planform of `cfg` (the taper and the sweep
+/// named `taper` and `sweep`), "" for the rectangular wing.
+fn planform_text(cfg: &Config, taper: &str, sweep: &str) -> String {
     let mut s = String::new();
     if cfg.taper_ratio != 1.0 {
-        s.push_str(&format!(", λ {}", cfg.taper_ratio));
+        s.push_str(&format!(", {taper} {}", cfg.taper_ratio));
     }
     if cfg.sweep_deg != 0.0 {
-        s.push_str(&format!(", Λ {}°", cfg.sweep_deg));
+        s.push_str(&format!(", {sweep} {}°", cfg.sweep_deg));
     }
     s
 }
@@ -419,5 +451,8 @@ mod tests {
         assert_eq!(case.wing().root_y(), 0.4);
         assert_eq!(case.describe(), "NACA 0012 wing, λ 0.5 on a D/c 0.4 body");
         assert_eq!(case.mesh_caption(), "wing-body: AR 2, λ 0.5, D/c 0.4");
+        let caption = case.mesh_view_caption(&case.wing().mesh().components);
+        assert!(caption.starts_with("Panel mesh: ") && caption.contains("(wing "), "{caption}");
+        assert!(caption.contains("wing on a fuselage of diameter 0.4 c, exposed semispan 4.00 b (AR 2), taper λ 0.5;"));
     }
 }

@@ -149,6 +149,21 @@ impl Margin {
             verdict,
         })
     }
+
+    /// [`Margin::clears`] in words: "clears", "does not clear" or "cannot tell".
+    pub fn outcome(&self) -> &'static str {
+        match self.clears {
+            Some(true) => "clears",
+            Some(false) => "does not clear",
+            None => "cannot tell",
+        }
+    }
+
+    /// The outcome and the verdict, as the CLI's margin line ends and the page shows it:
+    /// "clears (U_F = 3.0000 = 1.250 V_D clears 1.2 V_D)".
+    pub fn summary(&self) -> String {
+        format!("{} ({})", self.outcome(), self.verdict)
+    }
 }
 
 /// The flutter point in SI units.
@@ -302,6 +317,7 @@ mod tests {
         // U_F = 3: V_D = 2.4 gives 1.25 V_D (clears), V_D = 2.6 gives 1.154 (does not).
         let m = Margin::of(Some(&point(3.0)), false, None, &cfg(2.4, 5.0)).unwrap();
         assert_eq!((m.ratio, m.clears), (Some(1.25), Some(true)));
+        assert_eq!(m.summary(), "clears (U_F = 3.0000 = 1.250 V_D clears 1.2 V_D)");
         assert!((m.required - 2.88).abs() < 1e-15);
         let m = Margin::of(Some(&point(3.0)), false, None, &cfg(2.6, 5.0)).unwrap();
         assert_eq!(m.clears, Some(false));
