@@ -15,7 +15,8 @@
 //!
 //! Symbols and units use a small markup: `_` starts a subscript that runs to the next
 //! character that is not a letter or digit (`ω_θ`, `x_LE`), or `_{…}` for a longer one.
-//! [`html`] turns it into `<sub>`.
+//! The JS API gives the markup; the page and the README's table turn it into `<sub>`
+//! (www/markup.js, and `html` here for [`markdown_table`]).
 //!
 //! The defaults are [`Config::default`]'s, read through each parameter's accessor, so
 //! they too live in one place.
@@ -1124,9 +1125,10 @@ pub static PARAMS: [Param; 35] = [
 
 // ---- derived forms -------------------------------------------------------------------
 
-/// The markup as HTML: `x_α` → `x<sub>α</sub>`, `_{LE}` → `<sub>LE</sub>`; `<`, `>`
-/// and `&` escaped.
-pub fn html(markup: &str) -> String {
+/// The markup as HTML, for [`markdown_table`]: `x_α` → `x<sub>α</sub>`, `_{LE}` →
+/// `<sub>LE</sub>`; `<`, `>` and `&` escaped. (The page renders the markup itself:
+/// www/markup.js.)
+fn html(markup: &str) -> String {
     let mut out = String::new();
     let mut chars = markup.chars().peekable();
     while let Some(ch) = chars.next() {
@@ -1210,18 +1212,12 @@ pub struct RangeEntry {
 pub struct ParamEntry {
     /// Dotted key.
     pub key: &'static str,
-    /// Symbol (markup).
+    /// Symbol (markup: `_` subscripts, `_{LE}` for a longer one).
     pub symbol: &'static str,
-    /// Symbol as HTML.
-    pub symbol_html: String,
     /// Meaning (markup).
     pub meaning: &'static str,
-    /// Meaning as HTML.
-    pub meaning_html: String,
     /// Unit (markup).
     pub unit: &'static str,
-    /// Unit as HTML.
-    pub unit_html: String,
     /// Group name.
     pub group: Group,
     /// `number`, `integer` or `choice`.
@@ -1234,8 +1230,8 @@ pub struct ParamEntry {
     pub choices: Option<&'static [Choice]>,
     /// The rule beyond the range, in words.
     pub rule: Option<&'static str>,
-    /// What is valid, as HTML (the interval and the rule, or the choices).
-    pub valid_html: String,
+    /// What is valid, in the markup (the interval and the rule, or the choices).
+    pub valid: String,
     /// Used only with a body (D/c > 0).
     pub with_body: bool,
     /// The CLI flag.
@@ -1284,11 +1280,8 @@ pub fn schema() -> Schema {
         .map(|p| ParamEntry {
             key: p.key,
             symbol: p.symbol,
-            symbol_html: html(p.symbol),
             meaning: p.meaning,
-            meaning_html: html(p.meaning),
             unit: p.unit,
-            unit_html: html(p.unit),
             group: p.group,
             kind: p.kind(),
             default: p.default_value(),
@@ -1311,7 +1304,7 @@ pub fn schema() -> Schema {
                 _ => None,
             },
             rule: p.rule,
-            valid_html: html(&p.valid()),
+            valid: p.valid(),
             with_body: p.body_only,
             flag: p.flag(),
             note: p.note,

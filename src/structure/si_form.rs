@@ -17,7 +17,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::config::schema::{html, Choice};
+use crate::config::schema::Choice;
 use crate::config::Config;
 use crate::error::{short, Error, Result};
 use crate::structure::air::{Air, SiReference, MAX_DENSITY};
@@ -546,19 +546,18 @@ impl SiForm {
 #[derive(Debug, Serialize)]
 pub struct SiFieldEntry {
     key: &'static str,
+    /// The symbol, meaning and unit in the table's markup (`x_{ea}`: a subscript).
     symbol: &'static str,
-    symbol_html: String,
     meaning: &'static str,
-    meaning_html: String,
     unit: &'static str,
-    unit_html: String,
     group: SiGroup,
     kind: SiKind,
     /// The default in the page's unit (`null`: empty).
     default: Option<f64>,
     range: Option<[f64; 2]>,
     open: [bool; 2],
-    valid_html: String,
+    /// What is valid, in the markup ("" for the choice).
+    valid: String,
     choices: Option<&'static [Choice]>,
     when: Option<(&'static str, &'static str)>,
     note: &'static str,
@@ -584,11 +583,8 @@ pub fn si_schema() -> SiSchema {
         .map(|f| SiFieldEntry {
             key: f.key,
             symbol: f.symbol,
-            symbol_html: html(f.symbol),
             meaning: f.meaning,
-            meaning_html: html(f.meaning),
             unit: f.unit,
-            unit_html: html(f.unit),
             group: f.group,
             kind: f.kind,
             default: match f.key {
@@ -597,7 +593,7 @@ pub fn si_schema() -> SiSchema {
             },
             range: (f.kind != SiKind::Choice).then_some([f.range.0, f.range.1]),
             open: [f.range.2, f.range.3],
-            valid_html: if f.kind == SiKind::Choice { String::new() } else { html(&f.valid()) },
+            valid: if f.kind == SiKind::Choice { String::new() } else { f.valid() },
             choices: (f.kind == SiKind::Choice).then_some(&AIR_CHOICES[..]),
             when: f.when,
             note: f.note,
