@@ -133,13 +133,15 @@ impl PlannedPoint {
     }
 }
 
-/// A checked study: the fields and every point's configuration in the work order.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+/// A checked study: the fields and every point's configuration in the work order. Read
+/// back from JSON (the JS API's `studyResult`), its points' cases are checked again
+/// only where a point is run.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Plan {
     /// The field varied.
     pub param: Field,
     /// The series' field, when asked.
-    #[serde(skip_serializing_if = "Option::is_none")]
+    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub series: Option<Field>,
     /// The points in the order they are best run: neighbours that share the aerodynamic
     /// ROM next to each other.
@@ -551,6 +553,17 @@ pub fn assemble(plan: &Plan, results: Vec<Option<StudyPoint>>) -> StudyResult {
         points.extend(curve);
     }
     StudyResult { param: plan.param.clone(), series: plan.series.clone(), points, switches }
+}
+
+/// [`assemble`] of results read back from elsewhere (the JS API's `studyResult`, whose
+/// points ran in workers): one result a planned point, or an error naming `points`.
+pub fn assemble_checked(plan: &Plan, results: Vec<Option<StudyPoint>>) -> Result<StudyResult> {
+    let (got, planned) = (results.len(), plan.points.len());
+    if got != planned {
+        let expected = format!("the plan's {planned} (null for a point not run)");
+        return Err(Error::invalid("points", format!("{got} points"), expected));
+    }
+    Ok(assemble(plan, results))
 }
 
 /// The switches of one curve's points (in the order of the values): neighbours that

@@ -245,3 +245,19 @@ fn the_wake_fields_are_checked_where_the_wake_works() {
     // A first row lost in round-off: the wake's eigenvalues did not converge.
     assert_eq!(field_of(Config { wake_first_row: 1e-300, ..d() }), Some("wake_first_row"));
 }
+
+#[test]
+fn a_value_json_cannot_hold_is_named_by_its_field() {
+    // What a JavaScript caller passes that JSON would lose (the binding finds it): the
+    // field with its range, the configuration itself as a parse error, an unknown key
+    // left to the JSON's check.
+    let e = bemrom::config::unrepresentable("speeds.max", "Infinity").unwrap();
+    assert_eq!(e.parameter(), Some("speeds.max"));
+    assert!(e.to_string().contains("Infinity") && e.to_string().contains("a finite number in"), "{e}");
+    let e = bemrom::config::unrepresentable("wake_rows", "a BigInt").unwrap();
+    assert!(e.to_string().contains("a Number: an integer in"), "{e}");
+    let e = bemrom::config::unrepresentable("fuselage", "a Map").unwrap();
+    assert!(e.to_string().contains("Object.fromEntries"), "{e}");
+    assert!(matches!(bemrom::config::unrepresentable("", "a Set"), Some(Error::Parse { .. })));
+    assert_eq!(bemrom::config::unrepresentable("aspect_ration", "NaN"), None);
+}

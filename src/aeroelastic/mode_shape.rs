@@ -38,8 +38,9 @@ pub struct SectionMode {
 }
 
 /// One root of the aeroelastic system at one speed: its eigenvalue, the motion of the
-/// wing and the unsteady pressure.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+/// wing and the unsteady pressure. (Read back without its arrays, they are empty: the JS
+/// API passes them as typed arrays beside the rest.)
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct RootMode {
     /// U/(bω_θ); 0 for an in-vacuo mode.
     pub speed: f64,
@@ -59,13 +60,28 @@ pub struct RootMode {
     pub scale: c64,
     /// Complex displacement of each body panel's corners: panel p, corner c, coordinate
     /// k at `12p + 3c + k` (re), in b. The fuselage does not move.
+    #[serde(default)]
     pub displacement_re: Vec<f64>,
     /// The imaginary parts, laid out as `displacement_re`.
+    #[serde(default)]
     pub displacement_im: Vec<f64>,
     /// ΔC_p on each body panel (re), per b of the largest displacement; zero in vacuo.
+    #[serde(default)]
     pub cp_re: Vec<f64>,
     /// Its imaginary parts.
+    #[serde(default)]
     pub cp_im: Vec<f64>,
+}
+
+impl RootMode {
+    /// The names of the per-corner and per-panel arrays, which the JS API passes as typed
+    /// arrays beside the rest.
+    pub const ARRAYS: [&'static str; 4] = ["displacement_re", "displacement_im", "cp_re", "cp_im"];
+
+    /// The arrays named by [`RootMode::ARRAYS`], in its order.
+    pub fn arrays_mut(&mut self) -> [&mut Vec<f64>; 4] {
+        [&mut self.displacement_re, &mut self.displacement_im, &mut self.cp_re, &mut self.cp_im]
+    }
 }
 
 /// The plunge and twist of the beam section at `y` = y_root + s (s along the beam axis;

@@ -84,6 +84,28 @@ pub fn field_name(key: &str) -> Option<&'static str> {
     })
 }
 
+/// The error of a value that JSON cannot hold (`got`: "NaN", "Infinity", "-Infinity", "a
+/// Map", "a Set" or "a BigInt", what a JavaScript caller passed) at the dotted `key` of a
+/// configuration ("" the configuration itself), named by its field with what is valid;
+/// `None` for a key the table does not know (the text's check names that one).
+pub fn unrepresentable(key: &str, got: &str) -> Option<Error> {
+    let expected = match (got, schema::param(key)) {
+        ("a Map" | "a Set", _) => "a plain object (for a Map: Object.fromEntries(map))".to_string(),
+        (_, Some(p)) => {
+            let number = if p.kind() == "integer" { "an integer" } else { "a finite number" };
+            format!("{}{number} in {}", if got == "a BigInt" { "a Number: " } else { "" }, p.valid())
+        }
+        _ => "an object".to_string(),
+    };
+    match field_name(key) {
+        Some(name) => Some(Error::invalid(name, got, expected)),
+        None if key.is_empty() => {
+            Some(Error::Parse { message: format!("the configuration is {got}; expected {expected}") })
+        }
+        None => None,
+    }
+}
+
 /// The keys directly inside the object `prefix` ("" for the top level).
 fn members(prefix: &str) -> Vec<&'static str> {
     let mut out: Vec<&'static str> = Vec::new();

@@ -22,7 +22,7 @@ mod json;
 pub mod schema;
 
 pub use auto_mesh::{auto_panels, coarse_mesh_warning};
-pub use json::{field_name, keys_hint, read_file, strip_bom, FILE_LIMIT};
+pub use json::{field_name, keys_hint, read_file, strip_bom, unrepresentable, FILE_LIMIT};
 
 /// How the wake values are spread along a strip (docs/method.md §3.2).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]

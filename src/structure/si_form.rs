@@ -428,7 +428,8 @@ pub struct SiApplied {
 }
 
 /// The air as the CLI's flags and `structureConfig` take it.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct AirFlags {
     /// `--altitude`, km.
     #[serde(skip_serializing_if = "Option::is_none")]
