@@ -68,7 +68,7 @@ fn typescript_config_type_is_the_schema() {
     let mut expected: Vec<&str> = PARAMS.iter().map(|p| p.key).collect();
     keys.sort();
     expected.sort();
-    assert_eq!(keys, expected, "BemromConfig in src/wasm.rs");
+    assert_eq!(keys, expected, "BemromConfig in src/wasm/bemrom.d.ts");
     for p in PARAMS.iter() {
         let ty = &fields.iter().find(|(k, _)| k == p.key).unwrap().1;
         match p.access {

@@ -423,6 +423,75 @@ mod wasm {
     }
 
     #[wasm_bindgen_test]
+    fn the_model_handle_answers_the_page_s_questions() {
+        use bemrom::wasm::JsModel;
+        let cfg = js_sys::JSON::parse(SMALL).unwrap();
+        // The state space from a model at hand: the free function's, without a rebuild.
+        let model = JsModel::build(cfg.clone(), None).unwrap();
+        let json = |v: &JsValue| js_sys::JSON::stringify(v).unwrap().as_string().unwrap();
+        assert_eq!(json(&model.state_space(2.5).unwrap()), json(&bemrom::wasm::state_space(cfg.clone(), 2.5).unwrap()));
+        assert_eq!(get(&model.state_space(0.0).unwrap_err(), &["parameter"]).as_string().as_deref(), Some("speed"));
+        // The CLI's words: the margin, the mesh view's caption.
+        let analysis = analyze(cfg.clone(), None).unwrap();
+        let report: bemrom::Report = serde_json::from_str(&json(&analysis)).unwrap();
+        let text = bemrom::wasm::margin_text(get(&analysis, &["margin"])).unwrap();
+        assert_eq!(text, report.margin.unwrap().summary());
+        let case = bemrom::Case::new(bemrom::Config::from_json(SMALL).unwrap()).unwrap();
+        let caption = case.mesh_view_caption(&case.wing().mesh().components);
+        assert_eq!(get(&mesh_panels(cfg.clone()).unwrap(), &["caption"]).as_string(), Some(caption));
+        // A study's result from its plan and the points' results, as the CLI assembles it.
+        let spec = js_sys::JSON::parse(r#"{"param": "x_alpha", "values": "0.1:0.3:3"}"#).unwrap();
+        let plan = bemrom::wasm::study_plan(cfg.clone(), spec).unwrap();
+        let points: js_sys::Array = js_sys::Array::from(&get(&plan, &["points"]));
+        let mut runner = JsModel::build(get(&points.get(0), &["config"]), None).unwrap();
+        let done: js_sys::Array = points.iter().map(|p| runner.study_point(p).unwrap()).collect();
+        let result = bemrom::wasm::study_result(plan.clone(), done.clone().into()).unwrap();
+        let back: bemrom::study::StudyResult = serde_json::from_str(&json(&result)).unwrap();
+        let spec = serde_json::from_str(r#"{"param": "x_alpha", "values": "0.1:0.3:3"}"#).unwrap();
+        let core = bemrom::study::run(&case, &spec).unwrap();
+        assert_eq!((back.points.len(), &back.switches), (3, &core.switches));
+        for (a, b) in back.points.iter().zip(&core.points) {
+            let (a, b) = (a.flutter.unwrap().speed, b.flutter.unwrap().speed);
+            assert!((a - b).abs() <= 1e-12 * b, "{a} vs {b}");
+        }
+        done.pop();
+        let e = bemrom::wasm::study_result(plan, done.into()).unwrap_err();
+        assert_eq!(get(&e, &["parameter"]).as_string().as_deref(), Some("points"));
+    }
+
+    #[wasm_bindgen_test]
+    fn each_call_checks_the_configuration_and_converts_the_structure_once() {
+        use bemrom::audit::counts;
+        use bemrom::wasm::JsModel;
+        let cfg = || js_sys::JSON::parse(SMALL).unwrap();
+        let before = counts();
+        analyze(cfg(), None).unwrap();
+        assert_eq!(counts().validations - before.validations, 1, "analyze(config)");
+        let before = counts();
+        let mut model = JsModel::build(cfg(), None).unwrap();
+        model.analyze(JsValue::UNDEFINED, None).unwrap();
+        assert_eq!(counts().validations - before.validations, 1, "Model.build(config) + model.analyze()");
+        // The SI structure: converted once by structureConfig, or by the page's siConfig;
+        // the analysis of the configuration either gives converts nothing more.
+        let structure = js_sys::JSON::parse(
+            r#"{"ei": 84, "gj": 41, "mass": 5, "inertia": 0.028, "elastic_axis": 0.4, "centre_of_gravity": 0.45, "chord": 0.3, "semispan": 0.6}"#,
+        )
+        .unwrap();
+        let before = counts();
+        let out =
+            bemrom::wasm::structure_config(structure, js_sys::JSON::parse(r#"{"altitude_km": 3}"#).unwrap(), cfg())
+                .unwrap();
+        analyze(get(&out, &["config"]), None).unwrap();
+        assert_eq!(counts().si_conversions - before.si_conversions, 1, "structureConfig + analyze");
+        let form = r#"{"chord": 0.8, "semispan": 1.6, "ei": 6450, "gj": 1560, "mass": 6, "inertia": 0.12,
+            "elastic_axis": 35, "centre_of_gravity": 42, "air": "altitude", "altitude": 3}"#;
+        let before = counts();
+        let out = bemrom::wasm::si_config(js_sys::JSON::parse(form).unwrap(), cfg()).unwrap();
+        analyze(get(&out, &["config"]), None).unwrap();
+        assert_eq!(counts().si_conversions - before.si_conversions, 1, "siConfig + analyze");
+    }
+
+    #[wasm_bindgen_test]
     fn structure_in_the_air_and_si_results_as_natively() {
         let structure = js_sys::JSON::parse(
             r#"{"ei": 84, "gj": 41, "mass": 5, "inertia": 0.028, "elastic_axis": 0.4, "centre_of_gravity": 0.45, "chord": 0.3, "semispan": 0.6}"#,

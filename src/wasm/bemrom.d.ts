@@ -1,0 +1,462 @@
+/** Panels per surface: a preset or explicit counts. */
+export type BemromMesh = "auto" | "coarse" | "medium" | "paper" | { chordwise: number; spanwise: number };
+/** The configuration (every field optional on input; see the README's parameter table). */
+export interface BemromConfig {
+  sigma?: number; a?: number; x_alpha?: number; mass_ratio?: number; r_alpha?: number;
+  aspect_ratio?: number; body_diameter_ratio?: number; thickness_ratio?: number;
+  /** Planform: tip chord / root chord, and the quarter-chord line's sweep in degrees (aft > 0). */
+  taper_ratio?: number; sweep_deg?: number;
+  /** The fuselage (D > 0): lengths in chords from the nose. */
+  fuselage?: { length?: number; wing_position?: number; nose_length?: number; tail_length?: number };
+  mesh?: BemromMesh; spanwise_spacing?: "uniform" | "tip-cosine";
+  wake_length?: number; wake_rows?: number; wake_first_row?: number; wake_model?: "linear" | "constant";
+  aero_modes?: number; pressure_linearisation?: "steady" | "freestream";
+  struct_modes?: number; beam_elements?: number; structural_damping?: number;
+  /** The beam's tip-to-root ratios of EI, GJ, mass and inertia (1: uniform; linear between). */
+  beam_taper?: { ei?: number; gj?: number; mass?: number; inertia?: number };
+  speeds?: { min: number; max: number; count: number };
+  /** Design dive speed V_D/(bω_θ) for the flutter margin; 0 = none. */
+  design_dive_speed?: number;
+}
+/** The flutter margin: U_F/V_D and whether the wing is free of flutter and divergence up to 1.2 V_D (null: the sweep cannot tell). */
+export interface BemromMargin {
+  design_dive_speed: number; required: number; ratio: number | null; divergence_ratio: number | null;
+  clears: boolean | null; verdict: string;
+}
+/** A speed in m/s and knots, true and equivalent airspeed; Mach with an altitude. */
+export interface BemromSiSpeed { tas: number; eas: number; tas_knots: number; eas_knots: number; mach: number | null }
+/** What structureConfig returns as `reference` and siResults takes. */
+export interface BemromSiReference {
+  semichord: number; omega_theta: number; density: number;
+  atmosphere: { altitude: number; temperature: number; pressure: number; density: number; speed_of_sound: number } | null;
+}
+/** What siResults returns. */
+export interface BemromSiResults {
+  reference: BemromSiReference; speed_scale: number;
+  flutter: { speed: BemromSiSpeed; frequency_hz: number } | null; divergence: BemromSiSpeed | null;
+  design_dive_speed: BemromSiSpeed | null; required: BemromSiSpeed | null; frequencies_hz: number[];
+}
+/** What stateSpace returns: named states [qdot_i; q_i; c_j], inputs Q_i, outputs (tip_deflection, tip_twist, q_i),
+ *  A, B, C, D as arrays of rows, and the speed-dependent form A(U) = -(P0 + U P1)^-1 (R0 + U R1 + U^2 R2), B(U) = (P0 + U P1)^-1 E. */
+export interface BemromStateSpace {
+  speed: number; units: string; states: string[]; inputs: string[]; outputs: string[];
+  A: number[][]; B: number[][]; C: number[][]; D: number[][];
+  speed_form: { P0: number[][]; P1: number[][]; R0: number[][]; R1: number[][]; R2: number[][]; E: number[][] };
+}
+/** A flutter crossing: U_F/(bω_θ), ω_F/ω_θ, k_F and the branch (its in-vacuo mode, 1 = the lowest). */
+export interface BemromFlutterPoint { speed: number; frequency: number; reduced_frequency: number; branch: number; speed_error: number | null }
+/** One structural branch (mode 1 = the lowest): the U-g (damping = Re λ/ω_θ) and U-ω
+ *  (frequency = Im λ/ω_θ) data. `converged` only for the typical section's p-k solution:
+ *  false where p-k found no root near the branch (those values are indicative). */
+export interface BemromBranch { mode: number; speed: number[]; damping: number[]; frequency: number[]; converged?: boolean[] }
+/** What analyze returns (the CLI's `flutter --format json` too); timings are [stage, milliseconds] pairs. */
+export interface BemromAnalysis {
+  flutter: BemromFlutterPoint | null; divergence: number | null; frequencies: number[];
+  branches: BemromBranch[]; crossings: BemromFlutterPoint[];
+  mesh: { body: number; wake: number; chordwise: number; spanwise: number };
+  aero_states: number; timings: [string, number][]; warnings: string[]; config: BemromConfig;
+  /** With design_dive_speed > 0. */
+  margin?: BemromMargin;
+}
+/** What typicalSection returns: flutter (null if none up to speeds.max), divergence
+ *  U_D/(bω_θ) (null when 1 + 2a ≤ 0), and the two branches, bending-like (mode 1) then
+ *  torsion-like (mode 2). */
+export interface BemromSectionResult {
+  flutter: BemromFlutterPoint | null; divergence: number | null; branches: BemromBranch[];
+}
+/** One entry of an Error's `errors` list: the configuration field (null when the error
+ *  is about no one field) and the message. */
+export interface BemromFieldError { parameter: string | null; message: string }
+/** One parameter of configSchema(): symbol, meaning, unit and what is valid as markup
+ *  (`_` subscripts); the range's ends for the default configuration, with the rule when
+ *  an end depends on other fields. */
+export interface BemromParam {
+  key: string; symbol: string; meaning: string;
+  unit: string; group: string; kind: "number" | "integer" | "choice";
+  default: number | string;
+  range: { lo: number; hi: number; open_lo: boolean; open_hi: boolean; lo_rule: string | null; hi_rule: string | null } | null;
+  choices: { value: string; label: string }[] | null;
+  rule: string | null; valid: string; with_body: boolean; flag: string; note: string;
+  /** What a change of it makes Model.analyze(config) redo. */
+  rebuilds: "aerodynamics" | "structure" | "sweep";
+}
+/** What configSchema returns. */
+export interface BemromSchema {
+  groups: string[]; params: BemromParam[];
+  presets: { name: string; chordwise: number; spanwise: number }[];
+  cases: { name: string; title: string; settings: [string, string][] }[];
+  stages: string[];
+}
+/** What meshPanels returns: 4 corners × (x, y, z) per body panel, in semichords (the
+ *  chord is 2, x downstream, y spanwise from the root, z up), each panel's component
+ *  as an index into component_names, and the mesh view's caption. */
+export interface BemromMeshPanels {
+  count: number; corners: Float64Array; components: Uint8Array;
+  component_names: ["wing", "tip cap", "body"]; chordwise: number; spanwise: number; caption: string;
+}
+/** What lastPlotsFigure returns: the figure drawPlots painted last (CSS pixels, y down),
+ *  the canvas's backing-store pixels a CSS pixel, each graph's data-to-pixel frame and
+ *  the primitives in paint order as {kind, data}. For tests and debugging. */
+export interface BemromDrawnFigure {
+  width: number; height: number; scale: number;
+  frames: { graph: "damping" | "frequency"; rect: [number, number, number, number]; x: [number, number]; y: [number, number] }[];
+  items: { kind: "polyline" | "polygon" | "rect" | "marker" | "text" | "beginclip" | "endclip"; data?: any }[];
+}
+/** One wing section's motion in a root: complex amplitudes as [re, im]. */
+export interface BemromSectionMode { station: number; plunge: [number, number]; twist: [number, number]; phase_deg: number }
+/** What Model.root returns: the root's eigenvalue λ/ω_θ as [re, im], the generalised
+ *  coordinates, the tip and the asked section, and the complex corner displacements
+ *  (12 a panel, as meshPanels' corners; the largest is 1 b) and ΔC_p per panel (per b). */
+export interface BemromRoot {
+  speed: number; branch: number; eigenvalue: [number, number]; q: [number, number][];
+  tip: BemromSectionMode; section: BemromSectionMode;
+  displacement_re: Float64Array; displacement_im: Float64Array; cp_re: Float64Array; cp_im: Float64Array;
+}
+/** What Model.timeResponse takes (all but speed optional). */
+export interface BemromTimeResponseSpec {
+  speed: number; duration?: number; initial?: string; amplitude?: number; samples_per_period?: number;
+}
+/** What Model.timeResponse returns: time in periods of ω_θ, tip deflection (b) and tip
+ *  twist (rad), and the least-stable root λ/ω_θ it should follow once the rest decay. */
+export interface BemromTimeResponse {
+  speed: number; initial: string; amplitude: number; time: number[]; tip_deflection: number[]; tip_twist: number[];
+  eigenvalue: [number, number]; branch: number;
+}
+/** Curves drawn dashed/lighter under the analysis by drawPlots. */
+export interface BemromOverlays {
+  /** typicalSection(config, "theodorsen"): the 2-D strip-theory limit. */
+  section?: BemromSectionResult | null;
+  /** The wing alone (body_diameter_ratio 0) beside a wing-body analysis. */
+  wingAlone?: BemromAnalysis | null;
+  /** A root ringed on both graphs (the mode view's). */
+  selected?: { speed: number; damping: number; frequency: number } | null;
+  /** "damping": the U-g graph alone across the canvas; "both" (the default): U-g and U-ω. */
+  graphs?: "both" | "damping";
+  /** An SI reference (siConfig's or structureConfig's): the speed axis in m/s TAS. */
+  reference?: BemromSiReference | null;
+}
+/** One field of siSchema(): the SI form's table (src/structure/si_form.rs), symbol,
+ *  meaning, unit and what is valid as markup. `kind` "optional" may be left out (the
+ *  tip's values: the root's; V_D: none); `when` shows a field only for that value of
+ *  another (the air's choice); `range` and `open` in the page's unit. */
+export interface BemromSiField {
+  key: string; symbol: string; meaning: string;
+  unit: string; group: string; kind: "number" | "optional" | "choice";
+  default: number | null; range: [number, number] | null; open: [boolean, boolean]; valid: string;
+  choices: { value: string; label: string }[] | null; when: [string, string] | null; note: string;
+  rebuilds: "aerodynamics" | "structure";
+}
+/** What siSchema returns: the groups, the fields, the configuration's fields the form
+ *  sets (`replaces`) and those the conversion reads (`reads`: the planform's). */
+export interface BemromSiSchema { groups: string[]; fields: BemromSiField[]; replaces: string[]; reads: string[] }
+/** The SI form's values in the page's units (e.a. and c.g. in % of the chord, the
+ *  altitude in km); the tip's values, the altitude, the density and V_D optional. */
+export interface BemromSiForm {
+  chord: number; semispan: number; ei: number; ei_tip?: number | null; gj: number; gj_tip?: number | null;
+  mass: number; mass_tip?: number | null; inertia: number; inertia_tip?: number | null;
+  elastic_axis: number; centre_of_gravity: number; air?: "altitude" | "density";
+  altitude?: number | null; density?: number | null; dive_speed_eas?: number | null;
+}
+/** What siConfig returns: the configuration to analyze, the reference siResults and
+ *  drawPlots take, the same wing as a `--structure` file and the air as the CLI's flags. */
+export interface BemromSiApplied {
+  config: BemromConfig; reference: BemromSiReference;
+  structure: { ei: number; gj: number; mass: number; inertia: number; elastic_axis: number; centre_of_gravity: number;
+    chord: number; semispan: number; density: number; ei_tip?: number; gj_tip?: number; mass_tip?: number; inertia_tip?: number };
+  air: { altitude_km?: number; density?: number };
+  /** bω_θ in m/s, and the sweep's first and last speeds in m/s TAS. */
+  speed_scale: number; speeds_tas: [number, number];
+}
+/** A parameter study: a numeric field's values (a list, "MIN:MAX:N" or "V1,V2,…", or
+ * {min, max, count}), and optionally a second field with a few values, one curve each. */
+export interface BemromStudySpec {
+  param: string;
+  values: number[] | string | { min: number; max: number; count: number };
+  series?: { param: string; values: number[] | string | { min: number; max: number; count: number } };
+}
+/** A field of a study: key, symbol (markup), unit, its value in the base configuration, the values studied. */
+export interface BemromStudyField { key: string; symbol: string; unit: string; current: number; values: number[] }
+/** One point of a study's work order. */
+export interface BemromStudyPlannedPoint { value: number; series?: number; label: string; config: BemromConfig }
+/** A checked study: its points in the order best run (neighbours sharing the aerodynamic ROM together). */
+export interface BemromStudyPlan {
+  param: BemromStudyField; series?: BemromStudyField; points: BemromStudyPlannedPoint[];
+  /** Estimated CPU seconds on one core of the development machine. */
+  seconds: number;
+}
+/** One point's result: `flutter` as the analysis report has it; U_D; the stages that ran. */
+export interface BemromStudyPoint {
+  value: number; series?: number; flutter: BemromFlutterPoint | null; divergence: number | null;
+  warnings: string[]; stages: string[];
+}
+/** Where the flutter branch changes along a curve: between two neighbouring points. */
+export interface BemromStudySwitch { series?: number; between: [number, number]; from: number; to: number }
+/** A study's result: the points curve by curve, the branch switches. */
+export interface BemromStudyResult {
+  param: BemromStudyField; series?: BemromStudyField; points: BemromStudyPoint[]; switches: BemromStudySwitch[];
+}
+
+/**
+ * The model handle for JavaScript: `Model.build(config, onProgress?)` builds once;
+ * `analyze(config?)` sweeps (after an update that redoes only what the changed fields
+ * need: `timings` lists the stages that ran), `root(speed, branch, options?)` gives
+ * the motion and pressure of one root, `timeResponse(spec)` the free response,
+ * `stateSpace(speed)` the system, `studyPoint(point)` a study's point, and `free()`
+ * releases it. The one-shot `analyze` is `Model.build(c).analyze()`.
+ */
+export class Model {
+    private constructor();
+    free(): void;
+    [Symbol.dispose](): void;
+    /**
+     * The sweep, as the one-shot `analyze` returns it. With a `config`, the model is
+     * first made that configuration's, redoing only the stages the changes need (a
+     * Table 1 field keeps the aerodynamic ROM); `timings` lists the stages that ran. On
+     * an invalid `config` it throws and the model is unchanged.
+     */
+    analyze(config: BemromConfig | undefined, on_progress: ((stage: string) => void) | undefined): BemromAnalysis;
+    /**
+     * Validates and builds the model of `config` (undefined: the default), calling
+     * `on_progress(stage)` as each stage starts (mesh … coupling).
+     */
+    static build(config: BemromConfig | undefined, on_progress: ((stage: string) => void) | undefined): Model;
+    /**
+     * The root of `branch` (in-vacuo mode, 1 = the lowest) at `speed` (0: the in-vacuo
+     * mode): its eigenvalue, the tip section's and `options.station`'s (fraction of
+     * the span, default 1) plunge and twist with their phase, and as typed arrays the
+     * complex corner displacements (12 a panel, as `meshPanels`' corners) and ΔC_p on
+     * each panel.
+     */
+    root(speed: number, branch: number, options: { station?: number } | undefined): BemromRoot;
+    /**
+     * One point of a study plan (`studyPlan(...).points[i]`): the model is made the
+     * point's configuration (a structural field keeps the aerodynamic ROM) and swept.
+     * Build the model on the first point's configuration (`Model.build(point.config)`):
+     * its build's stages are reported with that point.
+     */
+    studyPoint(point: BemromStudyPlannedPoint): BemromStudyPoint;
+    /**
+     * The free response at `spec.speed` from `spec.initial` ("tip-twist", "tip-plunge"
+     * or "mode:N"; size `amplitude`) over `duration` periods of ω_θ, `samples_per_period`
+     * samples each: exact samples of the linear system's e^{At} q̄(0).
+     */
+    timeResponse(spec: BemromTimeResponseSpec): BemromTimeResponse;
+    /**
+     * The aeroelastic system at `speed` (U/(bω_θ), in (0, 1000]) as `stateSpace` gives
+     * it, from this model: no rebuild.
+     */
+    stateSpace(speed: number): BemromStateSpace;
+    /**
+     * The configuration the model is of, completed with the defaults.
+     */
+    readonly config: BemromConfig;
+}
+
+/**
+ * The whole flutter analysis of a configuration (`Model.build(config).analyze()`).
+ * `on_progress(stage)` is called as
+ * each stage starts (mesh, influence, factorise, eigenanalysis, rom, structure,
+ * coupling, sweep); `timings` are milliseconds per stage from `performance.now()`
+ * where available.
+ */
+export function analyze(config: BemromConfig | undefined, on_progress: ((stage: string) => void) | undefined): BemromAnalysis;
+
+/**
+ * The branches of an `analyze` (or `typicalSection`) result as CSV, the CLI's layout:
+ * `branch,speed,damping,frequency`, one row a branch and speed.
+ */
+export function branchesCsv(result: { branches: BemromBranch[] }): string;
+
+/**
+ * The parameter table every form of the configuration is derived from: for each field
+ * its key (dotted for nested fields), symbol, meaning, unit and what is valid (markup
+ * with `_` subscripts), group, kind (`number`, `integer`, `choice`), default, range
+ * (ends for the default configuration, and the rule when an end depends on other
+ * fields), choices, CLI flag; with the groups, the mesh presets, the paper's cases and
+ * the stages an analysis announces.
+ */
+export function configSchema(): BemromSchema;
+
+/**
+ * The default configuration: the paper's case B, wing alone, aspect ratio 2, auto mesh.
+ */
+export function defaultConfig(): BemromConfig;
+
+/**
+ * Draws the panels of `mesh` (what `meshPanels` returns) on `canvas` in an oblique
+ * view from upstream, above and the tip side (so the tip cap shows): filled, shaded by
+ * their normal, far panels first (painter's order), coloured by component, with a legend
+ * and an axis triad.
+ */
+export function drawMesh(canvas: HTMLCanvasElement, mesh: BemromMeshPanels): void;
+
+/**
+ * Draws the root `root` (what `Model.root` returns) on the panels of `mesh` (what
+ * `meshPanels` returns for the same configuration) at `options.phase` (rad, default 0)
+ * and display `options.scale` (b for the largest displacement, default 0.3): the
+ * deformed wing coloured by ΔC_p (`options.colour`: "amplitude", "real" or
+ * "imaginary") with its colour bar, over the undeformed wing ghosted.
+ */
+export function drawMode(canvas: HTMLCanvasElement, mesh: BemromMeshPanels, root: BemromRoot, options: { phase?: number; scale?: number; colour?: "amplitude" | "real" | "imaginary" } | undefined): void;
+
+/**
+ * Draws the U-g and U-ω graphs of `analysis` (what `analyze` returns) on `canvas`:
+ * side by side when the canvas is wide, stacked otherwise, one colour per structural
+ * branch with a legend, the zero-damping line and the flutter point. `overlays`
+ * (`{section, wingAlone}`, both optional) are drawn dashed and lighter; `graphs:
+ * "damping"` in it draws the U-g graph alone, across the canvas.
+ */
+export function drawPlots(canvas: HTMLCanvasElement, analysis: BemromAnalysis, overlays: BemromOverlays | undefined): void;
+
+/**
+ * Draws a section of `root` plunging and pitching in 2-D at `options.phase`: the tip
+ * (or, with `options.section: true`, the root's asked station), thickness ratio
+ * `options.thickness` (default 0.12), elastic axis at `options.elastic_axis` (x in b
+ * from the leading edge, default 0.8), display `options.scale` (default 0.3), with the
+ * amplitudes and the phase of twist relative to plunge.
+ */
+export function drawSection(canvas: HTMLCanvasElement, root: BemromRoot, options: { phase?: number; scale?: number; thickness?: number; elastic_axis?: number; section?: boolean } | undefined): void;
+
+/**
+ * Draws a parameter study (what `studyResult` returns): U_F and U_D, and ω_F, against
+ * the field, one curve a series value, the current value and the branch switches
+ * marked; the CLI's `study --svg` figure.
+ */
+export function drawStudy(canvas: HTMLCanvasElement, result: BemromStudyResult): void;
+
+/**
+ * Draws a free response (what `Model.timeResponse` returns): the tip deflection and
+ * twist against time with the least-stable root's envelope.
+ */
+export function drawTimeResponse(canvas: HTMLCanvasElement, response: BemromTimeResponse): void;
+
+/**
+ * The figure `drawPlots` painted last, for tests and debugging (the page's end-to-end
+ * test reads back what the graphs show): `{width, height}` of the sheet in CSS pixels,
+ * `scale` (backing-store pixels a CSS pixel: devicePixelRatio), `frames` (each graph's
+ * `{graph: "damping" | "frequency", rect: [left, top, width, height], x: [lo, hi], y:
+ * [lo, hi]}`: a value v across is at left + (v − lo)/(hi − lo)·width) and `items`, the
+ * primitives in paint order as `{kind, data}` (see `render::figure::Primitive`); null
+ * before the first draw.
+ */
+export function lastPlotsFigure(): BemromDrawnFigure | null;
+
+/**
+ * The body panels of a configuration's mesh, for the page's mesh view: corners as a
+ * flat `Float64Array` (panel p, corner c, coordinate k at `12p + 3c + k`) and each
+ * panel's component (0 wing, 1 tip cap, 2 body) as a `Uint8Array` (typed arrays
+ * because the paper's mesh has 1616 panels: one copy, not 20 000 JS numbers), and the
+ * mesh view's caption.
+ */
+export function meshPanels(config: BemromConfig | undefined): BemromMeshPanels;
+
+/**
+ * The warning for a mesh coarser than the auto mesh of `config`'s wing, or `null`.
+ */
+export function meshWarning(config: BemromConfig | undefined): string | null;
+
+/**
+ * The flutter margin of an analysis (its `margin`) in the CLI's words: whether it
+ * clears 1.2 V_D, and why ("clears (U_F = 2.5000 = 1.250 V_D clears 1.2 V_D)").
+ */
+export function marginText(margin: BemromMargin): string;
+
+/**
+ * The two configurations whose flutter speeds give the error estimate of `config`'s
+ * (`speedError`): its mesh with 1.5× the chordwise panels, and with 1.5× the strips. A
+ * page may run them in other workers.
+ */
+export function refinedConfigs(config: BemromConfig | undefined): [BemromConfig, BemromConfig];
+
+/**
+ * A wing in SI units (the page's form: siSchema's fields) on `config` (its planform and
+ * numerics): `{config, reference, structure, air}`. Every error of the form at once,
+ * each naming its field; the configuration it makes is not validated here
+ * (`validateConfig` names the Table 1 field a wing puts out of range).
+ */
+export function siConfig(form: BemromSiForm, config: BemromConfig | undefined): BemromSiApplied;
+
+/**
+ * The inverse of siConfig for a kept reference: the SI form of the wing whose
+ * dimensionless parameters are `config`'s, with the chord, ω_θ and air of `reference`
+ * and the air's choice of `kept` (the form the reference came from).
+ */
+export function siForm(config: BemromConfig, kept: BemromSiForm, reference: BemromSiReference): BemromSiForm;
+
+/**
+ * The SI form of an `analyze` result for the reference of `structureConfig`: U_F,
+ * U_D, V_D and 1.2 V_D in m/s and knots (TAS and EAS, Mach at an altitude), f_F and the
+ * in-vacuo frequencies in Hz (the `si` field of the CLI's JSON with --structure).
+ */
+export function siResults(analysis: BemromAnalysis, reference: BemromSiReference): BemromSiResults;
+
+/**
+ * The SI form's table: for each field its key, symbol, meaning, unit and what is valid
+ * (markup), group, kind, default, range in the page's unit, the air's choices; the
+ * configuration's fields the form sets and those it reads.
+ */
+export function siSchema(): BemromSiSchema;
+
+/**
+ * The estimated discretisation error of a flutter speed (absolute, in bω_θ) from the
+ * flutter speeds of the two `refinedConfigs` runs, `[chordwise, spanwise]`.
+ */
+export function speedError(speed: number, refined: Float64Array | number[]): number;
+
+/**
+ * The aeroelastic system of `config` at `speed` (U/(bω_θ), in (0, 1000]) as a state
+ * space: `{speed, units, states, inputs, outputs, A, B, C, D, speed_form: {P0, P1, R0,
+ * R1, R2, E}}`, the matrices as arrays of rows; the CLI's `state-space --format json`.
+ * It builds the model: with one at hand, `model.stateSpace(speed)`.
+ */
+export function stateSpace(config: BemromConfig | undefined, speed: number): BemromStateSpace;
+
+/**
+ * A structure in SI units (the CLI's `--structure` object: ei, gj, mass, inertia,
+ * elastic_axis, centre_of_gravity, chord, semispan, and density unless `air` gives it)
+ * in the air `air` (`{altitude_km}` in the 1976 standard atmosphere, or `{density}` in
+ * kg/m³; undefined: the structure's density), applied to `config`: `{config, reference}`,
+ * the configuration to `analyze` and the reference `siResults` converts its results with.
+ */
+export function structureConfig(structure: any, air: { altitude_km?: number; density?: number } | undefined, config: BemromConfig | undefined): { config: BemromConfig; reference: BemromSiReference };
+
+/**
+ * A study result (what `studyResult` returns) as `bemrom study --format csv` gives it:
+ * one row a point.
+ */
+export function studyCsv(result: BemromStudyResult): string;
+
+/**
+ * The study figure of a result (what `drawStudy` paints) at `width` × `height` CSS
+ * pixels, as data: `{width, height, items}` (the primitives, as `lastPlotsFigure`'s).
+ */
+export function studyFigure(result: BemromStudyResult, width: number, height: number): any;
+
+/**
+ * Checks a parameter study of `config` (undefined: the default) and returns its plan:
+ * the fields, and each point's configuration in the order best run, for a pool of
+ * workers (`Model.studyPoint`). Throws an error naming the field (an unknown key as a
+ * configuration's; a value outside the field's range with its range; too many points,
+ * or an estimated time over ten minutes, as `study.values`).
+ */
+export function studyPlan(config: BemromConfig | undefined, spec: BemromStudySpec): BemromStudyPlan;
+
+/**
+ * The result of the study `plan` (what `studyPlan` returned) from its points' results
+ * (in the plan's order; `null` for a point not run, as after a cancel): the points
+ * curve by curve and the branch switches, as `bemrom study` gives them.
+ */
+export function studyResult(plan: BemromStudyPlan, points: (BemromStudyPoint | null)[]): BemromStudyResult;
+
+/**
+ * The 2-D typical section of the same Table 1 parameters (`aero`: "theodorsen",
+ * "jones" or "steady"), for the page's overlay.
+ */
+export function typicalSection(config: BemromConfig | undefined, aero: "theodorsen" | "jones" | "steady"): BemromSectionResult;
+
+/**
+ * Validates a (possibly partial) configuration and returns it completed with the
+ * defaults; throws one `Error` whose `errors` property lists every invalid field as
+ * `{parameter, message}` (and whose `parameter` is the first one's).
+ */
+export function validateConfig(config: BemromConfig): BemromConfig;
