@@ -5,7 +5,7 @@
 // counts of the mesh fields.
 import { meshPanels } from '../pkg/bemrom.js';
 import { $ } from './dom.js';
-import { plain } from './format.js';
+import { html, plain } from './markup.js';
 import { makeLive } from './live.js';
 
 // From configSchema(): the parameters in the order the form shows them, the fixed mesh
@@ -57,14 +57,14 @@ export function build(s, d) {
       const label = document.createElement('label');
       label.className = 'sym';
       label.htmlFor = id;
-      label.innerHTML = p.symbol_html;
+      label.innerHTML = html(p.symbol);
       const what = document.createElement('span');
       what.className = 'what';
-      what.innerHTML = p.meaning_html;
+      what.innerHTML = html(p.meaning);
       const range = document.createElement('span');
       range.className = 'range';
       if (p.kind === 'choice') range.textContent = p.note;
-      else range.innerHTML = `valid ${p.valid_html}`;
+      else range.innerHTML = `valid ${html(p.valid)}`;
       what.append(range);
       let c;
       if (p.kind === 'choice') {
@@ -82,7 +82,7 @@ export function build(s, d) {
       if (p.kind !== 'choice') {
         const unit = document.createElement('span');
         unit.className = 'unit';
-        unit.innerHTML = p.unit_html;
+        unit.innerHTML = html(p.unit);
         row.append(unit);
       }
       fs.append(row);
@@ -178,7 +178,7 @@ export function readForm() {
     // With auto or a preset the counts only show its counts.
     if (isCount(p.key) && !custom) continue;
     const v = Number(text.replace('−', '-'));
-    if (text === '' || !Number.isFinite(v)) bad.push([p.key, `enter a number (valid ${plain(p.valid_html)})`]);
+    if (text === '' || !Number.isFinite(v)) bad.push([p.key, `enter a number (valid ${plain(p.valid)})`]);
     else if (p.kind === 'integer' && !Number.isInteger(v)) bad.push([p.key, 'enter a whole number']);
     else setPath(config, p.key, v);
   }

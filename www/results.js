@@ -3,11 +3,12 @@
 // table (U_F, ω_F, k_F, the branch, U_D, the references, the flutter margin, the
 // in-vacuo frequencies, the mesh, the timings; in SI units too for a wing in SI), and
 // what the page offers to download of them: the CSV of the branches, the JSON of the
-// run and the state space at a chosen speed.
-import { branchesCsv, defaultConfig, drawPlots, siResults, stateSpace, typicalSection } from '../pkg/bemrom.js';
+// run and the state space at a chosen speed (from the analysis worker's model).
+import { branchesCsv, defaultConfig, drawPlots, marginText, siResults, typicalSection } from '../pkg/bemrom.js';
 import { $, download } from './dom.js';
 import { fmt } from './format.js';
 import * as modeView from './modeview.js';
+import { ANALYSIS, post } from './pool.js';
 
 let last = null; // { config, reference, analysis, wing, section, sectionError, si }
 
@@ -96,15 +97,15 @@ export function show(graphs = true) {
   if (graphs) redraw();
 }
 
-// U_F/V_D and whether it clears 1.2 V_D (14 CFR 23.629(c)), with a design dive speed.
+// U_F/V_D and whether it clears 1.2 V_D (14 CFR 23.629(c)), with a design dive speed:
+// the CLI's words (marginText).
 function showMargin(r) {
   const m = r.margin;
   $('row-margin').hidden = !m;
   if (!m) return;
-  const word = m.clears === true ? 'clears 1.2 V_D' : m.clears === false ? 'does not clear 1.2 V_D' : 'cannot tell';
   $('margin').textContent = m.ratio == null ? '–' : fmt(m.ratio, 3);
   $('margin').dataset.clears = String(m.clears);
-  $('margin-verdict').textContent = `${word}: ${m.verdict}`;
+  $('margin-verdict').textContent = marginText(m);
 }
 
 // The results in SI units beside the dimensionless ones (siResults: the core's
@@ -152,20 +153,21 @@ function showStateSpace(r) {
   $('ss-note').textContent = '';
 }
 
-// The system of the results' configuration at the chosen speed (stateSpace builds the
-// model again, as long as an analysis: the note shows while it runs).
+// The system of the results' configuration at the chosen speed, from the analysis
+// worker's model of it (model.stateSpace: no rebuild; the worker builds one only when
+// its model is of another configuration).
 function downloadStateSpace() {
   const speed = Number($('ss-speed').value.replace('−', '-'));
-  $('ss-note').textContent = 'building…';
-  setTimeout(() => {
-    try {
-      const s = stateSpace(last.config, speed);
+  $('ss-note').textContent = 'computing…';
+  post(ANALYSIS, { type: 'state-space', config: last.config, speed }, (data) => {
+    if (data.type === 'state-space') {
+      const s = data.stateSpace;
       download(`bemrom-state-space-U${speed}.json`, 'application/json', JSON.stringify(s, null, 2));
       $('ss-note').textContent = `${s.states.length} states, ${s.inputs.length} inputs, ${s.outputs.length} outputs`;
-    } catch (e) {
-      $('ss-note').textContent = e.message;
+    } else {
+      $('ss-note').textContent = data.type === 'lost' ? 'cancelled' : data.error.message;
     }
-  }, 20);
+  });
 }
 
 // The run as JSON: its configuration, the analysis (with the estimate shown, its

@@ -17,7 +17,7 @@
 // fills this view (press Run study).
 import { studyPlan, studyResult, studyCsv, drawStudy } from '../pkg/bemrom.js';
 import { $, copyLink, download } from './dom.js';
-import { plain } from './format.js';
+import { plain } from './markup.js';
 import { MAX_STUDY, post, size as poolSize, studySlot } from './pool.js';
 // The paper's conclusion (§V): the flutter speed against the aspect ratio, wing alone
 // and with the D/c 0.4 body.
@@ -32,7 +32,7 @@ const numeric = () => opts.params().filter((p) => p.kind !== 'choice');
 function options(select, withNone) {
   select.replaceChildren();
   if (withNone) select.append(new Option('(none)', ''));
-  for (const p of numeric()) select.append(new Option(`${plain(p.symbol_html)} — ${p.key}`, p.key));
+  for (const p of numeric()) select.append(new Option(`${plain(p.symbol)} — ${p.key}`, p.key));
 }
 
 // Sensible ends for a field: half to one and a half times its current value, within its
@@ -194,7 +194,7 @@ function drawSoon() {
 function draw() {
   if (!job) return;
   try {
-    job.result = studyResult(job.config, job.spec, job.results);
+    job.result = studyResult(job.plan, job.results);
   } catch (e) {
     showError(e.message);
     return;

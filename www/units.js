@@ -6,7 +6,8 @@
 // read-only. (The results in SI units are results.js's.)
 import { siConfig, siForm } from '../pkg/bemrom.js';
 import { $ } from './dom.js';
-import { fmt, plain } from './format.js';
+import { fmt } from './format.js';
+import { html, plain } from './markup.js';
 import { control, getPath, readForm } from './form.js';
 import { makeLive } from './live.js';
 
@@ -51,14 +52,14 @@ export function init(si, onSwitch) {
       const label = document.createElement('label');
       label.className = 'sym';
       label.htmlFor = id;
-      label.innerHTML = f.symbol_html;
+      label.innerHTML = html(f.symbol);
       const what = document.createElement('span');
       what.className = 'what';
-      what.innerHTML = f.meaning_html;
+      what.innerHTML = html(f.meaning);
       const range = document.createElement('span');
       range.className = 'range';
       if (f.kind === 'choice') range.textContent = f.note;
-      else range.innerHTML = `valid ${f.valid_html}${f.note ? `; ${f.note}` : ''}`;
+      else range.innerHTML = `valid ${html(f.valid)}${f.note ? `; ${f.note}` : ''}`;
       what.append(range);
       let c;
       if (f.kind === 'choice') {
@@ -77,7 +78,7 @@ export function init(si, onSwitch) {
       if (f.kind !== 'choice') {
         const unit = document.createElement('span');
         unit.className = 'unit';
-        unit.innerHTML = f.unit_html;
+        unit.innerHTML = html(f.unit);
         row.append(unit);
         if (f.rebuilds === 'structure') makeLive(c, false);
       }
@@ -130,7 +131,7 @@ function read() {
     const shown = !c.closest('.field').hidden;
     if (text === '' && f.kind === 'optional' && !(f.when && shown)) continue;
     if (text === '' || !Number.isFinite(v)) {
-      if (shown) bad.push([f.key, `enter a number (valid ${plain(f.valid_html)} ${plain(f.unit_html)})`]);
+      if (shown) bad.push([f.key, `enter a number (valid ${plain(f.valid)} ${plain(f.unit)})`]);
     } else form[f.key] = v;
   }
   return { form, bad };

@@ -7,8 +7,8 @@
 //
 // The worker keeps the model of its last analysis (the JS API's Model handle): the next
 // analysis redoes only what the changed fields need (a Table 1 field keeps the
-// aerodynamic ROM), and the mode view's questions (`root`, `time`) are answered from it
-// without a rebuild.
+// aerodynamic ROM), and the page's questions about the results (the mode view's `root`
+// and `time`, the download's `state-space`) are answered from it without a rebuild.
 import init, { analyze, Model, defaultConfig } from '../pkg/bemrom.js';
 // Errors cross postMessage as plain data (the fields the page marks kept).
 import { plainError as plain } from '../pkg/plain-error.js';
@@ -72,6 +72,23 @@ self.onmessage = async ({ data }) => {
       self.postMessage({ id: data.id, type: 'study-point', index: data.index, point });
     } catch (e) {
       self.postMessage({ id: data.id, type: 'study-point-error', index: data.index, error: plain(e) });
+    }
+    return;
+  }
+  // The state space of the results' configuration: the kept model's, unless an analysis
+  // since (a failed one, or one whose result the page has not shown yet) changed it.
+  if (data.type === 'state-space') {
+    await ready;
+    try {
+      const same = model && JSON.stringify(model.config) === JSON.stringify(data.config);
+      const m = same ? model : Model.build(data.config);
+      try {
+        self.postMessage({ id: data.id, type: 'state-space', stateSpace: m.stateSpace(data.speed) });
+      } finally {
+        if (!same) m.free();
+      }
+    } catch (e) {
+      self.postMessage({ id: data.id, type: 'state-space-error', error: plain(e) });
     }
     return;
   }

@@ -371,15 +371,11 @@ try {
   assert.ok(mesh.n > 0.02 * mesh.total, `the mesh view is blank (${mesh.n} of ${mesh.total} pixels)`);
 
   // The form is the schema's: one .field a parameter, in configSchema()'s order, each
-  // printing the schema's symbol and what is valid.
+  // printing the schema's symbol and what is valid (its markup rendered: markup.js).
   const form = await page.evaluate(async () => {
     const { configSchema } = await import('../pkg/bemrom.js');
+    const { html, plain } = await import('./markup.js');
     const schema = configSchema();
-    const text = (html) => {
-      const t = document.createElement('template');
-      t.innerHTML = html;
-      return t.content.textContent;
-    };
     const rows = [...document.querySelectorAll('#groups .field')];
     return {
       keys: rows.map((r) => r.dataset.key),
@@ -394,9 +390,9 @@ try {
         if (!row) return [];
         const sym = row.querySelector('.sym').innerHTML;
         const range = row.querySelector('.range').textContent;
-        const want = p.kind === 'choice' ? p.note : `valid ${text(p.valid_html)}`;
+        const want = p.kind === 'choice' ? p.note : `valid ${plain(p.valid)}`;
         const out = [];
-        if (sym !== p.symbol_html) out.push(`${p.key}: symbol ${sym} ≠ ${p.symbol_html}`);
+        if (sym !== html(p.symbol)) out.push(`${p.key}: symbol ${sym} ≠ ${html(p.symbol)}`);
         if (range !== want) out.push(`${p.key}: range ${range} ≠ ${want}`);
         if (p.kind === 'choice') {
           const opts = [...row.querySelectorAll('option')].map((o) => `${o.value}=${o.textContent}`);
@@ -452,7 +448,7 @@ try {
       for (const [v, refused] of cases) {
         checked++;
         if (names(at(v), p.key) !== refused) {
-          bad.push(`${p.key} = ${v}: the schema's range ${p.valid_html} says ${refused ? 'invalid' : 'valid'}`);
+          bad.push(`${p.key} = ${v}: the schema's range ${p.valid} says ${refused ? 'invalid' : 'valid'}`);
         }
       }
     }
