@@ -1,76 +1,5 @@
 /* tslint:disable */
 /* eslint-disable */
-
-/** A parameter study: a numeric field's values (a list, "MIN:MAX:N" or "V1,V2,…", or
- * {min, max, count}), and optionally a second field with a few values, one curve each. */
-export interface BemromStudySpec {
-    param: string;
-    values: number[] | string | { min: number; max: number; count: number };
-    series?: { param: string; values: number[] | string | { min: number; max: number; count: number } };
-}
-/** A field of a study: key, symbol (markup), unit, its value in the base configuration, the values studied. */
-export interface BemromStudyField { key: string; symbol: string; unit: string; current: number; values: number[] }
-/** One point of a study's work order. */
-export interface BemromStudyPlannedPoint { value: number; series?: number; label: string; config: BemromConfig }
-/** A checked study: its points in the order best run (neighbours sharing the aerodynamic ROM together). */
-export interface BemromStudyPlan {
-    param: BemromStudyField; series?: BemromStudyField; points: BemromStudyPlannedPoint[];
-    /** Estimated CPU seconds on one core of the development machine. */
-    seconds: number;
-}
-/** One point's result: `flutter` as the analysis report has it; U_D; the stages that ran. */
-export interface BemromStudyPoint {
-    value: number; series?: number; flutter: BemromFlutterPoint | null; divergence: number | null;
-    warnings: string[]; stages: string[];
-}
-/** Where the flutter branch changes along a curve: between two neighbouring points. */
-export interface BemromStudySwitch { series?: number; between: [number, number]; from: number; to: number }
-/** A study's result: the points curve by curve, the branch switches. */
-export interface BemromStudyResult {
-    param: BemromStudyField; series?: BemromStudyField; points: BemromStudyPoint[]; switches: BemromStudySwitch[];
-}
-
-
-
-/** One field of siSchema(): the SI form's table (src/structure/si_form.rs). `kind`
- *  "optional" may be left out (the tip's values: the root's; V_D: none); `when` shows a
- *  field only for that value of another (the air's choice); `range` and `open` in the
- *  page's unit. */
-export interface BemromSiField {
-    key: string; symbol: string; symbol_html: string; meaning: string; meaning_html: string;
-    unit: string; unit_html: string; group: string; kind: "number" | "optional" | "choice";
-    default: number | null; range: [number, number] | null; open: [boolean, boolean]; valid_html: string;
-    choices: { value: string; label: string }[] | null; when: [string, string] | null; note: string;
-    rebuilds: "aerodynamics" | "structure";
-}
-/** What siSchema returns: the groups, the fields, the configuration's fields the form
- *  sets (`replaces`) and those the conversion reads (`reads`: the planform's). */
-export interface BemromSiSchema { groups: string[]; fields: BemromSiField[]; replaces: string[]; reads: string[] }
-/** The SI form's values in the page's units (e.a. and c.g. in % of the chord, the
- *  altitude in km); the tip's values, the altitude, the density and V_D optional. */
-export interface BemromSiForm {
-    chord: number; semispan: number; ei: number; ei_tip?: number | null; gj: number; gj_tip?: number | null;
-    mass: number; mass_tip?: number | null; inertia: number; inertia_tip?: number | null;
-    elastic_axis: number; centre_of_gravity: number; air?: "altitude" | "density";
-    altitude?: number | null; density?: number | null; dive_speed_eas?: number | null;
-}
-/** What siConfig returns: the configuration to analyze, the reference siResults and
- *  drawPlots take, the same wing as a `--structure` file and the air as the CLI's flags. */
-export interface BemromSiApplied {
-    config: BemromConfig; reference: BemromSiReference;
-    structure: { ei: number; gj: number; mass: number; inertia: number; elastic_axis: number; centre_of_gravity: number;
-    chord: number; semispan: number; density: number; ei_tip?: number; gj_tip?: number; mass_tip?: number; inertia_tip?: number };
-    air: { altitude_km?: number; density?: number };
-    /** bω_θ in m/s, and the sweep's first and last speeds in m/s TAS. */
-    speed_scale: number; speeds_tas: [number, number];
-}
-export interface BemromOverlays {
-    /** An SI reference (siConfig's or structureConfig's): the speed axis in m/s TAS. */
-    reference?: BemromSiReference | null;
-}
-
-
-
 /** Panels per surface: a preset or explicit counts. */
 export type BemromMesh = "auto" | "coarse" | "medium" | "paper" | { chordwise: number; spanwise: number };
 /** The configuration (every field optional on input; see the README's parameter table). */
@@ -140,16 +69,16 @@ export interface BemromSectionResult {
 /** One entry of an Error's `errors` list: the configuration field (null when the error
  *  is about no one field) and the message. */
 export interface BemromFieldError { parameter: string | null; message: string }
-/** One parameter of configSchema(): symbol, meaning and unit as markup (`_` subscripts)
- *  and as HTML; the range's ends for the default configuration, with the rule when an
- *  end depends on other fields. */
+/** One parameter of configSchema(): symbol, meaning, unit and what is valid as markup
+ *  (`_` subscripts); the range's ends for the default configuration, with the rule when
+ *  an end depends on other fields. */
 export interface BemromParam {
-    key: string; symbol: string; symbol_html: string; meaning: string; meaning_html: string;
-    unit: string; unit_html: string; group: string; kind: "number" | "integer" | "choice";
+    key: string; symbol: string; meaning: string;
+    unit: string; group: string; kind: "number" | "integer" | "choice";
     default: number | string;
     range: { lo: number; hi: number; open_lo: boolean; open_hi: boolean; lo_rule: string | null; hi_rule: string | null } | null;
     choices: { value: string; label: string }[] | null;
-    rule: string | null; valid_html: string; with_body: boolean; flag: string; note: string;
+    rule: string | null; valid: string; with_body: boolean; flag: string; note: string;
     /** What a change of it makes Model.analyze(config) redo. */
     rebuilds: "aerodynamics" | "structure" | "sweep";
 }
@@ -161,11 +90,11 @@ export interface BemromSchema {
     stages: string[];
 }
 /** What meshPanels returns: 4 corners × (x, y, z) per body panel, in semichords (the
- *  chord is 2, x downstream, y spanwise from the root, z up), and each panel's component
- *  as an index into component_names. */
+ *  chord is 2, x downstream, y spanwise from the root, z up), each panel's component
+ *  as an index into component_names, and the mesh view's caption. */
 export interface BemromMeshPanels {
     count: number; corners: Float64Array; components: Uint8Array;
-    component_names: ["wing", "tip cap", "body"]; chordwise: number; spanwise: number;
+    component_names: ["wing", "tip cap", "body"]; chordwise: number; spanwise: number; caption: string;
 }
 /** What lastPlotsFigure returns: the figure drawPlots painted last (CSS pixels, y down),
  *  the canvas's backing-store pixels a CSS pixel, each graph's data-to-pixel frame and
@@ -205,16 +134,77 @@ export interface BemromOverlays {
     selected?: { speed: number; damping: number; frequency: number } | null;
     /** "damping": the U-g graph alone across the canvas; "both" (the default): U-g and U-ω. */
     graphs?: "both" | "damping";
+    /** An SI reference (siConfig's or structureConfig's): the speed axis in m/s TAS. */
+    reference?: BemromSiReference | null;
 }
-
-
+/** One field of siSchema(): the SI form's table (src/structure/si_form.rs), symbol,
+ *  meaning, unit and what is valid as markup. `kind` "optional" may be left out (the
+ *  tip's values: the root's; V_D: none); `when` shows a field only for that value of
+ *  another (the air's choice); `range` and `open` in the page's unit. */
+export interface BemromSiField {
+    key: string; symbol: string; meaning: string;
+    unit: string; group: string; kind: "number" | "optional" | "choice";
+    default: number | null; range: [number, number] | null; open: [boolean, boolean]; valid: string;
+    choices: { value: string; label: string }[] | null; when: [string, string] | null; note: string;
+    rebuilds: "aerodynamics" | "structure";
+}
+/** What siSchema returns: the groups, the fields, the configuration's fields the form
+ *  sets (`replaces`) and those the conversion reads (`reads`: the planform's). */
+export interface BemromSiSchema { groups: string[]; fields: BemromSiField[]; replaces: string[]; reads: string[] }
+/** The SI form's values in the page's units (e.a. and c.g. in % of the chord, the
+ *  altitude in km); the tip's values, the altitude, the density and V_D optional. */
+export interface BemromSiForm {
+    chord: number; semispan: number; ei: number; ei_tip?: number | null; gj: number; gj_tip?: number | null;
+    mass: number; mass_tip?: number | null; inertia: number; inertia_tip?: number | null;
+    elastic_axis: number; centre_of_gravity: number; air?: "altitude" | "density";
+    altitude?: number | null; density?: number | null; dive_speed_eas?: number | null;
+}
+/** What siConfig returns: the configuration to analyze, the reference siResults and
+ *  drawPlots take, the same wing as a `--structure` file and the air as the CLI's flags. */
+export interface BemromSiApplied {
+    config: BemromConfig; reference: BemromSiReference;
+    structure: { ei: number; gj: number; mass: number; inertia: number; elastic_axis: number; centre_of_gravity: number;
+    chord: number; semispan: number; density: number; ei_tip?: number; gj_tip?: number; mass_tip?: number; inertia_tip?: number };
+    air: { altitude_km?: number; density?: number };
+    /** bω_θ in m/s, and the sweep's first and last speeds in m/s TAS. */
+    speed_scale: number; speeds_tas: [number, number];
+}
+/** A parameter study: a numeric field's values (a list, "MIN:MAX:N" or "V1,V2,…", or
+ * {min, max, count}), and optionally a second field with a few values, one curve each. */
+export interface BemromStudySpec {
+    param: string;
+    values: number[] | string | { min: number; max: number; count: number };
+    series?: { param: string; values: number[] | string | { min: number; max: number; count: number } };
+}
+/** A field of a study: key, symbol (markup), unit, its value in the base configuration, the values studied. */
+export interface BemromStudyField { key: string; symbol: string; unit: string; current: number; values: number[] }
+/** One point of a study's work order. */
+export interface BemromStudyPlannedPoint { value: number; series?: number; label: string; config: BemromConfig }
+/** A checked study: its points in the order best run (neighbours sharing the aerodynamic ROM together). */
+export interface BemromStudyPlan {
+    param: BemromStudyField; series?: BemromStudyField; points: BemromStudyPlannedPoint[];
+    /** Estimated CPU seconds on one core of the development machine. */
+    seconds: number;
+}
+/** One point's result: `flutter` as the analysis report has it; U_D; the stages that ran. */
+export interface BemromStudyPoint {
+    value: number; series?: number; flutter: BemromFlutterPoint | null; divergence: number | null;
+    warnings: string[]; stages: string[];
+}
+/** Where the flutter branch changes along a curve: between two neighbouring points. */
+export interface BemromStudySwitch { series?: number; between: [number, number]; from: number; to: number }
+/** A study's result: the points curve by curve, the branch switches. */
+export interface BemromStudyResult {
+    param: BemromStudyField; series?: BemromStudyField; points: BemromStudyPoint[]; switches: BemromStudySwitch[];
+}
 
 /**
  * The model handle for JavaScript: `Model.build(config, onProgress?)` builds once;
  * `analyze(config?)` sweeps (after an update that redoes only what the changed fields
  * need: `timings` lists the stages that ran), `root(speed, branch, options?)` gives
- * the motion and pressure of one root, `timeResponse(spec)` the free response, and
- * `free()` releases it. The one-shot `analyze` is `Model.build(c).analyze()`.
+ * the motion and pressure of one root, `timeResponse(spec)` the free response,
+ * `stateSpace(speed)` the system, `studyPoint(point)` a study's point, and `free()`
+ * releases it. The one-shot `analyze` is `Model.build(c).analyze()`.
  */
 export class Model {
     private constructor();
@@ -254,13 +244,19 @@ export class Model {
      */
     timeResponse(spec: BemromTimeResponseSpec): BemromTimeResponse;
     /**
+     * The aeroelastic system at `speed` (U/(bω_θ), in (0, 1000]) as `stateSpace` gives
+     * it, from this model: no rebuild.
+     */
+    stateSpace(speed: number): BemromStateSpace;
+    /**
      * The configuration the model is of, completed with the defaults.
      */
     readonly config: BemromConfig;
 }
 
 /**
- * The whole flutter analysis of a configuration. `on_progress(stage)` is called as
+ * The whole flutter analysis of a configuration (`Model.build(config).analyze()`).
+ * `on_progress(stage)` is called as
  * each stage starts (mesh, influence, factorise, eigenanalysis, rom, structure,
  * coupling, sweep); `timings` are milliseconds per stage from `performance.now()`
  * where available.
@@ -275,8 +271,8 @@ export function branchesCsv(result: { branches: BemromBranch[] }): string;
 
 /**
  * The parameter table every form of the configuration is derived from: for each field
- * its key (dotted for nested fields), symbol, meaning, unit (plain markup with `_`
- * subscripts and as HTML), group, kind (`number`, `integer`, `choice`), default, range
+ * its key (dotted for nested fields), symbol, meaning, unit and what is valid (markup
+ * with `_` subscripts), group, kind (`number`, `integer`, `choice`), default, range
  * (ends for the default configuration, and the rule when an end depends on other
  * fields), choices, CLI flag; with the groups, the mesh presets, the paper's cases and
  * the stages an analysis announces.
@@ -284,7 +280,7 @@ export function branchesCsv(result: { branches: BemromBranch[] }): string;
 export function configSchema(): BemromSchema;
 
 /**
- * The default configuration: the paper's case B, wing alone, aspect ratio 2, coarse mesh.
+ * The default configuration: the paper's case B, wing alone, aspect ratio 2, auto mesh.
  */
 export function defaultConfig(): BemromConfig;
 
@@ -350,8 +346,9 @@ export function lastPlotsFigure(): BemromDrawnFigure | null;
 /**
  * The body panels of a configuration's mesh, for the page's mesh view: corners as a
  * flat `Float64Array` (panel p, corner c, coordinate k at `12p + 3c + k`) and each
- * panel's component (0 wing, 1 tip cap, 2 body) as a `Uint8Array`. Typed arrays
- * because the paper's mesh has 1616 panels: one copy, not 20 000 JS numbers.
+ * panel's component (0 wing, 1 tip cap, 2 body) as a `Uint8Array` (typed arrays
+ * because the paper's mesh has 1616 panels: one copy, not 20 000 JS numbers), and the
+ * mesh view's caption.
  */
 export function meshPanels(config: BemromConfig | undefined): BemromMeshPanels;
 
@@ -359,6 +356,12 @@ export function meshPanels(config: BemromConfig | undefined): BemromMeshPanels;
  * The warning for a mesh coarser than the auto mesh of `config`'s wing, or `null`.
  */
 export function meshWarning(config: BemromConfig | undefined): string | null;
+
+/**
+ * The flutter margin of an analysis (its `margin`) in the CLI's words: whether it
+ * clears 1.2 V_D, and why ("clears (U_F = 2.5000 = 1.250 V_D clears 1.2 V_D)").
+ */
+export function marginText(margin: BemromMargin): string;
 
 /**
  * The two configurations whose flutter speeds give the error estimate of `config`'s
@@ -390,9 +393,9 @@ export function siForm(config: BemromConfig, kept: BemromSiForm, reference: Bemr
 export function siResults(analysis: BemromAnalysis, reference: BemromSiReference): BemromSiResults;
 
 /**
- * The SI form's table: for each field its key, symbol, meaning, unit (markup and HTML),
- * group, kind, default, range in the page's unit, the air's choices; the configuration's
- * fields the form sets and those it reads.
+ * The SI form's table: for each field its key, symbol, meaning, unit and what is valid
+ * (markup), group, kind, default, range in the page's unit, the air's choices; the
+ * configuration's fields the form sets and those it reads.
  */
 export function siSchema(): BemromSiSchema;
 
@@ -406,6 +409,7 @@ export function speedError(speed: number, refined: Float64Array | number[]): num
  * The aeroelastic system of `config` at `speed` (U/(bω_θ), in (0, 1000]) as a state
  * space: `{speed, units, states, inputs, outputs, A, B, C, D, speed_form: {P0, P1, R0,
  * R1, R2, E}}`, the matrices as arrays of rows; the CLI's `state-space --format json`.
+ * It builds the model: with one at hand, `model.stateSpace(speed)`.
  */
 export function stateSpace(config: BemromConfig | undefined, speed: number): BemromStateSpace;
 
@@ -440,11 +444,11 @@ export function studyFigure(result: BemromStudyResult, width: number, height: nu
 export function studyPlan(config: BemromConfig | undefined, spec: BemromStudySpec): BemromStudyPlan;
 
 /**
- * The result of the study of `config` and `spec` from its points' results (in the
- * plan's order; `null` for a point not run, as after a cancel): the points curve by
- * curve and the branch switches, as `bemrom study` gives them.
+ * The result of the study `plan` (what `studyPlan` returned) from its points' results
+ * (in the plan's order; `null` for a point not run, as after a cancel): the points
+ * curve by curve and the branch switches, as `bemrom study` gives them.
  */
-export function studyResult(config: BemromConfig | undefined, spec: BemromStudySpec, points: (BemromStudyPoint | null)[]): BemromStudyResult;
+export function studyResult(plan: BemromStudyPlan, points: (BemromStudyPoint | null)[]): BemromStudyResult;
 
 /**
  * The 2-D typical section of the same Table 1 parameters (`aero`: "theodorsen",
@@ -458,6 +462,8 @@ export function typicalSection(config: BemromConfig | undefined, aero: "theodors
  * `{parameter, message}` (and whose `parameter` is the first one's).
  */
 export function validateConfig(config: BemromConfig): BemromConfig;
+
+
 
 export type InitInput = RequestInfo | URL | Response | BufferSource | WebAssembly.Module;
 
@@ -475,12 +481,14 @@ export interface InitOutput {
     readonly drawStudy: (a: any, b: any) => [number, number];
     readonly drawTimeResponse: (a: any, b: any) => [number, number];
     readonly lastPlotsFigure: () => [number, number, number];
+    readonly marginText: (a: any) => [number, number, number, number];
     readonly meshPanels: (a: any) => [number, number, number];
     readonly meshWarning: (a: any) => [number, number, number];
     readonly model_analyze: (a: number, b: any, c: number) => [number, number, number];
     readonly model_build: (a: any, b: number) => [number, number, number];
     readonly model_config: (a: number) => [number, number, number];
     readonly model_root: (a: number, b: number, c: number, d: any) => [number, number, number];
+    readonly model_stateSpace: (a: number, b: number) => [number, number, number];
     readonly model_studyPoint: (a: number, b: any) => [number, number, number];
     readonly model_timeResponse: (a: number, b: any) => [number, number, number];
     readonly refinedConfigs: (a: any) => [number, number, number];
@@ -494,7 +502,7 @@ export interface InitOutput {
     readonly studyCsv: (a: any) => [number, number, number, number];
     readonly studyFigure: (a: any, b: number, c: number) => [number, number, number];
     readonly studyPlan: (a: any, b: any) => [number, number, number];
-    readonly studyResult: (a: any, b: any, c: any) => [number, number, number];
+    readonly studyResult: (a: any, b: any) => [number, number, number];
     readonly typicalSection: (a: any, b: any) => [number, number, number];
     readonly validateConfig: (a: any) => [number, number, number];
     readonly __wbindgen_malloc: (a: number, b: number) => number;

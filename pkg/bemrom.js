@@ -1,11 +1,7 @@
 /* @ts-self-types="./bemrom.d.ts" */
 
 /**
- * The model handle for JavaScript: `Model.build(config, onProgress?)` builds once;
- * `analyze(config?)` sweeps (after an update that redoes only what the changed fields
- * need: `timings` lists the stages that ran), `root(speed, branch, options?)` gives
- * the motion and pressure of one root, `timeResponse(spec)` the free response, and
- * `free()` releases it. The one-shot `analyze` is `Model.build(c).analyze()`.
+ * `Model`: the model handle, built once and asked many questions without a rebuild.
  */
 export class Model {
     static __wrap(ptr) {
@@ -25,13 +21,10 @@ export class Model {
         wasm.__wbg_model_free(ptr, 0);
     }
     /**
-     * The sweep, as the one-shot `analyze` returns it. With a `config`, the model is
-     * first made that configuration's, redoing only the stages the changes need (a
-     * Table 1 field keeps the aerodynamic ROM); `timings` lists the stages that ran. On
-     * an invalid `config` it throws and the model is unchanged.
-     * @param {BemromConfig | undefined} config
-     * @param {((stage: string) => void) | undefined} on_progress
-     * @returns {BemromAnalysis}
+     * `model.analyze(config?, onProgress)`: the sweep, the model first updated to `config`.
+     * @param {any} config
+     * @param {Function | null} [on_progress]
+     * @returns {any}
      */
     analyze(config, on_progress) {
         const ret = wasm.model_analyze(this.__wbg_ptr, config, isLikeNone(on_progress) ? 0 : addToExternrefTable0(on_progress));
@@ -41,10 +34,9 @@ export class Model {
         return takeFromExternrefTable0(ret[0]);
     }
     /**
-     * Validates and builds the model of `config` (undefined: the default), calling
-     * `on_progress(stage)` as each stage starts (mesh … coupling).
-     * @param {BemromConfig | undefined} config
-     * @param {((stage: string) => void) | undefined} on_progress
+     * `Model.build(config, onProgress)`: the model of a configuration.
+     * @param {any} config
+     * @param {Function | null} [on_progress]
      * @returns {Model}
      */
     static build(config, on_progress) {
@@ -55,8 +47,8 @@ export class Model {
         return Model.__wrap(ret[0]);
     }
     /**
-     * The configuration the model is of, completed with the defaults.
-     * @returns {BemromConfig}
+     * `model.config`: the configuration the model is of.
+     * @returns {any}
      */
     get config() {
         const ret = wasm.model_config(this.__wbg_ptr);
@@ -66,15 +58,11 @@ export class Model {
         return takeFromExternrefTable0(ret[0]);
     }
     /**
-     * The root of `branch` (in-vacuo mode, 1 = the lowest) at `speed` (0: the in-vacuo
-     * mode): its eigenvalue, the tip section's and `options.station`'s (fraction of
-     * the span, default 1) plunge and twist with their phase, and as typed arrays the
-     * complex corner displacements (12 a panel, as `meshPanels`' corners) and ΔC_p on
-     * each panel.
+     * `model.root(speed, branch, options)`: one root's motion and pressure.
      * @param {number} speed
      * @param {number} branch
-     * @param {{ station?: number } | undefined} options
-     * @returns {BemromRoot}
+     * @param {any} options
+     * @returns {any}
      */
     root(speed, branch, options) {
         const ret = wasm.model_root(this.__wbg_ptr, speed, branch, options);
@@ -84,12 +72,21 @@ export class Model {
         return takeFromExternrefTable0(ret[0]);
     }
     /**
-     * One point of a study plan (`studyPlan(...).points[i]`): the model is made the
-     * point's configuration (a structural field keeps the aerodynamic ROM) and swept.
-     * Build the model on the first point's configuration (`Model.build(point.config)`):
-     * its build's stages are reported with that point.
-     * @param {BemromStudyPlannedPoint} point
-     * @returns {BemromStudyPoint}
+     * `model.stateSpace(speed)`: the aeroelastic system as a state space.
+     * @param {number} speed
+     * @returns {any}
+     */
+    stateSpace(speed) {
+        const ret = wasm.model_stateSpace(this.__wbg_ptr, speed);
+        if (ret[2]) {
+            throw takeFromExternrefTable0(ret[1]);
+        }
+        return takeFromExternrefTable0(ret[0]);
+    }
+    /**
+     * `model.studyPoint(point)`: one point of a study plan.
+     * @param {any} point
+     * @returns {any}
      */
     studyPoint(point) {
         const ret = wasm.model_studyPoint(this.__wbg_ptr, point);
@@ -99,11 +96,9 @@ export class Model {
         return takeFromExternrefTable0(ret[0]);
     }
     /**
-     * The free response at `spec.speed` from `spec.initial` ("tip-twist", "tip-plunge"
-     * or "mode:N"; size `amplitude`) over `duration` periods of ω_θ, `samples_per_period`
-     * samples each: exact samples of the linear system's e^{At} q̄(0).
-     * @param {BemromTimeResponseSpec} spec
-     * @returns {BemromTimeResponse}
+     * `model.timeResponse(spec)`: the free response.
+     * @param {any} spec
+     * @returns {any}
      */
     timeResponse(spec) {
         const ret = wasm.model_timeResponse(this.__wbg_ptr, spec);
@@ -116,13 +111,10 @@ export class Model {
 if (Symbol.dispose) Model.prototype[Symbol.dispose] = Model.prototype.free;
 
 /**
- * The whole flutter analysis of a configuration. `on_progress(stage)` is called as
- * each stage starts (mesh, influence, factorise, eigenanalysis, rom, structure,
- * coupling, sweep); `timings` are milliseconds per stage from `performance.now()`
- * where available.
- * @param {BemromConfig | undefined} config
- * @param {((stage: string) => void) | undefined} on_progress
- * @returns {BemromAnalysis}
+ * `analyze(config, onProgress)`: `Model.build(config).analyze()`.
+ * @param {any} config
+ * @param {Function | null} [on_progress]
+ * @returns {any}
  */
 export function analyze(config, on_progress) {
     const ret = wasm.analyze(config, isLikeNone(on_progress) ? 0 : addToExternrefTable0(on_progress));
@@ -133,9 +125,8 @@ export function analyze(config, on_progress) {
 }
 
 /**
- * The branches of an `analyze` (or `typicalSection`) result as CSV, the CLI's layout:
- * `branch,speed,damping,frequency`, one row a branch and speed.
- * @param {{ branches: BemromBranch[] }} result
+ * `branchesCsv(result)`: the branches as the CLI's CSV.
+ * @param {any} result
  * @returns {string}
  */
 export function branchesCsv(result) {
@@ -158,13 +149,8 @@ export function branchesCsv(result) {
 }
 
 /**
- * The parameter table every form of the configuration is derived from: for each field
- * its key (dotted for nested fields), symbol, meaning, unit (plain markup with `_`
- * subscripts and as HTML), group, kind (`number`, `integer`, `choice`), default, range
- * (ends for the default configuration, and the rule when an end depends on other
- * fields), choices, CLI flag; with the groups, the mesh presets, the paper's cases and
- * the stages an analysis announces.
- * @returns {BemromSchema}
+ * `configSchema()`: the parameter table and the stages of an analysis.
+ * @returns {any}
  */
 export function configSchema() {
     const ret = wasm.configSchema();
@@ -175,8 +161,8 @@ export function configSchema() {
 }
 
 /**
- * The default configuration: the paper's case B, wing alone, aspect ratio 2, coarse mesh.
- * @returns {BemromConfig}
+ * `defaultConfig()`: the default configuration.
+ * @returns {any}
  */
 export function defaultConfig() {
     const ret = wasm.defaultConfig();
@@ -187,12 +173,9 @@ export function defaultConfig() {
 }
 
 /**
- * Draws the panels of `mesh` (what `meshPanels` returns) on `canvas` in an oblique
- * view from upstream, above and the tip side (so the tip cap shows): filled, shaded by
- * their normal, far panels first (painter's order), coloured by component, with a legend
- * and an axis triad.
+ * `drawMesh(canvas, mesh)`: the panels of `meshPanels`.
  * @param {HTMLCanvasElement} canvas
- * @param {BemromMeshPanels} mesh
+ * @param {any} mesh
  */
 export function drawMesh(canvas, mesh) {
     const ret = wasm.drawMesh(canvas, mesh);
@@ -202,15 +185,11 @@ export function drawMesh(canvas, mesh) {
 }
 
 /**
- * Draws the root `root` (what `Model.root` returns) on the panels of `mesh` (what
- * `meshPanels` returns for the same configuration) at `options.phase` (rad, default 0)
- * and display `options.scale` (b for the largest displacement, default 0.3): the
- * deformed wing coloured by ΔC_p (`options.colour`: "amplitude", "real" or
- * "imaginary") with its colour bar, over the undeformed wing ghosted.
+ * `drawMode(canvas, mesh, root, options)`: a root's motion on the mesh, coloured by ΔC_p.
  * @param {HTMLCanvasElement} canvas
- * @param {BemromMeshPanels} mesh
- * @param {BemromRoot} root
- * @param {{ phase?: number; scale?: number; colour?: "amplitude" | "real" | "imaginary" } | undefined} options
+ * @param {any} mesh
+ * @param {any} root
+ * @param {any} options
  */
 export function drawMode(canvas, mesh, root, options) {
     const ret = wasm.drawMode(canvas, mesh, root, options);
@@ -220,14 +199,10 @@ export function drawMode(canvas, mesh, root, options) {
 }
 
 /**
- * Draws the U-g and U-ω graphs of `analysis` (what `analyze` returns) on `canvas`:
- * side by side when the canvas is wide, stacked otherwise, one colour per structural
- * branch with a legend, the zero-damping line and the flutter point. `overlays`
- * (`{section, wingAlone}`, both optional) are drawn dashed and lighter; `graphs:
- * "damping"` in it draws the U-g graph alone, across the canvas.
+ * `drawPlots(canvas, analysis, overlays)`: the U-g and U-ω graphs.
  * @param {HTMLCanvasElement} canvas
- * @param {BemromAnalysis} analysis
- * @param {BemromOverlays | undefined} overlays
+ * @param {any} analysis
+ * @param {any} overlays
  */
 export function drawPlots(canvas, analysis, overlays) {
     const ret = wasm.drawPlots(canvas, analysis, overlays);
@@ -237,14 +212,10 @@ export function drawPlots(canvas, analysis, overlays) {
 }
 
 /**
- * Draws a section of `root` plunging and pitching in 2-D at `options.phase`: the tip
- * (or, with `options.section: true`, the root's asked station), thickness ratio
- * `options.thickness` (default 0.12), elastic axis at `options.elastic_axis` (x in b
- * from the leading edge, default 0.8), display `options.scale` (default 0.3), with the
- * amplitudes and the phase of twist relative to plunge.
+ * `drawSection(canvas, root, options)`: a root's section in 2-D.
  * @param {HTMLCanvasElement} canvas
- * @param {BemromRoot} root
- * @param {{ phase?: number; scale?: number; thickness?: number; elastic_axis?: number; section?: boolean } | undefined} options
+ * @param {any} root
+ * @param {any} options
  */
 export function drawSection(canvas, root, options) {
     const ret = wasm.drawSection(canvas, root, options);
@@ -254,11 +225,9 @@ export function drawSection(canvas, root, options) {
 }
 
 /**
- * Draws a parameter study (what `studyResult` returns): U_F and U_D, and ω_F, against
- * the field, one curve a series value, the current value and the branch switches
- * marked; the CLI's `study --svg` figure.
+ * `drawStudy(canvas, result)`: a parameter study's figure.
  * @param {HTMLCanvasElement} canvas
- * @param {BemromStudyResult} result
+ * @param {any} result
  */
 export function drawStudy(canvas, result) {
     const ret = wasm.drawStudy(canvas, result);
@@ -268,10 +237,9 @@ export function drawStudy(canvas, result) {
 }
 
 /**
- * Draws a free response (what `Model.timeResponse` returns): the tip deflection and
- * twist against time with the least-stable root's envelope.
+ * `drawTimeResponse(canvas, response)`: a free response.
  * @param {HTMLCanvasElement} canvas
- * @param {BemromTimeResponse} response
+ * @param {any} response
  */
 export function drawTimeResponse(canvas, response) {
     const ret = wasm.drawTimeResponse(canvas, response);
@@ -281,14 +249,8 @@ export function drawTimeResponse(canvas, response) {
 }
 
 /**
- * The figure `drawPlots` painted last, for tests and debugging (the page's end-to-end
- * test reads back what the graphs show): `{width, height}` of the sheet in CSS pixels,
- * `scale` (backing-store pixels a CSS pixel: devicePixelRatio), `frames` (each graph's
- * `{graph: "damping" | "frequency", rect: [left, top, width, height], x: [lo, hi], y:
- * [lo, hi]}`: a value v across is at left + (v − lo)/(hi − lo)·width) and `items`, the
- * primitives in paint order as `{kind, data}` (see `render::figure::Primitive`); null
- * before the first draw.
- * @returns {BemromDrawnFigure | null}
+ * `lastPlotsFigure()`: what `drawPlots` painted last, or null.
+ * @returns {any}
  */
 export function lastPlotsFigure() {
     const ret = wasm.lastPlotsFigure();
@@ -299,12 +261,33 @@ export function lastPlotsFigure() {
 }
 
 /**
- * The body panels of a configuration's mesh, for the page's mesh view: corners as a
- * flat `Float64Array` (panel p, corner c, coordinate k at `12p + 3c + k`) and each
- * panel's component (0 wing, 1 tip cap, 2 body) as a `Uint8Array`. Typed arrays
- * because the paper's mesh has 1616 panels: one copy, not 20 000 JS numbers.
- * @param {BemromConfig | undefined} config
- * @returns {BemromMeshPanels}
+ * `marginText(margin)`: an analysis's flutter margin in the CLI's words.
+ * @param {any} margin
+ * @returns {string}
+ */
+export function marginText(margin) {
+    let deferred2_0;
+    let deferred2_1;
+    try {
+        const ret = wasm.marginText(margin);
+        var ptr1 = ret[0];
+        var len1 = ret[1];
+        if (ret[3]) {
+            ptr1 = 0; len1 = 0;
+            throw takeFromExternrefTable0(ret[2]);
+        }
+        deferred2_0 = ptr1;
+        deferred2_1 = len1;
+        return getStringFromWasm0(ptr1, len1);
+    } finally {
+        wasm.__wbindgen_free(deferred2_0, deferred2_1, 1);
+    }
+}
+
+/**
+ * `meshPanels(config)`: the mesh view's panels (typed arrays) and caption.
+ * @param {any} config
+ * @returns {any}
  */
 export function meshPanels(config) {
     const ret = wasm.meshPanels(config);
@@ -315,9 +298,9 @@ export function meshPanels(config) {
 }
 
 /**
- * The warning for a mesh coarser than the auto mesh of `config`'s wing, or `null`.
- * @param {BemromConfig | undefined} config
- * @returns {string | null}
+ * `meshWarning(config)`: the warning of a mesh coarser than the auto mesh, or null.
+ * @param {any} config
+ * @returns {any}
  */
 export function meshWarning(config) {
     const ret = wasm.meshWarning(config);
@@ -328,11 +311,9 @@ export function meshWarning(config) {
 }
 
 /**
- * The two configurations whose flutter speeds give the error estimate of `config`'s
- * (`speedError`): its mesh with 1.5× the chordwise panels, and with 1.5× the strips. A
- * page may run them in other workers.
- * @param {BemromConfig | undefined} config
- * @returns {[BemromConfig, BemromConfig]}
+ * `refinedConfigs(config)`: the two configurations of the error estimate.
+ * @param {any} config
+ * @returns {any}
  */
 export function refinedConfigs(config) {
     const ret = wasm.refinedConfigs(config);
@@ -343,13 +324,10 @@ export function refinedConfigs(config) {
 }
 
 /**
- * A wing in SI units (the page's form: siSchema's fields) on `config` (its planform and
- * numerics): `{config, reference, structure, air}`. Every error of the form at once,
- * each naming its field; the configuration it makes is not validated here
- * (`validateConfig` names the Table 1 field a wing puts out of range).
- * @param {BemromSiForm} form
- * @param {BemromConfig | undefined} config
- * @returns {BemromSiApplied}
+ * `siConfig(form, config)`: the SI form's wing on `config`.
+ * @param {any} form
+ * @param {any} config
+ * @returns {any}
  */
 export function siConfig(form, config) {
     const ret = wasm.siConfig(form, config);
@@ -360,13 +338,11 @@ export function siConfig(form, config) {
 }
 
 /**
- * The inverse of siConfig for a kept reference: the SI form of the wing whose
- * dimensionless parameters are `config`'s, with the chord, ω_θ and air of `reference`
- * and the air's choice of `kept` (the form the reference came from).
- * @param {BemromConfig} config
- * @param {BemromSiForm} kept
- * @param {BemromSiReference} reference
- * @returns {BemromSiForm}
+ * `siForm(config, kept, reference)`: the inverse of `siConfig` for a kept reference.
+ * @param {any} config
+ * @param {any} kept
+ * @param {any} reference
+ * @returns {any}
  */
 export function siForm(config, kept, reference) {
     const ret = wasm.siForm(config, kept, reference);
@@ -377,12 +353,10 @@ export function siForm(config, kept, reference) {
 }
 
 /**
- * The SI form of an `analyze` result for the reference of `structureConfig`: U_F,
- * U_D, V_D and 1.2 V_D in m/s and knots (TAS and EAS, Mach at an altitude), f_F and the
- * in-vacuo frequencies in Hz (the `si` field of the CLI's JSON with --structure).
- * @param {BemromAnalysis} analysis
- * @param {BemromSiReference} reference
- * @returns {BemromSiResults}
+ * `siResults(analysis, reference)`: an analysis in SI units.
+ * @param {any} analysis
+ * @param {any} reference
+ * @returns {any}
  */
 export function siResults(analysis, reference) {
     const ret = wasm.siResults(analysis, reference);
@@ -393,10 +367,8 @@ export function siResults(analysis, reference) {
 }
 
 /**
- * The SI form's table: for each field its key, symbol, meaning, unit (markup and HTML),
- * group, kind, default, range in the page's unit, the air's choices; the configuration's
- * fields the form sets and those it reads.
- * @returns {BemromSiSchema}
+ * `siSchema()`: the SI form's table.
+ * @returns {any}
  */
 export function siSchema() {
     const ret = wasm.siSchema();
@@ -407,8 +379,7 @@ export function siSchema() {
 }
 
 /**
- * The estimated discretisation error of a flutter speed (absolute, in bω_θ) from the
- * flutter speeds of the two `refinedConfigs` runs, `[chordwise, spanwise]`.
+ * `speedError(speed, [uc, us])`: the error estimate of a flutter speed.
  * @param {number} speed
  * @param {Float64Array | number[]} refined
  * @returns {number}
@@ -425,12 +396,10 @@ export function speedError(speed, refined) {
 }
 
 /**
- * The aeroelastic system of `config` at `speed` (U/(bω_θ), in (0, 1000]) as a state
- * space: `{speed, units, states, inputs, outputs, A, B, C, D, speed_form: {P0, P1, R0,
- * R1, R2, E}}`, the matrices as arrays of rows; the CLI's `state-space --format json`.
- * @param {BemromConfig | undefined} config
+ * `stateSpace(config, speed)`: the state space of a configuration (built for it).
+ * @param {any} config
  * @param {number} speed
- * @returns {BemromStateSpace}
+ * @returns {any}
  */
 export function stateSpace(config, speed) {
     const ret = wasm.stateSpace(config, speed);
@@ -441,15 +410,11 @@ export function stateSpace(config, speed) {
 }
 
 /**
- * A structure in SI units (the CLI's `--structure` object: ei, gj, mass, inertia,
- * elastic_axis, centre_of_gravity, chord, semispan, and density unless `air` gives it)
- * in the air `air` (`{altitude_km}` in the 1976 standard atmosphere, or `{density}` in
- * kg/m³; undefined: the structure's density), applied to `config`: `{config, reference}`,
- * the configuration to `analyze` and the reference `siResults` converts its results with.
+ * `structureConfig(structure, air, config)`: a structure in SI units on `config`.
  * @param {any} structure
- * @param {{ altitude_km?: number; density?: number } | undefined} air
- * @param {BemromConfig | undefined} config
- * @returns {{ config: BemromConfig; reference: BemromSiReference }}
+ * @param {any} air
+ * @param {any} config
+ * @returns {any}
  */
 export function structureConfig(structure, air, config) {
     const ret = wasm.structureConfig(structure, air, config);
@@ -460,9 +425,8 @@ export function structureConfig(structure, air, config) {
 }
 
 /**
- * A study result (what `studyResult` returns) as `bemrom study --format csv` gives it:
- * one row a point.
- * @param {BemromStudyResult} result
+ * `studyCsv(result)`: a study's result as the CLI's CSV.
+ * @param {any} result
  * @returns {string}
  */
 export function studyCsv(result) {
@@ -485,9 +449,8 @@ export function studyCsv(result) {
 }
 
 /**
- * The study figure of a result (what `drawStudy` paints) at `width` × `height` CSS
- * pixels, as data: `{width, height, items}` (the primitives, as `lastPlotsFigure`'s).
- * @param {BemromStudyResult} result
+ * `studyFigure(result, width, height)`: what `drawStudy` paints, as data.
+ * @param {any} result
  * @param {number} width
  * @param {number} height
  * @returns {any}
@@ -501,14 +464,10 @@ export function studyFigure(result, width, height) {
 }
 
 /**
- * Checks a parameter study of `config` (undefined: the default) and returns its plan:
- * the fields, and each point's configuration in the order best run, for a pool of
- * workers (`Model.studyPoint`). Throws an error naming the field (an unknown key as a
- * configuration's; a value outside the field's range with its range; too many points,
- * or an estimated time over ten minutes, as `study.values`).
- * @param {BemromConfig | undefined} config
- * @param {BemromStudySpec} spec
- * @returns {BemromStudyPlan}
+ * `studyPlan(config, spec)`: a parameter study checked and planned.
+ * @param {any} config
+ * @param {any} spec
+ * @returns {any}
  */
 export function studyPlan(config, spec) {
     const ret = wasm.studyPlan(config, spec);
@@ -519,16 +478,13 @@ export function studyPlan(config, spec) {
 }
 
 /**
- * The result of the study of `config` and `spec` from its points' results (in the
- * plan's order; `null` for a point not run, as after a cancel): the points curve by
- * curve and the branch switches, as `bemrom study` gives them.
- * @param {BemromConfig | undefined} config
- * @param {BemromStudySpec} spec
- * @param {(BemromStudyPoint | null)[]} points
- * @returns {BemromStudyResult}
+ * `studyResult(plan, points)`: a study's result from its points'.
+ * @param {any} plan
+ * @param {any} points
+ * @returns {any}
  */
-export function studyResult(config, spec, points) {
-    const ret = wasm.studyResult(config, spec, points);
+export function studyResult(plan, points) {
+    const ret = wasm.studyResult(plan, points);
     if (ret[2]) {
         throw takeFromExternrefTable0(ret[1]);
     }
@@ -536,11 +492,10 @@ export function studyResult(config, spec, points) {
 }
 
 /**
- * The 2-D typical section of the same Table 1 parameters (`aero`: "theodorsen",
- * "jones" or "steady"), for the page's overlay.
- * @param {BemromConfig | undefined} config
- * @param {"theodorsen" | "jones" | "steady"} aero
- * @returns {BemromSectionResult}
+ * `typicalSection(config, aero)`: the 2-D typical section of the Table 1 parameters.
+ * @param {any} config
+ * @param {any} aero
+ * @returns {any}
  */
 export function typicalSection(config, aero) {
     const ret = wasm.typicalSection(config, aero);
@@ -551,11 +506,9 @@ export function typicalSection(config, aero) {
 }
 
 /**
- * Validates a (possibly partial) configuration and returns it completed with the
- * defaults; throws one `Error` whose `errors` property lists every invalid field as
- * `{parameter, message}` (and whose `parameter` is the first one's).
- * @param {BemromConfig} config
- * @returns {BemromConfig}
+ * `validateConfig(config)`: the configuration completed, or every invalid field.
+ * @param {any} config
+ * @returns {any}
  */
 export function validateConfig(config) {
     const ret = wasm.validateConfig(config);
@@ -571,10 +524,6 @@ function __wbg_get_imports() {
             const ret = Error(getStringFromWasm0(arg0, arg1));
             return ret;
         },
-        __wbg_Number_ff192a72a0dcdf6d: function(arg0) {
-            const ret = Number(arg0);
-            return ret;
-        },
         __wbg_String_8564e559799eccda: function(arg0, arg1) {
             const ret = String(arg1);
             const ptr1 = passStringToWasm0(ret, wasm.__wbindgen_malloc, wasm.__wbindgen_realloc);
@@ -582,34 +531,8 @@ function __wbg_get_imports() {
             getDataViewMemory0().setInt32((arg0 >>> 0) + 4 * 1, len1, true);
             getDataViewMemory0().setInt32((arg0 >>> 0) + 4 * 0, ptr1, true);
         },
-        __wbg___wbindgen_bigint_get_as_i64_11da4b52cd0aedef: function(arg0, arg1) {
-            const v = arg1;
-            const ret = typeof(v) === 'bigint' ? v : undefined;
-            getDataViewMemory0().setBigInt64((arg0 >>> 0) + 8 * 1, isLikeNone(ret) ? BigInt(0) : ret, true);
-            getDataViewMemory0().setInt32((arg0 >>> 0) + 4 * 0, !isLikeNone(ret), true);
-        },
-        __wbg___wbindgen_boolean_get_4f1baf9a00be3c74: function(arg0) {
-            const v = arg0;
-            const ret = typeof(v) === 'boolean' ? v : undefined;
-            return isLikeNone(ret) ? 0xFFFFFF : ret ? 1 : 0;
-        },
-        __wbg___wbindgen_debug_string_f249a2a76caa9a55: function(arg0, arg1) {
-            const ret = debugString(arg1);
-            const ptr1 = passStringToWasm0(ret, wasm.__wbindgen_malloc, wasm.__wbindgen_realloc);
-            const len1 = WASM_VECTOR_LEN;
-            getDataViewMemory0().setInt32((arg0 >>> 0) + 4 * 1, len1, true);
-            getDataViewMemory0().setInt32((arg0 >>> 0) + 4 * 0, ptr1, true);
-        },
-        __wbg___wbindgen_in_3f58a9d3b3a7eed2: function(arg0, arg1) {
-            const ret = arg0 in arg1;
-            return ret;
-        },
         __wbg___wbindgen_is_bigint_5fa10641e039d3ef: function(arg0) {
             const ret = typeof(arg0) === 'bigint';
-            return ret;
-        },
-        __wbg___wbindgen_is_falsy_d864b623500ae65d: function(arg0) {
-            const ret = !arg0;
             return ret;
         },
         __wbg___wbindgen_is_function_741ff2bb612836f5: function(arg0) {
@@ -625,20 +548,8 @@ function __wbg_get_imports() {
             const ret = typeof(val) === 'object' && val !== null;
             return ret;
         },
-        __wbg___wbindgen_is_string_fc456fee5d3317de: function(arg0) {
-            const ret = typeof(arg0) === 'string';
-            return ret;
-        },
         __wbg___wbindgen_is_undefined_be5b34249ff1fc15: function(arg0) {
             const ret = arg0 === undefined;
-            return ret;
-        },
-        __wbg___wbindgen_jsval_eq_38d7bfbe4cc84039: function(arg0, arg1) {
-            const ret = arg0 === arg1;
-            return ret;
-        },
-        __wbg___wbindgen_jsval_loose_eq_b2f214e2e4b30e36: function(arg0, arg1) {
-            const ret = arg0 == arg1;
             return ret;
         },
         __wbg___wbindgen_number_get_934b640d0889af78: function(arg0, arg1) {
@@ -665,6 +576,10 @@ function __wbg_get_imports() {
         __wbg_arc_df3f7eb77e59876f: function() { return handleError(function (arg0, arg1, arg2, arg3, arg4, arg5) {
             arg0.arc(arg1, arg2, arg3, arg4, arg5);
         }, arguments); },
+        __wbg_assign_6b6bb30388088072: function(arg0, arg1) {
+            const ret = Object.assign(arg0, arg1);
+            return ret;
+        },
         __wbg_beginPath_ab690dc0c7efe6dc: function(arg0) {
             arg0.beginPath();
         },
@@ -690,12 +605,12 @@ function __wbg_get_imports() {
         __wbg_closePath_e9e11e034c5d75a3: function(arg0) {
             arg0.closePath();
         },
+        __wbg_deleteProperty_3ad7a085da623822: function() { return handleError(function (arg0, arg1) {
+            const ret = Reflect.deleteProperty(arg0, arg1);
+            return ret;
+        }, arguments); },
         __wbg_devicePixelRatio_90ee4024cee5d5f4: function(arg0) {
             const ret = arg0.devicePixelRatio;
-            return ret;
-        },
-        __wbg_done_57e08d0be6e30c02: function(arg0) {
-            const ret = arg0.done;
             return ret;
         },
         __wbg_entries_7bb1459bd9b5c2b9: function(arg0) {
@@ -719,10 +634,6 @@ function __wbg_get_imports() {
             const ret = Reflect.get(arg0, arg1);
             return ret;
         }, arguments); },
-        __wbg_get_635eea311fa1a291: function() { return handleError(function (arg0, arg1) {
-            const ret = Reflect.get(arg0, arg1);
-            return ret;
-        }, arguments); },
         __wbg_get_d7176cfb76d71114: function(arg0, arg1) {
             const ret = arg0[arg1 >>> 0];
             return ret;
@@ -731,22 +642,8 @@ function __wbg_get_imports() {
             const ret = arg0[arg1 >>> 0];
             return ret;
         },
-        __wbg_get_with_ref_key_fc601247060b7204: function(arg0, arg1) {
-            const ret = arg0[arg1];
-            return ret;
-        },
         __wbg_height_ac6f1c3f49c13fe2: function(arg0) {
             const ret = arg0.height;
-            return ret;
-        },
-        __wbg_instanceof_ArrayBuffer_12cdaa4161423e6b: function(arg0) {
-            let result;
-            try {
-                result = arg0 instanceof ArrayBuffer;
-            } catch (_) {
-                result = false;
-            }
-            const ret = result;
             return ret;
         },
         __wbg_instanceof_CanvasRenderingContext2d_72a60be8aaadecab: function(arg0) {
@@ -813,12 +710,8 @@ function __wbg_get_imports() {
             const ret = Array.isArray(arg0);
             return ret;
         },
-        __wbg_isSafeInteger_1a35ba4d31e71d38: function(arg0) {
-            const ret = Number.isSafeInteger(arg0);
-            return ret;
-        },
-        __wbg_iterator_e4c5e8f68ada7b58: function() {
-            const ret = Symbol.iterator;
+        __wbg_isView_7c4f5a7c257b3a84: function(arg0) {
+            const ret = ArrayBuffer.isView(arg0);
             return ret;
         },
         __wbg_length_186163212ffe79c3: function(arg0) {
@@ -843,16 +736,8 @@ function __wbg_get_imports() {
         __wbg_moveTo_b4cd3b0b7e1585a5: function(arg0, arg1, arg2) {
             arg0.moveTo(arg1, arg2);
         },
-        __wbg_new_13de428334042d26: function(arg0) {
-            const ret = new Uint8Array(arg0);
-            return ret;
-        },
         __wbg_new_37eb45aaf5eeb820: function() {
             const ret = new Array();
-            return ret;
-        },
-        __wbg_new_7075786089b89c5e: function() {
-            const ret = new Map();
             return ret;
         },
         __wbg_new_787b9fb330d55d78: function(arg0, arg1) {
@@ -871,20 +756,8 @@ function __wbg_get_imports() {
             const ret = new Uint8Array(getArrayU8FromWasm0(arg0, arg1));
             return ret;
         },
-        __wbg_next_178c1651c11432b3: function(arg0) {
-            const ret = arg0.next;
-            return ret;
-        },
-        __wbg_next_af5ac6a08bb0a717: function() { return handleError(function (arg0) {
-            const ret = arg0.next();
-            return ret;
-        }, arguments); },
         __wbg_now_463ac581d2fc7ea3: function() {
             const ret = Date.now();
-            return ret;
-        },
-        __wbg_of_4cc373bef1f715a4: function(arg0, arg1, arg2) {
-            const ret = Array.of(arg0, arg1, arg2);
             return ret;
         },
         __wbg_prototypesetcall_13162965d1fe7aa3: function(arg0, arg1, arg2) {
@@ -919,10 +792,6 @@ function __wbg_get_imports() {
             const ret = Reflect.set(arg0, arg1, arg2);
             return ret;
         }, arguments); },
-        __wbg_set_8282f7e0d2d01336: function(arg0, arg1, arg2) {
-            const ret = arg0.set(arg1, arg2);
-            return ret;
-        },
         __wbg_set_d2d33b52458e984a: function(arg0, arg1, arg2) {
             arg0[arg1 >>> 0] = arg2;
         },
@@ -985,10 +854,6 @@ function __wbg_get_imports() {
         __wbg_translate_73a88129c5d9f3b2: function() { return handleError(function (arg0, arg1, arg2) {
             arg0.translate(arg1, arg2);
         }, arguments); },
-        __wbg_value_e0f328965e184931: function(arg0) {
-            const ret = arg0.value;
-            return ret;
-        },
         __wbg_width_28f5533f1b3b5abc: function(arg0) {
             const ret = arg0.width;
             return ret;
@@ -1002,17 +867,12 @@ function __wbg_get_imports() {
             const ret = arg0;
             return ret;
         },
-        __wbindgen_generic_0000000000000002: function(arg0) {
-            // Cast intrinsic for `I64 -> Externref`.
-            const ret = arg0;
-            return ret;
-        },
-        __wbindgen_generic_0000000000000003: function(arg0, arg1) {
+        __wbindgen_generic_0000000000000002: function(arg0, arg1) {
             // Cast intrinsic for `Ref(String) -> Externref`.
             const ret = getStringFromWasm0(arg0, arg1);
             return ret;
         },
-        __wbindgen_generic_0000000000000004: function(arg0) {
+        __wbindgen_generic_0000000000000003: function(arg0) {
             // Cast intrinsic for `U64 -> Externref`.
             const ret = BigInt.asUintN(64, arg0);
             return ret;
@@ -1040,64 +900,6 @@ function addToExternrefTable0(obj) {
     const idx = wasm.__externref_table_alloc();
     wasm.__wbindgen_externrefs.set(idx, obj);
     return idx;
-}
-
-function debugString(val) {
-    switch (typeof val) {
-        // primitive types
-        case 'number':
-        case 'boolean':
-        case 'undefined':
-        return `${val}`;
-        case 'string':
-        return JSON.stringify(val);
-        case 'bigint':
-        return `${val}n`;
-        case 'symbol':
-        return val.description !== undefined
-            ? `Symbol(${val.description})`
-            : 'Symbol';
-        case 'function':
-        return typeof val.name === 'string' && val.name !== ''
-            ? `Function(${val.name})`
-            : 'Function';
-        case 'object': {
-            if (val === null) {
-                return 'null';
-            }
-            // objects
-            if (Array.isArray(val)) {
-                return '[' + Array.from(val, debugString).join(', ') + ']';
-            }
-            // errors
-            if (val instanceof Error) {
-                return `${val.name}: ${val.message}\n${val.stack}`;
-            }
-
-            const toStringOutput = toString.call(val);
-            // Test for built-in
-            const className = /\[object ([^\]]+)\]/.exec(toStringOutput)?.[1];
-
-            // Failed to match the standard '[object ClassName]'
-            if (className === undefined) {
-                return toStringOutput;
-            }
-            if (className === 'Object') {
-                // we're a user defined class or Object
-                // JSON.stringify avoids problems with cycles, and is generally much
-                // easier than looping through ownProperties of `val`.
-                try {
-                    return 'Object(' + JSON.stringify(val) + ')';
-                } catch (_) {
-                    return 'Object';
-                }
-            }
-            // TODO we could test for more things here, like `Set`s and `Map`s.
-            return className;
-        }
-        // Per MDN: 'This list of values is exhaustive.'
-        // https://developer.mozilla.org/en-US/docs/Web/JavaScript/Reference/Operators/typeof#description
-    }
 }
 
 function getArrayF64FromWasm0(ptr, len) {

@@ -140,9 +140,15 @@ const setPath = (obj, path, v, defaults) => {
   parent[last] = v;
 };
 
-const text = (html) => {
+// The parameter table's markup as HTML (`ω_θ`, `x_{ea}`: subscripts; the page's
+// www/markup.js), and as plain text.
+const ESCAPES = { '<': '&lt;', '>': '&gt;', '&': '&amp;' };
+const html = (markup) => markup
+  .replace(/[<>&]/g, (c) => ESCAPES[c])
+  .replace(/_\{([^}]*)\}?|_([\p{Alphabetic}\p{N}]+)/gu, (_, long, short) => `<sub>${long ?? short}</sub>`);
+const text = (markup) => {
   const t = document.createElement('template');
-  t.innerHTML = html;
+  t.innerHTML = html(markup);
   return t.content.textContent;
 };
 
@@ -173,9 +179,9 @@ export function configFromAttributes(el, byFlag, defaults = {}) {
     }
     const n = Number(v.replace('−', '-'));
     if (v === '' || !Number.isFinite(n)) {
-      errors.push({ parameter: p.key, attribute: name, message: `"${v}" is not a number (valid ${text(p.valid_html)})` });
+      errors.push({ parameter: p.key, attribute: name, message: `"${v}" is not a number (valid ${text(p.valid)})` });
     } else if (p.kind === 'integer' && !Number.isInteger(n)) {
-      errors.push({ parameter: p.key, attribute: name, message: `"${v}" is not a whole number (valid ${text(p.valid_html)})` });
+      errors.push({ parameter: p.key, attribute: name, message: `"${v}" is not a whole number (valid ${text(p.valid)})` });
     } else {
       setPath(config, p.key, n, defaults);
     }
@@ -419,10 +425,10 @@ export class BemromFlutter extends HTMLElement {
       const p = byKey.get(name) ?? this.#solver.byFlag.get(name);
       if (!p || p.kind === 'choice') continue;
       const label = document.createElement('label');
-      label.title = `${text(p.meaning_html)} (valid ${text(p.valid_html)})`;
+      label.title = `${text(p.meaning)} (valid ${text(p.valid)})`;
       const sym = document.createElement('span');
       sym.className = 'sym';
-      sym.innerHTML = p.symbol_html;
+      sym.innerHTML = html(p.symbol);
       const input = document.createElement('input');
       input.type = 'number';
       input.name = p.key;
