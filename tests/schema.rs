@@ -203,3 +203,75 @@ fn printed_ranges_are_the_checked_ones() {
     }
     assert!(checked >= 100, "{checked}");
 }
+
+/// The parameter names of a signature's text `a, b: T, c: (x: U) => V`: each name before
+/// its type, the commas inside brackets skipped (the `>` of `=>` closes none).
+fn parameter_names(list: &str) -> Vec<String> {
+    let (mut names, mut depth, mut item) = (Vec::new(), 0i32, String::new());
+    for c in list.chars().chain([',']) {
+        match c {
+            '(' | '{' | '[' | '<' => depth += 1,
+            '>' if item.ends_with('=') => {}
+            ')' | '}' | ']' | '>' => depth -= 1,
+            ',' if depth == 0 => {
+                let name = item.split(':').next().unwrap_or("").trim().trim_end_matches('?').to_string();
+                names.extend(Some(name).filter(|n| !n.is_empty()));
+                item.clear();
+                continue;
+            }
+            _ => {}
+        }
+        item.push(c);
+    }
+    names
+}
+
+/// `name(parameters)` of each line of `text` that is `prefix` then a declaration
+/// (`[static |get ]name(…`; the parameter list up to its closing bracket).
+fn signatures(text: &str, prefix: &str) -> Vec<(String, Vec<String>)> {
+    let mut out = Vec::new();
+    for line in text.lines().filter_map(|l| l.strip_prefix(prefix)) {
+        let Some((name, rest)) = line.split_once('(') else { continue };
+        let bare = name.trim_start_matches("static ").trim_start_matches("get ");
+        if bare.is_empty() || !bare.chars().all(|c| c.is_alphanumeric() || c == '_') {
+            continue;
+        }
+        let (mut depth, mut end) = (1, rest.len());
+        for (i, c) in rest.char_indices() {
+            depth += match c {
+                '(' => 1,
+                ')' => -1,
+                _ => 0,
+            };
+            if depth == 0 {
+                end = i;
+                break;
+            }
+        }
+        out.push((name.trim().to_string(), parameter_names(&rest[..end])));
+    }
+    out.sort();
+    out
+}
+
+#[test]
+fn typescript_declares_every_export_with_its_parameters() {
+    // The exports' declarations are written by hand in src/wasm/bemrom.d.ts (the
+    // binding skips wasm-bindgen's): every function and Model method of the built
+    // pkg/bemrom.js is declared there, with its parameters in order.
+    let (js, dts) = (root("pkg/bemrom.js"), root("pkg/bemrom.d.ts"));
+    let mut dts_functions = signatures(&dts, "export function ");
+    dts_functions.retain(|(name, _)| !["initSync", "__wbg_init"].contains(&name.as_str()));
+    assert_eq!(signatures(&js, "export function "), dts_functions);
+    assert!(dts_functions.iter().any(|(name, args)| name == "studyResult" && args == &["plan", "points"]));
+    let class = |text: &str, end: &str| between(text, "export class Model {", end).to_string();
+    let (js_class, dts_class) = (class(&js, "\n}"), class(&dts, "\n}"));
+    let mut js_methods = signatures(&js_class, "    ");
+    js_methods
+        .retain(|(name, _)| !["static __wrap", "__destroy_into_raw", "free", "get config"].contains(&name.as_str()));
+    let mut dts_methods = signatures(&dts_class, "    ");
+    dts_methods.retain(|(name, _)| !["private constructor", "free", "[Symbol.dispose]"].contains(&name.as_str()));
+    assert_eq!(js_methods, dts_methods);
+    assert_eq!(dts_methods.len(), 6, "{dts_methods:?}");
+    assert!(js_class.contains("get config()") && dts_class.contains("readonly config: BemromConfig;"));
+}
