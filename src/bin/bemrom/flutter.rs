@@ -91,15 +91,12 @@ fn write_text(out: &mut dyn Write, case: &Case, report: &Report, unstable_at_sta
     writeln!(out, "  flutter    {}", flutter_text(case, report, unstable_at_start))?;
     output::divergence(out, report.divergence)?;
     if let Some(m) = &report.margin {
-        let clears = match m.clears {
-            Some(true) => "clears",
-            Some(false) => "does not clear",
-            None => "cannot tell",
-        };
         writeln!(
             out,
-            "  margin     V_D = {:.4} bω_θ, 1.2 V_D = {:.4}: {clears} ({})",
-            m.design_dive_speed, m.required, m.verdict
+            "  margin     V_D = {:.4} bω_θ, 1.2 V_D = {:.4}: {}",
+            m.design_dive_speed,
+            m.required,
+            m.summary()
         )?;
     }
     if let (Some(reference), Some(f)) = (case.si(), &report.flutter) {
