@@ -19,11 +19,12 @@ use wasm_bindgen::JsCast;
 use web_sys::HtmlCanvasElement;
 
 use crate::aeroelastic::mode_shape::RootMode;
+use crate::case::Case;
 use crate::config::Config;
+use crate::error::Error;
 use crate::render::canvas::{self, Drawn, MotionOptions};
 use crate::structure::air::SiReference;
 use crate::structure::si_form::{si_field, SiField, SiForm};
-use crate::{Case, Error};
 
 #[wasm_bindgen(typescript_custom_section)]
 const TS: &str = include_str!("bemrom.d.ts");
@@ -210,7 +211,7 @@ pub fn margin_text(margin: JsValue) -> Result<String, JsValue> {
 pub fn branches_csv(result: JsValue) -> Result<String, JsValue> {
     #[derive(serde::Deserialize)]
     struct WithBranches {
-        branches: Vec<crate::Branch>,
+        branches: Vec<crate::aeroelastic::Branch>,
     }
     Ok(crate::report::branches_csv(&from_js::<WithBranches>(&result, "result")?.branches))
 }
