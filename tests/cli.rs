@@ -583,7 +583,8 @@ fn typical_section_is_the_library_s_for_each_aerodynamics() {
     for (name, aero) in
         [("theodorsen", SectionAero::Theodorsen), ("jones", SectionAero::Jones), ("steady", SectionAero::Steady)]
     {
-        let lib = analyze(&cfg, aero, &cfg.speeds.values()).expect("library section");
+        let case = bemrom::Case::of_purpose(&cfg, bemrom::Purpose::Steady).expect("a valid case");
+        let lib = analyze(&case, aero, &cfg.speeds.values()).expect("library section");
         let j = json(&small_args("typical-section", &["--aero", name, "--format", "json"]));
         assert_eq!(j["aero"], name);
         let flutter: Option<FlutterPoint> = serde_json::from_value(j["flutter"].clone()).expect("flutter");
@@ -767,7 +768,8 @@ fn structure_in_si_gives_m_per_s_and_hz_from_the_dimensionless_result() {
     printed(number_after(&text, "U_F ="), f.speed, 4, "U_F");
 
     // The typical section of the same structure, in SI units too.
-    let lib = analyze(&r.config, SectionAero::Theodorsen, &r.config.speeds.values()).expect("library section");
+    let case = bemrom::Case::of_purpose(&r.config, bemrom::Purpose::Steady).expect("a valid case");
+    let lib = analyze(&case, SectionAero::Theodorsen, &r.config.speeds.values()).expect("library section");
     let fs = lib.flutter.expect("its typical section flutters");
     let text = ok(&small_args("typical-section", &["--structure", path(&file)]));
     let si = line_with(&text, "in SI");
@@ -1272,4 +1274,6 @@ fn a_run_checks_its_case_once_and_converts_its_structure_once() {
     let file = concat!(env!("CARGO_MANIFEST_DIR"), "/examples/tailplane.json");
     assert_eq!(audit_counts(&["flutter", "--structure", file, "--altitude", "3"]), (1, 1));
     assert_eq!(audit_counts(&["flutter"]), (1, 0));
+    // The 2-D reference takes the same case.
+    assert_eq!(audit_counts(&["typical-section", "--structure", file, "--altitude", "3"]), (1, 1));
 }

@@ -15,7 +15,7 @@
 use bemrom::aeroelastic::flutter::FlutterPoint;
 use bemrom::reference::theodorsen::{bessel_j0, bessel_j1, bessel_y0, bessel_y1, jones, theodorsen, JONES};
 use bemrom::reference::typical_section::{analyze, SectionAero, SectionResult};
-use bemrom::{Config, Error};
+use bemrom::{Case, Config, Error, Purpose};
 use faer::c64;
 use std::f64::consts::PI;
 
@@ -29,8 +29,15 @@ fn sweep() -> Vec<f64> {
     (1..=60).map(|i| 0.05 * i as f64).collect()
 }
 
+/// The section of a configuration: its case (every error of the configuration), then
+/// the analysis (the speeds' errors).
+fn section(config: &Config, aero: SectionAero, speeds: &[f64]) -> bemrom::Result<SectionResult> {
+    analyze(&Case::of_purpose(config, Purpose::Steady)?, aero, speeds)
+}
+
 fn run(config: &Config, aero: SectionAero, speeds: &[f64]) -> SectionResult {
-    analyze(config, aero, speeds).expect("valid input")
+    let case = Case::of_purpose(config, Purpose::Steady).expect("valid input");
+    analyze(&case, aero, speeds).expect("valid input")
 }
 
 fn flutter(config: &Config, aero: SectionAero) -> FlutterPoint {
@@ -434,15 +441,15 @@ fn bad_input_is_refused_with_the_parameter_named() {
     let c = Config::default();
     let cases: [&[f64]; 6] = [&[], &[1.0, 1.0], &[1.0, 0.5], &[0.5, f64::NAN], &[0.0, 1.0], &[1.0, f64::INFINITY]];
     for speeds in cases {
-        let e = analyze(&c, SectionAero::Theodorsen, speeds).expect_err("bad speeds");
+        let e = section(&c, SectionAero::Theodorsen, speeds).expect_err("bad speeds");
         assert_eq!(e.parameter(), Some("speeds"), "{speeds:?}: {e}");
         assert!(e.to_string().contains("speeds"));
     }
     let bad = Config { mass_ratio: f64::NAN, ..Config::default() };
-    let e = analyze(&bad, SectionAero::Jones, &[1.0]).expect_err("NaN mass ratio");
+    let e = section(&bad, SectionAero::Jones, &[1.0]).expect_err("NaN mass ratio");
     assert_eq!(e.parameter(), Some("mass_ratio"));
     let bad = Config { r_alpha: 0.05, ..Config::default() };
-    assert!(matches!(analyze(&bad, SectionAero::Steady, &[1.0]), Err(Error::InvalidParameter { name: "r_alpha", .. })));
+    assert!(matches!(section(&bad, SectionAero::Steady, &[1.0]), Err(Error::InvalidParameter { name: "r_alpha", .. })));
     assert_eq!(SectionAero::parse("jones").unwrap(), SectionAero::Jones);
     assert_eq!(SectionAero::parse("nope").unwrap_err().parameter(), Some("aero"));
 }

@@ -71,6 +71,7 @@ use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 
 use crate::aeroelastic::flutter::{Branch, FlutterPoint};
+use crate::case::Case;
 use crate::config::Config;
 use crate::error::{Error, Result};
 use crate::reference::theodorsen::{theodorsen, JONES};
@@ -118,11 +119,11 @@ pub struct SectionResult {
 }
 
 /// Flutter, divergence and the U-g/U-ω branches of the typical section with the
-/// structure of `config` (`sigma`, `a`, `x_alpha`, `mass_ratio`, `r_alpha`; the whole
-/// configuration is validated) at the given `speeds` U/(bω_θ), which must be finite,
-/// positive and strictly increasing.
-pub fn analyze(config: &Config, aero: SectionAero, speeds: &[f64]) -> Result<SectionResult> {
-    config.validate()?;
+/// structure of `case` (`sigma`, `a`, `x_alpha`, `mass_ratio`, `r_alpha`; checked where
+/// the case was made) at the given `speeds` U/(bω_θ), which must be finite, positive and
+/// strictly increasing.
+pub fn analyze(case: &Case, aero: SectionAero, speeds: &[f64]) -> Result<SectionResult> {
+    let config = case.config();
     check_speeds(speeds)?;
     let section = Section::new(config);
     let model = Model { section, aero };

@@ -512,6 +512,7 @@ pub fn unsteady_table() -> Result<Vec<Row>> {
 pub fn typical_section_table() -> Result<Vec<Row>> {
     use crate::reference::typical_section::{analyze, SectionAero};
     let cfg = Config::default();
+    let case = Case::of_purpose(&cfg, Purpose::Steady)?;
     let speeds = cfg.speeds.values();
     let mut rows = Vec::new();
     for (aero, name, u, w) in [
@@ -519,7 +520,7 @@ pub fn typical_section_table() -> Result<Vec<Row>> {
         (SectionAero::Jones, "R.T. Jones two-lag, P-method", 2.2025, 0.6495),
         (SectionAero::Steady, "steady, P-method", 1.8791, 0.5567),
     ] {
-        let r = analyze(&cfg, aero, &speeds)?;
+        let r = analyze(&case, aero, &speeds)?;
         let f = r.flutter.ok_or_else(|| Error::Numerical { what: format!("no {name} flutter") })?;
         rows.push(Row {
             key: format!("section.{name}.speed"),
@@ -536,7 +537,7 @@ pub fn typical_section_table() -> Result<Vec<Row>> {
             source: "docs/method.md §7".into(),
         });
     }
-    let d = analyze(&cfg, SectionAero::Steady, &speeds)?.divergence.unwrap_or(f64::NAN);
+    let d = analyze(&case, SectionAero::Steady, &speeds)?.divergence.unwrap_or(f64::NAN);
     rows.push(Row {
         key: "section.divergence".into(),
         quantity: "typical section: divergence r_α √(μ̃/(1 + 2a))".into(),

@@ -19,7 +19,7 @@ use wasm_bindgen::JsCast;
 use web_sys::HtmlCanvasElement;
 
 use crate::aeroelastic::mode_shape::RootMode;
-use crate::case::Case;
+use crate::case::{Case, Purpose};
 use crate::config::Config;
 use crate::error::Error;
 use crate::render::canvas::{self, Drawn, MotionOptions};
@@ -220,13 +220,13 @@ pub fn branches_csv(result: JsValue) -> Result<String, JsValue> {
 #[wasm_bindgen(js_name = typicalSection, skip_typescript)]
 pub fn typical_section(config: JsValue, aero: JsValue) -> Reply {
     use crate::reference::typical_section::{analyze, SectionAero};
-    let cfg = config_from_js(&config)?;
-    // Validated before the speed list is built: `count: 1e9` would allocate 8 GB first.
-    none_of(cfg.validate_all())?;
+    // The case is checked before the speed list is built: `count: 1e9` would allocate
+    // 8 GB first.
+    let case = Case::for_purpose(config_from_js(&config)?, Purpose::Steady).map_err(|e| js_errors(&e))?;
     let got = if aero.is_undefined() { "nothing".to_string() } else { js_type(&aero) };
     let name =
         aero.as_string().ok_or_else(|| Error::invalid("aero", got, "one of \"theodorsen\", \"jones\", \"steady\""))?;
-    to_js(&analyze(&cfg, SectionAero::parse(&name)?, &cfg.speeds.values())?)
+    to_js(&analyze(&case, SectionAero::parse(&name)?, &case.config().speeds.values())?)
 }
 
 /// `meshPanels(config)`: the mesh view's panels (typed arrays) and caption.

@@ -28,7 +28,7 @@ pub fn run(flags: Flags, out: &mut dyn Write) -> Result<(), Errors> {
     let own = kind.clone().err().into_iter().collect();
     let (case, format) = flags.common.checked(&["text", "json"], own, Purpose::Steady)?;
     let cfg = case.config();
-    let r = analyze(cfg, kind?, &cfg.speeds.values())?;
+    let r = analyze(&case, kind?, &cfg.speeds.values())?;
     if format == "json" {
         // The same branch and flutter types, numbered alike, as `flutter`'s report.
         let value =
