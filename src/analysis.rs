@@ -130,7 +130,7 @@ pub fn flutter(case: &Case, keep_roots: bool, on_stage: &mut dyn FnMut(&str)) ->
 
 /// The aeroelastic system of `case` at `speed` (U/(bω_θ)) as a state space with named
 /// states, inputs and outputs ([`crate::aeroelastic::export`]) of its [`crate::model::Model`];
-/// without a speed, at the flutter speed of the case's sweep (an error of `speed` when
+/// without a speed, at the ROM's flutter crossing of the case's sweep (an error of `speed` when
 /// it has none). The speed is checked before any work.
 pub fn state_space(
     case: &Case,
@@ -155,17 +155,21 @@ pub fn state_space_of(
             crate::aeroelastic::export::check_speed(u)?;
             u
         }
-        None => model.analyze(false, on_stage)?.sweep.flutter.map(|f| f.speed).ok_or_else(|| {
-            crate::error::Error::invalid(
-                "speed",
-                "none given",
-                format!(
-                    "a speed in (0, 1000] bω_θ: the sweep {} … {} has no flutter point to default to",
-                    crate::error::short(cfg.speeds.min),
-                    crate::error::short(cfg.speeds.max)
-                ),
-            )
-        })?,
+        // The ROM's crossing, where the exported system is neutrally stable (U_F is the
+        // full-order model's, docs/method.md §3.11).
+        None => {
+            model.analyze(false, on_stage)?.sweep.flutter.map(|f| f.rom_speed.unwrap_or(f.speed)).ok_or_else(|| {
+                crate::error::Error::invalid(
+                    "speed",
+                    "none given",
+                    format!(
+                        "a speed in (0, 1000] bω_θ: the sweep {} … {} has no flutter point to default to",
+                        crate::error::short(cfg.speeds.min),
+                        crate::error::short(cfg.speeds.max)
+                    ),
+                )
+            })?
+        }
     };
     crate::aeroelastic::export::state_space(model.system(), model.modes(), u)
 }

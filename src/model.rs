@@ -206,11 +206,19 @@ impl Model {
     }
 
     /// The stability sweep over the configuration's speeds (stage `sweep`): the same
-    /// result as [`crate::analysis::flutter`].
+    /// result as [`crate::analysis::flutter`]. The flutter point is the full-order
+    /// model's, found from the ROM's crossing ([`Model::full_order_flutter`]; the
+    /// crossing is kept in its `rom_speed`), where Newton's method converges.
     pub fn analyze(&self, keep_roots: bool, on_stage: &mut dyn FnMut(&str)) -> Result<FlutterResult> {
         on_stage("sweep");
         let system = &self.structure.system;
-        let sweep = crate::aeroelastic::flutter::sweep(system, &self.case.config().speeds.values(), keep_roots)?;
+        let mut sweep = crate::aeroelastic::flutter::sweep(system, &self.case.config().speeds.values(), keep_roots)?;
+        if let Some(f) = sweep.flutter.as_mut() {
+            if let Some((speed, frequency)) = self.full_order_flutter(f) {
+                (f.rom_speed, f.rom_frequency) = (Some(f.speed), Some(f.frequency));
+                (f.speed, f.frequency, f.reduced_frequency) = (speed, frequency, frequency / speed);
+            }
+        }
         Ok(FlutterResult {
             frequencies: self.structure.modes.frequencies.clone(),
             sweep,
@@ -218,6 +226,16 @@ impl Model {
             panels: (self.aero.mesh.body_panels(), self.aero.mesh.wake_panels()),
             aero_states: system.na(),
         })
+    }
+
+    /// The full-order model's flutter point nearest the ROM's crossing `point`
+    /// ([`crate::aeroelastic::harmonic`]): its speed and frequency, `None` where Newton's
+    /// method does not converge near it.
+    pub fn full_order_flutter(&self, point: &crate::aeroelastic::FlutterPoint) -> Option<(f64, f64)> {
+        let s = &self.structure;
+        let h = crate::aeroelastic::harmonic::HarmonicFlutter::new(&self.aero, &s.coupling, &s.loads, &s.system);
+        let speeds = &self.case.config().speeds;
+        crate::aeroelastic::harmonic::full_order_flutter(&h, point.speed, point.frequency, [speeds.min, speeds.max])
     }
 
     /// The branches' roots at speed `u` > 0, followed from U ≈ 0 over the

@@ -317,7 +317,15 @@ mod tests {
     use super::*;
 
     fn point(speed: f64) -> FlutterPoint {
-        FlutterPoint { speed, frequency: 0.5, reduced_frequency: 0.5 / speed, branch: 2, speed_error: None }
+        FlutterPoint {
+            speed,
+            frequency: 0.5,
+            reduced_frequency: 0.5 / speed,
+            branch: 2,
+            speed_error: None,
+            rom_speed: None,
+            rom_frequency: None,
+        }
     }
 
     #[test]

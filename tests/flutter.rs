@@ -77,25 +77,69 @@ fn flutter_speed_falls_toward_strip_theory_as_the_span_grows() {
     for w in speeds.windows(2) {
         assert!(w[0] > w[1], "{speeds:?}");
     }
-    assert!(speeds.iter().all(|&u| u > STRIP_THEORY), "{speeds:?}");
-    // The long-wing limit: AR 100 within 2.5 % of the infinitely long wing (measured
-    // +1.7 %). What is left at AR → ∞ is not the span: the 10-chord wake's steady lift
-    // loss (docs/method.md §2: 2.7 % at AR 20) raises U_F, and the independent doublet
-    // lattice is itself +0.95 % above strip theory at AR 28.
-    assert!((speeds[4] - STRIP_THEORY) / STRIP_THEORY < 0.025, "{speeds:?}");
+    // The long-wing limit: AR 100 within 0.5 % of the infinitely long flat-plate wing
+    // (measured −0.11 %; a 4 % section gives +0.9 %: the 12 % section lifts more than
+    // the flat plate, which lowers U_F, and the wing's finite span raises it). The
+    // finite wake does not enter: docs/validation.md, wake length.
+    assert!((speeds[4] - STRIP_THEORY).abs() / STRIP_THEORY < 0.005, "{speeds:?}");
+    assert!(speeds[..4].iter().all(|&u| u > STRIP_THEORY), "{speeds:?}");
 }
 
 #[test]
 fn thin_section_limit_matches_the_doublet_lattice_reference() {
     // docs/method.md §7: an independent doublet-lattice + P-K computation (flat plate, ±0.5 %)
     // gives 3.308 (AR 1), 2.837 (AR 2), 2.416 (AR 7). A 4 % section on the auto mesh
-    // within 3 %: measured −1.1 %, +1.2 %, +2.4 %. The gap grows with the aspect ratio;
-    // about 1 % of it at AR 7 is the 20-mode ROM (120 modes: −1.1 %), see
-    // docs/validation.md.
+    // within 3 %: measured −1.7 %, −0.1 %, +1.1 % (docs/validation.md).
     for (ar, dlm) in [(1.0, 3.308), (2.0, 2.837), (7.0, 2.416)] {
         let cfg = Config { aspect_ratio: ar, thickness_ratio: 0.04, ..Config::default() };
         let u = speed(&cfg);
         assert!((u - dlm).abs() / dlm < 0.03, "AR {ar}: {u} vs DLM {dlm}");
+    }
+}
+
+/// The flutter point of `cfg` (full order, with the ROM's crossing beside it).
+fn point(cfg: &Config) -> bemrom::aeroelastic::FlutterPoint {
+    bemrom::Case::of(cfg)
+        .and_then(|case| flutter(&case, false, &mut |_| {}))
+        .unwrap()
+        .sweep
+        .flutter
+        .expect("flutter in range")
+}
+
+#[test]
+fn the_flutter_speed_does_not_depend_on_the_roms_modes() {
+    // U_F is the full-order model's flutter point (docs/method.md §3.11): the mode count
+    // only moves the ROM's crossing that Newton's method starts from. Measured on the
+    // default: the crossings 2.8267, 2.8083, 2.8014 (20, 40, all 52 well-conditioned
+    // modes) against the full-order 2.7864 at each; the bound 1e-9 is Newton's stopping
+    // step (1e-7, quadratic) with room.
+    let base = Config::default();
+    let points: Vec<_> = [10, 20, 40, 80].iter().map(|&n| point(&Config { aero_modes: n, ..base.clone() })).collect();
+    let full = points[1].speed;
+    for p in &points {
+        assert!((p.speed - full).abs() < 1e-9 * full, "{points:?}");
+    }
+    // The ROM's crossings converge toward it from above, and are not it: the error
+    // falls with the modes (1.4 % at 20, 0.5 % with all 52).
+    let errors: Vec<f64> = points.iter().map(|p| (p.rom_speed.unwrap() - full) / full).collect();
+    assert!(errors.iter().all(|&e| e > 1e-3), "{errors:?}");
+    assert!(errors[1] < errors[0] && errors[3] < 0.5 * errors[1], "{errors:?}");
+}
+
+#[test]
+fn the_flutter_speed_is_converged_in_the_wake_length() {
+    // A wake of 20 and of 40 chords at the same δ (80 and 160 rows): U_F within 0.3 %
+    // at AR 1, 2, 7 and 20 (measured 0.002–0.04 %). The far wake's vorticity oscillates
+    // along the wake at the flutter frequency, so its influence on the wing cancels; its
+    // steady part (the lift loss of the truncation) is a divergence question.
+    for ar in [1.0, 2.0, 7.0, 20.0] {
+        let at = |chords: f64| {
+            let rows = (4.0 * chords) as usize;
+            speed(&Config { aspect_ratio: ar, wake_length: chords, wake_rows: rows, ..Config::default() })
+        };
+        let (u20, u40) = (at(20.0), at(40.0));
+        assert!((u20 - u40).abs() / u40 < 0.003, "AR {ar}: {u20} (20 chords) vs {u40} (40)");
     }
 }
 
@@ -104,9 +148,7 @@ fn flutter_speed_is_converged_in_modes_and_mesh() {
     let base = Config::default();
     let (nc, ns) = base.panels();
     let u20 = speed(&base);
-    let u40 = speed(&Config { aero_modes: 40, ..base.clone() });
-    // 1 % between 20 and 40 aerodynamic modes (measured 0.6 %).
-    assert!((u20 - u40).abs() / u40 < 0.01, "{u20} vs {u40}");
+    // (The modes: the_flutter_speed_does_not_depend_on_the_roms_modes.)
     // Spanwise: 10 → 20 strips within 0.5 % (measured 0.3 %).
     let u_span = speed(&Config { mesh: MeshSpec::Custom { chordwise: nc, spanwise: 2 * ns }, ..base.clone() });
     assert!((u20 - u_span).abs() / u_span < 0.005, "{u20} vs {u_span}");

@@ -103,11 +103,13 @@ fn the_flutter_root_is_neutral_at_the_flutter_frequency() {
     let cfg = Config::default();
     let model = bemrom::Case::of(&cfg).and_then(|case| Model::build(&case, &mut |_| {})).unwrap();
     let f = model.analyze(false, &mut |_| {}).unwrap().sweep.flutter.unwrap();
-    let m = model.root(f.speed, f.branch, None).unwrap();
+    // The ROM's crossing (U_F itself is the full-order model's, docs/method.md §3.11).
+    let (u, w) = (f.rom_speed.unwrap(), f.rom_frequency.unwrap());
+    let m = model.root(u, f.branch, None).unwrap();
     // The crossing is bisected to 1e-10 U_F; Re λ there is ~|dRe λ/dU| 1e-10 U_F.
     assert!(m.eigenvalue[0].abs() < 1e-8, "Re λ = {:e}", m.eigenvalue[0]);
     // ω_F is the mean of the bracketing roots' frequencies, 1e-10 U_F apart.
-    assert!((m.eigenvalue[1] - f.frequency).abs() < 1e-8, "{} vs {}", m.eigenvalue[1], f.frequency);
+    assert!((m.eigenvalue[1] - w).abs() < 1e-8, "{} vs {w}", m.eigenvalue[1]);
     // The eigenvector is one: the motion Re(q̄ e^{λt}) is what the exact march gives
     // from its real part, so the shape the mode view animates is a solution.
     let a = model.system().state_matrix(f.speed);

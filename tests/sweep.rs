@@ -33,7 +33,8 @@ struct Setup {
     model: AeroelasticModel,
     speeds: Vec<f64>,
     fine: Sweep,
-    /// U_F of the default analysis (50 speeds, 0.1 … 5).
+    /// The ROM's crossing in the default analysis (50 speeds, 0.1 … 5): its U_F is the
+    /// full-order model's, found from this crossing (docs/method.md §3.11).
     default_speed: f64,
 }
 
@@ -50,7 +51,8 @@ fn setup() -> &'static Setup {
         let fine = sweep(&model, &speeds, false).expect("the fine sweep runs");
         let default =
             bemrom::Case::of(&cfg).and_then(|case| flutter(&case, false, &mut |_| {})).expect("the default runs");
-        let default_speed = default.sweep.flutter.expect("the default flutters").speed;
+        let f = default.sweep.flutter.expect("the default flutters");
+        let default_speed = f.rom_speed.expect("the full-order point from the ROM's crossing");
         Setup { model, speeds, fine, default_speed }
     })
 }

@@ -80,10 +80,19 @@ export function init({ changed }) {
   $('tr-at-uf').addEventListener('click', () => {
     const f = last?.analysis.flutter;
     if (!f) return;
-    $('tr-speed').value = String(f.speed);
-    $('tr-speed-value').value = String(f.speed);
+    // The free response is the ROM's: it is neutral at the ROM's crossing.
+    const u = neutral(f);
+    $('tr-speed').value = String(u);
+    $('tr-speed-value').value = String(u);
     requestTime(0);
   });
+}
+
+/// The speed at which the ROM's flutter root is neutral: the roots, the motion and the
+/// free response are the ROM's, and U_F the full-order model's flutter point found from
+/// the ROM's crossing (docs/method.md §3.11).
+function neutral(f) {
+  return f.rom_speed ?? f.speed;
 }
 
 /// An analysis starts: no animation frames until its result (or failure), and a live
@@ -121,13 +130,13 @@ function settle(result) {
   $('dynamics').hidden = false;
   $('mode-show').disabled = false;
   const f = result.analysis.flutter;
-  select(f ? f.speed : 0, f ? f.branch : 1, f ? 'the flutter point' : 'in-vacuo mode 1 (no flutter in the range)');
+  select(f ? neutral(f) : 0, f ? f.branch : 1, f ? 'the flutter point' : 'in-vacuo mode 1 (no flutter in the range)');
   const { min, max } = result.config.speeds;
   const s = $('tr-speed');
   s.min = String(Math.min(min, 0.05 * max));
   s.max = String(max);
   s.step = String((max - Number(s.min)) / 400);
-  const start = f ? Math.min(max, 1.04 * f.speed) : 0.5 * (min + max);
+  const start = f ? Math.min(max, 1.04 * neutral(f)) : 0.5 * (min + max);
   s.value = String(start);
   $('tr-speed-value').value = start.toFixed(3);
   // U_F marked on the speed control: a tick (the datalist) and its label.
@@ -315,7 +324,7 @@ function pick(e) {
   if (f) {
     const fy = frame.graph === 'damping' ? 0 : f.frequency;
     if (Math.hypot(x - sx(f.speed), y - sy(fy)) < 10) {
-      select(f.speed, f.branch, 'the flutter point');
+      select(neutral(f), f.branch, 'the flutter point');
       return;
     }
   }

@@ -79,6 +79,8 @@ export function show(graphs = true) {
   $('branch').innerHTML = f
     ? `from in-vacuo mode ${f.branch} (ω<sub>${f.branch}</sub> = ${fmt(r.frequencies[f.branch - 1], 3)} ω<sub>θ</sub>)`
     : '–';
+  $('row-rom').hidden = f?.rom_speed == null;
+  $('urom').textContent = f?.rom_speed == null ? '–' : fmt(f.rom_speed);
   $('ud').textContent = r.divergence == null ? 'none' : fmt(r.divergence);
   $('uf2d').textContent = section?.flutter ? fmt(section.flutter.speed) : section ? 'none' : last.sectionError?.message ?? '–';
   $('row-wing').hidden = !wing;

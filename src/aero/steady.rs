@@ -114,6 +114,12 @@ impl SteadySolver {
         x
     }
 
+    /// (C + D_Σ K)⁻¹ b for odd columns b: a wake's influence columns are
+    /// ([`crate::aeroelastic::harmonic`] solves with them).
+    pub(crate) fn solve_odd(&self, b: &Mat<f64>) -> Mat<f64> {
+        self.solve_a_odd(b)
+    }
+
     /// (C + D_Σ K)⁻ᵀ b = z − C⁻ᵀKᵀ S⁻ᵀ D_Σᵀ z with z = C⁻ᵀ b.
     fn solve_a_transpose(&self, b: &Mat<f64>) -> Mat<f64> {
         self.correct_transpose(self.lu_c.solve_transpose(b))

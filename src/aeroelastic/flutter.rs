@@ -58,6 +58,14 @@ pub struct FlutterPoint {
     /// on a refined mesh ([`crate::mesh_error`]); `None` when not computed.
     #[serde(default)]
     pub speed_error: Option<f64>,
+    /// The ROM's crossing U/(bω_θ) when `speed` is the full-order model's flutter point
+    /// found from it ([`crate::aeroelastic::harmonic`]); `None` when `speed` is the
+    /// crossing itself.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub rom_speed: Option<f64>,
+    /// ω/ω_θ of the ROM's crossing, beside `rom_speed`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub rom_frequency: Option<f64>,
 }
 
 /// The result of a sweep.
@@ -621,5 +629,13 @@ fn refine_crossing(
     }
     let speed = 0.5 * (lo + hi);
     let frequency = 0.5 * (lam.im + root_lo[b].lambda.im);
-    Ok(FlutterPoint { speed, frequency, reduced_frequency: frequency / speed, branch: b + 1, speed_error: None })
+    Ok(FlutterPoint {
+        speed,
+        frequency,
+        reduced_frequency: frequency / speed,
+        branch: b + 1,
+        speed_error: None,
+        rom_speed: None,
+        rom_frequency: None,
+    })
 }

@@ -5,6 +5,7 @@
 //! * [`coupling`]: the structural modes' displacements at the panels (E, F, S);
 //! * [`state_space`]: the state matrix A(U) = −P⁻¹R and the divergence speed;
 //! * [`flutter`]: the P-method sweep, branch tracking and the flutter crossing;
+//! * [`harmonic`]: the flutter point of the full-order aerodynamics, from the sweep's;
 //! * [`mode_shape`]: the motion of the wing and the pressure of any one root;
 //! * [`time_response`]: the free response e^{At} q̄(0), exact for the linear system;
 //! * [`export`]: the system at one speed with named inputs and outputs, and its
@@ -13,6 +14,7 @@
 pub mod coupling;
 pub mod export;
 pub mod flutter;
+pub mod harmonic;
 pub mod mode_shape;
 pub mod state_space;
 pub mod time_response;

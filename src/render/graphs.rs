@@ -573,7 +573,15 @@ mod tests {
     }
 
     fn flutter() -> FlutterPoint {
-        FlutterPoint { speed: 2.742, frequency: 0.596, reduced_frequency: 0.217, branch: 2, speed_error: None }
+        FlutterPoint {
+            speed: 2.742,
+            frequency: 0.596,
+            reduced_frequency: 0.217,
+            branch: 2,
+            speed_error: None,
+            rom_speed: None,
+            rom_frequency: None,
+        }
     }
 
     fn section() -> SectionResult {
@@ -593,6 +601,8 @@ mod tests {
                 reduced_frequency: 0.3,
                 branch: 2,
                 speed_error: None,
+                rom_speed: None,
+                rom_frequency: None,
             }),
             divergence: None,
             branches: vec![b(1, -0.02), b(2, 0.04)],

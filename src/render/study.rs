@@ -169,6 +169,8 @@ mod tests {
                 reduced_frequency: 0.5 / speed,
                 branch,
                 speed_error: None,
+                rom_speed: None,
+                rom_frequency: None,
             }),
             divergence: None,
             warnings: Vec::new(),

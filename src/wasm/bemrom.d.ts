@@ -44,7 +44,7 @@ export interface BemromStateSpace {
   speed_form: { P0: number[][]; P1: number[][]; R0: number[][]; R1: number[][]; R2: number[][]; E: number[][] };
 }
 /** A flutter crossing: U_F/(bω_θ), ω_F/ω_θ, k_F and the branch (its in-vacuo mode, 1 = the lowest). */
-export interface BemromFlutterPoint { speed: number; frequency: number; reduced_frequency: number; branch: number; speed_error: number | null }
+export interface BemromFlutterPoint { speed: number; frequency: number; reduced_frequency: number; branch: number; speed_error: number | null; rom_speed?: number; rom_frequency?: number }
 /** One structural branch (mode 1 = the lowest): the U-g (damping = Re λ/ω_θ) and U-ω
  *  (frequency = Im λ/ω_θ) data. `converged` only for the typical section's p-k solution:
  *  false where p-k found no root near the branch (those values are indicative). */

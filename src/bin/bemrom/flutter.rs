@@ -113,12 +113,13 @@ fn flutter_text(case: &Case, report: &Report, unstable_at_start: &[usize]) -> St
     let speeds = &case.config().speeds;
     match &report.flutter {
         Some(f) => format!(
-            "U_F = {:.4}{} bω_θ, ω_F = {:.4} ω_θ, k_F = {:.4}, branch {}",
+            "U_F = {:.4}{} bω_θ, ω_F = {:.4} ω_θ, k_F = {:.4}, branch {}{}",
             f.speed,
             f.speed_error.map_or(String::new(), |e| format!(" ± {e:.4} (mesh)")),
             f.frequency,
             f.reduced_frequency,
-            f.branch
+            f.branch,
+            f.rom_speed.map_or(String::new(), |u| format!(" (full order; the ROM's curves cross at {u:.4})"))
         ),
         None if !unstable_at_start.is_empty() => format!(
             "below U = {} (branch {} already unstable there)",

@@ -17,7 +17,7 @@ use crate::output;
 pub struct Flags {
     #[command(flatten)]
     common: Common,
-    /// The speed U/(bω_θ), in (0, 1000]; default the flutter speed of the sweep.
+    /// The speed U/(bω_θ), in (0, 1000]; default the sweep's flutter crossing (the ROM's, where this system is neutral).
     #[arg(long, allow_hyphen_values = true)]
     speed: Option<f64>,
     /// Write the export to this file instead of standard output.

@@ -1,0 +1,342 @@
+//! The flutter point of the full-order aerodynamics (docs/method.md §3.11).
+//!
+//! The ROM keeps n_a of the wake's eigenmodes, and its flutter speed moves with n_a
+//! (docs/validation.md, mode count). At a flutter point the motion is harmonic,
+//! q = q̂ e^{iωt} with ω real, and there the full-order discrete-time model answers
+//! exactly, with z = e^{ikδ} (k = ωb/U, b = 1):
+//!
+//!   T(k) = (C + D(z) K)⁻¹ B_σ,   D(z) = Σ_r z^{−r} D_r   ([`crate::aero::discrete`]).
+//!
+//! D(z) − D_Σ has rank n_s, so about the steady operator T = (C + D_Σ K)⁻¹ B_σ
+//! (Sherman–Morrison–Woodbury, as [`crate::aero::steady`] does for D_Σ itself)
+//!
+//!   T(k) X = T X − Y (I + K Y)⁻¹ K T X,   Y = (C + D_Σ K)⁻¹ ΔD,   ΔD = Σ_r (z^{−r} − 1) D_r:
+//!
+//! 2 n_s solves with the steady operator a frequency, no new factorisation. With T(k) in
+//! place of the ROM's T w + X̄ c, Eq. 29's loads give the flutter matrix
+//!
+//!   F(U, ω) = K_s − ω² (M_s + ρ A_M) + iω (C_s + ρU (A_C − S Q_m)) + ρU² (A_K − S P_m),
+//!   A_M = S T(k) F,   A_C = S O T(k) F + S T(k) E,   A_K = S O T(k) E,
+//!
+//! (docs/method.md §3.6–§3.7 with the ROM's terms replaced), singular at a flutter
+//! point. Newton's method on det F = 0 in the two real unknowns (U, ω), from the ROM's
+//! crossing, finds the flutter point of the full-order model: independent of n_a.
+//!
+//! Contract: [`full_order_flutter`] takes a crossing (U₀, ω₀) with U₀, ω₀ > 0 and the
+//! sweep's speed range, and returns
+//! the full-order point (U, ω), the last Newton step below 10⁻⁷ of U and of k (the
+//! convergence is quadratic: the error after it is of order 10⁻¹³), or `None` when Newton does not converge within 30 steps or
+//! leaves ±25 % of the start (another crossing, or none near), or converges outside the
+//! range (the sweep's flutter point is within it): the ROM's value then stands.
+
+use faer::linalg::solvers::Solve;
+use faer::{c64, Mat};
+
+use crate::aero::model::AeroModel;
+use crate::aeroelastic::coupling::Coupling;
+use crate::aeroelastic::state_space::{AeroelasticMatrices, PanelLoads};
+
+/// The speed-independent parts of the full-order flutter matrix of one model.
+pub struct HarmonicFlutter<'a> {
+    aero: &'a AeroModel,
+    s: &'a Mat<f64>,
+    /// K [T E, T F] (n_s × 2n_q).
+    kt: Mat<f64>,
+    /// S T E, S T F, S O T E, S O T F (n_q × n_q each).
+    ste: Mat<f64>,
+    stf: Mat<f64>,
+    sote: Mat<f64>,
+    sotf: Mat<f64>,
+    /// S P_m, S Q_m.
+    spm: Mat<f64>,
+    sqm: Mat<f64>,
+    ms: Vec<f64>,
+    cs: Vec<f64>,
+    ks: Vec<f64>,
+    rho: f64,
+}
+
+/// The generalised aerodynamic matrices at one reduced frequency.
+struct Generalised {
+    am: Mat<c64>,
+    ac: Mat<c64>,
+    ak: Mat<c64>,
+}
+
+fn complex(m: &Mat<f64>) -> Mat<c64> {
+    Mat::from_fn(m.nrows(), m.ncols(), |i, j| c64::new(m[(i, j)], 0.0))
+}
+
+impl<'a> HarmonicFlutter<'a> {
+    /// The parts of `system`'s model: its aerodynamics, coupling and panel loads.
+    pub fn new(aero: &'a AeroModel, coupling: &'a Coupling, loads: &PanelLoads, system: &AeroelasticMatrices) -> Self {
+        let nq = loads.te.ncols();
+        let nb = aero.mesh.body_panels();
+        let t = Mat::from_fn(nb, 2 * nq, |i, j| if j < nq { loads.te[(i, j)] } else { loads.tf[(i, j - nq)] });
+        let edges = aero.steady.kutta().edges();
+        let kt = Mat::from_fn(edges.len(), 2 * nq, |r, j| t[(edges[r].upper, j)] - t[(edges[r].lower, j)]);
+        let s = &coupling.s;
+        let o = &aero.pressure;
+        HarmonicFlutter {
+            aero,
+            s,
+            ste: s * &loads.te,
+            stf: s * &loads.tf,
+            sote: s * &o.apply_columns(&loads.te),
+            sotf: s * &o.apply_columns(&loads.tf),
+            spm: s * &loads.pm,
+            sqm: s * &loads.qm,
+            kt,
+            ms: system.ms.clone(),
+            cs: system.cs.clone(),
+            ks: system.ks.clone(),
+            rho: system.rho,
+        }
+    }
+
+    /// A_M, A_C, A_K at reduced frequency k (module docs).
+    fn generalised(&self, k: f64) -> Generalised {
+        let aero = self.aero;
+        let nq = self.ste.nrows();
+        let nb = aero.mesh.body_panels();
+        let ns = self.kt.nrows();
+        let rows = aero.mesh.wake_rows;
+        let d = &aero.matrices.wake;
+        // ΔD = Σ_r (z^{−r} − 1) D_r as its real and imaginary columns [Re | Im].
+        let zinv = c64::new(0.0, -k * aero.delta).exp();
+        let weights: Vec<c64> = (0..rows)
+            .scan(c64::new(1.0, 0.0), |pow, _| {
+                let w = *pow - c64::new(1.0, 0.0);
+                *pow *= zinv;
+                Some(w)
+            })
+            .collect();
+        let mut dd = Mat::<f64>::zeros(nb, 2 * ns);
+        for j in 0..ns {
+            let (mut re, mut im) = (vec![0.0; nb], vec![0.0; nb]);
+            for (r, w) in weights.iter().enumerate().skip(1) {
+                let col = d.col_as_slice(r * ns + j);
+                for ((a, b), x) in re.iter_mut().zip(im.iter_mut()).zip(col) {
+                    *a += w.re * x;
+                    *b += w.im * x;
+                }
+            }
+            dd.col_as_slice_mut(j).copy_from_slice(&re);
+            dd.col_as_slice_mut(ns + j).copy_from_slice(&im);
+        }
+        let y = aero.steady.solve_odd(&dd);
+        let edges = aero.steady.kutta().edges();
+        let yc = |i: usize, j: usize| c64::new(y[(i, j)], y[(i, ns + j)]);
+        // I + K Y and its solve with K T X.
+        let cap = Mat::<c64>::from_fn(ns, ns, |r, j| {
+            let v = yc(edges[r].upper, j) - yc(edges[r].lower, j);
+            if r == j {
+                v + c64::new(1.0, 0.0)
+            } else {
+                v
+            }
+        });
+        let g = cap.partial_piv_lu().solve(&complex(&self.kt)); // n_s × 2n_q
+        let oy = aero.pressure.apply_columns(&y);
+        let sy = self.s * &y;
+        let soy = self.s * &oy;
+        let half = |m: &Mat<f64>| Mat::<c64>::from_fn(nq, ns, |i, j| c64::new(m[(i, j)], m[(i, ns + j)]));
+        let (sy, soy) = (half(&sy), half(&soy));
+        let ge = g.subcols(0, nq).to_owned();
+        let gf = g.subcols(nq, nq).to_owned();
+        let stke = complex(&self.ste) - &sy * &ge;
+        let stkf = complex(&self.stf) - &sy * &gf;
+        let sotke = complex(&self.sote) - &soy * &ge;
+        let sotkf = complex(&self.sotf) - &soy * &gf;
+        Generalised { am: stkf, ac: sotkf + stke, ak: sotke }
+    }
+
+    /// The flutter matrix F(U, ω = kU) (module docs) with the generalised matrices `g`
+    /// of k, divided row by row by K_s.
+    fn matrix(&self, g: &Generalised, u: f64, k: f64) -> Mat<c64> {
+        let nq = self.ms.len();
+        let omega = k * u;
+        let i_omega = c64::new(0.0, omega);
+        let rho = self.rho;
+        Mat::from_fn(nq, nq, |i, j| {
+            let mut v = -omega * omega * rho * g.am[(i, j)]
+                + i_omega * rho * u * (g.ac[(i, j)] - c64::new(self.sqm[(i, j)], 0.0))
+                + rho * u * u * (g.ak[(i, j)] - c64::new(self.spm[(i, j)], 0.0));
+            if i == j {
+                v += c64::new(self.ks[i] - omega * omega * self.ms[i], omega * self.cs[i]);
+            }
+            v / self.ks[i]
+        })
+    }
+
+    /// det F(U, ω) / Π K_s.
+    pub fn determinant(&self, u: f64, omega: f64) -> c64 {
+        let k = omega / u;
+        determinant(self.matrix(&self.generalised(k), u, k))
+    }
+
+    /// The generalised aerodynamic force matrix Q(k) = −(A_K + ik A_C − k² A_M) per
+    /// unit dynamic pressure ρU² (the structure's modal loads, Ξ = ρU² Q q̂, before the
+    /// section-motion terms), for checks against the ROM's and the brute-force model's.
+    pub fn aerodynamic_matrix(&self, k: f64) -> Mat<c64> {
+        let g = self.generalised(k);
+        let nq = self.ms.len();
+        Mat::from_fn(nq, nq, |i, j| -(g.ak[(i, j)] + c64::new(0.0, k) * g.ac[(i, j)] - k * k * g.am[(i, j)]))
+    }
+}
+
+/// det of a small complex matrix by Gaussian elimination with partial pivoting.
+fn determinant(mut a: Mat<c64>) -> c64 {
+    let n = a.nrows();
+    let mut det = c64::new(1.0, 0.0);
+    for c in 0..n {
+        let p = (c..n).max_by(|&i, &j| a[(i, c)].norm().total_cmp(&a[(j, c)].norm())).unwrap_or(c);
+        if a[(p, c)].norm() == 0.0 {
+            return c64::new(0.0, 0.0);
+        }
+        if p != c {
+            for j in 0..n {
+                let t = a[(c, j)];
+                a[(c, j)] = a[(p, j)];
+                a[(p, j)] = t;
+            }
+            det = -det;
+        }
+        let piv = a[(c, c)];
+        det *= piv;
+        for i in c + 1..n {
+            let f = a[(i, c)] / piv;
+            for j in c..n {
+                let v = a[(c, j)];
+                a[(i, j)] -= f * v;
+            }
+        }
+    }
+    det
+}
+
+/// The full-order flutter point (U, ω) nearest the crossing (U₀, ω₀) within `speeds`
+/// (the sweep's first and last): Newton's method on det F(U, ω) = 0 (module docs, and
+/// its contract).
+pub fn full_order_flutter(h: &HarmonicFlutter, u0: f64, omega0: f64, speeds: [f64; 2]) -> Option<(f64, f64)> {
+    if !(u0 > 0.0 && omega0 > 0.0) {
+        return None;
+    }
+    // Newton in (U, k): the generalised matrices depend on k alone, so the U-derivative
+    // needs no new solve; two frequencies a step.
+    let (mut u, mut k) = (u0, omega0 / u0);
+    for _ in 0..30 {
+        let g = h.generalised(k);
+        let f = determinant(h.matrix(&g, u, k));
+        let (hu, hk) = (1e-7 * u, 1e-7 * k);
+        let fu = (determinant(h.matrix(&g, u + hu, k)) - f) / hu;
+        let fk = (determinant(h.matrix(&h.generalised(k + hk), u, k + hk)) - f) / hk;
+        // [Re f_U Re f_k; Im f_U Im f_k] (ΔU, Δk) = −(Re f, Im f).
+        let det = fu.re * fk.im - fk.re * fu.im;
+        if det == 0.0 || !det.is_finite() {
+            return None;
+        }
+        let du = (-f.re * fk.im + fk.re * f.im) / det;
+        let dk = (-fu.re * f.im + fu.im * f.re) / det;
+        u += du;
+        k += dk;
+        let w = k * u;
+        if !(u > 0.75 * u0 && u < 1.25 * u0 && w > 0.75 * omega0 && w < 1.25 * omega0) {
+            return None;
+        }
+        if du.abs() <= 1e-7 * u && dk.abs() <= 1e-7 * k {
+            return (speeds[0]..=speeds[1]).contains(&u).then_some((u, w));
+        }
+    }
+    None
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::aero::discrete::DiscreteModel;
+    use crate::case::Case;
+    use crate::config::{Config, MeshSpec};
+    use crate::model::Model;
+
+    /// A small wing: 12 × 4 panels a surface, a 3-chord wake in 12 rows.
+    fn small() -> Model {
+        let cfg = Config {
+            mesh: MeshSpec::Custom { chordwise: 12, spanwise: 4 },
+            wake_length: 3.0,
+            wake_rows: 12,
+            ..Config::default()
+        };
+        Model::build(&Case::new(cfg).unwrap(), &mut |_| {}).unwrap()
+    }
+
+    #[test]
+    fn the_woodbury_form_is_the_brute_force_discrete_model() {
+        // A_M, A_C, A_K from T(k) about the steady operator against the full-order
+        // model's own harmonic solve (one complex LU of C + D(z)K a frequency,
+        // crate::aero::discrete): the same linear system by two factorisations, so they
+        // agree to round-off times the condition number (1e-9 leaves 3 orders).
+        let m = small();
+        let aero = m.aero();
+        let coupling = Coupling::new(&aero.mesh, m.modes(), 1.0 + m.config().a);
+        let loads = PanelLoads::new(aero, &coupling);
+        let h = HarmonicFlutter::new(aero, &coupling, &loads, m.system());
+        let disc = DiscreteModel::new(&aero.mesh, &aero.matrices);
+        let nq = m.modes().count();
+        for k in [0.0, 0.1, 0.3, 1.2] {
+            let g = h.generalised(k);
+            let z0 = c64::new(0.0, k * aero.delta).exp();
+            let potential = |w: &Mat<f64>, j: usize| -> Vec<c64> {
+                disc.harmonic(z0, &(0..w.nrows()).map(|i| c64::new(w[(i, j)], 0.0)).collect::<Vec<_>>())
+            };
+            let s = |v: &[c64], i: usize| -> c64 { (0..v.len()).map(|p| v[p] * coupling.s[(i, p)]).sum() };
+            let mut worst: f64 = 0.0;
+            for j in 0..nq {
+                let (te, tf) = (potential(&coupling.e, j), potential(&coupling.f, j));
+                let (ote, otf) = (aero.pressure.apply_complex(&te), aero.pressure.apply_complex(&tf));
+                for i in 0..nq {
+                    let want = [s(&tf, i), s(&otf, i) + s(&te, i), s(&ote, i)];
+                    let got = [g.am[(i, j)], g.ac[(i, j)], g.ak[(i, j)]];
+                    for (a, b) in got.iter().zip(&want) {
+                        worst = worst.max((a - b).norm() / g.ak.norm_l2().max(g.am.norm_l2()));
+                    }
+                }
+            }
+            assert!(worst < 1e-9, "k = {k}: {worst:e}");
+        }
+    }
+
+    #[test]
+    fn the_flutter_point_is_a_root_of_the_full_order_determinant_and_not_the_roms() {
+        let m = small();
+        let r = m.analyze(false, &mut |_| {}).unwrap();
+        let f = r.sweep.flutter.unwrap();
+        let (rom_u, rom_w) = (f.rom_speed.unwrap(), f.rom_frequency.unwrap());
+        let aero = m.aero();
+        let coupling = Coupling::new(&aero.mesh, m.modes(), 1.0 + m.config().a);
+        let loads = PanelLoads::new(aero, &coupling);
+        let h = HarmonicFlutter::new(aero, &coupling, &loads, m.system());
+        // |det F| at the point against its size at the ROM's crossing: the relative
+        // step of 1e-7 leaves it near 1e-13 (quadratic convergence), the bound 1e-9.
+        let at = h.determinant(f.speed, f.frequency).norm();
+        let off = h.determinant(rom_u, rom_w).norm();
+        assert!(at < 1e-9 * off, "|det| {at:e} at the point, {off:e} at the ROM's crossing");
+        assert!((f.speed - rom_u).abs() > 1e-4 * f.speed, "the ROM's crossing is not the full-order point");
+    }
+
+    #[test]
+    fn the_determinant_is_the_product_of_the_pivots() {
+        // A fixed complex 3 × 3 matrix whose determinant is known: upper triangular
+        // times a permutation (one swap, det −1).
+        let a = Mat::from_fn(3, 3, |i, j| {
+            let u = [
+                [c64::new(2.0, 1.0), c64::new(1.0, 0.0), c64::new(0.0, 3.0)],
+                [c64::new(0.0, 0.0), c64::new(0.5, -1.0), c64::new(4.0, 0.0)],
+                [c64::new(0.0, 0.0), c64::new(0.0, 0.0), c64::new(-1.0, 2.0)],
+            ];
+            u[[1, 0, 2][i]][j]
+        });
+        let want = -(c64::new(2.0, 1.0) * c64::new(0.5, -1.0) * c64::new(-1.0, 2.0));
+        assert!((determinant(a) - want).norm() < 1e-14 * want.norm());
+    }
+}
