@@ -106,7 +106,8 @@ impl Sizes {
         Sizes {
             body: cfg.body_panels(),
             wake: cfg.wake_panels(),
-            wake_elements: strips * spec.wake_layout().elements_per_strip(),
+            wake_elements: strips
+                * (spec.wake_layout().elements_per_strip() + spec.wake_layout().tail_elements_per_strip()),
             strips,
             aero_modes: cfg.aero_modes,
             struct_modes: cfg.struct_modes,

@@ -54,9 +54,14 @@ fn rigid_pitch_and_plunge_give_the_steady_lift() {
         .slope
         .wing;
     let expect = 0.5 * mesh.reference_area * cla;
-    // 0.1 %: the steady solver's −C_F,x(0) term is the only difference.
-    assert!((-model.ka[(0, 1)] - expect).abs() / expect < 1e-3, "pitch: {} vs {expect}", -model.ka[(0, 1)]);
-    assert!((model.ca[(0, 0)] - expect).abs() / expect < 1e-3, "plunge: {} vs {expect}", model.ca[(0, 0)]);
+    // 0.1 %: the steady solver's −C_F,x(0) term is the only difference. The steady lift
+    // is the infinite wake's (K_a of the static problem); the ROM's K_a and C_a are the
+    // truncated wake's, a little less (its steady lift loss, 0.2 % for 10 chords).
+    let pitch = -model.ka_steady[(0, 1)];
+    assert!((pitch - expect).abs() / expect < 1e-3, "pitch: {pitch} vs {expect}");
+    let truncated = -model.ka[(0, 1)];
+    assert!(truncated < expect && truncated > 0.99 * expect, "truncated pitch {truncated} vs {expect}");
+    assert!((model.ca[(0, 0)] - truncated).abs() / truncated < 1e-3, "plunge: {} vs {truncated}", model.ca[(0, 0)]);
     // A symmetric section at zero incidence carries no steady load.
     assert!(model.f[0].abs() < 1e-10, "f = {:?}", model.f);
 }
@@ -174,9 +179,12 @@ fn divergence_approaches_the_two_dimensional_value() {
         })
         .collect();
     assert!(d[0] > d[1] && d[1] > d[2] && d[2] > 2.8868, "{d:?}");
-    // AR 100 within 3 % of the 2-D value (measured +2.6 %): as for the flutter speed, the
-    // 10-chord wake's lift loss stays at AR → ∞ (+1.4 % of U_D for 2.7 % of lift).
-    assert!((d[2] - 2.8868) / 2.8868 < 0.03, "{d:?}");
+    // AR 100 within 1.5 % of the 2-D value (measured +0.78 %; a 4 % section +1.4 %). The
+    // steady wake runs to infinity (docs/method.md §2: the truncated 10-chord wake gave
+    // +2.6 %); what is left is the span: lifting-line theory's lift loss of a rectangular
+    // wing of AR 100 (1.8 % of C_Lα, growing as ln A / A through the tips, where the
+    // torsion mode twists most) alone raises U_D by 0.9 %.
+    assert!((d[2] - 2.8868) / 2.8868 < 0.015, "{d:?}");
 }
 
 #[test]
@@ -211,9 +219,13 @@ fn a_real_root_crossing_is_divergence_not_flutter() {
     // zero-frequency crossing must be the static divergence speed, det(K_s + ρU²K_a) = 0,
     // an independent calculation (1e-9 relative: the crossing is refined to a bracket of
     // 1e-10 U), and the flutter point the oscillatory crossing above it.
+    // The sweep's roots are the ROM's: their real crossing is the truncated wake's static
+    // problem (the reported U_D, the infinite wake's, lies below it).
     let cfg = Config { x_alpha: -0.1, ..Config::default() };
-    let r = bemrom::Case::of(&cfg).and_then(|case| flutter(&case, false, &mut |_| {})).unwrap();
-    let u_d = r.divergence.expect("diverges");
+    let model = bemrom::Case::of(&cfg).and_then(|case| bemrom::model::Model::build(&case, &mut |_| {})).unwrap();
+    let r = model.analyze(false, &mut |_| {}).unwrap();
+    let u_d = model.system().state_divergence_speed().expect("diverges");
+    assert!(r.divergence.unwrap() < u_d);
     let real: Vec<_> = r.sweep.crossings.iter().filter(|c| c.frequency == 0.0).collect();
     assert_eq!(real.len(), 1, "{:?}", r.sweep.crossings);
     assert!((real[0].speed - u_d).abs() < 1e-9 * u_d, "real crossing {} against U_D {u_d}", real[0].speed);

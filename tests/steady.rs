@@ -6,6 +6,8 @@ use bemrom::reference::analytic::{
     ellipsoid_potential_factor, NACA0012_CL_ALPHA_2D, NACA0012_CP_MIN_2D, THIN_WING_CL_ALPHA,
 };
 use bemrom::reference::validation::{body_errors, thin_section_lift_slope, two_dimensional_limit, wing_lift_slope};
+use faer::linalg::solvers::Solve;
+use faer::Mat;
 
 #[test]
 fn sphere_potential_and_pressure_converge() {
@@ -120,7 +122,6 @@ fn steady_operator_residuals_through_the_woodbury_form() {
     use bemrom::aero::influence::assemble;
     use bemrom::aero::steady::{wake_sum, SteadySolver};
     use bemrom::analysis::steady_on_mesh;
-    use faer::Mat;
     for d in [0.0, 0.4] {
         let cfg = Config { body_diameter_ratio: d, ..Config::default() };
         let mesh = bemrom::Case::of(&cfg).map(|c| c.wing().clone()).unwrap().mesh();
@@ -152,23 +153,78 @@ fn steady_operator_residuals_through_the_woodbury_form() {
     }
 }
 
+/// Steady C_Lα of the default wing of aspect ratio `ar` with a wake of `length` chords.
+fn slope_with_wake(ar: f64, length: f64) -> f64 {
+    let cfg = Config { aspect_ratio: ar, wake_length: length, ..Config::default() };
+    bemrom::Case::of_purpose(&cfg, bemrom::Purpose::Steady)
+        .and_then(|case| bemrom::analysis::steady_wing(&case, 0.0, &mut |_| {}))
+        .unwrap()
+        .slope
+        .wing
+}
+
 #[test]
-fn ten_chord_wake_costs_little_lift_in_three_dimensions() {
-    // docs/method.md §2: a 10-chord wake loses ~5 % of the lift in 2-D (the far wake's
-    // vorticity is cut off); in 3-D the trailing vortices take over. Measured: 0.3 % at
-    // AR 2, 2.7 % at AR 20 (towards the 2-D loss as the span grows).
-    let slope = |ar: f64, length: f64| {
-        let cfg = Config { aspect_ratio: ar, wake_length: length, ..Config::default() };
-        bemrom::Case::of_purpose(&cfg, bemrom::Purpose::Steady)
-            .and_then(|case| bemrom::analysis::steady_wing(&case, 0.0, &mut |_| {}))
-            .unwrap()
-            .slope
-            .wing
-    };
-    let short = 1.0 - slope(2.0, 10.0) / slope(2.0, 1000.0);
-    let long = 1.0 - slope(20.0, 10.0) / slope(20.0, 1000.0);
-    assert!(short > 0.0 && short < 0.01, "AR 2: loss {short}");
-    assert!(long > 2.0 * short && long < 0.05, "AR 20: loss {long} (AR 2: {short})");
+fn the_steady_lift_does_not_depend_on_the_wakes_length() {
+    // The steady wake runs on to infinity (its tail, docs/method.md §2): a truncated one
+    // lost 0.3 % of the lift at AR 2 and 2.7 % at AR 20 for 10 chords (the starting
+    // vortex at its end). Now 5 to 40 chords agree to 1e-5 (measured 1e-7: the tail ends
+    // at 10⁴ chords, and the last interval's sub-panels differ with δ).
+    for ar in [1.0, 2.0, 7.0, 20.0] {
+        let slopes: Vec<f64> = [5.0, 10.0, 20.0, 40.0].iter().map(|&l| slope_with_wake(ar, l)).collect();
+        let spread = slopes.iter().fold(0.0_f64, |m, s| m.max((s / slopes[1] - 1.0).abs()));
+        assert!(spread < 1e-5, "AR {ar}: {slopes:?}");
+    }
+}
+
+/// Prandtl's lifting line by Glauert's series for a wing of span b = 2 `semispan` and
+/// chord c(θ) at y = (b/2) cos θ, section lift slope `a0` (symmetric: odd terms,
+/// collocation on the half span): Σ A_n sin nθ (μ sin θ + n) = sin θ with μ = 4b/(a0 c),
+/// and C_Lα = π A A₁, A = b²/`area`.
+fn lifting_line(semispan: f64, a0: f64, chord: impl Fn(f64) -> f64, area: f64) -> f64 {
+    let n = 40;
+    let b = 2.0 * semispan;
+    let theta: Vec<f64> = (1..=n).map(|i| 0.5 * std::f64::consts::PI * i as f64 / n as f64).collect();
+    let m = Mat::from_fn(n, n, |i, j| {
+        let k = (2 * j + 1) as f64;
+        let mu = 4.0 * b / (a0 * chord(theta[i]));
+        (k * theta[i]).sin() * (mu * theta[i].sin() + k)
+    });
+    let rhs = Mat::from_fn(n, 1, |i, _| theta[i].sin());
+    let a = m.partial_piv_lu().solve(&rhs);
+    std::f64::consts::PI * b * b / area * a[(0, 0)]
+}
+
+/// [`lifting_line`] of the rectangular wing of unit chord.
+fn rectangular(semispan: f64, a0: f64) -> f64 {
+    lifting_line(semispan, a0, |_| 1.0, 2.0 * semispan)
+}
+
+#[test]
+fn a_long_wings_lift_loses_to_its_span_as_lifting_line_theory_says() {
+    // The section's own lift slope a0 (the 12 % section on the auto mesh's chord) from
+    // the AR 100 wing by lifting-line theory, then AR 20 against lifting line with that
+    // a0: within 0.5 % (measured −0.3 %, a0 = 6.78 per rad; the 2-D value of the
+    // converged section is 6.92). Before the steady wake's tail the truncated wake's
+    // loss alone was 2.7 % at AR 20.
+    let long = slope_with_wake(100.0, 10.0);
+    let (mut lo, mut hi) = (5.0, 8.0);
+    for _ in 0..60 {
+        let mid = 0.5 * (lo + hi);
+        if rectangular(100.0, mid) < long {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    let a0 = 0.5 * (lo + hi);
+    // The series itself: the elliptic wing's a0/(1 + a0/(πA)), exactly.
+    let (semispan, c0) = (3.0, 1.0);
+    let area = std::f64::consts::PI * 2.0 * semispan * c0 / 4.0;
+    let aspect = 4.0 * semispan * semispan / area;
+    let elliptic = lifting_line(semispan, 6.0, |t| c0 * t.sin(), area);
+    assert!((elliptic / (6.0 / (1.0 + 6.0 / (std::f64::consts::PI * aspect))) - 1.0).abs() < 1e-10, "{elliptic}");
+    let (ours, theory) = (slope_with_wake(20.0, 10.0), rectangular(20.0, a0));
+    assert!((ours / theory - 1.0).abs() < 0.005, "AR 20: {ours} against lifting line {theory} (a0 = {a0})");
 }
 
 /// Pressure-integrated over circulation lift slope minus one, AR 1, one mesh.

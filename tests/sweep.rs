@@ -215,7 +215,9 @@ fn the_reported_branch_is_the_one_whose_damping_crosses_zero() {
 fn divergence_is_where_a_real_root_of_the_state_matrix_crosses_zero() {
     let s = setup();
     let m = &s.model;
-    let reported = m.divergence_speed().expect("the default wing diverges");
+    // The ROM's static problem (the truncated wake's K_a; the reported U_D is the
+    // infinite wake's, below it).
+    let reported = m.state_divergence_speed().expect("the default wing diverges");
     // The largest real eigenvalue of A(U) (the aerodynamic states' included): negative
     // while the static stiffness is positive, zero where K_s + ρU²K_a is singular (det R
     // = ±det(K_s + ρU²K_a) det(U K̂), so A = −P⁻¹R is singular there). Real roots of the
@@ -258,7 +260,10 @@ fn divergence_is_where_a_real_root_of_the_state_matrix_crosses_zero() {
     let analysis = bemrom::Case::of(&Config::default())
         .and_then(|case| flutter(&case, false, &mut |_| {}))
         .expect("the default runs");
-    assert_eq!(analysis.divergence, Some(reported));
+    let infinite = m.divergence_speed().expect("diverges");
+    assert_eq!(analysis.divergence, Some(infinite));
+    // The truncated wake's steady lift loss raises U_D (0.1 % for 10 chords at AR 2).
+    assert!(infinite < reported && reported < 1.01 * infinite, "{infinite} {reported}");
 }
 
 /// The model without [`StateSystem::shared`]: every root on the sweep's own thread.

@@ -243,8 +243,11 @@ fn unsteady_lift_at_zero_frequency_is_the_steady_lift() {
     let cl_pitch = m.harmonic_response(&pitch(&m.mesh, 0.8), 0.8, k, AeroSolver::Rom).cl;
     let cl_plunge = m.harmonic_response(&plunge(&m.mesh), 0.8, k, AeroSolver::Rom).cl / c64::new(0.0, -k);
     for (name, v) in [("pitch", cl_pitch), ("plunge", cl_plunge)] {
-        // 0.1 %: the only differences are O(k) and the steady solver's −C_F,x(0) term.
-        assert!((v.re - steady).abs() / steady < 1e-3, "{name}: {v} vs steady C_Lα {steady}");
+        // The unsteady model's wake is the truncated one, whose starting vortex costs
+        // 0.3 % of the lift at AR 2 for 10 chords; the steady answer is the infinite
+        // wake's (src/aero/steady.rs). Besides, O(k) and the steady solver's −C_F,x(0)
+        // term (0.1 %). Measured 0.3 % below.
+        assert!(v.re < steady && v.re > 0.995 * steady, "{name}: {v} vs steady C_Lα {steady}");
     }
 }
 

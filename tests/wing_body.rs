@@ -335,8 +335,9 @@ fn unsteady_wing_body_lift_at_zero_frequency_is_the_steady_lift() {
     let cl_pitch = m.harmonic_response(&pitch, 0.8, k, AeroSolver::Rom).cl;
     let cl_plunge = m.harmonic_response(&plunge, 0.8, k, AeroSolver::Rom).cl / c64::new(0.0, -k);
     for (name, v) in [("pitch", cl_pitch), ("plunge", cl_plunge)] {
-        // 0.1 %, as for the wing alone (tests/unsteady.rs).
-        assert!((v.re - steady).abs() / steady < 1e-3, "{name}: {v} vs steady {steady}");
+        // As for the wing alone (tests/unsteady.rs): below the infinite wake's steady
+        // lift by the truncated wake's loss, within 0.5 %.
+        assert!(v.re < steady && v.re > 0.995 * steady, "{name}: {v} vs steady {steady}");
     }
     // The ROM (n_a = 20) against the full-order model: the truncation to 20 modes.
     // Measured on the auto mesh: 0.4 %, 1.0 %, 4.9 % at k = 0.1, 0.2 (the flutter

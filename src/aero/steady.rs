@@ -8,6 +8,15 @@
 //!
 //! The factorised matrix also gives T = (C + D_Σ K)⁻¹ B_σ of the unsteady model.
 //!
+//! The steady wake of infinite length. D_Σ is the truncated wake's, whose end leaves a
+//! starting vortex of each strip's circulation, and its upwash is a steady lift loss
+//! (2.7 % at aspect ratio 20 for a 10-chord wake). The steady answers (the lift, the
+//! divergence speed) add the sheet's tail to infinity, D_tail (`InfluenceMatrices::tail`):
+//! (C + (D_Σ + D_tail) K)⁻¹ = (I − Y_t S_t⁻¹ K) (C + D_Σ K)⁻¹, Y_t = (C + D_Σ K)⁻¹ D_tail,
+//! S_t = I + K Y_t, a rank-n_s correction of any solution ([`SteadySolver::infinite_wake`]).
+//! The unsteady model keeps the truncated wake: at a flutter frequency the far wake's
+//! vorticity alternates in sign along it and its influence cancels (docs/method.md §2).
+//!
 //! Only C is factorised (the unsteady model needs C⁻¹ anyway): D_Σ K has rank n_s, so
 //! (C + D_Σ K)⁻¹ = C⁻¹ − Y S⁻¹ K C⁻¹ with Y = C⁻¹ D_Σ and the n_s × n_s capacitance
 //! S = I + K Y (Sherman–Morrison–Woodbury). That halves the cost of the largest dense
@@ -60,6 +69,9 @@ pub struct SteadySolver {
     /// B_σ's odd block when C has the reflection, for the odd downwash of the lifting
     /// problem ([`SteadySolver::apply_t_odd`]).
     source_odd: Option<OddBlock>,
+    /// Y_t = (C + D_Σ K)⁻¹ D_tail (n_B × n_s) and the LU of S_t = I + K Y_t (module docs).
+    tail_y: Mat<f64>,
+    tail_capacitance: PartialPivLu<f64>,
 }
 
 /// The steady potential for one freestream.
@@ -92,7 +104,38 @@ impl SteadySolver {
         }
         let capacitance = s.partial_piv_lu();
         let source_odd = lu_c.odd_block_of(matrices.source.as_ref());
-        Ok(SteadySolver { lu_c, kutta, d_sum, y, y_t, capacitance, source_odd })
+        let mut solver = SteadySolver {
+            lu_c,
+            kutta,
+            d_sum,
+            y,
+            y_t,
+            capacitance,
+            source_odd,
+            tail_y: Mat::zeros(mesh.body_panels(), 0),
+            tail_capacitance: Mat::<f64>::identity(0, 0).partial_piv_lu(),
+        };
+        if ns > 0 {
+            // D_tail is odd, as D_Σ is.
+            let tail_y = solver.solve_a_odd(&matrices.tail);
+            let mut st = kutta_rows(&solver.kutta, &tail_y);
+            for j in 0..ns {
+                st[(j, j)] += 1.0;
+            }
+            solver.tail_capacitance = st.partial_piv_lu();
+            solver.tail_y = tail_y;
+        }
+        Ok(solver)
+    }
+
+    /// The solutions x = (C + D_Σ K)⁻¹ b of the truncated wake made the steady wake's of
+    /// infinite length, (C + (D_Σ + D_tail) K)⁻¹ b = x − Y_t S_t⁻¹ K x (module docs).
+    pub fn infinite_wake(&self, mut x: Mat<f64>) -> Mat<f64> {
+        if self.kutta.strips() > 0 {
+            let t = self.tail_capacitance.solve(&kutta_rows(&self.kutta, &x));
+            x -= &self.tail_y * &t;
+        }
+        x
     }
 
     /// (C + D_Σ K)⁻¹ b for the columns of b.
@@ -150,7 +193,8 @@ impl SteadySolver {
         &self.lu_c
     }
 
-    /// Solves (C + D_Σ K) φ = B_σ σ for each freestream.
+    /// Solves the steady problem of the infinite wake, (C + (D_Σ + D_tail) K) φ = B_σ σ,
+    /// for each freestream.
     pub fn solve(
         &self,
         mesh: &Mesh,
@@ -162,7 +206,7 @@ impl SteadySolver {
             freestreams.iter().map(|v| mesh.panels.iter().map(|p| -v.dot(&p.normal)).collect()).collect();
         let s = Mat::from_fn(nb, freestreams.len(), |i, k| sigmas[k][i]);
         let rhs = &matrices.source * &s;
-        let phi = self.solve_a(&rhs);
+        let phi = self.infinite_wake(self.solve_a(&rhs));
         let mut out = Vec::with_capacity(freestreams.len());
         for (k, v) in freestreams.iter().enumerate() {
             let phi: Vec<f64> = (0..nb).map(|i| phi[(i, k)]).collect();

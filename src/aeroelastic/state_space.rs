@@ -116,6 +116,9 @@ pub struct AeroelasticMatrices {
     pub ka: Mat<f64>,
     /// K̄_a (n_q × n_a).
     pub kbar: Mat<f64>,
+    /// K_a of the steady wake of infinite length (`SteadySolver::infinite_wake`): the
+    /// static problem's, for the divergence speed.
+    pub ka_steady: Mat<f64>,
     /// f (n_q).
     pub f: Vec<f64>,
     /// M̂ (n_a × n_q).
@@ -279,6 +282,7 @@ impl AeroelasticModel {
         let ma = s * tf;
         let ca = s * &o.apply_columns(tf) + s * te - s * qm;
         let ka = s * &o.apply_columns(te) - s * pm;
+        let ka_steady = s * &o.apply_columns(&aero.steady.infinite_wake(te.clone())) - s * pm;
         let cbar = s * &aero.rom.x_bar;
         let kbar = s * &steady.o_xbar;
         let fv = s * &steady.o_tw0;
@@ -295,6 +299,7 @@ impl AeroelasticModel {
             cbar,
             ka,
             kbar,
+            ka_steady,
             f: (0..nq).map(|i| fv[(i, 0)]).collect(),
             m_hat,
             c_hat,
@@ -353,11 +358,25 @@ impl AeroelasticModel {
     }
 
     /// Divergence speed: the lowest U with K_s + ρU²K_a singular (the static problem;
-    /// at rest the aerodynamic states vanish, c = 0), or `None`.
+    /// at rest the aerodynamic states vanish, c = 0), K_a that of the steady wake of
+    /// infinite length, or `None`. (The state matrix's real root crosses zero where
+    /// K_s + ρU²K_a of the truncated wake is singular, slightly above:
+    /// [`AeroelasticMatrices::state_divergence_speed`].)
     pub fn divergence_speed(&self) -> Option<f64> {
+        self.divergence_with(&self.ka_steady)
+    }
+
+    /// The divergence speed of the truncated wake's K_a: where the state matrix's real
+    /// root crosses zero (the ROM's static problem).
+    pub fn state_divergence_speed(&self) -> Option<f64> {
+        self.divergence_with(&self.ka)
+    }
+
+    /// The lowest U with K_s + ρU²K singular.
+    fn divergence_with(&self, ka: &Mat<f64>) -> Option<f64> {
         let nq = self.nq();
         // K_s⁻¹ K_a μ: K_s + ρU²K_a singular ⇔ μ = −1/(ρU²) is an eigenvalue.
-        let a = Mat::from_fn(nq, nq, |i, j| self.ka[(i, j)] / self.ks[i]);
+        let a = Mat::from_fn(nq, nq, |i, j| ka[(i, j)] / self.ks[i]);
         let ev = a.eigenvalues().ok()?;
         ev.iter()
             .filter(|m| m.im.abs() <= 1e-9 * m.norm().max(1e-300) && m.re < 0.0)

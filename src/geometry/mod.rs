@@ -267,6 +267,8 @@ pub struct Mesh {
     pub wake: Vec<Panel>,
     /// The constant-strength elements whose influence makes up the wake columns of D.
     pub wake_elements: Vec<wake::WakeElement>,
+    /// The steady wake's tail ([`wake::tail_elements`]): weights name the strip.
+    pub wake_tail: Vec<wake::WakeElement>,
     /// Trailing-edge panels of each wake strip (empty for a non-lifting body).
     pub trailing_edges: Vec<TrailingEdge>,
     /// Wake rows (0 without a wake).
@@ -304,6 +306,7 @@ impl Mesh {
             stencils,
             wake: Vec::new(),
             wake_elements: Vec::new(),
+            wake_tail: Vec::new(),
             trailing_edges: Vec::new(),
             wake_rows: 0,
             symmetric: half,

@@ -23,6 +23,13 @@
 //!
 //! Either way the influence of value r is a column of D, so the algebra of the
 //! discrete-time model is the same.
+//!
+//! The steady wake's tail ([`tail_elements`]): in steady flow every value of a strip is
+//! its circulation Γ_j, and the truncated sheet ends where the last value falls to zero,
+//! leaving a starting vortex Γ_j at the wake's end whose upwash is a steady lift loss
+//! (2.7 % at aspect ratio 20 for 10 chords). The steady problem adds the rest of the sheet
+//! at Γ_j, to [`TAIL_END`] chords: the linear model's last interval's missing part (the
+//! hat function of a node R that is not there) and one panel beyond (docs/method.md §2).
 
 use super::{Panel, Vec3};
 
@@ -43,6 +50,10 @@ pub struct WakeLayout {
     /// model is no larger.
     pub edge_size: f64,
 }
+
+/// Where the steady wake's tail ends, in chords behind the trailing edge: its end's
+/// vortex induces ~c²/x² of the wake's own upwash at the wing, 10⁻⁸ at 10⁴ chords.
+pub const TAIL_END: f64 = 1e4;
 
 /// One constant-strength panel of the wake and the values it carries.
 #[derive(Debug, Clone, PartialEq)]
@@ -76,6 +87,15 @@ impl WakeLayout {
                 let graded = ((4.0 / self.delta).floor() as usize + 1).min(self.rows);
                 (0..graded).map(|r| self.linear_subdivision(r).len() - 1).sum::<usize>() + (self.rows - graded)
             }
+        }
+    }
+
+    /// Constant-strength elements per strip of the steady tail ([`tail_elements`]; strip
+    /// 0's cuts on a body not counted, as in [`WakeLayout::elements_per_strip`]).
+    pub fn tail_elements_per_strip(&self) -> usize {
+        match self.model {
+            WakeModel::Constant => 1,
+            WakeModel::Linear => self.linear_subdivision(self.rows.saturating_sub(1)).len(),
         }
     }
 
@@ -231,5 +251,48 @@ pub fn wake_elements(x_te: &[f64], strip_edges: &[f64], layout: &WakeLayout, roo
             }
         }
     }
+    out
+}
+
+/// The steady wake's tail (module docs): constant-strength elements whose weights
+/// `(j, w)` name the strip j whose circulation they carry, from where each strip's last
+/// value starts to fall (the constant model: its last row's end) to [`TAIL_END`] chords.
+/// With the truncated wake's columns summed per strip they make the steady wake of
+/// infinite length: Σ_r D_r + D_tail.
+pub fn tail_elements(x_te: &[f64], strip_edges: &[f64], layout: &WakeLayout, root: RootEdge) -> Vec<WakeElement> {
+    let strips = strip_edges.len() - 1;
+    let mut out = Vec::new();
+    let mut push = |o0: f64, o1: f64, weight: &dyn Fn(usize, [f64; 2], f64) -> f64| {
+        for j in 0..strips {
+            let c = cuts(root, x_te, j, o0, o1);
+            for w in c.windows(2) {
+                let weight = weight(j, [w[0][0], w[1][0]], c.len() as f64);
+                out.push(WakeElement {
+                    panel: strip_panel(root, strip_edges, j, w[0], w[1]),
+                    weights: vec![(j, weight)],
+                });
+            }
+        }
+    };
+    let end = match layout.model {
+        WakeModel::Constant => layout.row_edges()[layout.rows],
+        WakeModel::Linear => {
+            // The last interval carries node R − 1's hat (1 − s); the tail adds s.
+            let (d, r) = (layout.delta, layout.rows.saturating_sub(1));
+            let edges = layout.linear_subdivision(r);
+            for q in 0..edges.len() - 1 {
+                let (e0, e1) = (edges[q], edges[q + 1]);
+                push((r as f64 + e0) * d, (r as f64 + e1) * d, &|j, x, pieces| {
+                    if pieces == 2.0 {
+                        0.5 * (e0 + e1)
+                    } else {
+                        (0.5 * (x[0] + x[1]) - x_te[j]) / d - r as f64
+                    }
+                });
+            }
+            layout.rows as f64 * d
+        }
+    };
+    push(end, TAIL_END * super::CHORD, &|_, _, _| 1.0);
     out
 }

@@ -16,7 +16,7 @@ use std::f64::consts::PI;
 use super::fuselage::FuselageSpec;
 use super::naca::{cosine_stations, section_contour};
 use super::planform::Planform;
-use super::wake::{flat_wake, wake_elements, WakeLayout, WakeModel};
+use super::wake::{flat_wake, tail_elements, wake_elements, WakeLayout, WakeModel};
 use super::{Component, GridLine, Mesh, Neighbour, Panel, Stencil, TrailingEdge, Vec3, CHORD};
 use crate::config::{Config, SpanwiseSpacing};
 
@@ -187,6 +187,7 @@ impl WingSpec {
         let x_te: Vec<f64> = (0..=ns).map(|j| if j == 0 { CHORD } else { le[j] + chords[j] }).collect();
         let wake = flat_wake(&x_te, &ys, &layout, root_edge.as_deref());
         let wake_elements = wake_elements(&x_te, &ys, &layout, root_edge.as_deref());
+        let wake_tail = tail_elements(&x_te, &ys, &layout, root_edge.as_deref());
         let strip_chords = (0..ns).map(|j| 0.5 * (chords[j] + chords[j + 1])).collect();
         let mut mesh = Mesh {
             panels,
@@ -194,6 +195,7 @@ impl WingSpec {
             stencils,
             wake,
             wake_elements,
+            wake_tail,
             trailing_edges,
             wake_rows: self.wake_rows,
             symmetric: true,

@@ -38,6 +38,9 @@ pub struct InfluenceMatrices {
     pub source: Mat<f64>,
     /// D (n_B × n_W): wake doublets on body collocation points.
     pub wake: Mat<f64>,
+    /// D_tail (n_B × n_s): the steady wake's tail of each strip at unit circulation
+    /// ([`crate::geometry::wake::tail_elements`]).
+    pub tail: Mat<f64>,
     /// Panel–point kernel evaluations made (mirror images included).
     pub evaluations: u64,
     /// The z-reflection partner k̄ of every body panel when the matrices were assembled
@@ -207,32 +210,37 @@ pub fn assemble_with(mesh: &Mesh, partners: Option<&[usize]>) -> InfluenceMatric
     // Doublets only: the wake has no sources, so its edge logarithms are not computed.
     let rows: Vec<usize> = (0..nb).filter(|&i| representative(i)).collect();
     let wake_targets = targets_of(&mut rows.iter().copied());
-    let ne = mesh.wake_elements.len();
-    let (de, _) = fill_columns(nb, ne, false, |w, col_d, _| {
-        panel_doublets(&mesh.wake_elements[w].panel, &wake_targets, |i, d| col_d[i] += d);
-        if let Some(p) = partners {
-            for &i in &rows {
-                if p[i] != i {
-                    col_d[p[i]] = -col_d[i]; // D_{īw} = −D_iw
+    let columns = |elements: &[crate::geometry::wake::WakeElement], width: usize| {
+        let (de, _) = fill_columns(nb, elements.len(), false, |w, col_d, _| {
+            panel_doublets(&elements[w].panel, &wake_targets, |i, d| col_d[i] += d);
+            if let Some(p) = partners {
+                for &i in &rows {
+                    if p[i] != i {
+                        col_d[p[i]] = -col_d[i]; // D_{īw} = −D_iw
+                    }
                 }
             }
+        });
+        let mut d = Mat::<f64>::zeros(nb, width);
+        for (w, el) in elements.iter().enumerate() {
+            let src = de.col_as_slice(w);
+            for &(col, weight) in &el.weights {
+                d.col_as_slice_mut(col).iter_mut().zip(src).for_each(|(a, b)| *a += weight * b);
+            }
         }
-    });
-    let mut d = Mat::<f64>::zeros(nb, nw);
-    for (w, el) in mesh.wake_elements.iter().enumerate() {
-        let src = de.col_as_slice(w);
-        for &(col, weight) in &el.weights {
-            d.col_as_slice_mut(col).iter_mut().zip(src).for_each(|(a, b)| *a += weight * b);
-        }
-    }
+        d
+    };
+    let ne = mesh.wake_elements.len() + mesh.wake_tail.len();
+    let d = columns(&mesh.wake_elements, nw);
+    let tail = columns(&mesh.wake_tail, mesh.trailing_edges.len());
     // The peak is 2 n_B² + n_B (n_W + n_e) (crate::resources): C, B_σ, the elements'
     // columns and D.
-    drop(de);
     let per_pair = if sym { 2 } else { 1 };
     InfluenceMatrices {
         doublet: c,
         source: b,
         wake: d,
+        tail,
         evaluations: per_pair * (nb * computed_columns + rows.len() * ne) as u64,
         z_partners: partners.map(<[usize]>::to_vec),
     }
