@@ -11,6 +11,7 @@ chordwise error is positive and the spanwise one changes sign with the chordwise
 so the diagonal sequence fitted orders of 0.5-0.7 and extrapolated 0.75 % too low.
 
 Usage: python3 scripts/convergence.py [--bemrom target/release/bemrom] [--out FILE]
+       python3 scripts/convergence.py --table [FILE]   (docs/validation.md's table from it)
 Only the Python standard library is used; the numbers come from the CLI.
 """
 import argparse
@@ -86,12 +87,28 @@ def richardson(levels):
     return u3 - c * h3**p, p
 
 
+def table(path):
+    """The mesh-accuracy table of docs/validation.md from a stored study."""
+    doc = json.load(open(path))
+    shown = [(16, 10), (24, 10), (32, 10), (40, 10), (48, 10)]
+    print("| t/c | AR | D/c | converged U_F | 16×10 (coarse) | 24×10 | 32×10 | 40×10 | 48×10 | order p |")
+    print("|---|---|---|---|---|---|---|---|---|---|")
+    for c in doc["cases"]:
+        err = {(x["chordwise"], x["spanwise"]): x["error"] for x in c["candidates"]}
+        cells = " | ".join(f"{100 * err[m]:+.2f} %" if err.get(m) is not None else "—" for m in shown)
+        p = f"{c['order']:.2f}" if c["order"] is not None else "—"
+        print(f"| {c['thickness_ratio']:g} | {c['aspect_ratio']:g} | {c['body_diameter_ratio']:g} | {c['converged']:.4f} | {cells} | {p} |")
+
+
 def main():
     ap = argparse.ArgumentParser()
+    ap.add_argument("--table", nargs="?", const="src/reference/converged.json", help="print the table of a stored study")
     ap.add_argument("--bemrom", default="target/release/bemrom")
     ap.add_argument("--out", default="src/reference/converged.json")
     ap.add_argument("--only", help="run only the cases t,ar,d;t,ar,d (for a partial rerun)")
     args = ap.parse_args()
+    if args.table:
+        return table(args.table)
     cases = [(t, ar, 0.0) for t in THICKNESS for ar in ASPECT] + [(t, ar, d) for d, t, ar in BODIES] + ENDS
     if args.only:
         cases = [tuple(float(x) for x in c.split(",")) for c in args.only.split(";")]

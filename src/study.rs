@@ -46,7 +46,7 @@ use serde::{Deserialize, Serialize};
 use crate::aeroelastic::flutter::FlutterPoint;
 use crate::case::Case;
 use crate::config::schema::{self, Access, Param, Rebuilds};
-use crate::config::Config;
+use crate::config::{Config, MeshPreset, MeshSpec};
 use crate::error::{short, Error, Result};
 use crate::model::Model;
 
@@ -162,6 +162,11 @@ pub struct Plan {
     pub points: Vec<PlannedPoint>,
     /// The estimated CPU seconds of the whole study, run in this order on one core.
     pub seconds: f64,
+    /// The mesh every point is run on (chordwise panels a surface, spanwise strips) when
+    /// the base mesh is `auto`: the finest the auto mesh takes over the study's points,
+    /// held, so that its switches (at t/c 0.1 and AR 1) are not steps in the curves.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub held_mesh: Option<[usize; 2]>,
 }
 
 /// One point's result.
@@ -212,6 +217,9 @@ pub struct StudyResult {
     pub points: Vec<StudyPoint>,
     /// The branch switches along each curve.
     pub switches: Vec<Switch>,
+    /// The mesh held over the study ([`Plan::held_mesh`]).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub held_mesh: Option<[usize; 2]>,
 }
 
 /// The numeric fields a study may vary.
@@ -399,12 +407,27 @@ pub fn plan(base_case: &Case, spec: &StudySpec) -> Result<Plan> {
             order.extend(curves.iter().map(|s| (*v, *s)));
         }
     }
-    let mut points = Vec::with_capacity(total);
+    let mut configs = Vec::with_capacity(total);
     for (v, s) in order {
         let mut cfg = base.clone();
         set_value(&mut cfg, p, v);
         if let (Some((q, _)), Some(s)) = (&series, s) {
             set_value(&mut cfg, q, s);
+        }
+        configs.push((v, s, cfg));
+    }
+    // An auto mesh is resolved once for the whole study, to the finest counts its points
+    // would take: a curve then shows the physics, not the rule's switches (Plan::held_mesh).
+    let held_mesh = (base.mesh == MeshSpec::Preset(MeshPreset::Auto)).then(|| {
+        configs.iter().fold([0, 0], |[c, s], (_, _, cfg)| {
+            let (nc, ns) = crate::config::auto_panels(cfg.thickness_ratio, cfg.aspect_ratio);
+            [c.max(nc), s.max(ns)]
+        })
+    });
+    let mut points = Vec::with_capacity(total);
+    for (v, s, mut cfg) in configs {
+        if let Some([chordwise, spanwise]) = held_mesh {
+            cfg.mesh = MeshSpec::Custom { chordwise, spanwise };
         }
         let mut label = format!("{} = {}", p.key, short(v));
         if let (Some((q, _)), Some(s)) = (&series, s) {
@@ -428,7 +451,13 @@ pub fn plan(base_case: &Case, spec: &StudySpec) -> Result<Plan> {
             advice: format!("at most {fits} points, or a coarser mesh"),
         });
     }
-    Ok(Plan { param: field(p, base, values), series: series.map(|(q, vs)| field(q, base, vs)), points, seconds })
+    Ok(Plan {
+        param: field(p, base, values),
+        series: series.map(|(q, vs)| field(q, base, vs)),
+        points,
+        seconds,
+        held_mesh,
+    })
 }
 
 /// The estimated CPU seconds of the points run in order through one model: each point
@@ -566,7 +595,7 @@ pub fn assemble(plan: &Plan, results: Vec<Option<StudyPoint>>) -> StudyResult {
         switches.extend(branch_switches(&curve, s));
         points.extend(curve);
     }
-    StudyResult { param: plan.param.clone(), series: plan.series.clone(), points, switches }
+    StudyResult { param: plan.param.clone(), series: plan.series.clone(), points, switches, held_mesh: plan.held_mesh }
 }
 
 /// [`assemble`] of results read back from elsewhere (the JS API's `studyResult`, whose
@@ -609,6 +638,9 @@ pub fn describe(r: &StudyResult) -> String {
     if let Some(s) = &r.series {
         let list: Vec<String> = s.values.iter().map(|x| short(*x)).collect();
         out.push_str(&format!(", {} = {}", s.key, list.join(", ")));
+    }
+    if let Some([c, s]) = r.held_mesh {
+        out.push_str(&format!(", on {c} × {s} panels (the auto mesh's finest over the study, held)"));
     }
     out
 }

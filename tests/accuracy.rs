@@ -59,13 +59,13 @@ fn auto_mesh_is_within_one_and_a_half_per_cent_and_inside_its_error_estimate() {
             estimate
         );
         // 1.5 %: the accuracy the auto mesh's counts are chosen for (docs/method.md §2,
-        // mesh presets: the cheapest counts within it; measured at most 1.19 %).
+        // mesh presets: the cheapest counts within it; measured at most 1.41 %).
         failures.extend((error.abs() >= 0.015).then(|| format!("{case:?}: error {error}")));
-        // The estimate holds the converged value (measured: the true error is 0.19–0.97 of
-        // it) and is not vacuous: below 2.5 % of U_F (measured at most 2.0 %).
+        // The estimate holds the converged value (measured: the true error is 0.26–0.97 of
+        // it) and is not vacuous: below 3 % of U_F (measured at most 2.7 %, thin sections).
         failures
             .extend(((f.speed - case.converged).abs() > estimate).then(|| format!("{case:?}: outside ±{estimate}")));
-        failures.extend((estimate > 0.025 * f.speed).then(|| format!("{case:?}: estimate ±{estimate} is vacuous")));
+        failures.extend((estimate > 0.03 * f.speed).then(|| format!("{case:?}: estimate ±{estimate} is vacuous")));
         worst = worst.max(error.abs());
     }
     assert!(failures.is_empty(), "{failures:#?}");

@@ -167,3 +167,27 @@ fn json_and_csv_carry_every_point() {
     let u: f64 = csv.lines().nth(2).unwrap().split(',').nth(1).unwrap().parse().unwrap();
     assert_eq!(Some(u), r.points[1].flutter.map(|f| f.speed));
 }
+
+#[test]
+fn an_auto_mesh_study_holds_one_mesh_and_its_curve_has_no_steps() {
+    // U_F and ω_F against AR 0.5–7 at 40 points on the auto mesh: the auto mesh's counts
+    // switch at AR 1 (15 → 10 strips), so the study holds its finest, 32 × 15, over the
+    // whole range and says so. A step J between neighbours shows in the fourth
+    // difference as 3J ([1, −4, 6, −4, 1] on a step); a smooth curve's is its h⁴
+    // derivative. Bound: a quarter of the error estimate shown at the default (±1.0 % of
+    // U_F), 0.25 %: the strips' switch at AR 1 was a 0.37 % step; measured on the held
+    // mesh at most 0.11 % for U_F (at AR 0.8, the steep short-wing end) and 0.04 % for ω_F.
+    let base = bemrom::Case::of(&Config::default()).unwrap();
+    let r = study::run(&base, &spec("aspect_ratio", "0.5:7:40")).unwrap();
+    assert_eq!(r.held_mesh, Some([32, 15]));
+    assert!(study::describe(&r).contains("32 × 15"), "{}", study::describe(&r));
+    let f: Vec<_> = r.points.iter().map(|p| p.flutter.expect("flutter at every AR")).collect();
+    for (name, v) in
+        [("U_F", f.iter().map(|p| p.speed).collect::<Vec<_>>()), ("ω_F", f.iter().map(|p| p.frequency).collect())]
+    {
+        for (i, w) in v.windows(5).enumerate() {
+            let jump = (w[0] - 4.0 * w[1] + 6.0 * w[2] - 4.0 * w[3] + w[4]).abs() / 3.0;
+            assert!(jump < 0.0025 * w[2], "{name}: a step of {jump:.2e} at AR {}", r.points[i + 2].value);
+        }
+    }
+}

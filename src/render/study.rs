@@ -195,6 +195,7 @@ mod tests {
                 .chain([point(1.0, 0.4, 2.2, 1), point(2.0, 0.4, 2.6, 1), point(3.0, 0.4, 3.1, 1)])
                 .collect(),
             switches: vec![Switch { series: Some(0.0), between: [2.0, 3.0], from: 1, to: 2 }],
+            held_mesh: None,
         };
         // ω_F from 0.5855 to 0.6151 (the aspect-ratio study's): one tick of 0.02 inside.
         let mut r = r;

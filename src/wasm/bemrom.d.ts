@@ -183,6 +183,8 @@ export interface BemromStudyPlan {
   param: BemromStudyField; series?: BemromStudyField; points: BemromStudyPlannedPoint[];
   /** Estimated CPU seconds on one core of the development machine. */
   seconds: number;
+  /** With an auto mesh: [chordwise, spanwise], the finest its points take, held over the study. */
+  held_mesh?: [number, number];
 }
 /** One point's result: `flutter` as the analysis report has it; U_D; the stages that ran. */
 export interface BemromStudyPoint {
@@ -191,9 +193,10 @@ export interface BemromStudyPoint {
 }
 /** Where the flutter branch changes along a curve: between two neighbouring points. */
 export interface BemromStudySwitch { series?: number; between: [number, number]; from: number; to: number }
-/** A study's result: the points curve by curve, the branch switches. */
+/** A study's result: the points curve by curve, the branch switches, the mesh held (auto). */
 export interface BemromStudyResult {
   param: BemromStudyField; series?: BemromStudyField; points: BemromStudyPoint[]; switches: BemromStudySwitch[];
+  held_mesh?: [number, number];
 }
 
 /**
