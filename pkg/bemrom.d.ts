@@ -46,7 +46,7 @@ export interface BemromStateSpace {
     speed_form: { P0: number[][]; P1: number[][]; R0: number[][]; R1: number[][]; R2: number[][]; E: number[][] };
 }
 /** A flutter crossing: U_F/(bω_θ), ω_F/ω_θ, k_F and the branch (its in-vacuo mode, 1 = the lowest). */
-export interface BemromFlutterPoint { speed: number; frequency: number; reduced_frequency: number; branch: number; speed_error: number | null }
+export interface BemromFlutterPoint { speed: number; frequency: number; reduced_frequency: number; branch: number; speed_error: number | null; rom_speed?: number; rom_frequency?: number }
 /** One structural branch (mode 1 = the lowest): the U-g (damping = Re λ/ω_θ) and U-ω
  *  (frequency = Im λ/ω_θ) data. `converged` only for the typical section's p-k solution:
  *  false where p-k found no root near the branch (those values are indicative). */
@@ -185,6 +185,8 @@ export interface BemromStudyPlan {
     param: BemromStudyField; series?: BemromStudyField; points: BemromStudyPlannedPoint[];
     /** Estimated CPU seconds on one core of the development machine. */
     seconds: number;
+    /** With an auto mesh: [chordwise, spanwise], the finest its points take, held over the study. */
+    held_mesh?: [number, number];
 }
 /** One point's result: `flutter` as the analysis report has it; U_D; the stages that ran. */
 export interface BemromStudyPoint {
@@ -193,9 +195,10 @@ export interface BemromStudyPoint {
 }
 /** Where the flutter branch changes along a curve: between two neighbouring points. */
 export interface BemromStudySwitch { series?: number; between: [number, number]; from: number; to: number }
-/** A study's result: the points curve by curve, the branch switches. */
+/** A study's result: the points curve by curve, the branch switches, the mesh held (auto). */
 export interface BemromStudyResult {
     param: BemromStudyField; series?: BemromStudyField; points: BemromStudyPoint[]; switches: BemromStudySwitch[];
+    held_mesh?: [number, number];
 }
 
 /**

@@ -195,7 +195,7 @@ fn sweep_trend_of_the_flutter_speed_against_modified_strip_theory() {
 #[test]
 fn flutter_speed_of_a_tapered_swept_wing_body_converges_with_the_mesh() {
     // λ 0.5, Λ 30°, D/c 0.4, AR 2: 16×8, 24×12, 36×18. The differences shrink
-    // (ratio < 0.8; measured 0.71, order ~0.8 in the refinement 1.5), all from above,
+    // (ratio < 0.8; measured 0.74, order ~0.8 in the refinement 1.5), all from above,
     // and the finest is within 1 % of the Richardson extrapolation (measured 0.55 %).
     let (speeds, extrapolated) = planform_convergence().unwrap();
     let (d1, d2) = (speeds[1] - speeds[0], speeds[2] - speeds[1]);

@@ -16,9 +16,9 @@ fn rel(r: &Row) -> f64 {
 fn flutter_rows() {
     let rows = flutter_table().unwrap();
     // The flat-plate limit against the independent doublet lattice (±0.5 %), auto mesh
-    // and converged: within 3 % (measured −1.1/+1.2/+2.4 % auto, −2.1/+0.8/+2.0 %
-    // converged at AR 1/2/7). Not the auto mesh's 1.5 %: the AR-dependent gap is open
-    // (docs/validation.md: at AR 7 about 1 % of it is the 20-mode ROM).
+    // and converged: within 3 % (measured −1.7/−0.1/+1.1 % auto, −2.9/−0.9/+0.4 %
+    // converged at AR 1/2/7). Not the auto mesh's 1.5 %: the gap at AR 1 is open
+    // (docs/validation.md).
     for ar in ["1", "2", "7"] {
         for key in [format!("flutter.ar{ar}.thin"), format!("flutter.ar{ar}.thin.converged")] {
             assert!(rel(row(&rows, &key)) < 0.03, "{:?}", row(&rows, &key));
@@ -31,10 +31,22 @@ fn flutter_rows() {
     for r in auto {
         assert!(rel(r) < 0.015, "{r:?}");
     }
-    // The long wing: AR 100 within 2.5 % of strip theory (tests/flutter.rs says why).
-    assert!(rel(row(&rows, "flutter.ar100")) < 0.025);
-    // Doubling the wake's length (same δ) moves U_F by 0.15 %: 10 chords are enough.
-    assert!(rel(row(&rows, "flutter.wake_length")) < 0.005);
+    // The long wing: AR 100 within 0.5 % of strip theory, its U_D within 1.5 % of the
+    // 2-D value (tests/flutter.rs says why).
+    assert!(rel(row(&rows, "flutter.ar100")) < 0.005);
+    assert!(rel(row(&rows, "divergence.ar100")) < 0.015);
+    // The wake's length: 10 and 20 chords against 40 within 0.3 % (measured 0.05 %).
+    let wake: Vec<&Row> = rows.iter().filter(|r| r.key.starts_with("flutter.wake_length.")).collect();
+    assert_eq!(wake.len(), 8);
+    for r in wake {
+        assert!(rel(r) < 0.003, "{r:?}");
+    }
+    // The modes: the full-order point for any count (1e-9), the ROM's crossing above it.
+    for n in [20, 40, 80] {
+        assert!(rel(row(&rows, &format!("flutter.modes.{n}"))) < 1e-9);
+        let rom = row(&rows, &format!("flutter.modes.{n}.rom"));
+        assert!(rom.ours > rom.reference.unwrap(), "{rom:?}");
+    }
     // The paper's cases are for information; the rows exist and are finite.
     assert!(rows.iter().filter(|r| r.key.starts_with("flutter.paper.")).all(|r| r.ours.is_finite()));
 }

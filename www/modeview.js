@@ -91,7 +91,7 @@ export function init({ changed }) {
 /// The speed at which the ROM's flutter root is neutral: the roots, the motion and the
 /// free response are the ROM's, and U_F the full-order model's flutter point found from
 /// the ROM's crossing (docs/method.md §3.11).
-function neutral(f) {
+export function neutral(f) {
   return f.rom_speed ?? f.speed;
 }
 

@@ -146,9 +146,10 @@ function showSi(r) {
     (a ? ` (ISA at ${a.altitude} m: T = ${fmt(a.temperature, 2)} K, a = ${fmt(a.speed_of_sound, 2)} m/s)` : '');
 }
 
-// The speed the export is offered at: U_F, else the sweep's last speed.
+// The speed the export is offered at: the ROM's flutter crossing (where the exported
+// system is neutral, as the CLI's default), else the sweep's last speed.
 function showStateSpace(r) {
-  const u = r.flutter?.speed ?? last.config.speeds.max;
+  const u = r.flutter ? modeView.neutral(r.flutter) : last.config.speeds.max;
   $('ss-speed').value = String(Number(u.toPrecision(6)));
   $('ss-speed').disabled = false;
   $('ss-download').disabled = false;

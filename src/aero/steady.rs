@@ -157,10 +157,10 @@ impl SteadySolver {
         x
     }
 
-    /// (C + D_Σ K)⁻¹ b for odd columns b: a wake's influence columns are
-    /// ([`crate::aeroelastic::harmonic`] solves with them).
-    pub(crate) fn solve_odd(&self, b: &Mat<f64>) -> Mat<f64> {
-        self.solve_a_odd(b)
+    /// (C + D_Σ K)⁻ᵀ b for odd columns b: the modal loads' and the Kutta jumps' rows are
+    /// ([`crate::aeroelastic::harmonic`] projects the wake's columns on them).
+    pub(crate) fn solve_transpose_odd(&self, b: &Mat<f64>) -> Mat<f64> {
+        self.solve_a_transpose_odd(b)
     }
 
     /// (C + D_Σ K)⁻ᵀ b = z − C⁻ᵀKᵀ S⁻ᵀ D_Σᵀ z with z = C⁻ᵀ b.

@@ -50,6 +50,19 @@ impl PressureOperator {
         out
     }
 
+    /// L O for the rows of L (m × n_B).
+    pub fn left_apply(&self, l: &faer::Mat<f64>) -> faer::Mat<f64> {
+        let mut out = faer::Mat::zeros(l.nrows(), l.ncols());
+        for (i, row) in self.rows.iter().enumerate() {
+            for &(k, w) in row {
+                for q in 0..l.nrows() {
+                    out[(q, k)] += l[(q, i)] * w;
+                }
+            }
+        }
+        out
+    }
+
     /// O μ for a complex vector.
     pub fn apply_complex(&self, mu: &[c64]) -> Vec<c64> {
         self.rows.iter().map(|r| r.iter().fold(c64::new(0.0, 0.0), |s, &(k, w)| s + mu[k] * w)).collect()

@@ -68,6 +68,15 @@ pub struct FlutterPoint {
     pub rom_frequency: Option<f64>,
 }
 
+impl FlutterPoint {
+    /// The speed at which the ROM's flutter root is neutral: its crossing (`rom_speed`)
+    /// when `speed` is the full-order point, else `speed`. The roots, the mode view, the
+    /// free response and the exported state space are the ROM's, and are taken there.
+    pub fn neutral_speed(&self) -> f64 {
+        self.rom_speed.unwrap_or(self.speed)
+    }
+}
+
 /// The result of a sweep.
 #[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct Sweep {

@@ -12,8 +12,11 @@
 //!
 //!   T(k) X = T X − Y (I + K Y)⁻¹ K T X,   Y = (C + D_Σ K)⁻¹ ΔD,   ΔD = Σ_r (z^{−r} − 1) D_r:
 //!
-//! 2 n_s solves with the steady operator a frequency, no new factorisation. With T(k) in
-//! place of the ROM's T w + X̄ c, Eq. 29's loads give the flutter matrix
+//! and no new factorisation. The loads need Y only through [S; S O; K] Y, and
+//! [S; S O; K] (C + D_Σ K)⁻¹ D_r is computed once a structure ((2n_q + n_s) transposed
+//! solves and one product with D), so a frequency costs a weighted sum of its row blocks,
+//! O(R n_s (2n_q + n_s)). With T(k) in place of the ROM's T w + X̄ c, Eq. 29's loads give
+//! the flutter matrix
 //!
 //!   F(U, ω) = K_s − ω² (M_s + ρ A_M) + iω (C_s + ρU (A_C − S Q_m)) + ρU² (A_K − S P_m),
 //!   A_M = S T(k) F,   A_C = S O T(k) F + S T(k) E,   A_K = S O T(k) E,
@@ -39,9 +42,11 @@ use crate::aeroelastic::state_space::{AeroelasticMatrices, PanelLoads};
 /// The speed-independent parts of the full-order flutter matrix of one model.
 pub struct HarmonicFlutter<'a> {
     aero: &'a AeroModel,
-    s: &'a Mat<f64>,
     /// K [T E, T F] (n_s × 2n_q).
     kt: Mat<f64>,
+    /// [S; S O; K] (C + D_Σ K)⁻¹ D ((2n_q + n_s) × n_W): every frequency's
+    /// [S; S O; K] Y is a weighted sum of its row blocks (module docs).
+    projected: Mat<f64>,
     /// S T E, S T F, S O T E, S O T F (n_q × n_q each).
     ste: Mat<f64>,
     stf: Mat<f64>,
@@ -69,7 +74,7 @@ fn complex(m: &Mat<f64>) -> Mat<c64> {
 
 impl<'a> HarmonicFlutter<'a> {
     /// The parts of `system`'s model: its aerodynamics, coupling and panel loads.
-    pub fn new(aero: &'a AeroModel, coupling: &'a Coupling, loads: &PanelLoads, system: &AeroelasticMatrices) -> Self {
+    pub fn new(aero: &'a AeroModel, coupling: &Coupling, loads: &PanelLoads, system: &AeroelasticMatrices) -> Self {
         let nq = loads.te.ncols();
         let nb = aero.mesh.body_panels();
         let t = Mat::from_fn(nb, 2 * nq, |i, j| if j < nq { loads.te[(i, j)] } else { loads.tf[(i, j - nq)] });
@@ -77,9 +82,31 @@ impl<'a> HarmonicFlutter<'a> {
         let kt = Mat::from_fn(edges.len(), 2 * nq, |r, j| t[(edges[r].upper, j)] - t[(edges[r].lower, j)]);
         let s = &coupling.s;
         let o = &aero.pressure;
+        // The rows [S; S O; K], odd under the z-reflection as D's columns are, through
+        // the steady operator's transposed solve, then against D.
+        let so = o.left_apply(s);
+        let nl = 2 * nq + edges.len();
+        let lt = Mat::from_fn(nb, nl, |i, c| {
+            if c < nq {
+                s[(c, i)]
+            } else if c < 2 * nq {
+                so[(c - nq, i)]
+            } else {
+                let e = &edges[c - 2 * nq];
+                if i == e.upper {
+                    1.0
+                } else if i == e.lower {
+                    -1.0
+                } else {
+                    0.0
+                }
+            }
+        });
+        let v = aero.steady.solve_transpose_odd(&lt);
+        let projected = v.transpose() * &aero.matrices.wake;
         HarmonicFlutter {
+            projected,
             aero,
-            s,
             ste: s * &loads.te,
             stf: s * &loads.tf,
             sote: s * &o.apply_columns(&loads.te),
@@ -96,52 +123,33 @@ impl<'a> HarmonicFlutter<'a> {
 
     /// A_M, A_C, A_K at reduced frequency k (module docs).
     fn generalised(&self, k: f64) -> Generalised {
-        let aero = self.aero;
         let nq = self.ste.nrows();
-        let nb = aero.mesh.body_panels();
         let ns = self.kt.nrows();
-        let rows = aero.mesh.wake_rows;
-        let d = &aero.matrices.wake;
-        // ΔD = Σ_r (z^{−r} − 1) D_r as its real and imaginary columns [Re | Im].
-        let zinv = c64::new(0.0, -k * aero.delta).exp();
-        let weights: Vec<c64> = (0..rows)
-            .scan(c64::new(1.0, 0.0), |pow, _| {
-                let w = *pow - c64::new(1.0, 0.0);
-                *pow *= zinv;
-                Some(w)
-            })
-            .collect();
-        let mut dd = Mat::<f64>::zeros(nb, 2 * ns);
-        for j in 0..ns {
-            let (mut re, mut im) = (vec![0.0; nb], vec![0.0; nb]);
-            for (r, w) in weights.iter().enumerate().skip(1) {
-                let col = d.col_as_slice(r * ns + j);
-                for ((a, b), x) in re.iter_mut().zip(im.iter_mut()).zip(col) {
-                    *a += w.re * x;
-                    *b += w.im * x;
+        let rows = self.aero.mesh.wake_rows;
+        // [S; S O; K] Y = Σ_r (z^{−r} − 1) [S; S O; K] (C + D_Σ K)⁻¹ D_r: the rows M_r.
+        let zinv = c64::new(0.0, -k * self.aero.delta).exp();
+        let mut p = Mat::<c64>::zeros(self.projected.nrows(), ns);
+        let mut pow = c64::new(1.0, 0.0);
+        for r in 0..rows {
+            let w = pow - c64::new(1.0, 0.0);
+            pow *= zinv;
+            if r == 0 {
+                continue;
+            }
+            for j in 0..ns {
+                let col = self.projected.col(r * ns + j);
+                for i in 0..p.nrows() {
+                    p[(i, j)] += w * col[i];
                 }
             }
-            dd.col_as_slice_mut(j).copy_from_slice(&re);
-            dd.col_as_slice_mut(ns + j).copy_from_slice(&im);
         }
-        let y = aero.steady.solve_odd(&dd);
-        let edges = aero.steady.kutta().edges();
-        let yc = |i: usize, j: usize| c64::new(y[(i, j)], y[(i, ns + j)]);
-        // I + K Y and its solve with K T X.
-        let cap = Mat::<c64>::from_fn(ns, ns, |r, j| {
-            let v = yc(edges[r].upper, j) - yc(edges[r].lower, j);
-            if r == j {
-                v + c64::new(1.0, 0.0)
-            } else {
-                v
-            }
-        });
+        let sy = p.subrows(0, nq).to_owned();
+        let soy = p.subrows(nq, nq).to_owned();
+        let mut cap = p.subrows(2 * nq, ns).to_owned(); // I + K Y
+        for j in 0..ns {
+            cap[(j, j)] += c64::new(1.0, 0.0);
+        }
         let g = cap.partial_piv_lu().solve(&complex(&self.kt)); // n_s × 2n_q
-        let oy = aero.pressure.apply_columns(&y);
-        let sy = self.s * &y;
-        let soy = self.s * &oy;
-        let half = |m: &Mat<f64>| Mat::<c64>::from_fn(nq, ns, |i, j| c64::new(m[(i, j)], m[(i, ns + j)]));
-        let (sy, soy) = (half(&sy), half(&soy));
         let ge = g.subcols(0, nq).to_owned();
         let gf = g.subcols(nq, nq).to_owned();
         let stke = complex(&self.ste) - &sy * &ge;

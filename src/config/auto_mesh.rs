@@ -2,15 +2,15 @@
 //!
 //! Contract: for t/c in [0.04, 0.2] and AR in [0.5, 20], wing alone or on a body, the
 //! flutter speed on the auto mesh lies within 1.5 % of its mesh-converged value (the
-//! default wake and ROM otherwise), at the least cost we found. The rule is calibrated on
-//! the convergence study of `scripts/convergence.py`, whose results are stored in
+//! default wake otherwise), at the least cost we found. The rule is calibrated on the
+//! convergence study of `scripts/convergence.py`, whose results are stored in
 //! `src/reference/converged.json` and checked by `tests/accuracy.rs`
 //! (docs/validation.md, "Mesh accuracy").
 //!
 //! Why chordwise before spanwise: chordwise panels cost little (the panel system is
 //! small), while every spanwise strip adds a row of wake unknowns to the wake
 //! eigenanalysis, the dearest stage (O((n_s R)³) dense). The chordwise error falls
-//! about as n_c^-1.6 and is largest for thin sections, whose nose needs the panels; the
+//! about as n_c^-1 and is largest for thin sections, whose nose needs the panels; the
 //! spanwise error at 10 strips is about +0.5 % of U_F.
 //!
 //! Taper and sweep (docs/method.md §2.1) keep the counts: the study's grid is of
@@ -36,8 +36,8 @@ pub const SHORT_WING: f64 = 1.0;
 /// (chordwise panels per surface, spanwise strips) of the auto mesh.
 ///
 /// Measured on the study's grid (t/c 0.04–0.2; AR 0.5, 1, 2, 7, 20; wing alone and
-/// D/c 0.4), U_F on this mesh is 0.2–1.2 % above the converged value; 16 × 10 (the
-/// coarse preset) is 1.2–3.0 % above it, 24 × 10 0.6–2.2 %. The error is largest for
+/// D/c 0.4), U_F on this mesh is 0.7–1.4 % above the converged value; 16 × 10 (the
+/// coarse preset) is 1.5–3.2 % above it, 24 × 10 1.2–2.3 %. The error is largest for
 /// thin sections (the nose) and short wings (the tip): below AR 1 the spanwise error at
 /// 10 strips reaches 0.8 %, so short wings get 15. The body does not change the choice
 /// (its cases fall inside the wing alone's errors).

@@ -245,7 +245,7 @@ pub fn steady_table() -> Result<Vec<Row>> {
         };
         push(
             format!("wake_length.cl_alpha.ar{ar}"),
-            format!("AR {ar}, 16×10: C_Lα with the 10-chord wake over C_Lα with a 1000-chord wake"),
+            format!("AR {ar}, auto mesh: C_Lα with the 10-chord wake over C_Lα with a 1000-chord wake (the steady tail to infinity)"),
             slope(10.0)? / slope(1000.0)?,
             Some(1.0),
             "the same, converged wake length",
@@ -389,7 +389,12 @@ fn converged_speed(cases: &[ConvergedCase], thickness_ratio: f64, aspect_ratio: 
 
 /// Flutter speed of a configuration (None when no flutter in its speed range).
 pub fn flutter_speed(cfg: &Config) -> Result<Option<f64>> {
-    Ok(crate::analysis::flutter(&Case::of(cfg)?, false, &mut |_| {})?.sweep.flutter.map(|f| f.speed))
+    Ok(flutter_point(cfg)?.map(|f| f.speed))
+}
+
+/// The flutter point of `cfg` (the full-order model's, with the ROM's crossing).
+fn flutter_point(cfg: &Config) -> Result<Option<crate::aeroelastic::FlutterPoint>> {
+    Ok(crate::analysis::flutter(&Case::of(cfg)?, false, &mut |_| {})?.sweep.flutter)
 }
 
 /// The flutter rows of the validation table: physics first (the independent doublet
@@ -441,14 +446,56 @@ pub fn flutter_table() -> Result<Vec<Row>> {
         reference: Some(STRIP_THEORY_FLUTTER_SPEED),
         source: "strip theory with Theodorsen (AR → ∞)".into(),
     });
-    let longer_wake = Config { wake_length: 20.0, wake_rows: 80, ..Config::default() };
+    let divergence = |cfg: &Config| -> Result<f64> {
+        let case = Case::of(cfg)?;
+        Ok(crate::analysis::flutter(&case, false, &mut |_| {})?.divergence.unwrap_or(f64::NAN))
+    };
     rows.push(Row {
-        key: "flutter.wake_length".into(),
-        quantity: "default case with a 20-chord wake (80 rows, the same δ): U_F/(bω_θ)".into(),
-        ours: speed(&longer_wake)?,
-        reference: Some(speed(&Config::default())?),
-        source: "the default 10-chord wake".into(),
+        key: "divergence.ar100".into(),
+        quantity: "AR 100 wing, auto mesh: U_D/(bω_θ)".into(),
+        ours: divergence(&long)?,
+        reference: Some(2.8868),
+        source: "the typical section's r_α √(μ̃/(1 + 2a)) (AR → ∞)".into(),
     });
+    // The wake's length at the same δ (4 rows a chord): 40 chords the reference.
+    for ar in [1.0, 2.0, 7.0, 20.0] {
+        let wake = |chords: f64| Config {
+            aspect_ratio: ar,
+            wake_length: chords,
+            wake_rows: (4.0 * chords) as usize,
+            ..Config::default()
+        };
+        let reference = speed(&wake(40.0))?;
+        for chords in [10.0, 20.0] {
+            rows.push(Row {
+                key: format!("flutter.wake_length.ar{ar}.{chords}"),
+                quantity: format!("AR {ar}, a {chords}-chord wake ({} rows): U_F/(bω_θ)", 4.0 * chords),
+                ours: speed(&wake(chords))?,
+                reference: Some(reference),
+                source: "a 40-chord wake (160 rows)".into(),
+            });
+        }
+    }
+    // The ROM's modes: U_F is the full-order model's whatever their number; the ROM's
+    // own crossing beside it.
+    let full = flutter_point(&Config::default())?;
+    for modes in [20, 40, 80] {
+        let p = flutter_point(&Config { aero_modes: modes, ..Config::default() })?;
+        rows.push(Row {
+            key: format!("flutter.modes.{modes}"),
+            quantity: format!("default case, {modes} aerodynamic modes asked: U_F/(bω_θ)"),
+            ours: p.map_or(f64::NAN, |p| p.speed),
+            reference: full.map(|p| p.speed),
+            source: "the full-order flutter point with 20 modes".into(),
+        });
+        rows.push(Row {
+            key: format!("flutter.modes.{modes}.rom"),
+            quantity: format!("default case, {modes} aerodynamic modes asked: the ROM's crossing"),
+            ours: p.and_then(|p| p.rom_speed).unwrap_or(f64::NAN),
+            reference: full.map(|p| p.speed),
+            source: "the full-order flutter point".into(),
+        });
+    }
     for &(ar, case, paper, nastran) in &PAPER_WING_CASES {
         let base = Config { aspect_ratio: ar, ..Config::default() };
         for (label, cfg) in [

@@ -69,9 +69,10 @@ try {
     assert.equal(marks[2 * g + k].data.points[0][0], Math.round(x) + 0.5, `${f.graph}: the marker of U = ${u}`);
   }));
 
-  // The download at the offered speed, U_F: the binary's export at the same speed.
+  // The download at the offered speed, the ROM's crossing (where the exported system is
+  // neutral): the binary's export at the same speed.
   const speed = Number(await page.inputValue('#ss-speed'));
-  close(speed, Number(analysis.flutter.speed.toPrecision(6)), 'the offered speed');
+  close(speed, Number((analysis.flutter.rom_speed ?? analysis.flutter.speed).toPrecision(6)), 'the offered speed');
   const [dl] = await Promise.all([page.waitForEvent('download'), page.click('#ss-download')]);
   const s = JSON.parse(await readFile(await dl.path(), 'utf8'));
   const ref = native(['state-space', '--speed', String(speed)]);

@@ -195,9 +195,11 @@ async function checkGraphs(page, label, dpr) {
   const fl = analysis.flutter;
   assert.ok(fl, `${label}: a flutter point`);
   const fb = analysis.branches.findIndex((b) => b.mode === fl.branch);
-  const k = analysis.branches[fb].speed.findIndex((u) => u > fl.speed);
+  // The curves are the ROM's: they cross at its crossing (U_F is the full-order point).
+  const crossing = fl.rom_speed ?? fl.speed;
+  const k = analysis.branches[fb].speed.findIndex((u) => u > crossing);
   assert.ok(analysis.branches[fb].damping[k - 1] < 0 && analysis.branches[fb].damping[k] >= 0,
-    `${label}: branch ${fl.branch}'s damping changes sign at U_F`);
+    `${label}: branch ${fl.branch}'s damping changes sign at the ROM's crossing`);
   const markers = items.filter((it) => it.kind === 'marker' && it.data.shape === 'circle').map((it) => it.data);
   const rings = [];
   for (const f of fig.frames) {
@@ -512,12 +514,13 @@ try {
   // and grows above it.
   {
     const nativeMode = JSON.parse(execFileSync(bin, ['mode', '--format', 'json'], { encoding: 'utf8' }));
-    const [fx, fy, fbranch, fspeed] = await page.evaluate(async () => {
+    const [fx, fy, fbranch, fspeed, rx] = await page.evaluate(async () => {
       const { lastPlotsFigure } = await import('../pkg/bemrom.js');
       const f = lastPlotsFigure().frames.find((g) => g.graph === 'damping');
       const p = window.bemromPage.last.analysis.flutter;
-      return [f.rect[0] + ((p.speed - f.x[0]) / (f.x[1] - f.x[0])) * f.rect[2],
-        f.rect[1] + ((f.y[1] - 0) / (f.y[1] - f.y[0])) * f.rect[3], p.branch, p.speed];
+      const x = (u) => f.rect[0] + ((u - f.x[0]) / (f.x[1] - f.x[0])) * f.rect[2];
+      return [x(p.speed), f.rect[1] + ((f.y[1] - 0) / (f.y[1] - f.y[0])) * f.rect[3], p.branch, p.speed,
+        x(p.rom_speed ?? p.speed)];
     });
     // First another root (a legend entry: in-vacuo mode 1), then the flutter point.
     const legend = await page.evaluate(async () => {
@@ -543,7 +546,8 @@ try {
         .map((it) => [0.5 * (it.data.points[0][0] + it.data.points[16][0]), it.data.points[0][1]]);
     });
     assert.equal(rings.length, 2, `the selected root ringed on both graphs: ${JSON.stringify(rings)}`);
-    assert.ok(Math.hypot(rings[0][0] - fx, rings[0][1] - fy) < 1, `the U-g ring at the flutter point: ${rings[0]} vs ${[fx, fy]}`);
+    // The ring is on the ROM's root, neutral at its crossing (the marker is U_F's).
+    assert.ok(Math.hypot(rings[0][0] - rx, rings[0][1] - fy) < 1, `the U-g ring at the ROM's crossing: ${rings[0]} vs ${[rx, fy]}`);
     // Animated: two pictures of the mesh view 200 ms apart differ.
     const a1 = await page.locator('#meshview').screenshot();
     await page.waitForTimeout(200);
@@ -619,23 +623,26 @@ try {
     {
       const steps = [];
       let prev = live.a.flutter.speed;
+      let crossing = live.a.flutter.rom_speed ?? prev;
       for (let k = 0; k < 8; k++) {
         const s0 = Date.now();
         await page.keyboard.press(k % 2 === 0 ? 'ArrowDown' : 'ArrowUp');
         await done(prev);
         const r = await page.evaluate(() => ({ run: window.bemromPage.lastRun, a: window.bemromPage.last.analysis }));
         prev = r.a.flutter.speed;
+        crossing = r.a.flutter.rom_speed ?? prev;
         steps.push({ key: Date.now() - s0, ...r.run, stages: Object.fromEntries(r.a.timings) });
       }
       const med = (f) => { const v = steps.map(f).sort((x, y) => x - y); return v[v.length >> 1]; };
       log(`live input, 8 steps (medians, ms): key to result ${med((s) => s.key)}; in the page: reply ${med((s) => s.arrived).toFixed(0)}, drawn ${med((s) => s.drawn).toFixed(0)}; worker ${med((s) => s.worker).toFixed(0)} of which analysis ${med((s) => s.analysis).toFixed(0)} (structure ${med((s) => s.stages.structure).toFixed(1)}, coupling ${med((s) => s.stages.coupling).toFixed(1)}, sweep ${med((s) => s.stages.sweep).toFixed(1)})`);
       // The mode view follows once the input is still (modeview.js SETTLE_MS): the root
-      // it shows is the last step's flutter root, and its free response is at that U_F.
+      // it shows is the last step's flutter root, at the ROM's crossing where it is
+      // neutral, and its free response just above it.
       const settled = await page.waitForFunction((uf) => {
         const s = document.getElementById('mode-info').textContent;
         const at = Number(document.getElementById('timeview').dataset.speed);
         return s.includes(`U = ${uf.toFixed(3)}`) && at === Number(Math.min(5, 1.04 * uf).toFixed(3)) ? s : null;
-      }, prev, { timeout: 10000 }).then((h) => h.jsonValue());
+      }, crossing, { timeout: 10000 }).then((h) => h.jsonValue());
       log(`mode view followed the live input: ${settled.slice(0, 60)}…`);
     }
     // Dragging across μ̃ (20 → 24: a step of 1 every 4 px).

@@ -75,7 +75,8 @@ pub fn run(flags: Flags, out: &mut dyn Write) -> Result<(), Errors> {
     Ok(())
 }
 
-/// The root's speed and branch: those given, else the flutter point's.
+/// The root's speed and branch: those given, else the flutter point's (the ROM's
+/// crossing, where its root is neutral: `FlutterPoint::neutral_speed`).
 fn speed_and_branch(model: &Model, speed: Option<f64>, branch: Option<usize>) -> Result<(f64, usize), Error> {
     if let (Some(u), Some(b)) = (speed, branch) {
         return Ok((u, b));
@@ -83,7 +84,7 @@ fn speed_and_branch(model: &Model, speed: Option<f64>, branch: Option<usize>) ->
     let f = model.analyze(false, &mut |_| {})?.sweep.flutter;
     match (speed, f) {
         (Some(u), f) => Ok((u, branch.or(f.map(|f| f.branch)).unwrap_or(1))),
-        (None, Some(f)) => Ok((f.speed, branch.unwrap_or(f.branch))),
+        (None, Some(f)) => Ok((f.neutral_speed(), branch.unwrap_or(f.branch))),
         (None, None) => Err(Error::invalid(
             "speed",
             "none given",
