@@ -233,7 +233,13 @@ impl Model {
     /// method does not converge near it.
     pub fn full_order_flutter(&self, point: &crate::aeroelastic::FlutterPoint) -> Option<(f64, f64)> {
         let s = &self.structure;
-        let h = crate::aeroelastic::harmonic::HarmonicFlutter::new(&self.aero, &s.coupling, &s.loads, &s.system);
+        let h = crate::aeroelastic::harmonic::HarmonicFlutter::new(
+            &self.aero,
+            &self.steady.kutta_wake,
+            &s.coupling,
+            &s.loads,
+            &s.system,
+        );
         let speeds = &self.case.config().speeds;
         crate::aeroelastic::harmonic::full_order_flutter(&h, point.speed, point.frequency, [speeds.min, speeds.max])
     }

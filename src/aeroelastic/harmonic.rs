@@ -13,8 +13,9 @@
 //!   T(k) X = T X − Y (I + K Y)⁻¹ K T X,   Y = (C + D_Σ K)⁻¹ ΔD,   ΔD = Σ_r (z^{−r} − 1) D_r:
 //!
 //! and no new factorisation. The loads need Y only through [S; S O; K] Y, and
-//! [S; S O; K] (C + D_Σ K)⁻¹ D_r is computed once a structure ((2n_q + n_s) transposed
-//! solves and one product with D), so a frequency costs a weighted sum of its row blocks,
+//! [S; S O; K] (C + D_Σ K)⁻¹ D_r is computed once (the K rows an aerodynamic model, the
+//! 2n_q others a structure: transposed solves and a product with D), so a frequency
+//! costs a weighted sum of its row blocks,
 //! O(R n_s (2n_q + n_s)). With T(k) in place of the ROM's T w + X̄ c, Eq. 29's loads give
 //! the flutter matrix
 //!
@@ -73,8 +74,15 @@ fn complex(m: &Mat<f64>) -> Mat<c64> {
 }
 
 impl<'a> HarmonicFlutter<'a> {
-    /// The parts of `system`'s model: its aerodynamics, coupling and panel loads.
-    pub fn new(aero: &'a AeroModel, coupling: &Coupling, loads: &PanelLoads, system: &AeroelasticMatrices) -> Self {
+    /// The parts of `system`'s model: its aerodynamics, with their [`kutta_projection`],
+    /// its coupling and panel loads.
+    pub fn new(
+        aero: &'a AeroModel,
+        kutta: &Mat<f64>,
+        coupling: &Coupling,
+        loads: &PanelLoads,
+        system: &AeroelasticMatrices,
+    ) -> Self {
         let nq = loads.te.ncols();
         let nb = aero.mesh.body_panels();
         let t = Mat::from_fn(nb, 2 * nq, |i, j| if j < nq { loads.te[(i, j)] } else { loads.tf[(i, j - nq)] });
@@ -82,28 +90,20 @@ impl<'a> HarmonicFlutter<'a> {
         let kt = Mat::from_fn(edges.len(), 2 * nq, |r, j| t[(edges[r].upper, j)] - t[(edges[r].lower, j)]);
         let s = &coupling.s;
         let o = &aero.pressure;
-        // The rows [S; S O; K], odd under the z-reflection as D's columns are, through
-        // the steady operator's transposed solve, then against D.
+        // The rows [S; S O], odd under the z-reflection as D's columns are, through the
+        // steady operator's transposed solve, then against D; K's rows are the
+        // aerodynamics' own.
         let so = o.left_apply(s);
-        let nl = 2 * nq + edges.len();
-        let lt = Mat::from_fn(nb, nl, |i, c| {
-            if c < nq {
-                s[(c, i)]
-            } else if c < 2 * nq {
-                so[(c - nq, i)]
+        let lt = Mat::from_fn(nb, 2 * nq, |i, c| if c < nq { s[(c, i)] } else { so[(c - nq, i)] });
+        let loads_rows = aero.steady.solve_transpose_odd(&lt).transpose() * &aero.matrices.wake;
+        let nw = kutta.ncols();
+        let projected = Mat::from_fn(2 * nq + kutta.nrows(), nw, |i, j| {
+            if i < 2 * nq {
+                loads_rows[(i, j)]
             } else {
-                let e = &edges[c - 2 * nq];
-                if i == e.upper {
-                    1.0
-                } else if i == e.lower {
-                    -1.0
-                } else {
-                    0.0
-                }
+                kutta[(i - 2 * nq, j)]
             }
         });
-        let v = aero.steady.solve_transpose_odd(&lt);
-        let projected = v.transpose() * &aero.matrices.wake;
         HarmonicFlutter {
             projected,
             aero,
@@ -191,6 +191,24 @@ impl<'a> HarmonicFlutter<'a> {
         let nq = self.ms.len();
         Mat::from_fn(nq, nq, |i, j| -(g.ak[(i, j)] + c64::new(0.0, k) * g.ac[(i, j)] - k * k * g.am[(i, j)]))
     }
+}
+
+/// K (C + D_Σ K)⁻¹ D (n_s × n_W): the Kutta rows of [`HarmonicFlutter`]'s projections,
+/// which do not depend on the structure (a model keeps them across structural changes).
+pub fn kutta_projection(aero: &AeroModel) -> Mat<f64> {
+    let nb = aero.mesh.body_panels();
+    let edges = aero.steady.kutta().edges();
+    let kt = Mat::from_fn(nb, edges.len(), |i, c| {
+        let e = &edges[c];
+        if i == e.upper {
+            1.0
+        } else if i == e.lower {
+            -1.0
+        } else {
+            0.0
+        }
+    });
+    aero.steady.solve_transpose_odd(&kt).transpose() * &aero.matrices.wake
 }
 
 /// det of a small complex matrix by Gaussian elimination with partial pivoting.
@@ -288,7 +306,7 @@ mod tests {
         let aero = m.aero();
         let coupling = Coupling::new(&aero.mesh, m.modes(), 1.0 + m.config().a);
         let loads = PanelLoads::new(aero, &coupling);
-        let h = HarmonicFlutter::new(aero, &coupling, &loads, m.system());
+        let h = HarmonicFlutter::new(aero, &kutta_projection(aero), &coupling, &loads, m.system());
         let disc = DiscreteModel::new(&aero.mesh, &aero.matrices);
         let nq = m.modes().count();
         for k in [0.0, 0.1, 0.3, 1.2] {
@@ -323,7 +341,7 @@ mod tests {
         let aero = m.aero();
         let coupling = Coupling::new(&aero.mesh, m.modes(), 1.0 + m.config().a);
         let loads = PanelLoads::new(aero, &coupling);
-        let h = HarmonicFlutter::new(aero, &coupling, &loads, m.system());
+        let h = HarmonicFlutter::new(aero, &kutta_projection(aero), &coupling, &loads, m.system());
         // |det F| at the point against its size at the ROM's crossing: the relative
         // step of 1e-7 leaves it near 1e-13 (quadratic convergence), the bound 1e-9.
         let at = h.determinant(f.speed, f.frequency).norm();

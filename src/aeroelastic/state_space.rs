@@ -71,15 +71,18 @@ impl PanelLoads {
 }
 
 /// The parts of Eq. 29 that do not depend on the structure: O X̄ (for K̄_a = S O X̄) and
-/// O T w₀ (for f = S O T w₀, w₀ = −x̂·n₀ the freestream's downwash). T w₀ is a solve with
-/// the LU of C, the costliest term of a structural change's state space: built once a
-/// geometry.
+/// O T w₀ (for f = S O T w₀, w₀ = −x̂·n₀ the freestream's downwash), and the Kutta rows of
+/// the full-order flutter point's projections. T w₀ is a solve with the LU of C, the
+/// costliest term of a structural change's state space: built once a geometry.
 #[derive(Debug, Clone)]
 pub struct SteadyLoads {
     /// O X̄ (n_B × n_a).
     pub o_xbar: Mat<f64>,
     /// O T w₀ (n_B × 1).
     pub o_tw0: Mat<f64>,
+    /// K (C + D_Σ K)⁻¹ D (n_s × n_W): the full-order flutter point's Kutta rows
+    /// ([`crate::aeroelastic::harmonic::kutta_projection`]).
+    pub kutta_wake: Mat<f64>,
 }
 
 impl SteadyLoads {
@@ -88,7 +91,11 @@ impl SteadyLoads {
         let w0 = crate::aero::motion::freestream_downwash(&aero.mesh);
         let w0 = Mat::from_fn(aero.mesh.body_panels(), 1, |i, _| w0[i]);
         let tw0 = aero.steady.apply_t(&aero.matrices, &w0);
-        SteadyLoads { o_xbar: aero.pressure.apply_columns(&aero.rom.x_bar), o_tw0: aero.pressure.apply_columns(&tw0) }
+        SteadyLoads {
+            o_xbar: aero.pressure.apply_columns(&aero.rom.x_bar),
+            o_tw0: aero.pressure.apply_columns(&tw0),
+            kutta_wake: crate::aeroelastic::harmonic::kutta_projection(aero),
+        }
     }
 }
 
