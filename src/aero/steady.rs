@@ -254,6 +254,14 @@ impl SteadySolver {
         }
     }
 
+    /// K (C + D_Σ K)⁻¹ D (n_s × n_W): the Kutta jumps of the steady operator's response to
+    /// each wake value's influence, the Kutta rows of the full-order flutter point's
+    /// projections ([`crate::aeroelastic::harmonic`]); they do not depend on the structure.
+    pub fn kutta_projection(&self, matrices: &InfluenceMatrices) -> Mat<f64> {
+        let k = self.kutta.to_dense().transpose().to_owned();
+        self.solve_a_transpose_odd(&k).transpose() * &matrices.wake
+    }
+
     /// The Kutta jump operator used.
     pub fn kutta(&self) -> &KuttaJump {
         &self.kutta

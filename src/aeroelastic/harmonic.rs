@@ -74,8 +74,9 @@ fn complex(m: &Mat<f64>) -> Mat<c64> {
 }
 
 impl<'a> HarmonicFlutter<'a> {
-    /// The parts of `system`'s model: its aerodynamics, with their [`kutta_projection`],
-    /// its coupling and panel loads.
+    /// The parts of `system`'s model: its aerodynamics, with their Kutta rows `kutta`
+    /// (`SteadySolver::kutta_projection`, kept by the model's steady loads), its coupling
+    /// and panel loads.
     pub fn new(
         aero: &'a AeroModel,
         kutta: &Mat<f64>,
@@ -193,24 +194,6 @@ impl<'a> HarmonicFlutter<'a> {
     }
 }
 
-/// K (C + D_Σ K)⁻¹ D (n_s × n_W): the Kutta rows of [`HarmonicFlutter`]'s projections,
-/// which do not depend on the structure (a model keeps them across structural changes).
-pub fn kutta_projection(aero: &AeroModel) -> Mat<f64> {
-    let nb = aero.mesh.body_panels();
-    let edges = aero.steady.kutta().edges();
-    let kt = Mat::from_fn(nb, edges.len(), |i, c| {
-        let e = &edges[c];
-        if i == e.upper {
-            1.0
-        } else if i == e.lower {
-            -1.0
-        } else {
-            0.0
-        }
-    });
-    aero.steady.solve_transpose_odd(&kt).transpose() * &aero.matrices.wake
-}
-
 /// det of a small complex matrix by Gaussian elimination with partial pivoting.
 fn determinant(mut a: Mat<c64>) -> c64 {
     let n = a.nrows();
@@ -306,7 +289,8 @@ mod tests {
         let aero = m.aero();
         let coupling = Coupling::new(&aero.mesh, m.modes(), 1.0 + m.config().a);
         let loads = PanelLoads::new(aero, &coupling);
-        let h = HarmonicFlutter::new(aero, &kutta_projection(aero), &coupling, &loads, m.system());
+        let h =
+            HarmonicFlutter::new(aero, &aero.steady.kutta_projection(&aero.matrices), &coupling, &loads, m.system());
         let disc = DiscreteModel::new(&aero.mesh, &aero.matrices);
         let nq = m.modes().count();
         for k in [0.0, 0.1, 0.3, 1.2] {
@@ -341,7 +325,8 @@ mod tests {
         let aero = m.aero();
         let coupling = Coupling::new(&aero.mesh, m.modes(), 1.0 + m.config().a);
         let loads = PanelLoads::new(aero, &coupling);
-        let h = HarmonicFlutter::new(aero, &kutta_projection(aero), &coupling, &loads, m.system());
+        let h =
+            HarmonicFlutter::new(aero, &aero.steady.kutta_projection(&aero.matrices), &coupling, &loads, m.system());
         // |det F| at the point against its size at the ROM's crossing: the relative
         // step of 1e-7 leaves it near 1e-13 (quadratic convergence), the bound 1e-9.
         let at = h.determinant(f.speed, f.frequency).norm();

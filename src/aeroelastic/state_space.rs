@@ -81,7 +81,7 @@ pub struct SteadyLoads {
     /// O T w₀ (n_B × 1).
     pub o_tw0: Mat<f64>,
     /// K (C + D_Σ K)⁻¹ D (n_s × n_W): the full-order flutter point's Kutta rows
-    /// ([`crate::aeroelastic::harmonic::kutta_projection`]).
+    /// (`SteadySolver::kutta_projection`).
     pub kutta_wake: Mat<f64>,
 }
 
@@ -94,7 +94,7 @@ impl SteadyLoads {
         SteadyLoads {
             o_xbar: aero.pressure.apply_columns(&aero.rom.x_bar),
             o_tw0: aero.pressure.apply_columns(&tw0),
-            kutta_wake: crate::aeroelastic::harmonic::kutta_projection(aero),
+            kutta_wake: aero.steady.kutta_projection(&aero.matrices),
         }
     }
 }
