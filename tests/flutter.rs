@@ -93,10 +93,10 @@ fn flutter_speed_falls_toward_strip_theory_as_the_span_grows() {
 #[test]
 fn thin_section_limit_matches_the_doublet_lattice_reference() {
     // docs/method.md §7: an independent doublet-lattice + P-K computation (flat plate,
-    // ±0.16 %) gives 3.3323 (AR 1), 2.8678 (AR 2), 2.4515 (AR 7). A 4 % section on the
+    // ±0.14 %) gives 3.3322 (AR 1), 2.8677 (AR 2), 2.4512 (AR 7). A 4 % section on the
     // auto mesh within 3 %: measured −2.4 %, −1.2 %, −0.4 %, below it as a section that
     // lifts more than the flat plate should be (docs/validation.md).
-    for (ar, dlm) in [(1.0, 3.3323), (2.0, 2.8678), (7.0, 2.4515)] {
+    for (ar, dlm) in [(1.0, 3.3322), (2.0, 2.8677), (7.0, 2.4512)] {
         let cfg = Config { aspect_ratio: ar, thickness_ratio: 0.04, ..Config::default() };
         let u = speed(&cfg);
         assert!((u - dlm).abs() / dlm < 0.03, "AR {ar}: {u} vs DLM {dlm}");

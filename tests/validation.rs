@@ -15,7 +15,7 @@ fn rel(r: &Row) -> f64 {
 #[test]
 fn flutter_rows() {
     let rows = flutter_table().unwrap();
-    // The flat-plate limit against the independent doublet lattice (±0.16 %), auto mesh
+    // The flat-plate limit against the independent doublet lattice (±0.14 %), auto mesh
     // and converged, the 4 % section below it: within 4 % (measured −2.4/−1.2/−0.4 %
     // auto, −3.6/−1.9/−1.1 % converged at AR 1/2/7). Not the auto mesh's 1.5 %: the gap at
     // AR 1 is open (docs/validation.md).

@@ -43,8 +43,8 @@ pub const THICK_WING_CL_ALPHA: [(f64, f64); 3] = [(1.0, 2.667), (2.0, 3.866), (3
 
 /// Flat-plate flutter speeds U_F/(bω_θ) of the Table 1 wing by our aspect ratio, from an
 /// independent doublet lattice + P-K (4 modes, reflection plane, the kernel's integrals
-/// exact, extrapolated in both box counts; ±0.07 %, ±0.11 %, ±0.16 %; docs/method.md §7).
-pub const DLM_FLUTTER_SPEED: [(f64, f64); 3] = [(1.0, 3.3323), (2.0, 2.8678), (7.0, 2.4515)];
+/// exact, extrapolated in both box counts; ±0.06 %, ±0.11 %, ±0.14 %; docs/method.md §7).
+pub const DLM_FLUTTER_SPEED: [(f64, f64); 3] = [(1.0, 3.3322), (2.0, 2.8677), (7.0, 2.4512)];
 
 /// Strip theory with Theodorsen on the Table 1 cantilever: U_F/(bω_θ) as AR → ∞.
 pub const STRIP_THEORY_FLUTTER_SPEED: f64 = 2.2635;
