@@ -12,13 +12,7 @@ use faer::Mat;
 const STRIP_THEORY: f64 = 2.2635;
 
 fn speed(cfg: &Config) -> f64 {
-    bemrom::Case::of(cfg)
-        .and_then(|case| flutter(&case, false, &mut |_| {}))
-        .unwrap()
-        .sweep
-        .flutter
-        .expect("flutter in range")
-        .speed
+    point(cfg).speed
 }
 
 #[test]

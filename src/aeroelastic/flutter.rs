@@ -69,6 +69,20 @@ pub struct FlutterPoint {
 }
 
 impl FlutterPoint {
+    /// A crossing of `branch` (1 = the lowest in-vacuo mode) at `speed` and `frequency`,
+    /// its own point (no error estimate, no full-order refinement yet).
+    pub fn crossing(speed: f64, frequency: f64, branch: usize) -> Self {
+        FlutterPoint {
+            speed,
+            frequency,
+            reduced_frequency: frequency / speed,
+            branch,
+            speed_error: None,
+            rom_speed: None,
+            rom_frequency: None,
+        }
+    }
+
     /// The speed at which the ROM's flutter root is neutral: its crossing (`rom_speed`)
     /// when `speed` is the full-order point, else `speed`. The roots, the mode view, the
     /// free response and the exported state space are the ROM's, and are taken there.
@@ -638,13 +652,5 @@ fn refine_crossing(
     }
     let speed = 0.5 * (lo + hi);
     let frequency = 0.5 * (lam.im + root_lo[b].lambda.im);
-    Ok(FlutterPoint {
-        speed,
-        frequency,
-        reduced_frequency: frequency / speed,
-        branch: b + 1,
-        speed_error: None,
-        rom_speed: None,
-        rom_frequency: None,
-    })
+    Ok(FlutterPoint::crossing(speed, frequency, b + 1))
 }

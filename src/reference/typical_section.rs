@@ -621,15 +621,7 @@ impl Model {
         let t = if l0.re < 0.0 && l1.re > l0.re { (-l0.re / (l1.re - l0.re)).clamp(0.0, 1.0) } else { 0.0 };
         let speed = u_lo + t * (u_hi - u_lo);
         let frequency = l1.im;
-        Ok(FlutterPoint {
-            speed,
-            frequency,
-            reduced_frequency: frequency / speed,
-            branch: b + 1,
-            speed_error: None,
-            rom_speed: None,
-            rom_frequency: None,
-        })
+        Ok(FlutterPoint::crossing(speed, frequency, b + 1))
     }
 }
 

@@ -216,15 +216,7 @@ mod tests {
                 converged: Vec::new(),
             })
             .collect();
-        let f = FlutterPoint {
-            speed: 1.0,
-            frequency: 0.95,
-            reduced_frequency: 0.95,
-            branch: 1,
-            speed_error: None,
-            rom_speed: None,
-            rom_frequency: None,
-        };
+        let f = FlutterPoint::crossing(1.0, 0.95, 1);
         let main = Curves::sweep(&branches, Some(&f));
         let wing = Curves::sweep(&branches, Some(&f));
         let overlays = Overlays { section: None, wing_alone: Some(wing), ..Overlays::default() };
@@ -285,15 +277,7 @@ mod tests {
                 converged: Vec::new(),
             })
             .collect();
-        let f = FlutterPoint {
-            speed: 1.0,
-            frequency: 0.95,
-            reduced_frequency: 0.95,
-            branch: 1,
-            speed_error: None,
-            rom_speed: None,
-            rom_frequency: None,
-        };
+        let f = FlutterPoint::crossing(1.0, 0.95, 1);
         let freqs = [0.4, 1.0, 2.5];
         let main = Curves::sweep(&branches, Some(&f)).with_frequencies(&freqs);
         let title = r#"a & b <c> "d""#;
