@@ -78,6 +78,9 @@ struct Structure {
     coupling: Coupling,
     loads: PanelLoads,
     system: AeroelasticModel,
+    /// The full-order flutter matrix's parts, formed the first time a sweep of this
+    /// structure has a flutter point, then kept (a change of the speeds alone reuses them).
+    harmonic: std::sync::OnceLock<crate::aeroelastic::harmonic::HarmonicFlutter>,
 }
 
 impl Structure {
@@ -104,7 +107,7 @@ impl Structure {
         let loads = PanelLoads::new(aero, &coupling);
         let damping = vec![cfg.structural_damping; modes.count()];
         let system = AeroelasticModel::with_parts(aero, steady, &modes, &coupling, &loads, &damping, 1.0);
-        Ok(Structure { modes, coupling, loads, system })
+        Ok(Structure { modes, coupling, loads, system, harmonic: std::sync::OnceLock::new() })
     }
 }
 
@@ -233,15 +236,17 @@ impl Model {
     /// method does not converge near it.
     pub fn full_order_flutter(&self, point: &crate::aeroelastic::FlutterPoint) -> Option<(f64, f64)> {
         let s = &self.structure;
-        let h = crate::aeroelastic::harmonic::HarmonicFlutter::new(
-            &self.aero,
-            &self.steady.kutta_wake,
-            &s.coupling,
-            &s.loads,
-            &s.system,
-        );
+        let h = s.harmonic.get_or_init(|| {
+            crate::aeroelastic::harmonic::HarmonicFlutter::new(
+                &self.aero,
+                &self.steady.kutta_wake,
+                &s.coupling,
+                &s.loads,
+                &s.system,
+            )
+        });
         let speeds = &self.case.config().speeds;
-        crate::aeroelastic::harmonic::full_order_flutter(&h, point.speed, point.frequency, [speeds.min, speeds.max])
+        crate::aeroelastic::harmonic::full_order_flutter(h, point.speed, point.frequency, [speeds.min, speeds.max])
     }
 
     /// The branches' roots at speed `u` > 0, followed from U ≈ 0 over the

@@ -23,15 +23,15 @@
 //!   A_M = S T(k) F,   A_C = S O T(k) F + S T(k) E,   A_K = S O T(k) E,
 //!
 //! (docs/method.md §3.6–§3.7 with the ROM's terms replaced), singular at a flutter
-//! point. Newton's method on det F = 0 in the two real unknowns (U, ω), from the ROM's
+//! point. Newton's method on det F = 0 in the two real unknowns (U, k), from the ROM's
 //! crossing, finds the flutter point of the full-order model: independent of n_a.
 //!
 //! Contract: [`full_order_flutter`] takes a crossing (U₀, ω₀) with U₀, ω₀ > 0 and the
-//! sweep's speed range, and returns
-//! the full-order point (U, ω), the last Newton step below 10⁻⁷ of U and of k (the
-//! convergence is quadratic: the error after it is of order 10⁻¹³), or `None` when Newton does not converge within 30 steps or
-//! leaves ±25 % of the start (another crossing, or none near), or converges outside the
-//! range (the sweep's flutter point is within it): the ROM's value then stands.
+//! sweep's speed range, and returns the full-order point (U, ω), the last Newton step
+//! below 10⁻⁷ of U and of k (the convergence is quadratic: the error after it is of order
+//! 10⁻¹³), or `None` when Newton does not converge within 30 steps, leaves ±25 % of the
+//! start (another crossing, or none near) or converges outside the range (the sweep's
+//! flutter point is within it): the ROM's value then stands.
 
 use faer::linalg::solvers::Solve;
 use faer::{c64, Mat};
@@ -41,8 +41,10 @@ use crate::aeroelastic::coupling::Coupling;
 use crate::aeroelastic::state_space::{AeroelasticMatrices, PanelLoads};
 
 /// The speed-independent parts of the full-order flutter matrix of one model.
-pub struct HarmonicFlutter<'a> {
-    aero: &'a AeroModel,
+pub struct HarmonicFlutter {
+    /// Wake rows R and their spacing δ (the time step's UΔt).
+    rows: usize,
+    delta: f64,
     /// K [T E, T F] (n_s × 2n_q).
     kt: Mat<f64>,
     /// [S; S O; K] (C + D_Σ K)⁻¹ D ((2n_q + n_s) × n_W): every frequency's
@@ -73,12 +75,12 @@ fn complex(m: &Mat<f64>) -> Mat<c64> {
     Mat::from_fn(m.nrows(), m.ncols(), |i, j| c64::new(m[(i, j)], 0.0))
 }
 
-impl<'a> HarmonicFlutter<'a> {
+impl HarmonicFlutter {
     /// The parts of `system`'s model: its aerodynamics, with their Kutta rows `kutta`
     /// (`SteadySolver::kutta_projection`, kept by the model's steady loads), its coupling
     /// and panel loads.
     pub fn new(
-        aero: &'a AeroModel,
+        aero: &AeroModel,
         kutta: &Mat<f64>,
         coupling: &Coupling,
         loads: &PanelLoads,
@@ -107,7 +109,8 @@ impl<'a> HarmonicFlutter<'a> {
         });
         HarmonicFlutter {
             projected,
-            aero,
+            rows: aero.mesh.wake_rows,
+            delta: aero.delta,
             ste: s * &loads.te,
             stf: s * &loads.tf,
             sote: s * &o.apply_columns(&loads.te),
@@ -126,9 +129,9 @@ impl<'a> HarmonicFlutter<'a> {
     fn generalised(&self, k: f64) -> Generalised {
         let nq = self.ste.nrows();
         let ns = self.kt.nrows();
-        let rows = self.aero.mesh.wake_rows;
+        let rows = self.rows;
         // [S; S O; K] Y = Σ_r (z^{−r} − 1) [S; S O; K] (C + D_Σ K)⁻¹ D_r: the rows M_r.
-        let zinv = c64::new(0.0, -k * self.aero.delta).exp();
+        let zinv = c64::new(0.0, -k * self.delta).exp();
         let mut p = Mat::<c64>::zeros(self.projected.nrows(), ns);
         let mut pow = c64::new(1.0, 0.0);
         for r in 0..rows {
