@@ -19,6 +19,11 @@ export interface BemromConfig {
     speeds?: { min: number; max: number; count: number };
     /** Design dive speed V_D/(bω_θ) for the flutter margin; 0 = none. */
     design_dive_speed?: number;
+    /** A trailing-edge flap (chord_fraction 0: none); x_β, r_β in semichords about the hinge. */
+    flap?: {
+        chord_fraction?: number; span_start?: number; span_end?: number; hinge?: "spring" | "locked";
+        frequency_ratio?: number; unbalance?: number; gyration?: number;
+    };
 }
 /** The flutter margin: U_F/V_D and whether the wing is free of flutter and divergence up to 1.2 V_D (null: the sweep cannot tell). */
 export interface BemromMargin {
@@ -79,6 +84,8 @@ export interface BemromParam {
     range: { lo: number; hi: number; open_lo: boolean; open_hi: boolean; lo_rule: string | null; hi_rule: string | null } | null;
     choices: { value: string; label: string }[] | null;
     rule: string | null; valid: string; with_body: boolean; flag: string; note: string;
+    /** What the field needs to be used: a body (D/c > 0) or a flap (c_f > 0). */
+    needs: "nothing" | "body" | "flap";
     /** What a change of it makes Model.analyze(config) redo. */
     rebuilds: "aerodynamics" | "structure" | "sweep";
 }

@@ -148,14 +148,17 @@ fn the_ends_of_every_range_run_or_name_a_field() {
     // end approached to 1e-6), the others at the small case's values: a result, or an
     // error that names a field, never an anonymous numerical failure. (beam_elements
     // 1000 is left out: 18 s.)
-    use bemrom::config::schema::{Access, PARAMS};
+    use bemrom::config::schema::{Access, Needs, PARAMS};
     let mut runs = 0;
     for p in PARAMS.iter() {
         let Some(range) = p.range() else { continue };
         if p.key == "beam_elements" || p.key == "mesh.chordwise" || p.key == "mesh.spanwise" {
             continue; // sizes: their cost is another check's
         }
-        let base = Config { body_diameter_ratio: if p.body_only { 0.4 } else { 0.0 }, ..small() };
+        let mut base = Config { body_diameter_ratio: if p.needs == Needs::Body { 0.4 } else { 0.0 }, ..small() };
+        if p.needs == Needs::Flap {
+            base.flap.chord_fraction = 0.2;
+        }
         for (end, open, inward) in [(range.lo, range.open_lo, 1.0), (range.hi, range.open_hi, -1.0)] {
             let v = end.at(&base);
             let x = match p.access {

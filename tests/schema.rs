@@ -5,7 +5,7 @@
 
 use std::process::Command;
 
-use bemrom::config::schema::{self, Access, CASES, PARAMS};
+use bemrom::config::schema::{self, Access, Needs, CASES, PARAMS};
 use bemrom::{Config, Error};
 
 fn root(path: &str) -> String {
@@ -180,7 +180,11 @@ fn printed_ranges_are_the_checked_ones() {
     let mut checked = 0;
     for p in PARAMS.iter() {
         let Some(range) = p.range() else { continue };
-        let base = Config { body_diameter_ratio: if p.body_only { 0.4 } else { 0.0 }, ..Config::default() };
+        let mut base =
+            Config { body_diameter_ratio: if p.needs == Needs::Body { 0.4 } else { 0.0 }, ..Config::default() };
+        if p.needs == Needs::Flap {
+            base.flap.chord_fraction = 0.2;
+        }
         for (end, open, outward) in [(range.lo, range.open_lo, -1.0), (range.hi, range.open_hi, 1.0)] {
             let v = end.at(&base);
             let integer = matches!(p.access, Access::Integer { .. });

@@ -226,6 +226,70 @@ pub struct Config {
     /// The design dive speed V_D/(bω_θ) the flutter margin is measured against
     /// (U_F/V_D, and whether U_F ≥ 1.2 V_D: [`crate::report::Margin`]); 0 = none.
     pub design_dive_speed: f64,
+    /// A trailing-edge control surface (none by default: `chord_fraction` 0).
+    pub flap: Flap,
+}
+
+/// How the flap is held on its hinge.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum FlapHinge {
+    /// Free on a hinge spring: a structural degree of freedom β with the uncoupled
+    /// frequency `frequency_ratio`·ω_θ (docs/method.md §2.3).
+    Spring,
+    /// Locked to the wing: the flap is part of the wing and the results are the plain
+    /// wing's, bit for bit (the mesh too).
+    Locked,
+}
+
+/// A trailing-edge flap (docs/method.md §2.3), in Theodorsen's notation (NACA Rep. 496):
+/// the hinge at c = 1 − 2 c_f semichords aft of mid-chord; x_β = S_β/(m b) and
+/// r_β² = I_β/(m b²) per unit span of the flap, about the hinge, with m the whole
+/// section's mass per length; β positive trailing edge down.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct Flap {
+    /// Flap chord over the local chord, c_f (0: no flap).
+    pub chord_fraction: f64,
+    /// Inboard end, as a fraction η of the exposed semispan from the root.
+    pub span_start: f64,
+    /// Outboard end, as a fraction η of the exposed semispan (1: the tip).
+    pub span_end: f64,
+    /// Free on its hinge spring or locked.
+    pub hinge: FlapHinge,
+    /// Uncoupled flap frequency ω_β/ω_θ: the flap on its spring, the wing held.
+    pub frequency_ratio: f64,
+    /// x_β: the flap's static unbalance about the hinge over m b (c.g. aft > 0).
+    pub unbalance: f64,
+    /// r_β: the flap's radius of gyration about the hinge, in b (r_β² = I_β/(m b²)).
+    pub gyration: f64,
+}
+
+impl Default for Flap {
+    fn default() -> Self {
+        Flap {
+            chord_fraction: 0.0,
+            span_start: 0.5,
+            span_end: 1.0,
+            hinge: FlapHinge::Spring,
+            frequency_ratio: 1.5,
+            unbalance: 0.0125,
+            gyration: 0.0346,
+        }
+    }
+}
+
+impl Flap {
+    /// Whether the flap moves: it exists (c_f > 0) and is not locked. A locked or absent
+    /// flap leaves the mesh, the structure and every result the plain wing's.
+    pub fn is_free(&self) -> bool {
+        self.chord_fraction > 0.0 && self.hinge != FlapHinge::Locked
+    }
+
+    /// The hinge in semichords aft of mid-chord, Theodorsen's c = 1 − 2 c_f.
+    pub fn hinge_position(&self) -> f64 {
+        1.0 - 2.0 * self.chord_fraction
+    }
 }
 
 /// The fuselage: a body of revolution of diameter D = `body_diameter_ratio`·c with an
@@ -345,6 +409,7 @@ impl Default for Config {
             beam_taper: BeamTaper::default(),
             speeds: SpeedRange { min: 0.1, max: 5.0, count: 50 },
             design_dive_speed: 0.0,
+            flap: Flap::default(),
         }
     }
 }

@@ -23,7 +23,7 @@
 
 use serde::Serialize;
 
-use super::{Config, Linearisation, MeshPreset, MeshSpec, SpanwiseSpacing, WakeModel};
+use super::{Config, FlapHinge, Linearisation, MeshPreset, MeshSpec, SpanwiseSpacing, WakeModel};
 use crate::error::{quoted, short, Error, Result};
 
 /// The page's and the README's grouping of the parameters.
@@ -38,10 +38,46 @@ pub enum Group {
     Numerics,
     /// The stability sweep.
     Speeds,
+    /// A trailing-edge flap: its geometry and its hinge.
+    #[serde(rename = "Control surface")]
+    ControlSurface,
 }
 
 /// The groups in the order they are shown.
-pub const GROUPS: [Group; 4] = [Structure, Geometry, Numerics, Speeds];
+pub const GROUPS: [Group; 5] = [Structure, Geometry, ControlSurface, Numerics, Speeds];
+
+/// What a field needs to be used: fields a configuration does not use are checked
+/// against their ranges' fixed ends only ([`Param::unused_error`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Needs {
+    /// Always used.
+    Nothing,
+    /// Used with a body (D/c > 0).
+    Body,
+    /// Used with a flap (c_f > 0).
+    Flap,
+}
+
+impl Needs {
+    /// Whether `cfg` has what the field needs.
+    pub fn met(self, cfg: &Config) -> bool {
+        match self {
+            Needs::Nothing => true,
+            Needs::Body => cfg.body_diameter_ratio > 0.0,
+            Needs::Flap => cfg.flap.chord_fraction > 0.0,
+        }
+    }
+
+    /// Why an unused field is not used, for its error.
+    fn unused(self) -> &'static str {
+        match self {
+            Needs::Nothing => "",
+            Needs::Body => "unused while body_diameter_ratio = 0",
+            Needs::Flap => "unused while flap.chord_fraction = 0",
+        }
+    }
+}
 
 /// What a change of a parameter makes a built model ([`crate::model::Model`]) redo: the stages
 /// of [`crate::analysis::FLUTTER_STAGES`] from the first one it invalidates. None of the
@@ -228,16 +264,16 @@ pub struct Param {
     pub rule: Option<&'static str>,
     /// Checks the rule for a configuration whose ranges passed.
     check: Option<fn(&Config) -> Option<Error>>,
-    /// Whether the field is used only with a body (the fuselage's); unused fields are
-    /// not checked.
-    pub body_only: bool,
+    /// What the field needs to be used (a body for the fuselage's, a flap for the
+    /// flap's).
+    pub needs: Needs,
     /// Older, shorter CLI flag, kept working.
     pub alias: Option<&'static str>,
     /// A remark: the page shows a choice's under it; a number's says why its range is
     /// what it is.
     pub note: &'static str,
-    /// Set for the fields of the Numerics group that size the structure, not the
-    /// aerodynamics ([`Param::rebuilds`]).
+    /// Set for the fields of the Numerics and Control surface groups that change the
+    /// structure, not the aerodynamics ([`Param::rebuilds`]).
     structural: bool,
 }
 
@@ -280,8 +316,8 @@ impl Param {
         match self.group {
             Structure => Rebuilds::Structure,
             Speeds => Rebuilds::Sweep,
-            Numerics if self.structural => Rebuilds::Structure,
-            Geometry | Numerics => Rebuilds::Aerodynamics,
+            Numerics | ControlSurface if self.structural => Rebuilds::Structure,
+            Geometry | Numerics | ControlSurface => Rebuilds::Aerodynamics,
         }
     }
 
@@ -304,7 +340,7 @@ impl Param {
 
     /// Whether this field is used by `cfg`.
     pub fn is_active(&self, cfg: &Config) -> bool {
-        !self.body_only || cfg.body_diameter_ratio > 0.0
+        self.needs.met(cfg)
     }
 
     /// The error for this field's value in `cfg` if it lies outside its range.
@@ -351,8 +387,9 @@ impl Param {
                 self.key,
                 short(v),
                 format!(
-                    "a finite number in {} (unused while body_diameter_ratio = 0, but checked: the configuration must read back)",
-                    range.text()
+                    "a finite number in {} ({}, but checked: the configuration must read back)",
+                    range.text(),
+                    self.needs.unused()
                 ),
             )
         })
@@ -644,6 +681,102 @@ pub fn modes_errors(c: &Config) -> Vec<Error> {
     out
 }
 
+// ---- the flap's rules -----------------------------------------------------------------
+
+const FLAP_HINGE_CHOICES: [Choice; 2] = [
+    Choice { value: "spring", label: "free on its hinge spring (ω_β)" },
+    Choice { value: "locked", label: "locked (the plain wing)" },
+];
+
+fn flap_hinge_name(c: &Config) -> &'static str {
+    match c.flap.hinge {
+        FlapHinge::Spring => "spring",
+        FlapHinge::Locked => "locked",
+    }
+}
+
+fn set_flap_hinge(c: &mut Config, name: &str) {
+    c.flap.hinge = if name == "locked" { FlapHinge::Locked } else { FlapHinge::Spring };
+}
+
+/// The hinge lies aft of the elastic axis: Theodorsen's c = 1 − 2c_f > a (a flap that
+/// reached ahead of the axis would overlap the section the beam carries).
+fn flap_hinge_rule(c: &Config) -> Option<Error> {
+    let f = &c.flap;
+    (f.chord_fraction > 0.0 && f.hinge_position() <= c.a).then(|| {
+        Error::invalid(
+            "flap.chord_fraction",
+            short(f.chord_fraction),
+            format!(
+                "0 or a flap whose hinge lies aft of the elastic axis: c_f < (1 − a)/2 = {}",
+                format_number(0.5 * (1.0 - c.a))
+            ),
+        )
+    })
+}
+
+fn flap_span_rule(c: &Config) -> Option<Error> {
+    let f = &c.flap;
+    (f.span_end <= f.span_start).then(|| {
+        Error::invalid(
+            "flap.span_end",
+            short(f.span_end),
+            format!("an outboard end in ({}, 1]: beyond flap.span_start", format_number(f.span_start)),
+        )
+    })
+}
+
+/// The section's mass matrix with the flap, per m, in (w up, θ nose-up, β trailing edge
+/// down) at the fraction η of the exposed semispan (docs/method.md §2.3):
+/// [[1, −x_α, −x_β], [−x_α, r_α² (I/I_r)/(m/m_r), r_β² + d x_β], [−x_β, …, r_β²]] with the
+/// hinge d = (c − a) b(η)/b_r aft of the elastic axis. Beam properties follow
+/// `beam_taper`, the flap's follow the mass (as S_α does).
+pub(crate) fn flap_section_mass(c: &Config, eta: f64) -> [[f64; 3]; 3] {
+    let f = &c.flap;
+    let t = &c.beam_taper;
+    let (tm, ti) = (1.0 + (t.mass - 1.0) * eta, 1.0 + (t.inertia - 1.0) * eta);
+    let chord = 1.0 - (1.0 - c.taper_ratio) * eta;
+    let d = (f.hinge_position() - c.a) * chord;
+    let (xb, rb2) = (f.unbalance, f.gyration * f.gyration);
+    let cross = rb2 + d * xb;
+    [[1.0, -c.x_alpha, -xb], [-c.x_alpha, c.r_alpha * c.r_alpha * ti / tm, cross], [-xb, cross, rb2]]
+}
+
+/// Whether a symmetric 3 × 3 matrix is positive definite (its leading minors).
+fn positive_definite3(m: &[[f64; 3]; 3]) -> bool {
+    let d1 = m[0][0];
+    let d2 = m[0][0] * m[1][1] - m[0][1] * m[1][0];
+    let d3 = m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0])
+        + m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
+    d1 > 0.0 && d2 > 0.0 && d3 > 0.0
+}
+
+/// The flap's inertia about its c.g. is positive (r_β > |x_β|, since S_β² ≤ m_β I_β and
+/// m_β < m) and the section's 3 × 3 mass matrix is positive definite at the flap's two
+/// ends (a mass distribution gives one; numbers typed in need not).
+fn flap_inertia_rule(c: &Config) -> Option<Error> {
+    let f = &c.flap;
+    if f.gyration <= f.unbalance.abs() {
+        return Some(Error::invalid(
+            "flap.gyration",
+            short(f.gyration),
+            format!(
+                "r_β > |x_β| = {} (the flap's inertia about its own c.g. is positive)",
+                format_number(f.unbalance.abs())
+            ),
+        ));
+    }
+    let bad = [f.span_start, f.span_end].into_iter().find(|&eta| !positive_definite3(&flap_section_mass(c, eta)))?;
+    Some(Error::invalid(
+        "flap.gyration",
+        short(f.gyration),
+        format!(
+            "a flap whose section inertia with the wing's is positive definite (it is not at η = {}): a larger r_β, or a smaller |x_β| or x_α",
+            format_number(bad)
+        ),
+    ))
+}
+
 fn speeds_rule(c: &Config) -> Option<Error> {
     (c.speeds.max <= c.speeds.min).then(|| {
         Error::invalid(
@@ -684,7 +817,7 @@ const fn p(
         access,
         rule: None,
         check: None,
-        body_only: false,
+        needs: Needs::Nothing,
         alias: None,
         note: "",
         structural: false,
@@ -698,7 +831,11 @@ impl Param {
         self
     }
     const fn with_body(mut self) -> Self {
-        self.body_only = true;
+        self.needs = Needs::Body;
+        self
+    }
+    const fn with_flap(mut self) -> Self {
+        self.needs = Needs::Flap;
         self
     }
     const fn alias(mut self, flag: &'static str) -> Self {
@@ -709,7 +846,8 @@ impl Param {
         self.note = note;
         self
     }
-    /// A Numerics field that sizes the structure ([`Param::rebuilds`]).
+    /// A Numerics or Control surface field that changes only the structure
+    /// ([`Param::rebuilds`]).
     const fn structural(mut self) -> Self {
         self.structural = true;
         self
@@ -748,10 +886,10 @@ fn set_spanwise(c: &mut Config, n: usize) {
     c.mesh = MeshSpec::Custom { chordwise: c.panels().0, spanwise: n };
 }
 
-use Group::{Geometry, Numerics, Speeds, Structure};
+use Group::{ControlSurface, Geometry, Numerics, Speeds, Structure};
 
 /// Every configuration field, in the order the page and the README show them.
-pub static PARAMS: [Param; 35] = [
+pub static PARAMS: [Param; 42] = [
     p("sigma", "σ", "bending/torsion frequency ratio ω_h/ω_θ", "–", Structure, number!(sigma, closed(0.001, 5.0)))
         .note("below 1e-6 the bending branches cannot be told apart at U → 0"),
     p("a", "a", "elastic axis at (1 + a)b aft of the leading edge", "b", Structure, number!(a, open(-1.0, 1.0))),
@@ -946,6 +1084,76 @@ pub static PARAMS: [Param; 35] = [
     )
     .with_body()
     .alias("tail-length"),
+    p(
+        "flap.chord_fraction",
+        "c_f",
+        "flap chord / local chord (0 = no flap)",
+        "–",
+        ControlSurface,
+        number!(flap.chord_fraction, closed(0.0, 0.5)),
+    )
+    .rule("hinge aft of the elastic axis: 1 − 2c_f > a", flap_hinge_rule)
+    .note("a trailing-edge flap, its hinge a chordwise mesh line and its ends strip edges; the gaps are sealed"),
+    p(
+        "flap.span_start",
+        "η_1",
+        "flap's inboard end, fraction of the exposed semispan",
+        "–",
+        ControlSurface,
+        number!(flap.span_start, closed_open(0.0, 1.0)),
+    )
+    .with_flap(),
+    p(
+        "flap.span_end",
+        "η_2",
+        "flap's outboard end, fraction of the exposed semispan",
+        "–",
+        ControlSurface,
+        number!(flap.span_end, open_closed(0.0, 1.0)),
+    )
+    .rule("> η_1", flap_span_rule)
+    .with_flap(),
+    p(
+        "flap.hinge",
+        "hinge",
+        "the flap free on its hinge spring, or locked",
+        "",
+        ControlSurface,
+        Access::Choice { get: flap_hinge_name, set: set_flap_hinge, choices: &FLAP_HINGE_CHOICES },
+    )
+    .note("locked: the flap is part of the wing, and every result is the plain wing's")
+    .with_flap(),
+    p(
+        "flap.frequency_ratio",
+        "ω_β/ω_θ",
+        "uncoupled flap frequency: the flap on its spring, the wing held",
+        "–",
+        ControlSurface,
+        number!(flap.frequency_ratio, closed(0.001, 100.0)),
+    )
+    .structural()
+    .with_flap(),
+    p(
+        "flap.unbalance",
+        "x_β",
+        "flap's static unbalance about the hinge, S_β/(m b) (c.g. aft > 0)",
+        "b",
+        ControlSurface,
+        number!(flap.unbalance, open(-1.0, 1.0)),
+    )
+    .structural()
+    .with_flap(),
+    p(
+        "flap.gyration",
+        "r_β",
+        "flap's radius of gyration about the hinge, √(I_β/(m b²))",
+        "b",
+        ControlSurface,
+        number!(flap.gyration, open_closed(0.0, 1.0)),
+    )
+    .rule("> |x_β|, and the section's inertia with the flap positive definite", flap_inertia_rule)
+    .structural()
+    .with_flap(),
     p(
         "mesh",
         "mesh",
@@ -1234,6 +1442,8 @@ pub struct ParamEntry {
     pub valid: String,
     /// Used only with a body (D/c > 0).
     pub with_body: bool,
+    /// What the field needs to be used.
+    pub needs: Needs,
     /// The CLI flag.
     pub flag: String,
     /// Remark for a choice.
@@ -1305,7 +1515,8 @@ pub fn schema() -> Schema {
             },
             rule: p.rule,
             valid: p.valid(),
-            with_body: p.body_only,
+            with_body: p.needs == Needs::Body,
+            needs: p.needs,
             flag: p.flag(),
             note: p.note,
             rebuilds: p.rebuilds(),
