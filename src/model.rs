@@ -52,7 +52,7 @@ pub struct FlutterResult {
 
 /// The beam's n_q lowest modes of a case.
 fn beam_modes(case: &Case) -> Result<StructuralModes> {
-    case.beam().modes(case.config().struct_modes)
+    case.beam().modes(case.config().structural_modes())
 }
 
 /// The beam of a configuration: clamped at the wing root (y = 0 for the wing alone, the

@@ -110,7 +110,7 @@ impl Sizes {
                 * (spec.wake_layout().elements_per_strip() + spec.wake_layout().tail_elements_per_strip()),
             strips,
             aero_modes: cfg.aero_modes,
-            struct_modes: cfg.struct_modes,
+            struct_modes: cfg.structural_modes(),
             beam_dofs: 3 * cfg.beam_elements,
             speeds: cfg.speeds.count,
             speed_min: cfg.speeds.min,

@@ -11,8 +11,9 @@
 //! ê_n and twist θ about ê_s, so the rotation is e_θ = w′ ê_n + θ ê_s, and
 //! e_r = w ẑ + e_θ × (r − r_b), r_b = r₀ + s_c ê_s the section's point on the axis. For
 //! Λ_ea = 0 this is e_θ = (w′, θ, 0), e_r = (θΔz, −w′Δz, w − θΔx), Δx = x − x_ea,
-//! Δz = z, exactly (in floating point) as for the straight wing. Body panels
-//! (fuselage) do not move.
+//! Δz = z, exactly (in floating point) as for the straight wing. A point on a free
+//! flap turns by the mode's β about the hinge line as well (docs/method.md §2.3). Body
+//! panels (fuselage) do not move.
 //!
 //! Per mode this gives the downwash columns of Eq. 22, E = −x̂·(e_θ × n₀) and
 //! F = n₀·e_r ([`crate::aero::motion::downwash`]), and the load integration of Eq. 27,
@@ -64,7 +65,19 @@ pub fn point_motion(modes: &StructuralModes, mode: usize, r: &Vec3, x_ea: f64) -
     let s = modes.at(mode, station);
     let e_theta = en * s.slope + es * s.theta;
     let arm = en * n + es * beyond + Vec3::new(0.0, 0.0, r.z);
-    (Vec3::new(0.0, 0.0, s.w) + e_theta.cross(&arm), e_theta)
+    let (displacement, rotation) = (Vec3::new(0.0, 0.0, s.w) + e_theta.cross(&arm), e_theta);
+    match &modes.beam.flap {
+        // On the flap the rotation β about the hinge line ĥ adds to the section's:
+        // e_θ += β ĥ, e_r += β ĥ × (r − r_h) (docs/method.md §2.3).
+        Some(flap) if flap.contains(r.x, r.y) => {
+            let beta = modes.flap_rotation(mode);
+            let (axis, h0) = (flap.axis(), flap.hinge[0]);
+            let axis = Vec3::new(axis[0], axis[1], axis[2]);
+            let turn = axis * beta;
+            (displacement + turn.cross(&(r - Vec3::new(h0[0], h0[1], h0[2]))), rotation + turn)
+        }
+        _ => (displacement, rotation),
+    }
 }
 
 /// The motion of the mesh's collocation points in one structural mode (Eq. 21); `x_ea`

@@ -230,6 +230,11 @@ pub struct Config {
     pub flap: Flap,
 }
 
+/// The fewest structural modes kept with a free flap ([`Config::structural_modes`]): on
+/// the default wing with the default flap U_F is 2.4 % high with 4 modes, 0.4 % with 5,
+/// 0.07 % with 6 and 0.02 % with 8 against 16 (docs/method.md §2.3).
+pub const FLAP_STRUCT_MODES: usize = 8;
+
 /// How the flap is held on its hinge.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
@@ -284,6 +289,12 @@ impl Flap {
     /// flap leaves the mesh, the structure and every result the plain wing's.
     pub fn is_free(&self) -> bool {
         self.chord_fraction > 0.0 && self.hinge != FlapHinge::Locked
+    }
+
+    /// The hinge's chordwise station x/c = 1 − c_f where the flap is free (a mesh line
+    /// there); `None` where the flap is absent or locked.
+    pub fn hinge_station(&self) -> Option<f64> {
+        self.is_free().then_some(1.0 - self.chord_fraction)
     }
 
     /// The hinge in semichords aft of mid-chord, Theodorsen's c = 1 − 2 c_f.
@@ -442,6 +453,19 @@ impl Config {
             MeshSpec::Preset(MeshPreset::Auto) => auto_panels(self.thickness_ratio, self.aspect_ratio),
             MeshSpec::Preset(p) => p.panels().expect("a fixed preset has counts"),
             MeshSpec::Custom { chordwise, spanwise } => (chordwise, spanwise),
+        }
+    }
+
+    /// The structural modes the model keeps: `struct_modes`, and with a free flap at
+    /// least [`FLAP_STRUCT_MODES`] (or the degrees of freedom, if fewer; docs/method.md
+    /// §2.3: the hinge's concentrated load
+    /// needs the beam's higher modes).
+    pub fn structural_modes(&self) -> usize {
+        if self.flap.is_free() {
+            // No more than the beam's and the flap's degrees of freedom.
+            self.struct_modes.max(FLAP_STRUCT_MODES.min(3 * self.beam_elements + 1))
+        } else {
+            self.struct_modes
         }
     }
 

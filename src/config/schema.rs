@@ -715,13 +715,24 @@ fn flap_hinge_rule(c: &Config) -> Option<Error> {
     })
 }
 
+/// The ends in order, and strips enough that each end inside the span is a strip edge
+/// with a strip between them.
 fn flap_span_rule(c: &Config) -> Option<Error> {
     let f = &c.flap;
-    (f.span_end <= f.span_start).then(|| {
-        Error::invalid(
+    if f.span_end <= f.span_start {
+        return Some(Error::invalid(
             "flap.span_end",
             short(f.span_end),
             format!("an outboard end in ({}, 1]: beyond flap.span_start", format_number(f.span_start)),
+        ));
+    }
+    let inner = [f.span_start, f.span_end].iter().filter(|&&e| e > 0.0 && e < 1.0).count();
+    let strips = c.panels().1;
+    (f.is_free() && strips <= inner).then(|| {
+        Error::invalid(
+            "mesh.spanwise",
+            strips,
+            format!("at least {} strips: each end of the flap inside the span is a strip edge", inner + 1),
         )
     })
 }
@@ -1227,6 +1238,7 @@ pub static PARAMS: [Param; 42] = [
             }
         ),
     )
+    .note("with a free flap at least 8 are kept: its hinge load needs the beam's higher modes")
     .structural(),
     p("beam_elements", "n_e", "beam finite elements", "–", Numerics, integer!(beam_elements, closed(2.0, 1000.0)))
         .structural(),

@@ -35,7 +35,6 @@
 
 use std::f64::consts::FRAC_PI_2;
 
-use super::naca::cosine_stations;
 use super::{Component, GridLine, Mesh, Neighbour, Panel, Stencil, Vec3};
 use crate::config::Config;
 
@@ -151,8 +150,9 @@ impl FuselageSpec {
         let chord = super::CHORD;
         let (nc, _) = cfg.panels();
         let f = &cfg.fuselage;
-        let contour = super::naca::section_contour(nc.max(2), cfg.thickness_ratio);
-        let xs = cosine_stations(nc.max(2));
+        // The wing's own stations (with a station on a free flap's hinge).
+        let xs = super::naca::chord_stations(nc.max(2), cfg.flap.hinge_station());
+        let contour = super::naca::section_contour_at(&xs, cfg.thickness_ratio);
         let junction = Junction {
             x: xs.iter().map(|x| x * chord).collect(),
             z_lower: (0..=nc).map(|m| contour[nc - m][1] * chord).collect(),

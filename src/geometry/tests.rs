@@ -709,3 +709,46 @@ fn wetted_area_and_volume_converge() {
         }
     }
 }
+
+#[test]
+fn a_free_flap_puts_mesh_lines_on_its_hinge_and_ends() {
+    // The hinge is a chordwise station and the flap's ends strip edges, exactly; the
+    // stretched maps stay increasing, keep their ends and move no station by more than
+    // the spacing it sits in (half an interval of the map at each break); a locked flap
+    // leaves the mesh the plain wing's, bit for bit.
+    use crate::config::FlapHinge;
+    let base = Config { aspect_ratio: 3.0, taper_ratio: 0.6, sweep_deg: 20.0, ..Config::default() };
+    for (cf, ends, spacing) in [
+        (0.2, [0.5, 1.0], SpanwiseSpacing::TipCosine),
+        (0.3, [0.0, 0.7], SpanwiseSpacing::TipCosine),
+        (0.25, [0.33, 0.81], SpanwiseSpacing::Uniform),
+        (0.013, [0.05, 0.95], SpanwiseSpacing::TipCosine),
+    ] {
+        let mut cfg = Config { spanwise_spacing: spacing, ..base.clone() };
+        cfg.flap.chord_fraction = cf;
+        (cfg.flap.span_start, cfg.flap.span_end) = (ends[0], ends[1]);
+        let spec = crate::case::Case::of(&cfg).unwrap().wing().clone();
+        let xs = spec.chord_stations();
+        let plain = cosine_stations(spec.chordwise);
+        assert!(xs.contains(&(1.0 - cf)), "{cf}: {xs:?}");
+        assert!(xs.windows(2).all(|w| w[1] > w[0]) && xs[0] == 0.0 && xs[spec.chordwise] == 1.0);
+        for (k, (a, b)) in xs.iter().zip(&plain).enumerate().skip(1) {
+            let gap = (plain[k] - plain[k - 1]).max(plain[(k + 1).min(spec.chordwise)] - plain[k]);
+            assert!((a - b).abs() <= gap, "{cf}: station {k} moved {a} from {b}");
+        }
+        let ys = spec.strip_edges();
+        let s = spec.semispan();
+        for e in ends {
+            assert!(ys.iter().any(|y| ((y - spec.root_y()) / s - e).abs() < 1e-14), "{ends:?}: {ys:?}");
+        }
+        assert!(ys.windows(2).all(|w| w[1] > w[0]));
+        let mesh = spec.mesh();
+        assert_eq!(mesh.panels.len(), 2 * spec.chordwise * spec.spanwise + spec.chordwise);
+        cfg.flap.hinge = FlapHinge::Locked;
+        let locked = crate::case::Case::of(&cfg).unwrap().wing().mesh();
+        cfg.flap.chord_fraction = 0.0;
+        let plain = crate::case::Case::of(&cfg).unwrap().wing().mesh();
+        let same = locked.panels.iter().zip(&plain.panels).all(|(a, b)| a.centroid == b.centroid);
+        assert!(same && locked.panels.len() == plain.panels.len(), "a locked flap changed the mesh");
+    }
+}

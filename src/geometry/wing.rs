@@ -14,7 +14,7 @@
 use std::f64::consts::PI;
 
 use super::fuselage::FuselageSpec;
-use super::naca::{cosine_stations, section_contour};
+use super::naca::{chord_stations, section_contour_at, stretched_stations};
 use super::planform::Planform;
 use super::wake::{flat_wake, tail_elements, wake_elements, WakeLayout, WakeModel};
 use super::{Component, GridLine, Mesh, Neighbour, Panel, Stencil, TrailingEdge, Vec3, CHORD};
@@ -48,6 +48,32 @@ pub struct WingSpec {
     /// The fuselage the wing is attached to, or `None` for the wing alone on the
     /// reflection plane y = 0.
     pub body: Option<FuselageSpec>,
+    /// A free flap's mesh lines: its hinge a chordwise station, its ends strip edges
+    /// (`None` without a flap or with a locked one, which leaves the mesh the plain
+    /// wing's).
+    pub flap: Option<FlapLines>,
+}
+
+/// Where a flap puts mesh lines (docs/method.md §2.3).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FlapLines {
+    /// The hinge's chordwise station x/c = 1 − c_f.
+    pub hinge: f64,
+    /// The flap's ends as fractions η of the exposed semispan.
+    pub span: [f64; 2],
+}
+
+impl FlapLines {
+    /// The lines of a configuration's flap, if it is free.
+    pub fn of_config(cfg: &Config) -> Option<Self> {
+        let f = &cfg.flap;
+        f.hinge_station().map(|hinge| FlapLines { hinge, span: [f.span_start, f.span_end] })
+    }
+
+    /// The flap's ends inside the span (0 and 1 are the root's and the tip's edges).
+    pub fn inner_ends(&self) -> Vec<f64> {
+        self.span.iter().copied().filter(|&e| e > 0.0 && e < 1.0).collect()
+    }
 }
 
 impl WingSpec {
@@ -68,7 +94,14 @@ impl WingSpec {
             wake_first_row: cfg.wake_first_row,
             wake_model: cfg.wake_model,
             body: (cfg.body_diameter_ratio > 0.0).then(|| FuselageSpec::from_config(cfg)),
+            flap: FlapLines::of_config(cfg),
         }
+    }
+
+    /// The chordwise stations x/c of every section: full-cosine, with a station on a
+    /// free flap's hinge.
+    pub fn chord_stations(&self) -> Vec<f64> {
+        chord_stations(self.chordwise, self.flap.map(|f| f.hinge))
     }
 
     /// y of the wing root: the body's radius R, or 0 on the reflection plane.
@@ -96,7 +129,7 @@ impl WingSpec {
     /// first sub-panel of the linear wake is no larger than the smallest trailing-edge
     /// panel (at the tip when λ < 1).
     pub fn wake_layout(&self) -> WakeLayout {
-        let xs = cosine_stations(self.chordwise);
+        let xs = self.chord_stations();
         WakeLayout {
             delta: self.wake_length * CHORD / self.wake_rows as f64,
             first_row: self.wake_first_row,
@@ -111,6 +144,17 @@ impl WingSpec {
         let s = self.semispan();
         let r = self.root_y();
         let n = self.spanwise;
+        let ends = self.flap.map(|f| f.inner_ends()).unwrap_or_default();
+        if !ends.is_empty() {
+            // A flap's ends are strip edges: the spacing's map stretched to put them there.
+            let etas = match self.spacing {
+                SpanwiseSpacing::Uniform => stretched_stations(n, &ends, |f| f, |e| e),
+                SpanwiseSpacing::TipCosine => {
+                    stretched_stations(n, &ends, |f| (0.5 * PI * f).sin(), |e| e.clamp(0.0, 1.0).asin() / (0.5 * PI))
+                }
+            };
+            return etas.iter().map(|e| r + s * e).collect();
+        }
         (0..=n)
             .map(|j| {
                 let f = j as f64 / n as f64;
@@ -137,7 +181,8 @@ impl WingSpec {
     pub fn mesh(&self) -> Mesh {
         let nc = self.chordwise;
         let ns = self.spanwise;
-        let contour = section_contour(nc, self.thickness_ratio);
+        let xs = self.chord_stations();
+        let contour = section_contour_at(&xs, self.thickness_ratio);
         let ys = self.strip_edges();
         let s = ys[ns];
         let plan = self.planform();
@@ -167,7 +212,6 @@ impl WingSpec {
             }
         }
         // Flat tip cap at y = s, normal +y; cap k spans chord stations k..k+1.
-        let xs = cosine_stations(nc);
         let (le_t, c_t) = (le[ns], chords[ns]);
         for k in 0..nc {
             let lower = |m: usize| Vec3::new(le_t + xs[m] * c_t, s, contour[nc - m][1] * c_t);

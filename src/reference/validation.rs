@@ -705,7 +705,7 @@ pub const SWEEP_TREND_ANGLES: [f64; 5] = [-30.0, -15.0, 15.0, 30.0, 45.0];
 pub fn sweep_trend_point(sweep_deg: f64) -> Result<(f64, f64)> {
     let cfg = Config { aspect_ratio: SWEEP_TREND_ASPECT_RATIO, sweep_deg, ..Config::default() };
     let ours = flutter_speed(&cfg)?.unwrap_or(f64::NAN);
-    let modes = crate::analysis::beam_of(&cfg).modes(cfg.struct_modes)?;
+    let modes = crate::analysis::beam_of(&cfg).modes(cfg.structural_modes())?;
     let strip = crate::reference::swept_strip::flutter(&modes, 1.0, cfg.a)?.speed;
     Ok((ours, strip))
 }

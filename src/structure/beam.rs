@@ -60,6 +60,70 @@ pub struct Beam {
     pub sweep: f64,
     /// Number of finite elements.
     pub elements: usize,
+    /// A flap free on its hinge spring: one more degree of freedom, β (`None`: no flap,
+    /// or a locked one, which is part of the wing).
+    pub flap: Option<BeamFlap>,
+}
+
+/// A trailing-edge flap on the beam (docs/method.md §2.3): a rigid surface over beam
+/// stations [`start`, `end`] rotating by β (trailing edge down) about its hinge line, a
+/// distance d aft of the elastic axis (linear between the two ends). Its static unbalance
+/// and inertia about the hinge per unit length follow the beam's mass, S_β = m x_β and
+/// I_β = m r_β² (as S_α = m x_α). A point of the flap Δn aft of the elastic axis moves by
+/// w − θΔn − β(Δn − d), so the kinetic energy per unit length gains
+/// −2S_β ẇβ̇ + 2(I_β + d S_β)θ̇β̇ + I_β β̇² (Theodorsen's with h = −w); the hinge spring is
+/// K_β = ω_β² ∫ I_β ds, so that ω_β is the flap's frequency on the held wing.
+///
+/// [`start`]: BeamFlap::start
+/// [`end`]: BeamFlap::end
+#[derive(Debug, Clone, PartialEq)]
+pub struct BeamFlap {
+    /// Beam station of the inboard end.
+    pub start: f64,
+    /// Beam station of the outboard end.
+    pub end: f64,
+    /// The hinge's distance aft of the elastic axis, d, at the two ends.
+    pub arm: [f64; 2],
+    /// x_β = S_β/m.
+    pub unbalance: f64,
+    /// r_β, with r_β² = I_β/m.
+    pub gyration: f64,
+    /// The uncoupled flap frequency ω_β.
+    pub frequency: f64,
+    /// The hinge line's two ends (inboard, outboard) in mesh coordinates, z = 0: the
+    /// points aft of it between their spans are the flap's.
+    pub hinge: [[f64; 3]; 2],
+}
+
+impl BeamFlap {
+    /// Whether the point (x, y) lies on the flap: between the ends' spans (closed, with
+    /// 1e-9 of slack, so the tip cap's points at the outboard end belong to it) and aft
+    /// of the hinge line.
+    pub fn contains(&self, x: f64, y: f64) -> bool {
+        let [h0, h1] = self.hinge;
+        let slack = 1e-9 * (1.0 + h1[1].abs());
+        if y < h0[1] - slack || y > h1[1] + slack {
+            return false;
+        }
+        let t = (y - h0[1]) / (h1[1] - h0[1]);
+        x > h0[0] + t * (h1[0] - h0[0]) + slack
+    }
+
+    /// The hinge line's unit vector, outboard: the axis of β (a positive rotation about
+    /// it moves the trailing edge down, as a nose-up pitch about ŷ does).
+    pub fn axis(&self) -> [f64; 3] {
+        let [h0, h1] = self.hinge;
+        let d = [h1[0] - h0[0], h1[1] - h0[1], h1[2] - h0[2]];
+        let n = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
+        [d[0] / n, d[1] / n, d[2] / n]
+    }
+
+    /// The flap's inertia about the hinge ∫ I_β ds on `beam`.
+    fn inertia(&self, beam: &Beam) -> f64 {
+        let mut total = 0.0;
+        beam.over_flap(self, |s, wt, _, _| total += wt * s.mass * self.gyration * self.gyration);
+        total
+    }
 }
 
 /// Gauss–Legendre 4-point rule on [0, 1].
@@ -114,8 +178,8 @@ pub struct StructuralModes {
     pub frequencies: Vec<f64>,
     /// Generalised masses m_i (1: the shapes are mass-normalised).
     pub modal_mass: Vec<f64>,
-    /// Mode shapes at the free degrees of freedom (3 per node, nodes 1..=n), one column
-    /// per mode.
+    /// Mode shapes at the free degrees of freedom (3 per node, nodes 1..=n, then β with a
+    /// flap), one column per mode.
     pub shapes: Mat<f64>,
 }
 
@@ -158,7 +222,53 @@ impl Beam {
             ei: section.ei * t.ei,
             gj: section.gj * t.gj,
         };
-        Beam { section, tip, root: plan.root_y, length, sweep: tan.atan(), elements: cfg.beam_elements }
+        let sweep = tan.atan();
+        let flap = cfg.flap.is_free().then(|| {
+            let f = &cfg.flap;
+            let (sn, cs) = sweep.sin_cos();
+            let x_ea = 0.5 * (1.0 + cfg.a) * chord;
+            let y_at = |eta: f64| plan.root_y + eta * plan.semispan;
+            let station = f.hinge_station().expect("a free flap");
+            let hinge = |eta: f64| [plan.x_at(y_at(eta), station), y_at(eta), 0.0];
+            let h = [hinge(f.span_start), hinge(f.span_end)];
+            // A point's station is its projection on the axis from (x_ea, y_root), its arm
+            // the component along ê_n (as the coupling's beam_station).
+            let along = |p: &[f64; 3]| (p[0] - x_ea) * sn + (p[1] - plan.root_y) * cs;
+            let arm = |p: &[f64; 3]| (p[0] - x_ea) * cs - (p[1] - plan.root_y) * sn;
+            BeamFlap {
+                start: along(&h[0]).clamp(0.0, length),
+                end: along(&h[1]).clamp(0.0, length),
+                arm: [arm(&h[0]), arm(&h[1])],
+                unbalance: f.unbalance,
+                gyration: f.gyration,
+                frequency: f.frequency_ratio,
+                hinge: h,
+            }
+        });
+        Beam { section, tip, root: plan.root_y, length, sweep, elements: cfg.beam_elements, flap }
+    }
+
+    /// Degrees of freedom: 3 a free node, and β with a flap.
+    pub fn dofs(&self) -> usize {
+        3 * self.elements + usize::from(self.flap.is_some())
+    }
+
+    /// Calls `f(section, weight, element, ξ)` at the 4-point Gauss points of each
+    /// element's part that the flap covers, the weight the length it stands for: exact
+    /// for the flap's integrands (a linear property times a linear arm times a cubic).
+    fn over_flap(&self, flap: &BeamFlap, mut f: impl FnMut(&Section, f64, usize, f64)) {
+        let h = self.h();
+        for e in 0..self.elements {
+            let (lo, hi) = ((e as f64 * h).max(flap.start), ((e + 1) as f64 * h).min(flap.end));
+            if hi <= lo {
+                continue;
+            }
+            for &(g, wt) in &GAUSS4 {
+                let st = lo + g * (hi - lo);
+                let section = self.section.lerp(&self.tip, st / self.length);
+                f(&section, wt * (hi - lo), e, (st / h - e as f64).clamp(0.0, 1.0));
+            }
+        }
     }
 
     /// The unit vector along the axis, ê_s = (sin Λ_ea, cos Λ_ea, 0), and the one normal
@@ -205,9 +315,9 @@ impl Beam {
     }
 
     /// Global mass and stiffness matrices at the free degrees of freedom (the root node
-    /// is clamped): 3 per node, [w, w′, θ].
+    /// is clamped): 3 per node, [w, w′, θ], and β last with a flap.
     pub fn matrices(&self) -> (Mat<f64>, Mat<f64>) {
-        let n = 3 * self.elements;
+        let n = self.dofs();
         let mut m = Mat::<f64>::zeros(n, n);
         let mut k = Mat::<f64>::zeros(n, n);
         let h = self.h();
@@ -255,13 +365,46 @@ impl Beam {
                 }
             }
         }
+        if let Some(flap) = &self.flap {
+            self.add_flap(flap, &mut m, &mut k);
+        }
         (m, k)
+    }
+
+    /// The flap's rows and columns (the [`BeamFlap`] doc): M_wβ = −∫S_β N_w, M_θβ =
+    /// ∫(I_β + d S_β) N_θ, M_ββ = ∫I_β, K_ββ = ω_β² M_ββ.
+    fn add_flap(&self, flap: &BeamFlap, m: &mut Mat<f64>, k: &mut Mat<f64>) {
+        let b = 3 * self.elements;
+        let h = self.h();
+        let (xb, rb2) = (flap.unbalance, flap.gyration * flap.gyration);
+        self.over_flap(flap, |s, wt, e, xi| {
+            let st = (e as f64 + xi) * h;
+            let t = ((st - flap.start) / (flap.end - flap.start)).clamp(0.0, 1.0);
+            let d = flap.arm[0] + t * (flap.arm[1] - flap.arm[0]);
+            let (sb, ib) = (s.mass * xb, s.mass * rb2);
+            let (nw, _, _) = hermite(xi, h);
+            let nt = [1.0 - xi, xi];
+            for (node, off) in [(e, 0), (e + 1, 2)] {
+                if node == 0 {
+                    continue; // the clamped root
+                }
+                let g = 3 * (node - 1);
+                let (w, slope, theta) = (-sb * nw[off], -sb * nw[off + 1], (ib + d * sb) * nt[off / 2]);
+                for (dof, v) in [(g, w), (g + 1, slope), (g + 2, theta)] {
+                    m[(dof, b)] += wt * v;
+                    m[(b, dof)] += wt * v;
+                }
+            }
+            m[(b, b)] += wt * ib;
+        });
+        k[(b, b)] = flap.frequency * flap.frequency * flap.inertia(self);
     }
 
     /// The `count` lowest modes, mass-normalised.
     pub fn modes(&self, count: usize) -> Result<StructuralModes> {
         self.validate()?;
-        let n = 3 * self.elements;
+        let n = self.dofs();
+        let b = 3 * self.elements;
         if count == 0 || count > n {
             return Err(Error::invalid(
                 "struct_modes",
@@ -279,7 +422,7 @@ impl Beam {
         for c in 0..count {
             frequencies.push(values[c].max(0.0).sqrt());
             // Sign: positive tip deflection, or positive tip twist for a torsion mode.
-            let (tw, tt) = (vt[(n - 3, c)], vt[(n - 1, c)]);
+            let (tw, tt) = (vt[(b - 3, c)], vt[(b - 1, c)]);
             let sign = if tw.abs() > 1e-8 * tt.abs() { tw.signum() } else { tt.signum() };
             for r in 0..n {
                 shapes[(r, c)] = sign * vt[(r, c)];
@@ -312,6 +455,14 @@ impl StructuralModes {
         self.frequencies.len()
     }
 
+    /// The flap's rotation β in `mode` (0 without a free flap).
+    pub fn flap_rotation(&self, mode: usize) -> f64 {
+        match self.beam.flap {
+            Some(_) => self.shapes[(3 * self.beam.elements, mode)],
+            None => 0.0,
+        }
+    }
+
     /// w, w′ and θ of `mode` at station s along the beam from its root (s = y − y_root
     /// for an unswept beam), from the element shape functions (this is G of Eq. 21).
     /// Outside the beam (s ≤ 0) the section does not move; beyond the tip it moves with
@@ -339,6 +490,75 @@ impl StructuralModes {
             w: nw[0] * w1 + nw[1] * s1 + nw[2] * w2 + nw[3] * s2,
             slope: dw[0] * w1 + dw[1] * s1 + dw[2] * w2 + dw[3] * s2,
             theta: (1.0 - xi) * t1 + xi * t2,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The default wing with the default flap (c_f 0.2 over the outer half), free.
+    fn flapped() -> Config {
+        let mut cfg = Config::default();
+        cfg.flap.chord_fraction = 0.2;
+        cfg
+    }
+
+    #[test]
+    fn the_flap_rows_are_its_inertia_in_rigid_motions() {
+        // A uniform beam: under a unit rigid plunge (w = 1 at every node, no slope) the
+        // flap's row sums to −∫S_β = −m x_β L_f; under a unit rigid twist to
+        // ∫(I_β + d S_β) = m (r_β² + d x_β) L_f with d = (c − a) b; M_ββ = m r_β² L_f and
+        // K_ββ = ω_β² M_ββ. Exact up to round-off (the Gauss rule is exact for these).
+        let cfg = flapped();
+        let beam = Beam::of_config(&cfg, crate::geometry::CHORD);
+        let flap = beam.flap.clone().expect("a free flap");
+        let (m, k) = beam.matrices();
+        let b = 3 * beam.elements;
+        assert_eq!(m.nrows(), b + 1);
+        let mass = beam.section.mass;
+        let span = flap.end - flap.start;
+        assert!((span - 0.5 * beam.length).abs() < 1e-12);
+        let d = (cfg.flap.hinge_position() - cfg.a) * 1.0;
+        assert!((flap.arm[0] - d).abs() < 1e-12 && (flap.arm[1] - d).abs() < 1e-12);
+        let plunge: f64 = (0..beam.elements).map(|n| m[(b, 3 * n)]).sum();
+        let twist: f64 = (0..beam.elements).map(|n| m[(b, 3 * n + 2)]).sum();
+        let (xb, rb2) = (cfg.flap.unbalance, cfg.flap.gyration * cfg.flap.gyration);
+        assert!((plunge + mass * xb * span).abs() < 1e-12 * mass * span);
+        assert!((twist - mass * (rb2 + d * xb) * span).abs() < 1e-12 * mass * span);
+        assert!((m[(b, b)] - mass * rb2 * span).abs() < 1e-12 * mass * rb2 * span);
+        let ratio = cfg.flap.frequency_ratio;
+        assert!((k[(b, b)] / m[(b, b)] - ratio * ratio).abs() < 1e-12);
+        // Symmetric, and the beam's own block untouched.
+        let plain = Beam::of_config(&Config::default(), crate::geometry::CHORD).matrices();
+        for i in 0..b {
+            for j in 0..b {
+                assert_eq!(m[(i, j)], plain.0[(i, j)]);
+                assert_eq!(k[(i, j)], plain.1[(i, j)]);
+            }
+            assert_eq!(m[(i, b)], m[(b, i)]);
+        }
+    }
+
+    #[test]
+    fn a_massless_uncoupled_flap_has_its_own_frequency() {
+        // With x_β = 0 and a vanishing coupling (the hinge on the elastic axis is not
+        // allowed, so r_β small), the flap's mode is ω_β to O(r_β²) and the beam's are
+        // the plain ones: with r_β = 1e-3 the beam's first four frequencies move by
+        // less than 1e-5 (relative; the coupling term (I_β + d S_β)² / I_β = I_β).
+        let mut cfg = flapped();
+        cfg.flap.unbalance = 0.0;
+        cfg.flap.gyration = 1e-3;
+        cfg.flap.frequency_ratio = 3.3;
+        let flapped = Beam::of_config(&cfg, crate::geometry::CHORD).modes(6).unwrap();
+        let plain = Beam::of_config(&Config::default(), crate::geometry::CHORD).modes(5).unwrap();
+        let flap_mode =
+            (0..6).max_by(|&i, &j| flapped.flap_rotation(i).abs().total_cmp(&flapped.flap_rotation(j).abs())).unwrap();
+        assert!((flapped.frequencies[flap_mode] / 3.3 - 1.0).abs() < 1e-3, "{:?}", flapped.frequencies);
+        let others: Vec<f64> = (0..6).filter(|&i| i != flap_mode).map(|i| flapped.frequencies[i]).collect();
+        for (a, b) in others.iter().zip(&plain.frequencies) {
+            assert!((a / b - 1.0).abs() < 1e-5, "{a} {b}");
         }
     }
 }
