@@ -48,6 +48,8 @@ pub struct FlutterResult {
     pub panels: (usize, usize),
     /// Aerodynamic states n_a.
     pub aero_states: usize,
+    /// A free flap's derivatives and branch.
+    pub flap: Option<crate::aeroelastic::control::FlapSummary>,
 }
 
 /// The beam's n_q lowest modes of a case.
@@ -228,6 +230,11 @@ impl Model {
             divergence: system.divergence_speed(),
             panels: (self.aero.mesh.body_panels(), self.aero.mesh.wake_panels()),
             aero_states: system.na(),
+            flap: crate::aeroelastic::control::FlapSummary::of(
+                &self.aero,
+                &self.structure.modes,
+                1.0 + self.case.config().a,
+            ),
         })
     }
 

@@ -76,6 +76,9 @@ pub struct Report {
     /// structure in SI units and its air: [`Report::with_si`]).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub si: Option<SiResults>,
+    /// A free flap's steady derivatives and which branch is its own.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub flap: Option<crate::aeroelastic::control::FlapSummary>,
     /// The configuration analysed, completed with the defaults.
     pub config: Config,
 }
@@ -252,6 +255,7 @@ impl Report {
             warnings,
             margin,
             si: None,
+            flap: result.flap,
             config: config.clone(),
         };
         report.si = case.si().map(|reference| SiResults::of(&report, reference));

@@ -101,9 +101,14 @@ pub fn modal_motion(mesh: &Mesh, modes: &StructuralModes, mode: usize, x_ea: f64
 impl Coupling {
     /// Builds G, E, F, S and w₀ for the elastic axis at x = `x_ea` (mesh units).
     pub fn new(mesh: &Mesh, modes: &StructuralModes, x_ea: f64) -> Self {
+        Self::of_motions(mesh, (0..modes.count()).map(|i| modal_motion(mesh, modes, i, x_ea)).collect())
+    }
+
+    /// The same matrices for any motions of the collocation points (a rigid pitch, a
+    /// flap's rotation alone: [`crate::aeroelastic::control`]).
+    pub fn of_motions(mesh: &Mesh, motions: Vec<Motion>) -> Self {
         let nb = mesh.body_panels();
-        let nq = modes.count();
-        let motions: Vec<Motion> = (0..nq).map(|i| modal_motion(mesh, modes, i, x_ea)).collect();
+        let nq = motions.len();
         let mut e = Mat::zeros(nb, nq);
         let mut f = Mat::zeros(nb, nq);
         let mut s = Mat::zeros(nq, nb);

@@ -3,6 +3,7 @@
 //! (docs/method.md §3.5, §3.7, §3.8).
 //!
 //! * [`coupling`]: the structural modes' displacements at the panels (E, F, S);
+//! * [`control`]: a flap's steady lift and hinge-moment derivatives;
 //! * [`state_space`]: the state matrix A(U) = −P⁻¹R and the divergence speed;
 //! * [`flutter`]: the P-method sweep, branch tracking and the flutter crossing;
 //! * [`harmonic`]: the flutter point of the full-order aerodynamics, from the sweep's;
@@ -11,6 +12,7 @@
 //! * [`export`]: the system at one speed with named inputs and outputs, and its
 //!   speed-dependent form, for control work (JSON, MATLAB, Python).
 
+pub mod control;
 pub mod coupling;
 pub mod export;
 pub mod flutter;

@@ -248,6 +248,11 @@ impl Beam {
         Beam { section, tip, root: plan.root_y, length, sweep, elements: cfg.beam_elements, flap }
     }
 
+    /// The flap's inertia about its hinge, M_ββ = ∫ I_β ds (0 without a free flap).
+    pub fn flap_inertia(&self) -> f64 {
+        self.flap.as_ref().map_or(0.0, |f| f.inertia(self))
+    }
+
     /// Degrees of freedom: 3 a free node, and β with a flap.
     pub fn dofs(&self) -> usize {
         3 * self.elements + usize::from(self.flap.is_some())

@@ -90,6 +90,14 @@ fn write_text(out: &mut dyn Write, case: &Case, report: &Report, unstable_at_sta
     )?;
     writeln!(out, "  flutter    {}", flutter_text(case, report, unstable_at_start))?;
     output::divergence(out, report.divergence)?;
+    if let Some(f) = &report.flap {
+        let d = &f.derivatives;
+        writeln!(
+            out,
+            "  flap       dC_L/dβ = {:.4}, dC_h/dβ = {:.4}, dC_h/dα = {:.4} per rad (steady; dC_L/dα = {:.4}); branch {} is the flap's",
+            d.lift, d.hinge, d.hinge_alpha, d.lift_alpha, f.branch
+        )?;
+    }
     if let Some(m) = &report.margin {
         writeln!(
             out,
