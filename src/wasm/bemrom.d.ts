@@ -62,6 +62,11 @@ export interface BemromAnalysis {
   aero_states: number; timings: [string, number][]; warnings: string[]; config: BemromConfig;
   /** With design_dive_speed > 0. */
   margin?: BemromMargin;
+  /** With a free flap: its steady derivatives per rad and the branch (mode number) that is its own. */
+  flap?: {
+    derivatives: { lift: number; lift_alpha: number; hinge: number; hinge_alpha: number; area: number; chord: number };
+    branch: number; share: number;
+  };
 }
 /** What typicalSection returns: flutter (null if none up to speeds.max), divergence
  *  U_D/(bω_θ) (null when 1 + 2a ≤ 0), and the two branches, bending-like (mode 1) then
