@@ -84,3 +84,35 @@ fn the_flap_branch_is_labelled_and_an_under_balanced_flap_flutters_lower() {
     assert!(f.share > 0.5, "{f:?}");
     assert!(under.frequencies.len() >= 8, "a free flap keeps at least 8 modes");
 }
+
+fn solve(a: &faer::Mat<f64>, b: &faer::Mat<f64>) -> faer::Mat<f64> {
+    use faer::linalg::solvers::Solve;
+    a.partial_piv_lu().solve(b)
+}
+
+#[test]
+fn the_flap_command_turns_the_flap_alone_at_rest() {
+    // In vacuo a commanded β_c offsets the hinge spring, K x = K_β e_β β_c, and since K
+    // couples β to nothing else (the flap's coupling is inertial) x = e_β: the flap turns
+    // by β_c and the beam stays. With every mode kept (4 elements, 13 degrees of
+    // freedom) the modal sum Σ K_β φ_β,i²/ω_i² is that 1 to round-off; the exported
+    // system's static gain from flap_command to flap_angle at U = 1e-4 equals it to the
+    // air's O(ρU²K_a/K_s) ≈ 1e-7, and the hinge moment K_β(β_c − β) is then nil.
+    let mut cfg = flapped(2.0, 0.2, [0.5, 1.0]);
+    (cfg.beam_elements, cfg.struct_modes) = (4, 13);
+    let case = Case::of(&cfg).unwrap();
+    let modes = case.beam().modes(13).unwrap();
+    let kb = modes.beam.hinge_stiffness();
+    let sum: f64 = (0..13).map(|i| kb * modes.flap_rotation(i).powi(2) / modes.frequencies[i].powi(2)).sum();
+    assert!((sum - 1.0).abs() < 1e-10, "{sum}");
+    let ss = bemrom::analysis::state_space(&case, Some(1e-4), &mut |_| {}).unwrap();
+    let m = |rows: &Vec<Vec<f64>>| faer::Mat::from_fn(rows.len(), rows[0].len(), |i, j| rows[i][j]);
+    let (a, b, c, d) = (m(&ss.a), m(&ss.b), m(&ss.c), m(&ss.d));
+    let input = ss.inputs.iter().position(|n| n == "flap_command").unwrap();
+    let angle = ss.outputs.iter().position(|n| n == "flap_angle").unwrap();
+    let hinge = ss.outputs.iter().position(|n| n == "hinge_moment").unwrap();
+    let x = solve(&a, &b.subcols(input, 1).to_owned()); // x_dc = −A⁻¹ B
+    let gain = |row: usize| -(0..a.nrows()).map(|k| c[(row, k)] * x[(k, 0)]).sum::<f64>() + d[(row, input)];
+    assert!((gain(angle) - 1.0).abs() < 1e-6, "{}", gain(angle));
+    assert!(gain(hinge).abs() < 1e-6 * kb, "{}", gain(hinge));
+}

@@ -11,9 +11,13 @@
 //!   structural equations as M_s q̈ + C_s q̇ + K_s q = Ξ + u, so that with the rows of P
 //!   in their order [structure; aerodynamics; q̇ = q̇], P q̄̇ + R q̄ = E u with
 //!   E = [I; 0; 0] (n × n_q) and B = P⁻¹E;
+//! * with a free flap one more input, the flap command β_c: the hinge spring K_β holds
+//!   the flap toward β_c (the actuator as a servo of stiffness K_β, ω_β its bandwidth),
+//!   so β_c loads mode i with K_β φ_β,i β_c, a column of E ([`flap_input`]);
 //! * the outputs are the tip deflection w(L) and twist θ(L) (from the beam's mode
 //!   shapes at the tip, [`StructuralModes::at`]) and the generalised coordinates q:
-//!   C = [[0, w_i(L), 0], [0, θ_i(L), 0], [0, I, 0]], D = 0.
+//!   C = [[0, w_i(L), 0], [0, θ_i(L), 0], [0, I, 0]], D = 0; with a free flap also its
+//!   angle β = φ_β q and its hinge moment K_β(β_c − β), the one entry of D.
 //!
 //! The speed-dependent form: P(U) = P₀ + U P₁ and R(U) = R₀ + U R₁ + U² R₂ (the blocks
 //! of Eq. 33 are polynomial in U), so A(U) = −(P₀ + U P₁)⁻¹(R₀ + U R₁ + U² R₂) and
@@ -54,7 +58,8 @@ pub struct SpeedForm {
     /// R₂.
     #[serde(rename = "R2")]
     pub r2: Vec<Vec<f64>>,
-    /// E = [I; 0; 0]: where the modal forces enter, P q̄̇ + R q̄ = E u.
+    /// E = [I; 0; 0] (and a free flap's command column): where the inputs enter,
+    /// P q̄̇ + R q̄ = E u.
     #[serde(rename = "E")]
     pub e: Vec<Vec<f64>>,
 }
@@ -70,9 +75,10 @@ pub struct StateSpace {
     /// State names: `qdot_i`, `q_i` (i = 1…n_q, the in-vacuo modes from the lowest),
     /// `c_j` (j = 1…n_a, the aerodynamic states in the ROM's real form).
     pub states: Vec<String>,
-    /// Input names: `Q_i`, the generalised force on mode i.
+    /// Input names: `Q_i`, the generalised force on mode i; `flap_command` with a free flap.
     pub inputs: Vec<String>,
-    /// Output names: `tip_deflection` (b, up), `tip_twist` (rad, nose-up), `q_i`.
+    /// Output names: `tip_deflection` (b, up), `tip_twist` (rad, nose-up), `q_i`; with a
+    /// free flap `flap_angle` (rad, trailing edge down) and `hinge_moment`.
     pub outputs: Vec<String>,
     /// A = −P⁻¹R.
     #[serde(rename = "A")]
@@ -83,7 +89,7 @@ pub struct StateSpace {
     /// C: the outputs from the states.
     #[serde(rename = "C")]
     pub c: Vec<Vec<f64>>,
-    /// D = 0.
+    /// D: zero but for the hinge moment's K_β on the flap command.
     #[serde(rename = "D")]
     pub d: Vec<Vec<f64>>,
     /// The form that rebuilds A and B at any speed.
@@ -147,18 +153,45 @@ pub fn speed_form(model: &AeroelasticModel) -> [Mat<f64>; 6] {
     [p0, p1, r0, r1, r2, e]
 }
 
-/// C: tip deflection, tip twist and the generalised coordinates from the states.
+/// C: tip deflection, tip twist and the generalised coordinates from the states, and
+/// with a free flap its angle β = Σ φ_β,i q_i and its hinge moment K_β(β_c − β) (the
+/// hinge spring's: what the actuator holds; its β_c part is in D, [`feedthrough`]).
 pub fn output_matrix(modes: &StructuralModes, na: usize) -> Mat<f64> {
     let nq = modes.count();
     let tip = modes.beam.length; // the tip station along the beam
-    let mut c = Mat::<f64>::zeros(2 + nq, 2 * nq + na);
+    let flap = modes.beam.flap.is_some();
+    let mut c = Mat::<f64>::zeros(2 + nq + 2 * usize::from(flap), 2 * nq + na);
+    let kb = modes.beam.hinge_stiffness();
     for i in 0..nq {
         let s = modes.at(i, tip);
         c[(0, nq + i)] = s.w;
         c[(1, nq + i)] = s.theta;
         c[(2 + i, nq + i)] = 1.0;
+        if flap {
+            c[(2 + nq, nq + i)] = modes.flap_rotation(i);
+            c[(3 + nq, nq + i)] = -kb * modes.flap_rotation(i);
+        }
     }
     c
+}
+
+/// D: zero but for the hinge moment's K_β β_c with a free flap.
+pub fn feedthrough(modes: &StructuralModes) -> Mat<f64> {
+    let nq = modes.count();
+    let flap = usize::from(modes.beam.flap.is_some());
+    let mut d = Mat::<f64>::zeros(2 + nq + 2 * flap, nq + flap);
+    if flap == 1 {
+        d[(3 + nq, nq)] = modes.beam.hinge_stiffness();
+    }
+    d
+}
+
+/// The flap command's column of E: the hinge spring's reference β_c loads mode i with
+/// K_β φ_β,i β_c (the generalised force of the moment K_β β_c on the flap), `None`
+/// without a free flap.
+pub fn flap_input(modes: &StructuralModes) -> Option<Vec<f64>> {
+    let kb = modes.beam.hinge_stiffness();
+    modes.beam.flap.as_ref().map(|_| (0..modes.count()).map(|i| kb * modes.flap_rotation(i)).collect())
 }
 
 /// The system of `model` (whose structural modes are `modes`) at speed `speed`
@@ -168,10 +201,22 @@ pub fn state_space(model: &AeroelasticModel, modes: &StructuralModes, speed: f64
     let (nq, na) = (model.nq(), model.na());
     let a = model.state_matrix(speed);
     let (p, _) = model.p_r(speed);
-    let [p0, p1, r0, r1, r2, e] = speed_form(model);
+    let [p0, p1, r0, r1, r2, mut e] = speed_form(model);
+    if let Some(column) = flap_input(modes) {
+        let mut with = Mat::<f64>::zeros(e.nrows(), nq + 1);
+        for i in 0..e.nrows() {
+            for j in 0..nq {
+                with[(i, j)] = e[(i, j)];
+            }
+        }
+        for (i, v) in column.iter().enumerate() {
+            with[(i, nq)] = *v; // the structural rows come first
+        }
+        e = with;
+    }
     let b = p.partial_piv_lu().solve(&e);
     let c = output_matrix(modes, na);
-    let d = Mat::<f64>::zeros(2 + nq, nq);
+    let d = feedthrough(modes);
     for (name, m) in [("A", &a), ("B", &b), ("C", &c)] {
         if !(0..m.nrows()).all(|i| (0..m.ncols()).all(|j| m[(i, j)].is_finite())) {
             return Err(Error::Numerical {
@@ -185,11 +230,16 @@ pub fn state_space(model: &AeroelasticModel, modes: &StructuralModes, speed: f64
     states.extend(names("c", na));
     let mut outputs = vec!["tip_deflection".to_string(), "tip_twist".to_string()];
     outputs.extend(names("q", nq));
+    let mut inputs = names("Q", nq);
+    if modes.beam.flap.is_some() {
+        outputs.extend(["flap_angle".to_string(), "hinge_moment".to_string()]);
+        inputs.push("flap_command".to_string());
+    }
     Ok(StateSpace {
         speed,
         units: UNITS.to_string(),
         states,
-        inputs: names("Q", nq),
+        inputs,
         outputs,
         a: rows(&a),
         b: rows(&b),
@@ -209,22 +259,23 @@ pub fn state_space(model: &AeroelasticModel, modes: &StructuralModes, speed: f64
 /// The units line of every export (ASCII, for the .m and .py comments).
 const UNITS: &str = "dimensionless as in Table 1 (b = 1, rho = 1, omega_theta = 1): time in 1/omega_theta, \
                      speed U in b*omega_theta, tip deflection in b (up), tip twist in rad (nose-up), \
-                     q the coordinates of the mass-normalised in-vacuo modes (M_s = I), Q their generalised forces";
+                     q the coordinates of the mass-normalised in-vacuo modes (M_s = I), Q their generalised forces; \
+                     with a flap: flap_command and flap_angle in rad (trailing edge down), hinge_moment in rho*b^5*omega_theta^2";
 
 /// The matrices of an export in the order they are written, with their comments.
 fn matrices(s: &StateSpace) -> [(&'static str, &'static str, &Vec<Vec<f64>>); 10] {
     let f = &s.speed_form;
     [
         ("A", "state matrix, A = -inv(P) R at this speed", &s.a),
-        ("B", "input matrix (modal forces Q), B = inv(P) E", &s.b),
-        ("C", "output matrix: tip deflection, tip twist, q", &s.c),
-        ("D", "feedthrough (zero)", &s.d),
+        ("B", "input matrix (modal forces Q, and a flap's command), B = inv(P) E", &s.b),
+        ("C", "output matrix: tip deflection, tip twist, q (and a flap's angle and hinge moment)", &s.c),
+        ("D", "feedthrough (zero but for a flap's hinge moment)", &s.d),
         ("P0", "speed-dependent form: P(U) = P0 + U P1", &f.p0),
         ("P1", "", &f.p1),
         ("R0", "R(U) = R0 + U R1 + U^2 R2", &f.r0),
         ("R1", "", &f.r1),
         ("R2", "", &f.r2),
-        ("E", "where the modal forces enter: P qbar' + R qbar = E Q", &f.e),
+        ("E", "where the inputs enter: P qbar' + R qbar = E u", &f.e),
     ]
 }
 

@@ -1232,7 +1232,10 @@ pub static PARAMS: [Param; 42] = [
             struct_modes,
             Range {
                 lo: Bound::Value(1.0),
-                hi: Bound::Rule { text: "min(50, 3 n_e)", at: |c| (3 * c.beam_elements).min(50) as f64 },
+                hi: Bound::Rule {
+                    text: "min(50, 3 n_e + f), f = 1 with a free flap",
+                    at: |c| (3 * c.beam_elements + usize::from(c.flap.is_free())).min(50) as f64,
+                },
                 open_lo: false,
                 open_hi: false,
             }

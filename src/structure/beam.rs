@@ -253,6 +253,13 @@ impl Beam {
         self.flap.as_ref().map_or(0.0, |f| f.inertia(self))
     }
 
+    /// The hinge spring K_β = ω_β² M_ββ (0 without a free flap): the flap's hinge moment
+    /// is K_β (β_c − β) with β_c the commanded angle (0 for a passive flap;
+    /// docs/method.md §3.10).
+    pub fn hinge_stiffness(&self) -> f64 {
+        self.flap.as_ref().map_or(0.0, |f| f.frequency * f.frequency * f.inertia(self))
+    }
+
     /// Degrees of freedom: 3 a free node, and β with a flap.
     pub fn dofs(&self) -> usize {
         3 * self.elements + usize::from(self.flap.is_some())
@@ -402,7 +409,7 @@ impl Beam {
             }
             m[(b, b)] += wt * ib;
         });
-        k[(b, b)] = flap.frequency * flap.frequency * flap.inertia(self);
+        k[(b, b)] = self.hinge_stiffness();
     }
 
     /// The `count` lowest modes, mass-normalised.
