@@ -50,6 +50,19 @@ pub struct FlutterResult {
     pub aero_states: usize,
     /// A free flap's derivatives and branch.
     pub flap: Option<crate::aeroelastic::control::FlapSummary>,
+    /// With a feedback law closed through the flap: the open loop's flutter point and
+    /// divergence speed (the sweep and `divergence` above are the closed loop's).
+    pub open_loop: Option<OpenLoop>,
+}
+
+/// The open loop's results beside a closed loop's.
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct OpenLoop {
+    /// The open loop's flutter point (full order where Newton converges), if any in the
+    /// sweep's range.
+    pub flutter: Option<crate::aeroelastic::FlutterPoint>,
+    /// The open loop's divergence speed.
+    pub divergence: Option<f64>,
 }
 
 /// The beam's n_q lowest modes of a case.
@@ -80,9 +93,15 @@ struct Structure {
     coupling: Coupling,
     loads: PanelLoads,
     system: AeroelasticModel,
+    /// The system with the configuration's feedback law closed through its flap (`None`
+    /// without one): what the sweep and the flutter point are of; `system` stays the
+    /// open-loop plant (the export's, the open-loop flutter point's).
+    closed: Option<AeroelasticModel>,
     /// The full-order flutter matrix's parts, formed the first time a sweep of this
-    /// structure has a flutter point, then kept (a change of the speeds alone reuses them).
+    /// structure has a flutter point, then kept (a change of the speeds alone reuses them);
+    /// the open loop's and, with feedback, the closed loop's.
     harmonic: std::sync::OnceLock<crate::aeroelastic::harmonic::HarmonicFlutter>,
+    harmonic_closed: std::sync::OnceLock<crate::aeroelastic::harmonic::HarmonicFlutter>,
 }
 
 impl Structure {
@@ -109,7 +128,16 @@ impl Structure {
         let loads = PanelLoads::new(aero, &coupling);
         let damping = vec![cfg.structural_damping; modes.count()];
         let system = AeroelasticModel::with_parts(aero, steady, &modes, &coupling, &loads, &damping, 1.0);
-        Ok(Structure { modes, coupling, loads, system, harmonic: std::sync::OnceLock::new() })
+        let closed = crate::aeroelastic::control::feedback(&modes, &cfg.feedback).map(|fb| system.closed(fb));
+        Ok(Structure {
+            modes,
+            coupling,
+            loads,
+            system,
+            closed,
+            harmonic: std::sync::OnceLock::new(),
+            harmonic_closed: std::sync::OnceLock::new(),
+        })
     }
 }
 
@@ -205,9 +233,16 @@ impl Model {
         &self.structure.modes
     }
 
-    /// The aeroelastic state space.
+    /// The aeroelastic state space: the open-loop plant (with a feedback law,
+    /// [`Model::closed_loop`] is the closed one).
     pub fn system(&self) -> &AeroelasticModel {
         &self.structure.system
+    }
+
+    /// The system with the configuration's feedback law closed through its flap: what
+    /// the sweep is of, where there is one ([`Model::system`] is then the open-loop plant).
+    pub fn closed_loop(&self) -> Option<&AeroelasticModel> {
+        self.structure.closed.as_ref()
     }
 
     /// The stability sweep over the configuration's speeds (stage `sweep`): the same
@@ -216,17 +251,32 @@ impl Model {
     /// crossing is kept in its `rom_speed`), where Newton's method converges.
     pub fn analyze(&self, keep_roots: bool, on_stage: &mut dyn FnMut(&str)) -> Result<FlutterResult> {
         on_stage("sweep");
-        let system = &self.structure.system;
-        let mut sweep = crate::aeroelastic::flutter::sweep(system, &self.case.config().speeds.values(), keep_roots)?;
+        let s = &self.structure;
+        let speeds = self.case.config().speeds.values();
+        // With a feedback law the sweep is the closed loop's, and the open loop's flutter
+        // point and divergence are reported beside it.
+        let (system, loop_closed) = match &s.closed {
+            Some(closed) => (closed, true),
+            None => (&s.system, false),
+        };
+        let mut sweep = crate::aeroelastic::flutter::sweep(system, &speeds, keep_roots)?;
         if let Some(f) = sweep.flutter.as_mut() {
-            if let Some((speed, frequency)) = self.full_order_flutter(f) {
-                (f.rom_speed, f.rom_frequency) = (Some(f.speed), Some(f.frequency));
-                (f.speed, f.frequency, f.reduced_frequency) = (speed, frequency, frequency / speed);
-            }
+            self.refine(f, loop_closed);
         }
+        let open_loop = match loop_closed {
+            true => {
+                let mut open = crate::aeroelastic::flutter::sweep(&s.system, &speeds, false)?.flutter;
+                if let Some(f) = open.as_mut() {
+                    self.refine(f, false);
+                }
+                Some(OpenLoop { flutter: open, divergence: s.system.divergence_speed() })
+            }
+            false => None,
+        };
         Ok(FlutterResult {
             frequencies: self.structure.modes.frequencies.clone(),
             sweep,
+            open_loop,
             divergence: system.divergence_speed(),
             panels: (self.aero.mesh.body_panels(), self.aero.mesh.wake_panels()),
             aero_states: system.na(),
@@ -242,14 +292,32 @@ impl Model {
     /// ([`crate::aeroelastic::harmonic`]): its speed and frequency, `None` where Newton's
     /// method does not converge near it.
     pub fn full_order_flutter(&self, point: &crate::aeroelastic::FlutterPoint) -> Option<(f64, f64)> {
+        self.full_order_of(point, self.structure.closed.is_some())
+    }
+
+    /// A crossing's full-order flutter point in place (the crossing kept in its
+    /// `rom_speed`), where Newton's method converges near it.
+    fn refine(&self, f: &mut crate::aeroelastic::FlutterPoint, loop_closed: bool) {
+        if let Some((speed, frequency)) = self.full_order_of(f, loop_closed) {
+            (f.rom_speed, f.rom_frequency) = (Some(f.speed), Some(f.frequency));
+            (f.speed, f.frequency, f.reduced_frequency) = (speed, frequency, frequency / speed);
+        }
+    }
+
+    /// [`Model::full_order_flutter`] of the closed loop or of the open one.
+    fn full_order_of(&self, point: &crate::aeroelastic::FlutterPoint, loop_closed: bool) -> Option<(f64, f64)> {
         let s = &self.structure;
-        let h = s.harmonic.get_or_init(|| {
+        let (cache, system) = match (&s.closed, loop_closed) {
+            (Some(closed), true) => (&s.harmonic_closed, closed),
+            _ => (&s.harmonic, &s.system),
+        };
+        let h = cache.get_or_init(|| {
             crate::aeroelastic::harmonic::HarmonicFlutter::new(
                 &self.aero,
                 &self.steady.kutta_wake,
                 &s.coupling,
                 &s.loads,
-                &s.system,
+                system,
             )
         });
         let speeds = &self.case.config().speeds;

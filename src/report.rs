@@ -79,6 +79,10 @@ pub struct Report {
     /// A free flap's steady derivatives and which branch is its own.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub flap: Option<crate::aeroelastic::control::FlapSummary>,
+    /// With a feedback law: the open loop's flutter point and divergence speed (the rest
+    /// of the report is the closed loop's).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub open_loop: Option<crate::model::OpenLoop>,
     /// The configuration analysed, completed with the defaults.
     pub config: Config,
 }
@@ -256,6 +260,7 @@ impl Report {
             margin,
             si: None,
             flap: result.flap,
+            open_loop: result.open_loop,
             config: config.clone(),
         };
         report.si = case.si().map(|reference| SiResults::of(&report, reference));

@@ -116,3 +116,40 @@ fn the_flap_command_turns_the_flap_alone_at_rest() {
     assert!((gain(angle) - 1.0).abs() < 1e-6, "{}", gain(angle));
     assert!(gain(hinge).abs() < 1e-6 * kb, "{}", gain(hinge));
 }
+
+#[test]
+fn the_closed_loop_is_the_exported_plant_with_its_gains() {
+    // β_c = K y through the flap command's column b: the sweep's closed-loop state
+    // matrix equals A + b K C of the exported open-loop plant (D is zero on the sensor
+    // outputs), at three speeds, to round-off of the two routes (the polynomial form
+    // against the LU of P: 1e-12 of the largest entry).
+    let mut cfg = flapped(2.0, 0.2, [0.5, 1.0]);
+    cfg.feedback.tip_twist = 1.5;
+    cfg.feedback.tip_deflection = -0.4;
+    cfg.feedback.tip_twist_rate = 0.7;
+    cfg.feedback.tip_deflection_rate = 0.2;
+    let case = Case::of(&cfg).unwrap();
+    let model = bemrom::model::Model::build(&case, &mut |_| {}).unwrap();
+    let closed = model.closed_loop().expect("a closed loop");
+    for u in [0.5, 2.0, 3.5] {
+        let ss = bemrom::analysis::state_space_of(&model, Some(u), &mut |_| {}).unwrap();
+        let m = |rows: &Vec<Vec<f64>>| faer::Mat::from_fn(rows.len(), rows[0].len(), |i, j| rows[i][j]);
+        let (a, b, c, d) = (m(&ss.a), m(&ss.b), m(&ss.c), m(&ss.d));
+        let k = ss.feedback.as_ref().expect("the gains");
+        let input = ss.inputs.iter().position(|n| n == "flap_command").unwrap();
+        for (o, g) in k.iter().enumerate() {
+            assert!(*g == 0.0 || d[(o, input)] == 0.0, "a gain on an output with feedthrough");
+        }
+        let n = a.nrows();
+        let kc: Vec<f64> = (0..n).map(|j| k.iter().enumerate().map(|(o, g)| g * c[(o, j)]).sum()).collect();
+        let cl = faer::Mat::from_fn(n, n, |i, j| a[(i, j)] + b[(i, input)] * kc[j]);
+        let reference = closed.state_matrix(u);
+        let scale =
+            (0..n).flat_map(|i| (0..n).map(move |j| (i, j))).map(|(i, j)| reference[(i, j)].abs()).fold(0.0, f64::max);
+        let err = (0..n)
+            .flat_map(|i| (0..n).map(move |j| (i, j)))
+            .map(|(i, j)| (cl[(i, j)] - reference[(i, j)]).abs())
+            .fold(0.0, f64::max);
+        assert!(err < 1e-12 * scale, "U = {u}: {err} of {scale}");
+    }
+}

@@ -1,4 +1,5 @@
-//! A trailing-edge flap's steady aerodynamic derivatives (docs/method.md §2.3).
+//! A trailing-edge flap's steady aerodynamic derivatives (docs/method.md §2.3) and a
+//! feedback law closed through it (§3.10).
 //!
 //! Contract: for a model whose beam carries a free flap ([`BeamFlap`]), [`derivatives`]
 //! returns dC_L/dβ and dC_L/dα of the wing and the flap's hinge-moment derivatives
@@ -11,14 +12,16 @@
 //! the same with the flap's row. C_L is on the half wing's planform area, C_h on the
 //! flap's area times its mean chord, positive trailing edge down (the sense of β).
 
+use faer::Mat;
 use serde::{Deserialize, Serialize};
 
 use crate::aero::motion::{pitch, plunge, Motion};
 use crate::aero::AeroModel;
 use crate::aeroelastic::coupling::Coupling;
-use crate::aeroelastic::state_space::PanelLoads;
+use crate::aeroelastic::state_space::{PanelLoads, StructuralFeedback};
+use crate::config::Feedback;
 use crate::geometry::{Component, Mesh, Vec3};
-use crate::structure::beam::BeamFlap;
+use crate::structure::beam::{BeamFlap, StructuralModes};
 
 /// Steady derivatives of a flap, per radian.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -37,6 +40,26 @@ pub struct FlapDerivatives {
     pub chord: f64,
 }
 
+/// The structural terms of the feedback law β_c = g_w w(L) + g_θ θ(L) + g_ẇ ẇ(L) +
+/// g_θ̇ θ̇(L) through the free flap of `modes` (docs/method.md §3.10): the command loads
+/// mode i with K_β φ_β,i β_c, so K_fb = −K_β φ_β (g_w w(L) + g_θ θ(L))ᵀ and C_fb the
+/// same with the rate gains. `None` without a free flap or with every gain 0.
+pub fn feedback(modes: &StructuralModes, law: &Feedback) -> Option<StructuralFeedback> {
+    modes.beam.flap.as_ref()?;
+    if !law.is_active() {
+        return None;
+    }
+    let nq = modes.count();
+    let kb = modes.beam.hinge_stiffness();
+    let tip: Vec<_> = (0..nq).map(|j| modes.at(j, modes.beam.length)).collect();
+    let ([gw, gt], [gwr, gtr]) = law.gains();
+    let term = |i: usize, j: usize, g: f64, h: f64| -kb * modes.flap_rotation(i) * (g * tip[j].w + h * tip[j].theta);
+    Some(StructuralFeedback {
+        stiffness: Mat::from_fn(nq, nq, |i, j| term(i, j, gw, gt)),
+        damping: Mat::from_fn(nq, nq, |i, j| term(i, j, gwr, gtr)),
+    })
+}
+
 /// What a flutter analysis reports of a free flap.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct FlapSummary {
@@ -52,7 +75,7 @@ pub struct FlapSummary {
 
 impl FlapSummary {
     /// The summary of `modes`' flap on `aero` (`None` without a free flap).
-    pub fn of(aero: &AeroModel, modes: &crate::structure::beam::StructuralModes, x_ea: f64) -> Option<Self> {
+    pub fn of(aero: &AeroModel, modes: &StructuralModes, x_ea: f64) -> Option<Self> {
         let flap = modes.beam.flap.as_ref()?;
         let inertia = modes.beam.flap_inertia();
         let (branch, share) = (0..modes.count())

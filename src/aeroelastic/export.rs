@@ -94,6 +94,11 @@ pub struct StateSpace {
     pub d: Vec<Vec<f64>>,
     /// The form that rebuilds A and B at any speed.
     pub speed_form: SpeedForm,
+    /// A feedback law's gains over the outputs, β_c = K y (`feedback`'s): the closed
+    /// loop is A + b K C with b the flap command's column of B (D is zero on the outputs
+    /// it reads). Absent without a free flap or with every gain 0.
+    #[serde(rename = "K", default, skip_serializing_if = "Option::is_none")]
+    pub feedback: Option<Vec<f64>>,
 }
 
 /// The error of an exported speed outside (0, [`MAX_SPEED`]].
@@ -128,6 +133,10 @@ pub fn speed_form(model: &AeroelasticModel) -> [Mat<f64>; 6] {
             p0[(s + i, pos + j)] = d * model.cs[i];
             p1[(s + i, pos + j)] = rho * model.ca[(i, j)];
             r0[(s + i, pos + j)] = d * model.ks[i];
+            if let Some(fb) = &model.feedback {
+                p0[(s + i, pos + j)] += fb.damping[(i, j)];
+                r0[(s + i, pos + j)] += fb.stiffness[(i, j)];
+            }
             r2[(s + i, pos + j)] = rho * model.ka[(i, j)];
         }
         for j in 0..na {
@@ -160,7 +169,7 @@ pub fn output_matrix(modes: &StructuralModes, na: usize) -> Mat<f64> {
     let nq = modes.count();
     let tip = modes.beam.length; // the tip station along the beam
     let flap = modes.beam.flap.is_some();
-    let mut c = Mat::<f64>::zeros(2 + nq + 2 * usize::from(flap), 2 * nq + na);
+    let mut c = Mat::<f64>::zeros(2 + nq + FLAP_OUTPUTS.len() * usize::from(flap), 2 * nq + na);
     let kb = modes.beam.hinge_stiffness();
     for i in 0..nq {
         let s = modes.at(i, tip);
@@ -170,16 +179,22 @@ pub fn output_matrix(modes: &StructuralModes, na: usize) -> Mat<f64> {
         if flap {
             c[(2 + nq, nq + i)] = modes.flap_rotation(i);
             c[(3 + nq, nq + i)] = -kb * modes.flap_rotation(i);
+            // The rates, from the q̇ columns: what a feedback law's rate gains see.
+            c[(4 + nq, i)] = s.w;
+            c[(5 + nq, i)] = s.theta;
         }
     }
     c
 }
 
+/// The outputs a free flap adds, after `q_i`.
+pub const FLAP_OUTPUTS: [&str; 4] = ["flap_angle", "hinge_moment", "tip_deflection_rate", "tip_twist_rate"];
+
 /// D: zero but for the hinge moment's K_β β_c with a free flap.
 pub fn feedthrough(modes: &StructuralModes) -> Mat<f64> {
     let nq = modes.count();
     let flap = usize::from(modes.beam.flap.is_some());
-    let mut d = Mat::<f64>::zeros(2 + nq + 2 * flap, nq + flap);
+    let mut d = Mat::<f64>::zeros(2 + nq + FLAP_OUTPUTS.len() * flap, nq + flap);
     if flap == 1 {
         d[(3 + nq, nq)] = modes.beam.hinge_stiffness();
     }
@@ -232,7 +247,7 @@ pub fn state_space(model: &AeroelasticModel, modes: &StructuralModes, speed: f64
     outputs.extend(names("q", nq));
     let mut inputs = names("Q", nq);
     if modes.beam.flap.is_some() {
-        outputs.extend(["flap_angle".to_string(), "hinge_moment".to_string()]);
+        outputs.extend(FLAP_OUTPUTS.iter().map(|o| o.to_string()));
         inputs.push("flap_command".to_string());
     }
     Ok(StateSpace {
@@ -253,7 +268,26 @@ pub fn state_space(model: &AeroelasticModel, modes: &StructuralModes, speed: f64
             r2: rows(&r2),
             e: rows(&e),
         },
+        feedback: None,
     })
+}
+
+impl StateSpace {
+    /// The system with `law`'s gains over its outputs ([`StateSpace::feedback`]), where
+    /// it has a flap command and the law a nonzero gain.
+    pub fn with_feedback(mut self, law: &crate::config::Feedback) -> Self {
+        if self.inputs.iter().any(|i| i == "flap_command") && law.is_active() {
+            let gain = |name: &str| match name {
+                "tip_deflection" => law.tip_deflection,
+                "tip_twist" => law.tip_twist,
+                "tip_deflection_rate" => law.tip_deflection_rate,
+                "tip_twist_rate" => law.tip_twist_rate,
+                _ => 0.0,
+            };
+            self.feedback = Some(self.outputs.iter().map(|o| gain(o)).collect());
+        }
+        self
+    }
 }
 
 /// The units line of every export (ASCII, for the .m and .py comments).

@@ -38,7 +38,7 @@ use faer::{c64, Mat};
 
 use crate::aero::model::AeroModel;
 use crate::aeroelastic::coupling::Coupling;
-use crate::aeroelastic::state_space::{AeroelasticMatrices, PanelLoads};
+use crate::aeroelastic::state_space::{AeroelasticMatrices, PanelLoads, StructuralFeedback};
 
 /// The speed-independent parts of the full-order flutter matrix of one model.
 pub struct HarmonicFlutter {
@@ -61,6 +61,8 @@ pub struct HarmonicFlutter {
     ms: Vec<f64>,
     cs: Vec<f64>,
     ks: Vec<f64>,
+    /// A closed loop's K_fb and C_fb (docs/method.md §3.10).
+    feedback: Option<StructuralFeedback>,
     rho: f64,
 }
 
@@ -121,6 +123,7 @@ impl HarmonicFlutter {
             ms: system.ms.clone(),
             cs: system.cs.clone(),
             ks: system.ks.clone(),
+            feedback: system.feedback.clone(),
             rho: system.rho,
         }
     }
@@ -176,6 +179,9 @@ impl HarmonicFlutter {
                 + rho * u * u * (g.ak[(i, j)] - c64::new(self.spm[(i, j)], 0.0));
             if i == j {
                 v += c64::new(self.ks[i] - omega * omega * self.ms[i], omega * self.cs[i]);
+            }
+            if let Some(fb) = &self.feedback {
+                v += c64::new(fb.stiffness[(i, j)], omega * fb.damping[(i, j)]);
             }
             v / self.ks[i]
         })

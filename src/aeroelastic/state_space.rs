@@ -136,6 +136,20 @@ pub struct AeroelasticMatrices {
     pub k_hat: Mat<f64>,
     /// In-vacuo frequencies ω_i.
     pub frequencies: Vec<f64>,
+    /// A closed feedback loop's structural terms (`None`: open loop).
+    pub feedback: Option<StructuralFeedback>,
+}
+
+/// What a static output-feedback law through a flap adds to the structure's equations
+/// (docs/method.md §3.10): the command β_c = G_p y_p + G_r ẏ_p loads the modes through
+/// the hinge spring, K_β φ_β β_c, so moved to the left it is a stiffness and a damping,
+/// K_s + K_fb and C_s + C_fb, both n_q × n_q and not symmetric.
+#[derive(Debug, Clone)]
+pub struct StructuralFeedback {
+    /// K_fb = −K_β φ_β (g_w w(L) + g_θ θ(L))ᵀ.
+    pub stiffness: Mat<f64>,
+    /// C_fb = −K_β φ_β (g_ẇ w(L) + g_θ̇ θ(L))ᵀ.
+    pub damping: Mat<f64>,
 }
 
 impl AeroelasticMatrices {
@@ -206,6 +220,12 @@ impl StatePolynomial {
         for i in 0..nq {
             rhs[0][(i, vel + i)] = -m.cs[i];
             rhs[0][(i, pos + i)] = -m.ks[i];
+            if let Some(fb) = &m.feedback {
+                for j in 0..nq {
+                    rhs[0][(i, vel + j)] -= fb.damping[(i, j)];
+                    rhs[0][(i, pos + j)] -= fb.stiffness[(i, j)];
+                }
+            }
             for j in 0..nq {
                 rhs[1][(i, vel + j)] = rho * (cc[(i, j)] - m.ca[(i, j)]);
                 rhs[2][(i, pos + j)] = -rho * m.ka[(i, j)];
@@ -312,7 +332,17 @@ impl AeroelasticModel {
             c_hat,
             k_hat: aero.rom.k_hat.clone(),
             frequencies: w.clone(),
+            feedback: None,
         };
+        let polynomial = StatePolynomial::of(&matrices);
+        AeroelasticModel { matrices, polynomial }
+    }
+
+    /// The same model with a feedback loop closed through its structure (`feedback`'s
+    /// matrices n_q × n_q).
+    pub fn closed(&self, feedback: StructuralFeedback) -> Self {
+        let mut matrices = self.matrices.clone();
+        matrices.feedback = Some(feedback);
         let polynomial = StatePolynomial::of(&matrices);
         AeroelasticModel { matrices, polynomial }
     }
@@ -330,6 +360,10 @@ impl AeroelasticModel {
                 p[(i, j)] = d * self.ms[i] + rho * self.ma[(i, j)];
                 p[(i, nq + j)] = d * self.cs[i] + rho * u * self.ca[(i, j)];
                 r[(i, nq + j)] = d * self.ks[i] + rho * u * u * self.ka[(i, j)];
+                if let Some(fb) = &self.feedback {
+                    p[(i, nq + j)] += fb.damping[(i, j)];
+                    r[(i, nq + j)] += fb.stiffness[(i, j)];
+                }
             }
             for j in 0..na {
                 p[(i, 2 * nq + j)] = rho * self.cbar[(i, j)];
@@ -382,8 +416,16 @@ impl AeroelasticModel {
     /// The lowest U with K_s + ρU²K singular.
     fn divergence_with(&self, ka: &Mat<f64>) -> Option<f64> {
         let nq = self.nq();
-        // K_s⁻¹ K_a μ: K_s + ρU²K_a singular ⇔ μ = −1/(ρU²) is an eigenvalue.
-        let a = Mat::from_fn(nq, nq, |i, j| ka[(i, j)] / self.ks[i]);
+        // K_s⁻¹ K_a μ: K_s + ρU²K_a singular ⇔ μ = −1/(ρU²) is an eigenvalue (with a
+        // closed loop K_s + K_fb in place of K_s).
+        let a = match &self.feedback {
+            None => Mat::from_fn(nq, nq, |i, j| ka[(i, j)] / self.ks[i]),
+            Some(fb) => {
+                use faer::linalg::solvers::Solve;
+                let k = Mat::from_fn(nq, nq, |i, j| fb.stiffness[(i, j)] + if i == j { self.ks[i] } else { 0.0 });
+                k.partial_piv_lu().solve(ka)
+            }
+        };
         let ev = a.eigenvalues().ok()?;
         ev.iter()
             .filter(|m| m.im.abs() <= 1e-9 * m.norm().max(1e-300) && m.re < 0.0)

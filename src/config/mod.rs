@@ -228,6 +228,37 @@ pub struct Config {
     pub design_dive_speed: f64,
     /// A trailing-edge control surface (none by default: `chord_fraction` 0).
     pub flap: Flap,
+    /// A static output-feedback law commanding a free flap (all gains 0: none).
+    pub feedback: Feedback,
+}
+
+/// A static output-feedback law for a free flap (docs/method.md §3.10): the flap command
+/// β_c = g_w w + g_θ θ + g_ẇ ẇ + g_θ̇ θ̇ from the tip's deflection w (b, up) and twist θ
+/// (rad, nose-up) and their rates (per 1/ω_θ), β_c in rad trailing edge down.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct Feedback {
+    /// g_w: rad of command per b of tip deflection.
+    pub tip_deflection: f64,
+    /// g_θ: rad of command per rad of tip twist.
+    pub tip_twist: f64,
+    /// g_ẇ: rad of command per b ω_θ of tip deflection rate.
+    pub tip_deflection_rate: f64,
+    /// g_θ̇: rad of command per rad ω_θ of tip twist rate.
+    pub tip_twist_rate: f64,
+}
+
+impl Feedback {
+    /// The gains on [w, θ] and on [ẇ, θ̇].
+    pub fn gains(&self) -> ([f64; 2], [f64; 2]) {
+        ([self.tip_deflection, self.tip_twist], [self.tip_deflection_rate, self.tip_twist_rate])
+    }
+
+    /// Whether any gain is nonzero.
+    pub fn is_active(&self) -> bool {
+        let (p, r) = self.gains();
+        p.iter().chain(&r).any(|g| *g != 0.0)
+    }
 }
 
 /// The fewest structural modes kept with a free flap ([`Config::structural_modes`]): on
@@ -421,6 +452,7 @@ impl Default for Config {
             speeds: SpeedRange { min: 0.1, max: 5.0, count: 50 },
             design_dive_speed: 0.0,
             flap: Flap::default(),
+            feedback: Feedback::default(),
         }
     }
 }

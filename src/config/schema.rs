@@ -900,7 +900,7 @@ fn set_spanwise(c: &mut Config, n: usize) {
 use Group::{ControlSurface, Geometry, Numerics, Speeds, Structure};
 
 /// Every configuration field, in the order the page and the README show them.
-pub static PARAMS: [Param; 42] = [
+pub static PARAMS: [Param; 46] = [
     p("sigma", "σ", "bending/torsion frequency ratio ω_h/ω_θ", "–", Structure, number!(sigma, closed(0.001, 5.0)))
         .note("below 1e-6 the bending branches cannot be told apart at U → 0"),
     p("a", "a", "elastic axis at (1 + a)b aft of the leading edge", "b", Structure, number!(a, open(-1.0, 1.0))),
@@ -1163,6 +1163,47 @@ pub static PARAMS: [Param; 42] = [
         number!(flap.gyration, open_closed(0.0, 1.0)),
     )
     .rule("> |x_β|, and the section's inertia with the flap positive definite", flap_inertia_rule)
+    .structural()
+    .with_flap(),
+    p(
+        "feedback.tip_deflection",
+        "g_w",
+        "flap command per tip deflection (β_c = g_w w + g_θ θ + g_ẇ ẇ + g_θ̇ θ̇)",
+        "rad/b",
+        ControlSurface,
+        number!(feedback.tip_deflection, closed(-1000.0, 1000.0)),
+    )
+    .note("a static output-feedback law on the tip's motion closes the loop through the free flap; 0: open loop")
+    .structural()
+    .with_flap(),
+    p(
+        "feedback.tip_twist",
+        "g_θ",
+        "flap command per tip twist",
+        "–",
+        ControlSurface,
+        number!(feedback.tip_twist, closed(-1000.0, 1000.0)),
+    )
+    .structural()
+    .with_flap(),
+    p(
+        "feedback.tip_deflection_rate",
+        "g_ẇ",
+        "flap command per tip deflection rate",
+        "rad/(bω_θ)",
+        ControlSurface,
+        number!(feedback.tip_deflection_rate, closed(-1000.0, 1000.0)),
+    )
+    .structural()
+    .with_flap(),
+    p(
+        "feedback.tip_twist_rate",
+        "g_θ̇",
+        "flap command per tip twist rate",
+        "1/ω_θ",
+        ControlSurface,
+        number!(feedback.tip_twist_rate, closed(-1000.0, 1000.0)),
+    )
     .structural()
     .with_flap(),
     p(

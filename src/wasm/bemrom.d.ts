@@ -22,6 +22,8 @@ export interface BemromConfig {
     chord_fraction?: number; span_start?: number; span_end?: number; hinge?: "spring" | "locked";
     frequency_ratio?: number; unbalance?: number; gyration?: number;
   };
+  /** A static output-feedback law through a free flap: β_c = g_w w + g_θ θ + g_ẇ ẇ + g_θ̇ θ̇ at the tip. */
+  feedback?: { tip_deflection?: number; tip_twist?: number; tip_deflection_rate?: number; tip_twist_rate?: number };
 }
 /** The flutter margin: U_F/V_D and whether the wing is free of flutter and divergence up to 1.2 V_D (null: the sweep cannot tell). */
 export interface BemromMargin {
@@ -41,12 +43,15 @@ export interface BemromSiResults {
   flutter: { speed: BemromSiSpeed; frequency_hz: number } | null; divergence: BemromSiSpeed | null;
   design_dive_speed: BemromSiSpeed | null; required: BemromSiSpeed | null; frequencies_hz: number[];
 }
-/** What stateSpace returns: named states [qdot_i; q_i; c_j], inputs Q_i, outputs (tip_deflection, tip_twist, q_i),
+/** What stateSpace returns: named states [qdot_i; q_i; c_j], inputs Q_i (and flap_command), outputs (tip_deflection,
+ *  tip_twist, q_i; with a free flap flap_angle, hinge_moment, tip_deflection_rate, tip_twist_rate; K the feedback
+ *  law's gains over them, the closed loop A + b K C),
  *  A, B, C, D as arrays of rows, and the speed-dependent form A(U) = -(P0 + U P1)^-1 (R0 + U R1 + U^2 R2), B(U) = (P0 + U P1)^-1 E. */
 export interface BemromStateSpace {
   speed: number; units: string; states: string[]; inputs: string[]; outputs: string[];
   A: number[][]; B: number[][]; C: number[][]; D: number[][];
   speed_form: { P0: number[][]; P1: number[][]; R0: number[][]; R1: number[][]; R2: number[][]; E: number[][] };
+  K?: number[];
 }
 /** A flutter crossing: U_F/(bω_θ), ω_F/ω_θ, k_F and the branch (its in-vacuo mode, 1 = the lowest). */
 export interface BemromFlutterPoint { speed: number; frequency: number; reduced_frequency: number; branch: number; speed_error: number | null; rom_speed?: number; rom_frequency?: number }
@@ -67,6 +72,8 @@ export interface BemromAnalysis {
     derivatives: { lift: number; lift_alpha: number; hinge: number; hinge_alpha: number; area: number; chord: number };
     branch: number; share: number;
   };
+  /** With a feedback law: the open loop's flutter point and divergence (the rest is the closed loop's). */
+  open_loop?: { flutter: BemromFlutterPoint | null; divergence: number | null };
 }
 /** What typicalSection returns: flutter (null if none up to speeds.max), divergence
  *  U_D/(bω_θ) (null when 1 + 2a ≤ 0), and the two branches, bending-like (mode 1) then

@@ -98,6 +98,13 @@ fn write_text(out: &mut dyn Write, case: &Case, report: &Report, unstable_at_sta
             d.lift, d.hinge, d.hinge_alpha, d.lift_alpha, f.branch
         )?;
     }
+    if let Some(o) = &report.open_loop {
+        let flutter = o.flutter.as_ref().map_or("none in the sweep".to_string(), |f| {
+            format!("U_F = {:.4} bω_θ, ω_F = {:.4} ω_θ, branch {}", f.speed, f.frequency, f.branch)
+        });
+        let divergence = o.divergence.map_or("none".to_string(), |u| format!("{u:.4} bω_θ"));
+        writeln!(out, "  open loop  {flutter}; U_D = {divergence} (the lines above are the closed loop's)")?;
+    }
     if let Some(m) = &report.margin {
         writeln!(
             out,
