@@ -153,3 +153,33 @@ fn the_closed_loop_is_the_exported_plant_with_its_gains() {
         assert!(err < 1e-12 * scale, "U = {u}: {err} of {scale}");
     }
 }
+
+#[test]
+fn a_thin_wing_s_flap_derivatives_match_an_independent_vortex_lattice() {
+    // An independent vortex lattice (flat plate, the flap's boxes deflected, a box edge
+    // on the hinge and on the flap's ends; converged in both directions and Richardson-
+    // extrapolated, ±3e-4 on the lift, ±7e-4 on the hinge moments), c_f 0.2, for the
+    // flap over the whole span and over its outer half. A 2 % section on 48 × 24 panels:
+    // dC_L/dβ within 1.1 % (measured −0.9 … +0.4 %), dC_h/dβ within 3 % (measured −3.0 …
+    // +0.9 %: the hinge moment, where the flap's pressure is singular, converges more
+    // slowly in the mesh). Bounds 1.5 % and 4 %. (dC_L/dα of the 2 % section is 0.3–1.4 %
+    // above the flat plate's, as a thick section's lift slope is.)
+    let vlm = [
+        (1.0, [0.0, 1.0], 1.5419, -0.6492),
+        (1.0, [0.5, 1.0], 0.6364, -0.4269),
+        (2.0, [0.0, 1.0], 2.1024, -0.7489),
+        (2.0, [0.5, 1.0], 0.8914, -0.5720),
+        (7.0, [0.0, 1.0], 2.8764, -0.8567),
+        (7.0, [0.5, 1.0], 1.3052, -0.7598),
+        (20.0, [0.0, 1.0], 3.2023, -0.8957),
+        (20.0, [0.5, 1.0], 1.5260, -0.8481),
+    ];
+    for (ar, span, lift, hinge) in vlm {
+        let mut cfg = flapped(ar, 0.2, span);
+        cfg.thickness_ratio = 0.02;
+        cfg.mesh = MeshSpec::Custom { chordwise: 48, spanwise: 24 };
+        let d = steady(&cfg);
+        assert!((d.lift / lift - 1.0).abs() < 0.015, "AR {ar} {span:?}: dC_L/dβ {} against {lift}", d.lift);
+        assert!((d.hinge / hinge - 1.0).abs() < 0.04, "AR {ar} {span:?}: dC_h/dβ {} against {hinge}", d.hinge);
+    }
+}
