@@ -273,6 +273,19 @@ impl Model {
             }
             false => None,
         };
+        let mut flap = crate::aeroelastic::control::FlapSummary::of(&self.aero, &s.modes, 1.0 + self.case.config().a);
+        // The flap's reach into the open-loop plant's branches at its flutter crossing.
+        let plant_flutter = match &open_loop {
+            Some(o) => o.flutter.as_ref(),
+            None => sweep.flutter.as_ref(),
+        };
+        if let (Some(summary), Some(f)) = (flap.as_mut(), plant_flutter) {
+            let u = f.rom_speed.unwrap_or(f.speed);
+            let roots = self.branch_roots(u)?;
+            if let Some(reach) = crate::aeroelastic::control::reach(&s.system, &s.modes, u, &roots) {
+                (summary.reach, summary.reach_speed) = (reach, Some(u));
+            }
+        }
         Ok(FlutterResult {
             frequencies: self.structure.modes.frequencies.clone(),
             sweep,
@@ -280,11 +293,7 @@ impl Model {
             divergence: system.divergence_speed(),
             panels: (self.aero.mesh.body_panels(), self.aero.mesh.wake_panels()),
             aero_states: system.na(),
-            flap: crate::aeroelastic::control::FlapSummary::of(
-                &self.aero,
-                &self.structure.modes,
-                1.0 + self.case.config().a,
-            ),
+            flap,
         })
     }
 

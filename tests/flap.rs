@@ -183,3 +183,41 @@ fn a_thin_wing_s_flap_derivatives_match_an_independent_vortex_lattice() {
         assert!((d.hinge / hinge - 1.0).abs() < 0.04, "AR {ar} {span:?}: dC_h/dβ {} against {hinge}", d.hinge);
     }
 }
+
+#[test]
+fn the_flap_s_reach_is_the_first_order_shift_a_gain_gives_each_root() {
+    // A small tip-twist gain ε moves root j of the plant by ε (V⁻¹b)_j (c_θ v_j) to
+    // first order (c_θ the tip twist's row of C), and the report's reach is
+    // r_j = |(V⁻¹b)_j| ‖v_j‖/‖b‖: so |Δλ_j|/ε = r_j ‖b‖ |c_θ v_j|/‖v_j‖, checked with
+    // ε = 1e-5 for the three lowest branches at the plant's crossing (second-order
+    // terms: relative error ~ε·|dλ/dg|/gap ≈ 1e-4; bound 1e-3).
+    let cfg = flapped(2.0, 0.2, [0.5, 1.0]);
+    let r = run(&cfg);
+    let f = r.flap.as_ref().unwrap();
+    let u = f.reach_speed.unwrap();
+    let case = Case::of(&cfg).unwrap();
+    let model = bemrom::model::Model::build(&case, &mut |_| {}).unwrap();
+    let roots = model.branch_roots(u).unwrap();
+    let mut pert = cfg.clone();
+    pert.feedback.tip_twist = 1e-5;
+    let pmodel = bemrom::model::Model::build(&Case::of(&pert).unwrap(), &mut |_| {}).unwrap();
+    let closed = pmodel.closed_loop().unwrap().state_matrix(u);
+    let ss = bemrom::analysis::state_space_of(&model, Some(u), &mut |_| {}).unwrap();
+    let input = ss.inputs.iter().position(|n| n == "flap_command").unwrap();
+    let twist = ss.outputs.iter().position(|n| n == "tip_twist").unwrap();
+    let n = ss.a.len();
+    let bnorm = (0..n).map(|i| ss.b[i][input].powi(2)).sum::<f64>().sqrt();
+    let a = faer::Mat::from_fn(n, n, |i, j| ss.a[i][j]);
+    let evd = a.eigen().unwrap();
+    let closed_values = closed.eigenvalues().unwrap();
+    for j in 0..3 {
+        let lambda = roots[j];
+        let k = (0..n).min_by(|&x, &y| (evd.S()[x] - lambda).norm().total_cmp(&(evd.S()[y] - lambda).norm())).unwrap();
+        let v: Vec<faer::c64> = (0..n).map(|i| evd.U()[(i, k)]).collect();
+        let vnorm = v.iter().map(|z| z.norm_sqr()).sum::<f64>().sqrt();
+        let cv: faer::c64 = (0..n).map(|i| v[i] * ss.c[twist][i]).sum();
+        let predicted = f.reach[j] * bnorm * cv.norm() / vnorm;
+        let moved = closed_values.iter().map(|z| (*z - evd.S()[k]).norm()).fold(f64::INFINITY, f64::min) / 1e-5;
+        assert!((moved / predicted - 1.0).abs() < 1e-3, "branch {}: moved {moved}, predicted {predicted}", j + 1);
+    }
+}

@@ -12,13 +12,13 @@
 //! the same with the flap's row. C_L is on the half wing's planform area, C_h on the
 //! flap's area times its mean chord, positive trailing edge down (the sense of β).
 
-use faer::Mat;
+use faer::{c64, Mat};
 use serde::{Deserialize, Serialize};
 
 use crate::aero::motion::{pitch, plunge, Motion};
 use crate::aero::AeroModel;
 use crate::aeroelastic::coupling::Coupling;
-use crate::aeroelastic::state_space::{PanelLoads, StructuralFeedback};
+use crate::aeroelastic::state_space::{AeroelasticModel, PanelLoads, StructuralFeedback};
 use crate::config::Feedback;
 use crate::geometry::{Component, Mesh, Vec3};
 use crate::structure::beam::{BeamFlap, StructuralModes};
@@ -61,7 +61,7 @@ pub fn feedback(modes: &StructuralModes, law: &Feedback) -> Option<StructuralFee
 }
 
 /// What a flutter analysis reports of a free flap.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct FlapSummary {
     /// Its steady derivatives.
     pub derivatives: FlapDerivatives,
@@ -71,6 +71,13 @@ pub struct FlapSummary {
     /// That mode's share of its kinetic energy in β, φ_β² M_ββ (0 to 1 for a mode whose
     /// β and beam parts do not cancel).
     pub share: f64,
+    /// How well the flap's command reaches each branch of the open-loop plant at its
+    /// flutter crossing ([`reach`]), in mode order; empty without a crossing.
+    #[serde(default)]
+    pub reach: Vec<f64>,
+    /// The speed `reach` is at: the open loop's flutter crossing (the ROM's).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub reach_speed: Option<f64>,
 }
 
 impl FlapSummary {
@@ -81,8 +88,45 @@ impl FlapSummary {
         let (branch, share) = (0..modes.count())
             .map(|i| (i, modes.flap_rotation(i).powi(2) * inertia))
             .max_by(|a, b| a.1.total_cmp(&b.1))?;
-        Some(FlapSummary { derivatives: derivatives(aero, flap, x_ea), branch: branch + 1, share })
+        Some(FlapSummary {
+            derivatives: derivatives(aero, flap, x_ea),
+            branch: branch + 1,
+            share,
+            reach: Vec::new(),
+            reach_speed: None,
+        })
     }
+}
+
+/// How well a flap command reaches each of the given roots `lambdas` of `system` at
+/// speed `u` (docs/method.md §3.10): with A = V Λ V⁻¹ and b the command's column of
+/// B = P⁻¹E, the command drives root j by (V⁻¹ b)_j, so r_j = |(V⁻¹ b)_j| ‖v_j‖ / ‖b‖ is
+/// the size of root j's part of the command's response relative to the command's (in
+/// the state's norm; the parts of non-orthogonal eigenvectors may sum to more than 1):
+/// the modal controllability, independent of the eigenvectors' scale. To first order a
+/// gain g on an output c moves root j by g (V⁻¹ b)_j (c v_j), so a root the flap barely
+/// reaches (r ≪ the others') is one a law through the flap can barely move. `None` without a free flap or where the eigenproblem fails.
+pub fn reach(system: &AeroelasticModel, modes: &StructuralModes, u: f64, lambdas: &[c64]) -> Option<Vec<f64>> {
+    use faer::linalg::solvers::Solve;
+    let column = crate::aeroelastic::export::flap_input(modes)?;
+    let (p, _) = system.p_r(u);
+    let n = p.nrows();
+    let e = Mat::from_fn(n, 1, |i, _| column.get(i).copied().unwrap_or(0.0)); // structural rows first
+    let b = p.partial_piv_lu().solve(&e);
+    let evd = system.state_matrix(u).eigen().ok()?;
+    let (values, vectors) = (evd.S(), evd.U());
+    let bc = Mat::from_fn(n, 1, |i, _| c64::new(b[(i, 0)], 0.0));
+    let x = vectors.partial_piv_lu().solve(&bc);
+    let bnorm = (0..n).map(|i| b[(i, 0)] * b[(i, 0)]).sum::<f64>().sqrt();
+    let out = lambdas
+        .iter()
+        .map(|l| {
+            let j = (0..n).min_by(|&i, &k| (values[i] - l).norm().total_cmp(&(values[k] - l).norm())).unwrap_or(0);
+            let vnorm = (0..n).map(|i| vectors[(i, j)].norm_sqr()).sum::<f64>().sqrt();
+            x[(j, 0)].norm() * vnorm / bnorm
+        })
+        .collect::<Vec<f64>>();
+    out.iter().all(|r| r.is_finite()).then_some(out)
 }
 
 /// The flap's rotation alone, β = 1 about its hinge line ĥ: e_θ = ĥ, e_r = ĥ × (r − r_h)

@@ -71,6 +71,8 @@ export interface BemromAnalysis {
   flap?: {
     derivatives: { lift: number; lift_alpha: number; hinge: number; hinge_alpha: number; area: number; chord: number };
     branch: number; share: number;
+    /** How well the flap command reaches each open-loop branch (mode order) at the plant's crossing reach_speed. */
+    reach: number[]; reach_speed?: number;
   };
   /** With a feedback law: the open loop's flutter point and divergence (the rest is the closed loop's). */
   open_loop?: { flutter: BemromFlutterPoint | null; divergence: number | null };

@@ -97,6 +97,10 @@ fn write_text(out: &mut dyn Write, case: &Case, report: &Report, unstable_at_sta
             "  flap       dC_L/dβ = {:.4}, dC_h/dβ = {:.4}, dC_h/dα = {:.4} per rad (steady; dC_L/dα = {:.4}); branch {} is the flap's",
             d.lift, d.hinge, d.hinge_alpha, d.lift_alpha, f.branch
         )?;
+        if let Some(u) = f.reach_speed {
+            let reach: Vec<String> = f.reach.iter().enumerate().map(|(i, r)| format!("{} {r:.3}", i + 1)).collect();
+            writeln!(out, "  flap reach into the open loop's branches at U = {u:.4}: {}", reach.join(", "))?;
+        }
     }
     if let Some(o) = &report.open_loop {
         let flutter = o.flutter.as_ref().map_or("none in the sweep".to_string(), |f| {
