@@ -53,7 +53,9 @@
 //! chord C_m¼,β = −½(T₄ + T₁₀) = −½(1 + c)s — thin-airfoil theory's 2(π − θ_h + sin θ_h)
 //! and −½ sin θ_h (1 − cos θ_h) with the hinge at x = −cos θ_h (cos θ_h = −c); the
 //! apparent-mass matrix of the three motions is symmetric (−T₁ in h–β,
-//! −(T₇ + (c − a)T₁) = 2T₁₃ in α–β).
+//! −(T₇ + (c − a)T₁) = 2T₁₃ in α–β); and as k → ∞ (C → ½) the symmetric part of the
+//! whole aerodynamic damping is πU wwᵀ with w the weights of Q on q̇ (1, ½ − a, T₁₁/2π):
+//! the power given to the fluid is that shed into the wake, πU|wᵀq̇|².
 //!
 //! [`FlapFunctions::loads`] writes the loads as matrices of the equations of motion with
 //! the loads moved to the left (b = ρ = 1): the non-circulatory part M_a q̈ + U B_a q̇ +
@@ -271,5 +273,25 @@ mod tests {
         assert!((lift_beta - q.lift_slope()).abs() < 1e-14);
         let moment_beta = -(lq.stiffness[1][2] + 2.0 * PI * lq.rows[1] * lq.angle[2]);
         assert!((moment_beta - 2.0 * q.quarter_chord_moment_slope()).abs() < 1e-14);
+    }
+
+    #[test]
+    fn high_frequency_damping_is_the_wake_s_alone() {
+        // As k → ∞ (C → ½) the power the section gives the fluid per cycle is πU|wᵀq̇|²
+        // (w = `rate`): the symmetric part of the whole damping, non-circulatory plus
+        // ½·2π r wᵀ, is πwwᵀ. It ties the flap's non-circulatory damping terms (T₁, T₄,
+        // T₈, T₉, T₁₁) to the circulatory weights (T₁₁, T₁₂): a sign or factor slip in
+        // any of them breaks it.
+        for (c, a) in [(0.6, -0.4), (0.6, -0.2), (0.4, 0.1), (0.7, -0.6), (-0.3, 0.5), (0.9, 0.2)] {
+            let l = FlapFunctions::new(c, a).loads();
+            for r in 0..3 {
+                for col in 0..3 {
+                    let whole = |i: usize, j: usize| l.damping[i][j] + PI * l.rows[i] * l.rate[j];
+                    let symmetric = 0.5 * (whole(r, col) + whole(col, r));
+                    let wake = PI * l.rate[r] * l.rate[col];
+                    assert!((symmetric - wake).abs() < 1e-14, "c {c} a {a}: [{r}][{col}] {symmetric} vs {wake}");
+                }
+            }
+        }
     }
 }

@@ -606,6 +606,7 @@ mod tests {
             }),
             divergence: None,
             branches: vec![b(1, -0.02), b(2, 0.04)],
+            flap_branch: None,
         }
     }
 
