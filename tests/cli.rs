@@ -607,6 +607,42 @@ fn typical_section_is_the_library_s_for_each_aerodynamics() {
     }
 }
 
+#[test]
+fn typical_section_prints_the_flap_s_branch_when_the_flap_is_free() {
+    // A free flap: the library's three branches, the third labelled "flap", in the JSON
+    // and the text; a locked one prints the plunge–pitch section with no flap fields.
+    let cfg = Config { flap: bemrom::config::Flap { chord_fraction: 0.2, ..Default::default() }, ..small() };
+    let case = bemrom::Case::of_purpose(&cfg, bemrom::Purpose::Steady).expect("a valid case");
+    let lib = analyze(&case, SectionAero::Theodorsen, &cfg.speeds.values()).expect("library section");
+    let j = json(&small_args("typical-section", &["--flap-chord-fraction", "0.2", "--format", "json"]));
+    let branches: Vec<Branch> = serde_json::from_value(j["branches"].clone()).expect("branches");
+    same_branches(&branches, &lib.branches, "flap");
+    assert_eq!(branches.iter().map(|b| b.mode).collect::<Vec<_>>(), [1, 2, 3]);
+    assert_eq!(j["flap_branch"].as_u64(), Some(3));
+    assert_eq!(j["labels"], serde_json::json!(["bending", "torsion", "flap"]));
+    let flutter: Option<FlutterPoint> = serde_json::from_value(j["flutter"].clone()).expect("flutter");
+    same_point(flutter.as_ref(), lib.flutter.as_ref(), "flap");
+    same_option(j["divergence"].as_f64(), lib.divergence, "flap");
+
+    let text = ok(&small_args("typical-section", &["--flap-chord-fraction", "0.2"]));
+    assert!(line_with(&text, "bemrom typical-section:").contains("flap c_f 0.2 ω_β/ω_θ 1.5 x_β 0.0125 r_β 0.0346"));
+    let f = lib.flutter.expect("the flap section flutters in U = 0.1 … 5");
+    printed(number_after(&text, "U_F ="), f.speed, 4, "U_F");
+    assert!(line_with(&text, "U_F =").ends_with(&format!("branch {} ({})", f.branch, lib.label(f.branch))), "{text}");
+    for (b, label) in lib.branches.iter().zip(["bending", "torsion", "flap"]) {
+        let line = line_with(&text, &format!("  branch {} ({label})", b.mode));
+        printed(number_after(line, "ω"), b.frequency[0], 4, "the first frequency");
+    }
+
+    let locked = ok(&small_args("typical-section", &["--flap-chord-fraction", "0.2", "--set", "flap.hinge=locked"]));
+    assert_eq!(locked, ok(&small_args("typical-section", &[])));
+    let j = json(&small_args(
+        "typical-section",
+        &["--flap-chord-fraction", "0.2", "--set", "flap.hinge=locked", "--format", "json"],
+    ));
+    assert!(j.get("flap_branch").is_none() && j.get("labels").is_none());
+}
+
 // --- mesh ------------------------------------------------------------------------------
 
 #[test]
