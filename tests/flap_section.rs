@@ -414,6 +414,31 @@ fn a_branch_nearly_undamped_at_high_k_can_be_neutral_at_a_very_low_speed() {
     }
 }
 
+#[test]
+fn a_branch_past_a_fold_of_the_p_k_equations_keeps_a_root_of_its_own() {
+    // ω_β/ω_θ = 1, x_β = 0.015 (and 0.0175): the heavily damped torsion–flap branch meets
+    // a fold of the p-k equations near U = 2.31 (Re p ≈ −0.18), where Newton's method
+    // finds the bending branch's root. No two branches may then share a root (which
+    // also made every later step the smallest one); the flutter point, on the bending
+    // branch, is the independent computation's.
+    for (xb, u_ref) in [(0.015, 2.5213), (0.0175, 2.7660)] {
+        let c = with_flap(|f| {
+            f.frequency_ratio = 1.0;
+            f.unbalance = xb;
+        });
+        let r = run(&c, SectionAero::Theodorsen, &sweep());
+        for j in 0..r.branches[0].speed.len() {
+            for (a, b) in [(0, 1), (0, 2), (1, 2)] {
+                let (x, y) = (&r.branches[a], &r.branches[b]);
+                let gap = (x.damping[j] - y.damping[j]).abs() + (x.frequency[j] - y.frequency[j]).abs();
+                assert!(gap > 1e-6, "x_β {xb}: branches {} and {} share a root at U = {}", a + 1, b + 1, x.speed[j]);
+            }
+        }
+        let f = r.flutter.expect("flutter");
+        assert!((f.speed - u_ref).abs() <= 0.6e-4, "x_β {xb}: {f:?}");
+    }
+}
+
 // ---------------------------------------------------------------------------------------
 // Divergence, the branches' start and labels
 // ---------------------------------------------------------------------------------------

@@ -49,8 +49,10 @@
 //!   the steady equations. Where a heavily damped branch has no p-k solution (past a fold
 //!   of the p-k equations) the frozen-C root at its last frequency is shown and flagged in
 //!   [`Branch::converged`]; no such point was met on Table 1 or on 300 random
-//!   sections up to U = 5; with a free flap, on 7 of 292 random sections, every one
-//!   above the section's U_F.
+//!   sections up to U = 5; with a free flap, on 8 of 292 random sections, never at the
+//!   flutter crossing. Past such a fold Newton's method can find a neighbouring
+//!   branch's root; two branches are never left on one root (the one that jumped takes
+//!   its frozen-C root, flagged).
 //! * `Jones`: R.T. Jones' two-lag C(k) ([`crate::reference::theodorsen::JONES`]) as two aerodynamic
 //!   states ẋᵢ = Q − bᵢ(U/b)xᵢ, circulatory lift 2πρUb[(1 − A₁ − A₂)Q + Σ Aᵢbᵢ(U/b)xᵢ], the
 //!   non-circulatory terms in the mass, damping and stiffness: a real state space
@@ -83,7 +85,12 @@
 //! unstable when Re λ > 1e-12|λ|, for the undamped steady model Re λ > 1e-7|λ| (its
 //! damping leaves zero only at a coalescence, as √(U − U_F), where round-off alone gives
 //! the two close roots real parts of 1e-12; the larger threshold moves U_F by ~1e-14 and
-//! keeps ω_F from being read off one of the two not yet merged roots). Divergence
+//! keeps ω_F from being read off one of the two not yet merged roots; where a branch's
+//! damping leaves zero very slowly the 1e-12 moves U_F by 1e-12|λ|/(dRe λ/dU): a free
+//! flap can make a branch neutral at U ≈ 0.01, with dRe λ/dU ~ 1e-5, and there U_F came
+//! out 7e-6 and 1.6e-3 of itself high on the two such sections seen). On 392 random flap
+//! sections U_F (Theodorsen and Jones) agrees with a V-g solution to 1e-6 but for one of
+//! those. Divergence
 //! is the static loss of pitch stiffness, K_α − (½ + a)·2πρU²b² = 0, i.e.
 //! U_D = r_α √(μ̃/(1 + 2a)) in these units; it is the same for all three models (C(0) = 1)
 //! and is reported whatever the speed range, or `None` when 1 + 2a ≤ 0 (elastic axis at or
@@ -201,7 +208,7 @@ pub fn analyze(case: &Case, aero: SectionAero, speeds: &[f64]) -> Result<Section
             let (r0, r1) = (roots_prev[b].lambda, roots[b].lambda);
             !model.fluttering(r0) && model.fluttering(r1) && roots_prev[b].converged && roots[b].converged
         });
-        if flutter.is_none() && crossing && !roots_prev.iter().any(|r| model.fluttering(r.lambda)) {
+        if flutter.is_none() && crossing && !roots_prev.iter().any(|r| model.flutters(r)) {
             flutter = Some(model.refine_flutter(u_prev, &roots_prev, u, &roots)?);
         }
         if index + 1 >= substeps {
@@ -745,9 +752,38 @@ impl Model {
                     }
                     out.push(Root { lambda: p, vector: Vec::new(), converged: true });
                 }
-                let separated =
-                    (0..out.len()).all(|i| (i + 1..out.len()).all(|j| (out[i].lambda - out[j].lambda).norm() > 1e-8));
-                Ok((separated || force).then_some(out))
+                // Two branches on one root: past a fold of the p-k equations a heavily damped
+                // branch has no solution of its own and Newton's method finds its
+                // neighbour's. First suspect the step; at the smallest step, or when the
+                // branch had no solution already, it has none: the frozen-C root at its last
+                // frequency (one p-k pass), not its neighbour's.
+                while let Some((i, j)) = (0..out.len())
+                    .flat_map(|i| (i + 1..out.len()).map(move |j| (i, j)))
+                    .find(|&(i, j)| (out[i].lambda - out[j].lambda).norm() <= 1e-8)
+                {
+                    let moved = |b: usize| (out[b].lambda - prev[b].lambda).norm();
+                    let jumper = match (prev[i].converged, prev[j].converged) {
+                        (true, false) => j,
+                        (false, true) => i,
+                        _ if moved(j) >= moved(i) => j,
+                        _ => i,
+                    };
+                    if !force && prev[jumper].converged {
+                        return Ok(None);
+                    }
+                    let taken: Vec<c64> = (0..out.len()).filter(|&b| b != jumper).map(|b| out[b].lambda).collect();
+                    let last = prev[jumper].lambda;
+                    let roots = self.pk_roots(u1, theodorsen(last.im / u1))?;
+                    let Some(own) = roots
+                        .iter()
+                        .filter(|z| taken.iter().all(|t| (**z - *t).norm() > 1e-8))
+                        .min_by(|x, y| (**x - last).norm().total_cmp(&(**y - last).norm()))
+                    else {
+                        return Ok(force.then_some(out));
+                    };
+                    out[jumper] = Root { lambda: *own, vector: Vec::new(), converged: false };
+                }
+                Ok(Some(out))
             }
             _ => {
                 let cand = self.p_method_roots(u1)?;
@@ -804,7 +840,8 @@ impl Model {
     /// Bisection in U of an upward damping crossing between u_lo (no branch fluttering,
     /// roots `lo`) and u_hi. A point is unstable when any followed branch flutters: past a
     /// coalescence (the steady model) which of the two split roots a branch follows is
-    /// arbitrary.
+    /// arbitrary. A p-k branch without a p-k solution (its frozen-C root, only indicative)
+    /// is not evidence either way.
     fn refine_flutter(&self, u_lo: f64, lo: &[Root], u_hi: f64, hi: &[Root]) -> Result<FlutterPoint> {
         let (mut u_lo, mut u_hi) = (u_lo, u_hi);
         let mut lo = lo.to_vec();
@@ -812,7 +849,7 @@ impl Model {
         while u_hi - u_lo > 1e-10 * u_hi.max(1.0) {
             let mid = 0.5 * (u_lo + u_hi);
             let r = self.follow(u_lo, &lo, mid)?;
-            if r.iter().any(|x| self.fluttering(x.lambda)) {
+            if r.iter().any(|x| self.flutters(x)) {
                 u_hi = mid;
                 hi = r;
             } else {
@@ -823,7 +860,7 @@ impl Model {
         // The unstable branch at the upper end; its frequency (at a coalescence the roots
         // below U_F are ω ± c√(U_F − U) apart, above it they share ω).
         let b = (0..hi.len())
-            .filter(|&i| self.fluttering(hi[i].lambda))
+            .filter(|&i| self.flutters(&hi[i]))
             .max_by(|&i, &j| hi[i].lambda.re.total_cmp(&hi[j].lambda.re))
             .ok_or_else(|| Error::Numerical {
                 what: "typical section: flutter bracket lost its unstable root".into(),
@@ -853,6 +890,12 @@ impl Model {
     /// An unstable oscillatory root (a real one, Im λ = 0, is divergence, not flutter).
     fn fluttering(&self, lambda: c64) -> bool {
         self.unstable(lambda) && lambda.im > 1e-9 * lambda.norm().max(1.0)
+    }
+
+    /// A followed root that flutters: a P-method root, or a p-k solution (not a branch's
+    /// frozen-C stand-in where the p-k equations have none).
+    fn flutters(&self, root: &Root) -> bool {
+        root.converged && self.fluttering(root.lambda)
     }
 }
 
