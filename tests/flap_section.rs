@@ -536,3 +536,148 @@ fn an_under_balanced_flap_on_a_soft_hinge_flutters_lower() {
         }
     }
 }
+
+// ---------------------------------------------------------------------------------------
+// (d) Against an independent computation from NACA Rep. 496
+// ---------------------------------------------------------------------------------------
+
+/// The flap of the independent computation's cases: c_f 0.2 on Table 1.
+fn reference_case(frequency_ratio: f64, unbalance: f64, gyration: f64) -> Config {
+    with_flap(|f| {
+        f.frequency_ratio = frequency_ratio;
+        f.unbalance = unbalance;
+        f.gyration = gyration;
+    })
+}
+
+/// An independent computation (Python, from NACA Rep. 496 alone: its own T-functions,
+/// loads verified entry by entry against a 2-D harmonic vortex lattice to 2e-8, p-k and
+/// U-g solvers; validation.md "The typical section with a flap"): exact solutions of the
+/// same linear model, quoted to 4 decimals, so each entry is good to ±0.5e-4. Ours are
+/// refined to 1e-10 (and agree with the V-g solution above to 1e-9): |ours − theirs| ≤
+/// 0.6e-4, the rounding of the quotation with a margin; ω_F quoted to 3 decimals within
+/// 0.6e-3.
+#[test]
+fn flutter_matches_the_independent_computation() {
+    let close = |what: &str, got: f64, want: f64, tol: f64| {
+        assert!((got - want).abs() <= tol, "{what}: ours {got}, the independent {want}");
+    };
+    // Table 1 with c_f 0.2, ω_β/ω_θ 1.5, x_β 0.0125, r_β 0.0346: (U_F, ω_F) and U_D.
+    let c = reference_case(1.5, 0.0125, 0.0346);
+    for (aero, u, w) in [
+        (SectionAero::Theodorsen, 2.3255, 0.6902),
+        (SectionAero::Jones, 2.2930, 0.6767),
+        (SectionAero::Steady, 1.5331, 0.6196),
+    ] {
+        let r = run(&c, aero, &sweep());
+        let f = r.flutter.expect("flutter");
+        close(&format!("{aero:?} U_F"), f.speed, u, 0.6e-4);
+        close(&format!("{aero:?} ω_F"), f.frequency, w, 0.6e-4);
+        close(&format!("{aero:?} U_D"), r.divergence.expect("divergence"), 2.8115, 0.6e-4);
+    }
+    // Its p-k roots p = Re p + i Im p of the three branches (bending, torsion, flap, named
+    // by their U → 0 modes, which start at 0.3865, 0.9221, 2.1856), to 6 decimals.
+    let roots = [
+        (0.5, [(-0.015786, 0.398271), (-0.049373, 0.932323), (-0.188634, 2.179451)]),
+        (1.0, [(-0.030887, 0.429091), (-0.094494, 0.950390), (-0.389022, 2.168341)]),
+        (2.0, [(-0.120490, 0.563259), (-0.137020, 0.829708), (-0.835776, 2.218832)]),
+        (3.0, [(-0.861948, 0.083248), (0.146824, 0.640180), (-1.271101, 2.440215)]),
+    ];
+    let speeds: Vec<f64> = roots.iter().map(|r| r.0).collect();
+    let r = run(&c, SectionAero::Theodorsen, &speeds);
+    for (j, (u, p)) in roots.iter().enumerate() {
+        for (b, (re, im)) in p.iter().enumerate() {
+            let what = format!("U = {u}, branch {} ({})", b + 1, r.label(b + 1));
+            close(&format!("{what}: Re p"), r.branches[b].damping[j], *re, 0.6e-6);
+            close(&format!("{what}: Im p"), r.branches[b].frequency[j], *im, 0.6e-6);
+        }
+    }
+    let start = run(&c, SectionAero::Theodorsen, &[1e-6, 2e-6]);
+    for (b, w) in start.branches.iter().zip([0.3865, 0.9221, 2.1856]) {
+        close(&format!("branch {} at U → 0", b.mode), b.frequency[0], w, 0.6e-4);
+    }
+
+    // Its mass-balance map (Theodorsen, c_f 0.2): the lowest crossing (U_F, ω_F) over
+    // ω_β/ω_θ × x_β, at r_β = 0.0346 (x_β ≥ 0.02 is not a physical section there: the
+    // configuration refuses it) and at r_β = 0.06 (the whole grid admissible; ω_F to 3
+    // decimals).
+    let map_0346 = [
+        (0.5, [(-0.01, 1.2262, 0.8390), (0.0, 0.6544, 0.9876), (0.005, 0.2396, 1.0654), (0.0125, 0.4790, 0.4325)]),
+        (1.0, [(-0.01, 1.0182, 0.8878), (0.0, 2.1474, 0.6801), (0.005, 2.2107, 0.6873), (0.0125, 2.3875, 0.7222)]),
+        (1.5, [(-0.01, 2.0857, 0.6689), (0.0, 2.1652, 0.6730), (0.005, 2.2145, 0.6768), (0.0125, 2.3255, 0.6902)]),
+        (3.0, [(-0.01, 2.1498, 0.6603), (0.0, 2.1941, 0.6620), (0.005, 2.2167, 0.6625), (0.0125, 2.2506, 0.6631)]),
+    ];
+    let extra_0346 = [
+        (0.5, [(0.015, 0.4792, 0.4369), (0.0175, 0.4861, 0.4414)]),
+        (1.0, [(0.015, 2.5213, 0.7586), (0.0175, 2.7660, 0.8449)]),
+        (1.5, [(0.015, 2.3905, 0.7008), (0.0175, 2.4997, 0.7218)]),
+        (3.0, [(0.015, 2.2618, 0.6632), (0.0175, 2.2730, 0.6633)]),
+    ];
+    let mut cases: Vec<(f64, f64, f64, f64, f64, f64)> = Vec::new();
+    for (w, row) in map_0346 {
+        cases.extend(row.iter().map(|&(xb, u, f)| (w, xb, 0.0346, u, f, 0.6e-4)));
+    }
+    for (w, row) in extra_0346 {
+        cases.extend(row.iter().map(|&(xb, u, f)| (w, xb, 0.0346, u, f, 0.6e-4)));
+    }
+    let map_06 = [
+        (
+            0.5,
+            [
+                (-0.01, 1.3779, 0.818),
+                (0.0, 1.0033, 0.948),
+                (0.005, 0.5163, 1.034),
+                (0.0125, 0.0423, 1.152),
+                (0.02, 0.5205, 1.350),
+                (0.03, 0.5710, 0.461),
+            ],
+        ),
+        (
+            1.0,
+            [
+                (-0.01, 2.1008, 0.670),
+                (0.0, 2.1774, 0.674),
+                (0.005, 2.2255, 0.678),
+                (0.0125, 2.3376, 0.693),
+                (0.02, 1.4494, 1.512),
+                (0.03, 1.6568, 0.571),
+            ],
+        ),
+        (
+            1.5,
+            [
+                (-0.01, 2.1421, 0.663),
+                (0.0, 2.1941, 0.665),
+                (0.005, 2.2220, 0.666),
+                (0.0125, 2.2675, 0.668),
+                (0.02, 2.3228, 0.671),
+                (0.03, 3.2701, 3.089),
+            ],
+        ),
+        (
+            3.0,
+            [
+                (-0.01, 2.1893, 0.657),
+                (0.0, 2.2094, 0.657),
+                (0.005, 2.2180, 0.657),
+                (0.0125, 2.2286, 0.657),
+                (0.02, 2.2355, 0.656),
+                (0.03, 2.2370, 0.654),
+            ],
+        ),
+    ];
+    for (w, row) in map_06 {
+        cases.extend(row.iter().map(|&(xb, u, f)| (w, xb, 0.06, u, f, 0.6e-3)));
+    }
+    for (w, xb, rb, u, f, omega_tol) in cases {
+        let what = format!("ω_β {w}, x_β {xb}, r_β {rb}");
+        let got = run(&reference_case(w, xb, rb), SectionAero::Theodorsen, &sweep()).flutter.expect("flutter");
+        close(&format!("{what}: U_F"), got.speed, u, 0.6e-4);
+        close(&format!("{what}: ω_F"), got.frequency, f, omega_tol);
+    }
+    // And the configuration refuses the inadmissible corner of the requested grid.
+    for xb in [0.02, 0.03] {
+        let e = Case::of_purpose(&reference_case(1.5, xb, 0.0346), Purpose::Steady).expect_err("indefinite inertia");
+        assert_eq!(e.parameter(), Some("flap.gyration"), "x_β {xb}: {e}");
+    }
+}
