@@ -276,6 +276,23 @@ mod tests {
     }
 
     #[test]
+    fn steady_hinge_moments_match_a_vortex_lattice() {
+        // The steady hinge moment coefficients on the flap's chord (1 − c)b, trailing edge
+        // down positive, C_h = M_β/(½ρU²(1 − c)²b²): of α, −T₁₂ U²α; of β,
+        // −(T₅ − T₄T₁₀ + T₁₀T₁₂)U²β/π. Against an independent 2-D vortex lattice (hinge on
+        // a box edge, 20/40/80 boxes, Richardson-extrapolated; it recovers thin-airfoil
+        // theory's c_lβ to 3e-5): c_lβ 3.45462, C_hα −0.49942, C_hβ −0.92293 at c = 0.6.
+        let t = FlapFunctions::new(0.6, -0.2);
+        let l = t.loads();
+        let steady = |r: usize, col: usize| l.stiffness[r][col] + 2.0 * PI * l.rows[r] * l.angle[col];
+        let per_flap_chord = 0.5 * (1.0 - t.c) * (1.0 - t.c);
+        let (c_h_alpha, c_h_beta) = (-steady(2, 1) / per_flap_chord, -steady(2, 2) / per_flap_chord);
+        assert!((t.lift_slope() - 3.45462).abs() < 1e-4, "{}", t.lift_slope());
+        assert!((c_h_alpha + 0.49942).abs() < 1e-4, "C_hα {c_h_alpha}");
+        assert!((c_h_beta + 0.92293).abs() < 1e-4, "C_hβ {c_h_beta}");
+    }
+
+    #[test]
     fn high_frequency_damping_is_the_wake_s_alone() {
         // As k → ∞ (C → ½) the power the section gives the fluid per cycle is πU|wᵀq̇|²
         // (w = `rate`): the symmetric part of the whole damping, non-circulatory plus
