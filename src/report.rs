@@ -79,12 +79,41 @@ pub struct Report {
     /// A free flap's steady derivatives and which branch is its own.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub flap: Option<crate::aeroelastic::control::FlapSummary>,
+    /// With a free flap: the 2-D typical section in plunge, pitch and flap with
+    /// Theodorsen's flap theory (docs/method.md §7), the 3-D wing's strip-limit reference.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub section: Option<SectionSummary>,
     /// With a feedback law: the open loop's flutter point and divergence speed (the rest
     /// of the report is the closed loop's).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub open_loop: Option<crate::model::OpenLoop>,
     /// The configuration analysed, completed with the defaults.
     pub config: Config,
+}
+
+/// The 2-D section's flutter point with a free flap ([`Report::section`]).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct SectionSummary {
+    /// Its flutter point (Theodorsen, p-k), if any up to the sweep's last speed.
+    pub flutter: Option<FlutterPoint>,
+    /// What its flutter branch is like: "bending", "torsion" or "flap".
+    pub label: Option<String>,
+    /// Its divergence speed.
+    pub divergence: Option<f64>,
+}
+
+impl SectionSummary {
+    /// The section of `case` where its flap is free (`None` otherwise, or where the
+    /// section's analysis fails: the 3-D result stands without it).
+    pub fn of(case: &crate::case::Case) -> Option<Self> {
+        use crate::reference::typical_section::{analyze, SectionAero};
+        if !case.config().flap.is_free() {
+            return None;
+        }
+        let r = analyze(case, SectionAero::Theodorsen, &case.config().speeds.values()).ok()?;
+        let label = r.flutter.as_ref().map(|f| r.label(f.branch).to_string());
+        Some(SectionSummary { flutter: r.flutter, label, divergence: r.divergence })
+    }
 }
 
 /// The factor on V_D up to which an analysis must show freedom from flutter and
@@ -260,6 +289,7 @@ impl Report {
             margin,
             si: None,
             flap: result.flap,
+            section: SectionSummary::of(case),
             open_loop: result.open_loop,
             config: config.clone(),
         };

@@ -82,6 +82,7 @@ export function show(graphs = true) {
   $('row-rom').hidden = f?.rom_speed == null;
   $('urom').textContent = f?.rom_speed == null ? '–' : fmt(f.rom_speed);
   $('ud').textContent = r.divergence == null ? 'none' : fmt(r.divergence);
+  showFlap(r);
   $('uf2d').textContent = section?.flutter ? fmt(section.flutter.speed) : section ? 'none' : last.sectionError?.message ?? '–';
   $('row-wing').hidden = !wing;
   $('ufwing').textContent = wing?.flutter ? fmt(wing.flutter.speed) : 'none';
@@ -97,6 +98,24 @@ export function show(graphs = true) {
   $('csv').disabled = false;
   $('json').disabled = false;
   if (graphs) redraw();
+}
+
+// A free flap: its steady derivatives, its branch and how well it reaches the branches;
+// with a feedback law the open loop's flutter point (the rest is the closed loop's).
+function showFlap(r) {
+  const o = r.open_loop;
+  $('row-open').hidden = !o;
+  if (o) {
+    const f = o.flutter;
+    $('open').innerHTML = `${f ? `U<sub>F</sub> = ${fmt(f.speed)}, branch ${f.branch}` : 'no flutter in the sweep'}; U<sub>D</sub> = ${o.divergence == null ? 'none' : fmt(o.divergence)} <span class="unit">bω<sub>θ</sub></span>`;
+  }
+  const flap = r.flap;
+  $('row-flap').hidden = !flap;
+  if (!flap) return;
+  const d = flap.derivatives;
+  const reach = flap.reach.map((x, i) => `${i + 1}: ${fmt(x, 2)}`).join(', ');
+  $('flap').innerHTML = `dC<sub>L</sub>/dβ = ${fmt(d.lift)}, dC<sub>h</sub>/dβ = ${fmt(d.hinge)} per rad; branch ${flap.branch} is the flap's` +
+    (flap.reach_speed == null ? '' : `; reach into the open loop's branches at U = ${fmt(flap.reach_speed)}: ${reach}`);
 }
 
 // U_F/V_D and whether it clears 1.2 V_D (14 CFR 23.629(c)), with a design dive speed:

@@ -97,6 +97,18 @@ fn write_text(out: &mut dyn Write, case: &Case, report: &Report, unstable_at_sta
             "  flap       dC_L/dβ = {:.4}, dC_h/dβ = {:.4}, dC_h/dα = {:.4} per rad (steady; dC_L/dα = {:.4}); branch {} is the flap's",
             d.lift, d.hinge, d.hinge_alpha, d.lift_alpha, f.branch
         )?;
+        if let Some(sec) = &report.section {
+            let point = sec.flutter.as_ref().map_or("no flutter in the sweep".to_string(), |p| {
+                format!(
+                    "U_F = {:.4} bω_θ, ω_F = {:.4} ω_θ, branch {} ({})",
+                    p.speed,
+                    p.frequency,
+                    p.branch,
+                    sec.label.as_deref().unwrap_or("")
+                )
+            });
+            writeln!(out, "  2-D section with the flap (Theodorsen): {point}")?;
+        }
         if let Some(u) = f.reach_speed {
             let reach: Vec<String> = f.reach.iter().enumerate().map(|(i, r)| format!("{} {r:.3}", i + 1)).collect();
             writeln!(out, "  flap reach into the open loop's branches at U = {u:.4}: {}", reach.join(", "))?;
