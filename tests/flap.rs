@@ -221,3 +221,28 @@ fn the_flap_s_reach_is_the_first_order_shift_a_gain_gives_each_root() {
         assert!((moved / predicted - 1.0).abs() < 1e-3, "branch {}: moved {moved}, predicted {predicted}", j + 1);
     }
 }
+
+#[test]
+fn a_long_wing_with_a_full_span_flap_tends_to_strip_theory_open_and_closed_loop() {
+    // An independent strip theory (the same beam with the flap's degree of freedom,
+    // Theodorsen's loads with the flap on every strip, the command through the hinge
+    // spring, U-g with g = 0; converged in the modes to 1e-5) for the default wing with
+    // c_f 0.2 over the whole span, ω_β/ω_θ 1.5, x_β 0.0125, r_β 0.0346: U_F = 2.3575 open
+    // loop, 2.4210 with β_c = +1·θ(L), 2.2982 with −1·θ(L). AR 100 within 1 % (measured
+    // +0.08 %, +0.35 %, −0.07 %; the plain wing's own strip limit is within 0.5 %,
+    // tests/flutter.rs), and the law moves U_F the way strip theory says.
+    let mut cfg = flapped(100.0, 0.2, [0.0, 1.0]);
+    cfg.speeds = bemrom::config::SpeedRange { min: 0.5, max: 5.0, count: 46 };
+    let mut last = None;
+    for (gain, strip) in [(-1.0, 2.2982), (0.0, 2.3575), (1.0, 2.4210)] {
+        cfg.feedback.tip_twist = gain;
+        let r = run(&cfg);
+        let u = r.sweep.flutter.as_ref().unwrap().speed;
+        assert!((u / strip - 1.0).abs() < 0.01, "g_θ {gain}: U_F {u} against strip theory's {strip}");
+        if let Some(previous) = last {
+            assert!(u > previous, "U_F rises with the twist gain: {u} after {previous}");
+        }
+        assert_eq!(r.open_loop.is_some(), gain != 0.0);
+        last = Some(u);
+    }
+}
