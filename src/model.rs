@@ -63,6 +63,10 @@ pub struct OpenLoop {
     pub flutter: Option<crate::aeroelastic::FlutterPoint>,
     /// The open loop's divergence speed.
     pub divergence: Option<f64>,
+    /// The open loop's structural branches (U-g and U-ω data), to draw beside the
+    /// closed loop's.
+    #[serde(default)]
+    pub branches: Vec<crate::aeroelastic::Branch>,
 }
 
 /// The beam's n_q lowest modes of a case.
@@ -265,11 +269,12 @@ impl Model {
         }
         let open_loop = match loop_closed {
             true => {
-                let mut open = crate::aeroelastic::flutter::sweep(&s.system, &speeds, false)?.flutter;
-                if let Some(f) = open.as_mut() {
+                let open = crate::aeroelastic::flutter::sweep(&s.system, &speeds, false)?;
+                let mut flutter = open.flutter;
+                if let Some(f) = flutter.as_mut() {
                     self.refine(f, false);
                 }
-                Some(OpenLoop { flutter: open, divergence: s.system.divergence_speed() })
+                Some(OpenLoop { flutter, divergence: s.system.divergence_speed(), branches: open.branches })
             }
             false => None,
         };

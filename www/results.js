@@ -54,6 +54,7 @@ function overlays() {
   return {
     section: $('ov-section').checked ? last.section : null,
     wingAlone: $('ov-wing').checked ? last.wing : null,
+    openLoop: $('ov-open').checked ? (last.analysis.open_loop ?? null) : null,
     selected: modeView.selected(),
     // A wing in SI units: the speed axis in m/s TAS.
     reference: last.reference ?? null,
@@ -210,6 +211,7 @@ function downloadJson() {
 export function init() {
   $('ov-section').addEventListener('change', redraw);
   $('ov-wing').addEventListener('change', redraw);
+  $('ov-open').addEventListener('change', redraw);
   $('csv').addEventListener('click', () => download('bemrom-flutter.csv', 'text/csv', branchesCsv(last.analysis)));
   $('ss-download').addEventListener('click', downloadStateSpace);
   $('json').addEventListener('click', downloadJson);

@@ -299,6 +299,9 @@ pub struct PlotOverlays {
     section: Option<PlotData>,
     #[serde(rename = "wingAlone")]
     wing_alone: Option<PlotData>,
+    /// A closed loop's analysis: its `open_loop` (the plant without the feedback law).
+    #[serde(rename = "openLoop")]
+    open_loop: Option<PlotData>,
     selected: Option<SelectedData>,
     /// `"damping"`: the U-g graph alone; `"both"` (the default) both graphs.
     graphs: Option<GraphsChoice>,
@@ -328,6 +331,7 @@ pub fn plots(canvas: &HtmlCanvasElement, data: &PlotData, overlays: &PlotOverlay
     let view = Overlays {
         section: overlays.section.as_ref().map(|s| s.curves()),
         wing_alone: overlays.wing_alone.as_ref().map(|s| s.curves()),
+        open_loop: overlays.open_loop.as_ref().map(|s| s.curves()),
         damping_only: overlays.graphs == Some(GraphsChoice::Damping),
         speed_axis: overlays.reference.as_ref().and_then(crate::render::graphs::SpeedAxis::tas),
     };

@@ -107,6 +107,9 @@ pub struct Overlays<'a> {
     pub section: Option<Curves<'a>>,
     /// The wing alone beside a wing-body analysis: dotted.
     pub wing_alone: Option<Curves<'a>>,
+    /// The open loop beside a closed loop's analysis (a feedback law through the flap):
+    /// dash-dotted.
+    pub open_loop: Option<Curves<'a>>,
     /// The U-g graph alone, across the whole sheet (an embedded element's compact view);
     /// both graphs when false.
     pub damping_only: bool,
@@ -142,6 +145,7 @@ impl SpeedAxis {
 
 const SECTION_DASH: [f64; 2] = [7.0, 4.0];
 const WING_DASH: [f64; 2] = [2.0, 3.0];
+const OPEN_DASH: [f64; 4] = [9.0, 3.0, 2.0, 3.0];
 const LEGEND_ROW: f64 = 20.0;
 /// Margins of a graph in its cell: left (tick labels and axis label), right, top
 /// (title), bottom (tick labels and axis label).
@@ -250,6 +254,9 @@ pub(crate) fn plan(main: &Curves, overlays: &Overlays, width: f64, height: f64, 
     }
     if overlays.wing_alone.is_some() {
         legend.push((Sample::Line(Stroke::solid("#666", 1.6).dashed(&WING_DASH)), "wing alone".into()));
+    }
+    if overlays.open_loop.is_some() {
+        legend.push((Sample::Line(Stroke::solid("#666", 1.6).dashed(&OPEN_DASH)), "open loop (no feedback)".into()));
     }
     if main.flutter.is_some() {
         legend.push((Sample::Marker(Shape::Circle), "flutter point".into()));
@@ -421,6 +428,9 @@ fn graph(fig: &mut Figure, kind: Kind, title: &str, f: &Frame, main: &Curves, ov
     if let Some(s) = &overlays.section {
         curves(fig, f, s, kind, &Stroke::solid(INK, 1.6).dashed(&SECTION_DASH).alpha(0.5));
     }
+    if let Some(o) = &overlays.open_loop {
+        curves(fig, f, o, kind, &Stroke::solid(INK, 1.6).dashed(&OPEN_DASH).alpha(0.55));
+    }
     if let Some(vd) = main.design_dive_speed {
         design_speed_markers(fig, f, vd);
     }
@@ -432,7 +442,7 @@ fn graph(fig: &mut Figure, kind: Kind, title: &str, f: &Frame, main: &Curves, ov
     }
     fig.push(Primitive::EndClip);
     let at = |p: &Mark| (f.sx(p.speed), if kind == Kind::Damping { f.sy(0.0) } else { f.sy(p.frequency) });
-    let marked = [(&overlays.section, "2-D"), (&overlays.wing_alone, "wing alone")];
+    let marked = [(&overlays.section, "2-D"), (&overlays.wing_alone, "wing alone"), (&overlays.open_loop, "open loop")];
     let marked = marked.iter().filter_map(|(set, name)| set.as_ref().and_then(|s| s.flutter).map(|p| (p, *name)));
     for (slot, (p, name)) in marked.enumerate() {
         let (x, y) = at(&p);
@@ -700,6 +710,31 @@ mod tests {
         assert_eq!(fig.texts().filter(|t| t.string().starts_with("branch ")).count(), 4);
         assert!(fig.texts().any(|t| t.string() == "branch 1"));
         assert!(!fig.texts().any(|t| t.string() == "flutter point"));
+    }
+
+    #[test]
+    fn the_open_loop_is_drawn_dash_dotted_with_its_flutter_point() {
+        let (branches, f) = (sweep(false), flutter());
+        let main = Curves::sweep(&branches, Some(&f));
+        let open_point = FlutterPoint::crossing(0.8 * f.speed, f.frequency, f.branch);
+        let open = Curves::sweep(&branches, Some(&open_point));
+        let overlays = Overlays { open_loop: Some(open), ..Overlays::default() };
+        let fig = ug_uw_figure(&main, &overlays, 1000.0, 460.0, None);
+        let count = |s: &str| fig.texts().filter(|t| t.string() == s).count();
+        assert_eq!(count("open loop (no feedback)"), 1);
+        let callout = format!("open loop UF = {:.3}", open_point.speed);
+        assert_eq!(count(&callout), 1, "{:?}", fig.texts().map(|t| t.string()).collect::<Vec<_>>());
+        // Its curves in both graphs and its legend sample, one per branch plus one.
+        let dashed = fig
+            .items
+            .iter()
+            .filter(|p| matches!(p, Primitive::Polyline { stroke, .. } if stroke.dash == OPEN_DASH))
+            .count();
+        assert!(dashed > 2 * branches.len(), "{dashed}");
+        inside(&fig);
+        // Without it: none of these.
+        let fig = ug_uw_figure(&main, &Overlays::default(), 1000.0, 460.0, None);
+        assert!(!fig.texts().any(|t| t.string().starts_with("open loop")));
     }
 
     fn assert_disjoint(boxes: &[[f64; 4]]) {

@@ -75,7 +75,7 @@ export interface BemromAnalysis {
     reach: number[]; reach_speed?: number;
   };
   /** With a feedback law: the open loop's flutter point and divergence (the rest is the closed loop's). */
-  open_loop?: { flutter: BemromFlutterPoint | null; divergence: number | null };
+  open_loop?: BemromOpenLoop;
 }
 /** What typicalSection returns: flutter (null if none up to speeds.max), divergence
  *  U_D/(bω_θ) (null when 1 + 2a ≤ 0), and the two branches, bending-like (mode 1) then
@@ -144,11 +144,19 @@ export interface BemromTimeResponse {
   eigenvalue: [number, number]; branch: number;
 }
 /** Curves drawn dashed/lighter under the analysis by drawPlots. */
+/** With a feedback law: the open loop's flutter point, divergence and branches. */
+export interface BemromOpenLoop {
+  flutter: BemromFlutterPoint | null;
+  divergence: number | null;
+  branches: BemromBranch[];
+}
 export interface BemromOverlays {
   /** typicalSection(config, "theodorsen"): the 2-D strip-theory limit. */
   section?: BemromSectionResult | null;
   /** The wing alone (body_diameter_ratio 0) beside a wing-body analysis. */
   wingAlone?: BemromAnalysis | null;
+  /** A closed loop's open_loop (the plant without its feedback law): dash-dotted. */
+  openLoop?: BemromOpenLoop | null;
   /** A root ringed on both graphs (the mode view's). */
   selected?: { speed: number; damping: number; frequency: number } | null;
   /** "damping": the U-g graph alone across the canvas; "both" (the default): U-g and U-ω. */

@@ -63,7 +63,9 @@ fn svg(case: &Case, r: &FlutterResult) -> String {
         .with_frequencies(&r.frequencies)
         .with_design_dive_speed(vd);
     let speed_axis = case.si().and_then(bemrom::render::SpeedAxis::tas);
-    let overlays = bemrom::render::Overlays { speed_axis, ..Default::default() };
+    // With a feedback law the open loop is drawn under the closed loop's curves.
+    let open_loop = r.open_loop.as_ref().map(|o| bemrom::render::Curves::sweep(&o.branches, o.flutter.as_ref()));
+    let overlays = bemrom::render::Overlays { speed_axis, open_loop, ..Default::default() };
     let figure = bemrom::render::ug_uw_figure(&curves, &overlays, 1000.0, 460.0, Some(&title));
     bemrom::render::svg::to_svg(&figure)
 }
