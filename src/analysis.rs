@@ -171,5 +171,5 @@ pub fn state_space_of(
             })?
         }
     };
-    Ok(crate::aeroelastic::export::state_space(model.system(), model.modes(), u)?.with_feedback(&cfg.feedback))
+    Ok(crate::aeroelastic::export::state_space(model.plant(), model.modes(), u)?.with_feedback(&cfg.feedback))
 }

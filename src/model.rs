@@ -27,7 +27,7 @@ use faer::c64;
 use crate::aero::model::{AeroModel, AeroOptions};
 use crate::aeroelastic::coupling::Coupling;
 use crate::aeroelastic::mode_shape::{root_mode, RootContext, RootMode};
-use crate::aeroelastic::state_space::{AeroelasticModel, PanelLoads, SteadyLoads};
+use crate::aeroelastic::state_space::{AeroelasticModel, PanelLoads, SteadyLoads, StructuralFeedback};
 use crate::aeroelastic::time_response::{free_response, TimeResponse, TimeResponseSpec};
 use crate::case::Case;
 use crate::config::schema::{rebuilds_between, Rebuilds};
@@ -101,6 +101,9 @@ struct Structure {
     /// without one): what the sweep and the flutter point are of; `system` stays the
     /// open-loop plant (the export's, the open-loop flutter point's).
     closed: Option<AeroelasticModel>,
+    /// The plant with a lagged actuator's states, the command's path (`None`: the
+    /// actuator is ideal and `system` is the plant).
+    plant: Option<AeroelasticModel>,
     /// The full-order flutter matrix's parts, formed the first time a sweep of this
     /// structure has a flutter point, then kept (a change of the speeds alone reuses them);
     /// the open loop's and, with feedback, the closed loop's.
@@ -132,12 +135,20 @@ impl Structure {
         let loads = PanelLoads::new(aero, &coupling);
         let damping = vec![cfg.structural_damping; modes.count()];
         let system = AeroelasticModel::with_parts(aero, steady, &modes, &coupling, &loads, &damping, 1.0);
-        let closed = crate::aeroelastic::control::feedback(&modes, &cfg.feedback).map(|fb| system.closed(fb));
+        let law = crate::aeroelastic::control::feedback(&modes, &cfg.feedback, &cfg.actuator);
+        // A lagged actuator's states belong to the plant (the flap command's path), the
+        // law's gains to the closed loop.
+        let plant = law.as_ref().filter(|f| f.states() > 0).map(|f| {
+            let zero = vec![0.0; f.position.len()];
+            system.closed(StructuralFeedback { position: zero.clone(), rate: zero, ..f.clone() })
+        });
+        let closed = law.filter(|f| f.is_active()).map(|fb| system.closed(fb));
         Ok(Structure {
             modes,
             coupling,
             loads,
             system,
+            plant,
             closed,
             harmonic: std::sync::OnceLock::new(),
             harmonic_closed: std::sync::OnceLock::new(),
@@ -243,6 +254,13 @@ impl Model {
         &self.structure.system
     }
 
+    /// The open-loop plant as exported: [`Model::system`] with a lagged actuator's
+    /// states, through which the flap command acts (the system itself where the
+    /// actuator is ideal, or there is no free flap).
+    pub fn plant(&self) -> &AeroelasticModel {
+        self.structure.plant.as_ref().unwrap_or(&self.structure.system)
+    }
+
     /// The system with the configuration's feedback law closed through its flap: what
     /// the sweep is of, where there is one ([`Model::system`] is then the open-loop plant).
     pub fn closed_loop(&self) -> Option<&AeroelasticModel> {
@@ -286,7 +304,7 @@ impl Model {
         };
         if let (Some(summary), Some(f)) = (flap.as_mut(), plant_flutter) {
             let u = f.rom_speed.unwrap_or(f.speed);
-            let roots = self.branch_roots(u)?;
+            let roots = crate::aeroelastic::flutter::branch_roots_at(&s.system, &speeds, u)?;
             if let Some(reach) = crate::aeroelastic::control::reach(&s.system, &s.modes, u, &roots) {
                 (summary.reach, summary.reach_speed) = (reach, Some(u));
             }
@@ -341,7 +359,12 @@ impl Model {
     /// The branches' roots at speed `u` > 0, followed from U ≈ 0 over the
     /// configuration's speeds as the sweep follows them (λ/ω_θ; entry b is mode b + 1).
     pub fn branch_roots(&self, u: f64) -> Result<Vec<c64>> {
-        crate::aeroelastic::flutter::branch_roots_at(&self.structure.system, &self.case.config().speeds.values(), u)
+        crate::aeroelastic::flutter::branch_roots_at(self.swept(), &self.case.config().speeds.values(), u)
+    }
+
+    /// The system the sweep is of: the closed loop where there is one, else the plant.
+    fn swept(&self) -> &AeroelasticModel {
+        self.structure.closed.as_ref().unwrap_or(&self.structure.system)
     }
 
     /// The root of `branch` (its in-vacuo mode, 1 = the lowest) at speed `u`: its
@@ -351,7 +374,7 @@ impl Model {
     /// the beam from root (0) to tip (1, the default).
     pub fn root(&self, u: f64, branch: usize, station: Option<f64>) -> Result<RootMode> {
         let s = &self.structure;
-        let nq = s.modes.count();
+        let (nq, na) = (s.modes.count(), s.system.na());
         if branch < 1 || branch > nq {
             return Err(Error::invalid("branch", branch, format!("a branch in [1, {nq}] (struct_modes)")));
         }
@@ -366,19 +389,20 @@ impl Model {
             // In vacuo: q = e_b, q̇ = iω_b q, no aerodynamic state.
             let w = s.modes.frequencies[branch - 1];
             let lambda = c64::new(0.0, w);
-            let mut x = vec![c64::new(0.0, 0.0); 2 * nq + s.system.na()];
+            let mut x = vec![c64::new(0.0, 0.0); 2 * nq + na];
             x[branch - 1] = lambda;
             x[nq + branch - 1] = c64::new(1.0, 0.0);
             (lambda, x)
         } else {
             let tracked = self.branch_roots(u)?[branch - 1];
-            let a = s.system.state_matrix(u);
+            let a = self.swept().state_matrix(u);
             let e = a.eigen().map_err(|e| Error::Numerical { what: format!("eigenvalues at U = {u}: {e:?}") })?;
             let vals = e.S().column_vector();
             let j = (0..a.nrows())
                 .min_by(|&i, &k| (vals[i] - tracked).norm().total_cmp(&(vals[k] - tracked).norm()))
                 .ok_or_else(|| Error::Numerical { what: "no eigenvalues".into() })?;
-            (vals[j], (0..a.nrows()).map(|i| e.U()[(i, j)]).collect())
+            // [q̇, q, c]: an actuator's states, last, are not the wing's motion.
+            (vals[j], (0..2 * nq + na).map(|i| e.U()[(i, j)]).collect())
         };
         let beam = &s.modes.beam;
         let ctx = RootContext {
@@ -398,10 +422,10 @@ impl Model {
         let s = &self.structure;
         let nq = s.modes.count();
         let q0 = initial.coordinates(&s.modes, &s.system.ks, spec.amplitude).map_err(|e| vec![e])?;
-        let n = 2 * nq + s.system.na();
-        let mut x0 = vec![0.0; n];
+        let system = self.swept();
+        let mut x0 = vec![0.0; system.states()];
         x0[nq..2 * nq].copy_from_slice(&q0);
-        let a = s.system.state_matrix(spec.speed);
+        let a = system.state_matrix(spec.speed);
         let dt = 2.0 * std::f64::consts::PI / spec.samples_per_period as f64;
         let xs = free_response(&a, &x0, dt, spec.steps()).map_err(|e| vec![e])?;
         let shapes: Vec<_> = (0..nq).map(|i| s.modes.at(i, s.modes.beam.length)).collect();

@@ -461,3 +461,63 @@ fn the_margin_is_u_f_over_v_d_against_1_2() {
     assert!((f(&r["si"]["design_dive_speed"]["eas"]) - 20.0).abs() <= 1e-12 * 20.0);
     let _ = std::fs::remove_file(file);
 }
+
+#[test]
+fn numpy_s_closed_loop_from_the_exported_plant_and_k_is_the_sweep_s() {
+    // A free flap with a tip-twist and a twist-rate law through a first-order actuator:
+    // the Python file's A + b K C (b the flap command's column of B), eigenvalues by
+    // numpy, equals the closed-loop sweep's roots at that speed (1e-9 as above: two
+    // routes to the same matrix, round-off of LAPACK's against faer's eigenvalues).
+    let law = [
+        "--set",
+        "flap.chord_fraction=0.2",
+        "--set",
+        "feedback.tip_twist=1.5",
+        "--set",
+        "feedback.tip_twist_rate=0.3",
+        "--set",
+        "actuator.model=first-order",
+        "--set",
+        "actuator.bandwidth=4",
+    ];
+    let mut extra = vec!["--speeds", "0.5:4:8", "--all-roots", "--format", "json"];
+    extra.extend(law);
+    let sweep = json(&args("flutter", &extra));
+    let k = 3;
+    let u = sweep["branches"][0]["speed"][k].as_f64().expect("a speed");
+    let roots: Vec<[f64; 2]> = sweep["roots"][k]
+        .as_array()
+        .expect("roots at every speed")
+        .iter()
+        .map(|z| [z[0].as_f64().expect("re"), z[1].as_f64().expect("im")])
+        .collect();
+    let file = temp("closed.py");
+    let speed = format!("{u:?}");
+    let mut extra = vec!["--speeds", "0.5:4:8", "--speed", &speed, "--format", "python", "--output"];
+    extra.push(file.to_str().expect("path"));
+    extra.extend(law);
+    ok(&args("state-space", &extra));
+    let text = std::fs::read_to_string(&file).expect("the file");
+    assert!(text.contains("\nK = np.array(["), "the gains in the file");
+    assert!(text.contains("\"flap_reference\""), "the actuator's state in the file");
+    let Some(python) = python_with_numpy() else { return };
+    let check = format!(
+        "import runpy, numpy as np\n\
+         m = runpy.run_path({:?})\n\
+         j = m['inputs'].index('flap_command')\n\
+         for z in np.linalg.eigvals(m['A'] + np.outer(m['B'][:, j], m['K'] @ m['C'])):\n    \
+         print(repr(float(z.real)), repr(float(z.imag)))",
+        file.to_str().expect("path")
+    );
+    let out = Command::new(&python).args(["-c", &check]).output().expect("python runs");
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let printed: Vec<[f64; 2]> = String::from_utf8_lossy(&out.stdout)
+        .lines()
+        .map(|l| {
+            let v: Vec<f64> = l.split_whitespace().map(|x| x.parse().expect("a float")).collect();
+            [v[0], v[1]]
+        })
+        .collect();
+    same_spectrum(&printed, &roots, 1e-9, "numpy's closed loop against the sweep's roots");
+    let _ = std::fs::remove_file(file);
+}

@@ -5,7 +5,7 @@
 use bemrom::aeroelastic::control::{derivatives, FlapDerivatives};
 use bemrom::analysis::{beam_of, flutter, AeroModel, AeroOptions, FlutterResult};
 use bemrom::case::Case;
-use bemrom::config::{Config, FlapHinge, MeshSpec};
+use bemrom::config::{Actuator, ActuatorModel, Config, FlapHinge, MeshSpec};
 
 fn flapped(aspect_ratio: f64, chord_fraction: f64, span: [f64; 2]) -> Config {
     let mut cfg = Config { aspect_ratio, ..Config::default() };
@@ -97,7 +97,8 @@ fn the_flap_command_turns_the_flap_alone_at_rest() {
     // by β_c and the beam stays. With every mode kept (4 elements, 13 degrees of
     // freedom) the modal sum Σ K_β φ_β,i²/ω_i² is that 1 to round-off; the exported
     // system's static gain from flap_command to flap_angle at U = 1e-4 equals it to the
-    // air's O(ρU²K_a/K_s) ≈ 1e-7, and the hinge moment K_β(β_c − β) is then nil.
+    // air's O(ρU²K_a/K_s) ≈ 1e-7, and the hinge moment K_β(β_c − β) is then nil; so too
+    // through a lagged actuator, whose static gain a(0) is 1.
     let mut cfg = flapped(2.0, 0.2, [0.5, 1.0]);
     (cfg.beam_elements, cfg.struct_modes) = (4, 13);
     let case = Case::of(&cfg).unwrap();
@@ -105,7 +106,25 @@ fn the_flap_command_turns_the_flap_alone_at_rest() {
     let kb = modes.beam.hinge_stiffness();
     let sum: f64 = (0..13).map(|i| kb * modes.flap_rotation(i).powi(2) / modes.frequencies[i].powi(2)).sum();
     assert!((sum - 1.0).abs() < 1e-10, "{sum}");
-    let ss = bemrom::analysis::state_space(&case, Some(1e-4), &mut |_| {}).unwrap();
+    for actuator in actuators() {
+        cfg.actuator = actuator;
+        static_gain_is_one(&Case::of(&cfg).unwrap(), kb);
+    }
+}
+
+/// The ideal actuator, a first-order lag and a second-order one, bandwidth 3 ω_θ.
+fn actuators() -> [Actuator; 3] {
+    [
+        Actuator::default(),
+        Actuator { model: ActuatorModel::FirstOrder, bandwidth: 3.0, damping: 0.7 },
+        Actuator { model: ActuatorModel::SecondOrder, bandwidth: 3.0, damping: 0.5 },
+    ]
+}
+
+fn static_gain_is_one(case: &Case, kb: f64) {
+    let ss = bemrom::analysis::state_space(case, Some(1e-4), &mut |_| {}).unwrap();
+    let lagged = case.config().actuator.states();
+    assert_eq!(ss.states.len(), 2 * 13 + ss.states.iter().filter(|s| s.starts_with("c_")).count() + lagged);
     let m = |rows: &Vec<Vec<f64>>| faer::Mat::from_fn(rows.len(), rows[0].len(), |i, j| rows[i][j]);
     let (a, b, c, d) = (m(&ss.a), m(&ss.b), m(&ss.c), m(&ss.d));
     let input = ss.inputs.iter().position(|n| n == "flap_command").unwrap();
@@ -128,7 +147,14 @@ fn the_closed_loop_is_the_exported_plant_with_its_gains() {
     cfg.feedback.tip_deflection = -0.4;
     cfg.feedback.tip_twist_rate = 0.7;
     cfg.feedback.tip_deflection_rate = 0.2;
-    let case = Case::of(&cfg).unwrap();
+    for actuator in actuators() {
+        cfg.actuator = actuator;
+        closed_loop_is_a_plus_bkc(&cfg);
+    }
+}
+
+fn closed_loop_is_a_plus_bkc(cfg: &Config) {
+    let case = Case::of(cfg).unwrap();
     let model = bemrom::model::Model::build(&case, &mut |_| {}).unwrap();
     let closed = model.closed_loop().expect("a closed loop");
     for u in [0.5, 2.0, 3.5] {
@@ -244,5 +270,111 @@ fn a_long_wing_with_a_full_span_flap_tends_to_strip_theory_open_and_closed_loop(
         }
         assert_eq!(r.open_loop.is_some(), gain != 0.0);
         last = Some(u);
+    }
+}
+
+/// The tip-twist loop β_c = g θ(L) at speed `u`: the closed loop's structural roots,
+/// and the ideal plant's A, the flap command's column b and the tip twist's row c.
+fn twist_loop(cfg: &Config, u: f64) -> (Vec<faer::c64>, faer::Mat<f64>, Vec<f64>, Vec<f64>) {
+    let model = bemrom::model::Model::build(&Case::of(cfg).unwrap(), &mut |_| {}).unwrap();
+    let roots = model.branch_roots(u).unwrap();
+    let mut ideal = cfg.clone();
+    ideal.actuator = Actuator::default();
+    let ss = bemrom::analysis::state_space(&Case::of(&ideal).unwrap(), Some(u), &mut |_| {}).unwrap();
+    let input = ss.inputs.iter().position(|n| n == "flap_command").unwrap();
+    let twist = ss.outputs.iter().position(|n| n == "tip_twist").unwrap();
+    let n = ss.a.len();
+    let a = faer::Mat::from_fn(n, n, |i, j| ss.a[i][j]);
+    (roots, a, (0..n).map(|i| ss.b[i][input]).collect(), ss.c[twist].clone())
+}
+
+#[test]
+fn a_lagged_actuator_s_closed_loop_roots_solve_the_loop_s_characteristic_equation() {
+    // Closing β_c = g θ(L) through an actuator a(p) around the ideal plant (A, b, c)
+    // puts the closed loop's roots where 1 − g a(λ) c (λI − A)⁻¹ b = 0. With a(p) in its
+    // closed forms (ω_a/(p + ω_a); ω_a²/(p² + 2ζω_a p + ω_a²)) and the plant's transfer
+    // by a complex solve, this checks the state augmentation (the actuator's rows and
+    // the q̈ rows' β_a column) against the frequency-domain loop; the residual is
+    // round-off of an n ≈ 36 eigen-decomposition and solve near a root (measured
+    // 3e-13 of the loop's unit gain; bound 1e-9).
+    let mut cfg = flapped(2.0, 0.2, [0.5, 1.0]);
+    cfg.feedback.tip_twist = 2.0;
+    let u = 2.5;
+    for actuator in &actuators()[1..] {
+        cfg.actuator = *actuator;
+        let (roots, a, b, c) = twist_loop(&cfg, u);
+        let n = a.nrows();
+        let (w, z) = (actuator.bandwidth, actuator.damping);
+        for (j, lambda) in roots.iter().enumerate().take(4) {
+            let act = match actuator.model {
+                ActuatorModel::FirstOrder => w / (*lambda + w),
+                _ => faer::c64::new(w * w, 0.0) / (*lambda * *lambda + *lambda * (2.0 * z * w) + w * w),
+            };
+            let zero = faer::c64::new(0.0, 0.0);
+            let m = faer::Mat::from_fn(n, n, |i, k| if i == k { *lambda } else { zero } - a[(i, k)]);
+            let rhs = faer::Mat::from_fn(n, 1, |i, _| faer::c64::new(b[i], 0.0));
+            use faer::linalg::solvers::Solve;
+            let x = m.partial_piv_lu().solve(&rhs);
+            let transfer: faer::c64 = (0..n).map(|i| x[(i, 0)] * c[i]).sum();
+            let residual = (faer::c64::new(1.0, 0.0) - act * transfer * cfg.feedback.tip_twist).norm();
+            assert!(
+                residual < 1e-9,
+                "{:?} branch {}: λ = {lambda}, |1 − g a c(λI − A)⁻¹b| = {residual}",
+                actuator.model,
+                j + 1
+            );
+        }
+    }
+}
+
+#[test]
+fn a_fast_actuator_tends_to_the_ideal_one() {
+    // A first-order lag's phase at the flutter frequency is −ω_F/ω_a to first order, so
+    // U_F approaches the ideal actuator's as 1/ω_a: the gap at ω_a = 1000 is a tenth of
+    // that at 100 (measured 0.100 for the first order; bound 0.12, room for the
+    // O(1/ω_a²) terms), and a second-order lag's phase −2ζω_F/ω_a gives the same order.
+    // The first order's gaps are −0.0078 (ω_a 100) and −0.00078 (1000) with g_θ = 2.
+    let mut cfg = flapped(2.0, 0.2, [0.5, 1.0]);
+    cfg.feedback.tip_twist = 2.0;
+    let ideal = run(&cfg).sweep.flutter.unwrap().speed;
+    for model in [ActuatorModel::FirstOrder, ActuatorModel::SecondOrder] {
+        let gap = |bandwidth: f64| {
+            let mut c = cfg.clone();
+            c.actuator = Actuator { model, bandwidth, damping: 0.7 };
+            run(&c).sweep.flutter.unwrap().speed - ideal
+        };
+        let (slow, fast) = (gap(100.0), gap(1000.0));
+        assert!(slow.abs() > 1e-5 * ideal, "{model:?}: the lag moves U_F: {slow}");
+        assert!(fast.abs() < 0.12 * slow.abs(), "{model:?}: gaps {slow} (ω_a 100) and {fast} (1000)");
+    }
+}
+
+#[test]
+fn a_long_wing_s_actuator_lag_moves_u_f_as_strip_theory_says() {
+    // The strip theory of the test above with the actuator in its flutter determinant,
+    // a(iω)(K_fb + iω C_fb) at p = iω solved for (U, ω) from the ideal actuator's point,
+    // continued in 1/ω_a (frequency domain: no states; computed outside the repository),
+    // β_c = +1·θ(L): ideal 2.4210; first order ω_a 1 and 2: 2.3859,
+    // 2.4050; second order ζ_a 0.5, ω_a 1 and 2: 2.3735, 2.4089. U_F within 1 % as above
+    // (measured +0.23 … +0.41 %), and the lag's shift from the ideal actuator within
+    // 20 % of strip theory's (measured 0.88 … 1.06 of it): the law's own effect, closed
+    // against open loop, differs by 10 % between the two (0.0700 against 0.0635), and a
+    // lead in place of a lag (a(−iω)) would reverse the shift's sign.
+    let mut cfg = flapped(100.0, 0.2, [0.0, 1.0]);
+    cfg.speeds = bemrom::config::SpeedRange { min: 0.5, max: 5.0, count: 46 };
+    cfg.feedback.tip_twist = 1.0;
+    let (ideal, strip_ideal) = (run(&cfg).sweep.flutter.unwrap().speed, 2.4210);
+    for (model, bandwidth, damping, strip) in [
+        (ActuatorModel::FirstOrder, 1.0, 0.7, 2.3859),
+        (ActuatorModel::FirstOrder, 2.0, 0.7, 2.4050),
+        (ActuatorModel::SecondOrder, 1.0, 0.5, 2.3735),
+        (ActuatorModel::SecondOrder, 2.0, 0.5, 2.4089),
+    ] {
+        cfg.actuator = Actuator { model, bandwidth, damping };
+        let u = run(&cfg).sweep.flutter.unwrap().speed;
+        let case = format!("{model:?} ω_a {bandwidth}");
+        assert!((u / strip - 1.0).abs() < 0.01, "{case}: U_F {u} against strip theory's {strip}");
+        let (shift, strip_shift) = (u - ideal, strip - strip_ideal);
+        assert!((shift / strip_shift - 1.0).abs() < 0.2, "{case}: shift {shift} against {strip_shift}");
     }
 }

@@ -19,7 +19,7 @@ use crate::aero::motion::{pitch, plunge, Motion};
 use crate::aero::AeroModel;
 use crate::aeroelastic::coupling::Coupling;
 use crate::aeroelastic::state_space::{AeroelasticModel, PanelLoads, StructuralFeedback};
-use crate::config::Feedback;
+use crate::config::{Actuator, Feedback};
 use crate::geometry::{Component, Mesh, Vec3};
 use crate::structure::beam::{BeamFlap, StructuralModes};
 
@@ -40,23 +40,25 @@ pub struct FlapDerivatives {
     pub chord: f64,
 }
 
-/// The structural terms of the feedback law β_c = g_w w(L) + g_θ θ(L) + g_ẇ ẇ(L) +
-/// g_θ̇ θ̇(L) through the free flap of `modes` (docs/method.md §3.10): the command loads
-/// mode i with K_β φ_β,i β_c, so K_fb = −K_β φ_β (g_w w(L) + g_θ θ(L))ᵀ and C_fb the
-/// same with the rate gains. `None` without a free flap or with every gain 0.
-pub fn feedback(modes: &StructuralModes, law: &Feedback) -> Option<StructuralFeedback> {
+/// The feedback law β_c = g_w w(L) + g_θ θ(L) + g_ẇ ẇ(L) + g_θ̇ θ̇(L) through the free
+/// flap of `modes` and its `actuator` (docs/method.md §3.10): the actuator's output loads
+/// mode i with K_β φ_β,i β_a, and the command reads g_p,j = g_w w_j(L) + g_θ θ_j(L) and
+/// g_r,j the same with the rate gains. `None` without a free flap, or with every gain 0
+/// and an ideal actuator (a lagged one with no law is the plant's: its input's path).
+pub fn feedback(modes: &StructuralModes, law: &Feedback, actuator: &Actuator) -> Option<StructuralFeedback> {
     modes.beam.flap.as_ref()?;
-    if !law.is_active() {
+    if !law.is_active() && actuator.states() == 0 {
         return None;
     }
     let nq = modes.count();
     let kb = modes.beam.hinge_stiffness();
     let tip: Vec<_> = (0..nq).map(|j| modes.at(j, modes.beam.length)).collect();
     let ([gw, gt], [gwr, gtr]) = law.gains();
-    let term = |i: usize, j: usize, g: f64, h: f64| -kb * modes.flap_rotation(i) * (g * tip[j].w + h * tip[j].theta);
     Some(StructuralFeedback {
-        stiffness: Mat::from_fn(nq, nq, |i, j| term(i, j, gw, gt)),
-        damping: Mat::from_fn(nq, nq, |i, j| term(i, j, gwr, gtr)),
+        force: (0..nq).map(|i| kb * modes.flap_rotation(i)).collect(),
+        position: tip.iter().map(|s| gw * s.w + gt * s.theta).collect(),
+        rate: tip.iter().map(|s| gwr * s.w + gtr * s.theta).collect(),
+        actuator: *actuator,
     })
 }
 

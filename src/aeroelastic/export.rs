@@ -118,9 +118,9 @@ fn rows(m: &Mat<f64>) -> Vec<Vec<f64>> {
 /// [`AeroelasticModel::p_r`]: structure (n_q rows), aerodynamics (n_a), q̇ = q̇ (n_q).
 pub fn speed_form(model: &AeroelasticModel) -> [Mat<f64>; 6] {
     let (nq, na) = (model.nq(), model.na());
-    let n = 2 * nq + na;
-    let (s, a, k) = (0, nq, nq + na); // first rows of the three block rows
-    let (vel, pos, aer) = (0, nq, 2 * nq); // first columns: q̇, q, c
+    let n = model.states();
+    let (s, a, k, x) = (0, nq, nq + na, 2 * nq + na); // first rows of the block rows
+    let (vel, pos, aer, act) = (0, nq, 2 * nq, 2 * nq + na); // first columns: q̇, q, c, x_a
     let rho = model.rho;
     let zero = || Mat::<f64>::zeros(n, n);
     let (mut p0, mut p1, mut r0, mut r1, mut r2) = (zero(), zero(), zero(), zero(), zero());
@@ -133,9 +133,9 @@ pub fn speed_form(model: &AeroelasticModel) -> [Mat<f64>; 6] {
             p0[(s + i, pos + j)] = d * model.cs[i];
             p1[(s + i, pos + j)] = rho * model.ca[(i, j)];
             r0[(s + i, pos + j)] = d * model.ks[i];
-            if let Some(fb) = &model.feedback {
-                p0[(s + i, pos + j)] += fb.damping[(i, j)];
-                r0[(s + i, pos + j)] += fb.stiffness[(i, j)];
+            if let Some(fb) = model.feedback.as_ref().filter(|f| f.states() == 0) {
+                p0[(s + i, pos + j)] += fb.damping(i, j);
+                r0[(s + i, pos + j)] += fb.stiffness(i, j);
             }
             r2[(s + i, pos + j)] = rho * model.ka[(i, j)];
         }
@@ -159,17 +159,39 @@ pub fn speed_form(model: &AeroelasticModel) -> [Mat<f64>; 6] {
             r1[(a + r, aer + j)] = model.k_hat[(r, j)];
         }
     }
+    if let Some(fb) = model.feedback.as_ref().filter(|f| f.states() > 0) {
+        // The lagged actuator (AeroelasticModel::p_r): −f β_a on the structure's rows,
+        // ẋ_a − A_a x_a − b_a (g_pᵀ q + g_rᵀ q̇) = 0 on its own.
+        let (aa, b, c) = fb.actuator.realisation();
+        for i in 0..nq {
+            for (m, cm) in c.iter().enumerate() {
+                r0[(s + i, act + m)] = -fb.force[i] * cm;
+            }
+        }
+        for (m, bm) in b.iter().enumerate() {
+            p0[(x + m, act + m)] = 1.0;
+            for (l, aml) in aa[m].iter().enumerate() {
+                r0[(x + m, act + l)] = -aml;
+            }
+            for j in 0..nq {
+                r0[(x + m, pos + j)] = -bm * fb.position[j];
+                r0[(x + m, vel + j)] = -bm * fb.rate[j];
+            }
+        }
+    }
     [p0, p1, r0, r1, r2, e]
 }
 
-/// C: tip deflection, tip twist and the generalised coordinates from the states, and
-/// with a free flap its angle β = Σ φ_β,i q_i and its hinge moment K_β(β_c − β) (the
-/// hinge spring's: what the actuator holds; its β_c part is in D, [`feedthrough`]).
-pub fn output_matrix(modes: &StructuralModes, na: usize) -> Mat<f64> {
-    let nq = modes.count();
+/// C: tip deflection, tip twist and the generalised coordinates from the states of
+/// `model`, and with a free flap its angle β = Σ φ_β,i q_i, its hinge moment
+/// K_β(β_a − β) (the hinge spring's: what the actuator holds; with an ideal actuator
+/// β_a = β_c is in D, [`feedthrough`]; a lagged one's β_a = c_a x_a is a state) and the
+/// tip's rates.
+pub fn output_matrix(model: &AeroelasticModel, modes: &StructuralModes) -> Mat<f64> {
+    let (nq, na) = (modes.count(), model.na());
     let tip = modes.beam.length; // the tip station along the beam
     let flap = modes.beam.flap.is_some();
-    let mut c = Mat::<f64>::zeros(2 + nq + FLAP_OUTPUTS.len() * usize::from(flap), 2 * nq + na);
+    let mut c = Mat::<f64>::zeros(2 + nq + FLAP_OUTPUTS.len() * usize::from(flap), model.states());
     let kb = modes.beam.hinge_stiffness();
     for i in 0..nq {
         let s = modes.at(i, tip);
@@ -184,29 +206,51 @@ pub fn output_matrix(modes: &StructuralModes, na: usize) -> Mat<f64> {
             c[(5 + nq, i)] = s.theta;
         }
     }
+    if let (true, Some(fb)) = (flap, model.feedback.as_ref()) {
+        let (_, _, ca) = fb.actuator.realisation();
+        for (m, cm) in ca.iter().enumerate() {
+            c[(3 + nq, 2 * nq + na + m)] = kb * cm;
+        }
+    }
     c
 }
 
 /// The outputs a free flap adds, after `q_i`.
 pub const FLAP_OUTPUTS: [&str; 4] = ["flap_angle", "hinge_moment", "tip_deflection_rate", "tip_twist_rate"];
 
-/// D: zero but for the hinge moment's K_β β_c with a free flap.
-pub fn feedthrough(modes: &StructuralModes) -> Mat<f64> {
+/// D: zero but for the hinge moment's K_β β_c with a free flap and an ideal actuator.
+pub fn feedthrough(model: &AeroelasticModel, modes: &StructuralModes) -> Mat<f64> {
     let nq = modes.count();
     let flap = usize::from(modes.beam.flap.is_some());
     let mut d = Mat::<f64>::zeros(2 + nq + FLAP_OUTPUTS.len() * flap, nq + flap);
-    if flap == 1 {
+    if flap == 1 && model.nx() == 0 {
         d[(3 + nq, nq)] = modes.beam.hinge_stiffness();
     }
     d
 }
 
-/// The flap command's column of E: the hinge spring's reference β_c loads mode i with
-/// K_β φ_β,i β_c (the generalised force of the moment K_β β_c on the flap), `None`
-/// without a free flap.
+/// The flap command's modal forces through an ideal actuator: the hinge spring's
+/// reference β_c loads mode i with K_β φ_β,i β_c (the generalised force of the moment
+/// K_β β_c on the flap), `None` without a free flap.
 pub fn flap_input(modes: &StructuralModes) -> Option<Vec<f64>> {
     let kb = modes.beam.hinge_stiffness();
     modes.beam.flap.as_ref().map(|_| (0..modes.count()).map(|i| kb * modes.flap_rotation(i)).collect())
+}
+
+/// The flap command's column of E in the rows of [`speed_form`]: [`flap_input`] on the
+/// structure's rows with an ideal actuator, b_a on the actuator's rows with a lagged one.
+pub fn flap_column(model: &AeroelasticModel, modes: &StructuralModes) -> Option<Vec<f64>> {
+    let mut column = vec![0.0; model.states()];
+    match model.feedback.as_ref().filter(|f| f.states() > 0) {
+        Some(fb) => {
+            modes.beam.flap.as_ref()?;
+            let (_, b, _) = fb.actuator.realisation();
+            let x = 2 * model.nq() + model.na(); // the actuator's rows come last
+            column[x..x + b.len()].copy_from_slice(&b);
+        }
+        None => column[..model.nq()].copy_from_slice(&flap_input(modes)?),
+    }
+    Some(column)
 }
 
 /// The system of `model` (whose structural modes are `modes`) at speed `speed`
@@ -217,21 +261,12 @@ pub fn state_space(model: &AeroelasticModel, modes: &StructuralModes, speed: f64
     let a = model.state_matrix(speed);
     let (p, _) = model.p_r(speed);
     let [p0, p1, r0, r1, r2, mut e] = speed_form(model);
-    if let Some(column) = flap_input(modes) {
-        let mut with = Mat::<f64>::zeros(e.nrows(), nq + 1);
-        for i in 0..e.nrows() {
-            for j in 0..nq {
-                with[(i, j)] = e[(i, j)];
-            }
-        }
-        for (i, v) in column.iter().enumerate() {
-            with[(i, nq)] = *v; // the structural rows come first
-        }
-        e = with;
+    if let Some(column) = flap_column(model, modes) {
+        e = Mat::from_fn(e.nrows(), nq + 1, |i, j| if j < nq { e[(i, j)] } else { column[i] });
     }
     let b = p.partial_piv_lu().solve(&e);
-    let c = output_matrix(modes, na);
-    let d = feedthrough(modes);
+    let c = output_matrix(model, modes);
+    let d = feedthrough(model, modes);
     for (name, m) in [("A", &a), ("B", &b), ("C", &c)] {
         if !(0..m.nrows()).all(|i| (0..m.ncols()).all(|j| m[(i, j)].is_finite())) {
             return Err(Error::Numerical {
@@ -243,6 +278,7 @@ pub fn state_space(model: &AeroelasticModel, modes: &StructuralModes, speed: f64
     let mut states = names("qdot", nq);
     states.extend(names("q", nq));
     states.extend(names("c", na));
+    states.extend(["flap_reference", "flap_reference_rate"].iter().take(model.nx()).map(|s| s.to_string()));
     let mut outputs = vec!["tip_deflection".to_string(), "tip_twist".to_string()];
     outputs.extend(names("q", nq));
     let mut inputs = names("Q", nq);
@@ -296,6 +332,9 @@ const UNITS: &str = "dimensionless as in Table 1 (b = 1, rho = 1, omega_theta = 
                      q the coordinates of the mass-normalised in-vacuo modes (M_s = I), Q their generalised forces; \
                      with a flap: flap_command and flap_angle in rad (trailing edge down), hinge_moment in rho*b^5*omega_theta^2";
 
+/// The comment on a feedback law's gains in the MATLAB and Python files.
+const FEEDBACK_COMMENT: &str = "feedback law's gains over the outputs, flap_command = K y; the closed loop:";
+
 /// The matrices of an export in the order they are written, with their comments.
 fn matrices(s: &StateSpace) -> [(&'static str, &'static str, &Vec<Vec<f64>>); 10] {
     let f = &s.speed_form;
@@ -336,7 +375,7 @@ impl StateSpace {
         let mut out = String::new();
         out.push_str(&format!(
             "% bemrom state-space export at U = {} (b*omega_theta)\n\
-             % xdot = A x + B u, y = C x + D u, with x = [qdot; q; c]\n\
+             % xdot = A x + B u, y = C x + D u, with x = [qdot; q; c] (and a lagged flap actuator's states)\n\
              % Units: {}.\n\
              % Rebuild at another speed U:\n\
              %   A_U = -((P0 + U*P1) \\ (R0 + U*R1 + U^2*R2));  B_U = (P0 + U*P1) \\ E;\n\
@@ -360,6 +399,10 @@ impl StateSpace {
             }
             out.push_str("];\n");
         }
+        if let Some(k) = &self.feedback {
+            out.push_str(&format!("% {FEEDBACK_COMMENT}\n%   Acl = A + B(:, end) * K * C;\n"));
+            out.push_str(&format!("K = [{}];\n", k.iter().map(|v| num(*v)).collect::<Vec<_>>().join(", ")));
+        }
         out
     }
 
@@ -369,7 +412,7 @@ impl StateSpace {
         let mut out = String::new();
         out.push_str(&format!(
             "\"\"\"bemrom state-space export at U = {} (b*omega_theta).\n\n\
-             xdot = A x + B u, y = C x + D u, with x = [qdot; q; c].\n\
+             xdot = A x + B u, y = C x + D u, with x = [qdot; q; c] (and a lagged flap actuator's states).\n\
              Units: {}.\n\
              state_matrices(U) rebuilds A and B at another speed from the speed-dependent form.\n\
              \"\"\"\n\nimport numpy as np\n\n",
@@ -390,6 +433,10 @@ impl StateSpace {
                 out.push_str(&format!("    [{}],\n", cells.join(", ")));
             }
             out.push_str("])\n");
+        }
+        if let Some(k) = &self.feedback {
+            out.push_str(&format!("\n# {FEEDBACK_COMMENT}\n#   Acl = A + np.outer(B[:, -1], K @ C)\n"));
+            out.push_str(&format!("K = np.array([{}])\n", k.iter().map(|v| num(*v)).collect::<Vec<_>>().join(", ")));
         }
         out.push_str(
             "\n\ndef state_matrices(U):\n    \

@@ -181,7 +181,9 @@ impl HarmonicFlutter {
                 v += c64::new(self.ks[i] - omega * omega * self.ms[i], omega * self.cs[i]);
             }
             if let Some(fb) = &self.feedback {
-                v += c64::new(fb.stiffness[(i, j)], omega * fb.damping[(i, j)]);
+                // The loop at p = iω: a(iω)(K_fb + iω C_fb) (docs/method.md §3.10).
+                let a = fb.actuator.response(i_omega);
+                v += a * c64::new(fb.stiffness(i, j), omega * fb.damping(i, j));
             }
             v / self.ks[i]
         })

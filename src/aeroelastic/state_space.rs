@@ -140,16 +140,46 @@ pub struct AeroelasticMatrices {
     pub feedback: Option<StructuralFeedback>,
 }
 
-/// What a static output-feedback law through a flap adds to the structure's equations
-/// (docs/method.md §3.10): the command β_c = G_p y_p + G_r ẏ_p loads the modes through
-/// the hinge spring, K_β φ_β β_c, so moved to the left it is a stiffness and a damping,
-/// K_s + K_fb and C_s + C_fb, both n_q × n_q and not symmetric.
+/// A static output-feedback law closed through a flap's actuator (docs/method.md §3.10):
+/// the command β_c = g_pᵀ q + g_rᵀ q̇ drives the actuator, whose output β_a is the
+/// reference of the hinge spring, so that β_a loads the modes with f β_a, f = K_β φ_β.
+/// With an ideal actuator (β_a = β_c) the loop is a stiffness and a damping moved to the
+/// left, K_s + K_fb and C_s + C_fb with K_fb = −f g_pᵀ and C_fb = −f g_rᵀ (n_q × n_q,
+/// not symmetric); a lagged one adds its states to the state vector, after the
+/// aerodynamic ones. A plant with a lagged actuator and no law has g_p = g_r = 0.
 #[derive(Debug, Clone)]
 pub struct StructuralFeedback {
-    /// K_fb = −K_β φ_β (g_w w(L) + g_θ θ(L))ᵀ.
-    pub stiffness: Mat<f64>,
-    /// C_fb = −K_β φ_β (g_ẇ w(L) + g_θ̇ θ(L))ᵀ.
-    pub damping: Mat<f64>,
+    /// f = K_β φ_β: the modal forces of a unit reference β_a.
+    pub force: Vec<f64>,
+    /// g_p: the command per unit q_j, g_w w_j(L) + g_θ θ_j(L).
+    pub position: Vec<f64>,
+    /// g_r: the command per unit q̇_j.
+    pub rate: Vec<f64>,
+    /// The actuator from β_c to β_a.
+    pub actuator: crate::config::Actuator,
+}
+
+impl StructuralFeedback {
+    /// K_fb,ij = −f_i g_p,j: the ideal loop's stiffness, and every loop's at rest
+    /// (a(0) = 1).
+    pub fn stiffness(&self, i: usize, j: usize) -> f64 {
+        -self.force[i] * self.position[j]
+    }
+
+    /// C_fb,ij = −f_i g_r,j: the ideal loop's damping.
+    pub fn damping(&self, i: usize, j: usize) -> f64 {
+        -self.force[i] * self.rate[j]
+    }
+
+    /// The actuator's states in the state vector (0 for an ideal one).
+    pub fn states(&self) -> usize {
+        self.actuator.states()
+    }
+
+    /// Whether it commands anything (a nonzero gain).
+    pub fn is_active(&self) -> bool {
+        self.position.iter().chain(&self.rate).any(|g| *g != 0.0)
+    }
 }
 
 impl AeroelasticMatrices {
@@ -161,6 +191,17 @@ impl AeroelasticMatrices {
     /// Aerodynamic states n_a.
     pub fn na(&self) -> usize {
         self.k_hat.nrows()
+    }
+
+    /// The actuator's states n_x of a loop with a lagged actuator (0 otherwise): the
+    /// state vector is [q̇, q, c, x_a], 2n_q + n_a + n_x long.
+    pub fn nx(&self) -> usize {
+        self.feedback.as_ref().map_or(0, |f| f.states())
+    }
+
+    /// The state vector's length, 2n_q + n_a + n_x.
+    pub fn states(&self) -> usize {
+        2 * self.nq() + self.na() + self.nx()
     }
 }
 
@@ -205,8 +246,8 @@ impl StatePolynomial {
     /// A₀, A₁, A₂ of the matrices `m`.
     fn of(m: &AeroelasticMatrices) -> Self {
         let (nq, na) = (m.nq(), m.na());
-        let n = 2 * nq + na;
-        let (vel, pos, aer) = (0, nq, 2 * nq); // first rows and columns: q̇, q, c
+        let n = m.states();
+        let (vel, pos, aer, act) = (0, nq, 2 * nq, 2 * nq + na); // first rows and columns: q̇, q, c, x_a
         let rho = m.rho;
         let cm = &m.cbar * &m.m_hat; // C̄_a M̂ (n_q × n_q)
         let mut mt = Mat::from_fn(nq, nq, |i, j| rho * (m.ma[(i, j)] - cm[(i, j)]));
@@ -220,11 +261,21 @@ impl StatePolynomial {
         for i in 0..nq {
             rhs[0][(i, vel + i)] = -m.cs[i];
             rhs[0][(i, pos + i)] = -m.ks[i];
-            if let Some(fb) = &m.feedback {
-                for j in 0..nq {
-                    rhs[0][(i, vel + j)] -= fb.damping[(i, j)];
-                    rhs[0][(i, pos + j)] -= fb.stiffness[(i, j)];
+            match &m.feedback {
+                Some(fb) if fb.states() == 0 => {
+                    for j in 0..nq {
+                        rhs[0][(i, vel + j)] -= fb.damping(i, j);
+                        rhs[0][(i, pos + j)] -= fb.stiffness(i, j);
+                    }
                 }
+                Some(fb) => {
+                    // The servo's reference β_a = c_a x_a loads the modes with f β_a.
+                    let (_, _, c) = fb.actuator.realisation();
+                    for (k, ck) in c.iter().enumerate() {
+                        rhs[0][(i, act + k)] = fb.force[i] * ck;
+                    }
+                }
+                None => {}
             }
             for j in 0..nq {
                 rhs[1][(i, vel + j)] = rho * (cc[(i, j)] - m.ca[(i, j)]);
@@ -252,6 +303,19 @@ impl StatePolynomial {
         let [mut a0, mut a1, a2] = a;
         for i in 0..nq {
             a0[(pos + i, vel + i)] = 1.0; // d/dt q = q̇
+        }
+        if let Some(fb) = m.feedback.as_ref().filter(|f| f.states() > 0) {
+            // ẋ_a = A_a x_a + b_a (g_pᵀ q + g_rᵀ q̇): speed-independent.
+            let (aa, b, _) = fb.actuator.realisation();
+            for (k, bk) in b.iter().enumerate() {
+                for (l, akl) in aa[k].iter().enumerate() {
+                    a0[(act + k, act + l)] = *akl;
+                }
+                for j in 0..nq {
+                    a0[(act + k, pos + j)] = bk * fb.position[j];
+                    a0[(act + k, vel + j)] = bk * fb.rate[j];
+                }
+            }
         }
         for r in 0..na {
             for j in 0..nq {
@@ -350,7 +414,8 @@ impl AeroelasticModel {
     /// P and R of Eq. 33 at speed U.
     pub fn p_r(&self, u: f64) -> (Mat<f64>, Mat<f64>) {
         let (nq, na) = (self.nq(), self.na());
-        let n = 2 * nq + na;
+        let n = self.states();
+        let act = 2 * nq + na;
         let rho = self.rho;
         let mut p = Mat::<f64>::zeros(n, n);
         let mut r = Mat::<f64>::zeros(n, n);
@@ -360,9 +425,9 @@ impl AeroelasticModel {
                 p[(i, j)] = d * self.ms[i] + rho * self.ma[(i, j)];
                 p[(i, nq + j)] = d * self.cs[i] + rho * u * self.ca[(i, j)];
                 r[(i, nq + j)] = d * self.ks[i] + rho * u * u * self.ka[(i, j)];
-                if let Some(fb) = &self.feedback {
-                    p[(i, nq + j)] += fb.damping[(i, j)];
-                    r[(i, nq + j)] += fb.stiffness[(i, j)];
+                if let Some(fb) = self.feedback.as_ref().filter(|f| f.states() == 0) {
+                    p[(i, nq + j)] += fb.damping(i, j);
+                    r[(i, nq + j)] += fb.stiffness(i, j);
                 }
             }
             for j in 0..na {
@@ -383,11 +448,32 @@ impl AeroelasticModel {
                 r[(2 * nq + a, 2 * nq + b)] = u * self.k_hat[(a, b)];
             }
         }
+        if let Some(fb) = self.feedback.as_ref().filter(|f| f.states() > 0) {
+            // f β_a on the structure's right-hand side; ẋ_a − A_a x_a − b_a β_c = 0.
+            let (aa, b, c) = fb.actuator.realisation();
+            for i in 0..nq {
+                for (k, ck) in c.iter().enumerate() {
+                    r[(i, act + k)] = -fb.force[i] * ck;
+                }
+            }
+            for (k, bk) in b.iter().enumerate() {
+                p[(act + k, act + k)] = 1.0;
+                for (l, akl) in aa[k].iter().enumerate() {
+                    r[(act + k, act + l)] = -akl;
+                }
+                for j in 0..nq {
+                    r[(act + k, nq + j)] = -bk * fb.position[j];
+                    r[(act + k, j)] = -bk * fb.rate[j];
+                }
+            }
+        }
         // Reorder the rows so that block row 2 (aerodynamics) follows the structure and
-        // the identity row comes last, as in Eq. 33: rows are [struct; aero; q̇ = q̇].
+        // the identity row comes next, as in Eq. 33, the actuator's rows last: rows are
+        // [struct; aero; q̇ = q̇; actuator].
         let mut perm: Vec<usize> = (0..nq).collect();
-        perm.extend(2 * nq..n);
+        perm.extend(2 * nq..act);
         perm.extend(nq..2 * nq);
+        perm.extend(act..n);
         let pp = Mat::from_fn(n, n, |i, j| p[(perm[i], j)]);
         let rr = Mat::from_fn(n, n, |i, j| r[(perm[i], j)]);
         (pp, rr)
@@ -422,7 +508,7 @@ impl AeroelasticModel {
             None => Mat::from_fn(nq, nq, |i, j| ka[(i, j)] / self.ks[i]),
             Some(fb) => {
                 use faer::linalg::solvers::Solve;
-                let k = Mat::from_fn(nq, nq, |i, j| fb.stiffness[(i, j)] + if i == j { self.ks[i] } else { 0.0 });
+                let k = Mat::from_fn(nq, nq, |i, j| fb.stiffness(i, j) + if i == j { self.ks[i] } else { 0.0 });
                 k.partial_piv_lu().solve(ka)
             }
         };

@@ -230,6 +230,8 @@ pub struct Config {
     pub flap: Flap,
     /// A static output-feedback law commanding a free flap (all gains 0: none).
     pub feedback: Feedback,
+    /// The flap's actuator: how its servo's reference follows the command.
+    pub actuator: Actuator,
 }
 
 /// A static output-feedback law for a free flap (docs/method.md §3.10): the flap command
@@ -258,6 +260,75 @@ impl Feedback {
     pub fn is_active(&self) -> bool {
         let (p, r) = self.gains();
         p.iter().chain(&r).any(|g| *g != 0.0)
+    }
+}
+
+/// The dynamics of the flap's actuator (docs/method.md §3.10): how the reference β_a of
+/// the servo that holds the flap (the hinge spring K_β, moment K_β(β_a − β)) follows the
+/// command β_c.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum ActuatorModel {
+    /// β_a = β_c.
+    Ideal,
+    /// β̇_a = ω_a (β_c − β_a).
+    FirstOrder,
+    /// β̈_a + 2ζ_a ω_a β̇_a + ω_a² β_a = ω_a² β_c.
+    SecondOrder,
+}
+
+/// The flap's actuator: its model, bandwidth ω_a/ω_θ and damping ratio ζ_a (second
+/// order only).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct Actuator {
+    /// The dynamics.
+    pub model: ActuatorModel,
+    /// ω_a/ω_θ: the corner (first order) or natural (second order) frequency.
+    pub bandwidth: f64,
+    /// ζ_a, of the second order.
+    pub damping: f64,
+}
+
+impl Default for Actuator {
+    fn default() -> Self {
+        Actuator { model: ActuatorModel::Ideal, bandwidth: 10.0, damping: 0.7 }
+    }
+}
+
+impl Actuator {
+    /// Its states: 0, 1 (β_a) or 2 (β_a, β̇_a).
+    pub fn states(&self) -> usize {
+        match self.model {
+            ActuatorModel::Ideal => 0,
+            ActuatorModel::FirstOrder => 1,
+            ActuatorModel::SecondOrder => 2,
+        }
+    }
+
+    /// The realisation ẋ_a = A_a x_a + b_a β_c, β_a = c_a x_a: (A_a by rows, b_a, c_a),
+    /// each of [`Actuator::states`] entries.
+    pub fn realisation(&self) -> (Vec<Vec<f64>>, Vec<f64>, Vec<f64>) {
+        let (w, z) = (self.bandwidth, self.damping);
+        match self.model {
+            ActuatorModel::Ideal => (Vec::new(), Vec::new(), Vec::new()),
+            ActuatorModel::FirstOrder => (vec![vec![-w]], vec![w], vec![1.0]),
+            ActuatorModel::SecondOrder => {
+                (vec![vec![0.0, 1.0], vec![-w * w, -2.0 * z * w]], vec![0.0, w * w], vec![1.0, 0.0])
+            }
+        }
+    }
+
+    /// The transfer function a(p) = β_a/β_c at the Laplace variable p (per ω_θ): 1,
+    /// ω_a/(p + ω_a) or ω_a²/(p² + 2ζ_a ω_a p + ω_a²); a(0) = 1.
+    pub fn response(&self, p: faer::c64) -> faer::c64 {
+        let (w, z) = (self.bandwidth, self.damping);
+        let one = faer::c64::new(1.0, 0.0);
+        match self.model {
+            ActuatorModel::Ideal => one,
+            ActuatorModel::FirstOrder => one * w / (p + w),
+            ActuatorModel::SecondOrder => one * (w * w) / (p * p + p * (2.0 * z * w) + w * w),
+        }
     }
 }
 
@@ -453,6 +524,7 @@ impl Default for Config {
             design_dive_speed: 0.0,
             flap: Flap::default(),
             feedback: Feedback::default(),
+            actuator: Actuator::default(),
         }
     }
 }

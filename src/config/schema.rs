@@ -23,7 +23,7 @@
 
 use serde::Serialize;
 
-use super::{Config, FlapHinge, Linearisation, MeshPreset, MeshSpec, SpanwiseSpacing, WakeModel};
+use super::{ActuatorModel, Config, FlapHinge, Linearisation, MeshPreset, MeshSpec, SpanwiseSpacing, WakeModel};
 use crate::error::{quoted, short, Error, Result};
 
 /// The page's and the README's grouping of the parameters.
@@ -688,6 +688,28 @@ const FLAP_HINGE_CHOICES: [Choice; 2] = [
     Choice { value: "locked", label: "locked (the plain wing)" },
 ];
 
+const ACTUATOR_CHOICES: [Choice; 3] = [
+    Choice { value: "ideal", label: "ideal: β_a = β_c" },
+    Choice { value: "first-order", label: "first-order lag (ω_a)" },
+    Choice { value: "second-order", label: "second-order lag (ω_a, ζ_a)" },
+];
+
+fn actuator_name(c: &Config) -> &'static str {
+    match c.actuator.model {
+        ActuatorModel::Ideal => "ideal",
+        ActuatorModel::FirstOrder => "first-order",
+        ActuatorModel::SecondOrder => "second-order",
+    }
+}
+
+fn set_actuator(c: &mut Config, name: &str) {
+    c.actuator.model = match name {
+        "first-order" => ActuatorModel::FirstOrder,
+        "second-order" => ActuatorModel::SecondOrder,
+        _ => ActuatorModel::Ideal,
+    };
+}
+
 fn flap_hinge_name(c: &Config) -> &'static str {
     match c.flap.hinge {
         FlapHinge::Spring => "spring",
@@ -900,7 +922,7 @@ fn set_spanwise(c: &mut Config, n: usize) {
 use Group::{ControlSurface, Geometry, Numerics, Speeds, Structure};
 
 /// Every configuration field, in the order the page and the README show them.
-pub static PARAMS: [Param; 46] = [
+pub static PARAMS: [Param; 49] = [
     p("sigma", "σ", "bending/torsion frequency ratio ω_h/ω_θ", "–", Structure, number!(sigma, closed(0.001, 5.0)))
         .note("below 1e-6 the bending branches cannot be told apart at U → 0"),
     p("a", "a", "elastic axis at (1 + a)b aft of the leading edge", "b", Structure, number!(a, open(-1.0, 1.0))),
@@ -1203,6 +1225,37 @@ pub static PARAMS: [Param; 46] = [
         "1/ω_θ",
         ControlSurface,
         number!(feedback.tip_twist_rate, closed(-1000.0, 1000.0)),
+    )
+    .structural()
+    .with_flap(),
+    p(
+        "actuator.model",
+        "actuator",
+        "how the flap's servo follows the command: ideal, or a first- or second-order lag",
+        "",
+        ControlSurface,
+        Access::Choice { get: actuator_name, set: set_actuator, choices: &ACTUATOR_CHOICES },
+    )
+    .note("the servo holds the flap through the hinge spring K_β = ω_β² I_β; its reference β_a lags the command β_c")
+    .structural()
+    .with_flap(),
+    p(
+        "actuator.bandwidth",
+        "ω_a/ω_θ",
+        "actuator bandwidth: the lag's corner or natural frequency",
+        "–",
+        ControlSurface,
+        number!(actuator.bandwidth, closed(0.01, 1000.0)),
+    )
+    .structural()
+    .with_flap(),
+    p(
+        "actuator.damping",
+        "ζ_a",
+        "actuator damping ratio (second order)",
+        "–",
+        ControlSurface,
+        number!(actuator.damping, closed(0.01, 10.0)),
     )
     .structural()
     .with_flap(),

@@ -24,6 +24,8 @@ export interface BemromConfig {
   };
   /** A static output-feedback law through a free flap: β_c = g_w w + g_θ θ + g_ẇ ẇ + g_θ̇ θ̇ at the tip. */
   feedback?: { tip_deflection?: number; tip_twist?: number; tip_deflection_rate?: number; tip_twist_rate?: number };
+  /** The flap's actuator: β_a follows β_c ideally or through a first- or second-order lag of bandwidth ω_a/ω_θ. */
+  actuator?: { model?: "ideal" | "first-order" | "second-order"; bandwidth?: number; damping?: number };
 }
 /** The flutter margin: U_F/V_D and whether the wing is free of flutter and divergence up to 1.2 V_D (null: the sweep cannot tell). */
 export interface BemromMargin {
@@ -44,7 +46,7 @@ export interface BemromSiResults {
   design_dive_speed: BemromSiSpeed | null; required: BemromSiSpeed | null; frequencies_hz: number[];
 }
 /** What stateSpace returns: named states [qdot_i; q_i; c_j], inputs Q_i (and flap_command), outputs (tip_deflection,
- *  tip_twist, q_i; with a free flap flap_angle, hinge_moment, tip_deflection_rate, tip_twist_rate; K the feedback
+ *  tip_twist, q_i; with a free flap flap_angle, hinge_moment, tip_deflection_rate, tip_twist_rate (a lagged actuator adds the states flap_reference[, flap_reference_rate]); K the feedback
  *  law's gains over them, the closed loop A + b K C),
  *  A, B, C, D as arrays of rows, and the speed-dependent form A(U) = -(P0 + U P1)^-1 (R0 + U R1 + U^2 R2), B(U) = (P0 + U P1)^-1 E. */
 export interface BemromStateSpace {
