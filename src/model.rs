@@ -186,6 +186,8 @@ pub struct Model {
     steady: SteadyLoads,
     structure: Structure,
     ran: Vec<String>,
+    /// A free flap's steady derivatives, once asked for ([`Model::flap_derivatives`]).
+    flap_steady: std::sync::OnceLock<Option<crate::aeroelastic::control::FlapDerivatives>>,
 }
 
 impl Model {
@@ -196,7 +198,7 @@ impl Model {
         let mut stage = recording(&mut ran, on_stage);
         let (aero, steady, structure) = build_all(case, &mut stage)?;
         drop(stage);
-        Ok(Model { case: case.clone(), aero, steady, structure, ran })
+        Ok(Model { case: case.clone(), aero, steady, structure, ran, flap_steady: std::sync::OnceLock::new() })
     }
 
     /// Makes this the model of `case`, redoing only what the changed fields need: the
@@ -213,8 +215,15 @@ impl Model {
                 self.aero = aero;
                 self.steady = steady;
                 self.structure = structure;
+                self.flap_steady = std::sync::OnceLock::new();
             }
-            Some(Rebuilds::Structure) => self.structure = Structure::new(&self.aero, &self.steady, case, &mut stage)?,
+            Some(Rebuilds::Structure) => {
+                self.structure = Structure::new(&self.aero, &self.steady, case, &mut stage)?;
+                let (old, new) = (self.case.config(), case.config());
+                if old.a != new.a || old.flap.is_free() != new.flap.is_free() {
+                    self.flap_steady = std::sync::OnceLock::new();
+                }
+            }
             Some(Rebuilds::Sweep) | None => {}
         }
         drop(stage);
@@ -296,7 +305,7 @@ impl Model {
             }
             false => None,
         };
-        let mut flap = crate::aeroelastic::control::FlapSummary::of(&self.aero, &s.modes, 1.0 + self.case.config().a);
+        let mut flap = self.flap_derivatives().and_then(|d| crate::aeroelastic::control::FlapSummary::of(d, &s.modes));
         // The flap's reach into the open-loop plant's branches at its flutter crossing.
         let plant_flutter = match &open_loop {
             Some(o) => o.flutter.as_ref(),
@@ -317,6 +326,16 @@ impl Model {
             panels: (self.aero.mesh.body_panels(), self.aero.mesh.wake_panels()),
             aero_states: system.na(),
             flap,
+        })
+    }
+
+    /// A free flap's steady derivatives ([`crate::aeroelastic::control::derivatives`]),
+    /// computed the first time they are asked for and kept until the aerodynamics, the
+    /// elastic axis or the flap's freedom change.
+    fn flap_derivatives(&self) -> Option<crate::aeroelastic::control::FlapDerivatives> {
+        *self.flap_steady.get_or_init(|| {
+            let flap = self.structure.modes.beam.flap.as_ref()?;
+            Some(crate::aeroelastic::control::derivatives(&self.aero, flap, 1.0 + self.case.config().a))
         })
     }
 

@@ -50,7 +50,8 @@ fn changed(cfg: &Config, key: &str) -> Config {
         (_, Value::Number(0.0)) => "0.02".to_string(),
         (_, Value::Number(v)) => format!("{}", v * 0.9),
         (_, Value::Integer(n)) => format!("{}", n + 1),
-        (_, Value::Choice(_)) => unreachable!("no structural choice"),
+        ("actuator.model", _) => "first-order".to_string(),
+        (_, Value::Choice(_)) => unreachable!("no other structural choice"),
     };
     bemrom::schema::set(&mut c, key, &text).unwrap();
     c
@@ -60,26 +61,34 @@ fn changed(cfg: &Config, key: &str) -> Config {
 fn a_structural_change_keeps_the_aerodynamics_and_gives_a_fresh_analysis() {
     // Every parameter that keeps the ROM, changed through the handle: the stages that
     // run are the structure's, and U_F equals a fresh analysis's to 1e-12 (the same
-    // operations on the same ROM).
-    let base = small();
+    // operations on the same ROM); with a free flap and a law, so do the flap's
+    // derivatives, which the model keeps across structural changes.
     let structural: Vec<&str> = PARAMS.iter().filter(|p| p.rebuilds() == Rebuilds::Structure).map(|p| p.key).collect();
     assert!(structural.len() >= 8, "the Table 1 structure, γ, n_q and n_e: {structural:?}");
-    let mut model = bemrom::Case::of(&base).and_then(|case| Model::build(&case, &mut |_| {})).unwrap();
-    for key in structural {
-        let cfg = changed(&base, key);
-        let ran = bemrom::Case::of(&cfg).and_then(|case| model.update(&case, &mut |_| {})).unwrap();
-        assert_eq!(ran, ["structure", "coupling"], "{key}");
-        let via = model.analyze(false, &mut |_| {}).unwrap();
-        let fresh =
-            bemrom::Case::of(&cfg).and_then(|case| bemrom::analysis::flutter(&case, false, &mut |_| {})).unwrap();
-        match (via.sweep.flutter, fresh.sweep.flutter) {
-            (Some(a), Some(b)) => {
-                assert!((a.speed - b.speed).abs() <= 1e-12 * b.speed, "{key}: {} vs {}", a.speed, b.speed)
+    let mut flapped = small();
+    (flapped.flap.chord_fraction, flapped.feedback.tip_twist) = (0.25, 0.5);
+    for base in [flapped, small()] {
+        let mut model = bemrom::Case::of(&base).and_then(|case| Model::build(&case, &mut |_| {})).unwrap();
+        model.analyze(false, &mut |_| {}).unwrap();
+        for key in &structural {
+            let cfg = changed(&base, key);
+            let ran = bemrom::Case::of(&cfg).and_then(|case| model.update(&case, &mut |_| {})).unwrap();
+            assert_eq!(ran, ["structure", "coupling"], "{key}");
+            let via = model.analyze(false, &mut |_| {}).unwrap();
+            let fresh =
+                bemrom::Case::of(&cfg).and_then(|case| bemrom::analysis::flutter(&case, false, &mut |_| {})).unwrap();
+            match (via.sweep.flutter, fresh.sweep.flutter) {
+                (Some(a), Some(b)) => {
+                    assert!((a.speed - b.speed).abs() <= 1e-12 * b.speed, "{key}: {} vs {}", a.speed, b.speed)
+                }
+                (a, b) => assert_eq!(a.is_some(), b.is_some(), "{key}"),
             }
-            (a, b) => assert_eq!(a.is_some(), b.is_some(), "{key}"),
+            assert_eq!(via.flap.map(|f| f.derivatives), fresh.flap.map(|f| f.derivatives), "{key}");
+            bemrom::Case::of(&base).and_then(|case| model.update(&case, &mut |_| {})).unwrap();
         }
-        bemrom::Case::of(&base).and_then(|case| model.update(&case, &mut |_| {})).unwrap();
     }
+    let base = small();
+    let mut model = bemrom::Case::of(&base).and_then(|case| Model::build(&case, &mut |_| {})).unwrap();
     // The speeds keep everything but the sweep; a geometry change rebuilds all.
     let speeds = Config { speeds: bemrom::config::SpeedRange { min: 0.2, max: 4.0, count: 39 }, ..base.clone() };
     assert!(bemrom::Case::of(&speeds).and_then(|case| model.update(&case, &mut |_| {})).unwrap().is_empty());

@@ -83,20 +83,16 @@ pub struct FlapSummary {
 }
 
 impl FlapSummary {
-    /// The summary of `modes`' flap on `aero` (`None` without a free flap).
-    pub fn of(aero: &AeroModel, modes: &StructuralModes, x_ea: f64) -> Option<Self> {
-        let flap = modes.beam.flap.as_ref()?;
+    /// The summary of `modes`' flap with its steady `derivatives` ([`derivatives`]: they
+    /// depend on the aerodynamics and the elastic axis alone, so a model keeps them
+    /// across structural changes); `None` without a free flap.
+    pub fn of(derivatives: FlapDerivatives, modes: &StructuralModes) -> Option<Self> {
+        modes.beam.flap.as_ref()?;
         let inertia = modes.beam.flap_inertia();
         let (branch, share) = (0..modes.count())
             .map(|i| (i, modes.flap_rotation(i).powi(2) * inertia))
             .max_by(|a, b| a.1.total_cmp(&b.1))?;
-        Some(FlapSummary {
-            derivatives: derivatives(aero, flap, x_ea),
-            branch: branch + 1,
-            share,
-            reach: Vec::new(),
-            reach_speed: None,
-        })
+        Some(FlapSummary { derivatives, branch: branch + 1, share, reach: Vec::new(), reach_speed: None })
     }
 }
 
