@@ -173,3 +173,109 @@ pub fn state_space_of(
     };
     Ok(crate::aeroelastic::export::state_space(model.plant(), model.modes(), u)?.with_feedback(&cfg.feedback))
 }
+
+/// What a frequency response asks for ([`frequency_response`]): checked by field before
+/// any work.
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct FrfSpec {
+    /// The input (`gust` or `flap_command`).
+    pub input: crate::aeroelastic::response::ResponseInput,
+    /// U/(bω_θ); `None`: 0.8 U_F of the sweep, or the sweep's last speed without a
+    /// flutter point.
+    pub speed: Option<f64>,
+    /// The lowest reduced frequency k = ωb/U (the range is log-spaced).
+    pub k_min: f64,
+    /// The highest.
+    pub k_max: f64,
+    /// The number of frequencies.
+    pub points: usize,
+    /// The structure held (the input's loads alone).
+    pub held: bool,
+}
+
+impl Default for FrfSpec {
+    fn default() -> Self {
+        FrfSpec {
+            input: crate::aeroelastic::response::ResponseInput::Gust,
+            speed: None,
+            k_min: 0.01,
+            k_max: 2.0,
+            points: 60,
+            held: false,
+        }
+    }
+}
+
+/// The most frequencies a response computes.
+pub const MAX_FRF_POINTS: usize = 2000;
+
+impl FrfSpec {
+    /// Every field's error: a speed outside (0, 1000], a k range outside
+    /// [10⁻⁴, 10] or not increasing, a point count outside [1, 2000].
+    pub fn check(&self) -> std::result::Result<(), Vec<crate::Error>> {
+        use crate::error::{short, Error};
+        let mut errors = Vec::new();
+        if let Some(u) = self.speed {
+            if let Err(e) = crate::aeroelastic::export::check_speed(u) {
+                errors.push(e);
+            }
+        }
+        let k_ok = |k: f64| k.is_finite() && (1e-4..=10.0).contains(&k);
+        if !k_ok(self.k_min) {
+            errors.push(Error::invalid("k_min", short(self.k_min), "a reduced frequency in [1e-4, 10]"));
+        }
+        if !k_ok(self.k_max) || (k_ok(self.k_min) && self.k_max < self.k_min) {
+            errors.push(Error::invalid("k_max", short(self.k_max), "a reduced frequency in [k_min, 10]"));
+        }
+        if !(1..=MAX_FRF_POINTS).contains(&self.points) {
+            errors.push(Error::invalid(
+                "points",
+                self.points,
+                format!("a number of frequencies in [1, {MAX_FRF_POINTS}]"),
+            ));
+        }
+        if errors.is_empty() {
+            Ok(())
+        } else {
+            Err(errors)
+        }
+    }
+
+    /// The reduced frequencies, log-spaced from k_min to k_max.
+    pub fn frequencies(&self) -> Vec<f64> {
+        if self.points == 1 {
+            return vec![self.k_min];
+        }
+        let (a, b) = (self.k_min.ln(), self.k_max.ln());
+        (0..self.points).map(|i| (a + (b - a) * i as f64 / (self.points - 1) as f64).exp()).collect()
+    }
+}
+
+/// The frequency response of `model` ([`crate::aeroelastic::response`]) to `spec`'s
+/// input: full order, the closed loop's where there is one. Without a speed, at 0.8 U_F
+/// (or the sweep's last speed where it has no flutter point).
+pub fn frequency_response(
+    model: &crate::model::Model,
+    spec: &FrfSpec,
+    on_stage: &mut dyn FnMut(&str),
+) -> std::result::Result<crate::aeroelastic::response::FrequencyResponse, Vec<crate::Error>> {
+    spec.check()?;
+    let responses = model.response_model();
+    if !responses.has(spec.input) {
+        return Err(vec![crate::Error::invalid(
+            "input",
+            spec.input.name(),
+            "gust, or flap_command on a wing with a free flap (flap.chord_fraction > 0)",
+        )]);
+    }
+    let u = match spec.speed {
+        Some(u) => u,
+        None => {
+            let r = model.analyze(false, on_stage).map_err(|e| vec![e])?;
+            r.sweep.flutter.map(|f| 0.8 * f.speed).unwrap_or(model.config().speeds.max)
+        }
+    };
+    on_stage("response");
+    Ok(responses.response(spec.input, u, &spec.frequencies(), spec.held))
+}

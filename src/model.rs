@@ -109,6 +109,8 @@ struct Structure {
     /// the open loop's and, with feedback, the closed loop's.
     harmonic: std::sync::OnceLock<crate::aeroelastic::harmonic::HarmonicFlutter>,
     harmonic_closed: std::sync::OnceLock<crate::aeroelastic::harmonic::HarmonicFlutter>,
+    /// The frequency responses' parts, formed the first time one is asked for.
+    response: std::sync::OnceLock<crate::aeroelastic::response::ResponseModel>,
 }
 
 impl Structure {
@@ -152,6 +154,7 @@ impl Structure {
             closed,
             harmonic: std::sync::OnceLock::new(),
             harmonic_closed: std::sync::OnceLock::new(),
+            response: std::sync::OnceLock::new(),
         })
     }
 }
@@ -336,6 +339,24 @@ impl Model {
         *self.flap_steady.get_or_init(|| {
             let flap = self.structure.modes.beam.flap.as_ref()?;
             Some(crate::aeroelastic::control::derivatives(&self.aero, flap, 1.0 + self.case.config().a))
+        })
+    }
+
+    /// The frequency responses of the swept system (the closed loop's where there is
+    /// one, [`crate::aeroelastic::response`]): built the first time, then kept until the
+    /// structure changes.
+    pub fn response_model(&self) -> &crate::aeroelastic::response::ResponseModel {
+        let s = &self.structure;
+        s.response.get_or_init(|| {
+            crate::aeroelastic::response::ResponseModel::new(
+                &self.aero,
+                &self.steady.kutta_wake,
+                &s.coupling,
+                &s.loads,
+                self.swept(),
+                &s.modes,
+                1.0 + self.case.config().a,
+            )
         })
     }
 

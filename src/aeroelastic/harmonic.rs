@@ -64,13 +64,37 @@ pub struct HarmonicFlutter {
     /// A closed loop's K_fb and C_fb (docs/method.md §3.10).
     feedback: Option<StructuralFeedback>,
     rho: f64,
+    /// A gust's normal-wash and the rows that take its loads, where built
+    /// ([`HarmonicFlutter::with_outputs`]).
+    gust: Option<GustRows>,
 }
 
-/// The generalised aerodynamic matrices at one reduced frequency.
-struct Generalised {
-    am: Mat<c64>,
-    ac: Mat<c64>,
-    ak: Mat<c64>,
+/// What a vertical gust w_g(t − (x − x₀)/U) needs at each frequency (docs/method.md
+/// §3.12): its normal-wash per unit w_g, G_j = −ẑ·n_j e^{−ik(x_j − x₀)}, the direct
+/// pressure of the gust's velocity in the steady flow, ½ΔC_p,j = −(V̂_s·ẑ)_j e^{−ik(x_j − x₀)}
+/// per unit w_g/U (zero with the freestream linearisation), and the load rows R
+/// (n_r × n_B: the modes' S, then the outputs') through the steady operator.
+struct GustRows {
+    /// x_j − x₀ of every body panel's collocation point.
+    x: Vec<f64>,
+    /// −ẑ·n_j.
+    nz: Vec<f64>,
+    /// −(V̂_s·ẑ)_j.
+    direct: Vec<f64>,
+    /// [R T; R O T; K T] ((2n_r + n_s) × n_B).
+    rt: Mat<f64>,
+    /// R (n_r × n_B).
+    r: Mat<f64>,
+}
+
+/// The generalised aerodynamic matrices at one reduced frequency: n_r rows (the modes',
+/// then any outputs'), n_q columns.
+pub(crate) struct Generalised {
+    pub(crate) am: Mat<c64>,
+    pub(crate) ac: Mat<c64>,
+    pub(crate) ak: Mat<c64>,
+    /// R ½C_p of a unit gust angle w_g/U on each row (with a gust).
+    pub(crate) gust: Option<Vec<c64>>,
 }
 
 fn complex(m: &Mat<f64>) -> Mat<c64> {
@@ -88,25 +112,79 @@ impl HarmonicFlutter {
         loads: &PanelLoads,
         system: &AeroelasticMatrices,
     ) -> Self {
+        Self::build(aero, kutta, loads, system, &coupling.s, None)
+    }
+
+    /// [`HarmonicFlutter::new`] with the load rows of `outputs` (n_o × n_B, as S's:
+    /// the work-conjugates of motions, [`Coupling::of_motions`]) after the modes', and a
+    /// vertical gust referred to x = `x0` (its front at x₀ at t = 0): what the
+    /// frequency responses need ([`crate::aeroelastic::response`]).
+    pub fn with_outputs(
+        aero: &AeroModel,
+        kutta: &Mat<f64>,
+        coupling: &Coupling,
+        loads: &PanelLoads,
+        system: &AeroelasticMatrices,
+        outputs: &Mat<f64>,
+        x0: f64,
+    ) -> Self {
+        let nb = aero.mesh.body_panels();
+        let (nq, no) = (coupling.s.nrows(), outputs.nrows());
+        let r = Mat::from_fn(nq + no, nb, |i, j| if i < nq { coupling.s[(i, j)] } else { outputs[(i - nq, j)] });
+        Self::build(aero, kutta, loads, system, &r, Some(x0))
+    }
+
+    /// The parts with the load rows `s` (the modes' first); with a gust at `x0`.
+    fn build(
+        aero: &AeroModel,
+        kutta: &Mat<f64>,
+        loads: &PanelLoads,
+        system: &AeroelasticMatrices,
+        s: &Mat<f64>,
+        x0: Option<f64>,
+    ) -> Self {
         let nq = loads.te.ncols();
+        let nr = s.nrows();
         let nb = aero.mesh.body_panels();
         let t = Mat::from_fn(nb, 2 * nq, |i, j| if j < nq { loads.te[(i, j)] } else { loads.tf[(i, j - nq)] });
         let edges = aero.steady.kutta().edges();
         let kt = Mat::from_fn(edges.len(), 2 * nq, |r, j| t[(edges[r].upper, j)] - t[(edges[r].lower, j)]);
-        let s = &coupling.s;
         let o = &aero.pressure;
         // The rows [S; S O], odd under the z-reflection as D's columns are, through the
         // steady operator's transposed solve, then against D; K's rows are the
         // aerodynamics' own.
         let so = o.left_apply(s);
-        let lt = Mat::from_fn(nb, 2 * nq, |i, c| if c < nq { s[(c, i)] } else { so[(c - nq, i)] });
+        let lt = Mat::from_fn(nb, 2 * nr, |i, c| if c < nr { s[(c, i)] } else { so[(c - nr, i)] });
         let loads_rows = aero.steady.solve_transpose_odd(&lt).transpose() * &aero.matrices.wake;
         let nw = kutta.ncols();
-        let projected = Mat::from_fn(2 * nq + kutta.nrows(), nw, |i, j| {
-            if i < 2 * nq {
+        let projected = Mat::from_fn(2 * nr + kutta.nrows(), nw, |i, j| {
+            if i < 2 * nr {
                 loads_rows[(i, j)]
             } else {
-                kutta[(i - 2 * nq, j)]
+                kutta[(i - 2 * nr, j)]
+            }
+        });
+        let gust = x0.map(|x0| {
+            // [R; R O; K] T as rows (the gust's normal-wash is odd, as the modes' is).
+            let ns = edges.len();
+            let l = Mat::from_fn(2 * nr + ns, nb, |i, j| {
+                if i < nr {
+                    s[(i, j)]
+                } else if i < 2 * nr {
+                    so[(i - nr, j)]
+                } else {
+                    let e = &edges[i - 2 * nr];
+                    f64::from(u8::from(j == e.upper)) - f64::from(u8::from(j == e.lower))
+                }
+            });
+            let steady = aero.config.pressure_linearisation == crate::config::Linearisation::Steady;
+            let panels = &aero.mesh.panels[..nb];
+            GustRows {
+                x: panels.iter().map(|p| p.centroid.x - x0).collect(),
+                nz: panels.iter().map(|p| -p.normal.z).collect(),
+                direct: (0..nb).map(|j| if steady { -aero.steady_velocity[j].z } else { 0.0 }).collect(),
+                rt: aero.steady.left_apply_t_odd(&aero.matrices, &l),
+                r: s.clone(),
             }
         });
         HarmonicFlutter {
@@ -125,12 +203,15 @@ impl HarmonicFlutter {
             ks: system.ks.clone(),
             feedback: system.feedback.clone(),
             rho: system.rho,
+            gust,
         }
     }
 
-    /// A_M, A_C, A_K at reduced frequency k (module docs).
-    fn generalised(&self, k: f64) -> Generalised {
-        let nq = self.ste.nrows();
+    /// A_M, A_C, A_K at reduced frequency k (module docs), on every load row; with a
+    /// gust, its R ½C_p = −R (O + ik) T(k) G + R ½ΔC_p,g per unit w_g/U (b = 1).
+    pub(crate) fn generalised(&self, k: f64) -> Generalised {
+        let nq = self.ms.len();
+        let nr = self.ste.nrows();
         let ns = self.kt.nrows();
         let rows = self.rows;
         // [S; S O; K] Y = Σ_r (z^{−r} − 1) [S; S O; K] (C + D_Σ K)⁻¹ D_r: the rows M_r.
@@ -150,20 +231,72 @@ impl HarmonicFlutter {
                 }
             }
         }
-        let sy = p.subrows(0, nq).to_owned();
-        let soy = p.subrows(nq, nq).to_owned();
-        let mut cap = p.subrows(2 * nq, ns).to_owned(); // I + K Y
+        let sy = p.subrows(0, nr).to_owned();
+        let soy = p.subrows(nr, nr).to_owned();
+        let mut cap = p.subrows(2 * nr, ns).to_owned(); // I + K Y
         for j in 0..ns {
             cap[(j, j)] += c64::new(1.0, 0.0);
         }
-        let g = cap.partial_piv_lu().solve(&complex(&self.kt)); // n_s × 2n_q
+        let lu = cap.partial_piv_lu();
+        let g = lu.solve(&complex(&self.kt)); // n_s × 2n_q
         let ge = g.subcols(0, nq).to_owned();
         let gf = g.subcols(nq, nq).to_owned();
         let stke = complex(&self.ste) - &sy * &ge;
         let stkf = complex(&self.stf) - &sy * &gf;
         let sotke = complex(&self.sote) - &soy * &ge;
         let sotkf = complex(&self.sotf) - &soy * &gf;
-        Generalised { am: stkf, ac: sotkf + stke, ak: sotke }
+        let gust = self.gust.as_ref().map(|gr| {
+            // T(k) G = T G − Y (I + K Y)⁻¹ K T G on the rows: [R; R O; K] T G first.
+            let phase: Vec<c64> = gr.x.iter().map(|x| c64::new(0.0, -k * x).exp()).collect();
+            let g: Vec<c64> = phase.iter().zip(&gr.nz).map(|(e, n)| e * n).collect();
+            let rows =
+                |m: &Mat<f64>, i: usize, v: &[c64]| -> c64 { v.iter().enumerate().map(|(j, x)| x * m[(i, j)]).sum() };
+            let ktg = Mat::from_fn(ns, 1, |j, _| rows(&gr.rt, 2 * nr + j, &g));
+            let y = lu.solve(&ktg);
+            let ik = c64::new(0.0, k);
+            (0..nr)
+                .map(|i| {
+                    let rtg = rows(&gr.rt, i, &g) - (0..ns).map(|j| sy[(i, j)] * y[(j, 0)]).sum::<c64>();
+                    let rotg = rows(&gr.rt, nr + i, &g) - (0..ns).map(|j| soy[(i, j)] * y[(j, 0)]).sum::<c64>();
+                    let direct: c64 = (0..gr.x.len()).map(|j| phase[j] * (gr.direct[j] * gr.r[(i, j)])).sum();
+                    -(rotg + ik * rtg) + direct
+                })
+                .collect()
+        });
+        Generalised { am: stkf, ac: sotkf + stke, ak: sotke, gust }
+    }
+
+    /// The modes' and the outputs' rows: n_q + n_o.
+    pub(crate) fn load_rows(&self) -> usize {
+        self.ste.nrows()
+    }
+
+    /// The aerodynamic and section-motion load on row i of a harmonic motion q̂ at
+    /// (U, ω = kU), per unit dynamic pressure... in full: Ξ_i = −ρ[−ω² A_M + iωU(A_C −
+    /// R Q_m) + U²(A_K − R P_m)]_i q̂ (Eq. 29 with T(k)).
+    pub(crate) fn motion_load(&self, g: &Generalised, u: f64, k: f64, i: usize, q: &[c64]) -> c64 {
+        let omega = k * u;
+        let rho = self.rho;
+        (0..q.len())
+            .map(|j| {
+                let a = -omega * omega * rho * g.am[(i, j)]
+                    + c64::new(0.0, omega) * rho * u * (g.ac[(i, j)] - c64::new(self.sqm[(i, j)], 0.0))
+                    + rho * u * u * (g.ak[(i, j)] - c64::new(self.spm[(i, j)], 0.0));
+                -a * q[j]
+            })
+            .sum()
+    }
+
+    /// The flutter matrix F(U, ω = kU) undivided, n_q × n_q: what a harmonic response
+    /// solves, F q̂ = Ξ̂ (module docs).
+    pub(crate) fn flutter_matrix(&self, g: &Generalised, u: f64, k: f64) -> Mat<c64> {
+        let m = self.matrix(g, u, k);
+        Mat::from_fn(m.nrows(), m.ncols(), |i, j| m[(i, j)] * self.ks[i])
+    }
+
+    /// ρ.
+    pub(crate) fn rho(&self) -> f64 {
+        self.rho
     }
 
     /// The flutter matrix F(U, ω = kU) (module docs) with the generalised matrices `g`

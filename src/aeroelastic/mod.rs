@@ -9,6 +9,7 @@
 //! * [`harmonic`]: the flutter point of the full-order aerodynamics, from the sweep's;
 //! * [`mode_shape`]: the motion of the wing and the pressure of any one root;
 //! * [`time_response`]: the free response e^{At} q̄(0), exact for the linear system;
+//! * [`response`]: frequency responses to a gust and to the flap's command, full order;
 //! * [`export`]: the system at one speed with named inputs and outputs, and its
 //!   speed-dependent form, for control work (JSON, MATLAB, Python).
 
@@ -18,6 +19,7 @@ pub mod export;
 pub mod flutter;
 pub mod harmonic;
 pub mod mode_shape;
+pub mod response;
 pub mod state_space;
 pub mod time_response;
 

@@ -475,6 +475,44 @@ impl StructuralModes {
         }
     }
 
+    /// The root's share of a unit acceleration of mode `mode`: rᵀ M φ for the three
+    /// rigid motions of the clamped section, the translation w = 1, the rotation about ê_n
+    /// (w = s, w′ = 1: tip up) and the twist about ê_s (θ = 1: nose up), by the mass
+    /// matrix's own terms and quadrature ([`Beam::matrices`]): [∫(m w − S_α θ − S_β β),
+    /// ∫(m w − S_α θ − S_β β) s, ∫(I_α θ − S_α w + (I_β + d S_β) β)], the β terms over
+    /// the flap. The inertia force of q̈ on the root is then −(rᵀ M φ) q̈: the root's
+    /// shear, bending moment and torque from the structure's motion.
+    pub fn rigid_participation(&self, mode: usize) -> [f64; 3] {
+        let b = &self.beam;
+        let h = b.length / b.elements as f64;
+        let mut out = [0.0; 3];
+        for e in 0..b.elements {
+            for &(xi, wt) in &GAUSS4 {
+                let st = (e as f64 + xi) * h;
+                let sec = b.section.lerp(&b.tip, st / b.length);
+                let m = self.at(mode, st);
+                let vertical = sec.mass * m.w - sec.unbalance * m.theta;
+                out[0] += wt * h * vertical;
+                out[1] += wt * h * vertical * st;
+                out[2] += wt * h * (sec.inertia * m.theta - sec.unbalance * m.w);
+            }
+        }
+        if let Some(flap) = &b.flap {
+            let beta = self.flap_rotation(mode);
+            let (xb, rb2) = (flap.unbalance, flap.gyration * flap.gyration);
+            b.over_flap(flap, |sec, wt, e, xi| {
+                let st = (e as f64 + xi) * h;
+                let t = ((st - flap.start) / (flap.end - flap.start)).clamp(0.0, 1.0);
+                let d = flap.arm[0] + t * (flap.arm[1] - flap.arm[0]);
+                let (sb, ib) = (sec.mass * xb, sec.mass * rb2);
+                out[0] -= wt * sb * beta;
+                out[1] -= wt * sb * beta * st;
+                out[2] += wt * (ib + d * sb) * beta;
+            });
+        }
+        out
+    }
+
     /// w, w′ and θ of `mode` at station s along the beam from its root (s = y − y_root
     /// for an unswept beam), from the element shape functions (this is G of Eq. 21).
     /// Outside the beam (s ≤ 0) the section does not move; beyond the tip it moves with
@@ -515,6 +553,38 @@ mod tests {
         let mut cfg = Config::default();
         cfg.flap.chord_fraction = 0.2;
         cfg
+    }
+
+    #[test]
+    fn the_root_s_share_of_a_mode_is_its_effective_mass() {
+        // A uniform cantilever with its c.g. on the elastic axis: bending and torsion
+        // part. For mass-normalised modes L_i² is the mode's effective mass: the
+        // Euler–Bernoulli beam's first two bending modes carry 0.6131 and 0.1883 of
+        // m L, the uniform rod's first torsion mode 8/π² = 0.8106 of I_α L. 30 elements
+        // reproduce them within 2e-4 (the modes' discretisation error, and the four
+        // digits of the bending values).
+        let cfg = Config { x_alpha: 0.0, beam_elements: 30, ..Config::default() };
+        let beam = Beam::of_config(&cfg, crate::geometry::CHORD);
+        let modes = beam.modes(6).unwrap();
+        let (mass, inertia, l) = (beam.section.mass * beam.length, beam.section.inertia * beam.length, beam.length);
+        let shares: Vec<[f64; 3]> = (0..6).map(|i| modes.rigid_participation(i)).collect();
+        // The modes' order: bending 1 (σ = 0.4), torsion 1, bending 2, ...: identify them
+        // by which share is nonzero.
+        let bending: Vec<&[f64; 3]> = shares.iter().filter(|r| r[2].abs() < 1e-9 * r[0].abs().max(1.0)).collect();
+        let torsion: Vec<&[f64; 3]> = shares.iter().filter(|r| r[0].abs() < 1e-9 * r[2].abs().max(1.0)).collect();
+        assert!(bending.len() >= 2 && !torsion.is_empty(), "{shares:?}");
+        let b1 = bending[0][0].powi(2) / mass;
+        let b2 = bending[1][0].powi(2) / mass;
+        let t1 = torsion[0][2].powi(2) / inertia;
+        assert!((b1 - 0.613_1).abs() < 2e-4, "first bending mode's effective mass {b1}");
+        assert!((b2 - 0.188_3).abs() < 2e-4, "second bending mode's effective mass {b2}");
+        let exact = 8.0 / std::f64::consts::PI.powi(2);
+        assert!((t1 - exact).abs() < 2e-4, "first torsion mode's effective inertia {t1} against {exact}");
+        // The moment row is the force row's first moment: the bending modes' moment over
+        // force lies within the span, (0, L).
+        for r in &bending {
+            assert!(r[1] / r[0] > 0.0 && r[1] / r[0] < l, "{r:?}");
+        }
     }
 
     #[test]

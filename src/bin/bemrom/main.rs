@@ -19,6 +19,7 @@
 //! * [`steady`]: the steady lift and the lift-curve slope;
 //! * [`aero_modes`]: the aerodynamic eigenmodes, kept and rejected;
 //! * [`response`]: the harmonic loads of a rigid motion;
+//! * [`frf`]: the frequency response to a gust or to the flap's command;
 //! * [`typical_section`]: the 2-D typical section of the same parameters;
 //! * [`mesh`]: the panel mesh's counts and areas, drawn in SVG, exported in OBJ;
 //! * [`config`]: the resolved configuration as JSON, and the parameter table;
@@ -35,6 +36,7 @@ mod common;
 mod config;
 mod errors;
 mod flutter;
+mod frf;
 mod mesh;
 mod mode;
 mod output;
@@ -86,6 +88,10 @@ enum Command {
     /// The motion and pressure of one root: the flutter mode by default. JSON and CSV
     /// give the complex displacement of every panel corner and ΔC_p on every panel.
     Mode(mode::Flags),
+    /// The frequency response of the wing's outputs (C_L, C_m, the root's shear, bending
+    /// moment and torque, the tip's deflection, twist and acceleration, a flap's angle and
+    /// hinge moment) to a vertical gust or to the flap's command, full order.
+    Frf(frf::Flags),
     /// The free response at one speed from an initial disturbance of the wing, exact
     /// for the linear system (the matrix exponential of the state matrix).
     TimeResponse(time_response::Flags),
@@ -114,6 +120,7 @@ fn run(cli: Cli, out: &mut dyn Write) -> Result<(), Errors> {
         Command::Study(flags) => study::run(flags, out),
         Command::StateSpace(flags) => state_space::run(flags, out),
         Command::Mode(flags) => mode::run(flags, out),
+        Command::Frf(flags) => frf::run(flags, out),
         Command::TimeResponse(flags) => time_response::run(flags, out),
         Command::TypicalSection(flags) => typical_section::run(flags, out),
         Command::Mesh(flags) => mesh::run(flags, out),

@@ -1,0 +1,83 @@
+//! Frequency responses to a gust and to the flap's command (docs/method.md §3.12).
+
+use bemrom::aeroelastic::response::ResponseInput;
+use bemrom::case::Case;
+use bemrom::config::Config;
+use bemrom::model::Model;
+use faer::c64;
+
+fn model(cfg: &Config) -> Model {
+    Model::build(&Case::of(cfg).unwrap(), &mut |_| {}).unwrap()
+}
+
+fn output(m: &Model, name: &str) -> usize {
+    m.response_model().outputs().iter().position(|o| o.name == name).unwrap()
+}
+
+#[test]
+fn a_slow_gust_on_the_held_wing_is_the_steady_lift_slope() {
+    // As k → 0 a gust w_g is an angle of attack w_g/U: its normal-wash −ẑ·n is a rigid
+    // pitch's E, its direct pressure −V̂_s·ẑ the pitch's P_m (docs/method.md §3.12), so
+    // C_L per unit w_g tends to dC_L/dα / U. The steady derivative comes from the other
+    // route (the steady operator with the wake's tail to infinity, control::derivatives);
+    // a wake of 80 chords leaves the truncated harmonic model 0.005 % below it at
+    // k = 1e-4 (the far wake's steady lift loss; 0.3 % at 10 chords), bound 0.05 %.
+    let mut cfg = Config { wake_length: 80.0, wake_rows: 160, ..Config::default() };
+    cfg.flap.chord_fraction = 0.2; // the derivatives' route needs a flap; locked or free, the lift slope is the wing's
+    let m = model(&cfg);
+    let u = 1.7;
+    let cl = m.response_model().at(ResponseInput::Gust, u, 1e-4, true)[output(&m, "lift_coefficient")];
+    let aero = m.aero();
+    let slope = bemrom::aeroelastic::control::derivatives(aero, m.modes().beam.flap.as_ref().unwrap(), 1.0 + cfg.a);
+    let ratio = cl.re * u / slope.lift_alpha;
+    assert!((ratio - 1.0).abs() < 5e-4, "C_L U/w_g = {} against dC_L/dα = {}: {ratio}", cl.re * u, slope.lift_alpha);
+    assert!(cl.im.abs() < 1e-2 * cl.re, "in phase as k → 0: {cl}");
+}
+
+/// The relative gap between the exported ROM's transfer function C(iωI − A)⁻¹B + D from
+/// the flap command and the full-order response, per output, at (U, k).
+fn rom_gaps(m: &Model, u: f64, ks: &[f64], names: &[&str]) -> Vec<f64> {
+    use faer::linalg::solvers::Solve;
+    let ss = bemrom::analysis::state_space_of(m, Some(u), &mut |_| {}).unwrap();
+    let n = ss.a.len();
+    let input = ss.inputs.iter().position(|x| x == "flap_command").unwrap();
+    let mut gaps = Vec::new();
+    for &k in ks {
+        let w = k * u;
+        let zero = c64::new(0.0, 0.0);
+        let a = faer::Mat::from_fn(n, n, |i, j| if i == j { c64::new(0.0, w) } else { zero } - ss.a[i][j]);
+        let x = a.partial_piv_lu().solve(&faer::Mat::from_fn(n, 1, |i, _| c64::new(ss.b[i][input], 0.0)));
+        let full = m.response_model().at(ResponseInput::FlapCommand, u, k, false);
+        for name in names {
+            let o = ss.outputs.iter().position(|x| x == name).unwrap();
+            let rom: c64 = (0..n).map(|i| x[(i, 0)] * ss.c[o][i]).sum::<c64>() + ss.d[o][input];
+            let f = full[output(m, name)];
+            gaps.push((rom - f).norm() / f.norm());
+        }
+    }
+    gaps
+}
+
+#[test]
+fn the_rom_s_flap_response_tends_to_the_full_order_one_as_its_modes_grow() {
+    // The export is the ROM; the response is the full-order model's (the ROM's limit as
+    // n_a grows). With a flap the ROM converges slowly (docs/validation.md): from 20 to 52
+    // kept modes its gap to the full-order response about halves at k = 0.05 and 0.3
+    // (measured ratios 0.45–0.57; bound 0.7; at k = 1 the flap angle's 2 % gap does not
+    // fall), and at k = 0.05 it is below 1 % with 52 (measured 0.35–0.93 %; bound 1.5 %). The outputs cover the modes (tip), β and the hinge
+    // moment's K_β(β_c − β) with its feedthrough.
+    let names = ["tip_deflection", "tip_twist", "flap_angle", "hinge_moment"];
+    let ks = [0.05, 0.3];
+    let mut cfg = Config::default();
+    cfg.flap.chord_fraction = 0.2;
+    let coarse = rom_gaps(&model(&cfg), 1.5, &ks, &names);
+    cfg.aero_modes = 60;
+    let fine = rom_gaps(&model(&cfg), 1.5, &ks, &names);
+    for (i, (c, f)) in coarse.iter().zip(&fine).enumerate() {
+        let (k, name) = (ks[i / names.len()], names[i % names.len()]);
+        assert!(f < &(0.7 * c), "k {k} {name}: gap {f:.3e} with more modes against {c:.3e}");
+        if k == 0.05 {
+            assert!(*f < 0.015, "k {k} {name}: gap {f:.3e}");
+        }
+    }
+}
