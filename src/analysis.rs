@@ -279,3 +279,39 @@ pub fn frequency_response(
     on_stage("response");
     Ok(responses.response(spec.input, u, &spec.frequencies(), spec.held))
 }
+
+/// A discrete gust's time histories on `model` at `speed` ([`crate::aeroelastic::gust`]):
+/// without a speed, 0.8 U_F as [`frequency_response`]. The record's settling time comes
+/// from the least-damped structural root at the speed (the sweep's).
+pub fn gust(
+    model: &crate::model::Model,
+    spec: &crate::aeroelastic::gust::GustSpec,
+    speed: Option<f64>,
+    on_stage: &mut dyn FnMut(&str),
+) -> std::result::Result<crate::aeroelastic::gust::GustResponse, Vec<crate::Error>> {
+    let mut errors = spec.check().err().unwrap_or_default();
+    if let Some(u) = speed {
+        if let Err(e) = crate::aeroelastic::export::check_speed(u) {
+            errors.push(e);
+        }
+    }
+    if !errors.is_empty() {
+        return Err(errors);
+    }
+    let u = match speed {
+        Some(u) => u,
+        None => {
+            let r = model.analyze(false, on_stage).map_err(|e| vec![e])?;
+            r.sweep.flutter.map(|f| 0.8 * f.speed).unwrap_or(model.config().speeds.max)
+        }
+    };
+    let decay = if spec.held {
+        None
+    } else {
+        let roots = model.branch_roots(u).map_err(|e| vec![e])?;
+        Some(-roots.iter().map(|l| l.re).fold(f64::NEG_INFINITY, f64::max))
+    };
+    on_stage("response");
+    let wake = crate::geometry::CHORD * model.config().wake_length;
+    crate::aeroelastic::gust::gust_response(model.response_model(), spec, u, decay, wake).map_err(|e| vec![e])
+}

@@ -1,5 +1,6 @@
 //! Frequency responses to a gust and to the flap's command (docs/method.md §3.12).
 
+use bemrom::aeroelastic::gust::{GustProfile, GustSpec};
 use bemrom::aeroelastic::response::ResponseInput;
 use bemrom::case::Case;
 use bemrom::config::Config;
@@ -80,4 +81,60 @@ fn the_rom_s_flap_response_tends_to_the_full_order_one_as_its_modes_grow() {
             assert!(*f < 0.015, "k {k} {name}: gap {f:.3e}");
         }
     }
+}
+
+#[test]
+fn a_long_1_cos_gust_loads_the_wing_as_its_static_response_says() {
+    // Over H = 5000 b the gust changes far more slowly than any root: each output's peak
+    // is W times the static response H(0) (the FFT's scaling and the record's grid, end
+    // to end). The quasi-static error is of order (U/(H ω_1))² ≈ 1e-6; bound 1e-3 for the
+    // sampled peak (the grid puts a sample within 0.1 % of the crest's time).
+    let m = model(&Config::default());
+    let spec = GustSpec { profile: GustProfile::OneMinusCosine, length: 5000.0, amplitude: 1.0, held: false };
+    let u = 2.0;
+    let r = bemrom::analysis::gust(&m, &spec, Some(u), &mut |_| {}).unwrap();
+    let static_response = m.response_model().at(ResponseInput::Gust, u, 0.0, false);
+    for name in ["lift_coefficient", "root_bending_moment", "root_torque", "tip_deflection"] {
+        let o = output(&m, name);
+        let peak = r.peaks[o].max;
+        let want = static_response[o].re;
+        assert!((peak / want - 1.0).abs() < 1e-3, "{name}: peak {peak} against W·H(0) = {want}");
+    }
+}
+
+#[test]
+fn a_step_gust_s_lift_on_a_long_held_wing_follows_kussner_s_function() {
+    // The held wing of AR 100 (4 % section, 64 chordwise panels, a 20-chord wake of 16
+    // rows a chord so that the wake resolves the edge) in a step gust rising over
+    // H = 0.5 b: C_L(s)/C_L(∞) against Küssner's ψ(s) = 0.5508, 0.6945, 0.8226 at
+    // s = Ut/b = 2, 4, 8 (the 2-D flat plate, the gust's front at the leading edge).
+    // Measured +0.3 %, +1.2 %, +2.2 %: the 3-D wing settles to its own, lower steady
+    // lift, so normalised by it the late ψ is high by about the finite span's steady
+    // deficit (2 %); the rise's half-length (0.25 b) delays the early values. Bound 3 %.
+    let cfg = Config {
+        aspect_ratio: 100.0,
+        thickness_ratio: 0.04,
+        wake_length: 20.0,
+        wake_rows: 320,
+        mesh: bemrom::config::MeshSpec::Custom { chordwise: 64, spanwise: 10 },
+        ..Config::default()
+    };
+    let m = model(&cfg);
+    let u = 1.0;
+    let spec = GustSpec { profile: GustProfile::Step, length: 0.5, amplitude: 1.0, held: true };
+    let r = bemrom::analysis::gust(&m, &spec, Some(u), &mut |_| {}).unwrap();
+    let cl = &r.outputs[output(&m, "lift_coefficient")].values;
+    let settled = m.response_model().at(ResponseInput::Gust, u, 0.0, true)[0].re;
+    let psi = |s: f64| {
+        let i = r.time.iter().position(|&t| t * u >= s).unwrap();
+        let f = (s - r.time[i - 1] * u) / ((r.time[i] - r.time[i - 1]) * u);
+        (cl[i - 1] + f * (cl[i] - cl[i - 1])) / settled
+    };
+    for (s, kussner) in [(2.0, 0.5508), (4.0, 0.6945), (8.0, 0.8226)] {
+        let got = psi(s);
+        assert!((got / kussner - 1.0).abs() < 0.03, "ψ({s}) = {got} against Küssner's {kussner}");
+    }
+    // The record ends settled: the last reported values are the steady lift's.
+    let last = cl[cl.len() * 9 / 10] / settled;
+    assert!((last - 1.0).abs() < 2e-3, "settled to {last}");
 }

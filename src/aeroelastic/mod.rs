@@ -10,6 +10,7 @@
 //! * [`mode_shape`]: the motion of the wing and the pressure of any one root;
 //! * [`time_response`]: the free response e^{At} q̄(0), exact for the linear system;
 //! * [`response`]: frequency responses to a gust and to the flap's command, full order;
+//! * [`gust`]: a discrete gust's (1-cos, step) time histories from them;
 //! * [`export`]: the system at one speed with named inputs and outputs, and its
 //!   speed-dependent form, for control work (JSON, MATLAB, Python).
 
@@ -17,6 +18,7 @@ pub mod control;
 pub mod coupling;
 pub mod export;
 pub mod flutter;
+pub mod gust;
 pub mod harmonic;
 pub mod mode_shape;
 pub mod response;

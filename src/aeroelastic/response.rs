@@ -19,7 +19,7 @@
 //! ([`StructuralModes::rigid_participation`]); and with a free flap its angle and the
 //! hinge moment the actuator holds, K_β(β_a − β).
 //!
-//! Contract: [`ResponseModel::at`] takes U > 0 and k > 0 (finite) and returns every
+//! Contract: [`ResponseModel::at`] takes U > 0 and k ≥ 0 (finite; k = 0 is the static response) and returns every
 //! output of [`ResponseModel::outputs`] per unit input (w_g in bω_θ, β_c in rad); near a
 //! flutter point F is nearly singular and the gains grow without bound, as they should.
 
@@ -105,8 +105,12 @@ pub struct ResponseModel {
     hinge_stiffness: f64,
     /// The closed loop's law, for the command it adds and the actuator.
     feedback: Option<crate::aeroelastic::state_space::StructuralFeedback>,
-    /// S_ref and c_ref of the coefficients.
+    /// S_ref of the coefficients.
     area: f64,
+    /// The highest in-vacuo frequency, ω/ω_θ.
+    top: f64,
+    /// The wake rows' length δ = UΔt of the discrete-time wake (b).
+    delta: f64,
 }
 
 /// A rigid motion of the wing's panels (the body's held): e_θ = `rotation`,
@@ -169,6 +173,8 @@ impl ResponseModel {
             hinge_stiffness: beam.hinge_stiffness(),
             feedback: system.feedback.clone(),
             area: aero.mesh.reference_area,
+            top: modes.frequencies.iter().copied().fold(0.0, f64::max),
+            delta: aero.delta,
         }
     }
 
@@ -179,6 +185,18 @@ impl ResponseModel {
             out.extend(FLAP_OUTPUTS);
         }
         out
+    }
+
+    /// The highest in-vacuo frequency ω/ω_θ of the modes kept: the highest the
+    /// structure's response carries.
+    pub fn highest_frequency(&self) -> f64 {
+        self.top
+    }
+
+    /// The discrete-time wake's time step at speed U, δ/U: above its Nyquist frequency
+    /// (k δ > π) the wake's response is an alias, so no history is sampled finer.
+    pub fn time_step(&self, u: f64) -> f64 {
+        self.delta / u
     }
 
     /// Whether `input` can drive this wing (a flap command needs a free flap).

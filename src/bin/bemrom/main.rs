@@ -20,6 +20,7 @@
 //! * [`aero_modes`]: the aerodynamic eigenmodes, kept and rejected;
 //! * [`response`]: the harmonic loads of a rigid motion;
 //! * [`frf`]: the frequency response to a gust or to the flap's command;
+//! * [`gust`]: a discrete gust's time histories and peak loads;
 //! * [`typical_section`]: the 2-D typical section of the same parameters;
 //! * [`mesh`]: the panel mesh's counts and areas, drawn in SVG, exported in OBJ;
 //! * [`config`]: the resolved configuration as JSON, and the parameter table;
@@ -37,6 +38,7 @@ mod config;
 mod errors;
 mod flutter;
 mod frf;
+mod gust;
 mod mesh;
 mod mode;
 mod output;
@@ -92,6 +94,9 @@ enum Command {
     /// moment and torque, the tip's deflection, twist and acceleration, a flap's angle and
     /// hinge moment) to a vertical gust or to the flap's command, full order.
     Frf(frf::Flags),
+    /// A discrete gust (1-cos of gradient distance H, or a step rising over H): the time
+    /// histories of the same outputs and their peaks, from the full-order response.
+    Gust(gust::Flags),
     /// The free response at one speed from an initial disturbance of the wing, exact
     /// for the linear system (the matrix exponential of the state matrix).
     TimeResponse(time_response::Flags),
@@ -121,6 +126,7 @@ fn run(cli: Cli, out: &mut dyn Write) -> Result<(), Errors> {
         Command::StateSpace(flags) => state_space::run(flags, out),
         Command::Mode(flags) => mode::run(flags, out),
         Command::Frf(flags) => frf::run(flags, out),
+        Command::Gust(flags) => gust::run(flags, out),
         Command::TimeResponse(flags) => time_response::run(flags, out),
         Command::TypicalSection(flags) => typical_section::run(flags, out),
         Command::Mesh(flags) => mesh::run(flags, out),

@@ -1,0 +1,98 @@
+//! `bemrom gust`: a discrete gust's (1-cos or step) time histories of the wing's outputs
+//! and their peaks, from the full-order frequency response.
+
+use std::io::{self, Write};
+
+use clap::{Args, ValueEnum};
+
+use bemrom::aeroelastic::gust::{GustProfile, GustResponse, GustSpec};
+use bemrom::{Model, Purpose};
+
+use crate::common::Common;
+use crate::errors::Errors;
+use crate::output;
+
+#[derive(Clone, Copy, ValueEnum)]
+enum Profile {
+    /// (W/2)(1 − cos(πUt/H)) over 0 ≤ Ut ≤ 2H.
+    #[value(name = "1-cos")]
+    OneMinusCosine,
+    /// A rise over H to W, held.
+    Step,
+}
+
+#[derive(Args)]
+pub struct Flags {
+    #[command(flatten)]
+    common: Common,
+    /// H, the gradient distance in b (half the 1-cos gust's length; the step's rise).
+    #[arg(long, default_value_t = 12.5, allow_hyphen_values = true)]
+    length: f64,
+    /// W, the gust's peak velocity in bω_θ (up).
+    #[arg(long, default_value_t = 1.0, allow_hyphen_values = true)]
+    amplitude: f64,
+    /// The gust's shape.
+    #[arg(long, value_enum, default_value = "1-cos")]
+    profile: Profile,
+    /// Speed U/(bω_θ); default 0.8 U_F (the sweep's last speed without a flutter point).
+    #[arg(long, allow_hyphen_values = true)]
+    speed: Option<f64>,
+    /// Hold the structure: the gust's loads on the rigid wing alone.
+    #[arg(long)]
+    held: bool,
+}
+
+pub fn run(flags: Flags, out: &mut dyn Write) -> Result<(), Errors> {
+    let Flags { common, length, amplitude, profile, speed, held } = flags;
+    let profile = match profile {
+        Profile::OneMinusCosine => GustProfile::OneMinusCosine,
+        Profile::Step => GustProfile::Step,
+    };
+    let spec = GustSpec { profile, length, amplitude, held };
+    let mut own = spec.check().err().unwrap_or_default();
+    if let Some(e) = speed.and_then(|u| bemrom::aeroelastic::export::check_speed(u).err()) {
+        own.push(e);
+    }
+    let (case, format) = common.checked(&["text", "json", "csv"], own, Purpose::Flutter)?;
+    let model = Model::build(&case, &mut |_| {})?;
+    let r = bemrom::analysis::gust(&model, &spec, speed, &mut |_| {}).map_err(Errors)?;
+    match format.as_str() {
+        "json" => output::json(out, &r)?,
+        "csv" => write_csv(out, &r)?,
+        _ => write_text(out, &r)?,
+    }
+    Ok(())
+}
+
+fn write_csv(out: &mut dyn Write, r: &GustResponse) -> io::Result<()> {
+    let names: Vec<&str> = r.outputs.iter().map(|o| o.name.as_str()).collect();
+    writeln!(out, "time,gust_velocity,{}", names.join(","))?;
+    for i in 0..r.time.len() {
+        let values: Vec<String> = r.outputs.iter().map(|o| format!("{}", o.values[i])).collect();
+        writeln!(out, "{},{},{}", r.time[i], r.gust_velocity[i], values.join(","))?;
+    }
+    Ok(())
+}
+
+fn write_text(out: &mut dyn Write, r: &GustResponse) -> io::Result<()> {
+    let g = &r.gust;
+    writeln!(
+        out,
+        "bemrom gust: {} gust, H = {} b, W = {} bω_θ at U = {:.4} bω_θ{}; {} samples over {:.1} ω_θ⁻¹",
+        if g.profile == GustProfile::Step { "step" } else { "1-cos" },
+        g.length,
+        g.amplitude,
+        r.speed,
+        if g.held { ", structure held" } else { "" },
+        r.time.len(),
+        r.time.last().copied().unwrap_or(0.0)
+    )?;
+    for (p, o) in r.peaks.iter().zip(&r.outputs) {
+        writeln!(
+            out,
+            "  {:<20} max {:+.5e} at t = {:.2}, min {:+.5e} at t = {:.2}  ({})",
+            p.name, p.max, p.max_time, p.min, p.min_time, o.unit
+        )?;
+    }
+    Ok(())
+}
