@@ -145,6 +145,27 @@ export interface BemromTimeResponse {
   speed: number; initial: string; amplitude: number; time: number[]; tip_deflection: number[]; tip_twist: number[];
   eigenvalue: [number, number]; branch: number;
 }
+/** What Model.frequencyResponse takes (all optional): the input, the speed (default
+ *  0.8 U_F), the log-spaced reduced frequencies, and whether the structure is held. */
+export interface BemromFrfSpec {
+  input?: "gust" | "flap_command"; speed?: number | null; k_min?: number; k_max?: number; points?: number; held?: boolean;
+}
+/** One output's response per unit input: real, imaginary, gain and phase (degrees) at each k. */
+export interface BemromResponseChannel { name: string; unit: string; re: number[]; im: number[]; gain: number[]; phase: number[] }
+/** What Model.frequencyResponse returns (docs/method.md §3.12). */
+export interface BemromFrequencyResponse {
+  speed: number; input: string; input_unit: string; held: boolean; k: number[]; omega: number[];
+  outputs: BemromResponseChannel[];
+}
+/** What Model.gust takes: the profile, H (b), W (bω_θ), and whether the structure is held. */
+export interface BemromGustSpec { profile?: "1-cos" | "step"; length?: number; amplitude?: number; held?: boolean }
+/** What Model.gust returns: time (1/ω_θ), the gust at the root's leading edge, each
+ *  output's history and its extremes. */
+export interface BemromGustResponse {
+  speed: number; gust: BemromGustSpec; time: number[]; gust_velocity: number[];
+  outputs: { name: string; unit: string; values: number[] }[];
+  peaks: { name: string; max: number; max_time: number; min: number; min_time: number }[];
+}
 /** Curves drawn dashed/lighter under the analysis by drawPlots. */
 /** With a feedback law: the open loop's flutter point, divergence and branches. */
 export interface BemromOpenLoop {
@@ -235,6 +256,7 @@ export interface BemromStudyResult {
  * `analyze(config?)` sweeps (after an update that redoes only what the changed fields
  * need: `timings` lists the stages that ran), `root(speed, branch, options?)` gives
  * the motion and pressure of one root, `timeResponse(spec)` the free response,
+ * `frequencyResponse(spec)` and `gust(spec, speed)` the responses to a gust or a flap command,
  * `stateSpace(speed)` the system, `studyPoint(point)` a study's point, and `free()`
  * releases it. The one-shot `analyze` is `Model.build(c).analyze()`.
  */
@@ -275,6 +297,17 @@ export class Model {
      * samples each: exact samples of the linear system's e^{At} q̄(0).
      */
     timeResponse(spec: BemromTimeResponseSpec): BemromTimeResponse;
+    /**
+     * Every output's frequency response (C_L, C_m, the root's shear, bending moment
+     * and torque, the tip's motion, a flap's angle and hinge moment) to a vertical gust
+     * or to the flap's command, from the full-order aerodynamics.
+     */
+    frequencyResponse(spec: BemromFrfSpec): BemromFrequencyResponse;
+    /**
+     * A discrete gust's (1-cos or step) time histories of the same outputs and their
+     * peaks at `speed` (default 0.8 U_F), below the flutter speed.
+     */
+    gust(spec: BemromGustSpec, speed: number | undefined): BemromGustResponse;
     /**
      * The aeroelastic system at `speed` (U/(bω_θ), in (0, 1000]) as `stateSpace` gives
      * it, from this model: no rebuild.

@@ -319,6 +319,20 @@ impl JsModel {
         to_js(&self.inner.time_response(&from_js(&spec, "spec")?).map_err(|e| js_errors(&e))?)
     }
 
+    /// `model.frequencyResponse(spec)`: every output's response to a gust or to the
+    /// flap's command, full order.
+    #[wasm_bindgen(js_name = frequencyResponse)]
+    pub fn frequency_response(&self, spec: JsValue) -> Reply {
+        let spec = from_js(&spec, "spec")?;
+        to_js(&crate::analysis::frequency_response(&self.inner, &spec, &mut |_| {}).map_err(|e| js_errors(&e))?)
+    }
+
+    /// `model.gust(spec, speed)`: a discrete gust's time histories and peaks.
+    pub fn gust(&self, spec: JsValue, speed: Option<f64>) -> Reply {
+        let spec = from_js(&spec, "spec")?;
+        to_js(&crate::analysis::gust(&self.inner, &spec, speed, &mut |_| {}).map_err(|e| js_errors(&e))?)
+    }
+
     /// `model.stateSpace(speed)`: the aeroelastic system as a state space.
     #[wasm_bindgen(js_name = stateSpace)]
     pub fn state_space(&self, speed: f64) -> Reply {

@@ -2,7 +2,8 @@
 // installed offline into an empty folder, then
 //  1. Node: `import … from 'bemrom'`, initSync with the installed wasm's bytes, an
 //     analysis whose U_F is the native CLI's (1e-6: the same arithmetic; tests/wasm.rs
-//     finds them equal to round-off), and a field's error;
+//     finds them equal to round-off), a field's error, and a Model's frequency and gust
+//     responses against the CLI's `frf` and `gust`;
 //  2. the browser: a page in that folder that loads node_modules/bemrom/element.js with
 //     one script tag, served by a plain static server of this script's (not `bemrom
 //     serve`), whose <bemrom-flutter> draws a graph with the same U_F (1e-4: a browser's
@@ -54,14 +55,24 @@ try {
     JSON.parse(execFileSync(bin, ['flutter', '--x-alpha', String(x), '--format', 'json'], { encoding: 'utf8' })).flutter.speed;
   writeFileSync(join(app, 'run.mjs'), `
 import { readFileSync } from 'node:fs';
-import { initSync, analyze, configSchema } from 'bemrom';
+import { initSync, analyze, configSchema, Model } from 'bemrom';
 initSync({ module: readFileSync(new URL(import.meta.resolve('bemrom/bemrom_bg.wasm'))) });
 const r = analyze({ x_alpha: 0.2 });
 let error = null;
 try { analyze({ x_alpha: 5 }); } catch (e) { error = { parameter: e.parameter, message: e.message }; }
-console.log(JSON.stringify({ uf: r.flutter.speed, keys: configSchema().params.length, error }));
+const m = Model.build({}, undefined);
+const frf = m.frequencyResponse({ input: 'gust', speed: 2, k_min: 0.1, k_max: 1, points: 3 }).outputs[0].gain;
+const gust = m.gust({ profile: '1-cos', length: 12.5, amplitude: 1 }, 2).peaks[0].max;
+console.log(JSON.stringify({ uf: r.flutter.speed, keys: configSchema().params.length, error, frf, gust }));
 `);
   const out = JSON.parse(execFileSync('node', ['run.mjs'], { cwd: app, encoding: 'utf8' }));
+  // The gust's responses through the Model handle: the native CLI's (1e-6, as U_F).
+  const cli = (args) => JSON.parse(execFileSync(bin, args, { encoding: 'utf8' }));
+  const frf = cli(['frf', '--speed', '2', '--k-min', '0.1', '--k-max', '1', '--points', '3', '--format', 'json']);
+  frf.outputs[0].gain.forEach((g, i) =>
+    assert.ok(Math.abs(out.frf[i] / g - 1) < 1e-6, `Model.frequencyResponse: ${out.frf[i]} against the CLI's ${g}`));
+  const peak = cli(['gust', '--speed', '2', '--format', 'json']).peaks[0].max;
+  assert.ok(Math.abs(out.gust / peak - 1) < 1e-6, `Model.gust: ${out.gust} against the CLI's ${peak}`);
   assert.ok(Math.abs(out.uf - native(0.2)) < 1e-6, `Node: U_F ${out.uf} against the native ${native(0.2)}`);
   assert.ok(out.keys > 10, 'the schema is there');
   assert.equal(out.error?.parameter, 'x_alpha', `the error names its field: ${JSON.stringify(out.error)}`);
