@@ -315,3 +315,43 @@ pub fn gust(
     let wake = crate::geometry::CHORD * model.config().wake_length;
     crate::aeroelastic::gust::gust_response(model.response_model(), spec, u, decay, wake).map_err(|e| vec![e])
 }
+
+/// Continuous turbulence on `model` at `speed` ([`crate::aeroelastic::turbulence`]):
+/// without a speed, 0.8 U_F as [`frequency_response`]; a speed at or above the
+/// flutter speed is refused (the response of an unstable wing is not stationary).
+pub fn turbulence(
+    model: &crate::model::Model,
+    spec: &crate::aeroelastic::turbulence::TurbulenceSpec,
+    speed: Option<f64>,
+    held: bool,
+    on_stage: &mut dyn FnMut(&str),
+) -> std::result::Result<crate::aeroelastic::turbulence::TurbulenceResponse, Vec<crate::Error>> {
+    let mut errors = spec.check().err().unwrap_or_default();
+    if let Some(u) = speed {
+        if let Err(e) = crate::aeroelastic::export::check_speed(u) {
+            errors.push(e);
+        }
+    }
+    if !errors.is_empty() {
+        return Err(errors);
+    }
+    let u = match speed {
+        Some(u) => u,
+        None => {
+            let r = model.analyze(false, on_stage).map_err(|e| vec![e])?;
+            r.sweep.flutter.map(|f| 0.8 * f.speed).unwrap_or(model.config().speeds.max)
+        }
+    };
+    if !held {
+        let roots = model.branch_roots(u).map_err(|e| vec![e])?;
+        if roots.iter().any(|l| l.re >= 0.0) {
+            return Err(vec![crate::Error::invalid(
+                "speed",
+                crate::error::short(u),
+                "a speed below the flutter speed: an unstable wing's response to turbulence is not stationary",
+            )]);
+        }
+    }
+    on_stage("response");
+    Ok(crate::aeroelastic::turbulence::turbulence(model.response_model(), spec, u, held))
+}

@@ -138,3 +138,28 @@ fn a_step_gust_s_lift_on_a_long_held_wing_follows_kussner_s_function() {
     let last = cl[cl.len() * 9 / 10] / settled;
     assert!((last - 1.0).abs() < 2e-3, "settled to {last}");
 }
+
+#[test]
+fn turbulence_of_a_long_scale_loads_the_wing_quasi_statically() {
+    // With L = 10⁵ b nearly all of σ_w² lies at LΩ < 10³, Ω < 0.01, far below the wing's
+    // lowest k (ω_1/U ≈ 0.2): every output's RMS is σ_w |H(0)|. The energy above Ω = 0.01
+    // is ~0.5 % of σ_w² and is nearly as static; measured within 0.05 %, bound 0.5 %.
+    let m = model(&Config::default());
+    let spec = bemrom::aeroelastic::turbulence::TurbulenceSpec {
+        spectrum: bemrom::aeroelastic::turbulence::Spectrum::VonKarman,
+        intensity: 1.3,
+        scale: 1e5,
+    };
+    let u = 2.0;
+    let r = bemrom::analysis::turbulence(&m, &spec, Some(u), false, &mut |_| {}).unwrap();
+    assert!(r.covered > 0.999, "the grid holds {} of σ_w²", r.covered);
+    let h0 = m.response_model().at(ResponseInput::Gust, u, 0.0, false);
+    for name in ["lift_coefficient", "root_bending_moment", "tip_deflection"] {
+        let o = output(&m, name);
+        let ratio = r.outputs[o].rms / (spec.intensity * h0[o].norm());
+        assert!((ratio - 1.0).abs() < 5e-3, "{name}: RMS / (σ_w |H(0)|) = {ratio}");
+    }
+    // Above the flutter speed there is no stationary response.
+    let e = bemrom::analysis::turbulence(&m, &spec, Some(3.5), false, &mut |_| {}).unwrap_err();
+    assert_eq!(e[0].parameter(), Some("speed"));
+}

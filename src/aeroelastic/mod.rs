@@ -11,6 +11,7 @@
 //! * [`time_response`]: the free response e^{At} q̄(0), exact for the linear system;
 //! * [`response`]: frequency responses to a gust and to the flap's command, full order;
 //! * [`gust`]: a discrete gust's (1-cos, step) time histories from them;
+//! * [`turbulence`]: continuous turbulence (von Kármán, Dryden): the outputs' RMS and N₀;
 //! * [`export`]: the system at one speed with named inputs and outputs, and its
 //!   speed-dependent form, for control work (JSON, MATLAB, Python).
 
@@ -24,6 +25,7 @@ pub mod mode_shape;
 pub mod response;
 pub mod state_space;
 pub mod time_response;
+pub mod turbulence;
 
 pub use flutter::{Branch, FlutterPoint, Sweep};
 pub use state_space::{AeroelasticMatrices, AeroelasticModel};

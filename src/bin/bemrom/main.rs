@@ -21,6 +21,7 @@
 //! * [`response`]: the harmonic loads of a rigid motion;
 //! * [`frf`]: the frequency response to a gust or to the flap's command;
 //! * [`gust`]: a discrete gust's time histories and peak loads;
+//! * [`turbulence`]: continuous turbulence: the outputs' RMS, Ā and N₀;
 //! * [`typical_section`]: the 2-D typical section of the same parameters;
 //! * [`mesh`]: the panel mesh's counts and areas, drawn in SVG, exported in OBJ;
 //! * [`config`]: the resolved configuration as JSON, and the parameter table;
@@ -49,6 +50,7 @@ mod steady;
 mod study;
 mod time_response;
 mod timer;
+mod turbulence;
 mod typical_section;
 mod validate;
 
@@ -97,6 +99,9 @@ enum Command {
     /// A discrete gust (1-cos of gradient distance H, or a step rising over H): the time
     /// histories of the same outputs and their peaks, from the full-order response.
     Gust(gust::Flags),
+    /// Continuous turbulence (von Kármán or Dryden): every output's RMS, Ā and N₀ and
+    /// its spectrum, from the full-order response.
+    Turbulence(turbulence::Flags),
     /// The free response at one speed from an initial disturbance of the wing, exact
     /// for the linear system (the matrix exponential of the state matrix).
     TimeResponse(time_response::Flags),
@@ -127,6 +132,7 @@ fn run(cli: Cli, out: &mut dyn Write) -> Result<(), Errors> {
         Command::Mode(flags) => mode::run(flags, out),
         Command::Frf(flags) => frf::run(flags, out),
         Command::Gust(flags) => gust::run(flags, out),
+        Command::Turbulence(flags) => turbulence::run(flags, out),
         Command::TimeResponse(flags) => time_response::run(flags, out),
         Command::TypicalSection(flags) => typical_section::run(flags, out),
         Command::Mesh(flags) => mesh::run(flags, out),
