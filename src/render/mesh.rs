@@ -9,12 +9,17 @@
 //!
 //! The figure takes the flat arrays of the page's `meshPanels` (corner c of panel p,
 //! coordinate k at `12p + 3c + k`; component codes 0 wing, 1 tip cap, 2 body, see
-//! [`super::plot::COMPONENTS`]); [`mesh_arrays`] makes them from a [`Mesh`].
+//! [`super::plot::COMPONENTS`]); [`mesh_arrays`] makes them from a [`Mesh`]. A
+//! trailing-edge flap ([`MeshFlap`]) is filled in a colour of its own on the panels it
+//! covers.
 
 use std::fmt::Write;
 
+use serde::{Deserialize, Serialize};
+
 use super::figure::{Anchor, Figure, Fill, Primitive, Stroke, Text};
-use super::plot::{panel_colour, COMPONENTS, INK};
+use super::plot::{panel_colour, shaded, COMPONENTS, FLAP, INK};
+use crate::config::{Config, Flap, FlapHinge};
 use crate::geometry::{Component, Mesh, Vec3};
 
 type V = [f64; 3];
@@ -88,6 +93,90 @@ pub fn component_code(c: Component) -> u8 {
 pub fn mesh_arrays(mesh: &Mesh) -> (Vec<f64>, Vec<u8>) {
     let corners = mesh.panels.iter().flat_map(|p| p.corners.iter().flat_map(|c| [c.x, c.y, c.z])).collect();
     (corners, mesh.components.iter().map(|c| component_code(*c)).collect())
+}
+
+/// A trailing-edge flap as the mesh view draws it (docs/method.md §2.3): the part of the
+/// wing aft of its hinge line between the spans of the line's ends.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct MeshFlap {
+    /// The hinge line's ends (inboard, outboard) in mesh coordinates, z = 0.
+    pub hinge: [[f64; 3]; 2],
+    /// Locked to the wing: part of it, on the plain wing's mesh (whose panels the hinge
+    /// line and the ends then cross).
+    pub locked: bool,
+}
+
+impl MeshFlap {
+    /// The flap of a configuration whose fields lie in their ranges, or `None` without
+    /// one (c_f = 0). Its hinge line is the beam's ([`crate::structure::beam::BeamFlap`],
+    /// which the coupling's points on the flap are tested against), a locked flap's
+    /// where the free one's would be.
+    pub fn of_config(cfg: &Config) -> Option<Self> {
+        if cfg.flap.chord_fraction <= 0.0 {
+            return None;
+        }
+        let free = Config { flap: Flap { hinge: FlapHinge::Spring, ..cfg.flap }, ..cfg.clone() };
+        let placed = crate::model::beam_of(&free).flap?;
+        Some(MeshFlap { hinge: placed.hinge, locked: cfg.flap.hinge == FlapHinge::Locked })
+    }
+
+    /// The part of the planar polygon `quad` on the flap, or `None` where it has none:
+    /// the polygon clipped (Sutherland–Hodgman) to the half-planes in (x, y) that bound
+    /// the flap, each widened by the slack of
+    /// [`crate::structure::beam::BeamFlap::contains`] so that a corner on a boundary
+    /// stays where it is. On a free flap's mesh, whose lines run along the hinge and the
+    /// ends, a panel is wholly on the flap or not at all; a locked flap's hinge line and
+    /// ends cut the panels they cross.
+    pub fn part(&self, quad: &[V; 4]) -> Option<Vec<V>> {
+        let [h0, h1] = self.hinge;
+        let span = h1[1] - h0[1];
+        if !(span > 0.0 && self.hinge.iter().flatten().all(|v| v.is_finite())) {
+            return None;
+        }
+        let slack = 1e-9 * (1.0 + h1[1].abs());
+        // Each boundary as a function ≥ 0 inside, linear in (x, y).
+        let inboard = |p: &V| p[1] - h0[1] + slack;
+        let outboard = |p: &V| h1[1] - p[1] + slack;
+        let aft = |p: &V| p[0] - (h0[0] + (p[1] - h0[1]) / span * (h1[0] - h0[0])) + slack;
+        let mut poly = quad.to_vec();
+        for side in [&inboard as &dyn Fn(&V) -> f64, &outboard, &aft] {
+            poly = clip(&poly, side);
+            if poly.len() < 3 {
+                return None;
+            }
+        }
+        // What the slack leaves of a panel beside a boundary (a sliver of its width) is
+        // no part.
+        (area(&poly) > 1e-6 * area(quad).max(f64::MIN_POSITIVE)).then_some(poly)
+    }
+}
+
+/// The polygon `poly` cut to where `inside` ≥ 0 (one step of Sutherland–Hodgman).
+fn clip(poly: &[V], inside: &dyn Fn(&V) -> f64) -> Vec<V> {
+    let mut out = Vec::with_capacity(poly.len() + 2);
+    for (k, a) in poly.iter().enumerate() {
+        let b = &poly[(k + 1) % poly.len()];
+        let (fa, fb) = (inside(a), inside(b));
+        if fa >= 0.0 {
+            out.push(*a);
+        }
+        if (fa >= 0.0) != (fb >= 0.0) {
+            let t = fa / (fa - fb);
+            out.push(std::array::from_fn(|i| a[i] + t * (b[i] - a[i])));
+        }
+    }
+    out
+}
+
+/// The area of a planar polygon: half the length of Σ p_k × p_{k+1}.
+fn area(poly: &[V]) -> f64 {
+    let mut n = [0.0; 3];
+    for (k, a) in poly.iter().enumerate() {
+        let b = poly[(k + 1) % poly.len()];
+        n = [n[0] + a[1] * b[2] - a[2] * b[1], n[1] + a[2] * b[0] - a[0] * b[2], n[2] + a[0] * b[1] - a[1] * b[0]];
+    }
+    0.5 * dot(n, n).sqrt()
 }
 
 /// The panels to draw: those with a component and four finite corners.
@@ -186,10 +275,19 @@ fn triad_origin(view: &View, shapes: &[Vec<[f64; 2]>], area: [f64; 4]) -> [f64; 
 }
 
 /// The mesh of `corners` and `components` (see the module's documentation) on a
-/// `width` × `height` sheet: panels shaded and in painter's order, the legend of the
-/// components present with their counts, the axis triad, and `title` (taken literally;
-/// none when empty) above the legend. Panels with non-finite corners are left out.
-pub fn mesh_figure(corners: &[f64], components: &[u8], width: f64, height: f64, title: &str) -> Figure {
+/// `width` × `height` sheet: panels shaded and in painter's order, the part of each wing
+/// and tip-cap panel on `flap` filled in its colour over it, the legend of the
+/// components present with their counts (and of the flap), the axis triad, and `title`
+/// (taken literally; none when empty) above the legend. Panels with non-finite corners
+/// are left out.
+pub fn mesh_figure(
+    corners: &[f64],
+    components: &[u8],
+    flap: Option<&MeshFlap>,
+    width: f64,
+    height: f64,
+    title: &str,
+) -> Figure {
     let mut fig = Figure::new(width, height);
     let view = View::new();
     let Some([xlo, ylo, xhi, yhi]) = extent(&view, corners, components) else {
@@ -217,6 +315,7 @@ pub fn mesh_figure(corners: &[f64], components: &[u8], width: f64, height: f64, 
     order.sort_by(|a, b| a.0.total_cmp(&b.0));
     // Below 6 px a mesh unit, edges would paint the panels black.
     let edge = (scale > 6.0).then(|| Stroke::solid("rgb(20,30,50)", 0.6).alpha(0.45));
+    let mut on_flap = 0;
     for (_, [a, b, c, d], k) in order {
         let shade = view.shade(a, b, c, d);
         fig.push(Primitive::Polygon {
@@ -224,6 +323,16 @@ pub fn mesh_figure(corners: &[f64], components: &[u8], width: f64, height: f64, 
             fill: Fill::solid(&panel_colour(k, shade)),
             stroke: edge.clone(),
         });
+        // The flap's part right over its panel, so that it takes the panel's place in
+        // the painter's order. (The body carries no flap.)
+        if let Some(part) = flap.filter(|_| k != component_code(Component::Body)).and_then(|f| f.part(&[a, b, c, d])) {
+            on_flap += 1;
+            fig.push(Primitive::Polygon {
+                points: part.into_iter().map(screen).collect(),
+                fill: Fill::solid(&shaded(FLAP, shade)),
+                stroke: edge.clone(),
+            });
+        }
     }
 
     // The axis triad, in the corner the panels cover least (lower left on a tie).
@@ -254,6 +363,24 @@ pub fn mesh_figure(corners: &[f64], components: &[u8], width: f64, height: f64, 
         let text = Text::new(&format!("{name} ({count})"), x + 17.0, y, 12.0, Anchor::Start, INK);
         x += 30.0 + text.width();
         fig.text(text);
+    }
+    if let Some(f) = flap.filter(|_| on_flap > 0) {
+        // The legend's last entry: without its count where a narrow sheet has no room
+        // for it, and left out where it has none for the word.
+        let name = if f.locked { "flap, locked".to_string() } else { format!("flap ({on_flap})") };
+        let text = [name.as_str(), "flap"]
+            .map(|n| Text::new(n, x + 17.0, y, 12.0, Anchor::Start, INK))
+            .into_iter()
+            .find(|t| x + 17.0 + t.width() <= width - PAD);
+        if let Some(text) = text {
+            let colour = shaded(FLAP, 1.0);
+            fig.push(Primitive::Rect {
+                rect: [x, y - 6.0, 12.0, 12.0],
+                fill: Some(Fill::solid(&colour)),
+                stroke: None,
+            });
+            fig.text(text);
+        }
     }
     fig
 }
@@ -317,7 +444,7 @@ mod tests {
     fn the_mesh_fills_the_sheet_inside_its_margins() {
         let (c, k) = arrays();
         for (w, h, title) in [(600.0, 270.0, ""), (900.0, 500.0, "wing-body"), (300.0, 600.0, "")] {
-            let fig = mesh_figure(&c, &k, w, h, title);
+            let fig = mesh_figure(&c, &k, None, w, h, title);
             let polygons: Vec<&Vec<[f64; 2]>> = fig
                 .items
                 .iter()
@@ -361,7 +488,7 @@ mod tests {
         // Painter's order: of two stacked panels, the upper (nearer) one is painted last.
         let quad = |z: f64| [0.0, 0.0, z, 1.0, 0.0, z, 1.0, 1.0, z, 0.0, 1.0, z];
         let c: Vec<f64> = quad(1.0).into_iter().chain(quad(0.0)).collect();
-        let fig = mesh_figure(&c, &[0, 0], 600.0, 300.0, "");
+        let fig = mesh_figure(&c, &[0, 0], None, 600.0, 300.0, "");
         let ys: Vec<f64> = fig
             .items
             .iter()
@@ -388,11 +515,10 @@ mod tests {
         // Both lower corners covered: upper right.
         assert_eq!(at(&[square(0.0, 200.0), square(300.0, 200.0)]), [400.0 - b[2], -b[1]]);
         // In the wing-body picture the triad is off the body.
-        let cfg: crate::config::Config =
-            crate::config::Config::from_json(r#"{"aspect_ratio": 1, "body_diameter_ratio": 0.4}"#).expect("valid");
+        let cfg: Config = Config::from_json(r#"{"aspect_ratio": 1, "body_diameter_ratio": 0.4}"#).expect("valid");
         let mesh = crate::case::Case::of(&cfg).map(|c| c.wing().clone()).expect("valid").mesh();
         let (c, k) = mesh_arrays(&mesh);
-        let fig = mesh_figure(&c, &k, 900.0, fitted_height(&c, &k, 900.0, "t"), "t");
+        let fig = mesh_figure(&c, &k, None, 900.0, fitted_height(&c, &k, 900.0, "t"), "t");
         let shapes: Vec<&Vec<[f64; 2]>> = fig
             .items
             .iter()
@@ -410,15 +536,15 @@ mod tests {
     fn bad_panels_are_left_out_and_the_height_fits() {
         let (mut c, k) = arrays();
         c[0] = f64::NAN;
-        let fig = mesh_figure(&c, &k, 600.0, 300.0, "");
+        let fig = mesh_figure(&c, &k, None, 600.0, 300.0, "");
         assert_eq!(fig.items.iter().filter(|p| matches!(p, Primitive::Polygon { .. })).count(), 33);
         // Nothing drawable: an empty sheet, no panic.
-        assert!(mesh_figure(&[], &[], 600.0, 300.0, "t").items.is_empty());
-        assert!(mesh_figure(&[f64::NAN; 12], &[0], 600.0, 300.0, "").items.is_empty());
+        assert!(mesh_figure(&[], &[], None, 600.0, 300.0, "t").items.is_empty());
+        assert!(mesh_figure(&[f64::NAN; 12], &[0], None, 600.0, 300.0, "").items.is_empty());
         // The fitted height makes the mesh touch both side margins.
         let (c, k) = arrays();
         let h = fitted_height(&c, &k, 800.0, "t");
-        let fig = mesh_figure(&c, &k, 800.0, h, "t");
+        let fig = mesh_figure(&c, &k, None, 800.0, h, "t");
         let xs: Vec<f64> = fig
             .items
             .iter()
@@ -434,7 +560,7 @@ mod tests {
 
     #[test]
     fn the_obj_of_a_wing_body_has_each_panel_and_its_mirror_image_in_its_component_s_group() {
-        let cfg = crate::config::Config::from_json(
+        let cfg = Config::from_json(
             r#"{"aspect_ratio": 1, "body_diameter_ratio": 0.4, "mesh": {"chordwise": 4, "spanwise": 2}}"#,
         )
         .expect("valid");
@@ -474,9 +600,151 @@ mod tests {
         assert_eq!(vertices.len(), 8 * mesh.panels.len());
     }
 
+    /// The default wing with a flap over η 0.5 … `end` of chord fraction 0.2, free or
+    /// locked; its mesh as the page's arrays, the flap as the mesh view takes it, and
+    /// the figure of both.
+    fn flapped(end: f64, hinge: &str) -> (crate::case::Case, Vec<f64>, Vec<u8>, Option<MeshFlap>, Figure) {
+        let text = format!(
+            r#"{{"flap": {{"chord_fraction": 0.2, "span_start": 0.5, "span_end": {end}, "hinge": "{hinge}"}}}}"#
+        );
+        let case = crate::case::Case::of(&Config::from_json(&text).expect("valid")).expect("valid");
+        let (c, k) = mesh_arrays(&case.wing().mesh());
+        let flap = MeshFlap::of_config(case.config());
+        let fig = mesh_figure(&c, &k, flap.as_ref(), 900.0, fitted_height(&c, &k, 900.0, ""), "");
+        (case, c, k, flap, fig)
+    }
+
+    fn polygons(fig: &Figure) -> Vec<&Vec<[f64; 2]>> {
+        fig.items
+            .iter()
+            .filter_map(|p| match p {
+                Primitive::Polygon { points, .. } => Some(points),
+                _ => None,
+            })
+            .collect()
+    }
+
+    #[test]
+    fn a_free_flap_fills_the_panels_the_beam_counts_as_its_own() {
+        for end in [1.0, 0.8] {
+            let (case, c, k, flap, fig) = flapped(end, "spring");
+            let flap = flap.expect("a flap");
+            let beam = case.beam().flap.clone().expect("a free flap");
+            // One hinge line: the beam's, whose `contains` the coupling asks.
+            assert_eq!(flap.hinge, beam.hinge);
+            assert!(!flap.locked);
+            // The flap's panels: the wing's and the tip cap's whose centroid is on it.
+            let quads: Vec<([V; 4], u8)> = panels(&c, &k).collect();
+            let own = quads
+                .iter()
+                .filter(|(q, _)| {
+                    let m: V = std::array::from_fn(|i| q.iter().map(|p| p[i]).sum::<f64>() / 4.0);
+                    beam.contains(m[0], m[1])
+                })
+                .count();
+            assert!(own > 0);
+            assert_eq!(polygons(&fig).len(), quads.len() + own);
+            // On a free flap's mesh a panel is on the flap whole or not at all: each
+            // flap polygon repeats the panel just before it.
+            let mut parts = 0;
+            for pair in fig.items.windows(2) {
+                if let [Primitive::Polygon { points: a, .. }, Primitive::Polygon { points: b, .. }] = pair {
+                    parts += usize::from(a == b);
+                }
+            }
+            assert_eq!(parts, own);
+            let legend: Vec<String> = fig.texts().map(|t| t.string()).filter(|t| t.ends_with(')')).collect();
+            assert_eq!(legend, ["wing (640)".to_string(), "tip cap (32)".into(), format!("flap ({own})")]);
+            // Only the tip cap's aft part at the tip: the flap to η = 0.8 has none of it.
+            let caps = quads.iter().filter(|(q, code)| *code == 1 && flap.part(q).is_some()).count();
+            assert_eq!(caps > 0, end == 1.0, "{caps}");
+        }
+    }
+
+    #[test]
+    fn a_locked_flap_is_drawn_where_the_free_one_is_and_no_flap_adds_nothing() {
+        let (_, c_free, _, free, _) = flapped(0.8, "spring");
+        let (case, c, k, locked, fig) = flapped(0.8, "locked");
+        let (free, locked) = (free.expect("a flap"), locked.expect("a flap"));
+        assert!(locked.locked && case.beam().flap.is_none());
+        assert_eq!(locked.hinge, free.hinge);
+        // The plain wing's mesh, which the hinge and the ends cut: parts of panels.
+        let plain = crate::case::Case::of(&Config::default()).expect("valid");
+        assert_eq!(c, mesh_arrays(&plain.wing().mesh()).0);
+        assert_ne!(c, c_free);
+        let [h0, h1] = locked.hinge;
+        let (mut cut, mut area_on) = (0, 0.0);
+        for (q, code) in panels(&c, &k) {
+            let Some(part) = locked.part(&q) else { continue };
+            assert!(code != 2);
+            let whole = area(&q);
+            let a = area(&part);
+            assert!(a <= whole * (1.0 + 1e-12));
+            cut += usize::from(a < whole * (1.0 - 1e-9));
+            area_on += a;
+            // Every vertex on the flap: between the ends, not ahead of the hinge line.
+            for p in &part {
+                let t = (p[1] - h0[1]) / (h1[1] - h0[1]);
+                assert!(t > -1e-8 && t < 1.0 + 1e-8, "{p:?}");
+                assert!(p[0] >= h0[0] + t * (h1[0] - h0[0]) - 1e-8, "{p:?}");
+            }
+        }
+        assert!(cut > 0 && area_on > 0.0);
+        // Its parts are the wing's area aft of the hinge: on the two surfaces of the
+        // 12 % section about twice the planform's 0.2 c × 0.3 s = 0.48 b², a little more.
+        assert!(area_on > 2.0 * 0.48 && area_on < 2.0 * 0.48 * 1.01, "{area_on}");
+        let legend: Vec<String> = fig.texts().map(|t| t.string()).filter(|t| t.starts_with("flap")).collect();
+        assert_eq!(legend, ["flap, locked"]);
+        // Without a flap: nothing of it, the figure of no flap.
+        let (c, k) = mesh_arrays(&plain.wing().mesh());
+        assert_eq!(MeshFlap::of_config(plain.config()), None);
+        let fig = mesh_figure(&c, &k, None, 900.0, 400.0, "");
+        assert_eq!(polygons(&fig).len(), k.len());
+        assert!(!fig.texts().any(|t| t.string().starts_with("flap")));
+    }
+
+    #[test]
+    fn the_flap_s_legend_entry_stays_on_a_narrow_sheet() {
+        let text =
+            r#"{"aspect_ratio": 1, "body_diameter_ratio": 0.4, "flap": {"chord_fraction": 0.25, "span_start": 0}}"#;
+        let case = crate::case::Case::of(&Config::from_json(text).expect("valid")).expect("valid");
+        let (c, k) = mesh_arrays(&case.wing().mesh());
+        let flap = MeshFlap::of_config(case.config());
+        for (w, entry) in [(900.0, Some("flap (231)")), (385.0, Some("flap")), (330.0, None)] {
+            let fig = mesh_figure(&c, &k, flap.as_ref(), w, fitted_height(&c, &k, w, ""), "");
+            let shown = fig.texts().map(|t| t.string()).find(|t| t.starts_with("flap"));
+            assert_eq!(shown.as_deref(), entry, "at {w}");
+            for p in &fig.items {
+                if let Some(b) = p.bounds() {
+                    assert!(b[0] >= 0.0 && b[2] <= w, "{b:?} {p:?}");
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn a_panel_across_the_hinge_is_cut_on_it() {
+        let flap = MeshFlap { hinge: [[1.5, 1.0, 0.0], [1.5, 3.0, 0.0]], locked: true };
+        let square =
+            |x0: f64, y0: f64| [[x0, y0, 0.0], [x0 + 1.0, y0, 0.0], [x0 + 1.0, y0 + 1.0, 0.0], [x0, y0 + 1.0, 0.0]];
+        // Across the hinge: the aft half.
+        let half = flap.part(&square(1.0, 1.5)).expect("a part");
+        assert!((area(&half) - 0.5).abs() < 1e-8 && half.iter().all(|p| p[0] >= 1.5 - 1e-8));
+        // Across the hinge and the inboard end: a quarter.
+        assert!((area(&flap.part(&square(1.0, 0.5)).expect("a part")) - 0.25).abs() < 1e-8);
+        // Ahead of the hinge, or touching it with an edge: none; aft of it: all of it.
+        assert_eq!(flap.part(&square(0.5, 1.5)), None);
+        assert_eq!(flap.part(&square(0.2, 1.5)), None);
+        assert_eq!(flap.part(&square(1.5, 1.5)), Some(square(1.5, 1.5).to_vec()));
+        // Outboard of the flap, or on a degenerate hinge: none.
+        assert_eq!(flap.part(&square(1.5, 3.5)), None);
+        let bad = MeshFlap { hinge: [[1.5, 1.0, 0.0], [1.5, 1.0, 0.0]], locked: false };
+        assert_eq!(bad.part(&square(1.5, 0.5)), None);
+    }
+
     #[test]
     fn arrays_and_obj_of_a_wing_mesh() {
-        let cfg = crate::config::Config::default();
+        let cfg = Config::default();
         let mesh = crate::case::Case::of(&cfg).map(|c| c.wing().clone()).expect("default is valid").mesh();
         let (corners, components) = mesh_arrays(&mesh);
         assert_eq!(corners.len(), 12 * mesh.panels.len());

@@ -14,7 +14,8 @@
 //!   [`Curves`] made from `&[flutter::Branch]` and the flutter point (with the optional
 //!   typical-section and wing-alone [`Overlays`]), and [`mesh_figure`] of the panels'
 //!   flat corner and component arrays ([`mesh_arrays`] makes them from a
-//!   [`crate::geometry::Mesh`]; the page passes `meshPanels`' typed arrays).
+//!   [`crate::geometry::Mesh`]; the page passes `meshPanels`' typed arrays) and of the
+//!   flap on them ([`MeshFlap`]).
 //! * A back end only paints: [`svg::to_svg`] writes one SVG element per primitive (the
 //!   CLI's `--svg`); `canvas` (wasm32 only) paints on a `CanvasRenderingContext2d`
 //!   at the screen's pixel ratio and exports the page's `drawPlots` and `drawMesh`.
@@ -44,6 +45,6 @@ pub mod svg;
 
 pub use figure::Figure;
 pub use graphs::{ug_uw_figure, Curve, Curves, Mark, Overlays, Selected, SpeedAxis};
-pub use mesh::{component_code, fitted_height, mesh_arrays, mesh_figure, mesh_obj};
+pub use mesh::{component_code, fitted_height, mesh_arrays, mesh_figure, mesh_obj, MeshFlap};
 pub use mode::{deformed_corners, deformed_obj, mode_figure, ramp, section_figure, time_response_figure, ColourBy};
 pub use study::study_figure;

@@ -26,10 +26,18 @@ pub const AXIS: &str = "#555";
 pub const COMPONENTS: [(&str, [f64; 3]); 3] =
     [("wing", [74.0, 127.0, 181.0]), ("tip cap", [224.0, 123.0, 57.0]), ("body", [150.0, 150.0, 150.0])];
 
+/// The base colour (RGB) of a trailing-edge flap in the mesh view and the section: apart
+/// from every component's.
+pub const FLAP: [f64; 3] = [92.0, 168.0, 96.0];
+
 /// The fill of a panel of component `code` lit at `shade` (0.5 edge-on … 1 facing the
 /// light): the base colour blended towards a dark grey.
 pub fn panel_colour(code: u8, shade: f64) -> String {
-    let rgb = COMPONENTS[(code as usize).min(COMPONENTS.len() - 1)].1;
+    shaded(COMPONENTS[(code as usize).min(COMPONENTS.len() - 1)].1, shade)
+}
+
+/// The base colour `rgb` lit at `shade`, as [`panel_colour`] lights a component's.
+pub fn shaded(rgb: [f64; 3], shade: f64) -> String {
     let c = |v: f64| v * shade + 40.0 * (1.0 - shade);
     format!("rgb({:.0},{:.0},{:.0})", c(rgb[0]), c(rgb[1]), c(rgb[2]))
 }

@@ -116,7 +116,11 @@ export interface BemromSchema {
 export interface BemromMeshPanels {
   count: number; corners: Float64Array; components: Uint8Array;
   component_names: ["wing", "tip cap", "body"]; chordwise: number; spanwise: number; caption: string;
+  flap: BemromMeshFlap | null;
 }
+/** A trailing-edge flap on the mesh: the wing aft of the hinge line between its ends'
+ *  spans; the line's ends (inboard, outboard) in semichords, z = 0. */
+export interface BemromMeshFlap { hinge: [[number, number, number], [number, number, number]]; locked: boolean }
 /** What lastPlotsFigure returns: the figure drawPlots painted last (CSS pixels, y down),
  *  the canvas's backing-store pixels a CSS pixel, each graph's data-to-pixel frame and
  *  the primitives in paint order as {kind, data}. For tests and debugging. */
@@ -352,8 +356,8 @@ export function defaultConfig(): BemromConfig;
 /**
  * Draws the panels of `mesh` (what `meshPanels` returns) on `canvas` in an oblique
  * view from upstream, above and the tip side (so the tip cap shows): filled, shaded by
- * their normal, far panels first (painter's order), coloured by component, with a legend
- * and an axis triad.
+ * their normal, far panels first (painter's order), coloured by component and the flap
+ * (`mesh.flap`) in a colour of its own, with a legend and an axis triad.
  */
 export function drawMesh(canvas: HTMLCanvasElement, mesh: BemromMeshPanels): void;
 

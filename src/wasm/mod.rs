@@ -229,7 +229,7 @@ pub fn typical_section(config: JsValue, aero: JsValue) -> Reply {
     to_js(&analyze(&case, SectionAero::parse(&name)?, &case.config().speeds.values())?)
 }
 
-/// `meshPanels(config)`: the mesh view's panels (typed arrays) and caption.
+/// `meshPanels(config)`: the mesh view's panels (typed arrays), caption and flap.
 #[wasm_bindgen(js_name = meshPanels, skip_typescript)]
 pub fn mesh_panels(config: JsValue) -> Reply {
     let case = case_from_js(&config)?;
@@ -243,6 +243,7 @@ pub fn mesh_panels(config: JsValue) -> Reply {
         ("chordwise", (nc as f64).into()),
         ("spanwise", (ns as f64).into()),
         ("caption", case.mesh_view_caption(&mesh.components).into()),
+        ("flap", to_js(&crate::render::MeshFlap::of_config(case.config()))?),
     ];
     with(js_sys::Object::new().into(), properties)
 }
@@ -456,11 +457,13 @@ pub fn last_plots_figure() -> Reply {
     LAST_PLOTS.with(|l| to_js(&*l.borrow()))
 }
 
-/// `drawMesh(canvas, mesh)`: the panels of `meshPanels`.
+/// `drawMesh(canvas, mesh)`: the panels of `meshPanels`, and its flap (absent or null:
+/// none).
 #[wasm_bindgen(js_name = drawMesh, skip_typescript)]
 pub fn draw_mesh(canvas: &HtmlCanvasElement, mesh: JsValue) -> Result<(), JsValue> {
     let (corners, components) = mesh_from_js(&mesh)?;
-    canvas::draw(canvas, |w, h| crate::render::mesh_figure(&corners, &components, w, h, ""))
+    let flap: Option<crate::render::MeshFlap> = from_js(&js_sys::Reflect::get(&mesh, &"flap".into())?, "flap")?;
+    canvas::draw(canvas, |w, h| crate::render::mesh_figure(&corners, &components, flap.as_ref(), w, h, ""))
 }
 
 /// `drawMode(canvas, mesh, root, options)`: a root's motion on the mesh, coloured by ΔC_p.
