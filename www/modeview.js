@@ -4,7 +4,8 @@
 // in-vacuo mode of that branch (U = 0). The mesh view then animates the root's motion:
 // the deformed wing (the body fixed) over the undeformed one ghosted, coloured by the
 // unsteady ΔC_p of that root, with a colour bar; beside it the tip section plunging and
-// pitching in 2-D with the amplitudes and the phase of twist relative to plunge. Below,
+// pitching in 2-D with the amplitudes and the phase of twist relative to plunge (and on a
+// flap, the flap turning about its hinge). Below,
 // the free response at a chosen speed (U_F marked on the control): tip deflection and
 // twist against time, growing or decaying at the least-stable root's rate.
 //
@@ -233,6 +234,7 @@ function describe() {
     return;
   }
   const t = root.tip;
+  const f = root.tip_flap; // the flap at the tip, or null
   const amp = (v) => Math.hypot(v[0], v[1]);
   const [re, im] = root.eigenvalue;
   const where = root.speed === 0 ? `in-vacuo mode ${root.branch}` : `branch ${root.branch} at U = ${fmt(root.speed, 3)} bω_θ`;
@@ -240,6 +242,7 @@ function describe() {
     `<b>${where}</b>: λ = ${fmt(re, 4)} ${im < 0 ? '−' : '+'} ${fmt(Math.abs(im), 4)}i ω<sub>θ</sub>` +
     ` (${root.speed === 0 ? 'no air' : re < 0 ? 'decays' : re > 1e-9 ? 'grows' : 'neutral'}); ` +
     `tip: plunge |h| = ${fmt(amp(t.plunge), 3)} b, twist |θ| = ${fmt((amp(t.twist) * 180) / Math.PI, 1)}°, ` +
+    (f && !f.locked ? `flap |β| = ${fmt((amp(f.rotation) * 180) / Math.PI, 1)}°, ` : '') +
     `<span id="mode-phase" data-value="${t.phase_deg}">twist leads plunge by ${fmt(t.phase_deg, 0)}°</span>`;
 }
 
@@ -269,10 +272,11 @@ export function draw() {
   const colour = $('mode-colour').value;
   try {
     drawMode($('meshview'), mesh, root, { phase, scale, colour });
-    // The section at a scale of its own: its larger motion, plunge in b or twist in
-    // rad, is 0.6 b on screen (the 3-D view's scale would make a tip of 19° barely move).
+    // The section at a scale of its own: its largest motion, plunge in b or twist or
+    // the flap's turn in rad, is 0.6 b on screen (the 3-D view's scale would make a tip
+    // of 19° barely move).
     const amp = (v) => Math.hypot(v[0], v[1]);
-    const big = Math.max(amp(root.tip.plunge), amp(root.tip.twist));
+    const big = Math.max(amp(root.tip.plunge), amp(root.tip.twist), root.tip_flap ? amp(root.tip_flap.rotation) : 0);
     drawSection($('sectionview'), root, {
       phase,
       scale: big > 0 ? 0.6 / big : 1,

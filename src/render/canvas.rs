@@ -14,7 +14,7 @@ use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement};
 
 use super::figure::{Anchor, Figure, Primitive, Shape, Stroke, Text, FONT, SUB_DROP, SUB_SCALE};
 use super::graphs::{plan, ug_uw_figure, Curve, Curves, Kind, Mark, Overlays, Selected};
-use super::mode::{mode_figure, section_figure, time_response_figure, ColourBy};
+use super::mode::{mode_figure, section_figure, time_response_figure, ColourBy, SectionFlap};
 use crate::aeroelastic::flutter::Branch;
 use crate::aeroelastic::mode_shape::{RootMode, SectionMode};
 use crate::aeroelastic::time_response::TimeResponse;
@@ -238,11 +238,17 @@ pub fn mode(
 }
 
 /// Draws the section `s` of a root plunging and pitching in 2-D (drawSection), with the
-/// amplitudes and the phase of twist relative to plunge.
-pub fn section(canvas: &HtmlCanvasElement, s: &SectionMode, o: &MotionOptions) -> Result<(), JsValue> {
+/// amplitudes and the phase of twist relative to plunge, and on a flap the flap turning
+/// about its hinge.
+pub fn section(
+    canvas: &HtmlCanvasElement,
+    s: &SectionMode,
+    flap: Option<&SectionFlap>,
+    o: &MotionOptions,
+) -> Result<(), JsValue> {
     let (phase, scale) = (o.phase.unwrap_or(0.0), o.scale.unwrap_or(0.3));
     let (t, x_ea) = (o.thickness.unwrap_or(0.12), o.elastic_axis.unwrap_or(0.8));
-    draw(canvas, |w, h| section_figure(s, t, x_ea, phase, scale, w, h))
+    draw(canvas, |w, h| section_figure(s, flap, t, x_ea, phase, scale, w, h))
 }
 
 /// Draws a free response (drawTimeResponse): the tip deflection and twist against time

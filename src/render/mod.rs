@@ -46,5 +46,7 @@ pub mod svg;
 pub use figure::Figure;
 pub use graphs::{ug_uw_figure, Curve, Curves, Mark, Overlays, Selected, SpeedAxis};
 pub use mesh::{component_code, fitted_height, mesh_arrays, mesh_figure, mesh_obj, MeshFlap};
-pub use mode::{deformed_corners, deformed_obj, mode_figure, ramp, section_figure, time_response_figure, ColourBy};
+pub use mode::{
+    deformed_corners, deformed_obj, mode_figure, ramp, section_figure, time_response_figure, ColourBy, SectionFlap,
+};
 pub use study::study_figure;

@@ -1,6 +1,7 @@
 //! Pictures of one root and of a free response: the deformed wing coloured by its
 //! unsteady pressure, the tip section plunging and pitching in 2-D, the tip deflection
-//! and twist against time, and the deformed wing as Wavefront OBJ.
+//! and twist against time, and the deformed wing as Wavefront OBJ. A section on a
+//! trailing-edge flap shows the flap turning about its hinge ([`SectionFlap`]).
 //!
 //! A root's motion is Re(d e^{iφ}) at phase φ = ωt (d the complex corner displacement
 //! of [`crate::aeroelastic::mode_shape::RootMode`], scaled so that its largest
@@ -10,13 +11,18 @@
 
 use std::fmt::Write;
 
-use super::figure::{minus, Anchor, Figure, Fill, Primitive, Stroke, Text};
+use serde::{Deserialize, Serialize};
+
+use super::figure::{minus, Anchor, Figure, Fill, Primitive, Shape, Stroke, Text};
 use super::graphs::{axes, border, title_row, Frame};
 use super::mesh::View;
-use super::plot::{data_range, INK};
+use super::plot::{data_range, shaded, FLAP, INK};
 use crate::aeroelastic::mode_shape::{RootMode, SectionMode};
 use crate::aeroelastic::time_response::TimeResponse;
+use crate::config::Config;
+use crate::geometry::naca::{chord_stations, section_contour, section_contour_at};
 use crate::geometry::Mesh;
+use crate::structure::beam::StructuralModes;
 
 type V = [f64; 3];
 
@@ -225,13 +231,70 @@ fn colour_bar(fig: &mut Figure, rect: [f64; 4], lo: f64, hi: f64, signed: bool, 
     fig.text(Text::new("per b", x + 0.5 * w, y + h + 14.0, 10.0, Anchor::Middle, "#555"));
 }
 
+/// A trailing-edge flap on a section of a root (docs/method.md §2.3), for
+/// [`section_figure`]: what the page's `Model.root` gives beside the tip and the asked
+/// section (`tip_flap`, `section_flap`).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SectionFlap {
+    /// The hinge's x in b from the leading edge of the section drawn with chord 2:
+    /// 1 + c, Theodorsen's c = 1 − 2c_f.
+    pub hinge: f64,
+    /// The flap's rotation β about the hinge (trailing edge down), complex amplitude in
+    /// rad, scaled as the root's q; 0 for a locked flap.
+    pub rotation: [f64; 2],
+    /// Locked to the wing.
+    pub locked: bool,
+}
+
+impl SectionFlap {
+    /// The flap of `cfg` on the beam section at the fraction `eta` of the beam from root
+    /// to tip in the root of generalised coordinates `q` on `modes`, β = Σ q_i β_i
+    /// ([`StructuralModes::flap_rotation`]); `None` without a flap (c_f = 0) or where
+    /// the section is outside the flap's span. On the beam's axis η is the fraction of
+    /// the exposed semispan, which the flap's ends are given in.
+    pub fn of_root(cfg: &Config, modes: &StructuralModes, q: &[[f64; 2]], eta: f64) -> Option<Self> {
+        let f = &cfg.flap;
+        let slack = 1e-9;
+        if f.chord_fraction <= 0.0 || !(eta >= f.span_start - slack && eta <= f.span_end + slack) {
+            return None;
+        }
+        let mut beta = [0.0; 2];
+        for (i, qi) in q.iter().enumerate().take(modes.count()) {
+            let b = modes.flap_rotation(i);
+            beta = [beta[0] + qi[0] * b, beta[1] + qi[1] * b];
+        }
+        Some(SectionFlap { hinge: 1.0 + f.hinge_position(), rotation: beta, locked: !f.is_free() })
+    }
+}
+
+/// `p` turned by `angle` nose-up (trailing edge down) about `about`, x downstream, z up.
+fn turned(p: [f64; 2], about: [f64; 2], angle: f64) -> [f64; 2] {
+    let (dx, dz) = (p[0] - about[0], p[1] - about[1]);
+    [about[0] + dx * angle.cos() + dz * angle.sin(), about[1] - dx * angle.sin() + dz * angle.cos()]
+}
+
+/// The argument of `a / b` in degrees, in (−180, 180].
+fn phase_of(a: [f64; 2], b: [f64; 2]) -> f64 {
+    let d = (a[1].atan2(a[0]) - b[1].atan2(b[0])).to_degrees();
+    let d = (d + 180.0).rem_euclid(360.0) - 180.0;
+    if d == -180.0 {
+        180.0
+    } else {
+        d
+    }
+}
+
 /// The section of `section` plunging and pitching in 2-D at `phase`: a NACA 00xx of
 /// thickness ratio `t` (chord 2 b, leading edge at x = 0), the elastic axis at
 /// x = `x_ea`, at rest (ghosted) and displaced by s·Re(h e^{iφ}) and rotated by
 /// s·Re(θ e^{iφ}) nose-up for a display scale `scale`; the amplitudes and the phase
-/// printed below.
+/// printed below. On a `flap` the part aft of its hinge is filled in the flap's colour
+/// and turned by s·Re(β e^{iφ}) about the hinge (marked ◆), and its amplitude and
+/// phase make a fourth row.
 pub fn section_figure(
     section: &SectionMode,
+    flap: Option<&SectionFlap>,
     t: f64,
     x_ea: f64,
     phase: f64,
@@ -243,17 +306,22 @@ pub fn section_figure(
     let (c, s) = (phase.cos(), phase.sin());
     let h = scale * (section.plunge[0] * c - section.plunge[1] * s);
     let th = scale * (section.twist[0] * c - section.twist[1] * s);
-    let contour: Vec<[f64; 2]> =
-        crate::geometry::naca::section_contour(40, t).iter().map(|p| [2.0 * p[0], 2.0 * p[1]]).collect();
+    // A hinge inside the chord with a finite rotation, or no flap to draw.
+    let flap = flap.filter(|f| f.hinge > 0.0 && f.hinge < 2.0 && f.rotation.iter().all(|v| v.is_finite()));
+    // With a flap the contour has a station on the hinge (as the mesh has,
+    // docs/method.md §2.3), where the flap's part begins.
+    let n = 40;
+    let unit = match flap {
+        Some(f) => section_contour_at(&chord_stations(n, Some(0.5 * f.hinge)), t),
+        None => section_contour(n, t),
+    };
+    let contour: Vec<[f64; 2]> = unit.iter().map(|p| [2.0 * p[0], 2.0 * p[1]]).collect();
     // x downstream to the right, z up; nose-up θ turns the leading edge up.
-    let moved: Vec<[f64; 2]> = contour
-        .iter()
-        .map(|p| {
-            let (dx, z) = (p[0] - x_ea, p[1]);
-            [x_ea + dx * th.cos() + z * th.sin(), h - dx * th.sin() + z * th.cos()]
-        })
-        .collect();
-    let text_rows = 3.0 * 17.0;
+    let pose = |p: &[f64; 2]| {
+        let (dx, z) = (p[0] - x_ea, p[1]);
+        [x_ea + dx * th.cos() + z * th.sin(), h - dx * th.sin() + z * th.cos()]
+    };
+    let text_rows = if flap.is_some() { 4.0 } else { 3.0 } * 17.0;
     let k = ((width - 40.0) / 2.6).min((height - text_rows - 20.0) / (2.0 * scale.max(0.3) + 0.8));
     let (ox, oy) = (0.5 * width - k * 1.0, 0.5 * (height - text_rows) + 6.0);
     let sc = |p: &[f64; 2]| [ox + k * p[0], oy - k * p[1]];
@@ -263,21 +331,61 @@ pub fn section_figure(
         fill: Fill::solid("rgba(0,0,0,0)"),
         stroke: Some(Stroke::solid("#9aa3ad", 1.0).alpha(0.6)),
     });
-    fig.push(Primitive::Polygon {
-        points: moved.iter().map(sc).collect(),
-        fill: Fill::solid("rgb(74,127,181)"),
-        stroke: Some(Stroke::solid("#1d3b5c", 1.2)),
-    });
+    let wing_fill = Fill::solid("rgb(74,127,181)");
+    let ink = Stroke::solid("#1d3b5c", 1.2);
+    let mut flap_row = None;
+    match flap {
+        None => fig.push(Primitive::Polygon {
+            points: contour.iter().map(|p| sc(&pose(p))).collect(),
+            fill: wing_fill,
+            stroke: Some(ink),
+        }),
+        Some(f) => {
+            // The contour runs from the trailing edge (index 0 = 2n) along the lower
+            // surface to the leading edge (n) and back: the stations up to the hinge's
+            // k_h are the wing's, n − k_h ..= n + k_h, the rest the flap's, each closed
+            // across the hinge.
+            let xh = 0.5 * f.hinge;
+            let kh = unit[n..=2 * n].iter().position(|p| p[0] >= xh).unwrap_or(n);
+            let wing = &contour[n - kh..=n + kh];
+            let aft = contour[n + kh..2 * n].iter().chain(&contour[..=n - kh]);
+            let beta = scale * (f.rotation[0] * c - f.rotation[1] * s);
+            let hinge = [f.hinge, 0.0];
+            fig.push(Primitive::Polygon {
+                points: wing.iter().map(|p| sc(&pose(p))).collect(),
+                fill: wing_fill,
+                stroke: Some(ink),
+            });
+            // Outlined in its own colour's dark shade: aft of a thin section's hinge the
+            // flap is little more than its outline.
+            fig.push(Primitive::Polygon {
+                points: aft.map(|p| sc(&pose(&turned(*p, hinge, beta)))).collect(),
+                fill: Fill::solid(&shaded(FLAP, 1.0)),
+                stroke: Some(Stroke::solid(&shaded(FLAP, 0.45), 1.2)),
+            });
+            let at = sc(&pose(&hinge));
+            fig.push(Primitive::Marker { x: at[0], y: at[1], shape: Shape::Diamond, size: 3.5 });
+            let amp = f.rotation[0].hypot(f.rotation[1]);
+            flap_row = Some(if f.locked {
+                format!("flap locked, hinge at {:.2} c", 0.5 * f.hinge)
+            } else if amp > 0.0 && section.plunge.iter().any(|v| *v != 0.0) {
+                let lead = minus(&format!("{:.0}", phase_of(f.rotation, section.plunge)));
+                format!("flap |β| = {:.2}°, leads plunge by {lead}°", amp.to_degrees())
+            } else {
+                format!("flap |β| = {:.2}°", amp.to_degrees())
+            });
+        }
+    }
     // The elastic axis, moving with the section.
     let ea = sc(&[x_ea, h]);
-    fig.push(Primitive::Marker { x: ea[0], y: ea[1], shape: super::figure::Shape::Circle, size: 3.5 });
+    fig.push(Primitive::Marker { x: ea[0], y: ea[1], shape: Shape::Circle, size: 3.5 });
     let amp = |v: [f64; 2]| v[0].hypot(v[1]);
     let rows = [
         format!("plunge |h| = {:.3} b, twist |θ| = {:.2}°", amp(section.plunge), amp(section.twist).to_degrees()),
         format!("twist leads plunge by {}°", minus(&format!("{:.0}", section.phase_deg))),
         format!("y = {:.2} b, motion ×{:.2}", section.station, scale),
     ];
-    for (i, r) in rows.iter().enumerate() {
+    for (i, r) in rows.iter().chain(&flap_row).enumerate() {
         let size = (width / (0.6 * r.chars().count() as f64)).clamp(9.0, 12.0);
         fig.text(Text::new(r, 0.5 * width, height - text_rows + 10.0 + 17.0 * i as f64, size, Anchor::Middle, INK));
     }
@@ -394,6 +502,101 @@ pub fn deformed_obj(mesh: &Mesh, root: &RootMode, phase: f64, scale: f64) -> Str
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    use crate::aeroelastic::mode_shape::section_mode;
+    use faer::c64;
+
+    /// The default wing with a flap of c_f 0.2 over η 0.5 … `end` (`hinge` "spring" or
+    /// "locked"), its beam's 8 lowest modes and the mode the flap turns most in, as the
+    /// root's q; the tip section of that mode.
+    fn flapped(end: f64, hinge: &str) -> (Config, StructuralModes, Vec<[f64; 2]>, SectionMode) {
+        let text = format!(
+            r#"{{"flap": {{"chord_fraction": 0.2, "span_start": 0.5, "span_end": {end}, "hinge": "{hinge}"}}}}"#
+        );
+        let cfg = Config::from_json(&text).expect("valid");
+        let modes = crate::model::beam_of(&cfg).modes(8).expect("modes");
+        let most = (0..8).max_by(|&i, &j| modes.flap_rotation(i).abs().total_cmp(&modes.flap_rotation(j).abs()));
+        let q: Vec<c64> = (0..8).map(|i| c64::new(f64::from(u8::from(Some(i) == most)), 0.0)).collect();
+        let tip = section_mode(&modes, &q, modes.beam.root + modes.beam.length);
+        (cfg, modes, q.iter().map(|v| [v.re, v.im]).collect(), tip)
+    }
+
+    fn figure(tip: &SectionMode, flap: Option<&SectionFlap>) -> Figure {
+        section_figure(tip, flap, 0.12, 0.8, 0.7, 0.4, 420.0, 320.0)
+    }
+
+    fn markers(fig: &Figure, shape: Shape) -> Vec<[f64; 2]> {
+        fig.items
+            .iter()
+            .filter_map(|p| match p {
+                Primitive::Marker { x, y, shape: s, .. } if *s == shape => Some([*x, *y]),
+                _ => None,
+            })
+            .collect()
+    }
+
+    #[test]
+    fn a_turning_flap_moves_the_section_only_aft_of_its_hinge() {
+        let (cfg, modes, q, tip) = flapped(1.0, "spring");
+        let flap = SectionFlap::of_root(&cfg, &modes, &q, 1.0).expect("the tip is on the flap");
+        assert!(!flap.locked && flap.hinge == 1.6 && flap.rotation[0].abs() > 0.1, "{flap:?}");
+        assert!(tip.plunge[0] != 0.0 && tip.twist[0] != 0.0, "{tip:?}");
+        let held = SectionFlap { rotation: [0.0, 0.0], ..flap };
+        let (turning, still) = (figure(&tip, Some(&flap)), figure(&tip, Some(&held)));
+        // The same primitives but the flap's polygon and its row.
+        assert_eq!(turning.items.len(), still.items.len());
+        let differ: Vec<usize> = (0..still.items.len()).filter(|&i| turning.items[i] != still.items[i]).collect();
+        assert_eq!(differ.len(), 2, "{differ:?}");
+        let (Primitive::Polygon { points: moved, .. }, Primitive::Polygon { points: rest, .. }) =
+            (&turning.items[differ[0]], &still.items[differ[0]])
+        else {
+            panic!("not the flap's polygon: {:?}", turning.items[differ[0]]);
+        };
+        assert!(matches!(&turning.items[differ[1]], Primitive::Text(t) if t.string().starts_with("flap |β| = ")));
+        // The hinge ◆ on the chord line aft of the elastic axis ●, both with the wing.
+        let (hinge, ea) = (markers(&still, Shape::Diamond), markers(&still, Shape::Circle));
+        assert!(hinge.len() == 1 && ea.len() == 1 && markers(&turning, Shape::Diamond) == hinge);
+        let (hinge, ea) = (hinge[0], ea[0]);
+        let chord = [hinge[0] - ea[0], hinge[1] - ea[1]];
+        let dist = |p: &[f64; 2]| (p[0] - hinge[0]).hypot(p[1] - hinge[1]);
+        for (a, b) in moved.iter().zip(rest) {
+            // Held, the flap's points lie aft of the hinge along the section's chord …
+            assert!((b[0] - hinge[0]) * chord[0] + (b[1] - hinge[1]) * chord[1] > -1e-9 * dist(&ea).powi(2), "{b:?}");
+            // … and turning, each keeps its distance from the hinge: it turns about it.
+            assert!(a != b && (dist(a) - dist(b)).abs() < 1e-9 * dist(b).max(1.0), "{a:?} {b:?}");
+        }
+        // Trailing edge down for β > 0 (screen y down), as a nose-up twist turns it.
+        let te = |pts: &[[f64; 2]]| pts.iter().copied().max_by(|p, r| dist(p).total_cmp(&dist(r))).expect("points");
+        let down = (te(moved)[1] - te(rest)[1]) * (flap.rotation[0] * 0.7f64.cos() - flap.rotation[1] * 0.7f64.sin());
+        assert!(down > 0.0, "{down}");
+    }
+
+    #[test]
+    fn a_section_off_the_flap_or_without_one_is_drawn_plain() {
+        // Outboard of a flap that ends at η = 0.8: no flap at the tip, one inboard.
+        let (cfg, modes, q, tip) = flapped(0.8, "spring");
+        assert_eq!(SectionFlap::of_root(&cfg, &modes, &q, 1.0), None);
+        assert!(SectionFlap::of_root(&cfg, &modes, &q, 0.6).is_some());
+        assert_eq!(SectionFlap::of_root(&cfg, &modes, &q, 0.4), None);
+        let plain = figure(&tip, None);
+        let polygons = plain.items.iter().filter(|p| matches!(p, Primitive::Polygon { .. })).count();
+        assert_eq!((polygons, markers(&plain, Shape::Diamond).len(), plain.texts().count()), (2, 0, 3));
+        // No flap: none anywhere.
+        let (cfg, modes, q, _) = flapped(1.0, "spring");
+        let none = Config { flap: crate::config::Flap { chord_fraction: 0.0, ..cfg.flap }, ..cfg };
+        assert_eq!(SectionFlap::of_root(&none, &modes, &q, 1.0), None);
+        // A locked flap is drawn still, its hinge marked.
+        let (cfg, modes, q, tip) = flapped(1.0, "locked");
+        let locked = SectionFlap::of_root(&cfg, &modes, &q, 1.0).expect("on the flap");
+        assert_eq!(locked, SectionFlap { hinge: 1.6, rotation: [0.0, 0.0], locked: true });
+        let fig = figure(&tip, Some(&locked));
+        assert_eq!(markers(&fig, Shape::Diamond).len(), 1);
+        assert!(fig.texts().any(|t| t.string() == "flap locked, hinge at 0.80 c"));
+        // A hinge off the chord is no flap to draw.
+        let off = SectionFlap { hinge: 2.5, ..locked };
+        assert_eq!(figure(&tip, Some(&off)), figure(&tip, None));
+        assert_eq!((phase_of([0.0, 1.0], [1.0, 0.0]), phase_of([-1.0, 0.0], [1.0, 0.0])), (90.0, 180.0));
+    }
 
     #[test]
     fn ramps_run_from_end_to_end() {

@@ -131,12 +131,17 @@ export interface BemromDrawnFigure {
 }
 /** One wing section's motion in a root: complex amplitudes as [re, im]. */
 export interface BemromSectionMode { station: number; plunge: [number, number]; twist: [number, number]; phase_deg: number }
+/** A flap on a section of a root: the hinge's x in b from the leading edge (chord 2) and
+ *  the flap's rotation β (trailing edge down, rad) as [re, im], 0 when locked. */
+export interface BemromSectionFlap { hinge: number; rotation: [number, number]; locked: boolean }
 /** What Model.root returns: the root's eigenvalue λ/ω_θ as [re, im], the generalised
- *  coordinates, the tip and the asked section, and the complex corner displacements
- *  (12 a panel, as meshPanels' corners; the largest is 1 b) and ΔC_p per panel (per b). */
+ *  coordinates, the tip and the asked section (and the flap on each, null off it), and
+ *  the complex corner displacements (12 a panel, as meshPanels' corners; the largest is
+ *  1 b) and ΔC_p per panel (per b). */
 export interface BemromRoot {
   speed: number; branch: number; eigenvalue: [number, number]; q: [number, number][];
   tip: BemromSectionMode; section: BemromSectionMode;
+  tip_flap: BemromSectionFlap | null; section_flap: BemromSectionFlap | null;
   displacement_re: Float64Array; displacement_im: Float64Array; cp_re: Float64Array; cp_im: Float64Array;
 }
 /** What Model.timeResponse takes (all but speed optional). */
@@ -384,7 +389,8 @@ export function drawPlots(canvas: HTMLCanvasElement, analysis: BemromAnalysis, o
  * (or, with `options.section: true`, the root's asked station), thickness ratio
  * `options.thickness` (default 0.12), elastic axis at `options.elastic_axis` (x in b
  * from the leading edge, default 0.8), display `options.scale` (default 0.3), with the
- * amplitudes and the phase of twist relative to plunge.
+ * amplitudes and the phase of twist relative to plunge; on a flap (`root.tip_flap` or
+ * `root.section_flap`) the flap turning about its hinge.
  */
 export function drawSection(canvas: HTMLCanvasElement, root: BemromRoot, options: { phase?: number; scale?: number; thickness?: number; elastic_axis?: number; section?: boolean } | undefined): void;
 

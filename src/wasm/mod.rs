@@ -309,9 +309,13 @@ impl JsModel {
         }
         let station = from_js::<Option<Options>>(&options, "station")?.and_then(|o| o.station);
         let mut m = self.inner.root(speed, branch as usize, station)?;
+        // The flap on the tip and on the asked section, for drawSection.
+        let flap =
+            |eta: f64| to_js(&crate::render::SectionFlap::of_root(self.inner.config(), self.inner.modes(), &m.q, eta));
+        let flaps = [("tip_flap", flap(1.0)?), ("section_flap", flap(station.unwrap_or(1.0))?)];
         let typed = |v: &mut Vec<f64>| js_sys::Float64Array::from(&std::mem::take(v)[..]).into();
         let arrays: Vec<(&str, JsValue)> = RootMode::ARRAYS.into_iter().zip(m.arrays_mut().map(typed)).collect();
-        with(to_js(&m)?, arrays)
+        with(to_js(&m)?, arrays.into_iter().chain(flaps))
     }
 
     /// `model.timeResponse(spec)`: the free response.
@@ -483,12 +487,15 @@ pub fn draw_mode(canvas: &HtmlCanvasElement, mesh: JsValue, root: JsValue, optio
     canvas::mode(canvas, (&corners, &components), &m, &options.unwrap_or_default())
 }
 
-/// `drawSection(canvas, root, options)`: a root's section in 2-D.
+/// `drawSection(canvas, root, options)`: a root's section in 2-D, with its flap
+/// (`tip_flap` or `section_flap`; absent or null: none).
 #[wasm_bindgen(js_name = drawSection, skip_typescript)]
 pub fn draw_section(canvas: &HtmlCanvasElement, root: JsValue, options: JsValue) -> Result<(), JsValue> {
     let o = from_js::<Option<MotionOptions>>(&options, "options")?.unwrap_or_default();
-    let section = js_sys::Reflect::get(&root, &(if o.section { "section" } else { "tip" }).into())?;
-    canvas::section(canvas, &from_js(&section, "root")?, &o)
+    let (key, flap_key) = if o.section { ("section", "section_flap") } else { ("tip", "tip_flap") };
+    let section = js_sys::Reflect::get(&root, &key.into())?;
+    let flap: Option<crate::render::SectionFlap> = from_js(&js_sys::Reflect::get(&root, &flap_key.into())?, "flap")?;
+    canvas::section(canvas, &from_js(&section, "root")?, flap.as_ref(), &o)
 }
 
 /// `drawTimeResponse(canvas, response)`: a free response.
