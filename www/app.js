@@ -223,7 +223,7 @@ async function main() {
   estimate.show();
   runner.init(onRun);
   runner.startWarmUp();
-  modeView.init({ changed: results.redraw });
+  modeView.init({ changed: results.redraw, plain: meshView.redraw });
   results.init();
   studyView.init({ params: form.params, config: () => validate(), shareUrl: share.shareUrl });
   $('inputs').addEventListener('input', (e) => {

@@ -32,6 +32,11 @@ export function update(config) {
   }
 }
 
+/// The mesh shown drawn again (when the mode view gives the canvas back).
+export function redraw() {
+  if (mesh) drawMesh($('meshview'), mesh);
+}
+
 /// No mesh: the view cleared and `caption` under it.
 export function clear(caption) {
   mesh = null;

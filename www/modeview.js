@@ -31,6 +31,7 @@ let phase = 0;
 let t0 = performance.now();
 let frame = 0;
 let onSelect = () => {};
+let onPlain = () => {};
 let timeTimer = 0;
 // While the worker runs an analysis the animation draws no frames, and after a live step
 // (a structural input as it changes) the root and the free response are asked for, and
@@ -48,9 +49,10 @@ export function selected() {
   return { speed: root.speed, damping: root.eigenvalue[0], frequency: root.eigenvalue[1] };
 }
 
-/// `changed()` redraws the graphs (the ring).
-export function init({ changed }) {
+/// `changed()` redraws the graphs (the ring), `plain()` the plain mesh (meshview.js).
+export function init({ changed, plain }) {
   onSelect = changed;
+  onPlain = plain;
   $('mode-play').addEventListener('click', () => {
     playing = !playing;
     $('mode-play').textContent = playing ? 'Pause' : 'Play';
@@ -64,7 +66,7 @@ export function init({ changed }) {
   $('mode-show').addEventListener('change', () => {
     if ($('mode-show').value === 'mesh') stop();
     else loop();
-    draw();
+    if (!draw()) onPlain();
   });
   $('plots').addEventListener('click', (e) => pick(e));
   $('tr-speed').addEventListener('input', () => {
