@@ -163,3 +163,33 @@ fn turbulence_of_a_long_scale_loads_the_wing_quasi_statically() {
     let e = bemrom::analysis::turbulence(&m, &spec, Some(3.5), false, &mut |_| {}).unwrap_err();
     assert_eq!(e[0].parameter(), Some("speed"));
 }
+
+#[test]
+fn an_ar_2_wing_s_gust_lift_matches_an_independent_doublet_lattice() {
+    // An independent doublet lattice (flat plate, the same convected normal-wash
+    // e^{−ik(x − x₀)} from the leading edge, panelaero's quartic kernel corrected to
+    // Sears in 2-D, converged in boxes and strips: ±0.05 %) for the held AR 2 wing:
+    // C_L per unit w_g/U = 3.6121 (k = 0), 3.4503 − 0.5253i (0.1), 3.1624 − 0.8536i
+    // (0.2), 2.4015 − 1.1767i (0.5). bemrom's 2 % section on 64 × 24 panels with a
+    // 20-chord wake of 16 rows a chord: |C_L| +1.4 % (the section's thickness: 2-D
+    // theory gives +0.77 t/c ≈ +1.5 %), +1.6 %, +1.9 %, +3.3 %, phase within 1°. Bound
+    // 4 % and 1.5°. (At k = 1 the gap is +6 %: docs/validation.md.)
+    let cfg = Config {
+        aspect_ratio: 2.0,
+        thickness_ratio: 0.02,
+        wake_length: 20.0,
+        wake_rows: 320,
+        mesh: bemrom::config::MeshSpec::Custom { chordwise: 64, spanwise: 24 },
+        ..Config::default()
+    };
+    let m = model(&cfg);
+    let u = 1.0;
+    for (k, re, im) in [(0.0, 3.6121, 0.0), (0.1, 3.4503, -0.5253), (0.2, 3.1624, -0.8536), (0.5, 2.4015, -1.1767)] {
+        let got = m.response_model().at(ResponseInput::Gust, u, k, true)[output(&m, "lift_coefficient")] * u;
+        let want = c64::new(re, im);
+        let ratio = got / want;
+        let phase = ratio.im.atan2(ratio.re).to_degrees();
+        assert!((ratio.norm() - 1.0).abs() < 0.04, "k {k}: C_L {got} against {want}");
+        assert!(phase.abs() < 1.5, "k {k}: phase {phase}°");
+    }
+}
