@@ -67,10 +67,11 @@ fn a_full_span_flap_s_lift_in_the_strip_limit_is_thin_aerofoil_theory_s() {
 fn the_flap_branch_is_labelled_and_an_under_balanced_flap_flutters_lower() {
     // On a soft hinge (ω_β = ω_θ) a flap whose c.g. is aft of its hinge (x_β > 0) is
     // driven by the wing's motion through the inertia coupling −S_β ẅ + (I_β + d S_β) θ̈
-    // and flutters well below the mass-balanced flap (x_β < 0), the classic reason
-    // ailerons are balanced (docs/validation.md, mass balance). Measured on the default
-    // wing, the flap over the outer half, r_β = 0.04: U_F 1.8803 at x_β = 0.0125 against
-    // 2.4125 at x_β = −0.01; the test asks for 10 % lower.
+    // and here flutters well below the mass-balanced flap (x_β < 0). Measured on the
+    // default wing, the flap over the outer half, r_β = 0.04: U_F 1.8803 at x_β = 0.0125
+    // against 2.4125 at x_β = −0.01; the test asks for 10 % lower. The trend is this
+    // case's, not a law: with ω_β/ω_θ = 1.5, or with a full-span flap in strip theory, it
+    // reverses (docs/validation.md, mass balance).
     let mut cfg = flapped(2.0, 0.2, [0.5, 1.0]);
     (cfg.flap.frequency_ratio, cfg.flap.gyration) = (1.0, 0.04);
     cfg.flap.unbalance = 0.0125;
