@@ -330,6 +330,19 @@ fn warnings(sweep: &crate::aeroelastic::flutter::Sweep, aero_states: usize, conf
             crate::error::short(config.speeds.min),
             crate::error::short(config.speeds.min)
         ));
+        let (_, rates) = config.feedback.gains();
+        if config.flap.is_free() && rates.iter().any(|g| *g != 0.0) {
+            // A rate law through the servo spring is a non-symmetric damping −f g_rᵀ: it
+            // feeds some modes at rest, so without structural damping they start
+            // unstable (docs/method.md §3.10).
+            out.push(
+                "a rate gain (feedback.tip_deflection_rate, feedback.tip_twist_rate) through the hinge spring \
+                 is a non-symmetric damping that feeds some modes whatever its sign, and without structural \
+                 damping they start unstable in still air: give structural_damping (0.05 steadies the \
+                 default wing under g_θ̇ = 1)"
+                    .to_string(),
+            );
+        }
     }
     out
 }

@@ -379,3 +379,23 @@ fn a_long_wing_s_actuator_lag_moves_u_f_as_strip_theory_says() {
         assert!((shift / strip_shift - 1.0).abs() < 0.2, "{case}: shift {shift} against {strip_shift}");
     }
 }
+
+#[test]
+fn a_rate_law_without_structural_damping_is_explained() {
+    // C_fb = −K_β φ_β g_rᵀ is a rank-one non-symmetric damping: for either sign of the
+    // twist-rate gain some in-vacuo modes gain energy (the strip theory of the test above
+    // finds 11–13 of 24 branches unstable at U → 0 for g_θ̇ = ±1), so the sweep starts
+    // unstable and the report says why; structural damping γ = 0.05 steadies the default
+    // wing under g_θ̇ = 1 (U_F 3.2605).
+    let mut cfg = flapped(2.0, 0.2, [0.5, 1.0]);
+    for gain in [1.0, -1.0] {
+        cfg.feedback.tip_twist_rate = gain;
+        let report = bemrom::Report::new(run(&cfg), &Case::of(&cfg).unwrap(), Vec::new());
+        assert!(report.flutter.is_none(), "g {gain}: unstable from the first speed");
+        assert!(report.warnings.iter().any(|w| w.contains("feedback.tip_twist_rate")), "{:?}", report.warnings);
+    }
+    cfg.feedback.tip_twist_rate = 1.0;
+    cfg.structural_damping = 0.05;
+    let r = run(&cfg);
+    assert!(r.sweep.flutter.is_some() && r.sweep.unstable_at_start.is_empty());
+}
