@@ -277,7 +277,11 @@ pub fn frequency_response(
         }
     };
     on_stage("response");
-    Ok(responses.response(spec.input, u, &spec.frequencies(), spec.held))
+    let r = responses.response(spec.input, u, &spec.frequencies(), spec.held);
+    Ok(match model.case().si() {
+        Some(reference) => r.with_si(&responses.outputs(), reference),
+        None => r,
+    })
 }
 
 /// A discrete gust's time histories on `model` at `speed` ([`crate::aeroelastic::gust`]):
@@ -313,7 +317,12 @@ pub fn gust(
     };
     on_stage("response");
     let wake = crate::geometry::CHORD * model.config().wake_length;
-    crate::aeroelastic::gust::gust_response(model.response_model(), spec, u, decay, wake).map_err(|e| vec![e])
+    let responses = model.response_model();
+    let r = crate::aeroelastic::gust::gust_response(responses, spec, u, decay, wake).map_err(|e| vec![e])?;
+    Ok(match model.case().si() {
+        Some(reference) => r.with_si(&responses.outputs(), reference),
+        None => r,
+    })
 }
 
 /// Continuous turbulence on `model` at `speed` ([`crate::aeroelastic::turbulence`]):

@@ -121,6 +121,9 @@ pub struct GustChannel {
     pub name: String,
     /// Its unit.
     pub unit: String,
+    /// With an SI reference: its SI unit and the factor to it.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub si: Option<crate::aeroelastic::response::SiScale>,
     /// Its value at each time.
     pub values: Vec<f64>,
 }
@@ -155,6 +158,26 @@ pub struct GustResponse {
     pub outputs: Vec<GustChannel>,
     /// Every output's extremes.
     pub peaks: Vec<Peak>,
+    /// With an SI reference: the time scale 1/ω_θ in s and the speed scale bω_θ in m/s
+    /// (the outputs' own factors are in theirs).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub si: Option<[f64; 2]>,
+}
+
+impl GustResponse {
+    /// The same with the SI scales of the reference `r`.
+    pub fn with_si(
+        mut self,
+        outputs: &[crate::aeroelastic::response::Output],
+        r: &crate::structure::air::SiReference,
+    ) -> Self {
+        for (c, o) in self.outputs.iter_mut().zip(outputs) {
+            let (unit, factor) = o.unit.si(r);
+            c.si = Some(crate::aeroelastic::response::SiScale { unit: unit.to_string(), factor });
+        }
+        self.si = Some([1.0 / r.omega_theta, r.speed_scale()]);
+        self
+    }
 }
 
 /// The time histories of `spec` at speed `u` (module docs and contract); `decay` the
@@ -268,7 +291,12 @@ pub fn gust_response(
             min: values[imin],
             min_time: time[imin],
         });
-        channels.push(GustChannel { name: outputs[o].name.to_string(), unit: outputs[o].unit.to_string(), values });
+        channels.push(GustChannel {
+            name: outputs[o].name.to_string(),
+            unit: outputs[o].unit.name().to_string(),
+            si: None,
+            values,
+        });
     }
-    Ok(GustResponse { speed: u, gust: spec.clone(), time, gust_velocity, outputs: channels, peaks })
+    Ok(GustResponse { speed: u, gust: spec.clone(), time, gust_velocity, outputs: channels, peaks, si: None })
 }

@@ -63,30 +63,80 @@ impl ResponseInput {
     }
 }
 
-/// One output: its name and unit (Table 1's: b = ρ = ω_θ = 1).
+/// An output's kind of unit: Table 1's (b = ρ = ω_θ = 1) and the SI one.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Unit {
+    /// A coefficient or an angle: the same in both.
+    Plain(&'static str),
+    /// A force, ρb⁴ω_θ² (N).
+    Force,
+    /// A moment, ρb⁵ω_θ² (N·m).
+    Moment,
+    /// A length, b (m).
+    Length,
+    /// An acceleration, bω_θ² (m/s²).
+    Acceleration,
+}
+
+impl Unit {
+    /// The Table 1 unit.
+    pub fn name(self) -> &'static str {
+        match self {
+            Unit::Plain(u) => u,
+            Unit::Force => "rho*b^4*omega_theta^2",
+            Unit::Moment => "rho*b^5*omega_theta^2",
+            Unit::Length => "b",
+            Unit::Acceleration => "b*omega_theta^2",
+        }
+    }
+
+    /// The SI unit and the factor from Table 1's unit to it for the reference `r`.
+    pub fn si(self, r: &crate::structure::air::SiReference) -> (&'static str, f64) {
+        let (b, w, rho) = (r.semichord, r.omega_theta, r.density);
+        match self {
+            Unit::Plain(u) => (u, 1.0),
+            Unit::Force => ("N", rho * b.powi(4) * w * w),
+            Unit::Moment => ("N*m", rho * b.powi(5) * w * w),
+            Unit::Length => ("m", b),
+            Unit::Acceleration => ("m/s^2", b * w * w),
+        }
+    }
+}
+
+/// One output: its name and unit.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct Output {
     /// The name.
     pub name: &'static str,
     /// The unit.
-    pub unit: &'static str,
+    pub unit: Unit,
 }
 
 /// The outputs of every wing, in order; a free flap adds [`FLAP_OUTPUTS`].
 pub const OUTPUTS: [Output; 8] = [
-    Output { name: "lift_coefficient", unit: "-" },
-    Output { name: "moment_coefficient", unit: "-" },
-    Output { name: "root_shear", unit: "rho*b^4*omega_theta^2" },
-    Output { name: "root_bending_moment", unit: "rho*b^5*omega_theta^2" },
-    Output { name: "root_torque", unit: "rho*b^5*omega_theta^2" },
-    Output { name: "tip_deflection", unit: "b" },
-    Output { name: "tip_twist", unit: "rad" },
-    Output { name: "tip_acceleration", unit: "b*omega_theta^2" },
+    Output { name: "lift_coefficient", unit: Unit::Plain("-") },
+    Output { name: "moment_coefficient", unit: Unit::Plain("-") },
+    Output { name: "root_shear", unit: Unit::Force },
+    Output { name: "root_bending_moment", unit: Unit::Moment },
+    Output { name: "root_torque", unit: Unit::Moment },
+    Output { name: "tip_deflection", unit: Unit::Length },
+    Output { name: "tip_twist", unit: Unit::Plain("rad") },
+    Output { name: "tip_acceleration", unit: Unit::Acceleration },
 ];
 
 /// A free flap's outputs.
 pub const FLAP_OUTPUTS: [Output; 2] =
-    [Output { name: "flap_angle", unit: "rad" }, Output { name: "hinge_moment", unit: "rho*b^5*omega_theta^2" }];
+    [Output { name: "flap_angle", unit: Unit::Plain("rad") }, Output { name: "hinge_moment", unit: Unit::Moment }];
+
+/// An output's SI unit and the factor that takes its values there (a response per unit
+/// input: per m/s of gust, per rad of command).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct SiScale {
+    /// The SI unit.
+    pub unit: String,
+    /// The factor.
+    pub factor: f64,
+}
 
 /// The load rows after the modes': C_L's plunge, C_m's pitch, and the root's shear,
 /// bending and torque.
@@ -292,6 +342,9 @@ pub struct ResponseChannel {
     pub name: String,
     /// Its unit (per unit input).
     pub unit: String,
+    /// With an SI reference: its SI unit per the input's, and the factor to it.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub si: Option<SiScale>,
     /// The real part per unit input at each k.
     pub re: Vec<f64>,
     /// The imaginary part.
@@ -300,6 +353,20 @@ pub struct ResponseChannel {
     pub gain: Vec<f64>,
     /// The phase, degrees in (−180, 180].
     pub phase: Vec<f64>,
+}
+
+impl FrequencyResponse {
+    /// The same with each output's SI scale for the reference `r`: per m/s of gust
+    /// (÷ bω_θ), per rad of command.
+    pub fn with_si(mut self, outputs: &[Output], r: &crate::structure::air::SiReference) -> Self {
+        let per = if self.input == ResponseInput::Gust.name() { r.speed_scale() } else { 1.0 };
+        let input = if self.input == ResponseInput::Gust.name() { "m/s" } else { "rad" };
+        for (c, o) in self.outputs.iter_mut().zip(outputs) {
+            let (unit, factor) = o.unit.si(r);
+            c.si = Some(SiScale { unit: format!("{unit} per {input}"), factor: factor / per });
+        }
+        self
+    }
 }
 
 impl ResponseModel {
@@ -314,7 +381,8 @@ impl ResponseModel {
                 let z: Vec<c64> = values.iter().map(|v| v[o]).collect();
                 ResponseChannel {
                     name: out.name.to_string(),
-                    unit: out.unit.to_string(),
+                    unit: out.unit.name().to_string(),
+                    si: None,
                     re: z.iter().map(|v| v.re).collect(),
                     im: z.iter().map(|v| v.im).collect(),
                     gain: z.iter().map(|v| v.norm()).collect(),
@@ -331,5 +399,45 @@ impl ResponseModel {
             omega: ks.iter().map(|k| k * u).collect(),
             outputs,
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_si_factors_are_table_1_s_units() {
+        // b = 0.5 m, ω_θ = 20 rad/s, ρ = 0.9 kg/m³: a force unit ρb⁴ω_θ² = 22.5 N, a
+        // moment 11.25 N·m, a length 0.5 m, an acceleration bω_θ² = 200 m/s².
+        let r =
+            crate::structure::air::SiReference { semichord: 0.5, omega_theta: 20.0, density: 0.9, atmosphere: None };
+        let close = |a: f64, b: f64| (a - b).abs() < 1e-12 * b;
+        assert!(close(Unit::Force.si(&r).1, 22.5) && Unit::Force.si(&r).0 == "N");
+        assert!(close(Unit::Moment.si(&r).1, 11.25));
+        assert!(close(Unit::Length.si(&r).1, 0.5));
+        assert!(close(Unit::Acceleration.si(&r).1, 200.0));
+        assert_eq!(Unit::Plain("rad").si(&r), ("rad", 1.0));
+        // A gust response per m/s: ÷ bω_θ = 10 m/s.
+        let f = FrequencyResponse {
+            speed: 1.0,
+            input: "gust".into(),
+            input_unit: "b*omega_theta".into(),
+            held: true,
+            k: vec![0.1],
+            omega: vec![0.1],
+            outputs: vec![ResponseChannel {
+                name: "root_shear".into(),
+                unit: "rho*b^4*omega_theta^2".into(),
+                si: None,
+                re: vec![1.0],
+                im: vec![0.0],
+                gain: vec![1.0],
+                phase: vec![0.0],
+            }],
+        }
+        .with_si(&[OUTPUTS[2]], &r);
+        let si = f.outputs[0].si.as_ref().unwrap();
+        assert!(close(si.factor, 2.25) && si.unit == "N per m/s", "{si:?}");
     }
 }

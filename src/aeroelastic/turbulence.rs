@@ -147,7 +147,7 @@ pub fn turbulence(responses: &ResponseModel, spec: &TurbulenceSpec, u: f64, held
             let rms = m0.sqrt();
             TurbulenceChannel {
                 name: out.name.to_string(),
-                unit: out.unit.to_string(),
+                unit: out.unit.name().to_string(),
                 rms,
                 a_bar: rms / spec.intensity,
                 crossings: if m0 > 0.0 { (m2 / m0).sqrt() / (2.0 * std::f64::consts::PI) } else { 0.0 },

@@ -160,7 +160,11 @@ export interface BemromFrfSpec {
   input?: "gust" | "flap_command"; speed?: number | null; k_min?: number; k_max?: number; points?: number; held?: boolean;
 }
 /** One output's response per unit input: real, imaginary, gain and phase (degrees) at each k. */
-export interface BemromResponseChannel { name: string; unit: string; re: number[]; im: number[]; gain: number[]; phase: number[] }
+export interface BemromResponseChannel {
+  name: string; unit: string; re: number[]; im: number[]; gain: number[]; phase: number[];
+  /** With a structure in SI units: the SI unit per m/s of gust (or rad of command) and the factor to it. */
+  si?: { unit: string; factor: number };
+}
 /** What Model.frequencyResponse returns (docs/method.md §3.12). */
 export interface BemromFrequencyResponse {
   speed: number; input: string; input_unit: string; held: boolean; k: number[]; omega: number[];
@@ -172,8 +176,10 @@ export interface BemromGustSpec { profile?: "1-cos" | "step"; length?: number; a
  *  output's history and its extremes. */
 export interface BemromGustResponse {
   speed: number; gust: BemromGustSpec; time: number[]; gust_velocity: number[];
-  outputs: { name: string; unit: string; values: number[] }[];
+  outputs: { name: string; unit: string; values: number[]; si?: { unit: string; factor: number } }[];
   peaks: { name: string; max: number; max_time: number; min: number; min_time: number }[];
+  /** With a structure in SI units: [1/ω_θ in s, bω_θ in m/s]. */
+  si?: [number, number];
 }
 /** Curves drawn dashed/lighter under the analysis by drawPlots. */
 /** With a feedback law: the open loop's flutter point, divergence and branches. */

@@ -78,21 +78,45 @@ fn write_text(out: &mut dyn Write, r: &GustResponse) -> io::Result<()> {
     let g = &r.gust;
     writeln!(
         out,
-        "bemrom gust: {} gust, H = {} b, W = {} bω_θ at U = {:.4} bω_θ{}; {} samples over {:.1} ω_θ⁻¹",
+        "bemrom gust: {} gust, H = {} b, W = {} bω_θ at U = {:.4} bω_θ{}; {} samples over {:.1} ω_θ⁻¹{}",
         if g.profile == GustProfile::Step { "step" } else { "1-cos" },
         g.length,
         g.amplitude,
         r.speed,
         if g.held { ", structure held" } else { "" },
         r.time.len(),
-        r.time.last().copied().unwrap_or(0.0)
+        r.time.last().copied().unwrap_or(0.0),
+        match r.si {
+            // b = (bω_θ)(1/ω_θ).
+            Some([seconds, speed]) => format!(
+                " (H = {:.2} m, W = {:.3} m/s, U = {:.2} m/s TAS)",
+                g.length * speed * seconds,
+                g.amplitude * speed,
+                r.speed * speed
+            ),
+            None => String::new(),
+        }
     )?;
     for (p, o) in r.peaks.iter().zip(&r.outputs) {
-        writeln!(
+        write!(
             out,
             "  {:<20} max {:+.5e} at t = {:.2}, min {:+.5e} at t = {:.2}  ({})",
             p.name, p.max, p.max_time, p.min, p.min_time, o.unit
         )?;
+        // With a structure in SI units: the peaks in N, N·m, m, m/s², the times in s.
+        match (&o.si, r.si) {
+            (Some(si), Some([seconds, _])) => writeln!(
+                out,
+                "; {:+.4e} {} at {:.3} s, {:+.4e} {} at {:.3} s",
+                p.max * si.factor,
+                si.unit,
+                p.max_time * seconds,
+                p.min * si.factor,
+                si.unit,
+                p.min_time * seconds
+            )?,
+            _ => writeln!(out)?,
+        }
     }
     Ok(())
 }
