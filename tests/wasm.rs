@@ -569,6 +569,20 @@ mod wasm {
             js_sys::Array::from(&get(&schema, &["fields"])).length() as usize,
             bemrom::structure::si_form::SI_FIELDS.len()
         );
-        assert_eq!(js_sys::Array::from(&get(&schema, &["replaces"])).length(), 11);
+        assert_eq!(js_sys::Array::from(&get(&schema, &["replaces"])).length(), 17);
+        // A flap in the form: the core's conversion too, and its rules' errors by the form's keys.
+        let flap = r#", "flap_hinge": 75, "flap_span_start": 0.8, "flap_span_end": 1.6, "flap_spring": "stiffness",
+            "flap_hinge_stiffness": 240, "flap_mass": 1.2, "flap_centre_of_gravity": 0.03, "flap_inertia": 0.012}"#;
+        let flapped = text.replace('}', flap);
+        let out = bemrom::wasm::si_config(js_sys::JSON::parse(&flapped).unwrap(), js_sys::JSON::parse(base).unwrap())
+            .unwrap();
+        let form: SiForm = serde_json::from_str(&flapped).unwrap();
+        let native = form.apply(&bemrom::Config::from_json(base).unwrap()).unwrap();
+        let cfg = bemrom::Config::from_json(&json(&get(&out, &["config"]))).unwrap();
+        assert_eq!(cfg, native.config);
+        assert!((cfg.flap.chord_fraction - 0.25).abs() < 1e-15, "{:?}", cfg.flap);
+        let inverted = flapped.replace("\"flap_span_start\": 0.8", "\"flap_span_start\": 1.7");
+        let e = bemrom::wasm::si_config(js_sys::JSON::parse(&inverted).unwrap(), JsValue::UNDEFINED).unwrap_err();
+        assert_eq!(get(&e, &["parameter"]).as_string().as_deref(), Some("flap_span_end"), "{}", message(&e));
     }
 }

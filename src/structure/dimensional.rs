@@ -1,12 +1,14 @@
 //! A structure in physical units: the conversion to and from the dimensionless
 //! parameters of Table 1 (docs/method.md §2), with optional tip values of EI, GJ, m and
-//! I_α for a beam whose properties vary linearly from the root to the tip (§2.2).
+//! I_α for a beam whose properties vary linearly from the root to the tip (§2.2), and an
+//! optional trailing-edge flap in SI units (§2.3).
 
 use serde::{Deserialize, Serialize};
 
-use crate::config::Config;
+use crate::config::{Config, Flap, FlapHinge};
 use crate::error::{short, Error, Result};
-use crate::structure::beam::BETA1;
+use crate::geometry::CHORD;
+use crate::structure::beam::{Beam, BETA1};
 
 /// Checks that `value` is finite and lies in the interval (open at the ends asked for).
 fn check(name: &'static str, value: f64, lo: f64, hi: f64, open_lo: bool, open_hi: bool) -> Result<()> {
@@ -60,6 +62,36 @@ pub struct Dimensional {
     /// I_α at the tip, kg·m²/m (absent: `inertia`).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub inertia_tip: Option<f64>,
+    /// The flap's hinge line, fraction of the chord from the leading edge (c_f = 1 − it);
+    /// 0: no flap; absent: the configuration's flap (Table 1's `flap.*`, none by
+    /// default). With a hinge in [0.5, 1) the other `flap_*` fields are needed: the
+    /// spring by one of `flap_frequency` and `flap_hinge_stiffness`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub flap_hinge: Option<f64>,
+    /// The flap's inboard end, m spanwise from the exposed root (the wing–body junction
+    /// with a body): η₁ = this/`semispan`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub flap_span_start: Option<f64>,
+    /// The flap's outboard end, m spanwise from the exposed root (`semispan`: the tip).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub flap_span_end: Option<f64>,
+    /// The flap's uncoupled frequency on its hinge spring, the wing held, f_β = ω_β/2π, Hz.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub flap_frequency: Option<f64>,
+    /// The hinge spring's stiffness for the whole flap, K_β = ω_β² ∫I_β ds, N·m/rad.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub flap_hinge_stiffness: Option<f64>,
+    /// The flap's mass per length m_β, kg/m, where the section's is `mass` (along a beam
+    /// with `mass_tip` it follows the section's, as S_α does).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub flap_mass: Option<f64>,
+    /// The flap's centre of gravity d_β aft of the hinge, m (S_β = m_β d_β).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub flap_centre_of_gravity: Option<f64>,
+    /// The flap's moment of inertia about the hinge per length I_β, kg·m²/m, where the
+    /// section's mass is `mass` (it follows the section's mass too).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub flap_inertia: Option<f64>,
 }
 
 /// The reference scales of a dimensional structure: multiply a dimensionless result
@@ -98,6 +130,25 @@ const TIP_FIELDS: [(&str, &str); 4] = [
     ("inertia_tip", "structure.inertia_tip"),
 ];
 
+/// The flap's fields of a structure file (all optional), each named as its errors name
+/// it: the hinge first (it says whether there is a flap), the spring's two forms last
+/// but one.
+const FLAP_FIELDS: [(&str, &str); 8] = [
+    ("flap_hinge", "structure.flap_hinge"),
+    ("flap_span_start", "structure.flap_span_start"),
+    ("flap_span_end", "structure.flap_span_end"),
+    ("flap_frequency", "structure.flap_frequency"),
+    ("flap_hinge_stiffness", "structure.flap_hinge_stiffness"),
+    ("flap_mass", "structure.flap_mass"),
+    ("flap_centre_of_gravity", "structure.flap_centre_of_gravity"),
+    ("flap_inertia", "structure.flap_inertia"),
+];
+
+/// The name a structure file's errors give its flap field `key`.
+fn flap_name(key: &str) -> &'static str {
+    FLAP_FIELDS.iter().find(|(k, _)| *k == key).map_or("structure", |(_, name)| name)
+}
+
 /// The fields of a structure file, each named as its errors name it.
 const FIELDS: [(&str, &str); 9] = [
     ("ei", "structure.ei"),
@@ -121,18 +172,19 @@ impl Dimensional {
         let value: Value = serde_json::from_str(crate::config::strip_bom(text))
             .map_err(|e| Error::Parse { message: e.to_string() })?;
         let keys = FIELDS.map(|(k, _)| k).join(", ");
-        let optional = TIP_FIELDS.map(|(k, _)| k).join(", ");
+        let optional = TIP_FIELDS.iter().chain(&FLAP_FIELDS).map(|(k, _)| *k).collect::<Vec<_>>().join(", ");
         let Value::Object(map) = &value else {
             return Err(Error::invalid("structure", "not an object", format!("a JSON object with the keys {keys}")));
         };
-        if let Some(k) = map.keys().find(|k| !FIELDS.iter().chain(&TIP_FIELDS).any(|(f, _)| f == k)) {
+        if let Some(k) = map.keys().find(|k| !FIELDS.iter().chain(&TIP_FIELDS).chain(&FLAP_FIELDS).any(|(f, _)| f == k))
+        {
             return Err(Error::invalid(
                 "structure",
                 format!("the unknown key {k:?}"),
                 format!("only the keys {keys} and, optionally, {optional}"),
             ));
         }
-        for (key, name) in TIP_FIELDS {
+        for &(key, name) in TIP_FIELDS.iter().chain(&FLAP_FIELDS) {
             match map.get(key) {
                 None | Some(Value::Number(_)) => {}
                 Some(Value::Null) => return Err(Error::invalid(name, "null", "a finite number (JSON has no NaN)")),
@@ -159,6 +211,7 @@ impl Dimensional {
     /// the root section (the uniform beam of its properties; L is the beam's length,
     /// the semispan for an unswept wing), and the tip-to-root ratios of EI, GJ, m and
     /// I_α (`beam_taper`, 1 where no tip value is given). The chord is the root chord.
+    /// With a flap, its Table 1 fields too ([`Dimensional::flap`]).
     pub fn apply(&self, base: &Config) -> Result<(Config, Scales)> {
         let (cfg, scales) = self.convert(base)?;
         cfg.validate()?;
@@ -197,7 +250,7 @@ impl Dimensional {
         let l = beam_length(self.semispan, self.chord, 2.0 * self.elastic_axis - 1.0, base);
         let omega_theta = std::f64::consts::PI / (2.0 * l) * (self.gj / self.inertia).sqrt();
         let omega_h = (BETA1 / l).powi(2) * (self.ei / self.mass).sqrt();
-        let cfg = Config {
+        let mut cfg = Config {
             sigma: omega_h / omega_theta,
             a: 2.0 * self.elastic_axis - 1.0,
             x_alpha: (self.centre_of_gravity - self.elastic_axis) * self.chord / b,
@@ -212,12 +265,210 @@ impl Dimensional {
             },
             ..base.clone()
         };
+        if let Some(flap) = self.flap(&cfg, omega_theta)? {
+            cfg.flap = flap;
+        }
         Ok((cfg, Scales { semichord: b, omega_theta, speed: b * omega_theta }))
+    }
+
+    /// The flap's fields as (key, value), in [`FLAP_FIELDS`]' order.
+    fn flap_values(&self) -> [(&'static str, Option<f64>); 8] {
+        [
+            ("flap_hinge", self.flap_hinge),
+            ("flap_span_start", self.flap_span_start),
+            ("flap_span_end", self.flap_span_end),
+            ("flap_frequency", self.flap_frequency),
+            ("flap_hinge_stiffness", self.flap_hinge_stiffness),
+            ("flap_mass", self.flap_mass),
+            ("flap_centre_of_gravity", self.flap_centre_of_gravity),
+            ("flap_inertia", self.flap_inertia),
+        ]
+    }
+
+    /// The Table 1 flap of this structure's flap fields on `cfg` (the configuration with
+    /// the rest of the structure converted; its flap's `hinge`, spring or locked, is kept),
+    /// for the torsion frequency `omega_theta`; `None` without `flap_hinge` (the
+    /// configuration's flap stands). In Theodorsen's notation (docs/method.md §2.3), with
+    /// the root section's m and b, as the beam takes them (S_β = m x_β b and I_β = m r_β² b²
+    /// per length, m the local section's mass, b the root semichord):
+    ///
+    /// * c_f = 1 − x_h (the hinge line at the fraction x_h of the chord);
+    /// * η₁,₂ = y₁,₂/s, the ends spanwise from the exposed root over the exposed semispan;
+    /// * x_β = m_β d_β/(m b), r_β = √(I_β/(m b²));
+    /// * ω_β/ω_θ with ω_β = 2π f_β, or ω_β = √(K_β/∫I_β ds), the integral the beam's over
+    ///   the flap's stations ([`Beam::flap_inertia`]: the spring is K_ββ = ω_β² M_ββ).
+    ///
+    /// The fields are checked here, each named `structure.flap_*`: the ranges (the hinge
+    /// 0 or in [0.5, 1), the lengths, masses, inertia, frequency and stiffness > 0 but the
+    /// c.g., any finite distance), the rules of [`Dimensional::flap_rules`], then Table 1's
+    /// ranges of r_β and ω_β/ω_θ as ranges of I_β and of f_β or K_β on this wing (x_β's
+    /// follows: |x_β| < r_β √(m_β/m) < 1 by the rules).
+    pub fn flap(&self, cfg: &Config, omega_theta: f64) -> Result<Option<Flap>> {
+        let values = self.flap_values();
+        let given = values.iter().skip(1).find_map(|&(key, v)| v.map(|v| (key, v)));
+        let Some(hinge) = self.flap_hinge else {
+            return match given {
+                Some((key, v)) => Err(Error::invalid(
+                    flap_name(key),
+                    short(v),
+                    "nothing without structure.flap_hinge (absent: the configuration's flap)",
+                )),
+                None => Ok(None),
+            };
+        };
+        if hinge == 0.0 {
+            if let Some((key, v)) = given {
+                return Err(Error::invalid(
+                    flap_name(key),
+                    short(v),
+                    "nothing beside structure.flap_hinge = 0 (no flap)",
+                ));
+            }
+            return Ok(Some(Flap { chord_fraction: 0.0, ..cfg.flap }));
+        }
+        if !(hinge.is_finite() && (0.5..1.0).contains(&hinge)) {
+            return Err(Error::invalid(
+                "structure.flap_hinge",
+                short(hinge),
+                "0 (no flap) or a hinge in [0.5, 1) of the chord from the leading edge",
+            ));
+        }
+        let need = |key: &'static str, v: Option<f64>| {
+            v.ok_or_else(|| Error::invalid(flap_name(key), "nothing", "a number: a flap needs all its flap_* fields"))
+        };
+        let y1 = need("flap_span_start", self.flap_span_start)?;
+        check("structure.flap_span_start", y1, 0.0, f64::MAX, false, false)?;
+        let y2 = need("flap_span_end", self.flap_span_end)?;
+        check("structure.flap_span_end", y2, 0.0, f64::MAX, true, false)?;
+        let spring = match (self.flap_frequency, self.flap_hinge_stiffness) {
+            (Some(hz), None) => {
+                check("structure.flap_frequency", hz, 0.0, f64::MAX, true, false)?;
+                Spring::Frequency(hz)
+            }
+            (None, Some(k)) => {
+                check("structure.flap_hinge_stiffness", k, 0.0, f64::MAX, true, false)?;
+                Spring::Stiffness(k)
+            }
+            (Some(_), Some(k)) => {
+                return Err(Error::invalid(
+                    "structure.flap_hinge_stiffness",
+                    short(k),
+                    "nothing beside structure.flap_frequency: the spring is one or the other",
+                ))
+            }
+            (None, None) => {
+                return Err(Error::invalid(
+                    "structure.flap_frequency",
+                    "nothing",
+                    "a frequency in Hz (or structure.flap_hinge_stiffness in N·m/rad): a flap needs its spring",
+                ))
+            }
+        };
+        let mass = need("flap_mass", self.flap_mass)?;
+        check("structure.flap_mass", mass, 0.0, f64::MAX, true, false)?;
+        let cg = need("flap_centre_of_gravity", self.flap_centre_of_gravity)?;
+        if !cg.is_finite() {
+            return Err(Error::invalid("structure.flap_centre_of_gravity", short(cg), "a finite distance in m"));
+        }
+        let inertia = need("flap_inertia", self.flap_inertia)?;
+        check("structure.flap_inertia", inertia, 0.0, f64::MAX, true, false)?;
+        if let Some(rule) = self.flap_rules().into_iter().next() {
+            return Err(rule.error(flap_name(rule.key), 1.0, rule.unit));
+        }
+        let (b, m) = (0.5 * self.chord, self.mass);
+        let mut flap = Flap {
+            chord_fraction: 1.0 - hinge,
+            span_start: y1 / self.semispan,
+            span_end: y2 / self.semispan,
+            unbalance: mass * cg / (m * b),
+            gyration: (inertia / (m * b * b)).sqrt(),
+            ..cfg.flap
+        };
+        // Table 1's range of r_β, as I_β = r_β² m b².
+        let with = Config { flap, ..cfg.clone() };
+        let si = Si { name: "structure.flap_inertia", given: inertia, unit: "kg·m²/m", per: m * b * b, power: 2 };
+        table1_range(&with, "flap.gyration", flap.gyration, si)?;
+        let (ratio, si) = match spring {
+            Spring::Frequency(hz) => {
+                let per = omega_theta / (2.0 * std::f64::consts::PI);
+                (
+                    2.0 * std::f64::consts::PI * hz / omega_theta,
+                    Si { name: "structure.flap_frequency", given: hz, unit: "Hz", per, power: 1 },
+                )
+            }
+            Spring::Stiffness(k) => {
+                let inertia = hinge_inertia(&with, b, self.density);
+                if !(inertia.is_finite() && inertia > 0.0) {
+                    return Err(Error::invalid(
+                        "structure.flap_hinge_stiffness",
+                        short(k),
+                        "a flap with an inertia about its hinge along the beam (its ends' hinge points project apart on the elastic axis)",
+                    ));
+                }
+                let per = omega_theta * omega_theta * inertia;
+                (
+                    (k / per).sqrt(),
+                    Si { name: "structure.flap_hinge_stiffness", given: k, unit: "N·m/rad", per, power: 2 },
+                )
+            }
+        };
+        flap.frequency_ratio = ratio;
+        // And of ω_β/ω_θ, as f_β = (ω_β/ω_θ) ω_θ/2π or K_β = (ω_β/ω_θ)² ω_θ² ∫I_β ds.
+        table1_range(&Config { flap, ..cfg.clone() }, "flap.frequency_ratio", flap.frequency_ratio, si)?;
+        Ok(Some(flap))
+    }
+
+    /// The rules tying the flap's fields to each other and to the wing's (each value
+    /// given and in its range), every broken one as the bound of its field, in the file's
+    /// units: the hinge aft of the elastic axis (Theodorsen's c > a: Table 1's rule of
+    /// `flap.chord_fraction`); the outboard end beyond the inboard one and within the
+    /// exposed semispan; the flap lighter than the section, m_β < m; and its inertia
+    /// about its own c.g. positive, I_β − m_β d_β² > 0, which with m_β < m gives
+    /// Table 1's r_β > |x_β| (r_β²/x_β² = I_β m/(m_β d_β)² > m/m_β > 1).
+    pub(crate) fn flap_rules(&self) -> Vec<FlapBound> {
+        let (Some(hinge), Some(y1), Some(y2), Some(mass), Some(cg), Some(inertia)) = (
+            self.flap_hinge,
+            self.flap_span_start,
+            self.flap_span_end,
+            self.flap_mass,
+            self.flap_centre_of_gravity,
+            self.flap_inertia,
+        ) else {
+            return Vec::new();
+        };
+        let bound = |key, value, lo, hi, hi_open, unit, why| FlapBound { key, value, lo, hi, hi_open, unit, why };
+        [
+            bound("flap_hinge", hinge, Some(self.elastic_axis), None, false, "", "the hinge aft of the elastic axis"),
+            bound(
+                "flap_span_end",
+                y2,
+                Some(y1),
+                Some(self.semispan),
+                false,
+                "m",
+                "beyond the inboard end, within the exposed semispan",
+            ),
+            bound("flap_mass", mass, None, Some(self.mass), true, "kg/m", "lighter than the section's mass per length"),
+            bound(
+                "flap_inertia",
+                inertia,
+                Some(mass * cg * cg),
+                None,
+                false,
+                "kg·m²/m",
+                "more than m_β d_β²: the flap's inertia about its own c.g. is positive (so r_β > |x_β|)",
+            ),
+        ]
+        .into_iter()
+        .filter(|b| !b.holds())
+        .collect()
     }
 
     /// The inverse of [`Dimensional::apply`] for a configuration and chosen chord, ω_θ
     /// and density: the physical structure whose dimensionless parameters are `cfg`'s,
-    /// with tip values where the beam's taper is not 1.
+    /// with tip values where the beam's taper is not 1. Without flap fields: applied to a
+    /// configuration with `cfg`'s flap it gives `cfg` (a flap's mass and c.g. are not
+    /// apart in Table 1: [`SiFlap::of_config`] takes the mass).
     pub fn from_config(cfg: &Config, chord: f64, omega_theta: f64, density: f64) -> Self {
         let b = 0.5 * chord;
         let semispan = cfg.aspect_ratio * chord;
@@ -241,11 +492,314 @@ impl Dimensional {
             gj_tip: tip(gj, cfg.beam_taper.gj),
             mass_tip: tip(mass, cfg.beam_taper.mass),
             inertia_tip: tip(inertia, cfg.beam_taper.inertia),
+            flap_hinge: None,
+            flap_span_start: None,
+            flap_span_end: None,
+            flap_frequency: None,
+            flap_hinge_stiffness: None,
+            flap_mass: None,
+            flap_centre_of_gravity: None,
+            flap_inertia: None,
         }
+    }
+}
+
+/// A number to 6 digits, for an error's text: a bound computed from others (1.2 · 0.03²
+/// is not 0.00108 to the last bit, nor 0.6/0.01 60).
+fn digits6(x: f64) -> String {
+    short(format!("{x:.5e}").parse().unwrap_or(x))
+}
+
+/// An SI field that sets a Table 1 value t as `per`·t^`power` (t ≥ 0): its name, its
+/// value `given` and its unit.
+struct Si {
+    name: &'static str,
+    given: f64,
+    unit: &'static str,
+    per: f64,
+    power: i32,
+}
+
+/// The error of the SI field `si` whose Table 1 value `v` of `key` is outside that
+/// field's range in `cfg`: the SI field is refused by its own name, with the interval it
+/// may take on this wing (Table 1's, through `si`'s map, which increases with t ≥ 0).
+fn table1_range(cfg: &Config, key: &str, v: f64, si: Si) -> Result<()> {
+    let Some(range) = crate::config::schema::param(key).and_then(|p| p.range()) else { return Ok(()) };
+    if range.contains(cfg, v) {
+        return Ok(());
+    }
+    let (lo, hi) = (range.lo.at(cfg), range.hi.at(cfg));
+    let to_si = |t: f64| si.per * t.powi(si.power);
+    Err(Error::invalid(
+        si.name,
+        short(si.given),
+        format!(
+            "a number in {}{}, {}{} {} on this wing: Table 1's {key} {} in {}",
+            if range.open_lo { "(" } else { "[" },
+            digits6(to_si(lo)),
+            digits6(to_si(hi)),
+            if range.open_hi { ")" } else { "]" },
+            si.unit,
+            digits6(v),
+            range.numbers(cfg),
+        ),
+    ))
+}
+
+/// The flap's spring as a structure file gives it.
+enum Spring {
+    /// f_β, Hz.
+    Frequency(f64),
+    /// K_β, N·m/rad.
+    Stiffness(f64),
+}
+
+/// The flap's inertia about its hinge over the beam, M_ββ = ∫I_β ds in kg·m², of `cfg`'s
+/// flap (held free: a locked flap's spring is that of the same flap free) on the wing of
+/// semichord `b` in air of density `density`: the beam's own integral
+/// ([`Beam::flap_inertia`], over the stations of the hinge's ends with I_β following the
+/// section's mass), which is in ρb⁵ in Table 1's units (I_β per length in ρb⁴, lengths in b).
+fn hinge_inertia(cfg: &Config, b: f64, density: f64) -> f64 {
+    let free = Config { flap: Flap { hinge: FlapHinge::Spring, ..cfg.flap }, ..cfg.clone() };
+    Beam::of_config(&free, CHORD).flap_inertia() * density * b.powi(5)
+}
+
+/// A bound on a flap field set by others' values ([`Dimensional::flap_rules`]): `value`
+/// must exceed `lo` and be at most `hi` (below it if `hi_open`), in the file's `unit`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct FlapBound {
+    /// The field's key.
+    pub key: &'static str,
+    /// Its value.
+    pub value: f64,
+    /// The lower end, excluded.
+    pub lo: Option<f64>,
+    /// The upper end.
+    pub hi: Option<f64>,
+    /// Whether the upper end is excluded.
+    pub hi_open: bool,
+    /// The file's unit of the field ("" for a fraction of the chord).
+    pub unit: &'static str,
+    /// Why, in words.
+    pub why: &'static str,
+}
+
+impl FlapBound {
+    /// Whether the value lies within.
+    fn holds(&self) -> bool {
+        self.lo.is_none_or(|lo| self.value > lo)
+            && self.hi.is_none_or(|hi| if self.hi_open { self.value < hi } else { self.value <= hi })
+    }
+
+    /// The error of the field named `name`, its values shown in a unit `scale` of the
+    /// file's per shown one (0.01 for % of the chord) called `unit`, to 6 digits.
+    pub fn error(&self, name: &'static str, scale: f64, unit: &str) -> Error {
+        let v = |x: f64| digits6(x / scale);
+        let unit = if unit.is_empty() { String::new() } else { format!(" {unit}") };
+        let interval = match (self.lo, self.hi) {
+            (Some(lo), Some(hi)) => format!("in ({}, {}{}", v(lo), v(hi), if self.hi_open { ")" } else { "]" }),
+            (Some(lo), None) => format!("> {}", v(lo)),
+            (None, Some(hi)) => format!("{} {}", if self.hi_open { "<" } else { "≤" }, v(hi)),
+            (None, None) => "any".to_string(),
+        };
+        Error::invalid(name, v(self.value), format!("a number {interval}{unit}: {}", self.why))
+    }
+}
+
+/// A Table 1 flap in SI units: the values of a structure file's `flap_*` fields, with
+/// both forms of the spring.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SiFlap {
+    /// The hinge line, fraction of the chord.
+    pub hinge: f64,
+    /// The ends, m spanwise from the exposed root.
+    pub span: [f64; 2],
+    /// f_β, Hz.
+    pub frequency: f64,
+    /// K_β, N·m/rad.
+    pub hinge_stiffness: f64,
+    /// m_β, kg/m.
+    pub mass: f64,
+    /// d_β, m aft of the hinge.
+    pub centre_of_gravity: f64,
+    /// I_β, kg·m²/m.
+    pub inertia: f64,
+}
+
+impl SiFlap {
+    /// The inverse of [`Dimensional::flap`]: `cfg`'s flap (none without one, c_f = 0) for
+    /// the chord, ω_θ and density of [`Dimensional::from_config`], with the flap's mass
+    /// per length `mass` (Table 1 has S_β, not m_β and d_β apart): d_β = x_β m b/m_β,
+    /// I_β = r_β² m b², f_β = (ω_β/ω_θ) ω_θ/2π and K_β = ω_β² ∫I_β ds.
+    pub fn of_config(cfg: &Config, chord: f64, omega_theta: f64, density: f64, mass: f64) -> Option<SiFlap> {
+        let f = &cfg.flap;
+        if f.chord_fraction <= 0.0 {
+            return None;
+        }
+        let b = 0.5 * chord;
+        let semispan = cfg.aspect_ratio * chord;
+        let m = cfg.mass_ratio * std::f64::consts::PI * density * b * b;
+        let omega_beta = f.frequency_ratio * omega_theta;
+        Some(SiFlap {
+            hinge: 1.0 - f.chord_fraction,
+            span: [f.span_start * semispan, f.span_end * semispan],
+            frequency: omega_beta / (2.0 * std::f64::consts::PI),
+            hinge_stiffness: omega_beta * omega_beta * hinge_inertia(cfg, b, density),
+            mass,
+            centre_of_gravity: f.unbalance * m * b / mass,
+            inertia: f.gyration * f.gyration * m * b * b,
+        })
     }
 }
 
 /// A tip value from the root's and the tip-to-root ratio: none for a ratio of 1.
 fn tip(root: f64, ratio: f64) -> Option<f64> {
     (ratio != 1.0).then_some(root * ratio)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A wing of 1 m chord (b = 0.5 m) and 2 m semispan, m = 10 kg/m, I_α = 0.625 kg·m²/m
+    /// (r_α = 0.5), GJ = 1000 N·m², so ω_θ = (π/2L)√(GJ/I_α) = (π/4)·40 = 10π rad/s, with a
+    /// flap hinged at 80 % over y = 1 … 2 m, f_β = 7.5 Hz, m_β = 2.5 kg/m, d_β = 0.025 m and
+    /// I_β = 0.0346² · 10 · 0.5² = 0.0029929 kg·m²/m.
+    fn flapped_wing() -> Dimensional {
+        Dimensional {
+            ei: 2000.0,
+            gj: 1000.0,
+            mass: 10.0,
+            inertia: 0.625,
+            elastic_axis: 0.4,
+            centre_of_gravity: 0.45,
+            chord: 1.0,
+            semispan: 2.0,
+            density: 1.225,
+            flap_hinge: Some(0.8),
+            flap_span_start: Some(1.0),
+            flap_span_end: Some(2.0),
+            flap_frequency: Some(7.5),
+            flap_mass: Some(2.5),
+            flap_centre_of_gravity: Some(0.025),
+            flap_inertia: Some(0.0346 * 0.0346 * 10.0 * 0.25),
+            ..Dimensional::from_config(&Config::default(), 1.0, 1.0, 1.0)
+        }
+    }
+
+    fn close(a: f64, b: f64, what: &str) {
+        assert!((a - b).abs() <= 1e-12 * b.abs().max(1e-300), "{what}: {a} vs {b}");
+    }
+
+    #[test]
+    fn a_flap_in_si_units_is_the_default_flap_of_table1() {
+        // By hand: c_f = 1 − 0.8 = 0.2; η = 1/2 … 2/2 = 0.5 … 1; x_β = m_β d_β/(m b) =
+        // 2.5 · 0.025/(10 · 0.5) = 0.0125; r_β = √(I_β/(m b²)) = 0.0346; ω_β = 2π · 7.5 =
+        // 15π = 1.5 ω_θ. The flap's spring on the held wing is K_β = ω_β² ∫I_β ds = 225π² ·
+        // 0.0029929 · 1 m = 6.646216277704576 N·m/rad (the flap 1 m of the unswept uniform
+        // beam): given instead of f_β, the same ratio.
+        let file = flapped_wing();
+        let (cfg, scales) = file.apply(&Config::default()).unwrap();
+        close(scales.omega_theta, 10.0 * std::f64::consts::PI, "ω_θ");
+        let f = cfg.flap;
+        close(f.chord_fraction, 0.2, "c_f");
+        close(f.span_start, 0.5, "η_1");
+        close(f.span_end, 1.0, "η_2");
+        close(f.unbalance, 0.0125, "x_β");
+        close(f.gyration, 0.0346, "r_β");
+        close(f.frequency_ratio, 1.5, "ω_β/ω_θ");
+        assert_eq!(f.hinge, Config::default().flap.hinge);
+        let by_stiffness =
+            Dimensional { flap_frequency: None, flap_hinge_stiffness: Some(6.646_216_277_704_576), ..file };
+        let (cfg_k, _) = by_stiffness.apply(&Config::default()).unwrap();
+        close(cfg_k.flap.frequency_ratio, 1.5, "ω_β/ω_θ from K_β");
+        // K_β is the beam's hinge spring (K_ββ = ω_β² M_ββ, in ρb⁵ω_θ² of Table 1's units).
+        let beam = Beam::of_config(&cfg, CHORD);
+        let b = 0.5 * file.chord;
+        let k = beam.hinge_stiffness() * file.density * b.powi(5) * scales.omega_theta.powi(2);
+        close(k, 6.646_216_277_704_576, "the beam's K_ββ in N·m/rad");
+        // And back, with the flap's mass: every field as it was.
+        let back = SiFlap::of_config(&cfg, file.chord, scales.omega_theta, file.density, 2.5).unwrap();
+        close(back.hinge, 0.8, "hinge");
+        close(back.span[0], 1.0, "y_1");
+        close(back.span[1], 2.0, "y_2");
+        close(back.frequency, 7.5, "f_β");
+        close(back.hinge_stiffness, 6.646_216_277_704_576, "K_β");
+        close(back.centre_of_gravity, 0.025, "d_β");
+        close(back.inertia, file.flap_inertia.unwrap(), "I_β");
+        assert_eq!(SiFlap::of_config(&Config::default(), 1.0, 1.0, 1.0, 1.0), None, "no flap, none");
+    }
+
+    #[test]
+    fn without_a_hinge_the_configurations_flap_stands_and_0_is_none() {
+        let base = Config {
+            flap: Flap { chord_fraction: 0.25, hinge: FlapHinge::Locked, ..Flap::default() },
+            ..Config::default()
+        };
+        let plain = Dimensional { flap_hinge: None, ..Dimensional::from_config(&Config::default(), 1.0, 30.0, 1.2) };
+        assert_eq!(plain.apply(&base).unwrap().0.flap, base.flap);
+        let none = Dimensional { flap_hinge: Some(0.0), ..plain };
+        assert_eq!(none.apply(&base).unwrap().0.flap, Flap { chord_fraction: 0.0, ..base.flap });
+        // A flap of the file keeps the configuration's hinge (locked here).
+        let flap = flapped_wing().apply(&base).unwrap().0.flap;
+        assert_eq!((flap.chord_fraction, flap.hinge), (1.0 - 0.8, FlapHinge::Locked));
+    }
+
+    #[test]
+    fn bad_flap_fields_are_named_with_their_range() {
+        let good = flapped_wing();
+        let name = |d: Dimensional| {
+            let e = d.apply(&Config::default()).unwrap_err();
+            (e.parameter().unwrap().to_string(), e.to_string())
+        };
+        for (bad, field, says) in [
+            (Dimensional { flap_hinge: None, ..good }, "structure.flap_span_start", "without structure.flap_hinge"),
+            (Dimensional { flap_hinge: Some(0.0), ..good }, "structure.flap_span_start", "flap_hinge = 0"),
+            (Dimensional { flap_hinge: Some(0.3), ..good }, "structure.flap_hinge", "[0.5, 1)"),
+            (Dimensional { flap_hinge: Some(0.6), elastic_axis: 0.65, ..good }, "structure.flap_hinge", "> 0.65"),
+            (
+                Dimensional { flap_span_start: Some(1.5), flap_span_end: Some(1.2), ..good },
+                "structure.flap_span_end",
+                "in (1.5, 2] m",
+            ),
+            (Dimensional { flap_span_end: Some(2.5), ..good }, "structure.flap_span_end", "in (1, 2] m"),
+            (
+                Dimensional { flap_hinge_stiffness: Some(5.0), ..good },
+                "structure.flap_hinge_stiffness",
+                "one or the other",
+            ),
+            (Dimensional { flap_frequency: None, ..good }, "structure.flap_frequency", "needs its spring"),
+            (Dimensional { flap_frequency: Some(-1.0), ..good }, "structure.flap_frequency", "> 0"),
+            (Dimensional { flap_inertia: None, ..good }, "structure.flap_inertia", "nothing"),
+            (Dimensional { flap_mass: Some(10.0), ..good }, "structure.flap_mass", "< 10 kg/m"),
+            (
+                Dimensional { flap_centre_of_gravity: Some(f64::NAN), ..good },
+                "structure.flap_centre_of_gravity",
+                "finite",
+            ),
+            // r_β = √(0.0001/2.5) = 0.0063 < x_β = 0.0125: refused by the inertia, whose
+            // least is m_β d_β² = 0.0015625 kg·m²/m.
+            (Dimensional { flap_inertia: Some(1e-4), ..good }, "structure.flap_inertia", "> 0.0015625 kg·m²/m"),
+            // Table 1's ω_β/ω_θ ≤ 100 is f_β ≤ 100 · 10π/2π = 500 Hz on this wing; r_β ≤ 1
+            // is I_β ≤ m b² = 2.5 kg·m²/m.
+            (Dimensional { flap_frequency: Some(600.0), ..good }, "structure.flap_frequency", "[0.005, 500] Hz"),
+            (Dimensional { flap_inertia: Some(3.0), ..good }, "structure.flap_inertia", "(0, 2.5] kg·m²/m"),
+        ] {
+            let (got, text) = name(bad);
+            assert_eq!(got, field, "{text}");
+            assert!(text.contains(says), "{text} lacks {says:?}");
+        }
+    }
+
+    #[test]
+    fn a_structure_file_takes_the_flaps_keys() {
+        let text = serde_json::to_string(&flapped_wing()).unwrap();
+        assert!(text.contains("\"flap_hinge\":0.8") && !text.contains("flap_hinge_stiffness"), "{text}");
+        assert_eq!(Dimensional::from_json(&text).unwrap(), flapped_wing());
+        let typo = text.replace("flap_mass", "flap_weight");
+        let e = Dimensional::from_json(&typo).unwrap_err().to_string();
+        assert!(e.contains("flap_weight") && e.contains("flap_mass"), "{e}");
+        let null = text.replace("\"flap_mass\":2.5", "\"flap_mass\":null");
+        assert_eq!(Dimensional::from_json(&null).unwrap_err().parameter(), Some("structure.flap_mass"));
+    }
 }

@@ -168,32 +168,40 @@ export interface BemromOverlays {
 }
 /** One field of siSchema(): the SI form's table (src/structure/si_form.rs), symbol,
  *  meaning, unit and what is valid as markup. `kind` "optional" may be left out (the
- *  tip's values: the root's; V_D: none); `when` shows a field only for that value of
- *  another (the air's choice); `range` and `open` in the page's unit. */
+ *  tip's values: the root's; the flap's hinge: no flap; V_D: none); `when` shows a field
+ *  only for that value of a choice (the air's, the flap spring's); `with_flap` fields are
+ *  used only with a flap; `range` and `open` in the page's unit. */
 export interface BemromSiField {
   key: string; symbol: string; meaning: string;
   unit: string; group: string; kind: "number" | "optional" | "choice";
   default: number | null; range: [number, number] | null; open: [boolean, boolean]; valid: string;
-  choices: { value: string; label: string }[] | null; when: [string, string] | null; note: string;
-  rebuilds: "aerodynamics" | "structure";
+  choices: { value: string; label: string }[] | null; when: [string, string] | null; with_flap: boolean;
+  note: string; rebuilds: "aerodynamics" | "structure";
 }
 /** What siSchema returns: the groups, the fields, the configuration's fields the form
  *  sets (`replaces`) and those the conversion reads (`reads`: the planform's). */
 export interface BemromSiSchema { groups: string[]; fields: BemromSiField[]; replaces: string[]; reads: string[] }
-/** The SI form's values in the page's units (e.a. and c.g. in % of the chord, the
- *  altitude in km); the tip's values, the altitude, the density and V_D optional. */
+/** The SI form's values in the page's units (e.a., c.g. and the flap's hinge in % of the
+ *  chord, the flap's ends and c.g. in m, the altitude in km); the tip's values, the flap's,
+ *  the altitude, the density and V_D optional (a flap, `flap_hinge` given and not 0, needs
+ *  the flap's fields and the chosen spring's). */
 export interface BemromSiForm {
   chord: number; semispan: number; ei: number; ei_tip?: number | null; gj: number; gj_tip?: number | null;
   mass: number; mass_tip?: number | null; inertia: number; inertia_tip?: number | null;
-  elastic_axis: number; centre_of_gravity: number; air?: "altitude" | "density";
-  altitude?: number | null; density?: number | null; dive_speed_eas?: number | null;
+  elastic_axis: number; centre_of_gravity: number;
+  flap_hinge?: number | null; flap_span_start?: number | null; flap_span_end?: number | null;
+  flap_spring?: "frequency" | "stiffness"; flap_frequency?: number | null; flap_hinge_stiffness?: number | null;
+  flap_mass?: number | null; flap_centre_of_gravity?: number | null; flap_inertia?: number | null;
+  air?: "altitude" | "density"; altitude?: number | null; density?: number | null; dive_speed_eas?: number | null;
 }
 /** What siConfig returns: the configuration to analyze, the reference siResults and
  *  drawPlots take, the same wing as a `--structure` file and the air as the CLI's flags. */
 export interface BemromSiApplied {
   config: BemromConfig; reference: BemromSiReference;
   structure: { ei: number; gj: number; mass: number; inertia: number; elastic_axis: number; centre_of_gravity: number;
-    chord: number; semispan: number; density: number; ei_tip?: number; gj_tip?: number; mass_tip?: number; inertia_tip?: number };
+    chord: number; semispan: number; density: number; ei_tip?: number; gj_tip?: number; mass_tip?: number; inertia_tip?: number;
+    flap_hinge?: number; flap_span_start?: number; flap_span_end?: number; flap_frequency?: number;
+    flap_hinge_stiffness?: number; flap_mass?: number; flap_centre_of_gravity?: number; flap_inertia?: number };
   air: { altitude_km?: number; density?: number };
   /** bω_θ in m/s, and the sweep's first and last speeds in m/s TAS. */
   speed_scale: number; speeds_tas: [number, number];
@@ -426,8 +434,8 @@ export function siResults(analysis: BemromAnalysis, reference: BemromSiReference
 
 /**
  * The SI form's table: for each field its key, symbol, meaning, unit and what is valid
- * (markup), group, kind, default, range in the page's unit, the air's choices; the
- * configuration's fields the form sets and those it reads.
+ * (markup), group, kind, default, range in the page's unit, the choices (the air's, the
+ * flap spring's); the configuration's fields the form sets and those it reads.
  */
 export function siSchema(): BemromSiSchema;
 
@@ -447,7 +455,8 @@ export function stateSpace(config: BemromConfig | undefined, speed: number): Bem
 
 /**
  * A structure in SI units (the CLI's `--structure` object: ei, gj, mass, inertia,
- * elastic_axis, centre_of_gravity, chord, semispan, and density unless `air` gives it)
+ * elastic_axis, centre_of_gravity, chord, semispan, and density unless `air` gives it;
+ * optionally the tip's values and a flap's `flap_*` fields)
  * in the air `air` (`{altitude_km}` in the 1976 standard atmosphere, or `{density}` in
  * kg/m³; undefined: the structure's density), applied to `config`: `{config, reference}`,
  * the configuration to `analyze` and the reference `siResults` converts its results with.
