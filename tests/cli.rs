@@ -1222,6 +1222,61 @@ fn the_readme_si_example_gives_u_f_in_m_per_s_and_the_margin() {
     }
 }
 
+/// A `--structure` file's flap in SI units is Table 1's flap (docs/method.md §2.3): the
+/// README's tailplane with an elevator over its outer half gives, bit for bit, the report
+/// of the same file without the flap and `--set` of the Table 1 values it converts to,
+/// and those are the definitions' (c_f = 1 − x_h, η = y/s, x_β = m_β d_β/(m b),
+/// r_β = √(I_β/(m b²)), ω_β/ω_θ = 2πf_β/ω_θ with the root's m and b).
+#[test]
+fn a_structure_files_flap_is_the_set_of_its_table1_values() {
+    let example = concat!(env!("CARGO_MANIFEST_DIR"), "/examples/tailplane.json");
+    let wing: Value = serde_json::from_str(&std::fs::read_to_string(example).expect("the example")).expect("JSON");
+    let get = |k: &str| wing[k].as_f64().unwrap_or_else(|| panic!("{k}"));
+    let mut flapped = wing.clone();
+    for (key, v) in [
+        ("flap_hinge", 0.75),
+        ("flap_span_start", 0.8),
+        ("flap_span_end", 1.6),
+        ("flap_frequency", 25.0),
+        ("flap_mass", 1.2),
+        ("flap_centre_of_gravity", 0.03),
+        ("flap_inertia", 0.012),
+    ] {
+        flapped[key] = serde_json::json!(v);
+    }
+    let file = temp("flapped.json");
+    std::fs::write(&file, flapped.to_string()).expect("write");
+    let args = |structure: &str, extra: &[String]| -> Value {
+        let mut args = small_args("flutter", &["--structure", structure, "--altitude", "3", "--format", "json"]);
+        args.extend(extra.iter().map(String::as_str));
+        let mut v = json(&args);
+        v.as_object_mut().expect("a report").remove("timings");
+        v
+    };
+    let with = args(path(&file), &[]);
+    let (b, m) = (0.5 * get("chord"), get("mass"));
+    let omega_theta = std::f64::consts::PI / (2.0 * get("semispan")) * (get("gj") / get("inertia")).sqrt();
+    let flap = &with["config"]["flap"];
+    for (key, want) in [
+        ("chord_fraction", 1.0 - 0.75),
+        ("span_start", 0.8 / 1.6),
+        ("span_end", 1.0),
+        ("unbalance", 1.2 * 0.03 / (m * b)),
+        ("gyration", (0.012 / (m * b * b)).sqrt()),
+        ("frequency_ratio", std::f64::consts::TAU * 25.0 / omega_theta),
+    ] {
+        same(f(&flap[key]), want, key);
+    }
+    assert!(with["flap"].is_object(), "a flap's report: {}", with["flap"]);
+    // The Table 1 values, each to its last bit ({:?} is Rust's shortest round trip).
+    let sets: Vec<String> = ["chord_fraction", "span_start", "span_end", "frequency_ratio", "unbalance", "gyration"]
+        .iter()
+        .flat_map(|key| ["--set".to_string(), format!("flap.{key}={:?}", f(&flap[key]))])
+        .collect();
+    assert_eq!(args(example, &sets), with, "the file's flap vs --set {sets:?}");
+    let _ = std::fs::remove_file(file);
+}
+
 /// The SI reference of a swept wing's `--structure` comes from the beam along the swept
 /// elastic axis (L = s/cos Λ), as σ does: ω_θ of the unswept beam (L = s) would make its
 /// m/s too high by 1/cos Λ. A straight-tapered wing of taper 1 has every chord
