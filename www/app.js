@@ -230,7 +230,7 @@ async function main() {
     typing.events++;
     const name = e.target.name;
     if (name === 'units') return; // units.switchTo
-    if (name === 'si.air') units.showAir();
+    if (units.fieldOf(name)?.kind === 'choice') units.showChosen();
     if (units.fieldOf(name)?.rebuilds === 'structure') liveChange();
     // Editing a count makes the mesh custom; choosing auto or a preset shows its counts.
     if (form.isCount(name)) form.control('mesh').value = 'custom';

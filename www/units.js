@@ -2,8 +2,8 @@
 // come from siSchema() (the core's table, src/structure/si_form.rs); the core converts
 // them (siConfig: the --structure file's conversion and the air's) and, for a kept
 // reference, back (siForm). In SI mode the Table 1 fields the wing sets
-// (siSchema().replaces: σ, a, x_α, μ̃, r_α, the beam's taper, AR, V_D) show its values,
-// read-only. (The results in SI units are results.js's.)
+// (siSchema().replaces: σ, a, x_α, μ̃, r_α, the beam's taper, AR, the flap's, V_D) show
+// its values, read-only. (The results in SI units are results.js's.)
 import { siConfig, siForm } from '../pkg/bemrom.js';
 import { $ } from './dom.js';
 import { fmt } from './format.js';
@@ -105,21 +105,27 @@ export function fill(form) {
       c.value = v == null || !Number.isFinite(v) ? '' : String(Number(v.toPrecision(12)));
     }
   }
-  showAir();
+  showChosen();
 }
 
-/// Only the chosen air's field.
-export function showAir() {
-  const air = siControl('air').value;
-  for (const row of document.querySelectorAll('#si-groups .field[data-when]')) row.hidden = row.dataset.when !== `air=${air}`;
+/// Only the chosen fields of a choice (the air's altitude or density, the flap spring's
+/// frequency or stiffness).
+export function showChosen() {
+  for (const row of document.querySelectorAll('#si-groups .field[data-when]')) {
+    const [key, value] = row.dataset.when.split('=');
+    row.hidden = siControl(key).value !== value;
+  }
 }
 
 // The SI form as siConfig takes it, or the fields that are not numbers. An empty optional
-// field is left out (the tip's values: the root's; V_D: none); the air's other field is
-// sent only when it is a number.
+// field is left out (the tip's values: the root's; the flap's hinge: no flap; V_D: none);
+// the other field of a choice is sent only when it is a number, and so is a flap's field
+// without a flap.
 function read() {
   const form = {};
   const bad = [];
+  const hinge = siControl('flap_hinge')?.value.trim() ?? '';
+  const flap = hinge !== '' && Number(hinge.replace('−', '-')) !== 0;
   for (const f of SI.fields) {
     const c = siControl(f.key);
     if (f.kind === 'choice') {
@@ -129,9 +135,10 @@ function read() {
     const text = c.value.trim();
     const v = Number(text.replace('−', '-'));
     const shown = !c.closest('.field').hidden;
-    if (text === '' && f.kind === 'optional' && !(f.when && shown)) continue;
+    const used = shown && (flap || !f.with_flap);
+    if (text === '' && (f.kind === 'optional' || !used) && !(f.when && used)) continue;
     if (text === '' || !Number.isFinite(v)) {
-      if (shown) bad.push([f.key, `enter a number (valid ${plain(f.valid)} ${plain(f.unit)})`]);
+      if (used) bad.push([f.key, `enter a number (valid ${plain(f.valid)} ${plain(f.unit)})`]);
     } else form[f.key] = v;
   }
   return { form, bad };
@@ -221,7 +228,7 @@ export function switchTo(to) {
     setView('si');
     if (was?.table && was.table.every((t, i) => t === tableTexts()[i])) {
       SI.fields.forEach((f, i) => (siControl(f.key).value = was.texts[i]));
-      showAir();
+      showChosen();
     } else {
       const { config, bad } = readForm();
       let base = was?.form ? was : null;
