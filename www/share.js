@@ -25,6 +25,7 @@ export function fromHash(config) {
     const si = hash.get('units') === 'si';
     if (si) {
       for (const f of SI.fields) if (hash.has(`si.${f.key}`)) units.siControl(f.key).value = hash.get(`si.${f.key}`);
+      units.showChosen();
     }
     units.setView(si ? 'si' : 'table1');
   }
