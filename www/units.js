@@ -59,7 +59,7 @@ export function init(si, onSwitch) {
       const range = document.createElement('span');
       range.className = 'range';
       if (f.kind === 'choice') range.textContent = f.note;
-      else range.innerHTML = `valid ${html(f.valid)}${f.note ? `; ${f.note}` : ''}`;
+      else range.innerHTML = `valid ${html(f.valid)}${f.note ? `; ${html(f.note)}` : ''}`;
       what.append(range);
       let c;
       if (f.kind === 'choice') {

@@ -67,8 +67,8 @@ pub const AIR_CHOICES: [Choice; 2] = [
 
 /// The choices of the flap's spring.
 pub const FLAP_SPRING_CHOICES: [Choice; 2] = [
-    Choice { value: "frequency", label: "the flap's frequency on the held wing (Hz)" },
-    Choice { value: "stiffness", label: "the hinge spring's stiffness (N·m/rad)" },
+    Choice { value: "frequency", label: "its frequency (Hz)" },
+    Choice { value: "stiffness", label: "its stiffness (N·m/rad)" },
 ];
 
 /// One field of the SI form.
@@ -103,7 +103,7 @@ pub struct SiField {
     /// Used only with a flap (`flap_hinge` given and not 0): checked only then (the hinge
     /// too, whose 0 is no flap).
     pub with_flap: bool,
-    /// A remark.
+    /// A remark (markup, as the symbol's).
     pub note: &'static str,
 }
 
@@ -273,7 +273,7 @@ pub static SI_FIELDS: [SiField; 25] = [
             SiKind::Optional,
             (50.0, 100.0, false, true),
             f64::NAN,
-            "c_f = 1 − x_h/c, a chordwise mesh line; aft of the elastic axis",
+            "c_f = 1 − x_h/c; aft of the elastic axis",
         )
     },
     flap(
@@ -284,7 +284,7 @@ pub static SI_FIELDS: [SiField; 25] = [
         SiKind::Number,
         (0.0, f64::INFINITY, false, true),
         0.8,
-        "from the wing's root, or the body's side with a body: η_1 = y_1/s",
+        "from the wing's root (the body's side with a body); η_1 = y_1/s",
     ),
     flap(
         "flap_span_end",
@@ -294,7 +294,7 @@ pub static SI_FIELDS: [SiField; 25] = [
         SiKind::Number,
         POSITIVE,
         1.6,
-        "beyond y_1, at most s (the tip): η_2 = y_2/s",
+        "> y_1, ≤ s; η_2 = y_2/s",
     ),
     SiField {
         choices: &FLAP_SPRING_CHOICES,
@@ -306,7 +306,7 @@ pub static SI_FIELDS: [SiField; 25] = [
             SiKind::Choice,
             (0.0, 0.0, false, false),
             f64::NAN,
-            "the flap's frequency on the held wing, or the hinge spring's stiffness for the whole flap",
+            "the flap's frequency on the held wing, or the spring's stiffness",
         )
     },
     SiField {
@@ -319,7 +319,7 @@ pub static SI_FIELDS: [SiField; 25] = [
             SiKind::Optional,
             POSITIVE,
             25.0,
-            "ω_β/ω_θ = 2πf_β/ω_θ",
+            "ω_β = 2πf_β",
         )
     },
     SiField {
@@ -332,7 +332,7 @@ pub static SI_FIELDS: [SiField; 25] = [
             SiKind::Optional,
             POSITIVE,
             240.0,
-            "ω_β² = K_β/∫I_β ds, the flap's inertia about its hinge along the beam",
+            "ω_{β}² = K_β/∫I_β ds along the beam",
         )
     },
     flap(
@@ -343,7 +343,7 @@ pub static SI_FIELDS: [SiField; 25] = [
         SiKind::Number,
         POSITIVE,
         1.2,
-        "where the section's is m_r (it follows the section's mass along the span); less than m_r",
+        "< m_r; along the span it scales with the section's mass",
     ),
     flap(
         "flap_centre_of_gravity",
@@ -353,7 +353,7 @@ pub static SI_FIELDS: [SiField; 25] = [
         SiKind::Number,
         (f64::NEG_INFINITY, f64::INFINITY, true, true),
         0.03,
-        "x_β = m_β d_β/(m_r b_r), b_r the root semichord; < 0 ahead of the hinge (mass balance)",
+        "x_β = m_β d_β/(m_r b_r); < 0: ahead of the hinge",
     ),
     flap(
         "flap_inertia",
@@ -363,7 +363,7 @@ pub static SI_FIELDS: [SiField; 25] = [
         SiKind::Number,
         POSITIVE,
         0.012,
-        "r_β² = I_β/(m_r b_r²); more than m_β d_β² (its own inertia about its c.g. is positive)",
+        "r_{β}² = I_β/(m_r b_{r}²); > m_β d_{β}²",
     ),
     SiField {
         choices: &AIR_CHOICES,

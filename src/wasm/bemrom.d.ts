@@ -167,7 +167,7 @@ export interface BemromOverlays {
   reference?: BemromSiReference | null;
 }
 /** One field of siSchema(): the SI form's table (src/structure/si_form.rs), symbol,
- *  meaning, unit and what is valid as markup. `kind` "optional" may be left out (the
+ *  meaning, unit, what is valid and the note as markup. `kind` "optional" may be left out (the
  *  tip's values: the root's; the flap's hinge: no flap; V_D: none); `when` shows a field
  *  only for that value of a choice (the air's, the flap spring's); `with_flap` fields are
  *  used only with a flap; `range` and `open` in the page's unit. */
