@@ -300,9 +300,9 @@ impl Dimensional {
     ///
     /// The fields are checked here, each named `structure.flap_*`: the ranges (the hinge
     /// 0 or in [0.5, 1), the lengths, masses, inertia, frequency and stiffness > 0 but the
-    /// c.g., any finite distance), the rules of [`Dimensional::flap_rules`], then Table 1's
-    /// ranges of r_β and ω_β/ω_θ as ranges of I_β and of f_β or K_β on this wing (x_β's
-    /// follows: |x_β| < r_β √(m_β/m) < 1 by the rules).
+    /// c.g., any finite distance), the rules of `flap_rules` (below), then Table 1's ranges
+    /// of r_β and ω_β/ω_θ as ranges of I_β and of f_β or K_β on this wing (x_β's follows:
+    /// |x_β| < r_β √(m_β/m) < 1 by the rules).
     pub fn flap(&self, cfg: &Config, omega_theta: f64) -> Result<Option<Flap>> {
         let values = self.flap_values();
         let given = values.iter().skip(1).find_map(|&(key, v)| v.map(|v| (key, v)));
