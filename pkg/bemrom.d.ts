@@ -26,6 +26,8 @@ export interface BemromConfig {
     };
     /** A static output-feedback law through a free flap: β_c = g_w w + g_θ θ + g_ẇ ẇ + g_θ̇ θ̇ at the tip. */
     feedback?: { tip_deflection?: number; tip_twist?: number; tip_deflection_rate?: number; tip_twist_rate?: number };
+    /** The flap's actuator: β_a follows β_c ideally or through a first- or second-order lag of bandwidth ω_a/ω_θ. */
+    actuator?: { model?: "ideal" | "first-order" | "second-order"; bandwidth?: number; damping?: number };
 }
 /** The flutter margin: U_F/V_D and whether the wing is free of flutter and divergence up to 1.2 V_D (null: the sweep cannot tell). */
 export interface BemromMargin {
@@ -46,7 +48,7 @@ export interface BemromSiResults {
     design_dive_speed: BemromSiSpeed | null; required: BemromSiSpeed | null; frequencies_hz: number[];
 }
 /** What stateSpace returns: named states [qdot_i; q_i; c_j], inputs Q_i (and flap_command), outputs (tip_deflection,
- *  tip_twist, q_i; with a free flap flap_angle, hinge_moment, tip_deflection_rate, tip_twist_rate; K the feedback
+ *  tip_twist, q_i; with a free flap flap_angle, hinge_moment, tip_deflection_rate, tip_twist_rate (a lagged actuator adds the states flap_reference[, flap_reference_rate]); K the feedback
  *  law's gains over them, the closed loop A + b K C),
  *  A, B, C, D as arrays of rows, and the speed-dependent form A(U) = -(P0 + U P1)^-1 (R0 + U R1 + U^2 R2), B(U) = (P0 + U P1)^-1 E. */
 export interface BemromStateSpace {
@@ -77,7 +79,7 @@ export interface BemromAnalysis {
         reach: number[]; reach_speed?: number;
     };
     /** With a feedback law: the open loop's flutter point and divergence (the rest is the closed loop's). */
-    open_loop?: { flutter: BemromFlutterPoint | null; divergence: number | null };
+    open_loop?: BemromOpenLoop;
 }
 /** What typicalSection returns: flutter (null if none up to speeds.max), divergence
  *  U_D/(bω_θ) (null when 1 + 2a ≤ 0), and the two branches, bending-like (mode 1) then
@@ -116,7 +118,11 @@ export interface BemromSchema {
 export interface BemromMeshPanels {
     count: number; corners: Float64Array; components: Uint8Array;
     component_names: ["wing", "tip cap", "body"]; chordwise: number; spanwise: number; caption: string;
+    flap: BemromMeshFlap | null;
 }
+/** A trailing-edge flap on the mesh: the wing aft of the hinge line between its ends'
+ *  spans; the line's ends (inboard, outboard) in semichords, z = 0. */
+export interface BemromMeshFlap { hinge: [[number, number, number], [number, number, number]]; locked: boolean }
 /** What lastPlotsFigure returns: the figure drawPlots painted last (CSS pixels, y down),
  *  the canvas's backing-store pixels a CSS pixel, each graph's data-to-pixel frame and
  *  the primitives in paint order as {kind, data}. For tests and debugging. */
@@ -127,12 +133,17 @@ export interface BemromDrawnFigure {
 }
 /** One wing section's motion in a root: complex amplitudes as [re, im]. */
 export interface BemromSectionMode { station: number; plunge: [number, number]; twist: [number, number]; phase_deg: number }
+/** A flap on a section of a root: the hinge's x in b from the leading edge (chord 2) and
+ *  the flap's rotation β (trailing edge down, rad) as [re, im], 0 when locked. */
+export interface BemromSectionFlap { hinge: number; rotation: [number, number]; locked: boolean }
 /** What Model.root returns: the root's eigenvalue λ/ω_θ as [re, im], the generalised
- *  coordinates, the tip and the asked section, and the complex corner displacements
- *  (12 a panel, as meshPanels' corners; the largest is 1 b) and ΔC_p per panel (per b). */
+ *  coordinates, the tip and the asked section (and the flap on each, null off it), and
+ *  the complex corner displacements (12 a panel, as meshPanels' corners; the largest is
+ *  1 b) and ΔC_p per panel (per b). */
 export interface BemromRoot {
     speed: number; branch: number; eigenvalue: [number, number]; q: [number, number][];
     tip: BemromSectionMode; section: BemromSectionMode;
+    tip_flap: BemromSectionFlap | null; section_flap: BemromSectionFlap | null;
     displacement_re: Float64Array; displacement_im: Float64Array; cp_re: Float64Array; cp_im: Float64Array;
 }
 /** What Model.timeResponse takes (all but speed optional). */
@@ -145,12 +156,47 @@ export interface BemromTimeResponse {
     speed: number; initial: string; amplitude: number; time: number[]; tip_deflection: number[]; tip_twist: number[];
     eigenvalue: [number, number]; branch: number;
 }
+/** What Model.frequencyResponse takes (all optional): the input, the speed (default
+ *  0.8 U_F), the log-spaced reduced frequencies, and whether the structure is held. */
+export interface BemromFrfSpec {
+    input?: "gust" | "flap_command"; speed?: number | null; k_min?: number; k_max?: number; points?: number; held?: boolean;
+}
+/** One output's response per unit input: real, imaginary, gain and phase (degrees) at each k. */
+export interface BemromResponseChannel {
+    name: string; unit: string; re: number[]; im: number[]; gain: number[]; phase: number[];
+    /** With a structure in SI units: the SI unit per m/s of gust (or rad of command) and the factor to it. */
+    si?: { unit: string; factor: number };
+}
+/** What Model.frequencyResponse returns (docs/method.md §3.12). */
+export interface BemromFrequencyResponse {
+    speed: number; input: string; input_unit: string; held: boolean; k: number[]; omega: number[];
+    outputs: BemromResponseChannel[];
+}
+/** What Model.gust takes: the profile, H (b), W (bω_θ), and whether the structure is held. */
+export interface BemromGustSpec { profile?: "1-cos" | "step"; length?: number; amplitude?: number; held?: boolean }
+/** What Model.gust returns: time (1/ω_θ), the gust at the root's leading edge, each
+ *  output's history and its extremes. */
+export interface BemromGustResponse {
+    speed: number; gust: BemromGustSpec; time: number[]; gust_velocity: number[];
+    outputs: { name: string; unit: string; values: number[]; si?: { unit: string; factor: number } }[];
+    peaks: { name: string; max: number; max_time: number; min: number; min_time: number }[];
+    /** With a structure in SI units: [1/ω_θ in s, bω_θ in m/s]. */
+    si?: [number, number];
+}
 /** Curves drawn dashed/lighter under the analysis by drawPlots. */
+/** With a feedback law: the open loop's flutter point, divergence and branches. */
+export interface BemromOpenLoop {
+    flutter: BemromFlutterPoint | null;
+    divergence: number | null;
+    branches: BemromBranch[];
+}
 export interface BemromOverlays {
     /** typicalSection(config, "theodorsen"): the 2-D strip-theory limit. */
     section?: BemromSectionResult | null;
     /** The wing alone (body_diameter_ratio 0) beside a wing-body analysis. */
     wingAlone?: BemromAnalysis | null;
+    /** A closed loop's open_loop (the plant without its feedback law): dash-dotted. */
+    openLoop?: BemromOpenLoop | null;
     /** A root ringed on both graphs (the mode view's). */
     selected?: { speed: number; damping: number; frequency: number } | null;
     /** "damping": the U-g graph alone across the canvas; "both" (the default): U-g and U-ω. */
@@ -159,33 +205,41 @@ export interface BemromOverlays {
     reference?: BemromSiReference | null;
 }
 /** One field of siSchema(): the SI form's table (src/structure/si_form.rs), symbol,
- *  meaning, unit and what is valid as markup. `kind` "optional" may be left out (the
- *  tip's values: the root's; V_D: none); `when` shows a field only for that value of
- *  another (the air's choice); `range` and `open` in the page's unit. */
+ *  meaning, unit, what is valid and the note as markup. `kind` "optional" may be left out (the
+ *  tip's values: the root's; the flap's hinge: no flap; V_D: none); `when` shows a field
+ *  only for that value of a choice (the air's, the flap spring's); `with_flap` fields are
+ *  used only with a flap; `range` and `open` in the page's unit. */
 export interface BemromSiField {
     key: string; symbol: string; meaning: string;
     unit: string; group: string; kind: "number" | "optional" | "choice";
     default: number | null; range: [number, number] | null; open: [boolean, boolean]; valid: string;
-    choices: { value: string; label: string }[] | null; when: [string, string] | null; note: string;
-    rebuilds: "aerodynamics" | "structure";
+    choices: { value: string; label: string }[] | null; when: [string, string] | null; with_flap: boolean;
+    note: string; rebuilds: "aerodynamics" | "structure";
 }
 /** What siSchema returns: the groups, the fields, the configuration's fields the form
  *  sets (`replaces`) and those the conversion reads (`reads`: the planform's). */
 export interface BemromSiSchema { groups: string[]; fields: BemromSiField[]; replaces: string[]; reads: string[] }
-/** The SI form's values in the page's units (e.a. and c.g. in % of the chord, the
- *  altitude in km); the tip's values, the altitude, the density and V_D optional. */
+/** The SI form's values in the page's units (e.a., c.g. and the flap's hinge in % of the
+ *  chord, the flap's ends and c.g. in m, the altitude in km); the tip's values, the flap's,
+ *  the altitude, the density and V_D optional (a flap, `flap_hinge` given and not 0, needs
+ *  the flap's fields and the chosen spring's). */
 export interface BemromSiForm {
     chord: number; semispan: number; ei: number; ei_tip?: number | null; gj: number; gj_tip?: number | null;
     mass: number; mass_tip?: number | null; inertia: number; inertia_tip?: number | null;
-    elastic_axis: number; centre_of_gravity: number; air?: "altitude" | "density";
-    altitude?: number | null; density?: number | null; dive_speed_eas?: number | null;
+    elastic_axis: number; centre_of_gravity: number;
+    flap_hinge?: number | null; flap_span_start?: number | null; flap_span_end?: number | null;
+    flap_spring?: "frequency" | "stiffness"; flap_frequency?: number | null; flap_hinge_stiffness?: number | null;
+    flap_mass?: number | null; flap_centre_of_gravity?: number | null; flap_inertia?: number | null;
+    air?: "altitude" | "density"; altitude?: number | null; density?: number | null; dive_speed_eas?: number | null;
 }
 /** What siConfig returns: the configuration to analyze, the reference siResults and
  *  drawPlots take, the same wing as a `--structure` file and the air as the CLI's flags. */
 export interface BemromSiApplied {
     config: BemromConfig; reference: BemromSiReference;
     structure: { ei: number; gj: number; mass: number; inertia: number; elastic_axis: number; centre_of_gravity: number;
-    chord: number; semispan: number; density: number; ei_tip?: number; gj_tip?: number; mass_tip?: number; inertia_tip?: number };
+    chord: number; semispan: number; density: number; ei_tip?: number; gj_tip?: number; mass_tip?: number; inertia_tip?: number;
+    flap_hinge?: number; flap_span_start?: number; flap_span_end?: number; flap_frequency?: number;
+    flap_hinge_stiffness?: number; flap_mass?: number; flap_centre_of_gravity?: number; flap_inertia?: number };
     air: { altitude_km?: number; density?: number };
     /** bω_θ in m/s, and the sweep's first and last speeds in m/s TAS. */
     speed_scale: number; speeds_tas: [number, number];
@@ -227,6 +281,7 @@ export interface BemromStudyResult {
  * `analyze(config?)` sweeps (after an update that redoes only what the changed fields
  * need: `timings` lists the stages that ran), `root(speed, branch, options?)` gives
  * the motion and pressure of one root, `timeResponse(spec)` the free response,
+ * `frequencyResponse(spec)` and `gust(spec, speed)` the responses to a gust or a flap command,
  * `stateSpace(speed)` the system, `studyPoint(point)` a study's point, and `free()`
  * releases it. The one-shot `analyze` is `Model.build(c).analyze()`.
  */
@@ -267,6 +322,17 @@ export class Model {
      * samples each: exact samples of the linear system's e^{At} q̄(0).
      */
     timeResponse(spec: BemromTimeResponseSpec): BemromTimeResponse;
+    /**
+     * Every output's frequency response (C_L, C_m, the root's shear, bending moment
+     * and torque, the tip's motion, a flap's angle and hinge moment) to a vertical gust
+     * or to the flap's command, from the full-order aerodynamics.
+     */
+    frequencyResponse(spec: BemromFrfSpec): BemromFrequencyResponse;
+    /**
+     * A discrete gust's (1-cos or step) time histories of the same outputs and their
+     * peaks at `speed` (default 0.8 U_F), below the flutter speed.
+     */
+    gust(spec: BemromGustSpec, speed: number | undefined): BemromGustResponse;
     /**
      * The aeroelastic system at `speed` (U/(bω_θ), in (0, 1000]) as `stateSpace` gives
      * it, from this model: no rebuild.
@@ -311,8 +377,8 @@ export function defaultConfig(): BemromConfig;
 /**
  * Draws the panels of `mesh` (what `meshPanels` returns) on `canvas` in an oblique
  * view from upstream, above and the tip side (so the tip cap shows): filled, shaded by
- * their normal, far panels first (painter's order), coloured by component, with a legend
- * and an axis triad.
+ * their normal, far panels first (painter's order), coloured by component and the flap
+ * (`mesh.flap`) in a colour of its own, with a legend and an axis triad.
  */
 export function drawMesh(canvas: HTMLCanvasElement, mesh: BemromMeshPanels): void;
 
@@ -339,7 +405,8 @@ export function drawPlots(canvas: HTMLCanvasElement, analysis: BemromAnalysis, o
  * (or, with `options.section: true`, the root's asked station), thickness ratio
  * `options.thickness` (default 0.12), elastic axis at `options.elastic_axis` (x in b
  * from the leading edge, default 0.8), display `options.scale` (default 0.3), with the
- * amplitudes and the phase of twist relative to plunge.
+ * amplitudes and the phase of twist relative to plunge; on a flap (`root.tip_flap` or
+ * `root.section_flap`) the flap turning about its hinge.
  */
 export function drawSection(canvas: HTMLCanvasElement, root: BemromRoot, options: { phase?: number; scale?: number; thickness?: number; elastic_axis?: number; section?: boolean } | undefined): void;
 
@@ -418,8 +485,8 @@ export function siResults(analysis: BemromAnalysis, reference: BemromSiReference
 
 /**
  * The SI form's table: for each field its key, symbol, meaning, unit and what is valid
- * (markup), group, kind, default, range in the page's unit, the air's choices; the
- * configuration's fields the form sets and those it reads.
+ * (markup), group, kind, default, range in the page's unit, the choices (the air's, the
+ * flap spring's); the configuration's fields the form sets and those it reads.
  */
 export function siSchema(): BemromSiSchema;
 
@@ -439,7 +506,8 @@ export function stateSpace(config: BemromConfig | undefined, speed: number): Bem
 
 /**
  * A structure in SI units (the CLI's `--structure` object: ei, gj, mass, inertia,
- * elastic_axis, centre_of_gravity, chord, semispan, and density unless `air` gives it)
+ * elastic_axis, centre_of_gravity, chord, semispan, and density unless `air` gives it;
+ * optionally the tip's values and a flap's `flap_*` fields)
  * in the air `air` (`{altitude_km}` in the 1976 standard atmosphere, or `{density}` in
  * kg/m³; undefined: the structure's density), applied to `config`: `{config, reference}`,
  * the configuration to `analyze` and the reference `siResults` converts its results with.
@@ -511,6 +579,8 @@ export interface InitOutput {
     readonly model_analyze: (a: number, b: any, c: number) => [number, number, number];
     readonly model_build: (a: any, b: number) => [number, number, number];
     readonly model_config: (a: number) => [number, number, number];
+    readonly model_frequencyResponse: (a: number, b: any) => [number, number, number];
+    readonly model_gust: (a: number, b: any, c: number, d: number) => [number, number, number];
     readonly model_root: (a: number, b: number, c: number, d: any) => [number, number, number];
     readonly model_stateSpace: (a: number, b: number) => [number, number, number];
     readonly model_studyPoint: (a: number, b: any) => [number, number, number];

@@ -58,6 +58,32 @@ export class Model {
         return takeFromExternrefTable0(ret[0]);
     }
     /**
+     * `model.frequencyResponse(spec)`: every output's response to a gust or to the
+     * flap's command, full order.
+     * @param {any} spec
+     * @returns {any}
+     */
+    frequencyResponse(spec) {
+        const ret = wasm.model_frequencyResponse(this.__wbg_ptr, spec);
+        if (ret[2]) {
+            throw takeFromExternrefTable0(ret[1]);
+        }
+        return takeFromExternrefTable0(ret[0]);
+    }
+    /**
+     * `model.gust(spec, speed)`: a discrete gust's time histories and peaks.
+     * @param {any} spec
+     * @param {number | null} [speed]
+     * @returns {any}
+     */
+    gust(spec, speed) {
+        const ret = wasm.model_gust(this.__wbg_ptr, spec, !isLikeNone(speed), isLikeNone(speed) ? 0 : speed);
+        if (ret[2]) {
+            throw takeFromExternrefTable0(ret[1]);
+        }
+        return takeFromExternrefTable0(ret[0]);
+    }
+    /**
      * `model.root(speed, branch, options)`: one root's motion and pressure.
      * @param {number} speed
      * @param {number} branch
@@ -173,7 +199,8 @@ export function defaultConfig() {
 }
 
 /**
- * `drawMesh(canvas, mesh)`: the panels of `meshPanels`.
+ * `drawMesh(canvas, mesh)`: the panels of `meshPanels`, and its flap (absent or null:
+ * none).
  * @param {HTMLCanvasElement} canvas
  * @param {any} mesh
  */
@@ -212,7 +239,8 @@ export function drawPlots(canvas, analysis, overlays) {
 }
 
 /**
- * `drawSection(canvas, root, options)`: a root's section in 2-D.
+ * `drawSection(canvas, root, options)`: a root's section in 2-D, with its flap
+ * (`tip_flap` or `section_flap`; absent or null: none).
  * @param {HTMLCanvasElement} canvas
  * @param {any} root
  * @param {any} options
@@ -285,7 +313,7 @@ export function marginText(margin) {
 }
 
 /**
- * `meshPanels(config)`: the mesh view's panels (typed arrays) and caption.
+ * `meshPanels(config)`: the mesh view's panels (typed arrays), caption and flap.
  * @param {any} config
  * @returns {any}
  */
