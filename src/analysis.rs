@@ -213,7 +213,7 @@ pub const MAX_FRF_POINTS: usize = 2000;
 impl FrfSpec {
     /// Every field's error: a speed outside (0, 1000], a k range outside
     /// [10⁻⁴, 10] or not increasing, a point count outside [1, 2000].
-    pub fn check(&self) -> std::result::Result<(), Vec<crate::Error>> {
+    pub fn check(&self) -> std::result::Result<(), Vec<crate::error::Error>> {
         use crate::error::{short, Error};
         let mut errors = Vec::new();
         if let Some(u) = self.speed {
@@ -259,11 +259,11 @@ pub fn frequency_response(
     model: &crate::model::Model,
     spec: &FrfSpec,
     on_stage: &mut dyn FnMut(&str),
-) -> std::result::Result<crate::aeroelastic::response::FrequencyResponse, Vec<crate::Error>> {
+) -> std::result::Result<crate::aeroelastic::response::FrequencyResponse, Vec<crate::error::Error>> {
     spec.check()?;
     let responses = model.response_model();
     if !responses.has(spec.input) {
-        return Err(vec![crate::Error::invalid(
+        return Err(vec![crate::error::Error::invalid(
             "input",
             spec.input.name(),
             "gust, or flap_command on a wing with a free flap (flap.chord_fraction > 0)",
@@ -292,7 +292,7 @@ pub fn gust(
     spec: &crate::aeroelastic::gust::GustSpec,
     speed: Option<f64>,
     on_stage: &mut dyn FnMut(&str),
-) -> std::result::Result<crate::aeroelastic::gust::GustResponse, Vec<crate::Error>> {
+) -> std::result::Result<crate::aeroelastic::gust::GustResponse, Vec<crate::error::Error>> {
     let mut errors = spec.check().err().unwrap_or_default();
     if let Some(u) = speed {
         if let Err(e) = crate::aeroelastic::export::check_speed(u) {
@@ -334,7 +334,7 @@ pub fn turbulence(
     speed: Option<f64>,
     held: bool,
     on_stage: &mut dyn FnMut(&str),
-) -> std::result::Result<crate::aeroelastic::turbulence::TurbulenceResponse, Vec<crate::Error>> {
+) -> std::result::Result<crate::aeroelastic::turbulence::TurbulenceResponse, Vec<crate::error::Error>> {
     let mut errors = spec.check().err().unwrap_or_default();
     if let Some(u) = speed {
         if let Err(e) = crate::aeroelastic::export::check_speed(u) {
@@ -354,7 +354,7 @@ pub fn turbulence(
     if !held {
         let roots = model.branch_roots(u).map_err(|e| vec![e])?;
         if roots.iter().any(|l| l.re >= 0.0) {
-            return Err(vec![crate::Error::invalid(
+            return Err(vec![crate::error::Error::invalid(
                 "speed",
                 crate::error::short(u),
                 "a speed below the flutter speed: an unstable wing's response to turbulence is not stationary",
