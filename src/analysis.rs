@@ -269,13 +269,7 @@ pub fn frequency_response(
             "gust, or flap_command on a wing with a free flap (flap.chord_fraction > 0)",
         )]);
     }
-    let u = match spec.speed {
-        Some(u) => u,
-        None => {
-            let r = model.analyze(false, on_stage).map_err(|e| vec![e])?;
-            r.sweep.flutter.map(|f| 0.8 * f.speed).unwrap_or(model.config().speeds.max)
-        }
-    };
+    let u = response_speed(model, spec.speed, on_stage)?;
     on_stage("response");
     let r = responses.response(spec.input, u, &spec.frequencies(), spec.held);
     Ok(match model.case().si() {
@@ -293,22 +287,8 @@ pub fn gust(
     speed: Option<f64>,
     on_stage: &mut dyn FnMut(&str),
 ) -> std::result::Result<crate::aeroelastic::gust::GustResponse, Vec<crate::error::Error>> {
-    let mut errors = spec.check().err().unwrap_or_default();
-    if let Some(u) = speed {
-        if let Err(e) = crate::aeroelastic::export::check_speed(u) {
-            errors.push(e);
-        }
-    }
-    if !errors.is_empty() {
-        return Err(errors);
-    }
-    let u = match speed {
-        Some(u) => u,
-        None => {
-            let r = model.analyze(false, on_stage).map_err(|e| vec![e])?;
-            r.sweep.flutter.map(|f| 0.8 * f.speed).unwrap_or(model.config().speeds.max)
-        }
-    };
+    checked(spec.check().err().unwrap_or_default(), speed)?;
+    let u = response_speed(model, speed, on_stage)?;
     let decay = if spec.held {
         None
     } else {
@@ -335,22 +315,8 @@ pub fn turbulence(
     held: bool,
     on_stage: &mut dyn FnMut(&str),
 ) -> std::result::Result<crate::aeroelastic::turbulence::TurbulenceResponse, Vec<crate::error::Error>> {
-    let mut errors = spec.check().err().unwrap_or_default();
-    if let Some(u) = speed {
-        if let Err(e) = crate::aeroelastic::export::check_speed(u) {
-            errors.push(e);
-        }
-    }
-    if !errors.is_empty() {
-        return Err(errors);
-    }
-    let u = match speed {
-        Some(u) => u,
-        None => {
-            let r = model.analyze(false, on_stage).map_err(|e| vec![e])?;
-            r.sweep.flutter.map(|f| 0.8 * f.speed).unwrap_or(model.config().speeds.max)
-        }
-    };
+    checked(spec.check().err().unwrap_or_default(), speed)?;
+    let u = response_speed(model, speed, on_stage)?;
     if !held {
         let roots = model.branch_roots(u).map_err(|e| vec![e])?;
         if roots.iter().any(|l| l.re >= 0.0) {
@@ -363,4 +329,36 @@ pub fn turbulence(
     }
     on_stage("response");
     Ok(crate::aeroelastic::turbulence::turbulence(model.response_model(), spec, u, held))
+}
+
+/// `errors` with `speed`'s own (outside (0, 1000]), all at once: a response's inputs
+/// checked before any work.
+fn checked(
+    mut errors: Vec<crate::error::Error>,
+    speed: Option<f64>,
+) -> std::result::Result<(), Vec<crate::error::Error>> {
+    if let Some(e) = speed.and_then(|u| crate::aeroelastic::export::check_speed(u).err()) {
+        errors.push(e);
+    }
+    if errors.is_empty() {
+        Ok(())
+    } else {
+        Err(errors)
+    }
+}
+
+/// The speed a response is at: `speed`, or 0.8 U_F of the model's sweep (its last speed
+/// where it has no flutter point).
+fn response_speed(
+    model: &crate::model::Model,
+    speed: Option<f64>,
+    on_stage: &mut dyn FnMut(&str),
+) -> std::result::Result<f64, Vec<crate::error::Error>> {
+    match speed {
+        Some(u) => Ok(u),
+        None => {
+            let r = model.analyze(false, on_stage).map_err(|e| vec![e])?;
+            Ok(r.sweep.flutter.map(|f| 0.8 * f.speed).unwrap_or(model.config().speeds.max))
+        }
+    }
 }
