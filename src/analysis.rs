@@ -280,7 +280,8 @@ pub fn frequency_response(
 
 /// A discrete gust's time histories on `model` at `speed` ([`crate::aeroelastic::gust`]):
 /// without a speed, 0.8 U_F as [`frequency_response`]. The record's settling time comes
-/// from the least-damped structural root at the speed (the sweep's).
+/// from the least-damped structural root at the speed (the sweep's). A rule's gust
+/// (`spec.design`) takes its velocity from the case's SI reference.
 pub fn gust(
     model: &crate::model::Model,
     spec: &crate::aeroelastic::gust::GustSpec,
@@ -289,20 +290,73 @@ pub fn gust(
 ) -> std::result::Result<crate::aeroelastic::gust::GustResponse, Vec<crate::error::Error>> {
     checked(spec.check().err().unwrap_or_default(), speed)?;
     let u = response_speed(model, speed, on_stage)?;
-    let decay = if spec.held {
-        None
-    } else {
-        let roots = model.branch_roots(u).map_err(|e| vec![e])?;
-        Some(-roots.iter().map(|l| l.re).fold(f64::NEG_INFINITY, f64::max))
-    };
+    let spec = spec.resolved(&wing_scales(model, u)).map_err(|e| vec![e])?;
+    let decay = gust_decay(model, &spec, u)?;
     on_stage("response");
     let wake = crate::geometry::CHORD * model.config().wake_length;
     let responses = model.response_model();
-    let r = crate::aeroelastic::gust::gust_response(responses, spec, u, decay, wake).map_err(|e| vec![e])?;
+    let r = crate::aeroelastic::gust::gust_response(responses, &spec, u, decay, wake).map_err(|e| vec![e])?;
     Ok(match model.case().si() {
         Some(reference) => r.with_si(&responses.outputs(), reference),
         None => r,
     })
+}
+
+/// The peaks of a gust's outputs over a sweep of its length ([`crate::aeroelastic::gust::tuned_gust`]),
+/// at `speed` as [`gust`]; a rule's velocity at each length.
+pub fn tuned_gust(
+    model: &crate::model::Model,
+    spec: &crate::aeroelastic::gust::TunedSpec,
+    speed: Option<f64>,
+    on_stage: &mut dyn FnMut(&str),
+) -> std::result::Result<crate::aeroelastic::gust::TunedGust, Vec<crate::error::Error>> {
+    checked(spec.check().err().unwrap_or_default(), speed)?;
+    let u = response_speed(model, speed, on_stage)?;
+    let scales = wing_scales(model, u);
+    let lengths = spec.lengths(scales.reference.as_ref().map(|r| r.semichord));
+    let gusts = lengths
+        .iter()
+        .map(|&length| {
+            // A rule's velocity at each length swept (CS-23's prescribed length aside).
+            let g = crate::aeroelastic::gust::GustSpec { length, length_m: None, ..spec.gust.clone() };
+            g.resolved(&scales).map(|r| crate::aeroelastic::gust::GustSpec { length, ..r })
+        })
+        .collect::<Result<Vec<_>>>()
+        .map_err(|e| vec![e])?;
+    let decay = gust_decay(model, &spec.gust, u)?;
+    on_stage("response");
+    let wake = crate::geometry::CHORD * model.config().wake_length;
+    let responses = model.response_model();
+    let r = crate::aeroelastic::gust::tuned_gust(responses, &gusts, u, decay, wake).map_err(|e| vec![e])?;
+    Ok(match model.case().si() {
+        Some(reference) => r.with_si(&responses.outputs(), reference),
+        None => r,
+    })
+}
+
+/// What a rule's gust needs of `model` at speed `u`: the SI reference, c̄ and the lift
+/// slope, C_L per unit w_g/U of the held wing's static response.
+fn wing_scales(model: &crate::model::Model, u: f64) -> crate::aeroelastic::gust::WingScales {
+    let responses = model.response_model();
+    let cl = responses.at(crate::aeroelastic::response::ResponseInput::Gust, u, 0.0, true)[0];
+    crate::aeroelastic::gust::WingScales {
+        reference: model.case().si().cloned(),
+        mean_chord: responses.mean_chord(),
+        lift_slope: cl.re * u,
+    }
+}
+
+/// The least-damped root's decay rate at `u` (`None` with the structure held).
+fn gust_decay(
+    model: &crate::model::Model,
+    spec: &crate::aeroelastic::gust::GustSpec,
+    u: f64,
+) -> std::result::Result<Option<f64>, Vec<crate::error::Error>> {
+    if spec.held {
+        return Ok(None);
+    }
+    let roots = model.branch_roots(u).map_err(|e| vec![e])?;
+    Ok(Some(-roots.iter().map(|l| l.re).fold(f64::NEG_INFINITY, f64::max)))
 }
 
 /// Continuous turbulence on `model` at `speed` ([`crate::aeroelastic::turbulence`]):

@@ -1368,3 +1368,26 @@ fn a_run_checks_its_case_once_and_converts_its_structure_once() {
     // The 2-D reference takes the same case.
     assert_eq!(audit_counts(&["typical-section", "--structure", file, "--altitude", "3"]), (1, 1));
 }
+
+#[test]
+fn gust_gives_histories_peaks_and_a_tuned_sweep_with_errors_by_field() {
+    // The form: arrays `time` and one per output, and `peaks`.
+    let v = json(&["gust", "--length", "12.5", "--amplitude", "1", "--format", "json"]);
+    let n = v["time"].as_array().unwrap().len();
+    assert!(n > 100 && v["gust_velocity"].as_array().unwrap().len() == n);
+    for o in v["outputs"].as_array().unwrap() {
+        assert_eq!(o["values"].as_array().unwrap().len(), n, "{}", o["name"]);
+    }
+    assert_eq!(v["peaks"].as_array().unwrap().len(), v["outputs"].as_array().unwrap().len());
+    let t = json(&["gust", "--tuned", "--lengths", "5:50:3", "--speed", "2", "--format", "json"]);
+    assert_eq!(t["lengths"], serde_json::json!([5.0, 27.5, 50.0]));
+    assert_eq!(t["outputs"][0]["max"].as_array().unwrap().len(), 3);
+    // Every bad flag at once, by field; a rule without a structure; a sweep without --tuned.
+    let e = fails(&["gust", "--tuned", "--lengths", "50:5:3", "--amplitude", "nan", "--speed", "-1"]);
+    for field in ["`length_max`", "`amplitude`", "`speed`"] {
+        assert!(e.contains(field), "{field}: {e}");
+    }
+    assert!(fails(&["gust", "--lengths", "5:50:3"]).contains("`lengths`"));
+    assert!(fails(&["gust", "--design", "cs-25"]).contains("`design`"));
+    assert!(fails(&["gust", "--amplitude-eas", "5"]).contains("`amplitude_eas`"));
+}

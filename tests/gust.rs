@@ -90,7 +90,15 @@ fn a_long_1_cos_gust_loads_the_wing_as_its_static_response_says() {
     // to end). The quasi-static error is of order (U/(H ω_1))² ≈ 1e-6; bound 1e-3 for the
     // sampled peak (the grid puts a sample within 0.1 % of the crest's time).
     let m = model(&Config::default());
-    let spec = GustSpec { profile: GustProfile::OneMinusCosine, length: 5000.0, amplitude: 1.0, held: false };
+    let spec = GustSpec {
+        profile: GustProfile::OneMinusCosine,
+        length: 5000.0,
+        amplitude: 1.0,
+        held: false,
+        design: None,
+        length_m: None,
+        amplitude_eas: None,
+    };
     let u = 2.0;
     let r = bemrom::analysis::gust(&m, &spec, Some(u), &mut |_| {}).unwrap();
     let static_response = m.response_model().at(ResponseInput::Gust, u, 0.0, false);
@@ -121,7 +129,15 @@ fn a_step_gust_s_lift_on_a_long_held_wing_follows_kussner_s_function() {
     };
     let m = model(&cfg);
     let u = 1.0;
-    let spec = GustSpec { profile: GustProfile::Step, length: 0.5, amplitude: 1.0, held: true };
+    let spec = GustSpec {
+        profile: GustProfile::Step,
+        length: 0.5,
+        amplitude: 1.0,
+        held: true,
+        design: None,
+        length_m: None,
+        amplitude_eas: None,
+    };
     let r = bemrom::analysis::gust(&m, &spec, Some(u), &mut |_| {}).unwrap();
     let cl = &r.outputs[output(&m, "lift_coefficient")].values;
     let settled = m.response_model().at(ResponseInput::Gust, u, 0.0, true)[0].re;
@@ -192,4 +208,103 @@ fn an_ar_2_wing_s_gust_lift_matches_an_independent_doublet_lattice() {
         assert!((ratio.norm() - 1.0).abs() < 0.04, "k {k}: C_L {got} against {want}");
         assert!(phase.abs() < 1.5, "k {k}: phase {phase}°");
     }
+}
+
+#[test]
+fn the_tuned_sweep_s_peaks_are_those_of_each_gust_alone() {
+    // The sweep shares one frequency grid (the longest record, the finest step) where a
+    // single gust has its own: the same convolution sampled differently, so a peak may
+    // move by the sampling of its maximum, (πΔt/T)²/2 of a sinusoid's of period T —
+    // under 0.3 % at 40 samples over the gust, bound 0.5 %.
+    use bemrom::aeroelastic::gust::TunedSpec;
+    let m = model(&Config::default());
+    let spec = TunedSpec { length_min: Some(5.0), length_max: Some(60.0), count: 4, ..TunedSpec::default() };
+    let tuned = bemrom::analysis::tuned_gust(&m, &spec, Some(2.0), &mut |_| {}).unwrap();
+    let evenly = [5.0, 5.0 + 55.0 / 3.0, 5.0 + 110.0 / 3.0, 60.0];
+    assert!(tuned.lengths.iter().zip(evenly).all(|(a, b)| (a - b).abs() < 1e-12), "{:?}", tuned.lengths);
+    for (i, &h) in tuned.lengths.iter().enumerate() {
+        let one = GustSpec { length: h, ..GustSpec::default() };
+        let alone = bemrom::analysis::gust(&m, &one, Some(2.0), &mut |_| {}).unwrap();
+        for (c, p) in tuned.outputs.iter().zip(&alone.peaks) {
+            let scale = p.max.abs().max(p.min.abs());
+            assert!((c.max[i] - p.max).abs() < 5e-3 * scale, "{} at H = {h}: {} vs {}", c.name, c.max[i], p.max);
+            assert!((c.min[i] - p.min).abs() < 5e-3 * scale, "{} at H = {h}: {} vs {}", c.name, c.min[i], p.min);
+        }
+    }
+    // The critical length is the sweep's largest |peak|.
+    let shear = &tuned.outputs[2];
+    let worst = (0..4).max_by(|&i, &j| {
+        shear.max[i].abs().max(shear.min[i].abs()).total_cmp(&shear.max[j].abs().max(shear.min[j].abs()))
+    });
+    assert_eq!(shear.critical_length, tuned.lengths[worst.unwrap()]);
+}
+
+/// The default wing as a structure in SI units at `km` of the standard atmosphere.
+fn si_model(km: f64) -> Model {
+    use bemrom::structure::air::{structure_in_air, Air};
+    let text = r#"{"ei": 84, "gj": 41, "mass": 5, "inertia": 0.028, "elastic_axis": 0.4, "centre_of_gravity": 0.45, "chord": 0.3, "semispan": 0.6, "density": 1.225}"#;
+    let (structure, atmosphere) = structure_in_air(text, Air::from_fields(Some(km), None).unwrap()).unwrap();
+    let sources = bemrom::Sources {
+        config: Config::default(),
+        fields: Vec::new(),
+        pairs: Vec::new(),
+        speeds: None,
+        structure: Some(bemrom::case::SiStructure { structure, atmosphere, dive_speed_eas: None }),
+        purpose: bemrom::Purpose::Flutter,
+    };
+    Model::build(&Case::from_sources(&sources).unwrap(), &mut |_| {}).unwrap()
+}
+
+#[test]
+fn a_cs_25_design_gust_has_the_rule_s_velocity_at_every_length() {
+    // CS-25.341(a): U_ds = U_ref F_g (H/107 m)^{1/6} EAS; at 3 km U_ref = 17.07 − 3.66·3000/4572
+    // m/s, as TAS U_ds/√σ. Exact arithmetic through the SI reference: bound 1e-12.
+    use bemrom::aeroelastic::design_gust::DesignGust;
+    use bemrom::aeroelastic::gust::TunedSpec;
+    let m = si_model(3.0);
+    let r = *m.case().si().unwrap();
+    let design = DesignGust { flight_profile_factor: 0.9, ..DesignGust::default() };
+    let spec =
+        TunedSpec { gust: GustSpec { design: Some(design), ..GustSpec::default() }, count: 5, ..TunedSpec::default() };
+    let tuned = bemrom::analysis::tuned_gust(&m, &spec, Some(3.0), &mut |_| {}).unwrap();
+    let sigma = r.density / bemrom::structure::atmosphere::RHO0;
+    let u_ref = 17.07 - (17.07 - 13.41) * r.atmosphere.as_ref().unwrap().altitude / 4572.0;
+    for (h, w) in tuned.lengths.iter().zip(&tuned.amplitudes) {
+        let metres = h * r.semichord;
+        let expected = u_ref * 0.9 * (metres / 107.0).powf(1.0 / 6.0) / sigma.sqrt() / r.speed_scale();
+        assert!((w / expected - 1.0).abs() < 1e-12, "H = {metres} m: W = {w} against {expected}");
+    }
+    assert!(
+        (tuned.lengths[0] * r.semichord - 9.0).abs() < 1e-9 && (tuned.lengths[4] * r.semichord - 107.0).abs() < 1e-9
+    );
+    // Without an altitude the rule has no velocity: an error of `design`.
+    let plain = model(&Config::default());
+    let e = bemrom::analysis::tuned_gust(&plain, &spec, Some(3.0), &mut |_| {}).unwrap_err();
+    assert!(e[0].to_string().contains("`design`"), "{}", e[0]);
+}
+
+#[test]
+fn a_cs_23_design_gust_is_pratt_s_alleviated_velocity_over_25_chords() {
+    // CS-23.341: H = 12.5 c̄ and K_g U_de, K_g = 0.88 μ_g/(5.3 + μ_g), μ_g = 2(W/S)/(ρ c̄ a g),
+    // a = dC_L/dα. The lift slope is computed here by the other route, the held wing's
+    // steady derivative (control::derivatives, the wake's tail to infinity), 0.3 % from
+    // the harmonic model's k → 0 lift at 10 chords of wake (the far wake's loss, §3.12):
+    // K_g moves by 5.3/(5.3 + μ_g) of that, bound 0.3 %.
+    use bemrom::aeroelastic::design_gust::{pratt_factor, DesignGust, Rule};
+    let m = si_model(1.0);
+    let r = *m.case().si().unwrap();
+    let design = DesignGust { rule: Rule::Cs23, wing_loading: 600.0, ..DesignGust::default() };
+    let spec = GustSpec { design: Some(design), ..GustSpec::default() };
+    let g = bemrom::analysis::gust(&m, &spec, Some(3.0), &mut |_| {}).unwrap();
+    let chord = 2.0 * r.semichord; // the untapered wing's c̄
+    assert!((g.gust.length * r.semichord - 12.5 * chord).abs() < 1e-9, "H = {} b", g.gust.length);
+    let mut cfg = Config::default();
+    cfg.flap.chord_fraction = 0.2;
+    let f = model(&cfg);
+    let slope = bemrom::aeroelastic::control::derivatives(f.aero(), f.modes().beam.flap.as_ref().unwrap(), 1.0 + cfg.a)
+        .lift_alpha;
+    let mu = 2.0 * 600.0 / (r.density * chord * slope * 9.80665);
+    let sigma = r.density / bemrom::structure::atmosphere::RHO0;
+    let expected = pratt_factor(mu) * 15.24 / sigma.sqrt() / r.speed_scale();
+    assert!((g.gust.amplitude / expected - 1.0).abs() < 3e-3, "W = {} against {expected} (μ_g {mu})", g.gust.amplitude);
 }

@@ -10,13 +10,16 @@
 //! * [`mode_shape`]: the motion of the wing and the pressure of any one root;
 //! * [`time_response`]: the free response e^{At} q̄(0), exact for the linear system;
 //! * [`response`]: frequency responses to a gust and to the flap's command, full order;
-//! * [`gust`]: a discrete gust's (1-cos, step) time histories from them;
+//! * [`gust`]: a discrete gust's (1-cos, step) time histories from them, and the
+//!   tuned gust's sweep over the gust's length;
+//! * [`design_gust`]: the certification rules' design gust velocities (CS-25, CS-23);
 //! * [`turbulence`]: continuous turbulence (von Kármán, Dryden): the outputs' RMS and N₀;
 //! * [`export`]: the system at one speed with named inputs and outputs, and its
 //!   speed-dependent form, for control work (JSON, MATLAB, Python).
 
 pub mod control;
 pub mod coupling;
+pub mod design_gust;
 pub mod export;
 pub mod flutter;
 pub mod gust;

@@ -157,6 +157,8 @@ pub struct ResponseModel {
     feedback: Option<crate::aeroelastic::state_space::StructuralFeedback>,
     /// S_ref of the coefficients.
     area: f64,
+    /// The beam's (exposed semispan's) length, b.
+    semispan: f64,
     /// The highest in-vacuo frequency, ω/ω_θ.
     top: f64,
     /// The wake rows' length δ = UΔt of the discrete-time wake (b).
@@ -223,6 +225,7 @@ impl ResponseModel {
             hinge_stiffness: beam.hinge_stiffness(),
             feedback: system.feedback.clone(),
             area: aero.mesh.reference_area,
+            semispan: beam.length,
             top: modes.frequencies.iter().copied().fold(0.0, f64::max),
             delta: aero.delta,
         }
@@ -235,6 +238,11 @@ impl ResponseModel {
             out.extend(FLAP_OUTPUTS);
         }
         out
+    }
+
+    /// The wing's mean chord c̄ = S/s (b): its reference area over its exposed semispan.
+    pub fn mean_chord(&self) -> f64 {
+        self.area / self.semispan
     }
 
     /// The highest in-vacuo frequency ω/ω_θ of the modes kept: the highest the
