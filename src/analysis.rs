@@ -174,6 +174,17 @@ pub fn state_space_of(
     Ok(crate::aeroelastic::export::state_space(model.plant(), model.modes(), u)?.with_feedback(&cfg.feedback))
 }
 
+/// [`state_space_of`] with a vertical gust as two more inputs and the states of its
+/// delay chain ([`crate::aeroelastic::export::StateSpace::with_gust`]).
+pub fn gust_state_space(
+    model: &crate::model::Model,
+    speed: Option<f64>,
+    on_stage: &mut dyn FnMut(&str),
+) -> Result<crate::aeroelastic::export::StateSpace> {
+    let plant = model.plant();
+    state_space_of(model, speed, on_stage)?.with_gust(model.gust_input(), plant.rho, plant.nq(), plant.na())
+}
+
 /// What a frequency response asks for ([`frequency_response`]): checked by field before
 /// any work.
 #[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]

@@ -111,6 +111,8 @@ struct Structure {
     harmonic_closed: std::sync::OnceLock<crate::aeroelastic::harmonic::HarmonicFlutter>,
     /// The frequency responses' parts, formed the first time one is asked for.
     response: std::sync::OnceLock<crate::aeroelastic::response::ResponseModel>,
+    /// The exported system's gust rows, formed the first time one is asked for.
+    gust_input: std::sync::OnceLock<crate::aeroelastic::gust_input::GustInput>,
 }
 
 impl Structure {
@@ -155,6 +157,7 @@ impl Structure {
             harmonic: std::sync::OnceLock::new(),
             harmonic_closed: std::sync::OnceLock::new(),
             response: std::sync::OnceLock::new(),
+            gust_input: std::sync::OnceLock::new(),
         })
     }
 }
@@ -358,6 +361,19 @@ impl Model {
                 1.0 + self.case.config().a,
             )
         })
+    }
+
+    /// The modes' coupling to the panels.
+    pub fn coupling(&self) -> &Coupling {
+        &self.structure.coupling
+    }
+
+    /// The gust's rows on the exported system's delay chain
+    /// ([`crate::aeroelastic::gust_input`]): built the first time, then kept until the
+    /// structure changes.
+    pub fn gust_input(&self) -> &crate::aeroelastic::gust_input::GustInput {
+        let s = &self.structure;
+        s.gust_input.get_or_init(|| crate::aeroelastic::gust_input::GustInput::new(&self.aero, &s.coupling, None))
     }
 
     /// The full-order model's flutter point nearest the ROM's crossing `point`

@@ -308,3 +308,90 @@ fn a_cs_23_design_gust_is_pratt_s_alleviated_velocity_over_25_chords() {
     let expected = pratt_factor(mu) * 15.24 / sigma.sqrt() / r.speed_scale();
     assert!((g.gust.amplitude / expected - 1.0).abs() < 3e-3, "W = {} against {expected} (μ_g {mu})", g.gust.amplitude);
 }
+
+/// The exported system's response to a harmonic gust, C(iωI − A)⁻¹(b_w + iω b_ẇ), on
+/// the outputs `names`, at each k.
+fn lti_gust(ss: &bemrom::aeroelastic::export::StateSpace, ks: &[f64], names: &[&str]) -> Vec<Vec<c64>> {
+    use faer::linalg::solvers::Solve;
+    let n = ss.a.len();
+    let u = ss.speed;
+    let wv = ss.inputs.iter().position(|x| x == "gust_velocity").unwrap();
+    let wa = ss.inputs.iter().position(|x| x == "gust_acceleration").unwrap();
+    ks.iter()
+        .map(|&k| {
+            let w = k * u;
+            let zero = c64::new(0.0, 0.0);
+            let a = faer::Mat::from_fn(n, n, |i, j| if i == j { c64::new(0.0, w) } else { zero } - ss.a[i][j]);
+            let b = faer::Mat::from_fn(n, 1, |i, _| c64::new(ss.b[i][wv], w * ss.b[i][wa]));
+            let x = a.partial_piv_lu().solve(&b);
+            names
+                .iter()
+                .map(|name| {
+                    let o = ss.outputs.iter().position(|x| x == name).unwrap();
+                    (0..n).map(|i| x[(i, 0)] * ss.c[o][i]).sum::<c64>()
+                })
+                .collect()
+        })
+        .collect()
+}
+
+#[test]
+fn the_exported_gust_input_s_delay_chain_errs_within_its_bound() {
+    // The same ROM with taps 4× closer (its delay error 16× smaller) is the reference;
+    // the default chain's gap to it is within its bound e(k) = (kΔx)²(1/8 + kX/12)
+    // (gust_input's module docs) over k ≤ 1, with a factor 2 for an output that sums
+    // panels of opposite sign.
+    let m = model(&Config::default());
+    let u = 2.0;
+    let ks = [0.05, 0.1, 0.3, 0.5, 1.0];
+    let names = ["tip_deflection", "tip_twist"];
+    let ss = bemrom::analysis::gust_state_space(&m, Some(u), &mut |_| {}).unwrap();
+    let gust = m.gust_input();
+    let fine_rows = bemrom::aeroelastic::gust_input::GustInput::new(m.aero(), m.coupling(), Some(gust.spacing / 4.0));
+    let plant = m.plant();
+    let fine = bemrom::analysis::state_space_of(&m, Some(u), &mut |_| {})
+        .unwrap()
+        .with_gust(&fine_rows, plant.rho, plant.nq(), plant.na())
+        .unwrap();
+    let (a, b) = (lti_gust(&ss, &ks, &names), lti_gust(&fine, &ks, &names));
+    for (i, &k) in ks.iter().enumerate() {
+        for (o, name) in names.iter().enumerate() {
+            let gap = (a[i][o] - b[i][o]).norm() / b[i][o].norm();
+            let bound = 2.0 * (gust.bound(k) + fine_rows.bound(k));
+            assert!(gap <= bound, "{name} at k = {k}: {gap} > {bound}");
+        }
+    }
+}
+
+#[test]
+fn the_exported_gust_response_tends_to_the_full_order_one_as_its_modes_grow() {
+    // The exported system's error beside its delay chain's is the ROM's: with 20
+    // aerodynamic modes the tip's response to a gust is 1e-4 off at k = 0.001 (the static
+    // correction makes the ROM's static answer the steady one), 8–13 % at k = 0.3 and
+    // 18–54 % at k = 1 (the ROM's poles do not reach the gust's fast phase); with 80
+    // modes 1.2e-5, 1.8–3.0 % and 1.9–4.9 % (measured). Asserted: under 5e-4 statically,
+    // and each gap at k ≥ 0.3 at least halved from 20 to 80 modes.
+    let u = 2.0;
+    let ks = [0.001, 0.3, 1.0];
+    let names = ["tip_deflection", "tip_twist"];
+    let gaps = |modes: usize| -> Vec<f64> {
+        let m = model(&Config { aero_modes: modes, ..Config::default() });
+        let ss = bemrom::analysis::gust_state_space(&m, Some(u), &mut |_| {}).unwrap();
+        let a = lti_gust(&ss, &ks, &names);
+        let r = m.response_model();
+        let mut out = Vec::new();
+        for (i, &k) in ks.iter().enumerate() {
+            let full = r.at(ResponseInput::Gust, u, k, false);
+            for (o, name) in names.iter().enumerate() {
+                let f = full[output(&m, name)];
+                out.push((a[i][o] - f).norm() / f.norm());
+            }
+        }
+        out
+    };
+    let (coarse, fine) = (gaps(20), gaps(80));
+    assert!(coarse[0] < 5e-4 && coarse[1] < 5e-4, "static: {coarse:?}");
+    for i in 2..coarse.len() {
+        assert!(fine[i] < 0.5 * coarse[i], "gap {i}: {} with 80 modes, {} with 20", fine[i], coarse[i]);
+    }
+}

@@ -62,6 +62,10 @@ pub struct SpeedForm {
     /// P q̄̇ + R q̄ = E u.
     #[serde(rename = "E")]
     pub e: Vec<Vec<f64>>,
+    /// E₁ with a gust input: where the inputs enter is then E + U E₁ (the gust's
+    /// stiffness and its delay chain scale with U). Absent without a gust.
+    #[serde(rename = "E1", default, skip_serializing_if = "Option::is_none")]
+    pub e1: Option<Vec<Vec<f64>>>,
 }
 
 /// The system at one speed, with named states, inputs and outputs (matrices as arrays
@@ -303,6 +307,7 @@ pub fn state_space(model: &AeroelasticModel, modes: &StructuralModes, speed: f64
             r1: rows(&r1),
             r2: rows(&r2),
             e: rows(&e),
+            e1: None,
         },
         feedback: None,
     })
@@ -326,6 +331,103 @@ impl StateSpace {
     }
 }
 
+fn mat(rows: &[Vec<f64>], ncols: usize) -> Mat<f64> {
+    Mat::from_fn(rows.len(), ncols, |i, j| rows[i][j])
+}
+
+impl StateSpace {
+    /// The system with a vertical gust as two more inputs, `gust_velocity` w_g and
+    /// `gust_acceleration` ẇ_g at x_r, and the delay chain's states `gust_delay_m`
+    /// ([`crate::aeroelastic::gust_input`]); `rho` the air's density, `nq` and `na` the
+    /// modes and aerodynamic states. A and B are re-formed from the speed form.
+    pub fn with_gust(
+        mut self,
+        gust: &crate::aeroelastic::gust_input::GustInput,
+        rho: f64,
+        nq: usize,
+        na: usize,
+    ) -> Result<Self> {
+        let n0 = self.states.len();
+        let m = gust.stages;
+        let n = n0 + m;
+        let ni0 = self.inputs.len();
+        let (wv, wa) = (ni0, ni0 + 1); // the gust's input columns
+        let f = &self.speed_form;
+        let grow = |rows: &[Vec<f64>]| Mat::from_fn(n, n, |i, j| if i < n0 && j < n0 { rows[i][j] } else { 0.0 });
+        let (mut p0, p1, r0, mut r1, r2) = (grow(&f.p0), grow(&f.p1), grow(&f.r0), grow(&f.r1), grow(&f.r2));
+        let mut e = Mat::from_fn(n, ni0 + 2, |i, j| if i < n0 && j < ni0 { f.e[i][j] } else { 0.0 });
+        let mut e1 = Mat::<f64>::zeros(n, ni0 + 2);
+        let (lam, l) = gust.taps();
+        let (s, a) = (0, nq); // the structure's and the ROM's first rows
+                              // ρ R T W L ż + ρU R (O T W − D) L z on the structure's rows, −Ŷ B̂ T̂ W L ż on the
+                              // ROM's: with z = Λx + λw_g, ż = Λẋ + λẇ_g (module docs of gust_input).
+        let gm = &gust.mass * &lam;
+        let gk = &gust.stiffness * &lam;
+        let gc = &gust.drive * &lam;
+        for i in 0..nq {
+            for c in 0..m {
+                p0[(s + i, n0 + c)] = rho * gm[(i, c)];
+                r1[(s + i, n0 + c)] = rho * gk[(i, c)];
+            }
+            let (mass, stiffness): (f64, f64) =
+                (0..=m).fold((0.0, 0.0), |(x, y), t| (x + gust.mass[(i, t)] * l[t], y + gust.stiffness[(i, t)] * l[t]));
+            e[(s + i, wa)] = -rho * mass;
+            e1[(s + i, wv)] = -rho * stiffness;
+        }
+        for r in 0..na {
+            for c in 0..m {
+                p0[(a + r, n0 + c)] = -gc[(r, c)];
+            }
+            e[(a + r, wa)] = (0..=m).map(|t| gust.drive[(r, t)] * l[t]).sum();
+        }
+        // ẋ_c − (2U/Δx)(z_{c−1} − x_c) = 0, z_{c−1} the tap before stage c.
+        let rate = 2.0 / gust.spacing;
+        for c in 0..m {
+            p0[(n0 + c, n0 + c)] = 1.0;
+            r1[(n0 + c, n0 + c)] = rate;
+            for j in 0..m {
+                r1[(n0 + c, n0 + j)] -= rate * lam[(c, j)];
+            }
+            e1[(n0 + c, wv)] = rate * l[c];
+        }
+        let u = self.speed;
+        let p = &p0 + u * &p1;
+        let r = &r0 + u * &r1 + (u * u) * &r2;
+        let lu = p.partial_piv_lu();
+        let a_u = -lu.solve(&r);
+        let b_u = lu.solve(&(&e + u * &e1));
+        for (name, x) in [("A", &a_u), ("B", &b_u)] {
+            if !(0..x.nrows()).all(|i| (0..x.ncols()).all(|j| x[(i, j)].is_finite())) {
+                return Err(Error::Numerical {
+                    what: format!("the state-space matrix {name} with a gust at U = {} is not finite", short(u)),
+                });
+            }
+        }
+        let c = mat(&self.c, n0);
+        let d = mat(&self.d, ni0);
+        self.c = rows(&Mat::from_fn(c.nrows(), n, |i, j| if j < n0 { c[(i, j)] } else { 0.0 }));
+        self.d = rows(&Mat::from_fn(d.nrows(), ni0 + 2, |i, j| if j < ni0 { d[(i, j)] } else { 0.0 }));
+        self.a = rows(&a_u);
+        self.b = rows(&b_u);
+        self.states.extend((1..=m).map(|i| format!("gust_delay_{i}")));
+        self.inputs.extend(["gust_velocity".to_string(), "gust_acceleration".to_string()]);
+        self.units.push_str(&format!(
+            "; gust_velocity w_g in b*omega_theta (up) at x = {} b, gust_acceleration its time derivative",
+            short(gust.origin)
+        ));
+        self.speed_form = SpeedForm {
+            p0: rows(&p0),
+            p1: rows(&p1),
+            r0: rows(&r0),
+            r1: rows(&r1),
+            r2: rows(&r2),
+            e: rows(&e),
+            e1: Some(rows(&e1)),
+        };
+        Ok(self)
+    }
+}
+
 /// The units line of every export (ASCII, for the .m and .py comments).
 const UNITS: &str = "dimensionless as in Table 1 (b = 1, rho = 1, omega_theta = 1): time in 1/omega_theta, \
                      speed U in b*omega_theta, tip deflection in b (up), tip twist in rad (nose-up), \
@@ -335,12 +437,17 @@ const UNITS: &str = "dimensionless as in Table 1 (b = 1, rho = 1, omega_theta = 
 /// The comment on a feedback law's gains in the MATLAB and Python files.
 const FEEDBACK_COMMENT: &str = "feedback law's gains over the outputs, flap_command = K y; the closed loop:";
 
-/// The matrices of an export in the order they are written, with their comments.
-fn matrices(s: &StateSpace) -> [(&'static str, &'static str, &Vec<Vec<f64>>); 10] {
+/// The matrices of an export in the order they are written, with their comments (E1
+/// with a gust input).
+fn matrices(s: &StateSpace) -> Vec<(&'static str, &'static str, &Vec<Vec<f64>>)> {
     let f = &s.speed_form;
-    [
+    let mut out = vec![
         ("A", "state matrix, A = -inv(P) R at this speed", &s.a),
-        ("B", "input matrix (modal forces Q, and a flap's command), B = inv(P) E", &s.b),
+        (
+            "B",
+            "input matrix (modal forces Q, and a flap's command, a gust's velocity and acceleration), B = inv(P) E",
+            &s.b,
+        ),
         ("C", "output matrix: tip deflection, tip twist, q (and a flap's angle and hinge moment)", &s.c),
         ("D", "feedthrough (zero but for a flap's hinge moment)", &s.d),
         ("P0", "speed-dependent form: P(U) = P0 + U P1", &f.p0),
@@ -348,8 +455,12 @@ fn matrices(s: &StateSpace) -> [(&'static str, &'static str, &Vec<Vec<f64>>); 10
         ("R0", "R(U) = R0 + U R1 + U^2 R2", &f.r0),
         ("R1", "", &f.r1),
         ("R2", "", &f.r2),
-        ("E", "where the inputs enter: P qbar' + R qbar = E u", &f.e),
-    ]
+        ("E", "where the inputs enter: P qbar' + R qbar = E u (with a gust: (E + U E1) u)", &f.e),
+    ];
+    if let Some(e1) = &f.e1 {
+        out.push(("E1", "the inputs' speed-proportional part (the gust's)", e1));
+    }
+    out
 }
 
 /// A number in its shortest round-trip form (`0.1`, `-3e-17`, `1.0`): MATLAB and
@@ -378,7 +489,7 @@ impl StateSpace {
              % xdot = A x + B u, y = C x + D u, with x = [qdot; q; c] (and a lagged flap actuator's states)\n\
              % Units: {}.\n\
              % Rebuild at another speed U:\n\
-             %   A_U = -((P0 + U*P1) \\ (R0 + U*R1 + U^2*R2));  B_U = (P0 + U*P1) \\ E;\n\
+             %   A_U = -((P0 + U*P1) \\ (R0 + U*R1 + U^2*R2));  B_U = (P0 + U*P1) \\ E;  (with a gust: \\ (E + U*E1))\n\
              % With the Control System Toolbox:\n\
              %   sys = ss(A, B, C, D, 'StateName', states, 'InputName', inputs, 'OutputName', outputs);\n",
             num(self.speed),
@@ -440,10 +551,11 @@ impl StateSpace {
         }
         out.push_str(
             "\n\ndef state_matrices(U):\n    \
-             \"\"\"A(U) = -(P0 + U P1)^-1 (R0 + U R1 + U^2 R2) and B(U) = (P0 + U P1)^-1 E.\"\"\"\n    \
+             \"\"\"A(U) = -(P0 + U P1)^-1 (R0 + U R1 + U^2 R2) and B(U) = (P0 + U P1)^-1 (E + U E1).\"\"\"\n    \
              P = P0 + U * P1\n    \
              R = R0 + U * R1 + U * U * R2\n    \
-             return -np.linalg.solve(P, R), np.linalg.solve(P, E)\n\n\n\
+             E_U = E + U * E1 if \"E1\" in globals() else E\n    \
+             return -np.linalg.solve(P, R), np.linalg.solve(P, E_U)\n\n\n\
              if __name__ == \"__main__\":\n    \
              for lam in np.linalg.eigvals(A):\n        \
              print(repr(float(lam.real)), repr(float(lam.imag)))\n",

@@ -12,6 +12,7 @@
 //! * [`response`]: frequency responses to a gust and to the flap's command, full order;
 //! * [`gust`]: a discrete gust's (1-cos, step) time histories from them, and the
 //!   tuned gust's sweep over the gust's length;
+//! * [`gust_input`]: the gust as an input of the exported state space (a Padé delay chain);
 //! * [`design_gust`]: the certification rules' design gust velocities (CS-25, CS-23);
 //! * [`turbulence`]: continuous turbulence (von Kármán, Dryden): the outputs' RMS and N₀;
 //! * [`export`]: the system at one speed with named inputs and outputs, and its
@@ -23,6 +24,7 @@ pub mod design_gust;
 pub mod export;
 pub mod flutter;
 pub mod gust;
+pub mod gust_input;
 pub mod harmonic;
 pub mod mode_shape;
 pub mod response;

@@ -20,6 +20,10 @@ pub struct Flags {
     /// The speed U/(bω_θ), in (0, 1000]; default the sweep's flutter crossing (the ROM's, where this system is neutral).
     #[arg(long, allow_hyphen_values = true)]
     speed: Option<f64>,
+    /// A vertical gust as two more inputs (gust_velocity, gust_acceleration) with the
+    /// states of its delay chain.
+    #[arg(long)]
+    gust: bool,
     /// Write the export to this file instead of standard output.
     #[arg(long)]
     output: Option<String>,
@@ -28,7 +32,12 @@ pub struct Flags {
 pub fn run(flags: Flags, out: &mut dyn Write) -> Result<(), Errors> {
     let own = flags.speed.and_then(|u| bemrom::aeroelastic::export::check_speed(u).err()).into_iter().collect();
     let (case, format) = flags.common.checked(&["text", "json", "matlab", "python"], own, Purpose::Flutter)?;
-    let s = bemrom::analysis::state_space(&case, flags.speed, &mut |_| {})?;
+    let s = if flags.gust {
+        let model = bemrom::Model::build(&case, &mut |_| {})?;
+        bemrom::analysis::gust_state_space(&model, flags.speed, &mut |_| {})?
+    } else {
+        bemrom::analysis::state_space(&case, flags.speed, &mut |_| {})?
+    };
     let text = match format.as_str() {
         "json" => s.to_json() + "\n",
         "matlab" => s.to_matlab(),
