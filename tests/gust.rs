@@ -395,3 +395,47 @@ fn the_exported_gust_response_tends_to_the_full_order_one_as_its_modes_grow() {
         assert!(fine[i] < 0.5 * coarse[i], "gap {i}: {} with 80 modes, {} with 20", fine[i], coarse[i]);
     }
 }
+
+#[test]
+fn a_long_held_wing_s_gust_lift_follows_sears_function() {
+    // The 2-D limit: the held wing of AR 100 (classical aspect ratio 200; 4 % section, 10
+    // strips, a 20-chord wake of 320 rows, kδ ≤ 0.125) in a harmonic gust, its lift
+    // normalised by its own steady lift, against Sears's |S(k)| = 0.83735, 0.52648,
+    // 0.38957 at k = 0.1, 0.5, 1. The gust lift converges at first order in the chordwise
+    // panels at k > 0 (as a doublet lattice's does), slowly: 32, 64, 128 panels give
+    // 0.43614, 0.40997, 0.39590 at k = 1. Asserted: the successive changes fall by
+    // 1.6–2.4 (first order), and the Richardson limit 2R₁₂₈ − R₆₄ (0.8547, 0.5274, 0.3818)
+    // within 2.5 % of |S|: an independent doublet lattice of the same flat AR 100 wing
+    // lies 1.2–1.7 % above |S| (the finite span), and its phase (−16.77°, −33.31°,
+    // −38.34° from the leading edge) within 1.5° of the limit's.
+    let ratios = |nc: usize| -> Vec<(f64, f64)> {
+        let cfg = Config {
+            aspect_ratio: 100.0,
+            thickness_ratio: 0.04,
+            wake_length: 20.0,
+            wake_rows: 320,
+            mesh: bemrom::config::MeshSpec::Custom { chordwise: nc, spanwise: 10 },
+            ..Config::default()
+        };
+        let m = model(&cfg);
+        let r = m.response_model();
+        let cl0 = r.at(ResponseInput::Gust, 1.0, 0.0, true)[0].re;
+        [0.1, 0.5, 1.0]
+            .iter()
+            .map(|&k| {
+                let c = r.at(ResponseInput::Gust, 1.0, k, true)[0];
+                (c.norm() / cl0, c.arg().to_degrees())
+            })
+            .collect()
+    };
+    let (r32, r64, r128) = (ratios(32), ratios(64), ratios(128));
+    let reference = [(0.83735, -16.77), (0.52648, -33.31), (0.38957, -38.34)];
+    for (i, (sears, phase)) in reference.into_iter().enumerate() {
+        let order = (r32[i].0 - r64[i].0) / (r64[i].0 - r128[i].0);
+        assert!((1.6..=2.4).contains(&order), "k #{i}: successive changes fall by {order}");
+        let limit = 2.0 * r128[i].0 - r64[i].0;
+        assert!((limit / sears - 1.0).abs() < 0.025, "k #{i}: {limit} against Sears {sears}");
+        let limit_phase = 2.0 * r128[i].1 - r64[i].1;
+        assert!((limit_phase - phase).abs() < 1.5, "k #{i}: phase {limit_phase} against {phase}");
+    }
+}
