@@ -177,4 +177,91 @@ mod tests {
             assert!((ratio - 1.0).abs() < 0.01, "{spectrum:?}: ∫Φ = {ratio} σ²");
         }
     }
+
+    #[test]
+    fn a_simulated_record_has_the_spectrum_s_rms() {
+        // Dryden turbulence made in the time domain, by its shaping filter
+        // G(s) = σ √(L/U) (1 + √3 T s)/(1 + T s)², T = L/U, driven by white noise (δ(τ) its
+        // autocorrelation, 1/2π its two-sided spectrum in ω: samples of variance 1/Δt held
+        // over Δt), then passed through
+        // the wing's exact response by FFT: each output's variance over 16 records of 2^15
+        // samples against σ_y² from the spectrum's integral. The records' scatter gives the
+        // standard error of their mean (about 1.5 % of σ_y²); bound three of them. The
+        // first tenth of each response (the periodic convolution's wrap) is dropped.
+        use crate::case::Case;
+        use crate::model::Model;
+        use faer::c64;
+        let m = Model::build(&Case::new(crate::config::Config::default()).unwrap(), &mut |_| {}).unwrap();
+        let responses = m.response_model();
+        let (u, l, sigma) = (2.0, 20.0, 1.0);
+        let spec = TurbulenceSpec { spectrum: Spectrum::Dryden, intensity: sigma, scale: l };
+        let from_psd = turbulence(responses, &spec, u, false);
+        let names = ["lift_coefficient", "root_bending_moment", "tip_deflection"];
+        let outputs: Vec<usize> =
+            names.iter().map(|n| responses.outputs().iter().position(|o| o.name == *n).unwrap()).collect();
+        let (n, dt) = (1usize << 15, 0.1);
+        let h: Vec<Vec<c64>> = (0..=n / 2)
+            .map(|j| {
+                responses.at(ResponseInput::Gust, u, 2.0 * std::f64::consts::PI * j as f64 / (n as f64 * dt) / u, false)
+            })
+            .collect();
+        let t = l / u;
+        let (a, gain) = (3f64.sqrt() * t, sigma * (l / u).sqrt());
+        let records = 16;
+        let mut variances = vec![Vec::new(); names.len()];
+        let mut gust_variance = Vec::new();
+        for r in 0..records {
+            // Unit-variance white samples: uniform on [−½, ½) times √12.
+            let noise = crate::seeded::uniform(n, 0x5eed + r as u64);
+            let (mut x1, mut x2) = (0.0f64, 0.0f64);
+            let f = |x1: f64, x2: f64, xi: f64| (x2, (xi - x1 - 2.0 * t * x2) / (t * t));
+            let sub = 8;
+            let hs = dt / sub as f64;
+            // A settled filter: run it over ten time constants first.
+            let warm = (10.0 * t / dt) as usize;
+            let mut w = Vec::with_capacity(n);
+            for i in 0..n + warm {
+                let xi = noise[i % n] * 12f64.sqrt() / dt.sqrt();
+                for _ in 0..sub {
+                    let k1 = f(x1, x2, xi);
+                    let k2 = f(x1 + 0.5 * hs * k1.0, x2 + 0.5 * hs * k1.1, xi);
+                    let k3 = f(x1 + 0.5 * hs * k2.0, x2 + 0.5 * hs * k2.1, xi);
+                    let k4 = f(x1 + hs * k3.0, x2 + hs * k3.1, xi);
+                    x1 += hs / 6.0 * (k1.0 + 2.0 * k2.0 + 2.0 * k3.0 + k4.0);
+                    x2 += hs / 6.0 * (k1.1 + 2.0 * k2.1 + 2.0 * k3.1 + k4.1);
+                }
+                if i >= warm {
+                    w.push(gain * (x1 + a * x2));
+                }
+            }
+            gust_variance.push(w.iter().map(|v| v * v).sum::<f64>() / n as f64);
+            let mut spectrum: Vec<c64> = w.iter().map(|&v| c64::new(v, 0.0)).collect();
+            crate::linalg::fft::fft(&mut spectrum, false);
+            for (slot, &o) in outputs.iter().enumerate() {
+                let mut y = vec![c64::new(0.0, 0.0); n];
+                for (j, hj) in h.iter().enumerate() {
+                    y[j] = hj[o] * spectrum[j];
+                    if j > 0 && j < n - j {
+                        y[n - j] = y[j].conj();
+                    }
+                }
+                crate::linalg::fft::fft(&mut y, true);
+                let kept = &y[n / 10..];
+                variances[slot].push(kept.iter().map(|v| (v.re / n as f64).powi(2)).sum::<f64>() / kept.len() as f64);
+            }
+        }
+        let stats = |v: &[f64]| {
+            let mean = v.iter().sum::<f64>() / v.len() as f64;
+            let var = v.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / (v.len() - 1) as f64;
+            (mean, (var / v.len() as f64).sqrt())
+        };
+        let (gv, gse) = stats(&gust_variance);
+        assert!((gv - sigma * sigma).abs() < 3.0 * gse, "the simulated gust: σ² {gv} ± {gse}");
+        for (slot, &o) in outputs.iter().enumerate() {
+            let (mean, se) = stats(&variances[slot]);
+            let expected = from_psd.outputs[o].rms.powi(2);
+            assert!(se < 0.03 * mean, "{}: the records' standard error {se} of {mean}", names[slot]);
+            assert!((mean - expected).abs() < 3.0 * se, "{}: σ_y² {mean} ± {se} against {expected}", names[slot]);
+        }
+    }
 }
