@@ -129,28 +129,9 @@ impl GustSpec {
     /// lift slope a (per radian). An error naming the SI field without an SI structure
     /// (a rule's without an altitude).
     pub fn resolved(&self, wing: &WingScales) -> Result<GustSpec> {
-        let si_field = match (&self.design, self.length_m, self.amplitude_eas) {
-            (Some(d), ..) => Some(("design", d.rule.name().to_string())),
-            (None, Some(h), _) => Some(("length_m", short(h))),
-            (None, None, Some(w)) => Some(("amplitude_eas", short(w))),
-            (None, None, None) => None,
-        };
-        let Some((field, value)) = si_field else { return Ok(self.clone()) };
-        let altitude = wing.reference.as_ref().and_then(|r| r.atmosphere.as_ref()).map(|a| a.altitude);
-        let r = match &wing.reference {
-            Some(r) if self.design.is_none() || altitude.is_some() => r,
-            _ => {
-                return Err(Error::invalid(
-                    field,
-                    value,
-                    if self.design.is_some() {
-                        "a structure in SI units at an altitude (--structure with --altitude; the page's SI form): the rules' gusts are in m/s EAS at an altitude"
-                    } else {
-                        "a structure in SI units (--structure; the page's SI form)"
-                    },
-                ))
-            }
-        };
+        self.check_reference(wing.reference.as_ref())?;
+        let Some(r) = wing.reference.as_ref().filter(|_| self.in_si()) else { return Ok(self.clone()) };
+        let altitude = r.atmosphere.as_ref().map(|a| a.altitude);
         let b = r.semichord;
         let mut length = self.length_m.map_or(self.length, |h| h / b);
         let mut amplitude = self.amplitude_eas.map_or(self.amplitude, |w| r.from_eas(w));
@@ -160,6 +141,34 @@ impl GustSpec {
             amplitude = v / r.speed_scale();
         }
         Ok(GustSpec { length, amplitude, length_m: None, amplitude_eas: None, ..self.clone() })
+    }
+
+    /// Whether the gust has a field in SI units (a rule, `length_m`, `amplitude_eas`).
+    fn in_si(&self) -> bool {
+        self.design.is_some() || self.length_m.is_some() || self.amplitude_eas.is_some()
+    }
+
+    /// The error of an SI field without an SI reference (a rule's without an altitude):
+    /// what [`GustSpec::resolved`] refuses, checkable before a model is built.
+    pub fn check_reference(&self, reference: Option<&SiReference>) -> Result<()> {
+        let (field, value) = match (&self.design, self.length_m, self.amplitude_eas) {
+            (Some(d), ..) => ("design", d.rule.name().to_string()),
+            (None, Some(h), _) => ("length_m", short(h)),
+            (None, None, Some(w)) => ("amplitude_eas", short(w)),
+            (None, None, None) => return Ok(()),
+        };
+        match reference {
+            Some(r) if self.design.is_none() || r.atmosphere.is_some() => Ok(()),
+            _ => Err(Error::invalid(
+                field,
+                value,
+                if self.design.is_some() {
+                    "a structure in SI units at an altitude (--structure with --altitude; the page's SI form): the rules' gusts are in m/s EAS at an altitude"
+                } else {
+                    "a structure in SI units (--structure; the page's SI form)"
+                },
+            )),
+        }
     }
 
     /// w_g at the reference point at time t (U the speed).

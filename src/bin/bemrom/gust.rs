@@ -124,7 +124,7 @@ pub fn run(flags: Flags, out: &mut dyn Write) -> Result<(), Errors> {
     let gust = GustSpec { profile, length, amplitude, held, design, length_m, amplitude_eas };
     if tuned {
         let (spec, errors) = tuned_spec(gust, lengths.as_deref());
-        let (model, format) = built(common, errors, speed)?;
+        let (model, format) = built(common, errors, speed, &spec.gust)?;
         let r = bemrom::analysis::tuned_gust(&model, &spec, speed, &mut |_| {}).map_err(Errors)?;
         return match format.as_str() {
             "json" => Ok(output::json(out, &r)?),
@@ -136,7 +136,7 @@ pub fn run(flags: Flags, out: &mut dyn Write) -> Result<(), Errors> {
     if lengths.is_some() {
         errors.push(bemrom::Error::invalid("lengths", "without --tuned", "--tuned beside it (a sweep of H)"));
     }
-    let (model, format) = built(common, errors, speed)?;
+    let (model, format) = built(common, errors, speed, &gust)?;
     let r = bemrom::analysis::gust(&model, &gust, speed, &mut |_| {}).map_err(Errors)?;
     match format.as_str() {
         "json" => output::json(out, &r)?,
@@ -147,12 +147,19 @@ pub fn run(flags: Flags, out: &mut dyn Write) -> Result<(), Errors> {
 }
 
 /// The model of the case, its flags' errors (`own`) and the speed's reported with the
-/// case's, all at once before any work.
-fn built(common: Common, mut own: Vec<bemrom::Error>, speed: Option<f64>) -> Result<(Model, String), Errors> {
+/// case's, all at once, and the gust's SI fields against the case's units: every check
+/// before any work.
+fn built(
+    common: Common,
+    mut own: Vec<bemrom::Error>,
+    speed: Option<f64>,
+    gust: &GustSpec,
+) -> Result<(Model, String), Errors> {
     if let Some(e) = speed.and_then(|u| bemrom::aeroelastic::export::check_speed(u).err()) {
         own.push(e);
     }
     let (case, format) = common.checked(&["text", "json", "csv"], own, Purpose::Flutter)?;
+    gust.check_reference(case.si())?;
     Ok((Model::build(&case, &mut |_| {})?, format))
 }
 
