@@ -1391,3 +1391,40 @@ fn gust_gives_histories_peaks_and_a_tuned_sweep_with_errors_by_field() {
     assert!(fails(&["gust", "--design", "cs-25"]).contains("`design`"));
     assert!(fails(&["gust", "--amplitude-eas", "5"]).contains("`amplitude_eas`"));
 }
+
+#[test]
+fn point_masses_are_set_as_json_or_by_cell_and_their_errors_name_the_row() {
+    let whole =
+        json(&["flutter", "--set", r#"point_masses=[{"station": 1, "mass": 0.4, "offset": 1}]"#, "--format", "json"]);
+    let cells = json(&[
+        "flutter",
+        "--set",
+        "point_masses.0.station=1",
+        "--set",
+        "point_masses.0.mass=0.4",
+        "--set",
+        "point_masses.0.offset=1",
+        "--format",
+        "json",
+    ]);
+    assert_eq!(whole["flutter"]["speed"], cells["flutter"]["speed"]);
+    let bare = json(&["flutter", "--format", "json"]);
+    assert!(whole["flutter"]["speed"].as_f64().unwrap() < bare["flutter"]["speed"].as_f64().unwrap());
+    // A file's rows, strictly read.
+    let dir = std::env::temp_dir().join(format!("bemrom-masses-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let file = dir.join("c.json");
+    std::fs::write(&file, r#"{"point_masses": [{"station": 0.5, "mass": 1}, {"station": 2, "mass": 1, "ofset": 0}]}"#)
+        .unwrap();
+    let e = fails(&["flutter", "--config", file.to_str().unwrap()]);
+    assert!(e.contains("row 1: the unknown key \"ofset\"") && e.contains("did you mean `offset`"), "{e}");
+    std::fs::write(&file, r#"{"point_masses": [{"station": 2, "mass": 0}]}"#).unwrap();
+    let e = fails(&["flutter", "--config", file.to_str().unwrap()]);
+    assert!(
+        e.contains("`point_masses.station`: got 2 in row 0") && e.contains("`point_masses.mass`: got 0 in row 0"),
+        "{e}"
+    );
+    std::fs::remove_dir_all(&dir).ok();
+    let e = fails(&["flutter", "--set", "point_masses.3.mass=1"]);
+    assert!(e.contains("a row index in [0, 0]"), "{e}");
+}

@@ -146,3 +146,86 @@ fn dimensional_input_converts_to_table1() {
     let bad = Dimensional { gj: -1.0, ..d };
     assert_eq!(bad.apply(&Config::default()).unwrap_err().parameter(), Some("structure.gj"));
 }
+
+/// A point mass row of a configuration.
+fn point_mass(station: f64, mass: f64, offset: f64, inertia: f64) -> bemrom::config::point_masses::PointMass {
+    bemrom::config::point_masses::PointMass { station, mass, offset, inertia }
+}
+
+#[test]
+fn a_tip_mass_lowers_the_first_bending_frequency_as_the_exact_equation_says() {
+    // A uniform cantilever (x_α = 0: bending alone) with a tip mass M = 0.5 m L: its first
+    // bending mode is λ² √(EI/mL⁴) with λ the first root of
+    // 1 + cos λ cosh λ + (M/mL) λ (cos λ sinh λ − sin λ cosh λ) = 0 (λ = 1.4200…).
+    // Hermite cubics converge as h⁴ in the frequency (measured 9e-8 with 10 elements,
+    // 4e-10 with 40): bound 1e-6 with 10.
+    let ratio = 0.5;
+    let f = |l: f64| 1.0 + l.cos() * l.cosh() + ratio * l * (l.cos() * l.sinh() - l.sin() * l.cosh());
+    let (mut lo, mut hi) = (1.0, BETA1);
+    for _ in 0..200 {
+        let mid = 0.5 * (lo + hi);
+        if f(lo) * f(mid) <= 0.0 {
+            hi = mid;
+        } else {
+            lo = mid;
+        }
+    }
+    let lambda = 0.5 * (lo + hi);
+    let mut cfg = Config { x_alpha: 0.0, beam_elements: 10, ..Config::default() };
+    let plain = beam_of(&cfg);
+    // M = ratio · m L in the table's units of m·b (b = 1).
+    cfg.point_masses = vec![point_mass(1.0, ratio * plain.length, 0.0, 0.0)];
+    let b = beam_of(&cfg);
+    let s = b.section;
+    let exact = lambda * lambda * (s.ei / (s.mass * b.length.powi(4))).sqrt();
+    let w = b.modes(1).unwrap().frequencies[0];
+    assert!((w / exact - 1.0).abs() < 1e-6, "ω₁ = {w} against {exact} (λ = {lambda})");
+    assert!(w < plain.modes(1).unwrap().frequencies[0]);
+}
+
+#[test]
+fn a_mass_off_the_elastic_axis_couples_the_modes_as_an_independent_element_model_does() {
+    // Table 1's beam (x_α 0.1) on 8 elements with a mass of 2 m·b at η = 0.6 (inside an
+    // element), 0.5 b ahead of the elastic axis, its own inertia 0.3 m·b³: the first six
+    // frequencies of an independent element model (the same Hermite and linear shape
+    // functions, the element integrals exact by polynomial algebra, scipy's eigh),
+    // 0.33195360368844, 0.70695139347025, 2.1344946104738, 2.9439231693840,
+    // 4.1315087104308, 6.5597439312170. The same discretisation: only round-off apart,
+    // bound 1e-9.
+    let mut cfg = Config { beam_elements: 8, ..Config::default() };
+    cfg.point_masses = vec![point_mass(0.6, 2.0, -0.5, 0.3)];
+    let w = beam_of(&cfg).modes(6).unwrap().frequencies;
+    let reference = [
+        0.3319536036884377,
+        0.7069513934702539,
+        2.134494610473793,
+        2.9439231693839534,
+        4.1315087104308,
+        6.559743931217001,
+    ];
+    for (a, b) in w.iter().zip(reference) {
+        assert!((a / b - 1.0).abs() < 1e-9, "{w:?} against {reference:?}");
+    }
+}
+
+#[test]
+fn a_mass_forward_of_the_elastic_axis_raises_the_flutter_speed() {
+    // Mass balance: a tip store of 0.4 m·b one semichord ahead of the elastic axis moves
+    // the torsion mode's c.g. forward and raises U_F above the bare wing's (6.495 against
+    // 2.786); one semichord aft lowers it (2.283). A sweep to 10 bω_θ holds all three.
+    let u_f = |offset: Option<f64>| {
+        let mut cfg = Config::default();
+        cfg.speeds.max = 10.0;
+        cfg.speeds.count = 120;
+        if let Some(x) = offset {
+            cfg.point_masses = vec![point_mass(1.0, 0.4, x, 0.0)];
+        }
+        let case = bemrom::Case::of(&cfg).unwrap();
+        bemrom::analysis::flutter(&case, false, &mut |_| {}).unwrap().sweep.flutter.map(|f| f.speed)
+    };
+    let bare = u_f(None).unwrap();
+    let aft = u_f(Some(1.0)).unwrap();
+    assert!(aft < 0.9 * bare, "aft {aft} against {bare}");
+    let forward = u_f(Some(-1.0)).unwrap();
+    assert!(forward > 1.1 * bare, "forward {forward} against {bare}");
+}

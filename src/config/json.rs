@@ -182,9 +182,16 @@ pub fn keys_hint(key: &str, allowed: &[&str]) -> String {
 }
 
 fn walk(map: &Map<String, Value>, prefix: &str, errors: &mut Vec<Error>) {
-    let allowed = members(prefix);
+    let mut allowed = members(prefix);
+    if prefix.is_empty() {
+        allowed.push("point_masses"); // a table of rows (super::point_masses)
+    }
     for (k, v) in map {
         let key = join(prefix, k);
+        if key == "point_masses" {
+            errors.extend(super::point_masses::check_json(v));
+            continue;
+        }
         if !allowed.contains(&k.as_str()) {
             let hint = keys_hint(k, &allowed);
             errors.push(match field_name(prefix) {

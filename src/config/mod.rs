@@ -19,6 +19,7 @@ use crate::error::{Error, Result};
 
 mod auto_mesh;
 mod json;
+pub mod point_masses;
 pub mod schema;
 
 pub use auto_mesh::{auto_panels, coarse_mesh_warning};
@@ -232,6 +233,9 @@ pub struct Config {
     pub feedback: Feedback,
     /// The flap's actuator: how its servo's reference follows the command.
     pub actuator: Actuator,
+    /// Concentrated masses on the beam ([`point_masses`]; none by default).
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub point_masses: Vec<point_masses::PointMass>,
 }
 
 /// A static output-feedback law for a free flap (docs/method.md §3.10): the flap command
@@ -525,6 +529,7 @@ impl Default for Config {
             flap: Flap::default(),
             feedback: Feedback::default(),
             actuator: Actuator::default(),
+            point_masses: Vec::new(),
         }
     }
 }
@@ -589,6 +594,7 @@ impl Config {
         // A rule is only checked where the field's own range passed.
         let rules: Vec<Error> = active().filter(|p| !bad.contains(&p.key)).filter_map(|p| p.rule_error(self)).collect();
         errors.extend(rules);
+        errors.extend(point_masses::check(&self.point_masses));
         errors
     }
 }

@@ -446,8 +446,11 @@ pub fn param(key: &str) -> Option<&'static Param> {
 /// `mesh.chordwise` or `mesh.spanwise` makes the mesh custom. The value is parsed, not
 /// range-checked: [`Config::validate_all`] does that.
 pub fn set(cfg: &mut Config, key: &str, text: &str) -> Result<()> {
+    if key == "point_masses" || key.starts_with("point_masses.") {
+        return super::point_masses::set(&mut cfg.point_masses, key, text);
+    }
     let Some(p) = param(key) else {
-        let keys: Vec<&str> = PARAMS.iter().map(|p| p.key).collect();
+        let keys: Vec<&str> = PARAMS.iter().map(|p| p.key).chain(["point_masses"]).collect();
         return Err(Error::invalid("set", quoted(key), format!("a configuration key: {}", keys.join(", "))));
     };
     let text = text.trim();
@@ -1504,6 +1507,19 @@ pub fn markdown_table() -> String {
             ));
         }
     }
+    // The point masses' columns: rows of a table, none by default (super::point_masses).
+    for c in &super::point_masses::COLUMNS {
+        out.push_str(&format!(
+            "| `{}` | {} | {} (rows of `point_masses`, at most {}) | {} | {} | {} |\n",
+            c.key,
+            html(c.symbol),
+            html(c.meaning),
+            super::point_masses::MAX_ROWS,
+            html(c.unit),
+            if c.required { "–".to_string() } else { "0".to_string() },
+            c.valid(),
+        ));
+    }
     out
 }
 
@@ -1588,7 +1604,8 @@ pub struct Schema {
 /// What a built model of `old` must redo to become one of `new`: the most that any
 /// changed field asks for ([`Param::rebuilds`]), or `None` when no field differs.
 pub fn rebuilds_between(old: &Config, new: &Config) -> Option<Rebuilds> {
-    PARAMS.iter().filter(|p| p.get(old) != p.get(new)).map(Param::rebuilds).max()
+    let masses = (old.point_masses != new.point_masses).then_some(Rebuilds::Structure);
+    PARAMS.iter().filter(|p| p.get(old) != p.get(new)).map(Param::rebuilds).chain(masses).max()
 }
 
 /// The whole table in serialisable form.

@@ -63,6 +63,24 @@ pub struct Beam {
     /// A flap free on its hinge spring: one more degree of freedom, β (`None`: no flap,
     /// or a locked one, which is part of the wing).
     pub flap: Option<BeamFlap>,
+    /// Concentrated masses on the beam.
+    pub masses: Vec<BeamMass>,
+}
+
+/// A concentrated mass at station s of the beam: its mass M, its c.g. x_p aft of the
+/// elastic axis (along ê_n) and its pitch inertia I_p about its c.g. A point mass moves
+/// with its section, by w − x_p θ, so its kinetic energy is ½M(ẇ − x_p θ̇)² + ½I_p θ̇²: M
+/// on w, −M x_p coupling w and θ, I_p + M x_p² on θ, at s.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct BeamMass {
+    /// Station s along the axis from the root.
+    pub station: f64,
+    /// M.
+    pub mass: f64,
+    /// x_p.
+    pub offset: f64,
+    /// I_p.
+    pub inertia: f64,
 }
 
 /// A trailing-edge flap on the beam (docs/method.md §2.3): a rigid surface over beam
@@ -245,7 +263,19 @@ impl Beam {
                 hinge: h,
             }
         });
-        Beam { section, tip, root: plan.root_y, length, sweep, elements: cfg.beam_elements, flap }
+        // Table 1 units: M in m·b, I_p in m·b³ of the root's m (b = 1); the station η of the
+        // exposed semispan lies at ηL along the straight axis.
+        let masses = cfg
+            .point_masses
+            .iter()
+            .map(|p| BeamMass {
+                station: p.station * length,
+                mass: p.mass * section.mass,
+                offset: p.offset,
+                inertia: p.inertia * section.mass,
+            })
+            .collect();
+        Beam { section, tip, root: plan.root_y, length, sweep, elements: cfg.beam_elements, flap, masses }
     }
 
     /// The flap's inertia about its hinge, M_ββ = ∫ I_β ds (0 without a free flap).
@@ -377,10 +407,43 @@ impl Beam {
                 }
             }
         }
+        for p in &self.masses {
+            self.add_mass(p, &mut m);
+        }
         if let Some(flap) = &self.flap {
             self.add_flap(flap, &mut m, &mut k);
         }
         (m, k)
+    }
+
+    /// The element and the local ξ ∈ [0, 1] of station s (the last element's end at the
+    /// tip).
+    fn element_at(&self, s: f64) -> (usize, f64) {
+        let h = self.h();
+        let e = ((s / h).floor().max(0.0) as usize).min(self.elements - 1);
+        (e, (s / h - e as f64).clamp(0.0, 1.0))
+    }
+
+    /// A point mass's terms ([`BeamMass`]) through the element's shape functions at its
+    /// station (a mass at the clamped root adds nothing).
+    fn add_mass(&self, p: &BeamMass, m: &mut Mat<f64>) {
+        let (e, xi) = self.element_at(p.station);
+        let (nw, _, _) = hermite(xi, self.h());
+        let nt = [1.0 - xi, xi];
+        // [w₁, w′₁, θ₁, w₂, w′₂, θ₂] of the element: the motion w and θ at the station.
+        let w = [nw[0], nw[1], 0.0, nw[2], nw[3], 0.0];
+        let t = [0.0, 0.0, nt[0], 0.0, 0.0, nt[1]];
+        let dofs = [3 * e, 3 * e + 1, 3 * e + 2, 3 * e + 3, 3 * e + 4, 3 * e + 5];
+        let pitch = p.inertia + p.mass * p.offset * p.offset;
+        for i in 0..6 {
+            for j in 0..6 {
+                if dofs[i] < 3 || dofs[j] < 3 {
+                    continue;
+                }
+                let v = p.mass * w[i] * w[j] - p.mass * p.offset * (w[i] * t[j] + t[i] * w[j]) + pitch * t[i] * t[j];
+                m[(dofs[i] - 3, dofs[j] - 3)] += v;
+            }
+        }
     }
 
     /// The flap's rows and columns (the [`BeamFlap`] doc): M_wβ = −∫S_β N_w, M_θβ =
@@ -496,6 +559,13 @@ impl StructuralModes {
                 out[1] += wt * h * vertical * st;
                 out[2] += wt * h * (sec.inertia * m.theta - sec.unbalance * m.w);
             }
+        }
+        for p in &b.masses {
+            let m = self.at(mode, p.station);
+            let vertical = p.mass * (m.w - p.offset * m.theta);
+            out[0] += vertical;
+            out[1] += vertical * p.station;
+            out[2] += (p.inertia + p.mass * p.offset * p.offset) * m.theta - p.mass * p.offset * m.w;
         }
         if let Some(flap) = &b.flap {
             let beta = self.flap_rotation(mode);
