@@ -185,7 +185,7 @@ pub fn check_json(v: &Value) -> Vec<Error> {
                 None => errors.push(Error::invalid(
                     "point_masses",
                     format!("row {i}: the unknown key {}", quoted(k)),
-                    format!("only the keys {}", super::json::keys_hint(k, &names)),
+                    format!("only the keys {}", crate::config::keys_hint(k, &names)),
                 )),
                 Some(c) if !value.is_number() => errors.push(Error::invalid(
                     c.key,
