@@ -227,9 +227,106 @@ fn numeric_keys() -> Vec<&'static str> {
     schema::PARAMS.iter().filter(|p| !matches!(p.access, Access::Choice { .. })).map(|p| p.key).collect()
 }
 
-/// The parameter of `key`: an unknown key is the configuration's own error
-/// ([`Error::UnknownKey`], the keys listed), a choice a typed error of `field`.
-fn numeric_param(key: &str, field: &'static str) -> Result<&'static Param> {
+/// What a study varies: a numeric field of the parameter table, or one cell of the
+/// base's point masses (`point_masses.N.column`, a row the base has).
+#[derive(Clone)]
+pub enum Knob {
+    /// A field of [`schema::PARAMS`].
+    Param(&'static Param),
+    /// Column `column` of point mass `row`.
+    Mass {
+        /// `point_masses.N.column`.
+        key: String,
+        /// N.
+        row: usize,
+        /// The column.
+        column: &'static crate::config::point_masses::Column,
+    },
+}
+
+impl Knob {
+    /// Its key.
+    pub fn key(&self) -> &str {
+        match self {
+            Knob::Param(p) => p.key,
+            Knob::Mass { key, .. } => key,
+        }
+    }
+
+    fn symbol(&self) -> &'static str {
+        match self {
+            Knob::Param(p) => p.symbol,
+            Knob::Mass { column, .. } => column.symbol,
+        }
+    }
+
+    fn unit(&self) -> &'static str {
+        match self {
+            Knob::Param(p) => p.unit,
+            Knob::Mass { column, .. } => column.unit,
+        }
+    }
+
+    fn integer(&self) -> bool {
+        matches!(self, Knob::Param(p) if matches!(p.access, Access::Integer { .. }))
+    }
+
+    fn rebuilds(&self) -> Rebuilds {
+        match self {
+            Knob::Param(p) => p.rebuilds(),
+            Knob::Mass { .. } => Rebuilds::Structure,
+        }
+    }
+
+    /// Sets it in `cfg` to `v` (a count's integer value; [`values_of`] checked it).
+    fn set(&self, cfg: &mut Config, v: f64) {
+        match self {
+            Knob::Param(p) => match p.access {
+                Access::Number { set, .. } => set(cfg, v),
+                Access::Integer { set, .. } => set(cfg, v as usize),
+                Access::Choice { .. } => {}
+            },
+            Knob::Mass { row, column, .. } => {
+                if let Some(m) = cfg.point_masses.get_mut(*row) {
+                    (column.set)(m, v);
+                }
+            }
+        }
+    }
+
+    /// Its value in `cfg` as a number (a choice's: NaN).
+    fn value(&self, cfg: &Config) -> f64 {
+        match self {
+            Knob::Param(p) => match p.get(cfg) {
+                schema::Value::Number(v) => v,
+                schema::Value::Integer(v) => v as f64,
+                schema::Value::Choice(_) => f64::NAN,
+            },
+            Knob::Mass { row, column, .. } => cfg.point_masses.get(*row).map_or(f64::NAN, |m| (column.get)(m)),
+        }
+    }
+}
+
+/// What `key` varies on `base`: an unknown key is the configuration's own error
+/// ([`Error::UnknownKey`], the keys listed), a choice or a point mass `base` lacks a
+/// typed error of `field`.
+fn numeric_param(key: &str, field: &'static str, base: &Config) -> Result<Knob> {
+    if let Some(rest) = key.strip_prefix("point_masses.") {
+        let mut parts = rest.splitn(2, '.');
+        let (row, name) = (parts.next().unwrap_or(""), parts.next().unwrap_or(""));
+        let column = crate::config::point_masses::COLUMNS.iter().find(|c| c.name == name);
+        return match (row.parse::<usize>().ok().filter(|&r| r < base.point_masses.len()), column) {
+            (Some(row), Some(column)) => Ok(Knob::Mass { key: key.to_string(), row, column }),
+            _ => Err(Error::invalid(
+                field,
+                crate::error::quoted(key),
+                format!(
+                    "point_masses.N.station, .mass, .offset or .inertia with N a row of the configuration's {} point masses",
+                    base.point_masses.len()
+                ),
+            )),
+        };
+    }
     let keys = numeric_keys();
     match schema::param(key) {
         None => Err(Error::UnknownKey { key: key.to_string(), hint: crate::config::keys_hint(key, &keys) }),
@@ -238,15 +335,15 @@ fn numeric_param(key: &str, field: &'static str) -> Result<&'static Param> {
             crate::error::quoted(key),
             format!("a numeric field (not a choice): {}", keys.join(", ")),
         )),
-        Some(p) => Ok(p),
+        Some(p) => Ok(Knob::Param(p)),
     }
 }
 
 /// The values of `v` for parameter `p`, increasing and each once: finite; a count's
 /// integers (a range's rounded); at most [`MAX_POINTS`]. `field`
 /// names the spec's field in errors.
-pub fn values_of(v: &Values, p: &Param, field: &'static str) -> Result<Vec<f64>> {
-    let integer = matches!(p.access, Access::Integer { .. });
+pub fn values_of(v: &Values, p: &Knob, field: &'static str) -> Result<Vec<f64>> {
+    let integer = p.integer();
     let range = |min: f64, max: f64, count: usize| -> Result<Vec<f64>> {
         if !(min.is_finite() && max.is_finite()) {
             return Err(Error::invalid(
@@ -274,10 +371,10 @@ pub fn values_of(v: &Values, p: &Param, field: &'static str) -> Result<Vec<f64>>
         }
         for x in xs {
             if !x.is_finite() {
-                return Err(Error::invalid(field, short(*x), format!("finite values of `{}`", p.key)));
+                return Err(Error::invalid(field, short(*x), format!("finite values of `{}`", p.key())));
             }
             if integer && x.fract() != 0.0 {
-                return Err(Error::invalid(field, short(*x), format!("integers: `{}` is a count", p.key)));
+                return Err(Error::invalid(field, short(*x), format!("integers: `{}` is a count", p.key())));
             }
         }
         Ok(xs.to_vec())
@@ -329,30 +426,12 @@ fn at_point(e: Error, label: &str) -> Error {
     }
 }
 
-/// Sets parameter `p` of `cfg` to `v` (a count's integer value; [`values_of`] checked it).
-fn set_value(cfg: &mut Config, p: &Param, v: f64) {
-    match p.access {
-        Access::Number { set, .. } => set(cfg, v),
-        Access::Integer { set, .. } => set(cfg, v as usize),
-        Access::Choice { .. } => {}
-    }
-}
-
-/// A parameter's value in `cfg` as a number (a choice's: NaN).
-fn value_in(cfg: &Config, p: &Param) -> f64 {
-    match p.get(cfg) {
-        schema::Value::Number(v) => v,
-        schema::Value::Integer(v) => v as f64,
-        schema::Value::Choice(_) => f64::NAN,
-    }
-}
-
-fn field(p: &Param, base: &Config, values: Vec<f64>) -> Field {
+fn field(p: &Knob, base: &Config, values: Vec<f64>) -> Field {
     Field {
-        key: p.key.to_string(),
-        symbol: p.symbol.to_string(),
-        unit: p.unit.to_string(),
-        current: value_in(base, p),
+        key: p.key().to_string(),
+        symbol: p.symbol().to_string(),
+        unit: p.unit().to_string(),
+        current: p.value(base),
         values,
     }
 }
@@ -362,19 +441,20 @@ fn field(p: &Param, base: &Config, values: Vec<f64>) -> Field {
 /// and the estimated time; returns the points in the work order.
 pub fn plan(base_case: &Case, spec: &StudySpec) -> Result<Plan> {
     let base = base_case.config();
-    let p = numeric_param(&spec.param, "study.param")?;
+    let p = &numeric_param(&spec.param, "study.param", base)?;
     let values = values_of(&spec.values, p, "study.values")?;
     let series = match &spec.series {
         Some(s) => {
-            let q = numeric_param(&s.param, "study.series")?;
-            if q.key == p.key {
+            let q = numeric_param(&s.param, "study.series", base)?;
+            if q.key() == p.key() {
                 return Err(Error::invalid(
                     "study.series",
                     crate::error::quoted(&s.param),
-                    format!("a field other than the study's own `{}`", p.key),
+                    format!("a field other than the study's own `{}`", p.key()),
                 ));
             }
-            Some((q, values_of(&s.values, q, "study.series")?))
+            let values = values_of(&s.values, &q, "study.series")?;
+            Some((q, values))
         }
         None => None,
     };
@@ -410,9 +490,9 @@ pub fn plan(base_case: &Case, spec: &StudySpec) -> Result<Plan> {
     let mut configs = Vec::with_capacity(total);
     for (v, s) in order {
         let mut cfg = base.clone();
-        set_value(&mut cfg, p, v);
+        p.set(&mut cfg, v);
         if let (Some((q, _)), Some(s)) = (&series, s) {
-            set_value(&mut cfg, q, s);
+            q.set(&mut cfg, s);
         }
         configs.push((v, s, cfg));
     }
@@ -429,9 +509,9 @@ pub fn plan(base_case: &Case, spec: &StudySpec) -> Result<Plan> {
         if let Some([chordwise, spanwise]) = held_mesh {
             cfg.mesh = MeshSpec::Custom { chordwise, spanwise };
         }
-        let mut label = format!("{} = {}", p.key, short(v));
+        let mut label = format!("{} = {}", p.key(), short(v));
         if let (Some((q, _)), Some(s)) = (&series, s) {
-            label.push_str(&format!(", {} = {}", q.key, short(s)));
+            label.push_str(&format!(", {} = {}", q.key(), short(s)));
         }
         let case = base_case.with_config(cfg.clone()).map_err(|e| at_point(Error::first(e), &label))?;
         points.push(PlannedPoint { value: v, series: s, label, config: cfg, case: Some(case) });
@@ -453,7 +533,7 @@ pub fn plan(base_case: &Case, spec: &StudySpec) -> Result<Plan> {
     }
     Ok(Plan {
         param: field(p, base, values),
-        series: series.map(|(q, vs)| field(q, base, vs)),
+        series: series.map(|(q, vs)| field(&q, base, vs)),
         points,
         seconds,
         held_mesh,
@@ -693,15 +773,16 @@ mod tests {
 
     #[test]
     fn values_parse_ranges_and_lists_and_counts_are_integers() {
-        let p = schema::param("x_alpha").unwrap();
+        let p = &Knob::Param(schema::param("x_alpha").unwrap());
         assert_eq!(values_of(&Values::Text("0:0.3:4".into()), p, "v").unwrap().len(), 4);
-        let v = values_of(&Values::Text("0.5:7:20".into()), schema::param("aspect_ratio").unwrap(), "v").unwrap();
+        let ar = Knob::Param(schema::param("aspect_ratio").unwrap());
+        let v = values_of(&Values::Text("0.5:7:20".into()), &ar, "v").unwrap();
         assert_eq!((v[0], v[19], v.len()), (0.5, 7.0, 20));
         assert_eq!(values_of(&Values::Text("0.1, 0.2".into()), p, "v").unwrap(), vec![0.1, 0.2]);
         assert_eq!(values_of(&Values::List(vec![0.3, 0.1, 0.3]), p, "v").unwrap(), vec![0.1, 0.3]);
         let tidy = values_of(&Values::Text("-0.2:0.45:14".into()), p, "v").unwrap();
         assert!(tidy.contains(&0.0) && tidy.contains(&0.35) && tidy[13] == 0.45, "{tidy:?}");
-        let n = schema::param("beam_elements").unwrap();
+        let n = &Knob::Param(schema::param("beam_elements").unwrap());
         assert_eq!(values_of(&Values::Range { min: 4.0, max: 6.0, count: 5 }, n, "v").unwrap(), vec![4.0, 5.0, 6.0]);
         let e = values_of(&Values::List(vec![4.5]), n, "study.values").unwrap_err();
         assert_eq!(e.parameter(), Some("study.values"));

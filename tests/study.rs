@@ -191,3 +191,35 @@ fn an_auto_mesh_study_holds_one_mesh_and_its_curve_has_no_steps() {
         }
     }
 }
+
+#[test]
+fn a_store_position_study_keeps_the_rom_and_raises_u_f_as_the_store_moves_forward() {
+    // The store trade: a tip store of 0.4 m·b moved from one semichord ahead of the
+    // elastic axis to one behind it. Each point equals a fresh analysis (1e-12), keeps
+    // the aerodynamic ROM (a structural change), and U_F falls monotonically as the
+    // store moves aft (mass balance: 6.50, 3.70, 3.07, 2.67, 2.28 on the auto mesh).
+    let mut base = small();
+    base.speeds.max = 10.0;
+    base.speeds.count = 120;
+    base.point_masses =
+        vec![bemrom::config::point_masses::PointMass { station: 1.0, mass: 0.4, offset: 0.0, inertia: 0.0 }];
+    let plan =
+        bemrom::Case::of(&base).and_then(|case| study::plan(&case, &spec("point_masses.0.offset", "-1:1:5"))).unwrap();
+    let r = study::run_plan(&plan, 1).unwrap();
+    let speeds: Vec<f64> = r.points.iter().map(|p| p.flutter.as_ref().unwrap().speed).collect();
+    assert!(speeds.windows(2).all(|w| w[1] < w[0]), "{speeds:?}");
+    // One thread: the first point builds the ROM, every other only the structure.
+    for p in &r.points[1..] {
+        assert_eq!(p.stages, ["structure", "coupling", "sweep"], "{}", p.value);
+    }
+    for p in &r.points {
+        let mut cfg = base.clone();
+        cfg.point_masses[0].offset = p.value;
+        assert_single_run(p, &cfg);
+    }
+    // A row the base lacks is an error of the study's field.
+    let e = bemrom::Case::of(&base)
+        .and_then(|case| study::plan(&case, &spec("point_masses.1.offset", "0:1:2")))
+        .unwrap_err();
+    assert_eq!(e.parameter(), Some("study.param"));
+}
