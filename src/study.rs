@@ -240,7 +240,7 @@ pub enum Knob {
         /// N.
         row: usize,
         /// The column.
-        column: &'static crate::config::point_masses::Column,
+        column: &'static crate::config::table::Column<crate::config::point_masses::PointMass>,
     },
 }
 

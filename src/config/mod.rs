@@ -21,6 +21,7 @@ mod auto_mesh;
 mod json;
 pub mod point_masses;
 pub mod schema;
+pub mod table;
 
 pub use auto_mesh::{auto_panels, coarse_mesh_warning};
 pub use json::{field_name, keys_hint, read_file, strip_bom, unrepresentable, FILE_LIMIT};

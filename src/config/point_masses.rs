@@ -12,10 +12,9 @@
 use serde::{Deserialize, Serialize};
 use serde_json::Value;
 
-use crate::error::{quoted, short, Error, Result};
+use crate::error::{Error, Result};
 
-/// The most rows.
-pub const MAX_ROWS: usize = 50;
+use super::table::{Column, Table};
 
 /// A mass at a station of the beam.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -33,34 +32,11 @@ pub struct PointMass {
     pub inertia: f64,
 }
 
-/// One column of the table.
-pub struct Column {
-    /// The JSON key of a row.
-    pub name: &'static str,
-    /// The key errors name: `point_masses.` and the column.
-    pub key: &'static str,
-    /// Its symbol.
-    pub symbol: &'static str,
-    /// What it means.
-    pub meaning: &'static str,
-    /// Its unit.
-    pub unit: &'static str,
-    /// The valid range [lo, hi], open at lo where `open_lo`.
-    pub lo: f64,
-    /// The upper end.
-    pub hi: f64,
-    /// Whether lo is excluded.
-    pub open_lo: bool,
-    /// Whether the row must give it.
-    pub required: bool,
-    /// Reads it.
-    pub get: fn(&PointMass) -> f64,
-    /// Writes it.
-    pub set: fn(&mut PointMass, f64),
-}
+/// The most rows.
+pub const MAX_ROWS: usize = 50;
 
 /// The columns.
-pub const COLUMNS: [Column; 4] = [
+pub const COLUMNS: [Column<PointMass>; 4] = [
     Column {
         name: "station",
         key: "point_masses.station",
@@ -70,7 +46,7 @@ pub const COLUMNS: [Column; 4] = [
         lo: 0.0,
         hi: 1.0,
         open_lo: false,
-        required: true,
+        default: None,
         get: |p| p.station,
         set: |p, v| p.station = v,
     },
@@ -83,7 +59,7 @@ pub const COLUMNS: [Column; 4] = [
         lo: 0.0,
         hi: 1000.0,
         open_lo: true,
-        required: true,
+        default: None,
         get: |p| p.mass,
         set: |p, v| p.mass = v,
     },
@@ -96,7 +72,7 @@ pub const COLUMNS: [Column; 4] = [
         lo: -10.0,
         hi: 10.0,
         open_lo: false,
-        required: false,
+        default: Some(0.0),
         get: |p| p.offset,
         set: |p, v| p.offset = v,
     },
@@ -109,147 +85,34 @@ pub const COLUMNS: [Column; 4] = [
         lo: 0.0,
         hi: 1000.0,
         open_lo: false,
-        required: false,
+        default: Some(0.0),
         get: |p| p.inertia,
         set: |p, v| p.inertia = v,
     },
 ];
 
-impl Column {
-    /// The range as text: `[0, 1]`, `(0, 1000]`.
-    pub fn valid(&self) -> String {
-        format!("{}{}, {}]", if self.open_lo { "(" } else { "[" }, self.lo, self.hi)
-    }
-
-    fn contains(&self, v: f64) -> bool {
-        v.is_finite() && (if self.open_lo { v > self.lo } else { v >= self.lo }) && v <= self.hi
-    }
-}
-
-fn column(name: &str) -> Option<&'static Column> {
-    COLUMNS.iter().find(|c| c.name == name)
-}
+/// The table.
+pub const TABLE: Table<PointMass> = Table {
+    key: "point_masses",
+    max_rows: MAX_ROWS,
+    columns: &COLUMNS,
+    example: "[{\"station\": 1, \"mass\": 0.4, \"offset\": -1}]",
+    blank: || PointMass { station: 0.0, mass: 0.0, offset: 0.0, inertia: 0.0 },
+};
 
 /// Every row's values outside their ranges, and a table longer than [`MAX_ROWS`].
 pub fn check(rows: &[PointMass]) -> Vec<Error> {
-    let mut errors = Vec::new();
-    if rows.len() > MAX_ROWS {
-        errors.push(Error::invalid("point_masses", format!("{} rows", rows.len()), format!("at most {MAX_ROWS} rows")));
-        return errors;
-    }
-    for (i, row) in rows.iter().enumerate() {
-        for c in &COLUMNS {
-            let v = (c.get)(row);
-            if !c.contains(v) {
-                errors.push(Error::invalid(
-                    c.key,
-                    format!("{} in row {i}", short(v)),
-                    format!("a finite number in {} ({}, {})", c.valid(), c.meaning, c.unit),
-                ));
-            }
-        }
-    }
-    errors
+    TABLE.check(rows)
 }
 
-/// The type errors of a configuration's `point_masses` JSON value: an array of at most
-/// [`MAX_ROWS`] objects with the columns' keys, each a number, the required ones given.
+/// The type errors of a configuration's `point_masses` JSON value.
 pub fn check_json(v: &Value) -> Vec<Error> {
-    let Value::Array(rows) = v else {
-        return vec![Error::invalid(
-            "point_masses",
-            quoted(&v.to_string()),
-            "an array of objects such as [{\"station\": 1, \"mass\": 0.4, \"offset\": -1}]",
-        )];
-    };
-    if rows.len() > MAX_ROWS {
-        return vec![Error::invalid(
-            "point_masses",
-            format!("{} rows", rows.len()),
-            format!("at most {MAX_ROWS} rows"),
-        )];
-    }
-    let names: Vec<&str> = COLUMNS.iter().map(|c| c.name).collect();
-    let mut errors = Vec::new();
-    for (i, row) in rows.iter().enumerate() {
-        let Value::Object(map) = row else {
-            errors.push(Error::invalid(
-                "point_masses",
-                format!("row {i}: {}", short_json(row)),
-                "an object with the keys station, mass, offset, inertia",
-            ));
-            continue;
-        };
-        for (k, value) in map {
-            match column(k) {
-                None => errors.push(Error::invalid(
-                    "point_masses",
-                    format!("row {i}: the unknown key {}", quoted(k)),
-                    format!("only the keys {}", crate::config::keys_hint(k, &names)),
-                )),
-                Some(c) if !value.is_number() => errors.push(Error::invalid(
-                    c.key,
-                    format!("row {i}: {}", short_json(value)),
-                    format!("a finite number in {} ({})", c.valid(), c.unit),
-                )),
-                Some(_) => {}
-            }
-        }
-        for c in COLUMNS.iter().filter(|c| c.required && !map.contains_key(c.name)) {
-            errors.push(Error::invalid(c.key, format!("nothing in row {i}"), format!("a value in {}", c.valid())));
-        }
-    }
-    errors
+    TABLE.check_json(v)
 }
 
-fn short_json(v: &Value) -> String {
-    match v {
-        Value::Null => "null (JSON writes NaN and ±Infinity as null)".into(),
-        Value::Number(n) => n.to_string(),
-        Value::String(s) => quoted(s),
-        Value::Array(_) => "an array".into(),
-        Value::Object(_) => "an object".into(),
-        Value::Bool(b) => b.to_string(),
-    }
-}
-
-/// `--set point_masses=JSON` (the whole table) or `--set point_masses.N.column=V` (one
-/// cell; N equal to the row count appends a row of zeros with it): the text parsed, not
-/// range-checked ([`check`] does that).
+/// `--set point_masses=JSON` or `--set point_masses.N.column=V` ([`Table::set`]).
 pub fn set(rows: &mut Vec<PointMass>, key: &str, text: &str) -> Result<()> {
-    if key == "point_masses" {
-        let value: Value = serde_json::from_str(text)
-            .map_err(|e| Error::invalid("point_masses", quoted(text), format!("a JSON array of objects ({e})")))?;
-        if let Some(e) = check_json(&value).into_iter().next() {
-            return Err(e);
-        }
-        *rows = serde_json::from_value(value).map_err(|e| Error::Parse { message: e.to_string() })?;
-        return Ok(());
-    }
-    let mut parts = key.splitn(3, '.').skip(1);
-    let (index, name) = (parts.next().unwrap_or(""), parts.next().unwrap_or(""));
-    let Some(c) = column(name) else {
-        return Err(Error::invalid(
-            "point_masses",
-            quoted(key),
-            "point_masses=[…] or point_masses.N.station, .mass, .offset or .inertia",
-        ));
-    };
-    let i = index.parse::<usize>().ok().filter(|&i| i <= rows.len() && i < MAX_ROWS).ok_or_else(|| {
-        Error::invalid(
-            "point_masses",
-            quoted(key),
-            format!("a row index in [0, {}] (the rows so far, or one more)", rows.len().min(MAX_ROWS - 1)),
-        )
-    })?;
-    let v = text.trim().replace('−', "-").parse::<f64>().map_err(|_| {
-        Error::invalid(c.key, format!("{} in row {i}", quoted(text)), format!("a number in {}", c.valid()))
-    })?;
-    if i == rows.len() {
-        rows.push(PointMass { station: 0.0, mass: 0.0, offset: 0.0, inertia: 0.0 });
-    }
-    (c.set)(&mut rows[i], v);
-    Ok(())
+    TABLE.set(rows, key, text)
 }
 
 #[cfg(test)]

@@ -1516,7 +1516,7 @@ pub fn markdown_table() -> String {
             html(c.meaning),
             super::point_masses::MAX_ROWS,
             html(c.unit),
-            if c.required { "–".to_string() } else { "0".to_string() },
+            c.default.map_or("–".to_string(), short),
             c.valid(),
         ));
     }
