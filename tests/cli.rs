@@ -1428,3 +1428,34 @@ fn point_masses_are_set_as_json_or_by_cell_and_their_errors_name_the_row() {
     let e = fails(&["flutter", "--set", "point_masses.3.mass=1"]);
     assert!(e.contains("a row index in [0, 0]"), "{e}");
 }
+
+#[test]
+fn a_beam_table_is_read_strictly_and_its_order_checked_by_row() {
+    let table = r#"beam_table=[{"station":0,"ei":1,"gj":1,"mass":1,"inertia":1},{"station":1,"ei":0.5,"gj":0.5,"mass":0.7,"inertia":0.5}]"#;
+    let taper = json(&[
+        "flutter",
+        "--beam-taper-ei",
+        "0.5",
+        "--beam-taper-gj",
+        "0.5",
+        "--beam-taper-mass",
+        "0.7",
+        "--beam-taper-inertia",
+        "0.5",
+        "--format",
+        "json",
+    ]);
+    let v = json(&["flutter", "--set", table, "--format", "json"]);
+    let (a, b) = (v["flutter"]["speed"].as_f64().unwrap(), taper["flutter"]["speed"].as_f64().unwrap());
+    assert!((a / b - 1.0).abs() < 1e-9, "the linear table {a} against the taper {b}");
+    let e = fails(&[
+        "flutter",
+        "--set",
+        r#"beam_table=[{"station":0,"ei":1,"gj":1,"mass":1,"inertia":1},{"station":0.7,"ei":1,"gj":1,"mass":1,"inertia":1},{"station":0.4,"ei":1,"gj":1,"mass":1,"inertia":1}]"#,
+    ]);
+    assert!(e.contains("0.4 in row 2 after 0.7") && e.contains("a last row at η = 1"), "{e}");
+    let e = fails(&["flutter", "--set", table, "--beam-taper-ei", "0.5"]);
+    assert!(e.contains("`beam_taper`"), "{e}");
+    let e = fails(&["flutter", "--set", r#"beam_table=[{"station":0,"ei":1}]"#]);
+    assert!(e.contains("`beam_table.gj`: got nothing in row 0"), "{e}");
+}

@@ -25,7 +25,10 @@ fn readme_table_is_the_schema() {
     assert_eq!(table, schema::markdown_table().trim(), "run bash scripts/update-readme.sh");
     // One row a parameter, in the table's order.
     let keys: Vec<&str> = table.lines().skip(2).map(|l| l.split('`').nth(1).unwrap()).collect();
-    let columns = bemrom::config::point_masses::COLUMNS.iter().map(|c| c.key);
+    let columns = bemrom::config::beam_table::COLUMNS
+        .iter()
+        .map(|c| c.key)
+        .chain(bemrom::config::point_masses::COLUMNS.iter().map(|c| c.key));
     let expected: Vec<&str> = schema::GROUPS
         .iter()
         .flat_map(|g| PARAMS.iter().filter(move |p| p.group == *g).map(|p| p.key))

@@ -229,3 +229,61 @@ fn a_mass_forward_of_the_elastic_axis_raises_the_flutter_speed() {
     let forward = u_f(Some(-1.0)).unwrap();
     assert!(forward > 1.1 * bare, "forward {forward} against {bare}");
 }
+
+/// A beam_table row.
+fn station(station: f64, ei: f64, gj: f64, mass: f64, inertia: f64) -> bemrom::config::beam_table::BeamStation {
+    bemrom::config::beam_table::BeamStation { station, ei, gj, mass, inertia }
+}
+
+#[test]
+fn a_uniform_table_is_the_uniform_beam_and_a_linear_one_the_taper() {
+    // Equal rows: the same matrices bit for bit (each lerp of equal sections is the
+    // section). Rows linear in η, one of them inside an element (η = 0.37 of 50): the
+    // root-to-tip taper's frequencies to 1e-9: the Gauss rule is exact on each piece, so
+    // the matrices agree to round-off, and the subspace iteration's stopping test
+    // (1024ε of the Ritz values) leaves 7e-11 (measured).
+    let base = Config::default();
+    let mut uniform = base.clone();
+    uniform.beam_table =
+        vec![station(0.0, 1.0, 1.0, 1.0, 1.0), station(0.5, 1.0, 1.0, 1.0, 1.0), station(1.0, 1.0, 1.0, 1.0, 1.0)];
+    assert_eq!(beam_of(&uniform).modes(6).unwrap().frequencies, beam_of(&base).modes(6).unwrap().frequencies);
+    let mut tapered = base.clone();
+    tapered.beam_taper = bemrom::config::BeamTaper { ei: 0.4, gj: 0.5, mass: 0.6, inertia: 0.3 };
+    let at = |eta: f64| {
+        let l = |tip: f64| 1.0 + (tip - 1.0) * eta;
+        station(eta, l(0.4), l(0.5), l(0.6), l(0.3))
+    };
+    let mut table = base.clone();
+    table.beam_table = vec![at(0.0), at(0.37), at(1.0)];
+    let (a, b) = (beam_of(&table).modes(6).unwrap().frequencies, beam_of(&tapered).modes(6).unwrap().frequencies);
+    for (x, y) in a.iter().zip(&b) {
+        assert!((x / y - 1.0).abs() < 1e-9, "{a:?} against {b:?}");
+    }
+}
+
+#[test]
+fn a_step_in_the_table_converges_at_the_elements_order() {
+    // EI, GJ, m and I_α step down at η = 0.5 (to 0.3, 0.4, 0.6, 0.5 of the root's). On a
+    // node (even element counts) the frequencies converge as the torsion's linear elements
+    // do, h²: successive changes from 10 to 80 elements fall by 3.5–4.5 in the torsion-led
+    // modes 2–4 (measured 4.0). Inside an element (η = 0.53) the cubic cannot bend at the
+    // step and the order drops to about 1 (measured changes falling 1.6–2.4×): the docs
+    // advise an element count that puts the steps on nodes.
+    let freqs = |eta: f64, n: usize| {
+        let mut cfg = Config { beam_elements: n, ..Config::default() };
+        let (root, tip) = (station(0.0, 1.0, 1.0, 1.0, 1.0), station(1.0, 0.3, 0.4, 0.6, 0.5));
+        cfg.beam_table = vec![root, station(eta, 1.0, 1.0, 1.0, 1.0), station(eta, 0.3, 0.4, 0.6, 0.5), tip];
+        beam_of(&cfg).modes(4).unwrap().frequencies
+    };
+    let w: Vec<Vec<f64>> = [10, 20, 40, 80].iter().map(|&n| freqs(0.5, n)).collect();
+    for mode in 1..4 {
+        for k in 0..2 {
+            let ratio = (w[k][mode] - w[k + 1][mode]) / (w[k + 1][mode] - w[k + 2][mode]);
+            assert!((3.5..=4.5).contains(&ratio), "mode {mode}, step {k}: ratio {ratio}");
+        }
+    }
+    // A lighter outer half raises the first (bending) frequency above the uniform
+    // beam's (0.4791 against 0.3986).
+    let plain = beam_of(&Config::default()).modes(4).unwrap().frequencies;
+    assert!(w[3][0] > plain[0], "{:?} against {plain:?}", w[3]);
+}

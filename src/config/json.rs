@@ -184,12 +184,16 @@ pub fn keys_hint(key: &str, allowed: &[&str]) -> String {
 fn walk(map: &Map<String, Value>, prefix: &str, errors: &mut Vec<Error>) {
     let mut allowed = members(prefix);
     if prefix.is_empty() {
-        allowed.push("point_masses"); // a table of rows (super::point_masses)
+        allowed.extend(["beam_table", "point_masses"]); // tables of rows (super::table)
     }
     for (k, v) in map {
         let key = join(prefix, k);
         if key == "point_masses" {
             errors.extend(super::point_masses::check_json(v));
+            continue;
+        }
+        if key == "beam_table" {
+            errors.extend(super::beam_table::check_json(v));
             continue;
         }
         if !allowed.contains(&k.as_str()) {

@@ -18,6 +18,7 @@ use serde::{Deserialize, Serialize};
 use crate::error::{Error, Result};
 
 mod auto_mesh;
+pub mod beam_table;
 mod json;
 pub mod point_masses;
 pub mod schema;
@@ -234,6 +235,10 @@ pub struct Config {
     pub feedback: Feedback,
     /// The flap's actuator: how its servo's reference follows the command.
     pub actuator: Actuator,
+    /// The beam's properties at stations along the span ([`beam_table`]; none: linear
+    /// from the root to `beam_taper`'s tip).
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub beam_table: Vec<beam_table::BeamStation>,
     /// Concentrated masses on the beam ([`point_masses`]; none by default).
     #[serde(skip_serializing_if = "Vec::is_empty")]
     pub point_masses: Vec<point_masses::PointMass>,
@@ -530,6 +535,7 @@ impl Default for Config {
             flap: Flap::default(),
             feedback: Feedback::default(),
             actuator: Actuator::default(),
+            beam_table: Vec::new(),
             point_masses: Vec::new(),
         }
     }
@@ -596,6 +602,7 @@ impl Config {
         let rules: Vec<Error> = active().filter(|p| !bad.contains(&p.key)).filter_map(|p| p.rule_error(self)).collect();
         errors.extend(rules);
         errors.extend(point_masses::check(&self.point_masses));
+        errors.extend(beam_table::check(&self.beam_table, self.beam_taper == BeamTaper::default()));
         errors
     }
 }

@@ -449,8 +449,11 @@ pub fn set(cfg: &mut Config, key: &str, text: &str) -> Result<()> {
     if key == "point_masses" || key.starts_with("point_masses.") {
         return super::point_masses::set(&mut cfg.point_masses, key, text);
     }
+    if key == "beam_table" || key.starts_with("beam_table.") {
+        return super::beam_table::set(&mut cfg.beam_table, key, text);
+    }
     let Some(p) = param(key) else {
-        let keys: Vec<&str> = PARAMS.iter().map(|p| p.key).chain(["point_masses"]).collect();
+        let keys: Vec<&str> = PARAMS.iter().map(|p| p.key).chain(["beam_table", "point_masses"]).collect();
         return Err(Error::invalid("set", quoted(key), format!("a configuration key: {}", keys.join(", "))));
     };
     let text = text.trim();
@@ -1507,20 +1510,27 @@ pub fn markdown_table() -> String {
             ));
         }
     }
-    // The point masses' columns: rows of a table, none by default (super::point_masses).
-    for c in &super::point_masses::COLUMNS {
+    // The tables' columns: rows, none by default (super::table).
+    table_rows(&mut out, &super::beam_table::TABLE);
+    table_rows(&mut out, &super::point_masses::TABLE);
+    out
+}
+
+/// The README rows of a table's columns.
+fn table_rows<R: serde::de::DeserializeOwned>(out: &mut String, t: &super::table::Table<R>) {
+    for c in t.columns {
         out.push_str(&format!(
-            "| `{}` | {} | {} (rows of `point_masses`, at most {}) | {} | {} | {} |\n",
+            "| `{}` | {} | {} (rows of `{}`, at most {}) | {} | {} | {} |\n",
             c.key,
             html(c.symbol),
             html(c.meaning),
-            super::point_masses::MAX_ROWS,
+            t.key,
+            t.max_rows,
             html(c.unit),
             c.default.map_or("–".to_string(), short),
             c.valid(),
         ));
     }
-    out
 }
 
 /// A range as the JS API gives it.
@@ -1604,8 +1614,9 @@ pub struct Schema {
 /// What a built model of `old` must redo to become one of `new`: the most that any
 /// changed field asks for ([`Param::rebuilds`]), or `None` when no field differs.
 pub fn rebuilds_between(old: &Config, new: &Config) -> Option<Rebuilds> {
-    let masses = (old.point_masses != new.point_masses).then_some(Rebuilds::Structure);
-    PARAMS.iter().filter(|p| p.get(old) != p.get(new)).map(Param::rebuilds).chain(masses).max()
+    let tables =
+        (old.point_masses != new.point_masses || old.beam_table != new.beam_table).then_some(Rebuilds::Structure);
+    PARAMS.iter().filter(|p| p.get(old) != p.get(new)).map(Param::rebuilds).chain(tables).max()
 }
 
 /// The whole table in serialisable form.

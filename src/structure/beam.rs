@@ -65,6 +65,10 @@ pub struct Beam {
     pub flap: Option<BeamFlap>,
     /// Concentrated masses on the beam.
     pub masses: Vec<BeamMass>,
+    /// The section properties at stations s along the beam, linear between them (steps
+    /// as two rows at one s; empty: linear from `section` to `tip`). The first is at 0
+    /// with `section`, the last at L with `tip`.
+    pub stations: Vec<(f64, Section)>,
 }
 
 /// A concentrated mass at station s of the beam: its mass M, its c.g. x_p aft of the
@@ -275,7 +279,53 @@ impl Beam {
                 inertia: p.inertia * section.mass,
             })
             .collect();
-        Beam { section, tip, root: plan.root_y, length, sweep, elements: cfg.beam_elements, flap, masses }
+        // A spanwise table: the ratios of its rows times the root's (S_α follows m).
+        let stations: Vec<(f64, Section)> = cfg
+            .beam_table
+            .iter()
+            .map(|r| {
+                let at = Section {
+                    mass: section.mass * r.mass,
+                    inertia: section.inertia * r.inertia,
+                    unbalance: section.unbalance * r.mass,
+                    ei: section.ei * r.ei,
+                    gj: section.gj * r.gj,
+                };
+                (r.station * length, at)
+            })
+            .collect();
+        let tip = stations.last().map_or(tip, |s| s.1);
+        Beam { section, tip, root: plan.root_y, length, sweep, elements: cfg.beam_elements, flap, masses, stations }
+    }
+
+    /// The section at station `s`, a fraction `t` = s/L of the way to the tip (each
+    /// caller's own t, so that a beam without stations is the linear one bit for bit).
+    fn section_at(&self, t: f64, s: f64) -> Section {
+        let rows = &self.stations;
+        if rows.is_empty() {
+            return self.section.lerp(&self.tip, t);
+        }
+        // The piece [s_i, s_{i+1}] holding s, of positive length (a step's two rows
+        // share an s: the piece after it starts at the second).
+        let i = rows.windows(2).position(|w| s <= w[1].0 && w[1].0 > w[0].0).unwrap_or(rows.len() - 2);
+        let ((s0, a), (s1, b)) = (rows[i], rows[i + 1]);
+        a.lerp(&b, ((s - s0) / (s1 - s0)).clamp(0.0, 1.0))
+    }
+
+    /// The parts [ξ_a, ξ_b] of element `e` between the stations inside it, where the
+    /// properties are linear ([(0, 1)] without stations): the Gauss rule on each is exact.
+    fn pieces(&self, e: usize) -> Vec<(f64, f64)> {
+        let h = self.h();
+        let (lo, hi) = (e as f64 * h, (e + 1) as f64 * h);
+        let mut cuts = vec![0.0];
+        for &(st, _) in &self.stations {
+            let xi = (st - lo) / h;
+            if st > lo && st < hi && xi > cuts[cuts.len() - 1] + 1e-12 && xi < 1.0 - 1e-12 {
+                cuts.push(xi);
+            }
+        }
+        cuts.push(1.0);
+        cuts.windows(2).map(|w| (w[0], w[1])).collect()
     }
 
     /// The flap's inertia about its hinge, M_ββ = ∫ I_β ds (0 without a free flap).
@@ -307,7 +357,7 @@ impl Beam {
             }
             for &(g, wt) in &GAUSS4 {
                 let st = lo + g * (hi - lo);
-                let section = self.section.lerp(&self.tip, st / self.length);
+                let section = self.section_at(st / self.length, st);
                 f(&section, wt * (hi - lo), e, (st / h - e as f64).clamp(0.0, 1.0));
             }
         }
@@ -322,7 +372,7 @@ impl Beam {
 
     /// Checks the sizes.
     pub fn validate(&self) -> Result<()> {
-        for s in [&self.section, &self.tip] {
+        for s in [&self.section, &self.tip].into_iter().chain(self.stations.iter().map(|(_, s)| s)) {
             for (name, v) in [
                 ("beam.mass", s.mass),
                 ("beam.inertia", s.inertia),
@@ -363,36 +413,39 @@ impl Beam {
         let mut m = Mat::<f64>::zeros(n, n);
         let mut k = Mat::<f64>::zeros(n, n);
         let h = self.h();
-        let uniform = self.section == self.tip;
+        let uniform = self.section == self.tip && self.stations.is_empty();
         for e in 0..self.elements {
             // Element dofs [w₁, w′₁, θ₁, w₂, w′₂, θ₂] → global index (node·3 + local) − 3.
             let dofs = [3 * e, 3 * e + 1, 3 * e + 2, 3 * e + 3, 3 * e + 4, 3 * e + 5];
             let mut me = [[0.0; 6]; 6];
             let mut ke = [[0.0; 6]; 6];
-            for &(xi, wt) in &GAUSS4 {
-                // The properties at this point (the root's, unchanged, for a uniform beam).
-                let local;
-                let s = if uniform {
-                    &self.section
-                } else {
-                    local = self.section.lerp(&self.tip, (e as f64 + xi) / self.elements as f64);
-                    &local
-                };
-                let (nw, _, ddw) = hermite(xi, h);
-                let nt = [1.0 - xi, xi];
-                let dnt = [-1.0 / h, 1.0 / h];
-                // Interpolation vectors over the 6 element dofs.
-                let w = [nw[0], nw[1], 0.0, nw[2], nw[3], 0.0];
-                let wdd = [ddw[0], ddw[1], 0.0, ddw[2], ddw[3], 0.0];
-                let t = [0.0, 0.0, nt[0], 0.0, 0.0, nt[1]];
-                let dt = [0.0, 0.0, dnt[0], 0.0, 0.0, dnt[1]];
-                for i in 0..6 {
-                    for j in 0..6 {
-                        me[i][j] += wt
-                            * h
-                            * (s.mass * w[i] * w[j] - s.unbalance * (w[i] * t[j] + t[i] * w[j])
-                                + s.inertia * t[i] * t[j]);
-                        ke[i][j] += wt * h * (s.ei * wdd[i] * wdd[j] + s.gj * dt[i] * dt[j]);
+            for (a, b) in self.pieces(e) {
+                for &(g, gw) in &GAUSS4 {
+                    let (xi, wt) = (a + g * (b - a), gw * (b - a));
+                    // The properties at this point (the root's, unchanged, for a uniform beam).
+                    let local;
+                    let s = if uniform {
+                        &self.section
+                    } else {
+                        local = self.section_at((e as f64 + xi) / self.elements as f64, (e as f64 + xi) * h);
+                        &local
+                    };
+                    let (nw, _, ddw) = hermite(xi, h);
+                    let nt = [1.0 - xi, xi];
+                    let dnt = [-1.0 / h, 1.0 / h];
+                    // Interpolation vectors over the 6 element dofs.
+                    let w = [nw[0], nw[1], 0.0, nw[2], nw[3], 0.0];
+                    let wdd = [ddw[0], ddw[1], 0.0, ddw[2], ddw[3], 0.0];
+                    let t = [0.0, 0.0, nt[0], 0.0, 0.0, nt[1]];
+                    let dt = [0.0, 0.0, dnt[0], 0.0, 0.0, dnt[1]];
+                    for i in 0..6 {
+                        for j in 0..6 {
+                            me[i][j] += wt
+                                * h
+                                * (s.mass * w[i] * w[j] - s.unbalance * (w[i] * t[j] + t[i] * w[j])
+                                    + s.inertia * t[i] * t[j]);
+                            ke[i][j] += wt * h * (s.ei * wdd[i] * wdd[j] + s.gj * dt[i] * dt[j]);
+                        }
                     }
                 }
             }
@@ -550,14 +603,17 @@ impl StructuralModes {
         let h = b.length / b.elements as f64;
         let mut out = [0.0; 3];
         for e in 0..b.elements {
-            for &(xi, wt) in &GAUSS4 {
-                let st = (e as f64 + xi) * h;
-                let sec = b.section.lerp(&b.tip, st / b.length);
-                let m = self.at(mode, st);
-                let vertical = sec.mass * m.w - sec.unbalance * m.theta;
-                out[0] += wt * h * vertical;
-                out[1] += wt * h * vertical * st;
-                out[2] += wt * h * (sec.inertia * m.theta - sec.unbalance * m.w);
+            for (lo, hi) in b.pieces(e) {
+                for &(g, gw) in &GAUSS4 {
+                    let (xi, wt) = (lo + g * (hi - lo), gw * (hi - lo));
+                    let st = (e as f64 + xi) * h;
+                    let sec = b.section_at(st / b.length, st);
+                    let m = self.at(mode, st);
+                    let vertical = sec.mass * m.w - sec.unbalance * m.theta;
+                    out[0] += wt * h * vertical;
+                    out[1] += wt * h * vertical * st;
+                    out[2] += wt * h * (sec.inertia * m.theta - sec.unbalance * m.w);
+                }
             }
         }
         for p in &b.masses {

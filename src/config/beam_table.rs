@@ -1,0 +1,206 @@
+//! The beam's section properties at stations along the span (docs/method.md §3.1), in
+//! Table 1 form: each row a station η of the exposed semispan and the ratios of EI, GJ, m
+//! and I_α there to the root's. The root's are Table 1's (σ, μ̃, r_α and x_α keep their
+//! meaning: they describe the root section, and ω_θ and σ ω_θ stay the uncoupled
+//! frequencies of the uniform beam of the root's properties); S_α follows m (x_α is the
+//! same at every station, as with `beam_taper`). The properties are linear between
+//! stations; two rows at one station make a step. A table replaces `beam_taper` (which
+//! must then be left at 1).
+//!
+//! The rows: at least two, the first at η = 0 with every ratio 1, the last at η = 1,
+//! stations not decreasing, no more than two rows at one station.
+
+use serde::{Deserialize, Serialize};
+use serde_json::Value;
+
+use super::table::{Column, Table};
+use crate::error::{short, Error, Result};
+
+/// One station's ratios to the root's properties.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct BeamStation {
+    /// η, the station as a fraction of the exposed semispan.
+    pub station: f64,
+    /// EI/EI_root.
+    pub ei: f64,
+    /// GJ/GJ_root.
+    pub gj: f64,
+    /// m/m_root (S_α in proportion).
+    pub mass: f64,
+    /// I_α/I_α,root.
+    pub inertia: f64,
+}
+
+/// The most rows.
+pub const MAX_ROWS: usize = 200;
+
+const fn ratio(
+    name: &'static str,
+    key: &'static str,
+    symbol: &'static str,
+    meaning: &'static str,
+    get: fn(&BeamStation) -> f64,
+    set: fn(&mut BeamStation, f64),
+) -> Column<BeamStation> {
+    Column { name, key, symbol, meaning, unit: "–", lo: 0.0, hi: 1000.0, open_lo: true, default: None, get, set }
+}
+
+/// The columns.
+pub const COLUMNS: [Column<BeamStation>; 5] = [
+    Column {
+        name: "station",
+        key: "beam_table.station",
+        symbol: "η",
+        meaning: "station of a row of the beam's table, as a fraction of the exposed semispan",
+        unit: "–",
+        lo: 0.0,
+        hi: 1.0,
+        open_lo: false,
+        default: None,
+        get: |r| r.station,
+        set: |r, v| r.station = v,
+    },
+    ratio(
+        "ei",
+        "beam_table.ei",
+        "EI/EI_{root}",
+        "bending stiffness at the station over the root's",
+        |r| r.ei,
+        |r, v| r.ei = v,
+    ),
+    ratio(
+        "gj",
+        "beam_table.gj",
+        "GJ/GJ_{root}",
+        "torsional stiffness at the station over the root's",
+        |r| r.gj,
+        |r, v| r.gj = v,
+    ),
+    ratio(
+        "mass",
+        "beam_table.mass",
+        "m/m_{root}",
+        "mass per length at the station over the root's",
+        |r| r.mass,
+        |r, v| r.mass = v,
+    ),
+    ratio(
+        "inertia",
+        "beam_table.inertia",
+        "I_α/I_{α,root}",
+        "pitch inertia per length at the station over the root's",
+        |r| r.inertia,
+        |r, v| r.inertia = v,
+    ),
+];
+
+/// The table.
+pub const TABLE: Table<BeamStation> = Table {
+    key: "beam_table",
+    max_rows: MAX_ROWS,
+    columns: &COLUMNS,
+    example: "[{\"station\": 0, \"ei\": 1, \"gj\": 1, \"mass\": 1, \"inertia\": 1}, {\"station\": 1, \"ei\": 0.5, \"gj\": 0.5, \"mass\": 0.7, \"inertia\": 0.5}]",
+    blank: || BeamStation { station: 0.0, ei: 1.0, gj: 1.0, mass: 1.0, inertia: 1.0 },
+};
+
+/// Every row's values outside their ranges, then the table's order and ends (module
+/// docs), and `beam_taper` beside a table.
+pub fn check(rows: &[BeamStation], taper_is_uniform: bool) -> Vec<Error> {
+    if rows.is_empty() {
+        return Vec::new();
+    }
+    let mut errors = TABLE.check(rows);
+    if !errors.is_empty() {
+        return errors;
+    }
+    if rows.len() < 2 {
+        errors.push(Error::invalid("beam_table", "1 row", "at least two rows: η = 0 (the root) and η = 1 (the tip)"));
+        return errors;
+    }
+    let first = rows[0];
+    if first.station != 0.0 || [first.ei, first.gj, first.mass, first.inertia] != [1.0; 4] {
+        errors.push(Error::invalid(
+            "beam_table.station",
+            format!(
+                "{} in row 0 (ratios {}, {}, {}, {})",
+                short(first.station),
+                first.ei,
+                first.gj,
+                first.mass,
+                first.inertia
+            ),
+            "a first row at η = 0 with every ratio 1: the root is Table 1's section",
+        ));
+    }
+    if rows[rows.len() - 1].station != 1.0 {
+        errors.push(Error::invalid(
+            "beam_table.station",
+            format!("{} in row {}", short(rows[rows.len() - 1].station), rows.len() - 1),
+            "a last row at η = 1 (the tip)",
+        ));
+    }
+    for i in 1..rows.len() {
+        if rows[i].station < rows[i - 1].station {
+            errors.push(Error::invalid(
+                "beam_table.station",
+                format!("{} in row {i} after {}", short(rows[i].station), short(rows[i - 1].station)),
+                "stations in increasing order (two rows at one station make a step)",
+            ));
+        } else if i >= 2 && rows[i].station == rows[i - 2].station {
+            errors.push(Error::invalid(
+                "beam_table.station",
+                format!("{} in rows {} to {i}", short(rows[i].station), i - 2),
+                "at most two rows at one station (a step)",
+            ));
+        }
+    }
+    if !taper_is_uniform {
+        errors.push(Error::invalid(
+            "beam_taper",
+            "a taper beside beam_table",
+            "beam_taper left at 1 with a beam_table (the table gives the tip's ratios)",
+        ));
+    }
+    errors
+}
+
+/// The type errors of a configuration's `beam_table` JSON value.
+pub fn check_json(v: &Value) -> Vec<Error> {
+    TABLE.check_json(v)
+}
+
+/// `--set beam_table=JSON` or `--set beam_table.N.column=V` ([`Table::set`]).
+pub fn set(rows: &mut Vec<BeamStation>, key: &str, text: &str) -> Result<()> {
+    TABLE.set(rows, key, text)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn row(station: f64, r: f64) -> BeamStation {
+        BeamStation { station, ei: r, gj: r, mass: r, inertia: r }
+    }
+
+    #[test]
+    fn the_table_s_order_and_ends_are_checked_by_row() {
+        assert!(check(&[row(0.0, 1.0), row(0.5, 0.8), row(0.5, 0.6), row(1.0, 0.5)], true).is_empty());
+        let text = |rows: &[BeamStation], uniform: bool| -> Vec<String> {
+            check(rows, uniform).iter().map(|e| e.to_string()).collect()
+        };
+        let e = text(&[row(0.0, 1.0), row(0.6, 1.0), row(0.4, 1.0), row(1.0, 1.0)], true);
+        assert!(e.len() == 1 && e[0].contains("0.4 in row 2 after 0.6"), "{e:?}");
+        let e = text(&[row(0.1, 0.9), row(1.0, 1.0)], true);
+        assert!(e[0].contains("a first row at η = 0"), "{e:?}");
+        let e = text(&[row(0.0, 1.0), row(0.5, 1.0), row(0.5, 1.0), row(0.5, 1.0), row(0.9, 1.0)], false);
+        assert!(
+            e.iter().any(|e| e.contains("at most two rows")) && e.iter().any(|e| e.contains("a last row")),
+            "{e:?}"
+        );
+        assert!(e.iter().any(|e| e.contains("beam_taper")), "{e:?}");
+        let e = text(&[row(0.0, 1.0), row(1.0, 0.0)], true);
+        assert!(e.len() == 4 && e[0].contains("beam_table.ei") && e[0].contains("row 1"), "{e:?}");
+        assert!(text(&[row(0.0, 1.0)], true)[0].contains("at least two rows"));
+    }
+}
