@@ -95,6 +95,10 @@ pub struct TurbulenceChannel {
     pub name: String,
     /// Its unit.
     pub unit: String,
+    /// With an SI reference: its SI unit and the factor that takes σ_y to it (Φ_y takes
+    /// its square; Ā per m/s is σ_y's factor over bω_θ).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub si: Option<crate::aeroelastic::response::SiScale>,
     /// σ_y.
     pub rms: f64,
     /// Ā = σ_y/σ_w, per bω_θ.
@@ -122,6 +126,26 @@ pub struct TurbulenceResponse {
     pub covered: f64,
     /// Every output's statistics.
     pub outputs: Vec<TurbulenceChannel>,
+    /// With an SI reference: the time scale 1/ω_θ in s and the speed scale bω_θ in m/s,
+    /// as a gust's record has them (the outputs' own factors are in theirs).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub si: Option<[f64; 2]>,
+}
+
+impl TurbulenceResponse {
+    /// The same with the SI scales of the reference `r`.
+    pub fn with_si(
+        mut self,
+        outputs: &[crate::aeroelastic::response::Output],
+        r: &crate::structure::air::SiReference,
+    ) -> Self {
+        for (c, o) in self.outputs.iter_mut().zip(outputs) {
+            let (unit, factor) = o.unit.si(r);
+            c.si = Some(crate::aeroelastic::response::SiScale { unit: unit.to_string(), factor });
+        }
+        self.si = Some([1.0 / r.omega_theta, r.speed_scale()]);
+        self
+    }
 }
 
 /// The statistics of `spec` at speed `u` (module docs): the responses of the flexible
@@ -148,6 +172,7 @@ pub fn turbulence(responses: &ResponseModel, spec: &TurbulenceSpec, u: f64, held
             TurbulenceChannel {
                 name: out.name.to_string(),
                 unit: out.unit.name().to_string(),
+                si: None,
                 rms,
                 a_bar: rms / spec.intensity,
                 crossings: if m0 > 0.0 { (m2 / m0).sqrt() / (2.0 * std::f64::consts::PI) } else { 0.0 },
@@ -155,7 +180,7 @@ pub fn turbulence(responses: &ResponseModel, spec: &TurbulenceSpec, u: f64, held
             }
         })
         .collect();
-    TurbulenceResponse { speed: u, turbulence: spec.clone(), held, k, gust_psd: gust, covered, outputs }
+    TurbulenceResponse { speed: u, turbulence: spec.clone(), held, k, gust_psd: gust, covered, outputs, si: None }
 }
 
 #[cfg(test)]
