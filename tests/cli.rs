@@ -1342,6 +1342,88 @@ fn study_gives_points_as_single_runs_and_its_series() {
     assert!(e.contains("`study.values`") && e.contains("MIN:MAX:N"), "{e}");
 }
 
+/// The texts of an SVG file, which is removed.
+fn svg_texts(file: &std::path::Path) -> (Vec<String>, String) {
+    let text = std::fs::read_to_string(file).expect("the SVG was written");
+    let _ = std::fs::remove_file(file);
+    let doc = parse_svg(&text);
+    (elements(&doc, "text").map(text_of).collect(), text)
+}
+
+/// A figure's text as the SVG holds it: the markup's subscripts are `<tspan>`s.
+fn shown(markup: &str) -> String {
+    markup.replace('_', "")
+}
+
+#[test]
+fn response_svgs_draw_the_outputs_asked_and_their_numbers() {
+    use bemrom::render::{number, output_label, unit_label};
+    // The Bode plot: a legend entry with its unit per the input's, a curve in gain and
+    // phase for each output asked, in the order asked.
+    let file = temp("frf.svg");
+    let flags = ["--output", "tip_twist", "--output", "lift_coefficient", "--points", "20", "--svg", path(&file)];
+    ok(&small_args("frf", &flags));
+    let (texts, svg) = svg_texts(&file);
+    for want in ["tip twist (rad per b·ωθ)", "CL (per b·ωθ)", "reduced frequency k = ωb/U"] {
+        assert!(texts.iter().any(|t| t == want), "{want} in {texts:?}");
+    }
+    let doc = parse_svg(&svg);
+    let curves = |i: usize| {
+        let colour = bemrom::render::plot::colour(i);
+        elements(&doc, "polyline").filter(|n| n.attribute("stroke") == Some(colour)).count()
+    };
+    assert!(curves(0) >= 3 && curves(1) >= 3 && curves(2) == 0, "{} {} {}", curves(0), curves(1), curves(2));
+    // The gust: a graph an output (the default four), each titled with its extremes, the
+    // JSON's peaks.
+    let file = temp("gust.svg");
+    let v = json(&small_args("gust", &["--svg", path(&file), "--format", "json"]));
+    let (texts, _) = svg_texts(&file);
+    for name in bemrom::render::DEFAULT_OUTPUTS {
+        let p = v["peaks"].as_array().unwrap().iter().find(|p| p["name"] == name).expect("its peak");
+        let title =
+            format!("{}: max {} at t = {}", output_label(name), number(f(&p["max"])), number(f(&p["max_time"])));
+        assert!(texts.iter().any(|t| t.starts_with(&shown(&title))), "{title} in {texts:?}");
+    }
+    // The spectra: the RMS in the legend, the JSON's.
+    let file = temp("psd.svg");
+    let v = json(&small_args("turbulence", &["--output", "root_shear", "--svg", path(&file), "--format", "json"]));
+    let (texts, _) = svg_texts(&file);
+    let c = v["outputs"].as_array().unwrap().iter().find(|c| c["name"] == "root_shear").unwrap();
+    let entry = format!("root shear: RMS {} {}", number(f(&c["rms"])), unit_label("rho*b^4*omega_theta^2"));
+    assert!(texts.iter().any(|t| t == &shown(&entry)), "{entry} in {texts:?}");
+    // A name no output has is refused before any work, a flap's on a wing without one
+    // once its responses are known; --output draws, so it needs --svg.
+    let e = fails(&small_args("gust", &["--output", "lift", "--svg", path(&temp("no.svg"))]));
+    assert!(e.contains("`output`") && e.contains("lift_coefficient"), "{e}");
+    let e = fails(&small_args("frf", &["--output", "hinge_moment", "--svg", path(&temp("no.svg"))]));
+    assert!(e.contains("`output`") && e.contains("\"hinge_moment\""), "{e}");
+    assert!(!temp("no.svg").exists());
+    let out = bemrom(&small_args("turbulence", &["--output", "root_shear"]));
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("--svg"));
+}
+
+#[test]
+fn turbulence_of_a_structure_in_si_units_has_its_scales() {
+    // As a gust's record: each output's SI unit and factor, the time and speed scales;
+    // the numbers themselves are the dimensionless run's.
+    let file = concat!(env!("CARGO_MANIFEST_DIR"), "/examples/tailplane.json");
+    let v = json(&small_args("turbulence", &["--structure", file, "--altitude", "3", "--format", "json"]));
+    let [seconds, speed] = [f(&v["si"][0]), f(&v["si"][1])];
+    let g = json(&small_args("gust", &["--structure", file, "--altitude", "3", "--format", "json"]));
+    same(seconds, f(&g["si"][0]), "1/ω_θ");
+    same(speed, f(&g["si"][1]), "bω_θ");
+    let units: Vec<&str> = v["outputs"].as_array().unwrap().iter().map(|c| c["si"]["unit"].as_str().unwrap()).collect();
+    assert_eq!(units, ["-", "-", "N", "N*m", "N*m", "m", "rad", "m/s^2"]);
+    for (c, o) in v["outputs"].as_array().unwrap().iter().zip(g["outputs"].as_array().unwrap()) {
+        same(f(&c["si"]["factor"]), f(&o["si"]["factor"]), "factor");
+    }
+    let svg = temp("psd-si.svg");
+    ok(&small_args("turbulence", &["--structure", file, "--altitude", "3", "--svg", path(&svg)]));
+    let (texts, _) = svg_texts(&svg);
+    assert!(texts.iter().any(|t| t == "frequency f (Hz)"), "{texts:?}");
+}
+
 // --- the work a run does once (src/audit.rs) ----------------------------------------------
 
 /// The counts of `bemrom args` with `BEMROM_AUDIT` set, from the `audit:` line it writes

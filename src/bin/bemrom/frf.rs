@@ -43,19 +43,35 @@ pub struct Flags {
     /// Hold the structure: the input's loads on the rigid wing alone.
     #[arg(long)]
     held: bool,
+    /// Also draw the gain and phase of the outputs against k to this SVG file.
+    #[arg(long)]
+    svg: Option<String>,
+    /// An output drawn in --svg, by its name in the text (repeatable; default
+    /// lift_coefficient, root_bending_moment, root_torque and tip_deflection).
+    #[arg(long = "output", value_name = "NAME", requires = "svg")]
+    outputs: Vec<String>,
 }
 
 pub fn run(flags: Flags, out: &mut dyn Write) -> Result<(), Errors> {
-    let Flags { common, input, speed, k_min, k_max, points, held } = flags;
+    let Flags { common, input, speed, k_min, k_max, points, held, svg, outputs } = flags;
     let input = match input {
         Input::Gust => ResponseInput::Gust,
         Input::Flap => ResponseInput::FlapCommand,
     };
     let spec = FrfSpec { input, speed, k_min, k_max, points, held };
-    let own = spec.check().err().unwrap_or_default();
+    let mut own = spec.check().err().unwrap_or_default();
+    own.extend(output::check_outputs(&outputs));
     let (case, format) = common.checked(&["text", "json", "csv"], own, Purpose::Flutter)?;
     let model = Model::build(&case, &mut |_| {})?;
     let r = bemrom::analysis::frequency_response(&model, &spec, &mut |_| {}).map_err(Errors)?;
+    if let Some(path) = &svg {
+        let names: Vec<&str> = r.outputs.iter().map(|o| o.name.as_str()).collect();
+        let to = if input == ResponseInput::Gust { "a gust" } else { "the flap's command" };
+        let title = format!("{}: the response to {to}", case.describe());
+        output::response_svg(path, &names, &outputs, |s| {
+            bemrom::render::bode_figure(&r, s, 1000.0, 640.0, Some(&title))
+        })?;
+    }
     match format.as_str() {
         "json" => output::json(out, &r)?,
         "csv" => write_csv(out, &r)?,

@@ -40,10 +40,17 @@ pub struct Flags {
     /// Hold the structure: the gust's loads on the rigid wing alone.
     #[arg(long)]
     held: bool,
+    /// Also draw the gust and the outputs' histories to this SVG file.
+    #[arg(long)]
+    svg: Option<String>,
+    /// An output drawn in --svg, by its name in the text (repeatable; default
+    /// lift_coefficient, root_bending_moment, root_torque and tip_deflection).
+    #[arg(long = "output", value_name = "NAME", requires = "svg")]
+    outputs: Vec<String>,
 }
 
 pub fn run(flags: Flags, out: &mut dyn Write) -> Result<(), Errors> {
-    let Flags { common, length, amplitude, profile, speed, held } = flags;
+    let Flags { common, length, amplitude, profile, speed, held, svg, outputs } = flags;
     let profile = match profile {
         Profile::OneMinusCosine => GustProfile::OneMinusCosine,
         Profile::Step => GustProfile::Step,
@@ -53,9 +60,19 @@ pub fn run(flags: Flags, out: &mut dyn Write) -> Result<(), Errors> {
     if let Some(e) = speed.and_then(|u| bemrom::aeroelastic::export::check_speed(u).err()) {
         own.push(e);
     }
+    own.extend(output::check_outputs(&outputs));
     let (case, format) = common.checked(&["text", "json", "csv"], own, Purpose::Flutter)?;
     let model = Model::build(&case, &mut |_| {})?;
     let r = bemrom::analysis::gust(&model, &spec, speed, &mut |_| {}).map_err(Errors)?;
+    if let Some(path) = &svg {
+        let names: Vec<&str> = r.outputs.iter().map(|o| o.name.as_str()).collect();
+        // A graph an output below the gust's.
+        let height = 200.0 + 190.0 * bemrom::render::select(&names, &outputs)?.len() as f64;
+        let title = case.describe();
+        output::response_svg(path, &names, &outputs, |s| {
+            bemrom::render::gust_figure(&r, s, 1000.0, height, Some(&title))
+        })?;
+    }
     match format.as_str() {
         "json" => output::json(out, &r)?,
         "csv" => write_csv(out, &r)?,

@@ -80,6 +80,27 @@ pub fn json<T: serde::Serialize + ?Sized>(out: &mut dyn Write, value: &T) -> io:
     writeln!(out, "{}", serde_json::to_string_pretty(value).expect("a result serialises"))
 }
 
+/// The errors of the outputs `--output` names (none when each is an output of a wing or
+/// of its free flap): checked before any work; whether the wing has the flap's is known
+/// once its responses are ([`response_svg`]).
+pub fn check_outputs(asked: &[String]) -> Vec<Error> {
+    use bemrom::aeroelastic::response::{FLAP_OUTPUTS, OUTPUTS};
+    let every: Vec<&str> = OUTPUTS.iter().chain(&FLAP_OUTPUTS).map(|o| o.name).collect();
+    bemrom::render::select(&every, asked).err().into_iter().collect()
+}
+
+/// Writes to `path` the SVG of the figure `draw` makes of the outputs `asked` (by name,
+/// of a result's `names`; none: the figures' default ones).
+pub fn response_svg(
+    path: &str,
+    names: &[&str],
+    asked: &[String],
+    draw: impl FnOnce(&[usize]) -> bemrom::render::Figure,
+) -> Result<(), Error> {
+    let selected = bemrom::render::select(names, asked)?;
+    file(path, bemrom::render::svg::to_svg(&draw(&selected)))
+}
+
 /// Writes a file the command was asked for (`--svg`, `--obj`, `--output`); its error
 /// names the path.
 pub fn file(path: &str, contents: impl AsRef<[u8]>) -> Result<(), Error> {

@@ -39,10 +39,17 @@ pub struct Flags {
     /// Hold the structure: the gust's loads on the rigid wing alone.
     #[arg(long)]
     held: bool,
+    /// Also draw the gust's and the outputs' spectra to this SVG file.
+    #[arg(long)]
+    svg: Option<String>,
+    /// An output drawn in --svg, by its name in the text (repeatable; default
+    /// lift_coefficient, root_bending_moment, root_torque and tip_deflection).
+    #[arg(long = "output", value_name = "NAME", requires = "svg")]
+    outputs: Vec<String>,
 }
 
 pub fn run(flags: Flags, out: &mut dyn Write) -> Result<(), Errors> {
-    let Flags { common, intensity, scale, spectrum, speed, held } = flags;
+    let Flags { common, intensity, scale, spectrum, speed, held, svg, outputs } = flags;
     let spectrum = match spectrum {
         Form::VonKarman => Spectrum::VonKarman,
         Form::Dryden => Spectrum::Dryden,
@@ -52,9 +59,22 @@ pub fn run(flags: Flags, out: &mut dyn Write) -> Result<(), Errors> {
     if let Some(e) = speed.and_then(|u| bemrom::aeroelastic::export::check_speed(u).err()) {
         own.push(e);
     }
+    own.extend(output::check_outputs(&outputs));
     let (case, format) = common.checked(&["text", "json", "csv"], own, Purpose::Flutter)?;
     let model = Model::build(&case, &mut |_| {})?;
     let r = bemrom::analysis::turbulence(&model, &spec, speed, held, &mut |_| {}).map_err(Errors)?;
+    // A wing in SI units: each output's SI scale, as a gust's has.
+    let r = match case.si() {
+        Some(reference) => r.with_si(&model.response_model().outputs(), reference),
+        None => r,
+    };
+    if let Some(path) = &svg {
+        let names: Vec<&str> = r.outputs.iter().map(|o| o.name.as_str()).collect();
+        let title = case.describe();
+        output::response_svg(path, &names, &outputs, |s| {
+            bemrom::render::psd_figure(&r, s, 1000.0, 640.0, Some(&title))
+        })?;
+    }
     match format.as_str() {
         "json" => output::json(out, &r)?,
         "csv" => {
