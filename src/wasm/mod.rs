@@ -324,18 +324,39 @@ impl JsModel {
         to_js(&self.inner.time_response(&from_js(&spec, "spec")?).map_err(|e| js_errors(&e))?)
     }
 
-    /// `model.frequencyResponse(spec)`: every output's response to a gust or to the
-    /// flap's command, full order.
+    /// `model.frequencyResponse(spec, reference)`: every output's response to a gust or
+    /// to the flap's command, full order; with the SI scales of `reference`.
     #[wasm_bindgen(js_name = frequencyResponse)]
-    pub fn frequency_response(&self, spec: JsValue) -> Reply {
-        let spec = from_js(&spec, "spec")?;
-        to_js(&crate::analysis::frequency_response(&self.inner, &spec, &mut |_| {}).map_err(|e| js_errors(&e))?)
+    pub fn frequency_response(&self, spec: JsValue, reference: JsValue) -> Reply {
+        let (spec, reference) = (from_js(&spec, "spec")?, reference_from_js(&reference)?);
+        let r = crate::analysis::frequency_response(&self.inner, &spec, &mut |_| {}).map_err(|e| js_errors(&e))?;
+        to_js(&match reference {
+            Some(si) => r.with_si(&self.inner.response_model().outputs(), &si),
+            None => r,
+        })
     }
 
-    /// `model.gust(spec, speed)`: a discrete gust's time histories and peaks.
-    pub fn gust(&self, spec: JsValue, speed: Option<f64>) -> Reply {
-        let spec = from_js(&spec, "spec")?;
-        to_js(&crate::analysis::gust(&self.inner, &spec, speed, &mut |_| {}).map_err(|e| js_errors(&e))?)
+    /// `model.gust(spec, speed, reference)`: a discrete gust's time histories and peaks;
+    /// with the SI scales of `reference`.
+    pub fn gust(&self, spec: JsValue, speed: Option<f64>, reference: JsValue) -> Reply {
+        let (spec, reference) = (from_js(&spec, "spec")?, reference_from_js(&reference)?);
+        let r = crate::analysis::gust(&self.inner, &spec, speed, &mut |_| {}).map_err(|e| js_errors(&e))?;
+        to_js(&match reference {
+            Some(si) => r.with_si(&self.inner.response_model().outputs(), &si),
+            None => r,
+        })
+    }
+
+    /// `model.turbulence(spec, speed, held, reference)`: continuous turbulence's RMS,
+    /// Ā, N₀ and spectra; with the SI scales of `reference`.
+    pub fn turbulence(&self, spec: JsValue, speed: Option<f64>, held: Option<bool>, reference: JsValue) -> Reply {
+        let (spec, reference) = (from_js(&spec, "spec")?, reference_from_js(&reference)?);
+        let held = held.unwrap_or(false);
+        let r = crate::analysis::turbulence(&self.inner, &spec, speed, held, &mut |_| {}).map_err(|e| js_errors(&e))?;
+        to_js(&match reference {
+            Some(si) => r.with_si(&self.inner.response_model().outputs(), &si),
+            None => r,
+        })
     }
 
     /// `model.stateSpace(speed)`: the aeroelastic system as a state space.
@@ -427,6 +448,47 @@ pub fn study_csv(result: JsValue) -> Result<String, JsValue> {
 thread_local! {
     /// What `drawPlots` painted last.
     static LAST_PLOTS: RefCell<Option<Drawn>> = const { RefCell::new(None) };
+}
+
+/// An SI reference (`structureConfig`'s, `siConfig`'s), checked; `undefined` or `null`:
+/// none.
+fn reference_from_js(value: &JsValue) -> Result<Option<SiReference>, JsValue> {
+    let reference: Option<SiReference> = from_js(value, "reference")?;
+    if let Some(r) = &reference {
+        r.validate()?;
+    }
+    Ok(reference)
+}
+
+/// The outputs `names` (an array of output names; `undefined` or `null`: the figures'
+/// default ones) of a result whose outputs are `available`.
+fn outputs_from_js(names: &JsValue, available: Vec<&str>) -> Result<Vec<usize>, JsValue> {
+    let names: Option<Vec<String>> = from_js(names, "outputs")?;
+    Ok(crate::render::select(&available, &names.unwrap_or_default())?)
+}
+
+/// `drawGust(canvas, response, outputs)`: a gust's histories.
+#[wasm_bindgen(js_name = drawGust, skip_typescript)]
+pub fn draw_gust(canvas: &HtmlCanvasElement, response: JsValue, outputs: JsValue) -> Result<(), JsValue> {
+    let r: crate::aeroelastic::gust::GustResponse = from_js(&response, "response")?;
+    let chosen = outputs_from_js(&outputs, r.outputs.iter().map(|o| o.name.as_str()).collect())?;
+    canvas::draw(canvas, |w, h| crate::render::gust_figure(&r, &chosen, w, h, None))
+}
+
+/// `drawBode(canvas, response, outputs)`: a frequency response's gain and phase.
+#[wasm_bindgen(js_name = drawBode, skip_typescript)]
+pub fn draw_bode(canvas: &HtmlCanvasElement, response: JsValue, outputs: JsValue) -> Result<(), JsValue> {
+    let r: crate::aeroelastic::response::FrequencyResponse = from_js(&response, "response")?;
+    let chosen = outputs_from_js(&outputs, r.outputs.iter().map(|o| o.name.as_str()).collect())?;
+    canvas::draw(canvas, |w, h| crate::render::bode_figure(&r, &chosen, w, h, None))
+}
+
+/// `drawPsd(canvas, response, outputs)`: turbulence's spectra.
+#[wasm_bindgen(js_name = drawPsd, skip_typescript)]
+pub fn draw_psd(canvas: &HtmlCanvasElement, response: JsValue, outputs: JsValue) -> Result<(), JsValue> {
+    let r: crate::aeroelastic::turbulence::TurbulenceResponse = from_js(&response, "response")?;
+    let chosen = outputs_from_js(&outputs, r.outputs.iter().map(|o| o.name.as_str()).collect())?;
+    canvas::draw(canvas, |w, h| crate::render::psd_figure(&r, &chosen, w, h, None))
 }
 
 /// A typed-array property of what `meshPanels` or `Model.root` returns, copied once.
