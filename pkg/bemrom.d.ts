@@ -183,6 +183,17 @@ export interface BemromGustResponse {
     /** With a structure in SI units: [1/ω_θ in s, bω_θ in m/s]. */
     si?: [number, number];
 }
+/** What Model.turbulence takes: the spectrum, σ_w (bω_θ) and the scale L (b). */
+export interface BemromTurbulenceSpec { spectrum?: "von-karman" | "dryden"; intensity?: number; scale?: number }
+/** What Model.turbulence returns: per output σ_y, Ā = σ_y/σ_w, N₀ (per 1/ω_θ) and its
+ *  spectrum Φ_y at each k (per unit Ω = k/b), the gust's Φ_w, and the share of σ_w² the
+ *  grid of k holds. */
+export interface BemromTurbulenceResponse {
+    speed: number; turbulence: BemromTurbulenceSpec; held: boolean; k: number[]; gust_psd: number[]; covered: number;
+    outputs: { name: string; unit: string; rms: number; a_bar: number; crossings: number; psd: number[]; si?: { unit: string; factor: number } }[];
+    /** With a reference: [1/ω_θ in s, bω_θ in m/s]. */
+    si?: [number, number];
+}
 /** Curves drawn dashed/lighter under the analysis by drawPlots. */
 /** With a feedback law: the open loop's flutter point, divergence and branches. */
 export interface BemromOpenLoop {
@@ -281,7 +292,8 @@ export interface BemromStudyResult {
  * `analyze(config?)` sweeps (after an update that redoes only what the changed fields
  * need: `timings` lists the stages that ran), `root(speed, branch, options?)` gives
  * the motion and pressure of one root, `timeResponse(spec)` the free response,
- * `frequencyResponse(spec)` and `gust(spec, speed)` the responses to a gust or a flap command,
+ * `frequencyResponse(spec, reference?)`, `gust(spec, speed, reference?)` and
+ * `turbulence(spec, speed, held, reference?)` the responses to a gust, a flap command and turbulence,
  * `stateSpace(speed)` the system, `studyPoint(point)` a study's point, and `free()`
  * releases it. The one-shot `analyze` is `Model.build(c).analyze()`.
  */
@@ -327,12 +339,21 @@ export class Model {
      * and torque, the tip's motion, a flap's angle and hinge moment) to a vertical gust
      * or to the flap's command, from the full-order aerodynamics.
      */
-    frequencyResponse(spec: BemromFrfSpec): BemromFrequencyResponse;
+    frequencyResponse(spec: BemromFrfSpec, reference: BemromSiReference | null | undefined): BemromFrequencyResponse;
     /**
      * A discrete gust's (1-cos or step) time histories of the same outputs and their
-     * peaks at `speed` (default 0.8 U_F), below the flutter speed.
+     * peaks at `speed` (default 0.8 U_F), below the flutter speed. With a `reference`
+     * (a wing in SI units: structureConfig's, siConfig's) each output carries its SI
+     * unit and factor and the record its time and speed scales, as frequencyResponse's
+     * and turbulence's do.
      */
-    gust(spec: BemromGustSpec, speed: number | undefined): BemromGustResponse;
+    gust(spec: BemromGustSpec, speed: number | undefined, reference: BemromSiReference | null | undefined): BemromGustResponse;
+    /**
+     * Continuous turbulence (von Kármán or Dryden) at `speed` (default 0.8 U_F), below
+     * the flutter speed, the structure `held` or free (the default): every output's
+     * RMS, Ā, N₀ and spectrum.
+     */
+    turbulence(spec: BemromTurbulenceSpec, speed: number | undefined, held: boolean | undefined, reference: BemromSiReference | null | undefined): BemromTurbulenceResponse;
     /**
      * The aeroelastic system at `speed` (U/(bω_θ), in (0, 1000]) as `stateSpace` gives
      * it, from this model: no rebuild.
@@ -409,6 +430,29 @@ export function drawPlots(canvas: HTMLCanvasElement, analysis: BemromAnalysis, o
  * `root.section_flap`) the flap turning about its hinge.
  */
 export function drawSection(canvas: HTMLCanvasElement, root: BemromRoot, options: { phase?: number; scale?: number; thickness?: number; elastic_axis?: number; section?: boolean } | undefined): void;
+
+/**
+ * Draws a frequency response (what `Model.frequencyResponse` returns): gain and phase
+ * against k on logarithmic axes, a curve for each of `outputs` (their names; default
+ * lift_coefficient, root_bending_moment, root_torque, tip_deflection) with its unit
+ * in the legend; in SI units with a reference. Throws an error of `output` for a name
+ * the response has not.
+ */
+export function drawBode(canvas: HTMLCanvasElement, response: BemromFrequencyResponse, outputs: string[] | null | undefined): void;
+
+/**
+ * Draws a discrete gust (what `Model.gust` returns): the gust's velocity, then a graph
+ * for each of `outputs` (as drawBode's) with its extremes marked; time in s with a
+ * reference.
+ */
+export function drawGust(canvas: HTMLCanvasElement, response: BemromGustResponse, outputs: string[] | null | undefined): void;
+
+/**
+ * Draws turbulence's spectra (what `Model.turbulence` returns): the gust's Φ_w, and
+ * those of `outputs` (as drawBode's) with their RMS in the legend, against k, or per
+ * Hz against the frequency with a reference.
+ */
+export function drawPsd(canvas: HTMLCanvasElement, response: BemromTurbulenceResponse, outputs: string[] | null | undefined): void;
 
 /**
  * Draws a parameter study (what `studyResult` returns): U_F and U_D, and ω_F, against
@@ -566,9 +610,12 @@ export interface InitOutput {
     readonly branchesCsv: (a: any) => [number, number, number, number];
     readonly configSchema: () => [number, number, number];
     readonly defaultConfig: () => [number, number, number];
+    readonly drawBode: (a: any, b: any, c: any) => [number, number];
+    readonly drawGust: (a: any, b: any, c: any) => [number, number];
     readonly drawMesh: (a: any, b: any) => [number, number];
     readonly drawMode: (a: any, b: any, c: any, d: any) => [number, number];
     readonly drawPlots: (a: any, b: any, c: any) => [number, number];
+    readonly drawPsd: (a: any, b: any, c: any) => [number, number];
     readonly drawSection: (a: any, b: any, c: any) => [number, number];
     readonly drawStudy: (a: any, b: any) => [number, number];
     readonly drawTimeResponse: (a: any, b: any) => [number, number];
@@ -579,12 +626,13 @@ export interface InitOutput {
     readonly model_analyze: (a: number, b: any, c: number) => [number, number, number];
     readonly model_build: (a: any, b: number) => [number, number, number];
     readonly model_config: (a: number) => [number, number, number];
-    readonly model_frequencyResponse: (a: number, b: any) => [number, number, number];
-    readonly model_gust: (a: number, b: any, c: number, d: number) => [number, number, number];
+    readonly model_frequencyResponse: (a: number, b: any, c: any) => [number, number, number];
+    readonly model_gust: (a: number, b: any, c: number, d: number, e: any) => [number, number, number];
     readonly model_root: (a: number, b: number, c: number, d: any) => [number, number, number];
     readonly model_stateSpace: (a: number, b: number) => [number, number, number];
     readonly model_studyPoint: (a: number, b: any) => [number, number, number];
     readonly model_timeResponse: (a: number, b: any) => [number, number, number];
+    readonly model_turbulence: (a: number, b: any, c: number, d: number, e: number, f: any) => [number, number, number];
     readonly refinedConfigs: (a: any) => [number, number, number];
     readonly siConfig: (a: any, b: any) => [number, number, number];
     readonly siForm: (a: any, b: any, c: any) => [number, number, number];

@@ -58,26 +58,29 @@ export class Model {
         return takeFromExternrefTable0(ret[0]);
     }
     /**
-     * `model.frequencyResponse(spec)`: every output's response to a gust or to the
-     * flap's command, full order.
+     * `model.frequencyResponse(spec, reference)`: every output's response to a gust or
+     * to the flap's command, full order; with the SI scales of `reference`.
      * @param {any} spec
+     * @param {any} reference
      * @returns {any}
      */
-    frequencyResponse(spec) {
-        const ret = wasm.model_frequencyResponse(this.__wbg_ptr, spec);
+    frequencyResponse(spec, reference) {
+        const ret = wasm.model_frequencyResponse(this.__wbg_ptr, spec, reference);
         if (ret[2]) {
             throw takeFromExternrefTable0(ret[1]);
         }
         return takeFromExternrefTable0(ret[0]);
     }
     /**
-     * `model.gust(spec, speed)`: a discrete gust's time histories and peaks.
+     * `model.gust(spec, speed, reference)`: a discrete gust's time histories and peaks;
+     * with the SI scales of `reference`.
      * @param {any} spec
-     * @param {number | null} [speed]
+     * @param {number | null | undefined} speed
+     * @param {any} reference
      * @returns {any}
      */
-    gust(spec, speed) {
-        const ret = wasm.model_gust(this.__wbg_ptr, spec, !isLikeNone(speed), isLikeNone(speed) ? 0 : speed);
+    gust(spec, speed, reference) {
+        const ret = wasm.model_gust(this.__wbg_ptr, spec, !isLikeNone(speed), isLikeNone(speed) ? 0 : speed, reference);
         if (ret[2]) {
             throw takeFromExternrefTable0(ret[1]);
         }
@@ -128,6 +131,22 @@ export class Model {
      */
     timeResponse(spec) {
         const ret = wasm.model_timeResponse(this.__wbg_ptr, spec);
+        if (ret[2]) {
+            throw takeFromExternrefTable0(ret[1]);
+        }
+        return takeFromExternrefTable0(ret[0]);
+    }
+    /**
+     * `model.turbulence(spec, speed, held, reference)`: continuous turbulence's RMS,
+     * Ā, N₀ and spectra; with the SI scales of `reference`.
+     * @param {any} spec
+     * @param {number | null | undefined} speed
+     * @param {boolean | null | undefined} held
+     * @param {any} reference
+     * @returns {any}
+     */
+    turbulence(spec, speed, held, reference) {
+        const ret = wasm.model_turbulence(this.__wbg_ptr, spec, !isLikeNone(speed), isLikeNone(speed) ? 0 : speed, isLikeNone(held) ? 0xFFFFFF : held ? 1 : 0, reference);
         if (ret[2]) {
             throw takeFromExternrefTable0(ret[1]);
         }
@@ -199,6 +218,32 @@ export function defaultConfig() {
 }
 
 /**
+ * `drawBode(canvas, response, outputs)`: a frequency response's gain and phase.
+ * @param {HTMLCanvasElement} canvas
+ * @param {any} response
+ * @param {any} outputs
+ */
+export function drawBode(canvas, response, outputs) {
+    const ret = wasm.drawBode(canvas, response, outputs);
+    if (ret[1]) {
+        throw takeFromExternrefTable0(ret[0]);
+    }
+}
+
+/**
+ * `drawGust(canvas, response, outputs)`: a gust's histories.
+ * @param {HTMLCanvasElement} canvas
+ * @param {any} response
+ * @param {any} outputs
+ */
+export function drawGust(canvas, response, outputs) {
+    const ret = wasm.drawGust(canvas, response, outputs);
+    if (ret[1]) {
+        throw takeFromExternrefTable0(ret[0]);
+    }
+}
+
+/**
  * `drawMesh(canvas, mesh)`: the panels of `meshPanels`, and its flap (absent or null:
  * none).
  * @param {HTMLCanvasElement} canvas
@@ -233,6 +278,19 @@ export function drawMode(canvas, mesh, root, options) {
  */
 export function drawPlots(canvas, analysis, overlays) {
     const ret = wasm.drawPlots(canvas, analysis, overlays);
+    if (ret[1]) {
+        throw takeFromExternrefTable0(ret[0]);
+    }
+}
+
+/**
+ * `drawPsd(canvas, response, outputs)`: turbulence's spectra.
+ * @param {HTMLCanvasElement} canvas
+ * @param {any} response
+ * @param {any} outputs
+ */
+export function drawPsd(canvas, response, outputs) {
+    const ret = wasm.drawPsd(canvas, response, outputs);
     if (ret[1]) {
         throw takeFromExternrefTable0(ret[0]);
     }
