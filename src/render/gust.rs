@@ -668,7 +668,7 @@ mod tests {
     /// A decaying oscillation after a 1-cos gust of H = 10 b at U = 2, each output its
     /// own size.
     fn gust() -> GustResponse {
-        let spec = GustSpec { profile: GustProfile::OneMinusCosine, length: 10.0, amplitude: 1.0, held: false };
+        let spec = GustSpec { profile: GustProfile::OneMinusCosine, length: 10.0, ..GustSpec::default() };
         let time: Vec<f64> = (0..400).map(|i| 0.25 * i as f64).collect();
         let outputs: Vec<GustChannel> = (0..3)
             .map(|o| GustChannel {
