@@ -1384,6 +1384,15 @@ fn response_svgs_draw_the_outputs_asked_and_their_numbers() {
             format!("{}: max {} at t = {}", output_label(name), number(f(&p["max"])), number(f(&p["max_time"])));
         assert!(texts.iter().any(|t| t.starts_with(&shown(&title))), "{title} in {texts:?}");
     }
+    // The tuned gust: the peaks against H, each graph titled with its critical H.
+    let file = temp("tuned.svg");
+    let flags = ["--tuned", "--lengths", "5:30:4", "--output", "root_torque", "--svg", path(&file), "--format", "json"];
+    let v = json(&small_args("gust", &flags));
+    let (texts, _) = svg_texts(&file);
+    let c = v["outputs"].as_array().unwrap().iter().find(|c| c["name"] == "root_torque").unwrap();
+    let title = format!("root torque: tuned H = {} b", number(f(&c["critical_length"])));
+    assert!(texts.iter().any(|t| t.starts_with(&title)), "{title} in {texts:?}");
+    assert!(texts.iter().any(|t| t == "gradient distance H (b)"), "{texts:?}");
     // The spectra: the RMS in the legend, the JSON's.
     let file = temp("psd.svg");
     let v = json(&small_args("turbulence", &["--output", "root_shear", "--svg", path(&file), "--format", "json"]));

@@ -1,7 +1,8 @@
 //! The figures of the responses to gusts (docs/method.md §3.12): a discrete gust's time
 //! histories ([`gust_figure`]), the frequency response as a Bode plot ([`bode_figure`])
-//! and continuous turbulence's spectra ([`psd_figure`]), for the CLI's `gust`, `frf` and
-//! `turbulence --svg` and the page's gust view.
+//! continuous turbulence's spectra ([`psd_figure`]) and the peaks of a tuned-gust sweep
+//! ([`tuned_figure`]), for the CLI's `gust`, `frf`, `turbulence` and `gust --tuned`
+//! `--svg` and the page's gust view.
 //!
 //! Each builder draws the outputs `selected` (indices into the result's `outputs`, as
 //! [`select`] makes them from names; an index out of range is skipped) and reads a
@@ -13,7 +14,7 @@
 use super::figure::{clip_polyline, minus, text_width, Anchor, Figure, Primitive, Shape, Stroke, Text};
 use super::graphs::{border, title_row, Frame};
 use super::plot::{colour, data_range, nice_step, nice_ticks, tick_label, AXIS, GRID, INK, MUTED};
-use crate::aeroelastic::gust::GustResponse;
+use crate::aeroelastic::gust::{GustResponse, TunedGust};
 use crate::aeroelastic::response::{FrequencyResponse, SiScale};
 use crate::aeroelastic::turbulence::{Spectrum, TurbulenceResponse};
 use crate::error::{quoted, Error};
@@ -655,10 +656,131 @@ pub fn psd_figure(r: &TurbulenceResponse, selected: &[usize], width: f64, height
     fig
 }
 
+/// A tuned-gust sweep: each selected output's peaks, its largest value (solid) and the
+/// size of its smallest (dashed), against the gradient distance H, the critical H (the
+/// largest |value|'s) marked and given in the graph's title; above them the gust's
+/// velocity against H when a rule makes it vary. H in b (m), W in bω_θ (m/s) for a wing
+/// in SI units.
+pub fn tuned_figure(r: &TunedGust, selected: &[usize], width: f64, height: f64, title: Option<&str>) -> Figure {
+    let mut fig = Figure::new(width, height);
+    let top = title_row(&mut fig, title);
+    let chosen: Vec<usize> = selected.iter().copied().filter(|&i| i < r.outputs.len()).collect();
+    if r.lengths.is_empty() {
+        fig.text(Text::new("no sweep to draw", 0.5 * width, 0.5 * height, 13.0, Anchor::Middle, "#666"));
+        return fig;
+    }
+    let [seconds, speed] = r.si.unwrap_or([1.0, 1.0]);
+    let si = r.si.is_some();
+    let metres = speed * seconds; // b in m: (bω_θ)(1/ω_θ)
+    let hs: Vec<f64> = r.lengths.iter().map(|h| h * metres).collect();
+    let x = Axis::linear(data_range(hs.iter(), false, 0.03));
+    let (h_unit, w_unit) = if si { ("m", "m/s") } else { ("b", "bω_θ") };
+    let xlabel = format!("gradient distance H ({h_unit})");
+    let (w_lo, w_hi) = r.amplitudes.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), w| (a.min(*w), b.max(*w)));
+    let varies = w_hi - w_lo > 1e-9 * w_hi.abs().max(1e-300);
+    let entries = [
+        (Stroke::solid(INK, 1.8), "largest value (max)".to_string()),
+        (Stroke::solid(INK, 1.6).dashed(&[6.0, 4.0]), "size of the smallest, |min|".to_string()),
+    ];
+    let legend_h = legend(&mut fig, &entries, top + 2.0);
+    let weights: Vec<f64> = varies.then_some(0.6).into_iter().chain(chosen.iter().map(|_| 1.0)).collect();
+    let total: f64 = weights.iter().sum::<f64>().max(1.0);
+    let room = height - top - legend_h - BOTTOM - weights.len() as f64 * (HEADING + 8.0);
+    let mut y = top + legend_h + HEADING + 4.0;
+    let held = if r.gust.held { ", structure held" } else { "" };
+    let at_speed = if si {
+        format!("U = {} m/s{held}", number(r.speed * speed))
+    } else {
+        format!("U = {} bω_θ{held}", number(r.speed))
+    };
+    let mut row = 0;
+    if varies {
+        let h = (room * 0.6 / total).max(20.0);
+        let ws: Vec<f64> = r.amplitudes.iter().map(|w| w * speed).collect();
+        let g = Graph::new(LEFT, y, width - LEFT - RIGHT, h, x, Axis::linear(data_range(ws.iter(), true, 0.08)));
+        let last = chosen.is_empty();
+        g.axes(&mut fig, last.then_some(xlabel.as_str()), w_unit, &format!("the rule's gust velocity W at {at_speed}"));
+        fig.push(Primitive::BeginClip(g.frame.rect()));
+        g.curve(&mut fig, &hs, &ws, &Stroke::solid("#555", 1.8), &|_| false);
+        fig.push(Primitive::EndClip);
+        border(&mut fig, &g.frame);
+        y += h + HEADING + 8.0;
+        row += 1;
+    }
+    for (n, &i) in chosen.iter().enumerate() {
+        let c = &r.outputs[i];
+        let last = row + 1 == weights.len();
+        let h = (room / total).max(20.0);
+        let (factor, unit) = scale_of(c.si.as_ref(), &c.unit);
+        let max: Vec<f64> = c.max.iter().map(|v| v * factor).collect();
+        let min: Vec<f64> = c.min.iter().map(|v| (v * factor).abs()).collect();
+        let largest = max.iter().chain(&min).fold(0.0f64, |m, v| m.max(v.abs()));
+        let power = engineering_power(largest);
+        let shown = 10f64.powi(-power);
+        let (max, min): (Vec<f64>, Vec<f64>) =
+            (max.iter().map(|v| v * shown).collect(), min.iter().map(|v| v * shown).collect());
+        let g = Graph::new(
+            LEFT,
+            y,
+            width - LEFT - RIGHT,
+            h,
+            x,
+            Axis::linear(data_range(max.iter().chain(&min), true, 0.08)),
+        );
+        let name = output_label(&c.name);
+        // The critical H: the sweep's length nearest the core's (it is one of them).
+        let k = (0..r.lengths.len())
+            .min_by(|&a, &b| {
+                (r.lengths[a] - c.critical_length).abs().total_cmp(&(r.lengths[b] - c.critical_length).abs())
+            })
+            .unwrap_or(0);
+        let worst = if c.max[k].abs() >= c.min[k].abs() { c.max[k] } else { c.min[k] };
+        let heading = format!(
+            "{name}: tuned H = {} {h_unit}, {} {}{}",
+            number(c.critical_length * metres),
+            if worst >= 0.0 { "max" } else { "min" },
+            number(worst * factor),
+            if unit_label(unit).is_empty() { String::new() } else { format!(" {}", unit_label(unit)) },
+        );
+        let heading = if row == 0 { format!("{heading} ({at_speed})") } else { heading };
+        let full = axis_label(&name, unit, power);
+        let ylabel =
+            if text_width(&super::figure::spans(&full), 12.0, false) <= h { full } else { axis_label("", unit, power) };
+        g.axes(&mut fig, last.then_some(xlabel.as_str()), &ylabel, &heading);
+        fig.push(Primitive::BeginClip(g.frame.rect()));
+        let cx = g.frame.sx(hs[k]).round() + 0.5;
+        fig.line(
+            vec![[cx, g.frame.top], [cx, g.frame.top + g.frame.height]],
+            Stroke::solid("#000", 1.0).dashed(&[3.0, 3.0]).alpha(0.5),
+        );
+        g.curve(&mut fig, &hs, &max, &pen(n), &|_| false);
+        g.curve(&mut fig, &hs, &min, &pen(n).dashed(&[6.0, 4.0]), &|_| false);
+        for (j, (a, b)) in max.iter().zip(&min).enumerate() {
+            for v in [a, b] {
+                if let Some([px, py]) = g.point(hs[j], *v) {
+                    fig.push(Primitive::Rect {
+                        rect: [px - 2.0, py - 2.0, 4.0, 4.0],
+                        fill: Some(super::figure::Fill::solid(colour(n))),
+                        stroke: None,
+                    });
+                }
+            }
+        }
+        fig.push(Primitive::EndClip);
+        if let Some([px, py]) = g.point(hs[k], worst.abs() * factor * shown) {
+            fig.push(Primitive::Marker { x: px, y: py, shape: Shape::Circle, size: 4.5 });
+        }
+        border(&mut fig, &g.frame);
+        y += h + HEADING + 8.0;
+        row += 1;
+    }
+    fig
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::aeroelastic::gust::{GustChannel, GustProfile, GustSpec, Peak};
+    use crate::aeroelastic::gust::{GustChannel, GustProfile, GustSpec, Peak, TunedChannel};
     use crate::aeroelastic::response::ResponseChannel;
     use crate::aeroelastic::turbulence::{TurbulenceChannel, TurbulenceSpec};
 
@@ -751,6 +873,39 @@ mod tests {
             })
             .collect();
         TurbulenceResponse { speed: 2.0, turbulence: spec, held: false, k, gust_psd, covered: 0.996, outputs, si: None }
+    }
+
+    /// A sweep of H = 2 … 24 b whose bending peaks at H = 10 b and whose twist's
+    /// smallest value is the larger in size; a rule's W growing with H.
+    fn tuned() -> TunedGust {
+        let lengths: Vec<f64> = (0..12).map(|i| 2.0 + 2.0 * i as f64).collect();
+        let channel = |o: usize, max: Vec<f64>, min: Vec<f64>, critical: f64| TunedChannel {
+            name: NAMES[o].into(),
+            unit: UNITS[o].into(),
+            si: None,
+            max,
+            min,
+            critical_length: critical,
+        };
+        let bump = |h: f64| 100.0 * (-((h - 10.0) / 6.0).powi(2)).exp();
+        let outputs = vec![
+            channel(0, lengths.iter().map(|h| 1.0 + 0.01 * h).collect(), vec![-0.1; 12], 24.0),
+            channel(
+                1,
+                lengths.iter().map(|&h| bump(h)).collect(),
+                lengths.iter().map(|&h| -0.3 * bump(h)).collect(),
+                10.0,
+            ),
+            channel(2, vec![0.1; 12], lengths.iter().map(|h| -0.01 * h).collect(), 24.0),
+        ];
+        TunedGust {
+            speed: 2.0,
+            gust: GustSpec::default(),
+            amplitudes: lengths.iter().map(|h| 0.5 * (h / 24.0).powf(1.0 / 6.0)).collect(),
+            lengths,
+            outputs,
+            si: None,
+        }
     }
 
     fn inside(fig: &Figure) {
@@ -902,12 +1057,54 @@ mod tests {
     }
 
     #[test]
+    fn the_tuned_gust_s_peaks_are_drawn_against_h_with_the_critical_h_marked() {
+        let r = tuned();
+        let fig = tuned_figure(&r, &[1, 2], 1000.0, 700.0, Some("wing"));
+        inside(&fig);
+        let t = texts(&fig);
+        assert!(t.iter().any(|s| s == "root bending moment: tuned H = 10.00 b, max 100.0 ρ·b⁵·ωθ²"), "{t:?}");
+        assert!(t.iter().any(|s| s == "tip twist: tuned H = 24.00 b, min −0.2400 rad"), "{t:?}");
+        assert!(t.iter().any(|s| s.starts_with("the rule's gust velocity W at U = 2.000 bωθ")), "{t:?}");
+        assert!(t.iter().any(|s| s == "gradient distance H (b)"), "{t:?}");
+        // A circle at each critical H, on the larger curve: the bending's max at 10 b.
+        let circles: Vec<[f64; 2]> = fig
+            .items
+            .iter()
+            .filter_map(|p| match p {
+                Primitive::Marker { x, y, .. } => Some([*x, *y]),
+                _ => None,
+            })
+            .collect();
+        assert_eq!(circles.len(), 2);
+        let bending = fig
+            .items
+            .iter()
+            .find_map(|p| match p {
+                Primitive::Polyline { points, stroke } if stroke.colour == colour(0) && stroke.dash.is_empty() => {
+                    Some(points[4])
+                }
+                _ => None,
+            })
+            .expect("the bending's max curve");
+        assert!((circles[0][0] - bending[0]).abs() < 1e-9 && (circles[0][1] - bending[1]).abs() < 1e-9);
+        // In SI: H in m, W in m/s; a constant W has no graph.
+        let mut si = r.clone();
+        si.si = Some([0.05, 10.0]);
+        si.amplitudes = vec![0.5; 12];
+        let t = texts(&tuned_figure(&si, &[1], 1000.0, 500.0, None));
+        assert!(t.iter().any(|s| s == "gradient distance H (m)"), "{t:?}");
+        assert!(t.iter().any(|s| s.starts_with("root bending moment: tuned H = 5.000 m")), "{t:?}");
+        assert!(!t.iter().any(|s| s.starts_with("the rule's gust velocity")), "{t:?}");
+    }
+
+    #[test]
     fn small_sheets_and_empty_selections_draw_without_a_panic() {
         for (w, h) in [(200.0, 120.0), (60.0, 40.0), (1000.0, 700.0)] {
             for sel in [&[][..], &[0, 1, 2][..], &[7][..]] {
                 gust_figure(&gust(), sel, w, h, None);
                 bode_figure(&frf(), sel, w, h, Some("t"));
                 psd_figure(&turbulence(), sel, w, h, None);
+                tuned_figure(&tuned(), sel, w, h, None);
             }
         }
         let mut empty = gust();

@@ -27,10 +27,11 @@
 //!   motion (the deformed wing coloured by ΔC_p, the tip section in 2-D) and a free
 //!   response, for the page's mode view and the CLI's `mode` and `time-response`.
 //!
-//! * [`gust_figure`], [`bode_figure`] and [`psd_figure`] draw a discrete gust's time
-//!   histories, a frequency response and continuous turbulence's spectra
-//!   ([`crate::aeroelastic::response`]) for the CLI's `gust`, `frf` and `turbulence
-//!   --svg` and the page's gust view; [`select`] picks their outputs by name.
+//! * [`gust_figure`], [`bode_figure`], [`psd_figure`] and [`tuned_figure`] draw a
+//!   discrete gust's time histories, a frequency response, continuous turbulence's
+//!   spectra and a tuned-gust sweep's peaks ([`crate::aeroelastic::response`]) for the
+//!   CLI's `gust`, `frf` and `turbulence --svg` and the page's gust view; [`select`]
+//!   picks their outputs by name.
 //!
 //! * [`study_figure`] draws a parameter study ([`crate::study`]) for the CLI's `study
 //!   --svg` and the page's study view.
@@ -51,7 +52,9 @@ pub mod svg;
 
 pub use figure::Figure;
 pub use graphs::{ug_uw_figure, Curve, Curves, Mark, Overlays, Selected, SpeedAxis};
-pub use gust::{bode_figure, gust_figure, number, output_label, psd_figure, select, unit_label, DEFAULT_OUTPUTS};
+pub use gust::{
+    bode_figure, gust_figure, number, output_label, psd_figure, select, tuned_figure, unit_label, DEFAULT_OUTPUTS,
+};
 pub use mesh::{component_code, fitted_height, mesh_arrays, mesh_figure, mesh_obj, MeshFlap};
 pub use mode::{
     deformed_corners, deformed_obj, mode_figure, ramp, section_figure, time_response_figure, ColourBy, SectionFlap,

@@ -86,7 +86,8 @@ pub struct Flags {
     /// else 2.5:100:12).
     #[arg(long)]
     lengths: Option<String>,
-    /// Also draw the gust and the outputs' histories to this SVG file.
+    /// Also draw the gust and the outputs' histories (with --tuned: their peaks against
+    /// H) to this SVG file.
     #[arg(long)]
     svg: Option<String>,
     /// An output drawn in --svg, by its name in the text (repeatable; default
@@ -132,9 +133,18 @@ pub fn run(flags: Flags, out: &mut dyn Write) -> Result<(), Errors> {
     });
     let gust = GustSpec { profile, length, amplitude, held, design, length_m, amplitude_eas };
     if tuned {
-        let (spec, errors) = tuned_spec(gust, lengths.as_deref());
+        let (spec, mut errors) = tuned_spec(gust, lengths.as_deref());
+        errors.extend(output::check_outputs(&outputs));
         let (model, format) = built(common, errors, speed, &spec.gust)?;
         let r = bemrom::analysis::tuned_gust(&model, &spec, speed, &mut |_| {}).map_err(Errors)?;
+        if let Some(path) = &svg {
+            let names: Vec<&str> = r.outputs.iter().map(|o| o.name.as_str()).collect();
+            let height = 120.0 + 190.0 * bemrom::render::select(&names, &outputs)?.len() as f64;
+            let title = model.case().describe();
+            output::response_svg(path, &names, &outputs, |s| {
+                bemrom::render::tuned_figure(&r, s, 1000.0, height, Some(&title))
+            })?;
+        }
         return match format.as_str() {
             "json" => Ok(output::json(out, &r)?),
             "csv" => Ok(write_tuned_csv(out, &r)?),
