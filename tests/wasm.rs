@@ -116,7 +116,7 @@ mod wasm {
         let progress = js_sys::Function::new_with_args("s", "this.push(s)");
         let list = js_sys::Array::new();
         let progress = progress.bind0(&list);
-        let mut model = JsModel::build(JsValue::UNDEFINED, Some(progress)).unwrap();
+        let mut model = JsModel::build(JsValue::UNDEFINED, Some(progress), JsValue::UNDEFINED).unwrap();
         stages.extend(list.iter().map(|s| s.as_string().unwrap()));
         assert_eq!(stages, &bemrom::analysis::FLUTTER_STAGES[..7]);
         let via = model.analyze(JsValue::UNDEFINED, None).unwrap();
@@ -428,7 +428,7 @@ mod wasm {
         use bemrom::wasm::JsModel;
         let cfg = js_sys::JSON::parse(SMALL).unwrap();
         // The state space from a model at hand: the free function's, without a rebuild.
-        let model = JsModel::build(cfg.clone(), None).unwrap();
+        let model = JsModel::build(cfg.clone(), None, JsValue::UNDEFINED).unwrap();
         let json = |v: &JsValue| js_sys::JSON::stringify(v).unwrap().as_string().unwrap();
         assert_eq!(json(&model.state_space(2.5).unwrap()), json(&bemrom::wasm::state_space(cfg.clone(), 2.5).unwrap()));
         assert_eq!(get(&model.state_space(0.0).unwrap_err(), &["parameter"]).as_string().as_deref(), Some("speed"));
@@ -444,7 +444,7 @@ mod wasm {
         let spec = js_sys::JSON::parse(r#"{"param": "x_alpha", "values": "0.1:0.3:3"}"#).unwrap();
         let plan = bemrom::wasm::study_plan(cfg.clone(), spec).unwrap();
         let points: js_sys::Array = js_sys::Array::from(&get(&plan, &["points"]));
-        let mut runner = JsModel::build(get(&points.get(0), &["config"]), None).unwrap();
+        let mut runner = JsModel::build(get(&points.get(0), &["config"]), None, JsValue::UNDEFINED).unwrap();
         let done: js_sys::Array = points.iter().map(|p| runner.study_point(p).unwrap()).collect();
         let result = bemrom::wasm::study_result(plan.clone(), done.clone().into()).unwrap();
         let back: bemrom::study::StudyResult = serde_json::from_str(&json(&result)).unwrap();
@@ -469,7 +469,7 @@ mod wasm {
         analyze(cfg(), None).unwrap();
         assert_eq!(counts().validations - before.validations, 1, "analyze(config)");
         let before = counts();
-        let mut model = JsModel::build(cfg(), None).unwrap();
+        let mut model = JsModel::build(cfg(), None, JsValue::UNDEFINED).unwrap();
         model.analyze(JsValue::UNDEFINED, None).unwrap();
         assert_eq!(counts().validations - before.validations, 1, "Model.build(config) + model.analyze()");
         // The SI structure: converted once by structureConfig, or by the page's siConfig;
@@ -519,6 +519,48 @@ mod wasm {
         let both = js_sys::JSON::parse(r#"{"altitude_km": 3, "density": 1}"#).unwrap();
         let e = bemrom::wasm::structure_config(structure, both, JsValue::UNDEFINED).unwrap_err();
         assert_eq!(get(&e, &["parameter"]).as_string().as_deref(), Some("density"));
+    }
+
+    #[wasm_bindgen_test]
+    fn a_model_of_a_wing_in_si_units_answers_in_them_as_natively() {
+        use bemrom::wasm::JsModel;
+        use wasm_bindgen::JsCast;
+        // The page's SI form's wing: the model built with its reference keeps it through
+        // an update, and its responses are the CLI's of the same --structure: SI scales,
+        // and a rule's design gust in m/s EAS at the altitude.
+        let form = r#"{"chord": 0.8, "semispan": 1.6, "ei": 6450, "gj": 1560, "mass": 6, "inertia": 0.12,
+            "elastic_axis": 35, "centre_of_gravity": 42, "air": "altitude", "altitude": 3}"#;
+        let out =
+            bemrom::wasm::si_config(js_sys::JSON::parse(form).unwrap(), js_sys::JSON::parse(SMALL).unwrap()).unwrap();
+        let (config, reference) = (get(&out, &["config"]), get(&out, &["reference"]));
+        let mut model = JsModel::build(config.clone(), None, reference.clone()).unwrap();
+        model.analyze(config.clone(), None).unwrap();
+        let text = |v: &JsValue| js_sys::JSON::stringify(v).unwrap().as_string().unwrap();
+        let native = {
+            let r: bemrom::structure::air::SiReference = serde_json::from_str(&text(&reference)).unwrap();
+            let cfg = bemrom::Config::from_json(&text(&config)).unwrap();
+            bemrom::Model::build(&bemrom::Case::with_reference(cfg, r).unwrap(), &mut |_| {}).unwrap()
+        };
+        let spec = r#"{"design": {"rule": "cs-25"}, "length_m": 20}"#;
+        let got: bemrom::aeroelastic::gust::GustResponse =
+            serde_json::from_str(&text(&model.gust(js_sys::JSON::parse(spec).unwrap(), None).unwrap())).unwrap();
+        let want = bemrom::analysis::gust(&native, &serde_json::from_str(spec).unwrap(), None, &mut |_| {}).unwrap();
+        assert!(got.si.is_some() && got.outputs[2].si.as_ref().map(|s| s.unit.as_str()) == Some("N"));
+        assert_eq!((got.gust.length, got.time.len()), (want.gust.length, want.time.len()));
+        let rel = |a: f64, b: f64| (a - b).abs() / b.abs().max(1e-300);
+        assert!(rel(got.gust.amplitude, want.gust.amplitude) < 1e-6, "{} {}", got.gust.amplitude, want.gust.amplitude);
+        assert!(rel(got.peaks[3].max, want.peaks[3].max) < 1e-6, "{:?} {:?}", got.peaks[3], want.peaks[3]);
+        let t = model.turbulence(js_sys::Object::new().into(), None, None).unwrap();
+        assert!(get(&t, &["outputs"]).dyn_into::<js_sys::Array>().unwrap().get(3).is_object());
+        assert_eq!(get(&t, &["si", "1"]).as_f64(), got.si.map(|s| s[1]));
+        let tuned = model
+            .tuned_gust(js_sys::JSON::parse(r#"{"count": 3, "length_min": 10, "length_max": 30}"#).unwrap(), None, None)
+            .unwrap();
+        assert_eq!(get(&tuned, &["lengths"]).dyn_into::<js_sys::Array>().unwrap().length(), 3);
+        // Without a reference the SI fields are refused by name.
+        let plain = JsModel::build(config, None, JsValue::UNDEFINED).unwrap();
+        let e = plain.gust(js_sys::JSON::parse(spec).unwrap(), None).unwrap_err();
+        assert_eq!(get(&e, &["parameter"]).as_string().as_deref(), Some("design"));
     }
 
     #[wasm_bindgen_test]

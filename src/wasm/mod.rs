@@ -176,7 +176,7 @@ pub fn config_schema() -> Reply {
 /// `analyze(config, onProgress)`: `Model.build(config).analyze()`.
 #[wasm_bindgen(skip_typescript)]
 pub fn analyze(config: JsValue, on_progress: Option<Function>) -> Reply {
-    JsModel::build(config, on_progress.clone())?.analyze(JsValue::UNDEFINED, on_progress)
+    JsModel::build(config, on_progress.clone(), JsValue::UNDEFINED)?.analyze(JsValue::UNDEFINED, on_progress)
 }
 
 /// `refinedConfigs(config)`: the two configurations of the error estimate.
@@ -274,9 +274,14 @@ fn marking<'a>(marks: &'a mut Vec<(String, f64)>, on_progress: &'a Option<Functi
 
 #[wasm_bindgen(js_class = Model)]
 impl JsModel {
-    /// `Model.build(config, onProgress)`: the model of a configuration.
-    pub fn build(config: JsValue, on_progress: Option<Function>) -> Result<JsModel, JsValue> {
-        let (case, mut pending) = (case_from_js(&config)?, Vec::new());
+    /// `Model.build(config, onProgress, reference)`: the model of a configuration, of a
+    /// wing in SI units with the reference of its conversion.
+    pub fn build(config: JsValue, on_progress: Option<Function>, reference: JsValue) -> Result<JsModel, JsValue> {
+        let case = match from_js::<Option<SiReference>>(&reference, "reference")? {
+            Some(r) => Case::with_reference(config_from_js(&config)?, r).map_err(|e| js_errors(&e))?,
+            None => case_from_js(&config)?,
+        };
+        let mut pending = Vec::new();
         let inner = crate::model::Model::build(&case, &mut marking(&mut pending, &on_progress))?;
         Ok(JsModel { inner, pending })
     }
@@ -285,7 +290,9 @@ impl JsModel {
     pub fn analyze(&mut self, config: JsValue, on_progress: Option<Function>) -> Reply {
         let mut marks = std::mem::take(&mut self.pending);
         if !(config.is_undefined() || config.is_null()) {
-            self.inner.update(&case_from_js(&config)?, &mut marking(&mut marks, &on_progress))?;
+            // The case of the new configuration keeps the model's SI reference.
+            let case = self.inner.case().with_config(config_from_js(&config)?).map_err(|e| js_errors(&e))?;
+            self.inner.update(&case, &mut marking(&mut marks, &on_progress))?;
         }
         let r = self.inner.analyze(false, &mut marking(&mut marks, &on_progress))?;
         let timings = crate::report::stage_durations(&marks, now());
@@ -324,37 +331,38 @@ impl JsModel {
         to_js(&self.inner.time_response(&from_js(&spec, "spec")?).map_err(|e| js_errors(&e))?)
     }
 
-    /// `model.frequencyResponse(spec, reference)`: every output's response to a gust or
-    /// to the flap's command, full order; with the SI scales of `reference`.
+    /// `model.frequencyResponse(spec)`: every output's response to a gust or to the
+    /// flap's command, full order.
     #[wasm_bindgen(js_name = frequencyResponse)]
-    pub fn frequency_response(&self, spec: JsValue, reference: JsValue) -> Reply {
-        let (spec, reference) = (from_js(&spec, "spec")?, reference_from_js(&reference)?);
-        let r = crate::analysis::frequency_response(&self.inner, &spec, &mut |_| {}).map_err(|e| js_errors(&e))?;
-        to_js(&match reference {
-            Some(si) => r.with_si(&self.inner.response_model().outputs(), &si),
-            None => r,
-        })
+    pub fn frequency_response(&self, spec: JsValue) -> Reply {
+        let spec = from_js(&spec, "spec")?;
+        to_js(&crate::analysis::frequency_response(&self.inner, &spec, &mut |_| {}).map_err(|e| js_errors(&e))?)
     }
 
-    /// `model.gust(spec, speed, reference)`: a discrete gust's time histories and peaks;
-    /// with the SI scales of `reference`.
-    pub fn gust(&self, spec: JsValue, speed: Option<f64>, reference: JsValue) -> Reply {
-        let (spec, reference) = (from_js(&spec, "spec")?, reference_from_js(&reference)?);
-        let r = crate::analysis::gust(&self.inner, &spec, speed, &mut |_| {}).map_err(|e| js_errors(&e))?;
-        to_js(&match reference {
-            Some(si) => r.with_si(&self.inner.response_model().outputs(), &si),
-            None => r,
-        })
+    /// `model.gust(spec, speed)`: a discrete gust's time histories and peaks.
+    pub fn gust(&self, spec: JsValue, speed: Option<f64>) -> Reply {
+        let spec = from_js(&spec, "spec")?;
+        to_js(&crate::analysis::gust(&self.inner, &spec, speed, &mut |_| {}).map_err(|e| js_errors(&e))?)
     }
 
-    /// `model.turbulence(spec, speed, held, reference)`: continuous turbulence's RMS,
-    /// Ā, N₀ and spectra; with the SI scales of `reference`.
-    pub fn turbulence(&self, spec: JsValue, speed: Option<f64>, held: Option<bool>, reference: JsValue) -> Reply {
-        let (spec, reference) = (from_js(&spec, "spec")?, reference_from_js(&reference)?);
+    /// `model.tunedGust(spec, speed, onProgress)`: each output's peaks over a sweep of
+    /// the gust's length.
+    #[wasm_bindgen(js_name = tunedGust)]
+    pub fn tuned_gust(&self, spec: JsValue, speed: Option<f64>, on_progress: Option<Function>) -> Reply {
+        let spec = from_js(&spec, "spec")?;
+        let mut marks = Vec::new();
+        let r = crate::analysis::tuned_gust(&self.inner, &spec, speed, &mut marking(&mut marks, &on_progress));
+        to_js(&r.map_err(|e| js_errors(&e))?)
+    }
+
+    /// `model.turbulence(spec, speed, held)`: continuous turbulence's RMS, Ā, N₀ and
+    /// spectra; a wing in SI units has its SI scales, as a gust's record does.
+    pub fn turbulence(&self, spec: JsValue, speed: Option<f64>, held: Option<bool>) -> Reply {
+        let spec = from_js(&spec, "spec")?;
         let held = held.unwrap_or(false);
         let r = crate::analysis::turbulence(&self.inner, &spec, speed, held, &mut |_| {}).map_err(|e| js_errors(&e))?;
-        to_js(&match reference {
-            Some(si) => r.with_si(&self.inner.response_model().outputs(), &si),
+        to_js(&match self.inner.case().si() {
+            Some(si) => r.with_si(&self.inner.response_model().outputs(), si),
             None => r,
         })
     }
@@ -450,16 +458,6 @@ thread_local! {
     static LAST_PLOTS: RefCell<Option<Drawn>> = const { RefCell::new(None) };
 }
 
-/// An SI reference (`structureConfig`'s, `siConfig`'s), checked; `undefined` or `null`:
-/// none.
-fn reference_from_js(value: &JsValue) -> Result<Option<SiReference>, JsValue> {
-    let reference: Option<SiReference> = from_js(value, "reference")?;
-    if let Some(r) = &reference {
-        r.validate()?;
-    }
-    Ok(reference)
-}
-
 /// The outputs `names` (an array of output names; `undefined` or `null`: the figures'
 /// default ones) of a result whose outputs are `available`.
 fn outputs_from_js(names: &JsValue, available: Vec<&str>) -> Result<Vec<usize>, JsValue> {
@@ -481,6 +479,14 @@ pub fn draw_bode(canvas: &HtmlCanvasElement, response: JsValue, outputs: JsValue
     let r: crate::aeroelastic::response::FrequencyResponse = from_js(&response, "response")?;
     let chosen = outputs_from_js(&outputs, r.outputs.iter().map(|o| o.name.as_str()).collect())?;
     canvas::draw(canvas, |w, h| crate::render::bode_figure(&r, &chosen, w, h, None))
+}
+
+/// `drawTuned(canvas, sweep, outputs)`: a tuned-gust sweep's peaks against H.
+#[wasm_bindgen(js_name = drawTuned, skip_typescript)]
+pub fn draw_tuned(canvas: &HtmlCanvasElement, sweep: JsValue, outputs: JsValue) -> Result<(), JsValue> {
+    let r: crate::aeroelastic::gust::TunedGust = from_js(&sweep, "sweep")?;
+    let chosen = outputs_from_js(&outputs, r.outputs.iter().map(|o| o.name.as_str()).collect())?;
+    canvas::draw(canvas, |w, h| crate::render::tuned_figure(&r, &chosen, w, h, None))
 }
 
 /// `drawPsd(canvas, response, outputs)`: turbulence's spectra.
