@@ -5,13 +5,14 @@
 // result to the graphs and the results table (results.js), the error estimate
 // (estimate.js) and the mode view (modeview.js); structural fields re-run as they change
 // (live.js); the inputs go into a shareable link (share.js); the parameter study is
-// studyview.js's; sw.js keeps the page for offline use. window.bemromPage is the
-// end-to-end test's view of it.
+// studyview.js's, the gusts and turbulence gustview.js's; sw.js keeps the page for
+// offline use. window.bemromPage is the end-to-end test's view of it.
 import init, { defaultConfig, validateConfig, configSchema, meshWarning, siSchema } from '../pkg/bemrom.js';
 import { cspProbe } from './csp-probe.js';
 import { $, copyLink } from './dom.js';
 import * as estimate from './estimate.js';
 import * as form from './form.js';
+import * as gustView from './gustview.js';
 import * as marks from './marks.js';
 import * as meshView from './meshview.js';
 import * as modeView from './modeview.js';
@@ -210,6 +211,7 @@ async function main() {
   units.init(early.si ?? siSchema(), () => {
     refresh();
     share.now();
+    gustView.showUnits();
   });
   // Again with the solver: the auto mesh's counts come from meshPanels.
   form.fill(share.fromHash(form.defaultConfig()));
@@ -226,6 +228,11 @@ async function main() {
   modeView.init({ changed: results.redraw, plain: meshView.redraw });
   results.init();
   studyView.init({ params: form.params, config: () => validate(), shareUrl: share.shareUrl });
+  gustView.init({
+    config: () => validate(),
+    reference: () => (units.current() === 'si' ? units.siApplied()?.reference ?? null : null),
+    shareUrl: share.shareUrl,
+  });
   $('inputs').addEventListener('input', (e) => {
     typing.events++;
     const name = e.target.name;

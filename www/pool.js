@@ -9,6 +9,9 @@
 //   study does not queue behind its points and a cancel never takes one of them. The
 //   first is the estimate's worker (a worker keeps the analysis's Model and the study's
 //   apart).
+// * Slot GUST: the gust view's responses (gustview.js), its worker keeping a Model of its
+//   own (of the SI form's wing, with its reference, in SI mode), so that the analysis's
+//   and the mode view's questions never wait for a gust's.
 // * once(): a worker of its own for one message (the CSP probe), terminated after.
 // A slot's worker starts with its first message. A message goes out with a request id of
 // the pool's, and the replies that carry that id go to the handler given with it: a
@@ -24,6 +27,7 @@ export const ANALYSIS = 0;
 export const ESTIMATE = 1;
 export const MAX_STUDY = 4;
 export const studySlot = (k) => 1 + k;
+export const GUST = 1 + MAX_STUDY;
 
 const slots = new Map(); // slot → { worker, pending: Map(request id → handler) }
 let ids = 0;

@@ -1,7 +1,7 @@
 // The analysis runs here, in a module worker, so that the page never freezes: a
 // default case takes about a second, the paper's mesh seconds. Every instance is one of
-// the page's pool (pool.js): the analysis worker, the error estimate's (beside it) and a
-// study's. The page cancels a run by terminating this worker and starting a fresh one
+// the page's pool (pool.js): the analysis worker, the error estimate's (beside it), a
+// study's and the gust view's. The page cancels a run by terminating this worker and starting a fresh one
 // (the wasm call cannot be interrupted from inside). Every reply carries the `id` of the
 // message it answers (the pool routes it by that).
 //
@@ -17,6 +17,7 @@ import { cspProbe } from './csp-probe.js';
 const ready = init();
 let model = null;
 let studyModel = null; // the model of a study's points (studyview.js)
+let gustModel = null; // the gust view's: { model, cfg, ref } (gustview.js)
 
 // The warm-up (the page's main worker only, once, when the page opens). V8 compiles
 // WebAssembly first with its baseline compiler and optimises a function for its later
@@ -42,6 +43,43 @@ function warmUp() {
     m.free();
   }
   return { ms: performance.now() - t0, analysis };
+}
+
+// The gust view's model: built with the SI form's reference (a wing in SI units), kept,
+// updated to a new configuration (a structural field keeps the aerodynamic ROM), rebuilt
+// for another reference.
+function gustModelFor(config, reference, stage) {
+  const [cfg, ref] = [JSON.stringify(config), JSON.stringify(reference ?? null)];
+  if (gustModel && gustModel.ref === ref) {
+    if (gustModel.cfg !== cfg) {
+      gustModel.model.analyze(config, stage);
+      gustModel.cfg = cfg;
+    }
+    return gustModel.model;
+  }
+  gustModel?.model.free();
+  gustModel = null;
+  const model = Model.build(config, stage, reference ?? undefined);
+  gustModel = { model, cfg, ref };
+  return model;
+}
+
+// One part of the gust view: its answers by name (see gustview.js).
+function gustPart(m, part, data, stage) {
+  const { speed, held } = data;
+  if (part === 'gust') return { gust: m.gust(data.gust, speed) };
+  if (part === 'psd') return { psd: m.turbulence(data.turbulence, speed, held) };
+  if (part === 'tuned') return { tuned: m.tunedGust(data.tuned, speed, stage) };
+  // The Bode plot's grid: finer than frequencyResponse's default, up to k = 3.
+  const frf = (input) => m.frequencyResponse({ input, speed: speed ?? null, held, k_min: 0.005, k_max: 3, points: 240 });
+  let bodeFlap = null;
+  try {
+    bodeFlap = frf('flap_command');
+  } catch (e) {
+    // No free flap: the gust's response alone.
+    if (e.parameter !== 'input') throw e;
+  }
+  return { bode: frf('gust'), bodeFlap };
 }
 
 self.onmessage = async ({ data }) => {
@@ -73,6 +111,31 @@ self.onmessage = async ({ data }) => {
     } catch (e) {
       self.postMessage({ id: data.id, type: 'study-point-error', index: data.index, error: plain(e) });
     }
+    return;
+  }
+  // The gust view's parts (gustview.js): this worker is the pool's gust worker.
+  if (data.type === 'gust') {
+    await ready;
+    const stage = (name) => self.postMessage({ id: data.id, type: 'stage', stage: name });
+    let m;
+    try {
+      m = gustModelFor(data.config, data.reference, stage);
+    } catch (e) {
+      self.postMessage({ id: data.id, type: 'gust-error', error: plain(e) });
+      return;
+    }
+    stage('ready');
+    for (const part of data.parts) {
+      let value = null;
+      let error = null;
+      try {
+        value = gustPart(m, part, data, stage);
+      } catch (e) {
+        error = plain(e);
+      }
+      self.postMessage({ id: data.id, type: 'stage', part, value, error });
+    }
+    self.postMessage({ id: data.id, type: 'gust-done' });
     return;
   }
   // The state space of the results' configuration: the kept model's, unless an analysis

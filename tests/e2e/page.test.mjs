@@ -969,8 +969,9 @@ try {
   // The mode view's canvases are drawn when the worker's root and response arrive.
   await page3.waitForFunction(() => document.getElementById('mode-phase') && document.getElementById('timeview').dataset.speed,
     null, { timeout: 30000 });
-  // (The study view's canvas, shown once a study has run, is study.test.mjs's.)
-  const sizes = await page3.evaluate(() => [...document.querySelectorAll('canvas:not(#studyview)')].map((c) =>
+  // (The study view's canvas, shown once a study has run, is study.test.mjs's; the
+  // gust view's, shown once it has run, gust.test.mjs's.)
+  const sizes = await page3.evaluate(() => [...document.querySelectorAll('canvas:not(#studyview):not(#gust canvas)')].map((c) =>
     ({ id: c.id, backing: [c.width, c.height], css: [c.clientWidth, c.clientHeight] })));
   assert.deepEqual(sizes.map((c) => c.id), ['plots', 'meshview', 'sectionview', 'timeview'], 'the canvases');
   for (const c of sizes) {
