@@ -172,8 +172,24 @@ export interface BemromFrequencyResponse {
     speed: number; input: string; input_unit: string; held: boolean; k: number[]; omega: number[];
     outputs: BemromResponseChannel[];
 }
-/** What Model.gust takes: the profile, H (b), W (bω_θ), and whether the structure is held. */
-export interface BemromGustSpec { profile?: "1-cos" | "step"; length?: number; amplitude?: number; held?: boolean }
+/** What Model.gust takes: the profile, H (b), W (bω_θ), and whether the structure is held;
+ *  on a model with an SI reference H in m, W in m/s EAS, or a rule's design gust instead. */
+export interface BemromGustSpec {
+    profile?: "1-cos" | "step"; length?: number; amplitude?: number; held?: boolean;
+    length_m?: number; amplitude_eas?: number;
+    design?: { rule?: "cs-25" | "cs-23"; condition?: "cruise" | "dive"; flight_profile_factor?: number; wing_loading?: number };
+}
+/** What Model.tunedGust takes: the gust (its length swept) and the sweep's H range (b) and count. */
+export interface BemromTunedSpec { gust?: BemromGustSpec; length_min?: number | null; length_max?: number | null; count?: number }
+/** What Model.tunedGust returns: the lengths H (b), the gust's velocity at each (bω_θ; a
+ *  rule's varies with H), and per output its largest and smallest value at each and its
+ *  critical H. */
+export interface BemromTunedGust {
+    speed: number; gust: BemromGustSpec; lengths: number[]; amplitudes: number[];
+    outputs: { name: string; unit: string; max: number[]; min: number[]; critical_length: number; si?: { unit: string; factor: number } }[];
+    /** With a structure in SI units: [1/ω_θ in s, bω_θ in m/s]. */
+    si?: [number, number];
+}
 /** What Model.gust returns: time (1/ω_θ), the gust at the root's leading edge, each
  *  output's history and its extremes. */
 export interface BemromGustResponse {
@@ -292,8 +308,8 @@ export interface BemromStudyResult {
  * `analyze(config?)` sweeps (after an update that redoes only what the changed fields
  * need: `timings` lists the stages that ran), `root(speed, branch, options?)` gives
  * the motion and pressure of one root, `timeResponse(spec)` the free response,
- * `frequencyResponse(spec, reference?)`, `gust(spec, speed, reference?)` and
- * `turbulence(spec, speed, held, reference?)` the responses to a gust, a flap command and turbulence,
+ * `frequencyResponse(spec)`, `gust(spec, speed)`, `tunedGust(spec, speed, onProgress?)` and
+ * `turbulence(spec, speed, held)` the responses to a gust, a flap command and turbulence,
  * `stateSpace(speed)` the system, `studyPoint(point)` a study's point, and `free()`
  * releases it. The one-shot `analyze` is `Model.build(c).analyze()`.
  */
@@ -310,9 +326,13 @@ export class Model {
     analyze(config: BemromConfig | undefined, on_progress: ((stage: string) => void) | undefined): BemromAnalysis;
     /**
      * Validates and builds the model of `config` (undefined: the default), calling
-     * `on_progress(stage)` as each stage starts (mesh … coupling).
+     * `on_progress(stage)` as each stage starts (mesh … coupling). A `reference` (a
+     * wing in SI units: structureConfig's or siConfig's, of the conversion that made
+     * `config`) makes it the model of that wing, as the CLI's --structure does: its
+     * responses carry SI scales, its gusts may be given in SI units, and it keeps the
+     * reference through `analyze(config)`.
      */
-    static build(config: BemromConfig | undefined, on_progress: ((stage: string) => void) | undefined): Model;
+    static build(config: BemromConfig | undefined, on_progress: ((stage: string) => void) | undefined, reference: BemromSiReference | null | undefined): Model;
     /**
      * The root of `branch` (in-vacuo mode, 1 = the lowest) at `speed` (0: the in-vacuo
      * mode): its eigenvalue, the tip section's and `options.station`'s (fraction of
@@ -339,21 +359,29 @@ export class Model {
      * and torque, the tip's motion, a flap's angle and hinge moment) to a vertical gust
      * or to the flap's command, from the full-order aerodynamics.
      */
-    frequencyResponse(spec: BemromFrfSpec, reference: BemromSiReference | null | undefined): BemromFrequencyResponse;
+    frequencyResponse(spec: BemromFrfSpec): BemromFrequencyResponse;
     /**
      * A discrete gust's (1-cos or step) time histories of the same outputs and their
-     * peaks at `speed` (default 0.8 U_F), below the flutter speed. With a `reference`
-     * (a wing in SI units: structureConfig's, siConfig's) each output carries its SI
-     * unit and factor and the record its time and speed scales, as frequencyResponse's
-     * and turbulence's do.
+     * peaks at `speed` (default 0.8 U_F), below the flutter speed. On a model built
+     * with a reference each output carries its SI unit and factor and the record its
+     * time and speed scales (as frequencyResponse's, tunedGust's and turbulence's do),
+     * and the gust may be given in SI units or by a rule (`length_m`, `amplitude_eas`,
+     * `design`; a rule's needs the reference's altitude).
      */
-    gust(spec: BemromGustSpec, speed: number | undefined, reference: BemromSiReference | null | undefined): BemromGustResponse;
+    gust(spec: BemromGustSpec, speed: number | undefined): BemromGustResponse;
+    /**
+     * The tuned gust: each output's largest and smallest value over a sweep of the
+     * gust's gradient distance H (`length_min` … `length_max`, `count` lengths; CS-25's
+     * 9 to 107 m by default with its rule, else 2.5 to 100 b) at `speed`, the critical H
+     * of each; `on_progress(stage)` as the stages start.
+     */
+    tunedGust(spec: BemromTunedSpec, speed: number | undefined, on_progress: ((stage: string) => void) | undefined): BemromTunedGust;
     /**
      * Continuous turbulence (von Kármán or Dryden) at `speed` (default 0.8 U_F), below
      * the flutter speed, the structure `held` or free (the default): every output's
      * RMS, Ā, N₀ and spectrum.
      */
-    turbulence(spec: BemromTurbulenceSpec, speed: number | undefined, held: boolean | undefined, reference: BemromSiReference | null | undefined): BemromTurbulenceResponse;
+    turbulence(spec: BemromTurbulenceSpec, speed: number | undefined, held: boolean | undefined): BemromTurbulenceResponse;
     /**
      * The aeroelastic system at `speed` (U/(bω_θ), in (0, 1000]) as `stateSpace` gives
      * it, from this model: no rebuild.
@@ -435,7 +463,7 @@ export function drawSection(canvas: HTMLCanvasElement, root: BemromRoot, options
  * Draws a frequency response (what `Model.frequencyResponse` returns): gain and phase
  * against k on logarithmic axes, a curve for each of `outputs` (their names; default
  * lift_coefficient, root_bending_moment, root_torque, tip_deflection) with its unit
- * in the legend; in SI units with a reference. Throws an error of `output` for a name
+ * in the legend; in SI units on a model with a reference. Throws an error of `output` for a name
  * the response has not.
  */
 export function drawBode(canvas: HTMLCanvasElement, response: BemromFrequencyResponse, outputs: string[] | null | undefined): void;
@@ -448,9 +476,16 @@ export function drawBode(canvas: HTMLCanvasElement, response: BemromFrequencyRes
 export function drawGust(canvas: HTMLCanvasElement, response: BemromGustResponse, outputs: string[] | null | undefined): void;
 
 /**
+ * Draws a tuned-gust sweep (what `Model.tunedGust` returns): each of `outputs`' (as
+ * drawBode's) largest value and the size of its smallest against H, the critical H
+ * marked, and the rule's gust velocity when it varies; H in m with a reference.
+ */
+export function drawTuned(canvas: HTMLCanvasElement, sweep: BemromTunedGust, outputs: string[] | null | undefined): void;
+
+/**
  * Draws turbulence's spectra (what `Model.turbulence` returns): the gust's Φ_w, and
  * those of `outputs` (as drawBode's) with their RMS in the legend, against k, or per
- * Hz against the frequency with a reference.
+ * Hz against the frequency on a model with a reference.
  */
 export function drawPsd(canvas: HTMLCanvasElement, response: BemromTurbulenceResponse, outputs: string[] | null | undefined): void;
 
@@ -619,20 +654,22 @@ export interface InitOutput {
     readonly drawSection: (a: any, b: any, c: any) => [number, number];
     readonly drawStudy: (a: any, b: any) => [number, number];
     readonly drawTimeResponse: (a: any, b: any) => [number, number];
+    readonly drawTuned: (a: any, b: any, c: any) => [number, number];
     readonly lastPlotsFigure: () => [number, number, number];
     readonly marginText: (a: any) => [number, number, number, number];
     readonly meshPanels: (a: any) => [number, number, number];
     readonly meshWarning: (a: any) => [number, number, number];
     readonly model_analyze: (a: number, b: any, c: number) => [number, number, number];
-    readonly model_build: (a: any, b: number) => [number, number, number];
+    readonly model_build: (a: any, b: number, c: any) => [number, number, number];
     readonly model_config: (a: number) => [number, number, number];
-    readonly model_frequencyResponse: (a: number, b: any, c: any) => [number, number, number];
-    readonly model_gust: (a: number, b: any, c: number, d: number, e: any) => [number, number, number];
+    readonly model_frequencyResponse: (a: number, b: any) => [number, number, number];
+    readonly model_gust: (a: number, b: any, c: number, d: number) => [number, number, number];
     readonly model_root: (a: number, b: number, c: number, d: any) => [number, number, number];
     readonly model_stateSpace: (a: number, b: number) => [number, number, number];
     readonly model_studyPoint: (a: number, b: any) => [number, number, number];
     readonly model_timeResponse: (a: number, b: any) => [number, number, number];
-    readonly model_turbulence: (a: number, b: any, c: number, d: number, e: number, f: any) => [number, number, number];
+    readonly model_tunedGust: (a: number, b: any, c: number, d: number, e: number) => [number, number, number];
+    readonly model_turbulence: (a: number, b: any, c: number, d: number, e: number) => [number, number, number];
     readonly refinedConfigs: (a: any) => [number, number, number];
     readonly siConfig: (a: any, b: any) => [number, number, number];
     readonly siForm: (a: any, b: any, c: any) => [number, number, number];

@@ -34,13 +34,15 @@ export class Model {
         return takeFromExternrefTable0(ret[0]);
     }
     /**
-     * `Model.build(config, onProgress)`: the model of a configuration.
+     * `Model.build(config, onProgress, reference)`: the model of a configuration, of a
+     * wing in SI units with the reference of its conversion.
      * @param {any} config
-     * @param {Function | null} [on_progress]
+     * @param {Function | null | undefined} on_progress
+     * @param {any} reference
      * @returns {Model}
      */
-    static build(config, on_progress) {
-        const ret = wasm.model_build(config, isLikeNone(on_progress) ? 0 : addToExternrefTable0(on_progress));
+    static build(config, on_progress, reference) {
+        const ret = wasm.model_build(config, isLikeNone(on_progress) ? 0 : addToExternrefTable0(on_progress), reference);
         if (ret[2]) {
             throw takeFromExternrefTable0(ret[1]);
         }
@@ -58,29 +60,26 @@ export class Model {
         return takeFromExternrefTable0(ret[0]);
     }
     /**
-     * `model.frequencyResponse(spec, reference)`: every output's response to a gust or
-     * to the flap's command, full order; with the SI scales of `reference`.
+     * `model.frequencyResponse(spec)`: every output's response to a gust or to the
+     * flap's command, full order.
      * @param {any} spec
-     * @param {any} reference
      * @returns {any}
      */
-    frequencyResponse(spec, reference) {
-        const ret = wasm.model_frequencyResponse(this.__wbg_ptr, spec, reference);
+    frequencyResponse(spec) {
+        const ret = wasm.model_frequencyResponse(this.__wbg_ptr, spec);
         if (ret[2]) {
             throw takeFromExternrefTable0(ret[1]);
         }
         return takeFromExternrefTable0(ret[0]);
     }
     /**
-     * `model.gust(spec, speed, reference)`: a discrete gust's time histories and peaks;
-     * with the SI scales of `reference`.
+     * `model.gust(spec, speed)`: a discrete gust's time histories and peaks.
      * @param {any} spec
-     * @param {number | null | undefined} speed
-     * @param {any} reference
+     * @param {number | null} [speed]
      * @returns {any}
      */
-    gust(spec, speed, reference) {
-        const ret = wasm.model_gust(this.__wbg_ptr, spec, !isLikeNone(speed), isLikeNone(speed) ? 0 : speed, reference);
+    gust(spec, speed) {
+        const ret = wasm.model_gust(this.__wbg_ptr, spec, !isLikeNone(speed), isLikeNone(speed) ? 0 : speed);
         if (ret[2]) {
             throw takeFromExternrefTable0(ret[1]);
         }
@@ -137,16 +136,31 @@ export class Model {
         return takeFromExternrefTable0(ret[0]);
     }
     /**
-     * `model.turbulence(spec, speed, held, reference)`: continuous turbulence's RMS,
-     * Ā, N₀ and spectra; with the SI scales of `reference`.
+     * `model.tunedGust(spec, speed, onProgress)`: each output's peaks over a sweep of
+     * the gust's length.
      * @param {any} spec
-     * @param {number | null | undefined} speed
-     * @param {boolean | null | undefined} held
-     * @param {any} reference
+     * @param {number | null} [speed]
+     * @param {Function | null} [on_progress]
      * @returns {any}
      */
-    turbulence(spec, speed, held, reference) {
-        const ret = wasm.model_turbulence(this.__wbg_ptr, spec, !isLikeNone(speed), isLikeNone(speed) ? 0 : speed, isLikeNone(held) ? 0xFFFFFF : held ? 1 : 0, reference);
+    tunedGust(spec, speed, on_progress) {
+        const val1 = +(isLikeNone(speed) ? 0 : speed);
+        const ret = wasm.model_tunedGust(this.__wbg_ptr, spec, !isLikeNone(speed), val1, isLikeNone(on_progress) ? 0 : addToExternrefTable0(on_progress));
+        if (ret[2]) {
+            throw takeFromExternrefTable0(ret[1]);
+        }
+        return takeFromExternrefTable0(ret[0]);
+    }
+    /**
+     * `model.turbulence(spec, speed, held)`: continuous turbulence's RMS, Ā, N₀ and
+     * spectra; a wing in SI units has its SI scales, as a gust's record does.
+     * @param {any} spec
+     * @param {number | null} [speed]
+     * @param {boolean | null} [held]
+     * @returns {any}
+     */
+    turbulence(spec, speed, held) {
+        const ret = wasm.model_turbulence(this.__wbg_ptr, spec, !isLikeNone(speed), isLikeNone(speed) ? 0 : speed, isLikeNone(held) ? 0xFFFFFF : held ? 1 : 0);
         if (ret[2]) {
             throw takeFromExternrefTable0(ret[1]);
         }
@@ -329,6 +343,19 @@ export function drawStudy(canvas, result) {
  */
 export function drawTimeResponse(canvas, response) {
     const ret = wasm.drawTimeResponse(canvas, response);
+    if (ret[1]) {
+        throw takeFromExternrefTable0(ret[0]);
+    }
+}
+
+/**
+ * `drawTuned(canvas, sweep, outputs)`: a tuned-gust sweep's peaks against H.
+ * @param {HTMLCanvasElement} canvas
+ * @param {any} sweep
+ * @param {any} outputs
+ */
+export function drawTuned(canvas, sweep, outputs) {
+    const ret = wasm.drawTuned(canvas, sweep, outputs);
     if (ret[1]) {
         throw takeFromExternrefTable0(ret[0]);
     }
