@@ -2,8 +2,8 @@
 # Regenerates the README's parameter table from the schema (`bemrom parameters`, between
 # the <!-- parameters:begin --> and <!-- parameters:end --> markers), the validation table
 # of docs/validation.md from `bemrom validate` (between <!-- validation:begin --> and
-# <!-- validation:end -->), the default case's SVG graphs, and the page's screenshot
-# (docs/screenshot.png, from the e2e test).
+# <!-- validation:end -->), the default case's SVG graphs and gust, and the page's
+# screenshot (docs/screenshot.png, from the e2e test).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 cargo build --release --quiet
@@ -25,8 +25,9 @@ between docs/validation.md validation "$table"
 rm -f "$table"
 "$bin" flutter --svg docs/flutter-default.svg > /dev/null
 "$bin" mesh --aspect-ratio 1 --body-diameter-ratio 0.4 --svg docs/wing-body-mesh.svg > /dev/null
+"$bin" gust --svg docs/gust.svg > /dev/null
 # The e2e test saves its screenshot of the default case to target/e2e/.
 node tests/e2e/page.test.mjs "$bin"
 cp target/e2e/screenshot.png docs/screenshot.png
 cp target/e2e/mode.png docs/mode.png
-echo "README.md parameter table, docs/validation.md table, docs/flutter-default.svg, docs/wing-body-mesh.svg, docs/screenshot.png and docs/mode.png updated"
+echo "README.md parameter table, docs/validation.md table, docs/flutter-default.svg, docs/wing-body-mesh.svg, docs/gust.svg, docs/screenshot.png and docs/mode.png updated"
