@@ -119,6 +119,8 @@ try {
   assert.equal(await other.inputValue('#gu-length'), '20');
   assert.equal(await other.evaluate(() => document.getElementById('gust').open), true, 'the link opens the view');
   await other.close();
+  // The canvases' heights set from the script are no inline style the policy refuses.
+  assert.deepEqual(await page.evaluate(() => window.bemromPage.violations), [], 'no CSP violations');
   assert.deepEqual(errors, [], 'no page errors');
   log('all checks passed');
 } catch (e) {
