@@ -276,6 +276,6 @@ fn typescript_declares_every_export_with_its_parameters() {
     let mut dts_methods = signatures(&dts_class, "    ");
     dts_methods.retain(|(name, _)| !["private constructor", "free", "[Symbol.dispose]"].contains(&name.as_str()));
     assert_eq!(js_methods, dts_methods);
-    assert_eq!(dts_methods.len(), 9, "{dts_methods:?}");
+    assert_eq!(dts_methods.len(), 10, "{dts_methods:?}");
     assert!(js_class.contains("get config()") && dts_class.contains("readonly config: BemromConfig;"));
 }
