@@ -27,7 +27,8 @@ import { html } from './markup.js';
 import { GUST, post, stop } from './pool.js';
 
 let opts = null; // { config: () => valid config | null, reference: () => SI reference | null, shareUrl: () => string }
-let job = null; // the run going on: { id, parts, done, t0 }
+let job = null; // the run going on: { id, parts, done, t0, stage, ready }
+let again = false; // an input changed during the run: run again at its end
 let last = null; // { config, reference, keys: {part: key}, gust, bode, bodeFlap, psd, tuned, errors: {part: message} }
 let timer = 0;
 let lastParts = [];
@@ -102,7 +103,10 @@ function setRunning(on) {
 /// Runs the parts whose inputs changed (`all`: every part).
 export function run(all = false) {
   clearTimeout(timer);
-  if (job) return;
+  if (job) {
+    again = true;
+    return;
+  }
   showError(null);
   const config = opts.config();
   if (!config) {
@@ -164,6 +168,10 @@ function end() {
   job = null;
   setRunning(false);
   $('gu-progress').textContent = text;
+  if (again) {
+    again = false;
+    run();
+  }
 }
 
 const NAMES = { gust: "the gust's histories", bode: 'the frequency responses', psd: 'turbulence', tuned: 'the tuned gust' };
@@ -178,6 +186,7 @@ function progress() {
 
 function cancel() {
   if (!job) return;
+  again = false;
   stop(GUST);
 }
 
