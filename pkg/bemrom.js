@@ -34,13 +34,15 @@ export class Model {
         return takeFromExternrefTable0(ret[0]);
     }
     /**
-     * `Model.build(config, onProgress)`: the model of a configuration.
+     * `Model.build(config, onProgress, reference)`: the model of a configuration, of a
+     * wing in SI units with the reference of its conversion.
      * @param {any} config
-     * @param {Function | null} [on_progress]
+     * @param {Function | null | undefined} on_progress
+     * @param {any} reference
      * @returns {Model}
      */
-    static build(config, on_progress) {
-        const ret = wasm.model_build(config, isLikeNone(on_progress) ? 0 : addToExternrefTable0(on_progress));
+    static build(config, on_progress, reference) {
+        const ret = wasm.model_build(config, isLikeNone(on_progress) ? 0 : addToExternrefTable0(on_progress), reference);
         if (ret[2]) {
             throw takeFromExternrefTable0(ret[1]);
         }
@@ -133,6 +135,37 @@ export class Model {
         }
         return takeFromExternrefTable0(ret[0]);
     }
+    /**
+     * `model.tunedGust(spec, speed, onProgress)`: each output's peaks over a sweep of
+     * the gust's length.
+     * @param {any} spec
+     * @param {number | null} [speed]
+     * @param {Function | null} [on_progress]
+     * @returns {any}
+     */
+    tunedGust(spec, speed, on_progress) {
+        const val1 = +(isLikeNone(speed) ? 0 : speed);
+        const ret = wasm.model_tunedGust(this.__wbg_ptr, spec, !isLikeNone(speed), val1, isLikeNone(on_progress) ? 0 : addToExternrefTable0(on_progress));
+        if (ret[2]) {
+            throw takeFromExternrefTable0(ret[1]);
+        }
+        return takeFromExternrefTable0(ret[0]);
+    }
+    /**
+     * `model.turbulence(spec, speed, held)`: continuous turbulence's RMS, Ā, N₀ and
+     * spectra; a wing in SI units has its SI scales, as a gust's record does.
+     * @param {any} spec
+     * @param {number | null} [speed]
+     * @param {boolean | null} [held]
+     * @returns {any}
+     */
+    turbulence(spec, speed, held) {
+        const ret = wasm.model_turbulence(this.__wbg_ptr, spec, !isLikeNone(speed), isLikeNone(speed) ? 0 : speed, isLikeNone(held) ? 0xFFFFFF : held ? 1 : 0);
+        if (ret[2]) {
+            throw takeFromExternrefTable0(ret[1]);
+        }
+        return takeFromExternrefTable0(ret[0]);
+    }
 }
 if (Symbol.dispose) Model.prototype[Symbol.dispose] = Model.prototype.free;
 
@@ -199,6 +232,32 @@ export function defaultConfig() {
 }
 
 /**
+ * `drawBode(canvas, response, outputs)`: a frequency response's gain and phase.
+ * @param {HTMLCanvasElement} canvas
+ * @param {any} response
+ * @param {any} outputs
+ */
+export function drawBode(canvas, response, outputs) {
+    const ret = wasm.drawBode(canvas, response, outputs);
+    if (ret[1]) {
+        throw takeFromExternrefTable0(ret[0]);
+    }
+}
+
+/**
+ * `drawGust(canvas, response, outputs)`: a gust's histories.
+ * @param {HTMLCanvasElement} canvas
+ * @param {any} response
+ * @param {any} outputs
+ */
+export function drawGust(canvas, response, outputs) {
+    const ret = wasm.drawGust(canvas, response, outputs);
+    if (ret[1]) {
+        throw takeFromExternrefTable0(ret[0]);
+    }
+}
+
+/**
  * `drawMesh(canvas, mesh)`: the panels of `meshPanels`, and its flap (absent or null:
  * none).
  * @param {HTMLCanvasElement} canvas
@@ -239,6 +298,19 @@ export function drawPlots(canvas, analysis, overlays) {
 }
 
 /**
+ * `drawPsd(canvas, response, outputs)`: turbulence's spectra.
+ * @param {HTMLCanvasElement} canvas
+ * @param {any} response
+ * @param {any} outputs
+ */
+export function drawPsd(canvas, response, outputs) {
+    const ret = wasm.drawPsd(canvas, response, outputs);
+    if (ret[1]) {
+        throw takeFromExternrefTable0(ret[0]);
+    }
+}
+
+/**
  * `drawSection(canvas, root, options)`: a root's section in 2-D, with its flap
  * (`tip_flap` or `section_flap`; absent or null: none).
  * @param {HTMLCanvasElement} canvas
@@ -271,6 +343,19 @@ export function drawStudy(canvas, result) {
  */
 export function drawTimeResponse(canvas, response) {
     const ret = wasm.drawTimeResponse(canvas, response);
+    if (ret[1]) {
+        throw takeFromExternrefTable0(ret[0]);
+    }
+}
+
+/**
+ * `drawTuned(canvas, sweep, outputs)`: a tuned-gust sweep's peaks against H.
+ * @param {HTMLCanvasElement} canvas
+ * @param {any} sweep
+ * @param {any} outputs
+ */
+export function drawTuned(canvas, sweep, outputs) {
+    const ret = wasm.drawTuned(canvas, sweep, outputs);
     if (ret[1]) {
         throw takeFromExternrefTable0(ret[0]);
     }
