@@ -71,6 +71,11 @@ fn typescript_config_type_is_the_schema() {
     fields.push(("mesh".into(), mesh.to_string()));
     fields.push(("mesh.chordwise".into(), "number".into()));
     fields.push(("mesh.spanwise".into(), "number".into()));
+    // The tables are arrays of their row types.
+    for (key, ty) in [("beam_table", "BemromBeamStation[]"), ("point_masses", "BemromPointMass[]")] {
+        let found = fields.iter().position(|(k, _)| k == key).unwrap_or_else(|| panic!("{key} in BemromConfig"));
+        assert_eq!(fields.remove(found).1, ty, "{key}");
+    }
     let mut keys: Vec<&str> = fields.iter().map(|(k, _)| k.as_str()).collect();
     let mut expected: Vec<&str> = PARAMS.iter().map(|p| p.key).collect();
     keys.sort();

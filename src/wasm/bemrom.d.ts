@@ -1,6 +1,10 @@
 /** Panels per surface: a preset or explicit counts. */
 export type BemromMesh = "auto" | "coarse" | "medium" | "paper" | { chordwise: number; spanwise: number };
 /** The configuration (every field optional on input; see the README's parameter table). */
+/** A row of `beam_table`. */
+export interface BemromBeamStation { station: number; ei: number; gj: number; mass: number; inertia: number }
+/** A row of `point_masses`. */
+export interface BemromPointMass { station: number; mass: number; offset?: number; inertia?: number }
 export interface BemromConfig {
   sigma?: number; a?: number; x_alpha?: number; mass_ratio?: number; r_alpha?: number;
   aspect_ratio?: number; body_diameter_ratio?: number; thickness_ratio?: number;
@@ -26,6 +30,10 @@ export interface BemromConfig {
   feedback?: { tip_deflection?: number; tip_twist?: number; tip_deflection_rate?: number; tip_twist_rate?: number };
   /** The flap's actuator: β_a follows β_c ideally or through a first- or second-order lag of bandwidth ω_a/ω_θ. */
   actuator?: { model?: "ideal" | "first-order" | "second-order"; bandwidth?: number; damping?: number };
+  /** The beam's properties at stations η of the exposed semispan, ratios to the root's (docs/method.md §3.1). */
+  beam_table?: BemromBeamStation[];
+  /** Concentrated masses: station η, mass in m·b, c.g. offset aft of the elastic axis in b, own pitch inertia in m·b³. */
+  point_masses?: BemromPointMass[];
 }
 /** The flutter margin: U_F/V_D and whether the wing is free of flutter and divergence up to 1.2 V_D (null: the sweep cannot tell). */
 export interface BemromMargin {
