@@ -439,3 +439,80 @@ fn a_long_held_wing_s_gust_lift_follows_sears_function() {
         assert!((limit_phase - phase).abs() < 1.5, "k #{i}: phase {limit_phase} against {phase}");
     }
 }
+
+#[test]
+fn a_rigid_wing_free_in_plunge_alleviates_a_gust_as_pratt_s_factor_says() {
+    // The rigid wing free in plunge (the one degree of freedom a unit plunge of every
+    // panel, modal mass M, no spring) in CS-23's 1-cos gust of 25 chords (H = 12.5 c̄):
+    // M z̈ is the whole lift, so the peak load over the quasi-static sharp-edged one is
+    // max C_L(t) / (a W/U), a the wing's own lift slope, and μ_g = 2M/(ρ S c̄ a). The held
+    // AR 100 wing of the Sears check (4 %, 64 × 10, a 20-chord wake of 320 rows) against:
+    // - the exact 2-D ratio of the same problem (Sears's and Theodorsen's functions, by FFT
+    //   outside the repository): 0.56663, 0.74403, 0.83468 at μ_g = 10, 30, 100;
+    // - Pratt's K_g = 0.88 μ_g/(5.3 + μ_g): 0.57516, 0.74788, 0.83571 (its fit of the
+    //   exact ratio, 1.5 % high at μ_g = 10).
+    // Measured 0.57607, 0.76077, 0.85593: 1.7, 2.2 and 2.5 % above the exact 2-D ratio.
+    // The long wing's lift over its own steady lift rises faster than the 2-D wing's (the
+    // Küssner check: +2.2 % at s = 8; the lattice's Sears ratio, +1.7 % at k = 1), and a
+    // heavier wing's load is more of the held wing's late lift: bound 3 % of both.
+    use bemrom::aero::motion::Motion;
+    use bemrom::aeroelastic::coupling::Coupling;
+    use bemrom::aeroelastic::response::ResponseModel;
+    use bemrom::aeroelastic::state_space::{AeroelasticModel, PanelLoads, SteadyLoads};
+    use bemrom::geometry::Vec3;
+    let cfg = Config {
+        aspect_ratio: 100.0,
+        thickness_ratio: 0.04,
+        wake_length: 20.0,
+        wake_rows: 320,
+        mesh: bemrom::config::MeshSpec::Custom { chordwise: 64, spanwise: 10 },
+        ..Config::default()
+    };
+    let m = model(&cfg);
+    let aero = m.aero();
+    let nb = aero.mesh.body_panels();
+    let plunge = Motion { displacement: vec![Vec3::z(); nb], rotation: vec![Vec3::zeros(); nb] };
+    let coupling = Coupling::of_motions(&aero.mesh, vec![plunge]);
+    let loads = PanelLoads::new(aero, &coupling);
+    let steady = SteadyLoads::new(aero);
+    let u = 1.0;
+    let held = m.response_model();
+    let lift_slope = held.at(ResponseInput::Gust, u, 0.0, true)[0].re * u;
+    let (area, chord) = (aero.mesh.reference_area, held.mean_chord());
+    let h = 12.5 * chord;
+    // A periodic record of T = 3277 (the plunge's decay time μ_g c̄/U is at most 200) on
+    // which C_L(t) = (1/T) Σ H(ω_j) W(ω_j) e^{iω_j t}, W the 1-cos gust's own transform,
+    // (i/2)(1 − e^{−iωT₀}) Ω²/(ω(ω² − Ω²)) with T₀ = 2H/U and Ω = πU/H.
+    let (count, period) = (8192usize, 3276.8);
+    let omega = |j: usize| 2.0 * std::f64::consts::PI * j as f64 / period;
+    let (t0, big) = (2.0 * h / u, std::f64::consts::PI * u / h);
+    let gust = |w: f64| -> c64 {
+        let edge = c64::new(1.0, 0.0) - c64::new(0.0, -w * t0).exp();
+        edge * c64::new(0.0, 0.5) * (big * big / (w * (w * w - big * big)))
+    };
+    for (mu, exact, pratt) in [(10.0, 0.56663, 0.57516), (30.0, 0.74403, 0.74788), (100.0, 0.83468, 0.83571)] {
+        let mass = 0.5 * mu * area * chord * lift_slope;
+        let modes = bemrom::structure::beam::StructuralModes {
+            beam: m.modes().beam.clone(),
+            frequencies: vec![0.0],
+            modal_mass: vec![mass],
+            shapes: faer::Mat::zeros(m.modes().shapes.nrows(), 1),
+        };
+        let system = AeroelasticModel::with_parts(aero, &steady, &modes, &coupling, &loads, &[0.0], 1.0);
+        let r = ResponseModel::new(aero, &steady.kutta_wake, &coupling, &loads, &system, &modes, 1.0 + cfg.a);
+        // A free plunge carries no lift at ω = 0 (∫M z̈ dt = 0): no mean term.
+        let terms: Vec<(f64, c64)> = (1..count)
+            .map(|j| (omega(j), r.at(ResponseInput::Gust, u, omega(j) / u, false)[0] * gust(omega(j))))
+            .collect();
+        // The peak lies within the gust or just after it: t ≤ 2T₀ at steps of 0.1.
+        let peak = (0..(20.0 * t0) as usize)
+            .map(|i| {
+                let t = 0.1 * i as f64;
+                terms.iter().map(|(w, v)| 2.0 * (v * c64::new(0.0, w * t).exp()).re).sum::<f64>() / period
+            })
+            .fold(f64::NEG_INFINITY, f64::max);
+        let ratio = peak / (lift_slope / u);
+        assert!((ratio / exact - 1.0).abs() < 0.03, "μ_g {mu}: {ratio} against the exact 2-D {exact}");
+        assert!((ratio / pratt - 1.0).abs() < 0.03, "μ_g {mu}: {ratio} against Pratt's {pratt}");
+    }
+}

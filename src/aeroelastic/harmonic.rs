@@ -290,8 +290,8 @@ impl HarmonicFlutter {
     /// The flutter matrix F(U, ω = kU) undivided, n_q × n_q: what a harmonic response
     /// solves, F q̂ = Ξ̂ (module docs).
     pub(crate) fn flutter_matrix(&self, g: &Generalised, u: f64, k: f64) -> Mat<c64> {
-        let m = self.matrix(g, u, k);
-        Mat::from_fn(m.nrows(), m.ncols(), |i, j| m[(i, j)] * self.ks[i])
+        let nq = self.ms.len();
+        Mat::from_fn(nq, nq, |i, j| self.entry(g, u, k, i, j))
     }
 
     /// ρ.
@@ -303,23 +303,27 @@ impl HarmonicFlutter {
     /// of k, divided row by row by K_s.
     fn matrix(&self, g: &Generalised, u: f64, k: f64) -> Mat<c64> {
         let nq = self.ms.len();
+        Mat::from_fn(nq, nq, |i, j| self.entry(g, u, k, i, j) / self.ks[i])
+    }
+
+    /// F(U, ω)'s entry (i, j), undivided: a mode without stiffness (a rigid-body
+    /// motion, K_s = 0) has a response at ω > 0 too.
+    fn entry(&self, g: &Generalised, u: f64, k: f64, i: usize, j: usize) -> c64 {
         let omega = k * u;
         let i_omega = c64::new(0.0, omega);
         let rho = self.rho;
-        Mat::from_fn(nq, nq, |i, j| {
-            let mut v = -omega * omega * rho * g.am[(i, j)]
-                + i_omega * rho * u * (g.ac[(i, j)] - c64::new(self.sqm[(i, j)], 0.0))
-                + rho * u * u * (g.ak[(i, j)] - c64::new(self.spm[(i, j)], 0.0));
-            if i == j {
-                v += c64::new(self.ks[i] - omega * omega * self.ms[i], omega * self.cs[i]);
-            }
-            if let Some(fb) = &self.feedback {
-                // The loop at p = iω: a(iω)(K_fb + iω C_fb) (docs/method.md §3.10).
-                let a = fb.actuator.response(i_omega);
-                v += a * c64::new(fb.stiffness(i, j), omega * fb.damping(i, j));
-            }
-            v / self.ks[i]
-        })
+        let mut v = -omega * omega * rho * g.am[(i, j)]
+            + i_omega * rho * u * (g.ac[(i, j)] - c64::new(self.sqm[(i, j)], 0.0))
+            + rho * u * u * (g.ak[(i, j)] - c64::new(self.spm[(i, j)], 0.0));
+        if i == j {
+            v += c64::new(self.ks[i] - omega * omega * self.ms[i], omega * self.cs[i]);
+        }
+        if let Some(fb) = &self.feedback {
+            // The loop at p = iω: a(iω)(K_fb + iω C_fb) (docs/method.md §3.10).
+            let a = fb.actuator.response(i_omega);
+            v += a * c64::new(fb.stiffness(i, j), omega * fb.damping(i, j));
+        }
+        v
     }
 
     /// det F(U, ω) / Π K_s.
