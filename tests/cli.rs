@@ -1550,3 +1550,35 @@ fn a_beam_table_is_read_strictly_and_its_order_checked_by_row() {
     let e = fails(&["flutter", "--set", r#"beam_table=[{"station":0,"ei":1}]"#]);
     assert!(e.contains("`beam_table.gj`: got nothing in row 0"), "{e}");
 }
+
+#[test]
+fn a_structure_s_point_masses_in_si_are_the_table_1_rows() {
+    // 0.3 kg at the tip (0.6 m), 0.15 m aft of the elastic axis, on a wing of 5 kg/m and
+    // b = 0.15 m: 0.4 m·b at η = 1, one semichord aft. The same U_F to round-off.
+    let dir = std::env::temp_dir().join(format!("bemrom-si-masses-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let wing = r#""ei": 84, "gj": 41, "mass": 5, "inertia": 0.028, "elastic_axis": 0.4, "centre_of_gravity": 0.45, "chord": 0.3, "semispan": 0.6, "density": 1.225"#;
+    let (si, plain) = (dir.join("si.json"), dir.join("plain.json"));
+    std::fs::write(&si, format!(r#"{{{wing}, "point_masses": [{{"station": 0.6, "mass": 0.3, "offset": 0.15}}]}}"#))
+        .unwrap();
+    std::fs::write(&plain, format!("{{{wing}}}")).unwrap();
+    let a = json(&["flutter", "--structure", si.to_str().unwrap(), "--format", "json"]);
+    let b = json(&[
+        "flutter",
+        "--structure",
+        plain.to_str().unwrap(),
+        "--set",
+        r#"point_masses=[{"station":1,"mass":0.4,"offset":1}]"#,
+        "--format",
+        "json",
+    ]);
+    let (ua, ub) = (a["flutter"]["speed"].as_f64().unwrap(), b["flutter"]["speed"].as_f64().unwrap());
+    assert!((ua / ub - 1.0).abs() < 1e-12, "{ua} against {ub}");
+    std::fs::write(&si, format!(r#"{{{wing}, "point_masses": [{{"station": 0.7, "mass": 0.3}}]}}"#)).unwrap();
+    let e = fails(&["flutter", "--structure", si.to_str().unwrap()]);
+    assert!(e.contains("`structure.point_masses.station`: got 0.7 in row 0"), "{e}");
+    std::fs::write(&si, format!(r#"{{{wing}, "point_masses": [{{"station": 0.5, "mass": null}}]}}"#)).unwrap();
+    let e = fails(&["flutter", "--structure", si.to_str().unwrap()]);
+    assert!(e.contains("row 0: mass is not a number"), "{e}");
+    std::fs::remove_dir_all(&dir).ok();
+}

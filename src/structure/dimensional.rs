@@ -27,9 +27,25 @@ fn check(name: &'static str, value: f64, lo: f64, hi: f64, open_lo: bool, open_h
     }
 }
 
+/// A concentrated mass in SI units ([`crate::config::point_masses`] in Table 1's).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SiPointMass {
+    /// Spanwise distance from the exposed root, m (0 to `semispan`).
+    pub station: f64,
+    /// Mass, kg.
+    pub mass: f64,
+    /// Its c.g. aft of the elastic axis, m.
+    #[serde(default)]
+    pub offset: f64,
+    /// Its pitch inertia about its own c.g., kg·m².
+    #[serde(default)]
+    pub inertia: f64,
+}
+
 /// A structure given in physical units, converted to the dimensionless parameters of
 /// Table 1 (docs/method.md §2). SI units throughout.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Dimensional {
     /// Bending stiffness EI, N·m².
@@ -92,6 +108,10 @@ pub struct Dimensional {
     /// section's mass is `mass` (it follows the section's mass too).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub flap_inertia: Option<f64>,
+    /// Concentrated masses (they replace the configuration's `point_masses`; absent: the
+    /// configuration's stand).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub point_masses: Option<Vec<SiPointMass>>,
 }
 
 /// The reference scales of a dimensional structure: multiply a dimensionless result
@@ -172,12 +192,19 @@ impl Dimensional {
         let value: Value = serde_json::from_str(crate::config::strip_bom(text))
             .map_err(|e| Error::Parse { message: e.to_string() })?;
         let keys = FIELDS.map(|(k, _)| k).join(", ");
-        let optional = TIP_FIELDS.iter().chain(&FLAP_FIELDS).map(|(k, _)| *k).collect::<Vec<_>>().join(", ");
+        let optional = TIP_FIELDS
+            .iter()
+            .chain(&FLAP_FIELDS)
+            .map(|(k, _)| *k)
+            .chain(["point_masses"])
+            .collect::<Vec<_>>()
+            .join(", ");
         let Value::Object(map) = &value else {
             return Err(Error::invalid("structure", "not an object", format!("a JSON object with the keys {keys}")));
         };
-        if let Some(k) = map.keys().find(|k| !FIELDS.iter().chain(&TIP_FIELDS).chain(&FLAP_FIELDS).any(|(f, _)| f == k))
-        {
+        let known =
+            |k: &str| k == "point_masses" || FIELDS.iter().chain(&TIP_FIELDS).chain(&FLAP_FIELDS).any(|(f, _)| *f == k);
+        if let Some(k) = map.keys().find(|k| !known(k)) {
             return Err(Error::invalid(
                 "structure",
                 format!("the unknown key {k:?}"),
@@ -189,6 +216,52 @@ impl Dimensional {
                 None | Some(Value::Number(_)) => {}
                 Some(Value::Null) => return Err(Error::invalid(name, "null", "a finite number (JSON has no NaN)")),
                 Some(_) => return Err(Error::invalid(name, "not a number", "a finite number")),
+            }
+        }
+        // The masses' rows: an array of objects of numbers, by row (the values' ranges
+        // are checked by the conversion).
+        match map.get("point_masses") {
+            None | Some(Value::Array(_)) => {}
+            Some(_) => {
+                return Err(Error::invalid(
+                    "structure.point_masses",
+                    "not an array",
+                    "an array of {\"station\": m, \"mass\": kg, \"offset\": m, \"inertia\": kg·m²}",
+                ))
+            }
+        }
+        if let Some(Value::Array(rows)) = map.get("point_masses") {
+            for (i, row) in rows.iter().enumerate() {
+                let Value::Object(cells) = row else {
+                    return Err(Error::invalid(
+                        "structure.point_masses",
+                        format!("row {i}: not an object"),
+                        "an object of numbers",
+                    ));
+                };
+                for (k, v) in cells {
+                    if !["station", "mass", "offset", "inertia"].contains(&k.as_str()) {
+                        return Err(Error::invalid(
+                            "structure.point_masses",
+                            format!("row {i}: the unknown key {k:?}"),
+                            "only the keys station, mass, offset, inertia",
+                        ));
+                    }
+                    if !v.is_number() {
+                        return Err(Error::invalid(
+                            "structure.point_masses",
+                            format!("row {i}: {k} is not a number"),
+                            "a finite number (JSON has no NaN)",
+                        ));
+                    }
+                }
+                if !cells.contains_key("station") || !cells.contains_key("mass") {
+                    return Err(Error::invalid(
+                        "structure.point_masses",
+                        format!("row {i}: no station or mass"),
+                        "a station in m and a mass in kg",
+                    ));
+                }
             }
         }
         for (key, name) in FIELDS {
@@ -268,7 +341,55 @@ impl Dimensional {
         if let Some(flap) = self.flap(&cfg, omega_theta)? {
             cfg.flap = flap;
         }
+        if let Some(rows) = &self.point_masses {
+            cfg.point_masses = self.point_masses_of(rows, b)?;
+        }
         Ok((cfg, Scales { semichord: b, omega_theta, speed: b * omega_theta }))
+    }
+
+    /// The rows in Table 1's units: η = y/s, M/(m b), x_p/b, I_p/(m b³) with the root's
+    /// m and b; each value checked, the error naming the row.
+    fn point_masses_of(&self, rows: &[SiPointMass], b: f64) -> Result<Vec<crate::config::point_masses::PointMass>> {
+        if rows.len() > crate::config::point_masses::MAX_ROWS {
+            return Err(Error::invalid(
+                "structure.point_masses",
+                format!("{} rows", rows.len()),
+                format!("at most {} rows", crate::config::point_masses::MAX_ROWS),
+            ));
+        }
+        let mut out = Vec::with_capacity(rows.len());
+        for (i, r) in rows.iter().enumerate() {
+            let bad = |name: &'static str, v: f64, valid: String| {
+                Error::invalid(name, format!("{} in row {i}", short(v)), valid)
+            };
+            if !(r.station.is_finite() && (0.0..=self.semispan).contains(&r.station)) {
+                return Err(bad(
+                    "structure.point_masses.station",
+                    r.station,
+                    format!("a spanwise distance in [0, {}] m from the exposed root", short(self.semispan)),
+                ));
+            }
+            if !(r.mass.is_finite() && r.mass > 0.0) {
+                return Err(bad("structure.point_masses.mass", r.mass, "a finite mass > 0 in kg".into()));
+            }
+            if !r.offset.is_finite() {
+                return Err(bad(
+                    "structure.point_masses.offset",
+                    r.offset,
+                    "a finite distance in m aft of the elastic axis".into(),
+                ));
+            }
+            if !(r.inertia.is_finite() && r.inertia >= 0.0) {
+                return Err(bad("structure.point_masses.inertia", r.inertia, "a finite inertia ≥ 0 in kg·m²".into()));
+            }
+            out.push(crate::config::point_masses::PointMass {
+                station: r.station / self.semispan,
+                mass: r.mass / (self.mass * b),
+                offset: r.offset / b,
+                inertia: r.inertia / (self.mass * b * b * b),
+            });
+        }
+        Ok(out)
     }
 
     /// The flap's fields as (key, value), in [`FLAP_FIELDS`]' order.
@@ -500,6 +621,17 @@ impl Dimensional {
             flap_mass: None,
             flap_centre_of_gravity: None,
             flap_inertia: None,
+            point_masses: (!cfg.point_masses.is_empty()).then(|| {
+                cfg.point_masses
+                    .iter()
+                    .map(|p| SiPointMass {
+                        station: p.station * semispan,
+                        mass: p.mass * mass * b,
+                        offset: p.offset * b,
+                        inertia: p.inertia * mass * b * b * b,
+                    })
+                    .collect()
+            }),
         }
     }
 }
@@ -753,37 +885,49 @@ mod tests {
             (e.parameter().unwrap().to_string(), e.to_string())
         };
         for (bad, field, says) in [
-            (Dimensional { flap_hinge: None, ..good }, "structure.flap_span_start", "without structure.flap_hinge"),
-            (Dimensional { flap_hinge: Some(0.0), ..good }, "structure.flap_span_start", "flap_hinge = 0"),
-            (Dimensional { flap_hinge: Some(0.3), ..good }, "structure.flap_hinge", "[0.5, 1)"),
-            (Dimensional { flap_hinge: Some(0.6), elastic_axis: 0.65, ..good }, "structure.flap_hinge", "> 0.65"),
             (
-                Dimensional { flap_span_start: Some(1.5), flap_span_end: Some(1.2), ..good },
+                Dimensional { flap_hinge: None, ..good.clone() },
+                "structure.flap_span_start",
+                "without structure.flap_hinge",
+            ),
+            (Dimensional { flap_hinge: Some(0.0), ..good.clone() }, "structure.flap_span_start", "flap_hinge = 0"),
+            (Dimensional { flap_hinge: Some(0.3), ..good.clone() }, "structure.flap_hinge", "[0.5, 1)"),
+            (
+                Dimensional { flap_hinge: Some(0.6), elastic_axis: 0.65, ..good.clone() },
+                "structure.flap_hinge",
+                "> 0.65",
+            ),
+            (
+                Dimensional { flap_span_start: Some(1.5), flap_span_end: Some(1.2), ..good.clone() },
                 "structure.flap_span_end",
                 "in (1.5, 2] m",
             ),
-            (Dimensional { flap_span_end: Some(2.5), ..good }, "structure.flap_span_end", "in (1, 2] m"),
+            (Dimensional { flap_span_end: Some(2.5), ..good.clone() }, "structure.flap_span_end", "in (1, 2] m"),
             (
-                Dimensional { flap_hinge_stiffness: Some(5.0), ..good },
+                Dimensional { flap_hinge_stiffness: Some(5.0), ..good.clone() },
                 "structure.flap_hinge_stiffness",
                 "one or the other",
             ),
-            (Dimensional { flap_frequency: None, ..good }, "structure.flap_frequency", "needs its spring"),
-            (Dimensional { flap_frequency: Some(-1.0), ..good }, "structure.flap_frequency", "> 0"),
-            (Dimensional { flap_inertia: None, ..good }, "structure.flap_inertia", "nothing"),
-            (Dimensional { flap_mass: Some(10.0), ..good }, "structure.flap_mass", "< 10 kg/m"),
+            (Dimensional { flap_frequency: None, ..good.clone() }, "structure.flap_frequency", "needs its spring"),
+            (Dimensional { flap_frequency: Some(-1.0), ..good.clone() }, "structure.flap_frequency", "> 0"),
+            (Dimensional { flap_inertia: None, ..good.clone() }, "structure.flap_inertia", "nothing"),
+            (Dimensional { flap_mass: Some(10.0), ..good.clone() }, "structure.flap_mass", "< 10 kg/m"),
             (
-                Dimensional { flap_centre_of_gravity: Some(f64::NAN), ..good },
+                Dimensional { flap_centre_of_gravity: Some(f64::NAN), ..good.clone() },
                 "structure.flap_centre_of_gravity",
                 "finite",
             ),
             // r_β = √(0.0001/2.5) = 0.0063 < x_β = 0.0125: refused by the inertia, whose
             // least is m_β d_β² = 0.0015625 kg·m²/m.
-            (Dimensional { flap_inertia: Some(1e-4), ..good }, "structure.flap_inertia", "> 0.0015625 kg·m²/m"),
+            (Dimensional { flap_inertia: Some(1e-4), ..good.clone() }, "structure.flap_inertia", "> 0.0015625 kg·m²/m"),
             // Table 1's ω_β/ω_θ ≤ 100 is f_β ≤ 100 · 10π/2π = 500 Hz on this wing; r_β ≤ 1
             // is I_β ≤ m b² = 2.5 kg·m²/m.
-            (Dimensional { flap_frequency: Some(600.0), ..good }, "structure.flap_frequency", "[0.005, 500] Hz"),
-            (Dimensional { flap_inertia: Some(3.0), ..good }, "structure.flap_inertia", "(0, 2.5] kg·m²/m"),
+            (
+                Dimensional { flap_frequency: Some(600.0), ..good.clone() },
+                "structure.flap_frequency",
+                "[0.005, 500] Hz",
+            ),
+            (Dimensional { flap_inertia: Some(3.0), ..good.clone() }, "structure.flap_inertia", "(0, 2.5] kg·m²/m"),
         ] {
             let (got, text) = name(bad);
             assert_eq!(got, field, "{text}");

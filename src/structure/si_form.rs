@@ -761,6 +761,8 @@ impl SiForm {
             flap_mass: used(self.flap_mass),
             flap_centre_of_gravity: used(self.flap_centre_of_gravity),
             flap_inertia: used(self.flap_inertia),
+            // The form has no masses: the configuration's stand.
+            point_masses: None,
         }
     }
 
@@ -969,6 +971,7 @@ mod tests {
             flap_mass: None,
             flap_centre_of_gravity: None,
             flap_inertia: None,
+            point_masses: None,
         };
         assert_eq!(got.structure.flap_hinge, Some(0.0), "the form's wing has no flap: 0, not the base's");
         let (cfg, scales) = file.apply(&base).unwrap();
