@@ -29,8 +29,9 @@ pub struct Common {
     speeds: Option<String>,
     /// A structure in SI units (JSON: ei, gj, mass, inertia, elastic_axis,
     /// centre_of_gravity, chord, semispan, density; optionally the tip's ei_tip, gj_tip,
-    /// mass_tip, inertia_tip, linear from the root; point_masses in kg, m, kg·m²); it replaces the Table 1 parameters,
-    /// the beam's taper and the aspect ratio, and results are also printed in m/s and Hz.
+    /// mass_tip, inertia_tip, linear from the root; point_masses in kg, m, kg·m²); it
+    /// replaces the Table 1 parameters, the beam's taper and the aspect ratio, and results
+    /// are also printed in m/s and Hz.
     #[arg(long)]
     structure: Option<String>,
     /// The air of a --structure: the 1976 standard atmosphere at this geometric altitude,
