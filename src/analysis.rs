@@ -324,7 +324,8 @@ pub fn tuned_gust(
     checked(spec.check().err().unwrap_or_default(), speed)?;
     let u = response_speed(model, speed, on_stage)?;
     let scales = wing_scales(model, u);
-    let lengths = spec.lengths(scales.reference.as_ref().map(|r| r.semichord));
+    let shortest = 2.0 * model.response_model().time_step(u) * u; // 2δ
+    let lengths = spec.lengths(scales.reference.as_ref().map(|r| r.semichord), shortest);
     let gusts = lengths
         .iter()
         .map(|&length| {

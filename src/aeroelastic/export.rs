@@ -486,7 +486,7 @@ impl StateSpace {
         let mut out = String::new();
         out.push_str(&format!(
             "% bemrom state-space export at U = {} (b*omega_theta)\n\
-             % xdot = A x + B u, y = C x + D u, with x = [qdot; q; c] (and a lagged flap actuator's states)\n\
+             % xdot = A x + B u, y = C x + D u, with x = [qdot; q; c] (and a lagged flap actuator's and a gust's delay states)\n\
              % Units: {}.\n\
              % Rebuild at another speed U:\n\
              %   A_U = -((P0 + U*P1) \\ (R0 + U*R1 + U^2*R2));  B_U = (P0 + U*P1) \\ E;  (with a gust: \\ (E + U*E1))\n\
@@ -523,7 +523,7 @@ impl StateSpace {
         let mut out = String::new();
         out.push_str(&format!(
             "\"\"\"bemrom state-space export at U = {} (b*omega_theta).\n\n\
-             xdot = A x + B u, y = C x + D u, with x = [qdot; q; c] (and a lagged flap actuator's states).\n\
+             xdot = A x + B u, y = C x + D u, with x = [qdot; q; c] (and a lagged flap actuator's and a gust's delay states).\n\
              Units: {}.\n\
              state_matrices(U) rebuilds A and B at another speed from the speed-dependent form.\n\
              \"\"\"\n\nimport numpy as np\n\n",

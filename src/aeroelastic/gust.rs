@@ -451,7 +451,8 @@ pub const MAX_LENGTHS: usize = 200;
 pub struct TunedSpec {
     /// The gust (its `length` is swept).
     pub gust: GustSpec,
-    /// The shortest H, b; `None`: CS-25's 9 m with that rule, else 2.5 b.
+    /// The shortest H, b; `None`: CS-25's 9 m with that rule, else 2.5 b or the
+    /// shortest the wake resolves, 2δ, whichever is longer.
     pub length_min: Option<f64>,
     /// The longest H, b; `None`: CS-25's 107 m with that rule, else 100 b.
     pub length_max: Option<f64>,
@@ -496,15 +497,16 @@ impl TunedSpec {
     }
 
     /// The lengths swept, b: evenly spaced over the range (module docs of
-    /// [`crate::aeroelastic::design_gust`] for CS-25's), the reference's semichord `b` m.
-    pub fn lengths(&self, semichord: Option<f64>) -> Vec<f64> {
+    /// [`crate::aeroelastic::design_gust`] for CS-25's), the reference's semichord `b` m;
+    /// a default range starts at `shortest` (2δ) at the least.
+    pub fn lengths(&self, semichord: Option<f64>, shortest: f64) -> Vec<f64> {
         let cs25 = self.gust.design.as_ref().is_some_and(|d| d.rule == crate::aeroelastic::design_gust::Rule::Cs25);
         let (lo, hi) = match (cs25, semichord) {
             (true, Some(b)) => (
                 crate::aeroelastic::design_gust::CS25_LENGTHS.0 / b,
                 crate::aeroelastic::design_gust::CS25_LENGTHS.1 / b,
             ),
-            _ => (2.5, 100.0),
+            _ => (2.5f64.max(shortest), 100.0f64.max(shortest)),
         };
         let (lo, hi) = (self.length_min.unwrap_or(lo), self.length_max.unwrap_or(hi));
         if self.count == 1 {

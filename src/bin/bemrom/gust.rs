@@ -233,7 +233,7 @@ fn write_tuned_csv(out: &mut dyn Write, r: &TunedGust) -> io::Result<()> {
 fn write_tuned_text(out: &mut dyn Write, r: &TunedGust) -> io::Result<()> {
     writeln!(
         out,
-        "bemrom gust --tuned: {} gusts, H = {} … {} b at U = {:.4} bω_θ{}",
+        "bemrom gust --tuned: {} gusts, H = {:.4} … {:.4} b at U = {:.4} bω_θ{}",
         r.lengths.len(),
         r.lengths.first().copied().unwrap_or(0.0),
         r.lengths.last().copied().unwrap_or(0.0),
