@@ -373,7 +373,8 @@ fn gust_decay(
 
 /// Continuous turbulence on `model` at `speed` ([`crate::aeroelastic::turbulence`]):
 /// without a speed, 0.8 U_F as [`frequency_response`]; a speed at or above the
-/// flutter speed is refused (the response of an unstable wing is not stationary).
+/// flutter speed is refused (the response of an unstable wing is not stationary). A
+/// wing in SI units has its SI scales, as a gust's record does.
 pub fn turbulence(
     model: &crate::model::Model,
     spec: &crate::aeroelastic::turbulence::TurbulenceSpec,
@@ -394,7 +395,12 @@ pub fn turbulence(
         }
     }
     on_stage("response");
-    Ok(crate::aeroelastic::turbulence::turbulence(model.response_model(), spec, u, held))
+    let responses = model.response_model();
+    let r = crate::aeroelastic::turbulence::turbulence(responses, spec, u, held);
+    Ok(match model.case().si() {
+        Some(reference) => r.with_si(&responses.outputs(), reference),
+        None => r,
+    })
 }
 
 /// `errors` with `speed`'s own (outside (0, 1000]), all at once: a response's inputs

@@ -138,6 +138,23 @@ pub struct SiScale {
     pub factor: f64,
 }
 
+/// Each output's SI unit and factor for the reference `r`: what a gust's record, a tuned
+/// sweep and turbulence's statistics carry beside their outputs.
+pub fn si_scales(outputs: &[Output], r: &crate::structure::air::SiReference) -> Vec<SiScale> {
+    outputs
+        .iter()
+        .map(|o| {
+            let (unit, factor) = o.unit.si(r);
+            SiScale { unit: unit.to_string(), factor }
+        })
+        .collect()
+}
+
+/// The time scale 1/ω_θ in s and the speed scale bω_θ in m/s of the reference `r`.
+pub fn record_scales(r: &crate::structure::air::SiReference) -> [f64; 2] {
+    [1.0 / r.omega_theta, r.speed_scale()]
+}
+
 /// The load rows after the modes': C_L's plunge, C_m's pitch, and the root's shear,
 /// bending and torque.
 const LOAD_ROWS: usize = 5;

@@ -139,11 +139,10 @@ impl TurbulenceResponse {
         outputs: &[crate::aeroelastic::response::Output],
         r: &crate::structure::air::SiReference,
     ) -> Self {
-        for (c, o) in self.outputs.iter_mut().zip(outputs) {
-            let (unit, factor) = o.unit.si(r);
-            c.si = Some(crate::aeroelastic::response::SiScale { unit: unit.to_string(), factor });
+        for (c, si) in self.outputs.iter_mut().zip(crate::aeroelastic::response::si_scales(outputs, r)) {
+            c.si = Some(si);
         }
-        self.si = Some([1.0 / r.omega_theta, r.speed_scale()]);
+        self.si = Some(crate::aeroelastic::response::record_scales(r));
         self
     }
 }

@@ -361,10 +361,7 @@ impl JsModel {
         let spec = from_js(&spec, "spec")?;
         let held = held.unwrap_or(false);
         let r = crate::analysis::turbulence(&self.inner, &spec, speed, held, &mut |_| {}).map_err(|e| js_errors(&e))?;
-        to_js(&match self.inner.case().si() {
-            Some(si) => r.with_si(&self.inner.response_model().outputs(), si),
-            None => r,
-        })
+        to_js(&r)
     }
 
     /// `model.stateSpace(speed)`: the aeroelastic system as a state space.

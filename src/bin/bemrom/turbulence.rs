@@ -63,11 +63,6 @@ pub fn run(flags: Flags, out: &mut dyn Write) -> Result<(), Errors> {
     let (case, format) = common.checked(&["text", "json", "csv"], own, Purpose::Flutter)?;
     let model = Model::build(&case, &mut |_| {})?;
     let r = bemrom::analysis::turbulence(&model, &spec, speed, held, &mut |_| {}).map_err(Errors)?;
-    // A wing in SI units: each output's SI scale, as a gust's has.
-    let r = match case.si() {
-        Some(reference) => r.with_si(&model.response_model().outputs(), reference),
-        None => r,
-    };
     if let Some(path) = &svg {
         let names: Vec<&str> = r.outputs.iter().map(|o| o.name.as_str()).collect();
         let title = case.describe();
