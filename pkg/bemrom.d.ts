@@ -4,7 +4,7 @@
 export type BemromMesh = "auto" | "coarse" | "medium" | "paper" | { chordwise: number; spanwise: number };
 /** The configuration (every field optional on input; see the README's parameter table). */
 /** A row of `beam_table`. */
-export interface BemromBeamStation { station: number; ei: number; gj: number; mass: number; inertia: number }
+export interface BemromBeamStation { station: number; ei: number; gj: number; mass: number; inertia: number; cg_shift?: number }
 /** A row of `point_masses`. */
 export interface BemromPointMass { station: number; mass: number; offset?: number; inertia?: number }
 export interface BemromConfig {

@@ -232,7 +232,7 @@ fn a_mass_forward_of_the_elastic_axis_raises_the_flutter_speed() {
 
 /// A beam_table row.
 fn station(station: f64, ei: f64, gj: f64, mass: f64, inertia: f64) -> bemrom::config::beam_table::BeamStation {
-    bemrom::config::beam_table::BeamStation { station, ei, gj, mass, inertia }
+    bemrom::config::beam_table::BeamStation { station, ei, gj, mass, inertia, cg_shift: 0.0 }
 }
 
 #[test]
@@ -286,4 +286,37 @@ fn a_step_in_the_table_converges_at_the_elements_order() {
     // beam's (0.4791 against 0.3986).
     let plain = beam_of(&Config::default()).modes(4).unwrap().frequencies;
     assert!(w[3][0] > plain[0], "{:?} against {plain:?}", w[3]);
+}
+
+#[test]
+fn a_table_s_c_g_shift_is_the_c_g_offset_where_it_is_uniform() {
+    // Every row's c.g. 0.15 b further aft is the beam of x_α + 0.15 (S_α = m(x_α + Δx_α)):
+    // the matrices agree to round-off, the frequencies to the eigensolver's stopping
+    // test (1e-9, as above). A shift on the outer half alone moves the coupled
+    // frequencies part of the way (each between the two uniform beams').
+    let base = Config { x_alpha: 0.1, ..Config::default() };
+    let moved = Config { x_alpha: 0.25, ..base.clone() };
+    let shifted = |eta: f64, d: f64| bemrom::config::beam_table::BeamStation {
+        cg_shift: d,
+        ..station(eta, 1.0, 1.0, 1.0, 1.0)
+    };
+    let mut table = base.clone();
+    table.beam_table = vec![station(0.0, 1.0, 1.0, 1.0, 1.0), shifted(0.0, 0.15), shifted(1.0, 0.15)];
+    let (a, b) = (beam_of(&table).modes(6).unwrap().frequencies, beam_of(&moved).modes(6).unwrap().frequencies);
+    for (x, y) in a.iter().zip(&b) {
+        assert!((x / y - 1.0).abs() < 1e-9, "{a:?} against {b:?}");
+    }
+    let mut outer = base.clone();
+    outer.beam_table = vec![
+        station(0.0, 1.0, 1.0, 1.0, 1.0),
+        station(0.5, 1.0, 1.0, 1.0, 1.0),
+        shifted(0.5, 0.15),
+        shifted(1.0, 0.15),
+    ];
+    let plain = beam_of(&base).modes(2).unwrap().frequencies;
+    let half = beam_of(&outer).modes(2).unwrap().frequencies;
+    for m in 0..2 {
+        let (lo, hi) = (plain[m].min(b[m]), plain[m].max(b[m]));
+        assert!(half[m] > lo && half[m] < hi, "mode {m}: {} outside [{lo}, {hi}]", half[m]);
+    }
 }

@@ -3,12 +3,14 @@
 //! and I_α there to the root's. The root's are Table 1's (σ, μ̃, r_α and x_α keep their
 //! meaning: they describe the root section, and ω_θ and σ ω_θ stay the uncoupled
 //! frequencies of the uniform beam of the root's properties); S_α follows m (x_α is the
-//! same at every station, as with `beam_taper`). The properties are linear between
-//! stations; two rows at one station make a step. A table replaces `beam_taper` (which
-//! must then be left at 1).
+//! same at every station, as with `beam_taper`, unless a row shifts the c.g.: its
+//! `cg_shift` Δx_α moves it aft by Δx_α root semichords, S_α = m (x_α + Δx_α)). The
+//! properties are linear between stations; two rows at one station make a step. A table
+//! replaces `beam_taper` (which must then be left at 1).
 //!
 //! The rows: at least two, the first at η = 0 with every ratio 1, the last at η = 1,
-//! stations not decreasing, no more than two rows at one station.
+//! stations not decreasing, no more than two rows at one station; each row's section
+//! positive definite, I_α > m x_cg² (r_α² I_α/I_α,root > (m/m_root)(x_α + Δx_α)²).
 
 use serde::{Deserialize, Serialize};
 use serde_json::Value;
@@ -30,6 +32,9 @@ pub struct BeamStation {
     pub mass: f64,
     /// I_α/I_α,root.
     pub inertia: f64,
+    /// Δx_α: the c.g. aft of the root's (x_α) by this many root semichords.
+    #[serde(default)]
+    pub cg_shift: f64,
 }
 
 /// The most rows.
@@ -47,7 +52,7 @@ const fn ratio(
 }
 
 /// The columns.
-pub const COLUMNS: [Column<BeamStation>; 5] = [
+pub const COLUMNS: [Column<BeamStation>; 6] = [
     Column {
         name: "station",
         key: "beam_table.station",
@@ -93,6 +98,19 @@ pub const COLUMNS: [Column<BeamStation>; 5] = [
         |r| r.inertia,
         |r, v| r.inertia = v,
     ),
+    Column {
+        name: "cg_shift",
+        key: "beam_table.cg_shift",
+        symbol: "Δx_α",
+        meaning: "the c.g.'s shift aft of the root's position relative to the elastic axis, in root semichords",
+        unit: "b",
+        lo: -2.0,
+        hi: 2.0,
+        open_lo: false,
+        default: Some(0.0),
+        get: |r| r.cg_shift,
+        set: |r, v| r.cg_shift = v,
+    },
 ];
 
 /// The table.
@@ -101,12 +119,13 @@ pub const TABLE: Table<BeamStation> = Table {
     max_rows: MAX_ROWS,
     columns: &COLUMNS,
     example: "[{\"station\": 0, \"ei\": 1, \"gj\": 1, \"mass\": 1, \"inertia\": 1}, {\"station\": 1, \"ei\": 0.5, \"gj\": 0.5, \"mass\": 0.7, \"inertia\": 0.5}]",
-    blank: || BeamStation { station: 0.0, ei: 1.0, gj: 1.0, mass: 1.0, inertia: 1.0 },
+    blank: || BeamStation { station: 0.0, ei: 1.0, gj: 1.0, mass: 1.0, inertia: 1.0, cg_shift: 0.0 },
 };
 
-/// Every row's values outside their ranges, then the table's order and ends (module
-/// docs), and `beam_taper` beside a table.
-pub fn check(rows: &[BeamStation], taper_is_uniform: bool) -> Vec<Error> {
+/// Every row's values outside their ranges, then the table's order and ends, each row's
+/// section against the root's r_α and x_α (module docs), and `beam_taper` beside a
+/// table.
+pub fn check(rows: &[BeamStation], r_alpha: f64, x_alpha: f64, taper_is_uniform: bool) -> Vec<Error> {
     if rows.is_empty() {
         return Vec::new();
     }
@@ -119,19 +138,35 @@ pub fn check(rows: &[BeamStation], taper_is_uniform: bool) -> Vec<Error> {
         return errors;
     }
     let first = rows[0];
-    if first.station != 0.0 || [first.ei, first.gj, first.mass, first.inertia] != [1.0; 4] {
+    if first.station != 0.0 || [first.ei, first.gj, first.mass, first.inertia] != [1.0; 4] || first.cg_shift != 0.0
+    {
         errors.push(Error::invalid(
             "beam_table.station",
             format!(
-                "{} in row 0 (ratios {}, {}, {}, {})",
+                "{} in row 0 (ratios {}, {}, {}, {}; shift {})",
                 short(first.station),
                 first.ei,
                 first.gj,
                 first.mass,
-                first.inertia
+                first.inertia,
+                first.cg_shift
             ),
-            "a first row at η = 0 with every ratio 1: the root is Table 1's section",
+            "a first row at η = 0 with every ratio 1 and no c.g. shift: the root is Table 1's section",
         ));
+    }
+    for (i, r) in rows.iter().enumerate() {
+        let x = x_alpha + r.cg_shift;
+        // I_α − m x_cg² > 0 in root units: the section's inertia about its own c.g.
+        if r_alpha * r_alpha * r.inertia <= r.mass * x * x {
+            errors.push(Error::invalid(
+                "beam_table.inertia",
+                format!("{} in row {i}", short(r.inertia)),
+                format!(
+                    "more than (m/m_root)(x_α + Δx_α)²/r_α² = {} (the section's inertia about its c.g. is positive)",
+                    short(r.mass * x * x / (r_alpha * r_alpha))
+                ),
+            ));
+        }
     }
     if rows[rows.len() - 1].station != 1.0 {
         errors.push(Error::invalid(
@@ -180,14 +215,23 @@ mod tests {
     use super::*;
 
     fn row(station: f64, r: f64) -> BeamStation {
-        BeamStation { station, ei: r, gj: r, mass: r, inertia: r }
+        BeamStation { station, ei: r, gj: r, mass: r, inertia: r, cg_shift: 0.0 }
+    }
+
+    #[test]
+    fn a_row_s_section_must_stay_positive_definite_with_its_shift() {
+        // r_α 0.5, x_α 0.2: row 1's c.g. 0.6 b aft with I_α ratio 1 has I_α = 0.25 < 0.36.
+        let shifted = BeamStation { cg_shift: 0.4, ..row(1.0, 1.0) };
+        let e = check(&[row(0.0, 1.0), shifted], 0.5, 0.2, true);
+        assert!(e.len() == 1 && e[0].to_string().contains("row 1"), "{e:?}");
+        assert!(check(&[row(0.0, 1.0), BeamStation { inertia: 1.5, ..shifted }], 0.5, 0.2, true).is_empty());
     }
 
     #[test]
     fn the_table_s_order_and_ends_are_checked_by_row() {
-        assert!(check(&[row(0.0, 1.0), row(0.5, 0.8), row(0.5, 0.6), row(1.0, 0.5)], true).is_empty());
+        assert!(check(&[row(0.0, 1.0), row(0.5, 0.8), row(0.5, 0.6), row(1.0, 0.5)], 0.5, 0.0, true).is_empty());
         let text = |rows: &[BeamStation], uniform: bool| -> Vec<String> {
-            check(rows, uniform).iter().map(|e| e.to_string()).collect()
+            check(rows, 0.5, 0.0, uniform).iter().map(|e| e.to_string()).collect()
         };
         let e = text(&[row(0.0, 1.0), row(0.6, 1.0), row(0.4, 1.0), row(1.0, 1.0)], true);
         assert!(e.len() == 1 && e[0].contains("0.4 in row 2 after 0.6"), "{e:?}");

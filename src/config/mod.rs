@@ -602,7 +602,12 @@ impl Config {
         let rules: Vec<Error> = active().filter(|p| !bad.contains(&p.key)).filter_map(|p| p.rule_error(self)).collect();
         errors.extend(rules);
         errors.extend(point_masses::check(&self.point_masses));
-        errors.extend(beam_table::check(&self.beam_table, self.beam_taper == BeamTaper::default()));
+        errors.extend(beam_table::check(
+            &self.beam_table,
+            self.r_alpha,
+            self.x_alpha,
+            self.beam_taper == BeamTaper::default(),
+        ));
         errors
     }
 }

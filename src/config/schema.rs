@@ -1609,6 +1609,8 @@ pub struct Schema {
     pub presets: Vec<PresetEntry>,
     /// The paper's cases.
     pub cases: Vec<Case>,
+    /// The tables of rows (the beam's stations, the point masses).
+    pub tables: Vec<super::table::TableEntry>,
 }
 
 /// What a built model of `old` must redo to become one of `new`: the most that any
@@ -1666,7 +1668,8 @@ pub fn schema() -> Schema {
             PresetEntry { name: preset.name(), chordwise, spanwise }
         })
         .collect();
-    Schema { groups: GROUPS.to_vec(), params, presets, cases: CASES.to_vec() }
+    let tables = vec![super::beam_table::TABLE.entry(), super::point_masses::TABLE.entry()];
+    Schema { groups: GROUPS.to_vec(), params, presets, cases: CASES.to_vec(), tables }
 }
 
 #[cfg(test)]

@@ -6,6 +6,7 @@
 //! row in the value (`-1 in row 0`).
 
 use serde::de::DeserializeOwned;
+use serde::Serialize;
 use serde_json::Value;
 
 use crate::error::{quoted, short, Error, Result};
@@ -49,6 +50,72 @@ pub struct Table<R: 'static> {
     /// A row of the columns' defaults (0 where a column has none), for a cell set one
     /// past the last row.
     pub blank: fn() -> R,
+}
+
+/// A table as the JS API's `configSchema()` gives it (the page's table editor is built
+/// from it).
+#[derive(Debug, Serialize)]
+pub struct TableEntry {
+    /// The configuration's key.
+    pub key: &'static str,
+    /// The most rows.
+    pub max_rows: usize,
+    /// A JSON example of the whole table.
+    pub example: &'static str,
+    /// The columns in order.
+    pub columns: Vec<ColumnEntry>,
+}
+
+/// One column of a [`TableEntry`].
+#[derive(Debug, Serialize)]
+pub struct ColumnEntry {
+    /// The JSON key of a row.
+    pub name: &'static str,
+    /// The key errors name.
+    pub key: &'static str,
+    /// Its symbol (markup).
+    pub symbol: &'static str,
+    /// What it means.
+    pub meaning: &'static str,
+    /// Its unit.
+    pub unit: &'static str,
+    /// The lower end of the range.
+    pub lo: f64,
+    /// The upper end.
+    pub hi: f64,
+    /// Whether lo is excluded.
+    pub open_lo: bool,
+    /// The value of a row that does not give it (`None`: the row must).
+    pub default: Option<f64>,
+    /// The range as text.
+    pub valid: String,
+}
+
+impl<R> Table<R> {
+    /// Its description for the schema.
+    pub fn entry(&self) -> TableEntry {
+        TableEntry {
+            key: self.key,
+            max_rows: self.max_rows,
+            example: self.example,
+            columns: self
+                .columns
+                .iter()
+                .map(|c| ColumnEntry {
+                    name: c.name,
+                    key: c.key,
+                    symbol: c.symbol,
+                    meaning: c.meaning,
+                    unit: c.unit,
+                    lo: c.lo,
+                    hi: c.hi,
+                    open_lo: c.open_lo,
+                    default: c.default,
+                    valid: c.valid(),
+                })
+                .collect(),
+        }
+    }
 }
 
 impl<R> Column<R> {

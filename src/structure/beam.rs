@@ -279,7 +279,8 @@ impl Beam {
                 inertia: p.inertia * section.mass,
             })
             .collect();
-        // A spanwise table: the ratios of its rows times the root's (S_α follows m).
+        // A spanwise table: the ratios of its rows times the root's (S_α follows m, its
+        // arm x_α + Δx_α).
         let stations: Vec<(f64, Section)> = cfg
             .beam_table
             .iter()
@@ -287,7 +288,7 @@ impl Beam {
                 let at = Section {
                     mass: section.mass * r.mass,
                     inertia: section.inertia * r.inertia,
-                    unbalance: section.unbalance * r.mass,
+                    unbalance: section.unbalance * r.mass + section.mass * r.mass * r.cg_shift,
                     ei: section.ei * r.ei,
                     gj: section.gj * r.gj,
                 };
