@@ -118,7 +118,14 @@ export interface BemromSchema {
     groups: string[]; params: BemromParam[];
     presets: { name: string; chordwise: number; spanwise: number }[];
     cases: { name: string; title: string; settings: [string, string][] }[];
-    stages: string[];
+    stages: string[]; tables: BemromTable[];
+}
+/** A table of rows as configSchema() and siSchema() give it (src/config/table.rs): its
+ *  key, most rows, a JSON example, and its columns (`default` null: a row must give it). */
+export interface BemromTable {
+    key: string; max_rows: number; example: string;
+    columns: { name: string; key: string; symbol: string; meaning: string; unit: string;
+    lo: number; hi: number; open_lo: boolean; default: number | null; valid: string }[];
 }
 /** What meshPanels returns: 4 corners × (x, y, z) per body panel, in semichords (the
  *  chord is 2, x downstream, y spanwise from the root, z up), each panel's component
@@ -253,7 +260,17 @@ export interface BemromSiField {
 }
 /** What siSchema returns: the groups, the fields, the configuration's fields the form
  *  sets (`replaces`) and those the conversion reads (`reads`: the planform's). */
-export interface BemromSiSchema { groups: string[]; fields: BemromSiField[]; replaces: string[]; reads: string[] }
+export interface BemromSiSchema {
+    groups: string[]; fields: BemromSiField[]; replaces: string[]; reads: string[]; tables: BemromTable[];
+}
+/** A row of the SI form's (and a structure file's) `beam_table`: m, N·m², kg/m, kg·m²/m, the
+ *  c.g. as a fraction of the local chord. */
+export interface BemromSiBeamStation {
+    station: number; ei: number; gj: number; mass: number; inertia: number; centre_of_gravity: number;
+}
+/** A row of the SI form's (and a structure file's) `point_masses`: m, kg, m aft of the
+ *  elastic axis, kg·m² about its own c.g. */
+export interface BemromSiPointMass { station: number; mass: number; offset?: number; inertia?: number }
 /** The SI form's values in the page's units (e.a., c.g. and the flap's hinge in % of the
  *  chord, the flap's ends and c.g. in m, the altitude in km); the tip's values, the flap's,
  *  the altitude, the density and V_D optional (a flap, `flap_hinge` given and not 0, needs
@@ -266,6 +283,8 @@ export interface BemromSiForm {
     flap_spring?: "frequency" | "stiffness"; flap_frequency?: number | null; flap_hinge_stiffness?: number | null;
     flap_mass?: number | null; flap_centre_of_gravity?: number | null; flap_inertia?: number | null;
     air?: "altitude" | "density"; altitude?: number | null; density?: number | null; dive_speed_eas?: number | null;
+    /** With a table its first row is the root's section (it replaces ei … centre_of_gravity). */
+    beam_table?: BemromSiBeamStation[] | null; point_masses?: BemromSiPointMass[] | null;
 }
 /** What siConfig returns: the configuration to analyze, the reference siResults and
  *  drawPlots take, the same wing as a `--structure` file and the air as the CLI's flags. */

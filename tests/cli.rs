@@ -1579,6 +1579,74 @@ fn a_structure_s_point_masses_in_si_are_the_table_1_rows() {
     assert!(e.contains("`structure.point_masses.station`: got 0.7 in row 0"), "{e}");
     std::fs::write(&si, format!(r#"{{{wing}, "point_masses": [{{"station": 0.5, "mass": null}}]}}"#)).unwrap();
     let e = fails(&["flutter", "--structure", si.to_str().unwrap()]);
-    assert!(e.contains("row 0: mass is not a number"), "{e}");
+    assert!(e.contains("`structure.point_masses.mass`: got row 0: null"), "{e}");
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+#[test]
+fn a_structure_s_spanwise_table_in_si_is_the_table_1_rows() {
+    // The same wing with its outer half stepped down and its c.g. 3 cm further aft
+    // there: 0.6, 0.7, 0.8, 0.75 of the root's EI, GJ, m, I_α beyond y = 0.3 m, and the
+    // c.g. at 55 % of the chord, 0.1 of the chord = 0.2 b aft of the root's 45 %. The same
+    // U_F as the Table 1 rows to round-off; a linear table as the tip values' taper to
+    // the eigensolver's stopping test (1e-9, tests/structure.rs).
+    let dir = std::env::temp_dir().join(format!("bemrom-si-table-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let file = dir.join("s.json");
+    let run = |text: String, extra: &[&str]| {
+        std::fs::write(&file, text).unwrap();
+        let mut args = vec!["flutter", "--structure", file.to_str().unwrap(), "--format", "json"];
+        args.extend_from_slice(extra);
+        json(&args)["flutter"]["speed"].as_f64().unwrap()
+    };
+    let air = r#""elastic_axis": 0.4, "chord": 0.3, "semispan": 0.6, "density": 1.225"#;
+    let row = |y: f64, f: [f64; 4], cg: f64| {
+        format!(
+            r#"{{"station": {y}, "ei": {}, "gj": {}, "mass": {}, "inertia": {}, "centre_of_gravity": {cg}}}"#,
+            84.0 * f[0],
+            41.0 * f[1],
+            5.0 * f[2],
+            0.028 * f[3]
+        )
+    };
+    let (one, step) = ([1.0; 4], [0.6, 0.7, 0.8, 0.75]);
+    let table = [row(0.0, one, 0.45), row(0.3, one, 0.45), row(0.3, step, 0.55), row(0.6, step, 0.55)].join(", ");
+    let si = run(format!(r#"{{{air}, "beam_table": [{table}]}}"#), &[]);
+    let t1 = |eta: f64, f: [f64; 4], shift: f64| {
+        format!(
+            r#"{{"station":{eta},"ei":{},"gj":{},"mass":{},"inertia":{},"cg_shift":{shift}}}"#,
+            f[0], f[1], f[2], f[3]
+        )
+    };
+    let rows = [t1(0.0, one, 0.0), t1(0.5, one, 0.0), t1(0.5, step, 0.2), t1(1.0, step, 0.2)].join(",");
+    let wing = r#""ei": 84, "gj": 41, "mass": 5, "inertia": 0.028, "centre_of_gravity": 0.45"#;
+    let set = format!("beam_table=[{rows}]");
+    let table1 = run(format!("{{{air}, {wing}}}"), &["--set", &set]);
+    assert!((si / table1 - 1.0).abs() < 1e-12, "{si} against {table1}");
+    // Beside a table the root's fields may be given if they are its first row's.
+    let given = run(format!(r#"{{{air}, {wing}, "beam_table": [{table}]}}"#), &[]);
+    assert_eq!(given, si);
+    let linear = [row(0.0, one, 0.45), row(0.6, step, 0.45)].join(", ");
+    let tips = r#""ei_tip": 50.4, "gj_tip": 28.7, "mass_tip": 4, "inertia_tip": 0.021"#;
+    let (a, b) =
+        (run(format!(r#"{{{air}, "beam_table": [{linear}]}}"#), &[]), run(format!("{{{air}, {wing}, {tips}}}"), &[]));
+    assert!((a / b - 1.0).abs() < 1e-9, "{a} against {b}");
+    // Errors name the field and the row.
+    let fails_with = |text: String, want: &str| {
+        std::fs::write(&file, text).unwrap();
+        let e = fails(&["flutter", "--structure", file.to_str().unwrap()]);
+        assert!(e.contains(want), "{e}");
+    };
+    fails_with(format!(r#"{{{air}, "ei": 80, "beam_table": [{table}]}}"#), "`structure.ei`: got 80");
+    fails_with(format!(r#"{{{air}, "ei_tip": 50, "beam_table": [{table}]}}"#), "`structure.ei_tip`");
+    let far = [row(0.0, one, 0.45), row(0.7, step, 0.45)].join(", ");
+    fails_with(format!(r#"{{{air}, "beam_table": [{far}]}}"#), "`structure.beam_table.station`: got 0.7 in row 1");
+    let short = r#"{"station": 0, "ei": 84, "gj": 41, "mass": 5, "inertia": 0.028}"#;
+    fails_with(
+        format!(r#"{{{air}, "beam_table": [{short}]}}"#),
+        "`structure.beam_table.centre_of_gravity`: got nothing in row 0",
+    );
+    let bad = [row(0.0, one, 0.45), row(0.6, [1.0, 1.0, -1.0, 1.0], 0.45)].join(", ");
+    fails_with(format!(r#"{{{air}, "beam_table": [{bad}]}}"#), "`structure.beam_table.mass`: got -5 in row 1");
     std::fs::remove_dir_all(&dir).ok();
 }

@@ -296,10 +296,8 @@ fn a_table_s_c_g_shift_is_the_c_g_offset_where_it_is_uniform() {
     // frequencies part of the way (each between the two uniform beams').
     let base = Config { x_alpha: 0.1, ..Config::default() };
     let moved = Config { x_alpha: 0.25, ..base.clone() };
-    let shifted = |eta: f64, d: f64| bemrom::config::beam_table::BeamStation {
-        cg_shift: d,
-        ..station(eta, 1.0, 1.0, 1.0, 1.0)
-    };
+    let shifted =
+        |eta: f64, d: f64| bemrom::config::beam_table::BeamStation { cg_shift: d, ..station(eta, 1.0, 1.0, 1.0, 1.0) };
     let mut table = base.clone();
     table.beam_table = vec![station(0.0, 1.0, 1.0, 1.0, 1.0), shifted(0.0, 0.15), shifted(1.0, 0.15)];
     let (a, b) = (beam_of(&table).modes(6).unwrap().frequencies, beam_of(&moved).modes(6).unwrap().frequencies);

@@ -138,8 +138,7 @@ pub fn check(rows: &[BeamStation], r_alpha: f64, x_alpha: f64, taper_is_uniform:
         return errors;
     }
     let first = rows[0];
-    if first.station != 0.0 || [first.ei, first.gj, first.mass, first.inertia] != [1.0; 4] || first.cg_shift != 0.0
-    {
+    if first.station != 0.0 || [first.ei, first.gj, first.mass, first.inertia] != [1.0; 4] || first.cg_shift != 0.0 {
         errors.push(Error::invalid(
             "beam_table.station",
             format!(

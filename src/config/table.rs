@@ -121,7 +121,20 @@ impl<R> Table<R> {
 impl<R> Column<R> {
     /// The range as text: `[0, 1]`, `(0, 1000]`.
     pub fn valid(&self) -> String {
-        format!("{}{}, {}]", if self.open_lo { "(" } else { "[" }, self.lo, self.hi)
+        match (self.lo == -f64::MAX, self.hi == f64::MAX) {
+            (true, true) => "any finite number".into(),
+            (false, true) => format!("{} {}", if self.open_lo { ">" } else { "≥" }, self.lo),
+            _ => format!("{}{}, {}]", if self.open_lo { "(" } else { "[" }, self.lo, self.hi),
+        }
+    }
+
+    /// The range as a phrase after "a number": `in [0, 1]`, `> 0`, empty for any.
+    pub fn within(&self) -> String {
+        match self.valid().as_str() {
+            "any finite number" => String::new(),
+            v if v.starts_with(['>', '≥']) => format!(" {v}"),
+            v => format!(" in {v}"),
+        }
     }
 
     fn contains(&self, v: f64) -> bool {
@@ -162,7 +175,7 @@ impl<R: DeserializeOwned> Table<R> {
                     errors.push(Error::invalid(
                         c.key,
                         format!("{} in row {i}", short(v)),
-                        format!("a finite number in {} ({}, {})", c.valid(), c.meaning, c.unit),
+                        format!("a finite number{} ({}, {})", c.within(), c.meaning, c.unit),
                     ));
                 }
             }
@@ -204,13 +217,13 @@ impl<R: DeserializeOwned> Table<R> {
                     Some(c) if !value.is_number() => errors.push(Error::invalid(
                         c.key,
                         format!("row {i}: {}", describe(value)),
-                        format!("a finite number in {} ({})", c.valid(), c.unit),
+                        format!("a finite number{} ({})", c.within(), c.unit),
                     )),
                     Some(_) => {}
                 }
             }
             for c in self.columns.iter().filter(|c| c.default.is_none() && !map.contains_key(c.name)) {
-                errors.push(Error::invalid(c.key, format!("nothing in row {i}"), format!("a value in {}", c.valid())));
+                errors.push(Error::invalid(c.key, format!("nothing in row {i}"), format!("a value{}", c.within())));
             }
         }
         errors
@@ -247,7 +260,7 @@ impl<R: DeserializeOwned> Table<R> {
             )
         })?;
         let v = text.trim().replace('−', "-").parse::<f64>().map_err(|_| {
-            Error::invalid(c.key, format!("{} in row {i}", quoted(text)), format!("a number in {}", c.valid()))
+            Error::invalid(c.key, format!("{} in row {i}", quoted(text)), format!("a number{}", c.within()))
         })?;
         if i == rows.len() {
             rows.push((self.blank)());

@@ -5,6 +5,7 @@
 
 use serde::{Deserialize, Serialize};
 
+use crate::config::table::{Column, Table};
 use crate::config::{Config, Flap, FlapHinge};
 use crate::error::{short, Error, Result};
 use crate::geometry::CHORD;
@@ -42,6 +43,116 @@ pub struct SiPointMass {
     #[serde(default)]
     pub inertia: f64,
 }
+
+/// A station of a spanwise table in SI units ([`crate::config::beam_table`] in Table 1's
+/// ratios). Every field is needed.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SiBeamStation {
+    /// Spanwise distance from the exposed root, m (0 to `semispan`).
+    pub station: f64,
+    /// EI, N·m².
+    pub ei: f64,
+    /// GJ, N·m².
+    pub gj: f64,
+    /// Mass per length, kg/m.
+    pub mass: f64,
+    /// I_α about the elastic axis per length, kg·m²/m.
+    pub inertia: f64,
+    /// Centre of gravity, fraction of the local chord from the leading edge.
+    pub centre_of_gravity: f64,
+}
+
+/// The section fields a `beam_table`'s first row gives (absent beside a table, they are
+/// its; given, they must equal it).
+const SECTION_FIELDS: [&str; 5] = ["ei", "gj", "mass", "inertia", "centre_of_gravity"];
+
+/// A column of an SI table: any finite value in [lo, hi] (the station's and the c.g.'s
+/// ranges on the wing are checked by the conversion).
+#[allow(clippy::too_many_arguments)]
+const fn si_column<R>(
+    name: &'static str,
+    key: &'static str,
+    symbol: &'static str,
+    meaning: &'static str,
+    unit: &'static str,
+    (lo, hi, open_lo): (f64, f64, bool),
+    default: Option<f64>,
+    (get, set): Access<R>,
+) -> Column<R> {
+    Column { name, key, symbol, meaning, unit, lo, hi, open_lo, default, get, set }
+}
+
+const POSITIVE: (f64, f64, bool) = (0.0, f64::MAX, true);
+
+/// A column's reader and writer.
+type Access<R> = (fn(&R) -> f64, fn(&mut R, f64));
+
+/// A structure file's spanwise table.
+pub const SI_BEAM_TABLE: Table<SiBeamStation> = Table {
+    key: "structure.beam_table",
+    max_rows: crate::config::beam_table::MAX_ROWS,
+    columns: &[
+        si_column("station", "structure.beam_table.station", "y", "spanwise distance from the exposed root", "m", (0.0, f64::MAX, false), None, (|r| r.station, |r, v| r.station = v)),
+        si_column("ei", "structure.beam_table.ei", "EI", "bending stiffness", "N·m²", POSITIVE, None, (|r| r.ei, |r, v| r.ei = v)),
+        si_column("gj", "structure.beam_table.gj", "GJ", "torsional stiffness", "N·m²", POSITIVE, None, (|r| r.gj, |r, v| r.gj = v)),
+        si_column("mass", "structure.beam_table.mass", "m", "mass per length", "kg/m", POSITIVE, None, (|r| r.mass, |r, v| r.mass = v)),
+        si_column("inertia", "structure.beam_table.inertia", "I_α", "pitch inertia per length about the elastic axis", "kg·m²/m", POSITIVE, None, (|r| r.inertia, |r, v| r.inertia = v)),
+        si_column("centre_of_gravity", "structure.beam_table.centre_of_gravity", "x_{cg}/c", "centre of gravity as a fraction of the local chord from the leading edge", "–", (0.0, 1.0, true), None, (|r| r.centre_of_gravity, |r, v| r.centre_of_gravity = v)),
+    ],
+    example: "[{\"station\": 0, \"ei\": 6450, \"gj\": 1560, \"mass\": 6, \"inertia\": 0.12, \"centre_of_gravity\": 0.42}, {\"station\": 1.6, \"ei\": 3000, \"gj\": 800, \"mass\": 4, \"inertia\": 0.06, \"centre_of_gravity\": 0.42}]",
+    blank: || SiBeamStation { station: 0.0, ei: 0.0, gj: 0.0, mass: 0.0, inertia: 0.0, centre_of_gravity: 0.0 },
+};
+
+/// A structure file's concentrated masses.
+pub const SI_POINT_MASSES: Table<SiPointMass> = Table {
+    key: "structure.point_masses",
+    max_rows: crate::config::point_masses::MAX_ROWS,
+    columns: &[
+        si_column(
+            "station",
+            "structure.point_masses.station",
+            "y",
+            "spanwise distance from the exposed root",
+            "m",
+            (0.0, f64::MAX, false),
+            None,
+            (|r| r.station, |r, v| r.station = v),
+        ),
+        si_column(
+            "mass",
+            "structure.point_masses.mass",
+            "M",
+            "mass",
+            "kg",
+            POSITIVE,
+            None,
+            (|r| r.mass, |r, v| r.mass = v),
+        ),
+        si_column(
+            "offset",
+            "structure.point_masses.offset",
+            "x_p",
+            "its c.g. aft of the elastic axis",
+            "m",
+            (-f64::MAX, f64::MAX, false),
+            Some(0.0),
+            (|r| r.offset, |r, v| r.offset = v),
+        ),
+        si_column(
+            "inertia",
+            "structure.point_masses.inertia",
+            "I_p",
+            "its pitch inertia about its own c.g.",
+            "kg·m²",
+            (0.0, f64::MAX, false),
+            Some(0.0),
+            (|r| r.inertia, |r, v| r.inertia = v),
+        ),
+    ],
+    example: "[{\"station\": 1.6, \"mass\": 0.3, \"offset\": -0.05, \"inertia\": 0}]",
+    blank: || SiPointMass { station: 0.0, mass: 0.0, offset: 0.0, inertia: 0.0 },
+};
 
 /// A structure given in physical units, converted to the dimensionless parameters of
 /// Table 1 (docs/method.md §2). SI units throughout.
@@ -112,6 +223,11 @@ pub struct Dimensional {
     /// configuration's stand).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub point_masses: Option<Vec<SiPointMass>>,
+    /// The section along the span (it replaces the configuration's `beam_table`; the
+    /// first row, at the root, is the section `ei`, `gj`, `mass`, `inertia` and
+    /// `centre_of_gravity` describe, and the tip fields are left out).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub beam_table: Option<Vec<SiBeamStation>>,
 }
 
 /// The reference scales of a dimensional structure: multiply a dimensionless result
@@ -196,14 +312,16 @@ impl Dimensional {
             .iter()
             .chain(&FLAP_FIELDS)
             .map(|(k, _)| *k)
-            .chain(["point_masses"])
+            .chain(["point_masses", "beam_table"])
             .collect::<Vec<_>>()
             .join(", ");
         let Value::Object(map) = &value else {
             return Err(Error::invalid("structure", "not an object", format!("a JSON object with the keys {keys}")));
         };
-        let known =
-            |k: &str| k == "point_masses" || FIELDS.iter().chain(&TIP_FIELDS).chain(&FLAP_FIELDS).any(|(f, _)| *f == k);
+        let known = |k: &str| {
+            ["point_masses", "beam_table"].contains(&k)
+                || FIELDS.iter().chain(&TIP_FIELDS).chain(&FLAP_FIELDS).any(|(f, _)| *f == k)
+        };
         if let Some(k) = map.keys().find(|k| !known(k)) {
             return Err(Error::invalid(
                 "structure",
@@ -218,52 +336,40 @@ impl Dimensional {
                 Some(_) => return Err(Error::invalid(name, "not a number", "a finite number")),
             }
         }
-        // The masses' rows: an array of objects of numbers, by row (the values' ranges
-        // are checked by the conversion).
-        match map.get("point_masses") {
-            None | Some(Value::Array(_)) => {}
-            Some(_) => {
-                return Err(Error::invalid(
-                    "structure.point_masses",
-                    "not an array",
-                    "an array of {\"station\": m, \"mass\": kg, \"offset\": m, \"inertia\": kg·m²}",
-                ))
+        // The tables' rows: arrays of objects of numbers, by row (the values' ranges are
+        // checked by the conversion).
+        for (key, errors) in [
+            ("point_masses", map.get("point_masses").map(|v| SI_POINT_MASSES.check_json(v))),
+            ("beam_table", map.get("beam_table").map(|v| SI_BEAM_TABLE.check_json(v))),
+        ] {
+            if let Some(e) = errors.and_then(|e| e.into_iter().next()) {
+                debug_assert!(e.parameter().is_some_and(|p| p.contains(key)));
+                return Err(e);
             }
         }
-        if let Some(Value::Array(rows)) = map.get("point_masses") {
-            for (i, row) in rows.iter().enumerate() {
-                let Value::Object(cells) = row else {
-                    return Err(Error::invalid(
-                        "structure.point_masses",
-                        format!("row {i}: not an object"),
-                        "an object of numbers",
-                    ));
-                };
-                for (k, v) in cells {
-                    if !["station", "mass", "offset", "inertia"].contains(&k.as_str()) {
-                        return Err(Error::invalid(
-                            "structure.point_masses",
-                            format!("row {i}: the unknown key {k:?}"),
-                            "only the keys station, mass, offset, inertia",
-                        ));
+        // Beside a table the root's section is its first row: the fields left out are
+        // taken from it, those given must equal it.
+        let mut value = value;
+        if let Some(first) = value.get("beam_table").and_then(|t| t.get(0)).cloned() {
+            let map = value.as_object_mut().expect("an object");
+            for key in SECTION_FIELDS {
+                let name = FIELDS.iter().find(|(k, _)| *k == key).map_or("structure", |f| f.1);
+                match map.get(key) {
+                    None => {
+                        map.insert(key.into(), first[key].clone());
                     }
-                    if !v.is_number() {
+                    Some(v) if v.as_f64() != first[key].as_f64() => {
                         return Err(Error::invalid(
-                            "structure.point_masses",
-                            format!("row {i}: {k} is not a number"),
-                            "a finite number (JSON has no NaN)",
-                        ));
+                            name,
+                            v.to_string(),
+                            format!("{} (the beam_table's first row, the root) or left out", first[key]),
+                        ))
                     }
-                }
-                if !cells.contains_key("station") || !cells.contains_key("mass") {
-                    return Err(Error::invalid(
-                        "structure.point_masses",
-                        format!("row {i}: no station or mass"),
-                        "a station in m and a mass in kg",
-                    ));
+                    Some(_) => {}
                 }
             }
         }
+        let Value::Object(map) = &value else { unreachable!("checked above") };
         for (key, name) in FIELDS {
             match map.get(key) {
                 Some(Value::Number(_)) => {}
@@ -344,6 +450,9 @@ impl Dimensional {
         if let Some(rows) = &self.point_masses {
             cfg.point_masses = self.point_masses_of(rows, b)?;
         }
+        if let Some(rows) = &self.beam_table {
+            cfg.beam_table = self.beam_table_of(rows, &cfg)?;
+        }
         Ok((cfg, Scales { semichord: b, omega_theta, speed: b * omega_theta }))
     }
 
@@ -390,6 +499,89 @@ impl Dimensional {
             });
         }
         Ok(out)
+    }
+
+    /// The rows in Table 1's ratios: η = y/s (the last row's within 1e-9 of s taken as
+    /// the tip), each property over the first row's, and the c.g. shift in root
+    /// semichords Δx_α = ((x_cg − x_ea)c(η) − (x_cg,root − x_ea)c_r)/b (c(η) the local
+    /// chord of the taper, the axis at the same fraction of every chord); each value
+    /// checked, the error naming the row. The tip fields cannot stand beside a table.
+    fn beam_table_of(
+        &self,
+        rows: &[SiBeamStation],
+        cfg: &Config,
+    ) -> Result<Vec<crate::config::beam_table::BeamStation>> {
+        use crate::config::beam_table::{BeamStation, MAX_ROWS};
+        if rows.len() > MAX_ROWS {
+            return Err(Error::invalid(
+                "structure.beam_table",
+                format!("{} rows", rows.len()),
+                format!("at most {MAX_ROWS} rows"),
+            ));
+        }
+        if let Some((_, name)) = TIP_FIELDS.iter().zip(self.tip_values()).find_map(|(f, v)| v.map(|_| f)) {
+            return Err(Error::invalid(
+                name,
+                "a tip value beside beam_table",
+                "left out: the table's last row is the tip",
+            ));
+        }
+        let Some(first) = rows.first() else {
+            return Err(Error::invalid(
+                "structure.beam_table",
+                "no rows",
+                "at least two rows: the root (0 m) and the tip",
+            ));
+        };
+        let b = 0.5 * self.chord;
+        let mut out = Vec::with_capacity(rows.len());
+        for (i, r) in rows.iter().enumerate() {
+            let bad = |name: &'static str, v: f64, valid: String| {
+                Error::invalid(name, format!("{} in row {i}", short(v)), valid)
+            };
+            if !(r.station.is_finite() && (0.0..=self.semispan * (1.0 + 1e-9)).contains(&r.station)) {
+                return Err(bad(
+                    "structure.beam_table.station",
+                    r.station,
+                    format!("a spanwise distance in [0, {}] m from the exposed root", short(self.semispan)),
+                ));
+            }
+            for (name, v, unit) in [
+                ("structure.beam_table.ei", r.ei, "N·m²"),
+                ("structure.beam_table.gj", r.gj, "N·m²"),
+                ("structure.beam_table.mass", r.mass, "kg/m"),
+                ("structure.beam_table.inertia", r.inertia, "kg·m²/m"),
+            ] {
+                if !(v.is_finite() && v > 0.0) {
+                    return Err(bad(name, v, format!("a finite number > 0 in {unit}")));
+                }
+            }
+            if !(r.centre_of_gravity.is_finite() && r.centre_of_gravity > 0.0 && r.centre_of_gravity < 1.0) {
+                return Err(bad(
+                    "structure.beam_table.centre_of_gravity",
+                    r.centre_of_gravity,
+                    "a fraction of the local chord in (0, 1)".into(),
+                ));
+            }
+            let eta = r.station / self.semispan;
+            let eta = if (eta - 1.0).abs() <= 1e-9 { 1.0 } else { eta };
+            let local = 1.0 - (1.0 - cfg.taper_ratio) * eta;
+            let arm = |cg: f64, c: f64| (cg - self.elastic_axis) * c * self.chord / b;
+            out.push(BeamStation {
+                station: eta,
+                ei: r.ei / first.ei,
+                gj: r.gj / first.gj,
+                mass: r.mass / first.mass,
+                inertia: r.inertia / first.inertia,
+                cg_shift: arm(r.centre_of_gravity, local) - arm(first.centre_of_gravity, 1.0),
+            });
+        }
+        Ok(out)
+    }
+
+    /// The tip fields' values, in [`TIP_FIELDS`]' order.
+    fn tip_values(&self) -> [Option<f64>; 4] {
+        [self.ei_tip, self.gj_tip, self.mass_tip, self.inertia_tip]
     }
 
     /// The flap's fields as (key, value), in [`FLAP_FIELDS`]' order.
@@ -629,6 +821,23 @@ impl Dimensional {
                         mass: p.mass * mass * b,
                         offset: p.offset * b,
                         inertia: p.inertia * mass * b * b * b,
+                    })
+                    .collect()
+            }),
+            beam_table: (!cfg.beam_table.is_empty()).then(|| {
+                let x_root = cfg.x_alpha * b;
+                cfg.beam_table
+                    .iter()
+                    .map(|r| {
+                        let local = chord * (1.0 - (1.0 - cfg.taper_ratio) * r.station);
+                        SiBeamStation {
+                            station: r.station * semispan,
+                            ei: r.ei * ei,
+                            gj: r.gj * gj,
+                            mass: r.mass * mass,
+                            inertia: r.inertia * inertia,
+                            centre_of_gravity: ea + (x_root + r.cg_shift * b) / local,
+                        }
                     })
                     .collect()
             }),
@@ -945,5 +1154,37 @@ mod tests {
         assert!(e.contains("flap_weight") && e.contains("flap_mass"), "{e}");
         let null = text.replace("\"flap_mass\":2.5", "\"flap_mass\":null");
         assert_eq!(Dimensional::from_json(&null).unwrap_err().parameter(), Some("structure.flap_mass"));
+    }
+
+    #[test]
+    fn a_table_1_beam_table_goes_to_si_and_back() {
+        // A tapered wing (λ 0.5) with a step and a c.g. shift: from_config writes the
+        // SI rows (the c.g. as a fraction of the local chord), convert reads them back to
+        // the same rows to round-off.
+        use crate::config::beam_table::BeamStation;
+        let row =
+            |station: f64, r: f64, cg_shift: f64| BeamStation { station, ei: r, gj: r, mass: r, inertia: r, cg_shift };
+        let cfg = Config {
+            taper_ratio: 0.5,
+            x_alpha: 0.1,
+            beam_table: vec![row(0.0, 1.0, 0.0), row(0.4, 0.9, 0.05), row(0.4, 0.6, 0.1), row(1.0, 0.5, -0.05)],
+            ..Config::default()
+        };
+        let si = Dimensional::from_config(&cfg, 0.8, 40.0, 1.1);
+        let table = si.beam_table.as_ref().expect("the SI rows");
+        assert_eq!((table.len(), table[0].ei), (4, si.ei));
+        let (back, _) = si.convert(&Config { beam_table: Vec::new(), ..cfg.clone() }).unwrap();
+        for (a, b) in back.beam_table.iter().zip(&cfg.beam_table) {
+            for (x, y) in [
+                (a.station, b.station),
+                (a.ei, b.ei),
+                (a.mass, b.mass),
+                (a.inertia, b.inertia),
+                (a.cg_shift, b.cg_shift),
+            ] {
+                assert!((x - y).abs() < 1e-12, "{a:?} against {b:?}");
+            }
+        }
+        assert!((back.x_alpha - cfg.x_alpha).abs() < 1e-12);
     }
 }

@@ -25,6 +25,7 @@ use crate::config::Config;
 use crate::error::{short, Error, Result};
 use crate::structure::air::{Air, SiReference, MAX_DENSITY};
 use crate::structure::dimensional::{Dimensional, SiFlap};
+use crate::structure::dimensional::{SiBeamStation, SiPointMass};
 
 /// Where a field is shown on the page.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
@@ -525,7 +526,7 @@ pub enum FlapSpring {
 /// density may be held; `air` says which one is the air. Likewise the flap's frequency
 /// and stiffness, `flap_spring` saying which one is the spring; the flap's fields are
 /// used only with `flap_hinge` (none or 0: no flap).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct SiForm {
     /// Root chord, m.
@@ -595,6 +596,15 @@ pub struct SiForm {
     /// V_D, m/s EAS (none: no margin).
     #[serde(default)]
     pub dive_speed_eas: Option<f64>,
+    /// Concentrated masses in the structure file's units (none: the configuration's
+    /// stand).
+    #[serde(default)]
+    pub point_masses: Option<Vec<SiPointMass>>,
+    /// The spanwise table in the structure file's units (its first row is the root: it
+    /// replaces the root's EI, GJ, m, I_α and c.g. fields, and the tip values are not
+    /// used).
+    #[serde(default)]
+    pub beam_table: Option<Vec<SiBeamStation>>,
 }
 
 impl Default for SiForm {
@@ -628,6 +638,8 @@ impl Default for SiForm {
             altitude: d("altitude"),
             density: d("density"),
             dive_speed_eas: d("dive_speed_eas"),
+            point_masses: None,
+            beam_table: None,
         }
     }
 }
@@ -739,7 +751,7 @@ impl SiForm {
         let flap = self.has_flap();
         let used = |v: Option<f64>| v.filter(|_| flap);
         let spring = |v: Option<f64>, by: FlapSpring| used(v).filter(|_| self.flap_spring == by);
-        Dimensional {
+        let structure = Dimensional {
             ei: self.ei,
             gj: self.gj,
             mass: self.mass,
@@ -761,8 +773,25 @@ impl SiForm {
             flap_mass: used(self.flap_mass),
             flap_centre_of_gravity: used(self.flap_centre_of_gravity),
             flap_inertia: used(self.flap_inertia),
-            // The form has no masses: the configuration's stand.
-            point_masses: None,
+            point_masses: self.point_masses.clone(),
+            beam_table: None,
+        };
+        // A table is the section: its first row the root's, no tip values.
+        match self.beam_table.as_ref().and_then(|t| t.first().map(|r| (t, r))) {
+            Some((table, root)) => Dimensional {
+                ei: root.ei,
+                gj: root.gj,
+                mass: root.mass,
+                inertia: root.inertia,
+                centre_of_gravity: root.centre_of_gravity,
+                ei_tip: None,
+                gj_tip: None,
+                mass_tip: None,
+                inertia_tip: None,
+                beam_table: Some(table.clone()),
+                ..structure
+            },
+            None => structure,
         }
     }
 
@@ -818,9 +847,9 @@ impl SiForm {
                 flap_mass: Some(f.mass),
                 flap_centre_of_gravity: Some(f.centre_of_gravity),
                 flap_inertia: Some(f.inertia),
-                ..*kept
+                ..kept.clone()
             },
-            None => SiForm { flap_hinge: None, ..*kept },
+            None => SiForm { flap_hinge: None, ..kept.clone() },
         };
         Ok(SiForm {
             chord: d.chord,
@@ -836,6 +865,8 @@ impl SiForm {
             elastic_axis: page("elastic_axis", d.elastic_axis),
             centre_of_gravity: page("centre_of_gravity", d.centre_of_gravity),
             dive_speed_eas: (vd.is_finite() && vd > 0.0).then(|| reference.speed(vd).eas),
+            point_masses: d.point_masses,
+            beam_table: d.beam_table,
             ..flap_fields
         })
     }
@@ -889,6 +920,8 @@ pub struct SiSchema {
     fields: Vec<SiFieldEntry>,
     replaces: [&'static str; REPLACES.len()],
     reads: [&'static str; 2],
+    /// The structure file's tables (the form's `beam_table` and `point_masses`).
+    tables: [crate::config::table::TableEntry; 2],
 }
 
 /// The table in serialisable form.
@@ -917,7 +950,9 @@ pub fn si_schema() -> SiSchema {
             },
         })
         .collect();
-    SiSchema { groups: SI_GROUPS.to_vec(), fields, replaces: REPLACES, reads: READS }
+    use crate::structure::dimensional::{SI_BEAM_TABLE, SI_POINT_MASSES};
+    let tables = [SI_BEAM_TABLE.entry(), SI_POINT_MASSES.entry()];
+    SiSchema { groups: SI_GROUPS.to_vec(), fields, replaces: REPLACES, reads: READS, tables }
 }
 
 #[cfg(test)]
@@ -934,7 +969,7 @@ mod tests {
         let form = SiForm::default();
         for field in SI_FIELDS.iter().filter(|f| f.kind != SiKind::Choice) {
             // Every entered field reads its own value: a key the accessor forgets fails.
-            let mut v = serde_json::to_value(form).unwrap();
+            let mut v = serde_json::to_value(&form).unwrap();
             v[field.key] = serde_json::json!(12.5);
             let changed: SiForm = serde_json::from_value(v).unwrap();
             assert_eq!(field.get(&changed), Some(12.5), "{}", field.key);
@@ -972,6 +1007,7 @@ mod tests {
             flap_centre_of_gravity: None,
             flap_inertia: None,
             point_masses: None,
+            beam_table: None,
         };
         assert_eq!(got.structure.flap_hinge, Some(0.0), "the form's wing has no flap: 0, not the base's");
         let (cfg, scales) = file.apply(&base).unwrap();
@@ -1086,24 +1122,36 @@ mod tests {
         let flap = with_flap(FlapSpring::Frequency);
         let stiff = with_flap(FlapSpring::Stiffness);
         for (bad, field, says) in [
-            (SiForm { flap_span_start: Some(1.2), flap_span_end: Some(1.0), ..flap }, "flap_span_end", "(1.2, 1.6] m"),
-            (SiForm { flap_span_end: Some(1.7), ..flap }, "flap_span_end", "(0.8, 1.6] m"),
+            (
+                SiForm { flap_span_start: Some(1.2), flap_span_end: Some(1.0), ..flap.clone() },
+                "flap_span_end",
+                "(1.2, 1.6] m",
+            ),
+            (SiForm { flap_span_end: Some(1.7), ..flap.clone() }, "flap_span_end", "(0.8, 1.6] m"),
             // r_β = √(1e-4/(6 · 0.16)) = 0.0102 < x_β = 0.015: its least I_β is
             // m_β d_β² = 1.2 · 0.03² = 0.00108 kg·m²/m.
-            (SiForm { flap_inertia: Some(1e-4), ..flap }, "flap_inertia", "> 0.00108 kg·m²/m"),
-            (SiForm { flap_hinge: Some(55.0), elastic_axis: 60.0, ..flap }, "flap_hinge", "> 60 % c"),
-            (SiForm { flap_hinge: Some(30.0), ..flap }, "flap_hinge", "[50, 100) % c"),
-            (SiForm { flap_mass: Some(6.0), ..flap }, "flap_mass", "< 6 kg/m"),
-            (SiForm { flap_inertia: None, ..flap }, "flap_inertia", "a flap needs"),
-            (SiForm { flap_hinge_stiffness: Some(-1.0), ..stiff }, "flap_hinge_stiffness", "(0, ∞) N·m/rad"),
-            (SiForm { flap_hinge_stiffness: None, ..stiff }, "flap_hinge_stiffness", "is chosen"),
-            (SiForm { flap_centre_of_gravity: Some(f64::INFINITY), ..flap }, "flap_centre_of_gravity", "(−∞, ∞) m"),
+            (SiForm { flap_inertia: Some(1e-4), ..flap.clone() }, "flap_inertia", "> 0.00108 kg·m²/m"),
+            (SiForm { flap_hinge: Some(55.0), elastic_axis: 60.0, ..flap.clone() }, "flap_hinge", "> 60 % c"),
+            (SiForm { flap_hinge: Some(30.0), ..flap.clone() }, "flap_hinge", "[50, 100) % c"),
+            (SiForm { flap_mass: Some(6.0), ..flap.clone() }, "flap_mass", "< 6 kg/m"),
+            (SiForm { flap_inertia: None, ..flap.clone() }, "flap_inertia", "a flap needs"),
+            (SiForm { flap_hinge_stiffness: Some(-1.0), ..stiff.clone() }, "flap_hinge_stiffness", "(0, ∞) N·m/rad"),
+            (SiForm { flap_hinge_stiffness: None, ..stiff.clone() }, "flap_hinge_stiffness", "is chosen"),
+            (
+                SiForm { flap_centre_of_gravity: Some(f64::INFINITY), ..flap.clone() },
+                "flap_centre_of_gravity",
+                "(−∞, ∞) m",
+            ),
             // Table 1's ranges on this wing, mapped to the SI field's: r_β ≤ 1 is
             // I_β ≤ m b² = 6 · 0.4² = 0.96 kg·m²/m; ω_β/ω_θ in [0.001, 100] is f_β in
             // [0.001, 100] ω_θ/2π, or K_β in [1e-6, 1e4] ω_θ² ∫I_β ds.
-            (SiForm { flap_inertia: Some(1.0), ..flap }, "flap_inertia", "(0, 0.96] kg·m²/m on this wing"),
-            (SiForm { flap_frequency: Some(25e3), ..flap }, "flap_frequency", "Hz on this wing"),
-            (SiForm { flap_hinge_stiffness: Some(1e-9), ..stiff }, "flap_hinge_stiffness", "N·m/rad on this wing"),
+            (SiForm { flap_inertia: Some(1.0), ..flap.clone() }, "flap_inertia", "(0, 0.96] kg·m²/m on this wing"),
+            (SiForm { flap_frequency: Some(25e3), ..flap.clone() }, "flap_frequency", "Hz on this wing"),
+            (
+                SiForm { flap_hinge_stiffness: Some(1e-9), ..stiff.clone() },
+                "flap_hinge_stiffness",
+                "N·m/rad on this wing",
+            ),
         ] {
             let errors = named(bad);
             assert_eq!(errors.len(), 1, "{errors:?}");
@@ -1111,15 +1159,15 @@ mod tests {
             assert!(errors[0].1.contains(says), "{} lacks {says:?}", errors[0].1);
         }
         // With the wing's own errors, all at once; a bad semispan holds the flap's rules back.
-        let both = SiForm { ei: -1.0, flap_span_start: Some(1.2), flap_span_end: Some(1.0), ..flap };
+        let both = SiForm { ei: -1.0, flap_span_start: Some(1.2), flap_span_end: Some(1.0), ..flap.clone() };
         assert_eq!(named(both).iter().map(|e| e.0.as_str()).collect::<Vec<_>>(), ["ei", "flap_span_end"]);
-        let short = SiForm { semispan: -1.0, flap_span_end: Some(1.7), ..flap };
+        let short = SiForm { semispan: -1.0, flap_span_end: Some(1.7), ..flap.clone() };
         assert_eq!(named(short).iter().map(|e| e.0.as_str()).collect::<Vec<_>>(), ["semispan"]);
         // Without a flap (no hinge, or 0) its fields are not checked, nor the spring not chosen.
         let unused = SiForm { flap_span_end: Some(-1.0), flap_inertia: None, ..SiForm::default() };
         assert!(unused.apply(&Config::default()).is_ok());
-        assert!(SiForm { flap_hinge: Some(0.0), ..unused }.apply(&Config::default()).is_ok());
-        assert!(SiForm { flap_hinge_stiffness: Some(-1.0), ..flap }.apply(&Config::default()).is_ok());
+        assert!(SiForm { flap_hinge: Some(0.0), ..unused.clone() }.apply(&Config::default()).is_ok());
+        assert!(SiForm { flap_hinge_stiffness: Some(-1.0), ..flap.clone() }.apply(&Config::default()).is_ok());
     }
 
     #[test]
