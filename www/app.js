@@ -3,8 +3,8 @@
 // the messages at their fields (marks.js), the mesh view following (meshview.js); a run
 // goes to the analysis worker (runner.js, on the page's one worker pool, pool.js) and its
 // result to the graphs and the results table (results.js), the error estimate
-// (estimate.js) and the mode view (modeview.js); structural fields re-run as they change
-// (live.js); the inputs go into a shareable link (share.js); the parameter study is
+// (estimate.js) and the mode view (modeview.js); structural fields and the tables of rows
+// (tables.js) re-run as they change (live.js); the inputs go into a shareable link (share.js); the parameter study is
 // studyview.js's, the gusts and turbulence gustview.js's; sw.js keeps the page for
 // offline use. window.bemromPage is the end-to-end test's view of it.
 import init, { defaultConfig, validateConfig, configSchema, meshWarning, siSchema } from '../pkg/bemrom.js';
@@ -22,6 +22,7 @@ import * as results from './results.js';
 import * as runner from './runner.js';
 import * as share from './share.js';
 import * as studyView from './studyview.js';
+import * as tables from './tables.js';
 import * as units from './units.js';
 
 // Anything the CSP refuses (an eval, an external script) is recorded for the e2e test.
@@ -114,7 +115,7 @@ function run(live = false) {
 }
 
 // A field whose change keeps the aerodynamic ROM (configSchema's `rebuilds`: the Table 1
-// structure, γ, n_q, n_e; the SI wing's structure) re-runs as it changes once there is a
+// structure, γ, n_q, n_e; the SI wing's structure; the tables of rows) re-runs as it changes once there is a
 // result: the worker's kept model redoes only the structure, the coupling and the sweep.
 // A change during a run is taken up when the run ends (the latest value only).
 function liveChange() {
@@ -235,14 +236,15 @@ async function main() {
   });
   $('inputs').addEventListener('input', (e) => {
     typing.events++;
-    const name = e.target.name;
+    // A table's change of rows (added, removed, pasted) is an event of its box (tables.js).
+    const name = e.target.name ?? e.target.dataset.table;
     if (name === 'units') return; // units.switchTo
     if (units.fieldOf(name)?.kind === 'choice') units.showChosen();
     if (units.fieldOf(name)?.rebuilds === 'structure') liveChange();
     // Editing a count makes the mesh custom; choosing auto or a preset shows its counts.
     if (form.isCount(name)) form.control('mesh').value = 'custom';
     if (name === 'mesh' && e.target.value !== 'custom') form.showCounts(form.counts(form.readForm().config));
-    if (form.paramOf(name)?.rebuilds === 'structure') liveChange();
+    if (form.paramOf(name)?.rebuilds === 'structure' || tables.owns(name)) liveChange();
     clearTimeout(typing.timer);
     typing.timer = setTimeout(() => {
       const ok = altersMesh(name) || !meshView.current() ? refresh() : validate();

@@ -2,11 +2,13 @@
 // in the core), the paper's cases as buttons, a configuration written into the fields
 // (fill, setField: as the CLI's --set) and read back from them (readForm: the fields
 // that are not numbers at all listed, the rest left to validateConfig), and the panel
-// counts of the mesh fields.
+// counts of the mesh fields. The tables of rows (beam_table, point_masses) are
+// tables.js's, read and filled with the fields.
 import { meshPanels } from '../pkg/bemrom.js';
 import { $ } from './dom.js';
 import { html, plain } from './markup.js';
 import { makeLive } from './live.js';
+import * as tables from './tables.js';
 
 // From configSchema(): the parameters in the order the form shows them, the fixed mesh
 // presets' panel counts (shown in the count fields while a preset is selected; the auto
@@ -34,7 +36,7 @@ const setPath = (obj, path, v) => {
 /// Builds the form from the schema (configSchema()) and the default configuration:
 /// one fieldset a group, in the schema's order; a row a parameter: symbol, meaning with
 /// what is valid (or a choice's note), the control and the unit. The structural fields
-/// are live (live.js).
+/// are live (live.js), and so are the tables' cells (tables.js).
 export function build(s, d) {
   schema = s;
   PARAMS = s.params;
@@ -92,6 +94,7 @@ export function build(s, d) {
   for (const p of PARAMS.filter((q) => q.rebuilds === 'structure' && q.kind !== 'choice')) {
     makeLive(control(p.key), p.kind === 'integer');
   }
+  tables.build(s.tables);
 }
 
 /// The paper's cases as buttons: the name as the label, the title as the tooltip. A
@@ -152,7 +155,7 @@ export function setField(config, key, text) {
   }
 }
 
-/// The fields from `config`.
+/// The fields and the tables from `config`.
 export function fill(config) {
   const m = config.mesh;
   for (const p of PARAMS) {
@@ -160,10 +163,11 @@ export function fill(config) {
     else if (!isCount(p.key)) control(p.key).value = String(getPath(config, p.key));
   }
   showCounts(counts(config));
+  tables.fill(config);
 }
 
-/// The configuration the form describes, and the fields that are not numbers at all
-/// (those never reach validateConfig: JSON would turn NaN into null).
+/// The configuration the form describes, and the fields (and tables' cells) that are
+/// not numbers at all (those never reach validateConfig: JSON would turn NaN into null).
 export function readForm() {
   const config = defaultConfig();
   const bad = [];
@@ -182,5 +186,8 @@ export function readForm() {
     else if (p.kind === 'integer' && !Number.isInteger(v)) bad.push([p.key, 'enter a whole number']);
     else setPath(config, p.key, v);
   }
+  const t = tables.read();
+  Object.assign(config, t.config);
+  bad.push(...t.bad);
   return { config, bad };
 }

@@ -1,8 +1,9 @@
 // Messages at the fields: an error at the field it is about (the Table 1 form's or the
-// SI form's), or in the form-level box when it is about no one field, and the
-// coarse-mesh warning at the mesh field.
+// SI form's; a table's beside its grid, tables.js), or in the form-level box when it is
+// about no one field, and the coarse-mesh warning at the mesh field.
 import { $ } from './dom.js';
 import { paramOf } from './form.js';
+import * as tables from './tables.js';
 import * as units from './units.js';
 
 // The row an error is put at: its parameter's (a mesh.* parameter without a row of its
@@ -10,7 +11,7 @@ import * as units from './units.js';
 // field.
 function fieldOf(parameter) {
   if (!parameter) return null;
-  if (paramOf(parameter)) return parameter;
+  if (paramOf(parameter) || tables.owns(parameter)) return parameter;
   if (units.current() === 'si' && units.fieldOf(parameter)) return `si.${parameter}`;
   if (parameter.startsWith('mesh')) return 'mesh';
   return null;
@@ -33,11 +34,16 @@ export function clear() {
   }
   $('form-error').hidden = true;
   $('form-error').replaceChildren();
+  tables.clear();
 }
 
-/// Marks a field (`key`: a Table 1 key, si.<key>, or null for the form); a second
-/// message for the same place is added on a line of its own.
+/// Marks a field (`key`: a Table 1 key, si.<key>, a table's, or null for the form); a
+/// second message for the same place is added on a line of its own.
 export function mark(key, message) {
+  if (tables.owns(key)) {
+    tables.mark(key, message);
+    return;
+  }
   const line = document.createElement('div');
   line.textContent = message;
   if (!key) {

@@ -1,11 +1,11 @@
 // Offline copy of the page and the wasm package. Network first, so that a rebuilt
 // pkg/ or an edited page is seen at once while the server runs; the cache answers
 // only when the network does not (offline, server stopped).
-const CACHE = 'bemrom-v9';
+const CACHE = 'bemrom-v10';
 // The page's modules (every one app.js imports, directly or not), its worker and pkg/.
 const MODULES = ['app.js', 'csp-probe.js', 'dom.js', 'estimate.js', 'form.js', 'format.js', 'gustview.js', 'live.js',
   'marks.js', 'markup.js', 'meshview.js', 'modeview.js', 'pool.js', 'progress.js', 'results.js', 'runner.js',
-  'share.js', 'studyview.js', 'units.js', 'worker.js'];
+  'share.js', 'studyview.js', 'tables.js', 'units.js', 'worker.js'];
 const FILES = ['./', './index.html', './style.css', ...MODULES.map((m) => `./${m}`),
   '../pkg/bemrom.js', '../pkg/bemrom_bg.wasm', '../pkg/plain-error.js', '../pkg/schema.json'];
 
