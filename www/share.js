@@ -1,10 +1,13 @@
 // The shareable link: the inputs in the hash, e.g. #sigma=0.4&speeds.max=5 (the keys are
 // the schema's; the counts are read only for a custom mesh; units=si with the SI form's
-// texts as si.<key>; estimate=1 ticks the error-estimate box). The page writes it into
+// texts as si.<key>; estimate=1 ticks the error-estimate box; a table of rows as its key,
+// e.g. point_masses=1_0.4_-1_0, the cells' texts in the schema's column order, `_`
+// between cells, `*` between rows: characters a URLSearchParams link keeps as they are). The page writes it into
 // the address bar as the inputs change and reads it when opened from it (the study's
 // additions to it are studyview.js's).
 import { $ } from './dom.js';
 import { control, isCount, params, setField } from './form.js';
+import * as tables from './tables.js';
 import * as units from './units.js';
 
 // A live step's link follows once the input has been still for URL_MS: Chromium commits
@@ -15,6 +18,17 @@ const URL_MS = 250;
 let timer = 0;
 
 export const hashParams = () => new URLSearchParams(location.hash.slice(1));
+
+// A table's texts in the link and back; a cell's own `%`, `_` or `*` escaped as %XX.
+const escape = (text) => text.replace(/[%_*]/g, (c) => `%${c.charCodeAt(0).toString(16).toUpperCase()}`);
+const tableText = (rows) => rows.map((cells) => cells.map(escape).join('_')).join('*');
+const tableRows = (text) => (text === '' ? [] : text.split('*').map((r) => r.split('_').map((c) => {
+  try {
+    return decodeURIComponent(c);
+  } catch {
+    return c;
+  }
+})));
 
 /// `config` with the hash's fields set (and the SI form's texts and the units shown,
 /// once the SI form is built).
@@ -34,6 +48,15 @@ export function fromHash(config) {
     if (!hash.has(p.key) || (isCount(p.key) && !custom)) continue;
     setField(config, p.key, hash.get(p.key));
   }
+  // A table's cells as the link has them: a number, or the text (the form shows it and
+  // marks it); an empty cell left out.
+  for (const t of tables.list()) {
+    if (!hash.has(t.key)) continue;
+    config[t.key] = tableRows(hash.get(t.key)).map((cells) => Object.fromEntries(t.columns
+      .map((c, j) => [c.name, (cells[j] ?? '').trim()])
+      .filter(([, text]) => text !== '')
+      .map(([name, text]) => [name, Number.isFinite(Number(text)) ? Number(text) : text])));
+  }
   return config;
 }
 
@@ -41,6 +64,10 @@ export function fromHash(config) {
 export function shareUrl() {
   const out = new URLSearchParams();
   for (const p of params()) out.set(p.key, control(p.key).value.trim());
+  for (const t of tables.list()) {
+    const rows = tables.texts(t.key);
+    if (rows.length) out.set(t.key, tableText(rows));
+  }
   if (units.current() === 'si') {
     out.set('units', 'si');
     for (const f of units.table().fields) out.set(`si.${f.key}`, units.siControl(f.key).value.trim());
