@@ -270,7 +270,8 @@ export function pasteText(key, text) {
 /// in messages are the paste's lines counted from 1, the header's included, as a
 /// spreadsheet shows them.
 export function parse(t, text) {
-  const lines = text.split(/\r\n|\n|\r/).map((s, i) => ({ s, n: i + 1 })).filter((l) => l.s.trim() !== '');
+  // A spreadsheet's empty rows (nothing but separators) are skipped, their numbers kept.
+  const lines = text.split(/\r\n|\n|\r/).map((s, i) => ({ s, n: i + 1 })).filter((l) => l.s.replace(/[\t,]/g, '').trim() !== '');
   if (!lines.length) return { error: 'nothing to paste' };
   const sep = lines.some((l) => l.s.includes('\t')) ? '\t' : ',';
   const split = (s) => s.split(sep).map((c) => c.trim().replace(/^"(.*)"$/, '$1').trim());
