@@ -1650,3 +1650,43 @@ fn a_structure_s_spanwise_table_in_si_is_the_table_1_rows() {
     fails_with(format!(r#"{{{air}, "beam_table": [{bad}]}}"#), "`structure.beam_table.mass`: got -5 in row 1");
     std::fs::remove_dir_all(&dir).ok();
 }
+
+#[test]
+fn the_pazy_wing_is_near_its_published_beam_and_doublet_lattice_results() {
+    // examples/pazy.json and pazy-tip-mass.json (scripts/pazy.py from the UM/NAST beam of
+    // UM-A2SRL/AePW3-LDWG, skin on; docs/validation.md, "The Pazy wing"). The published
+    // in-vacuo frequencies of that beam (03_2023_JA_Riso_Cesnik/01_Modal_Undeformed/
+    // 00_Comparisons/GFEM_vs_Beam.xlsx; with the tip mass 01_2022_SciTech_Riso_Cesnik/
+    // 01_Modal_Undeformed/frequencies.xlsx), bending 1 and 2, torsion 1, bending 3: within
+    // 1 % (measured +0.05 … +0.90 %: the converted beam leaves out the bend-twist coupling,
+    // the bending rotary inertia and the spanwise c.g. offsets; an independent element
+    // model of the same conversion is 0.7 % above in bending 2 and 3 too). The linear
+    // flutter point of the shell model with the doublet lattice (03_2023_JA_Riso_Cesnik/
+    // 05_Flutter_Undeformed/00_Comparisons/GFEM_vs_Beam.xlsx: 67.301 m/s, 34.722 Hz without
+    // the tip mass, torsion; 86.525 m/s, 16.159 Hz with it, bending 2): U_F within 3 %
+    // (measured −1.5 %, +2.4 % on the auto mesh: an 18 % thick section against a flat
+    // lattice, the beam's couplings), f_F within 5 % (−0.1 %, +4.2 %: the tip-mass case
+    // flutters at k 0.06, where the frequency moves fast along the branch).
+    let cases = [
+        ("pazy.json", [4.1906, 28.4932, 41.8789, 83.0646], (67.301, 34.722, 3)),
+        ("pazy-tip-mass.json", [4.0277, 27.8954, 38.5836, 82.5691], (86.525, 16.159, 2)),
+    ];
+    for (file, published, (u_f, f_f, branch)) in cases {
+        let path = format!("{}/examples/{file}", env!("CARGO_MANIFEST_DIR"));
+        let r = json(&["flutter", "--config", &path, "--format", "json"]);
+        let hz: Vec<f64> = r["si"]["frequencies_hz"].as_array().unwrap().iter().map(|v| v.as_f64().unwrap()).collect();
+        for (ours, theirs) in hz.iter().zip(published) {
+            assert!((ours / theirs - 1.0).abs() < 0.01, "{file}: {hz:?} against {published:?}");
+        }
+        let speed = r["si"]["flutter"]["speed"]["tas"].as_f64().unwrap();
+        let freq = r["si"]["flutter"]["frequency_hz"].as_f64().unwrap();
+        assert!((speed / u_f - 1.0).abs() < 0.03, "{file}: U_F {speed} m/s against {u_f}");
+        assert!((freq / f_f - 1.0).abs() < 0.05, "{file}: f_F {freq} Hz against {f_f}");
+        assert_eq!(r["flutter"]["branch"].as_u64(), Some(branch), "{file}: the branch");
+    }
+    // The structure is the file's or --structure's, not both.
+    let path = format!("{}/examples/pazy.json", env!("CARGO_MANIFEST_DIR"));
+    let tail = format!("{}/examples/tailplane.json", env!("CARGO_MANIFEST_DIR"));
+    let e = fails(&["flutter", "--config", &path, "--structure", &tail]);
+    assert!(e.contains("`structure`") && e.contains("one structure"), "{e}");
+}

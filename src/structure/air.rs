@@ -89,6 +89,23 @@ pub fn structure_in_air(text: &str, air: Option<Air>) -> Result<(Dimensional, Op
     Ok((Dimensional::from_json(&value.to_string())?, air.atmosphere()?))
 }
 
+/// A configuration file's text split into the configuration and, where it has a
+/// `structure` key (an object in the `--structure` file's form), that structure's text:
+/// one file for a whole case in SI units (docs/usage.md, "One file for a case").
+pub fn split_structure(text: &str) -> Result<(String, Option<String>)> {
+    let mut value: serde_json::Value = match serde_json::from_str(crate::config::strip_bom(text)) {
+        Ok(v) => v,
+        // Not JSON: the configuration's reader names the fault.
+        Err(_) => return Ok((text.to_string(), None)),
+    };
+    let Some(map) = value.as_object_mut() else { return Ok((text.to_string(), None)) };
+    match map.remove("structure") {
+        None => Ok((text.to_string(), None)),
+        Some(s @ serde_json::Value::Object(_)) => Ok((value.to_string(), Some(s.to_string()))),
+        Some(_) => Err(Error::invalid("structure", "not an object", "an object in the --structure file's form")),
+    }
+}
+
 /// What turns dimensionless results into SI ones.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct SiReference {

@@ -105,9 +105,11 @@ impl Common {
     /// The case: defaults or the file, the field flags, `--set`, `--speeds`,
     /// `--structure` in its air; every error at once ([`Case::from_sources`]).
     fn case(&self, purpose: Purpose) -> Result<Case, Errors> {
+        let mut inside = None;
         let config = match &self.config {
             Some(path) => {
-                let text = bemrom::config::read_file(path)?;
+                let (text, structure) = bemrom::structure::air::split_structure(&bemrom::config::read_file(path)?)?;
+                inside = structure.map(|s| (path.clone(), s));
                 Config::from_json_all(&text).map_err(|errors| {
                     let in_file = |e| match e {
                         Error::Parse { message } => Error::Parse { message: format!("{path}: {message}") },
@@ -126,18 +128,29 @@ impl Common {
             fields: self.fields.given.iter().map(|(k, v)| (k.to_string(), v.clone())).collect(),
             pairs: self.set.clone(),
             speeds: self.speeds.clone(),
-            structure: self.structure()?,
+            structure: self.structure(inside)?,
             purpose,
         };
         Case::from_sources(&sources).map_err(Errors)
     }
 
-    /// The `--structure` file in the air of `--altitude` or `--density` (else its own
-    /// density), with `--dive-speed-eas`; the air's flags without a structure are an
-    /// error of theirs.
-    fn structure(&self) -> Result<Option<SiStructure>, Error> {
+    /// The `--structure` file (or the configuration file's `structure`, `inside`: its
+    /// path and text) in the air of `--altitude` or `--density` (else its own density),
+    /// with `--dive-speed-eas`; the air's flags without a structure are an error of theirs.
+    fn structure(&self, inside: Option<(String, String)>) -> Result<Option<SiStructure>, Error> {
         let air = Air::from_fields(self.altitude, self.density)?;
-        let Some(path) = &self.structure else {
+        let given = match (&self.structure, inside) {
+            (Some(_), Some((path, _))) => {
+                return Err(Error::invalid(
+                    "structure",
+                    format!("--structure beside the structure in {path}"),
+                    "one structure: the --structure file or the configuration's `structure`",
+                ))
+            }
+            (Some(path), None) => Some((path.clone(), bemrom::config::read_file(path)?)),
+            (None, inside) => inside,
+        };
+        let Some((path, text)) = given else {
             let flag = match (air, self.dive_speed_eas) {
                 (Some(Air::Altitude(_)), _) => Some(("altitude", "--altitude")),
                 (Some(Air::Density(_)), _) => Some(("density", "--density")),
@@ -153,7 +166,6 @@ impl Common {
                 None => Ok(None),
             };
         };
-        let text = bemrom::config::read_file(path)?;
         let (structure, atmosphere) = structure_in_air(&text, air).map_err(|e| match e {
             Error::Parse { message } => Error::Parse { message: format!("{path}: {message}") },
             e => e,
