@@ -18,7 +18,7 @@ use std::fmt::Write;
 use serde::{Deserialize, Serialize};
 
 use super::figure::{Anchor, Figure, Fill, Primitive, Stroke, Text};
-use super::plot::{panel_colour, shaded, COMPONENTS, FLAP, INK};
+use super::plot::{panel_colour, shaded, COMPONENTS, FLAP, INK, MASS};
 use crate::config::{Config, Flap, FlapHinge};
 use crate::geometry::{Component, Mesh, Vec3};
 
@@ -105,6 +105,50 @@ pub struct MeshFlap {
     /// Locked to the wing: part of it, on the plain wing's mesh (whose panels the hinge
     /// line and the ends then cross).
     pub locked: bool,
+}
+
+/// A concentrated mass as the mesh view marks it (docs/method.md §3.1): its c.g. in mesh
+/// coordinates (z = 0), at its station along the elastic axis and its offset along ê_n,
+/// and its mass (in m·b; the marks' sizes go with it).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct MeshMass {
+    /// Its c.g.
+    pub at: [f64; 3],
+    /// Its mass.
+    pub mass: f64,
+}
+
+/// What the mesh view marks over the panels: the flap and the point masses.
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct MeshMarks {
+    /// The flap, if any.
+    #[serde(default)]
+    pub flap: Option<MeshFlap>,
+    /// The point masses.
+    #[serde(default)]
+    pub masses: Vec<MeshMass>,
+}
+
+impl MeshMarks {
+    /// The marks of a configuration whose fields lie in their ranges.
+    pub fn of_config(cfg: &Config) -> Self {
+        let beam = crate::model::beam_of(cfg);
+        let (sn, cs) = beam.sweep.sin_cos();
+        // The axis through (x_ea, y_root) at the root (chord 2, b = 1): a mass at s along
+        // it, x_p along ê_n = (cos Λ, −sin Λ), as the beam's arms are measured.
+        let x_ea = 1.0 + cfg.a;
+        let masses = beam
+            .masses
+            .iter()
+            .map(|m| MeshMass {
+                at: [x_ea + m.station * sn + m.offset * cs, beam.root + m.station * cs - m.offset * sn, 0.0],
+                mass: m.mass,
+            })
+            .collect();
+        MeshMarks { flap: MeshFlap::of_config(cfg), masses }
+    }
 }
 
 impl MeshFlap {
@@ -283,12 +327,13 @@ fn triad_origin(view: &View, shapes: &[Vec<[f64; 2]>], area: [f64; 4]) -> [f64; 
 pub fn mesh_figure(
     corners: &[f64],
     components: &[u8],
-    flap: Option<&MeshFlap>,
+    marks: &MeshMarks,
     width: f64,
     height: f64,
     title: &str,
 ) -> Figure {
     let mut fig = Figure::new(width, height);
+    let flap = marks.flap.as_ref();
     let view = View::new();
     let Some([xlo, ylo, xhi, yhi]) = extent(&view, corners, components) else {
         return fig;
@@ -335,6 +380,25 @@ pub fn mesh_figure(
         }
     }
 
+    // The point masses over the panels: a disc each at its c.g., its radius growing with
+    // the square root of the mass (4 px to 9 px for the heaviest), dark with a white rim
+    // to stand out on any shade.
+    let heaviest = marks.masses.iter().map(|m| m.mass).fold(0.0, f64::max);
+    for m in marks.masses.iter().filter(|m| m.at.iter().all(|v| v.is_finite())) {
+        let [cx, cy] = screen(m.at);
+        let r = 4.0 + 5.0 * (m.mass / heaviest).max(0.0).sqrt();
+        fig.push(Primitive::Polygon {
+            points: (0..16)
+                .map(|i| {
+                    let t = std::f64::consts::TAU * i as f64 / 16.0;
+                    [cx + r * t.cos(), cy + r * t.sin()]
+                })
+                .collect(),
+            fill: Fill::solid(MASS),
+            stroke: Some(Stroke::solid("#fff", 1.5)),
+        });
+    }
+
     // The axis triad, in the corner the panels cover least (lower left on a tie).
     let shapes: Vec<Vec<[f64; 2]>> = fig
         .items
@@ -377,6 +441,31 @@ pub fn mesh_figure(
             fig.push(Primitive::Rect {
                 rect: [x, y - 6.0, 12.0, 12.0],
                 fill: Some(Fill::solid(&colour)),
+                stroke: None,
+            });
+            x += 30.0 + text.width();
+            fig.text(text);
+        }
+    }
+    if !marks.masses.is_empty() {
+        let n = marks.masses.len();
+        let text = Text::new(
+            &format!("point {} ({n})", if n == 1 { "mass" } else { "masses" }),
+            x + 17.0,
+            y,
+            12.0,
+            Anchor::Start,
+            INK,
+        );
+        if x + 17.0 + text.width() <= width - PAD {
+            fig.push(Primitive::Polygon {
+                points: (0..16)
+                    .map(|i| {
+                        let t = std::f64::consts::TAU * i as f64 / 16.0;
+                        [x + 6.0 + 6.0 * t.cos(), y + 6.0 * t.sin()]
+                    })
+                    .collect(),
+                fill: Fill::solid(MASS),
                 stroke: None,
             });
             fig.text(text);
@@ -444,7 +533,7 @@ mod tests {
     fn the_mesh_fills_the_sheet_inside_its_margins() {
         let (c, k) = arrays();
         for (w, h, title) in [(600.0, 270.0, ""), (900.0, 500.0, "wing-body"), (300.0, 600.0, "")] {
-            let fig = mesh_figure(&c, &k, None, w, h, title);
+            let fig = mesh_figure(&c, &k, &MeshMarks::default(), w, h, title);
             let polygons: Vec<&Vec<[f64; 2]>> = fig
                 .items
                 .iter()
@@ -488,7 +577,7 @@ mod tests {
         // Painter's order: of two stacked panels, the upper (nearer) one is painted last.
         let quad = |z: f64| [0.0, 0.0, z, 1.0, 0.0, z, 1.0, 1.0, z, 0.0, 1.0, z];
         let c: Vec<f64> = quad(1.0).into_iter().chain(quad(0.0)).collect();
-        let fig = mesh_figure(&c, &[0, 0], None, 600.0, 300.0, "");
+        let fig = mesh_figure(&c, &[0, 0], &MeshMarks::default(), 600.0, 300.0, "");
         let ys: Vec<f64> = fig
             .items
             .iter()
@@ -518,7 +607,7 @@ mod tests {
         let cfg: Config = Config::from_json(r#"{"aspect_ratio": 1, "body_diameter_ratio": 0.4}"#).expect("valid");
         let mesh = crate::case::Case::of(&cfg).map(|c| c.wing().clone()).expect("valid").mesh();
         let (c, k) = mesh_arrays(&mesh);
-        let fig = mesh_figure(&c, &k, None, 900.0, fitted_height(&c, &k, 900.0, "t"), "t");
+        let fig = mesh_figure(&c, &k, &MeshMarks::default(), 900.0, fitted_height(&c, &k, 900.0, "t"), "t");
         let shapes: Vec<&Vec<[f64; 2]>> = fig
             .items
             .iter()
@@ -536,15 +625,15 @@ mod tests {
     fn bad_panels_are_left_out_and_the_height_fits() {
         let (mut c, k) = arrays();
         c[0] = f64::NAN;
-        let fig = mesh_figure(&c, &k, None, 600.0, 300.0, "");
+        let fig = mesh_figure(&c, &k, &MeshMarks::default(), 600.0, 300.0, "");
         assert_eq!(fig.items.iter().filter(|p| matches!(p, Primitive::Polygon { .. })).count(), 33);
         // Nothing drawable: an empty sheet, no panic.
-        assert!(mesh_figure(&[], &[], None, 600.0, 300.0, "t").items.is_empty());
-        assert!(mesh_figure(&[f64::NAN; 12], &[0], None, 600.0, 300.0, "").items.is_empty());
+        assert!(mesh_figure(&[], &[], &MeshMarks::default(), 600.0, 300.0, "t").items.is_empty());
+        assert!(mesh_figure(&[f64::NAN; 12], &[0], &MeshMarks::default(), 600.0, 300.0, "").items.is_empty());
         // The fitted height makes the mesh touch both side margins.
         let (c, k) = arrays();
         let h = fitted_height(&c, &k, 800.0, "t");
-        let fig = mesh_figure(&c, &k, None, 800.0, h, "t");
+        let fig = mesh_figure(&c, &k, &MeshMarks::default(), 800.0, h, "t");
         let xs: Vec<f64> = fig
             .items
             .iter()
@@ -610,7 +699,8 @@ mod tests {
         let case = crate::case::Case::of(&Config::from_json(&text).expect("valid")).expect("valid");
         let (c, k) = mesh_arrays(&case.wing().mesh());
         let flap = MeshFlap::of_config(case.config());
-        let fig = mesh_figure(&c, &k, flap.as_ref(), 900.0, fitted_height(&c, &k, 900.0, ""), "");
+        let fig =
+            mesh_figure(&c, &k, &MeshMarks { flap, masses: Vec::new() }, 900.0, fitted_height(&c, &k, 900.0, ""), "");
         (case, c, k, flap, fig)
     }
 
@@ -698,7 +788,7 @@ mod tests {
         // Without a flap: nothing of it, the figure of no flap.
         let (c, k) = mesh_arrays(&plain.wing().mesh());
         assert_eq!(MeshFlap::of_config(plain.config()), None);
-        let fig = mesh_figure(&c, &k, None, 900.0, 400.0, "");
+        let fig = mesh_figure(&c, &k, &MeshMarks::default(), 900.0, 400.0, "");
         assert_eq!(polygons(&fig).len(), k.len());
         assert!(!fig.texts().any(|t| t.string().starts_with("flap")));
     }
@@ -711,7 +801,7 @@ mod tests {
         let (c, k) = mesh_arrays(&case.wing().mesh());
         let flap = MeshFlap::of_config(case.config());
         for (w, entry) in [(900.0, Some("flap (231)")), (385.0, Some("flap")), (330.0, None)] {
-            let fig = mesh_figure(&c, &k, flap.as_ref(), w, fitted_height(&c, &k, w, ""), "");
+            let fig = mesh_figure(&c, &k, &MeshMarks { flap, masses: Vec::new() }, w, fitted_height(&c, &k, w, ""), "");
             let shown = fig.texts().map(|t| t.string()).find(|t| t.starts_with("flap"));
             assert_eq!(shown.as_deref(), entry, "at {w}");
             for p in &fig.items {
@@ -756,5 +846,46 @@ mod tests {
         assert_eq!(faces, 2 * mesh.panels.len());
         assert_eq!(obj.lines().filter(|l| l.starts_with("v ")).count(), 4 * faces);
         assert!(obj.contains("g Wing") && obj.contains("g TipCap"));
+    }
+
+    #[test]
+    fn point_masses_are_marked_at_their_c_g_and_named_in_the_legend() {
+        // A store of 0.4 m·b one semichord ahead of the axis at the tip and a lighter
+        // one aft at mid-span: two discs, the heavier larger, each centred where the
+        // beam's station and arm put it (x = 1 + a − 1 at y = AR·2 for the first).
+        use crate::config::point_masses::PointMass;
+        let cfg = Config {
+            point_masses: vec![
+                PointMass { station: 1.0, mass: 0.4, offset: -1.0, inertia: 0.0 },
+                PointMass { station: 0.5, mass: 0.1, offset: 0.5, inertia: 0.0 },
+            ],
+            ..Config::default()
+        };
+        let marks = MeshMarks::of_config(&cfg);
+        let tip = [1.0 + cfg.a - 1.0, 2.0 * cfg.aspect_ratio, 0.0];
+        assert!(marks.masses[0].at.iter().zip(tip).all(|(a, b)| (a - b).abs() < 1e-12), "{:?}", marks.masses);
+        let case = crate::case::Case::of(&cfg).unwrap();
+        let (c, k) = mesh_arrays(&case.wing().mesh());
+        let fig = mesh_figure(&c, &k, &marks, 900.0, fitted_height(&c, &k, 900.0, ""), "");
+        let discs: Vec<f64> = fig
+            .items
+            .iter()
+            .filter_map(|p| match p {
+                Primitive::Polygon { points, fill, stroke: Some(_) }
+                    if points.len() == 16 && *fill == Fill::solid(MASS) =>
+                {
+                    Some(
+                        points.iter().map(|q| q[0]).fold(f64::MIN, f64::max)
+                            - points.iter().map(|q| q[0]).fold(f64::MAX, f64::min),
+                    )
+                }
+                _ => None,
+            })
+            .collect();
+        assert!(discs.len() == 2 && discs[0] > discs[1], "{discs:?}");
+        let texts: Vec<String> =
+            fig.items.iter().filter_map(|p| if let Primitive::Text(t) = p { Some(t.string()) } else { None }).collect();
+        assert!(texts.iter().any(|t| t == "point masses (2)"), "{texts:?}");
+        assert!(MeshMarks::of_config(&Config::default()).masses.is_empty());
     }
 }

@@ -55,7 +55,7 @@ pub use graphs::{ug_uw_figure, Curve, Curves, Mark, Overlays, Selected, SpeedAxi
 pub use gust::{
     bode_figure, gust_figure, number, output_label, psd_figure, select, tuned_figure, unit_label, DEFAULT_OUTPUTS,
 };
-pub use mesh::{component_code, fitted_height, mesh_arrays, mesh_figure, mesh_obj, MeshFlap};
+pub use mesh::{component_code, fitted_height, mesh_arrays, mesh_figure, mesh_obj, MeshFlap, MeshMarks, MeshMass};
 pub use mode::{
     deformed_corners, deformed_obj, mode_figure, ramp, section_figure, time_response_figure, ColourBy, SectionFlap,
 };

@@ -29,6 +29,8 @@ pub const COMPONENTS: [(&str, [f64; 3]); 3] =
 /// The base colour (RGB) of a trailing-edge flap in the mesh view and the section: apart
 /// from every component's.
 pub const FLAP: [f64; 3] = [92.0, 168.0, 96.0];
+/// The mesh view's point masses.
+pub const MASS: &str = "#1b2230";
 
 /// The fill of a panel of component `code` lit at `shade` (0.5 edge-on … 1 facing the
 /// light): the base colour blended towards a dark grey.

@@ -176,7 +176,7 @@ pub fn to_svg(fig: &Figure) -> String {
 #[cfg(test)]
 mod tests {
     use super::super::graphs::{ug_uw_figure, Curves, Overlays};
-    use super::super::mesh::mesh_figure;
+    use super::super::mesh::{mesh_figure, MeshMarks};
     use super::*;
     use crate::aeroelastic::flutter::{Branch, FlutterPoint};
 
@@ -236,7 +236,7 @@ mod tests {
                 [x, 0.0, 0.0, x + 1.0, 0.0, 0.0, x + 1.0, 1.0, 0.1, x, 1.0, 0.1]
             })
             .collect();
-        same_primitives(&mesh_figure(&corners, &[0, 0, 1, 2, 2], None, 600.0, 300.0, "mesh"));
+        same_primitives(&mesh_figure(&corners, &[0, 0, 1, 2, 2], &MeshMarks::default(), 600.0, 300.0, "mesh"));
     }
 
     /// The document parsed as XML: an `<svg>` root in the SVG namespace whose viewBox is
@@ -325,7 +325,7 @@ mod tests {
                 [x, 0.0, 0.0, x + 1.0, 0.0, 0.0, x + 1.0, 1.0, 0.1, x, 1.0, 0.1]
             })
             .collect();
-        let svg = to_svg(&mesh_figure(&corners, &[0, 0, 1, 2, 2], None, 600.0, 300.0, "wing & body"));
+        let svg = to_svg(&mesh_figure(&corners, &[0, 0, 1, 2, 2], &MeshMarks::default(), 600.0, 300.0, "wing & body"));
         let doc = parse(&svg);
         assert_eq!(doc.descendants().filter(|n| n.has_tag_name("polygon")).count(), 5);
         let t = texts(&doc);

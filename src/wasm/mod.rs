@@ -244,6 +244,7 @@ pub fn mesh_panels(config: JsValue) -> Reply {
         ("spanwise", (ns as f64).into()),
         ("caption", case.mesh_view_caption(&mesh.components).into()),
         ("flap", to_js(&crate::render::MeshFlap::of_config(case.config()))?),
+        ("masses", to_js(&crate::render::MeshMarks::of_config(case.config()).masses)?),
     ];
     with(js_sys::Object::new().into(), properties)
 }
@@ -532,7 +533,11 @@ pub fn last_plots_figure() -> Reply {
 pub fn draw_mesh(canvas: &HtmlCanvasElement, mesh: JsValue) -> Result<(), JsValue> {
     let (corners, components) = mesh_from_js(&mesh)?;
     let flap: Option<crate::render::MeshFlap> = from_js(&js_sys::Reflect::get(&mesh, &"flap".into())?, "flap")?;
-    canvas::draw(canvas, |w, h| crate::render::mesh_figure(&corners, &components, flap.as_ref(), w, h, ""))
+    let masses = js_sys::Reflect::get(&mesh, &"masses".into())?;
+    let masses: Vec<crate::render::MeshMass> =
+        if masses.is_undefined() || masses.is_null() { Vec::new() } else { from_js(&masses, "masses")? };
+    let marks = crate::render::MeshMarks { flap, masses };
+    canvas::draw(canvas, |w, h| crate::render::mesh_figure(&corners, &components, &marks, w, h, ""))
 }
 
 /// `drawMode(canvas, mesh, root, options)`: a root's motion on the mesh, coloured by ΔC_p.

@@ -61,8 +61,8 @@ pub fn run(flags: Flags, out: &mut dyn Write) -> Result<(), Errors> {
         let title = case.mesh_caption();
         let (corners, components) = bemrom::render::mesh_arrays(&mesh);
         let height = bemrom::render::fitted_height(&corners, &components, 900.0, &title);
-        let flap = bemrom::render::MeshFlap::of_config(case.config());
-        let figure = bemrom::render::mesh_figure(&corners, &components, flap.as_ref(), 900.0, height, &title);
+        let marks = bemrom::render::MeshMarks::of_config(case.config());
+        let figure = bemrom::render::mesh_figure(&corners, &components, &marks, 900.0, height, &title);
         output::file(path, bemrom::render::svg::to_svg(&figure))?;
     }
     if let Some(path) = &flags.obj {
