@@ -1,20 +1,32 @@
-// The spanwise tables and point masses (configSchema().tables: beam_table, point_masses):
-// a grid a table, built from the schema's columns (symbol, unit, meaning, range,
-// default), its rows numbered from 0 as the core's messages and `--set KEY.N.column`
-// count them. Rows are added, removed, cleared, or replaced by a paste from a spreadsheet
-// (parse: tab- or comma-separated, an optional header of the column names). The cells'
-// texts are the form's: read into the configuration (read), written from it (fill),
-// carried in the link (share.js) and marked with the errors of their column (mark).
+// The spanwise tables and point masses, the Table 1 form's (configSchema().tables:
+// beam_table, point_masses) and the SI form's (siSchema().tables: structure.beam_table,
+// structure.point_masses): a grid a table, built from the schema's columns (symbol,
+// unit, meaning, range, default), its rows numbered from 0 as the core's messages and
+// `--set KEY.N.column` count them. Each set of tables ('table1', 'si') is read and
+// filled on its own, its rows under the table's last key (beam_table); the set of the
+// units shown is the one on screen (show). Rows are added, removed, cleared, or replaced
+// by a paste from a spreadsheet (parse: tab- or comma-separated, an optional header of
+// the column names). The cells' texts are the form's: read into the configuration
+// (read), written from it (fill), carried in the link (share.js) and marked with the
+// errors of their column (mark).
 import { $ } from './dom.js';
 import { html, plain } from './markup.js';
 import { makeLive } from './live.js';
 
-let TABLES = [];
+let TABLES = []; // every set's tables, each with its `set`
+let shown = 'table1'; // the set on screen
 
-export const list = () => TABLES;
+/// The tables of `set`.
+export const list = (set = 'table1') => TABLES.filter((t) => t.set === set);
+/// The set a table belongs to ('table1', 'si'), by any key of it (a cell's, a column's).
+export const setOf = (key) => tableOf(key)?.set ?? null;
+// A table's field in a configuration or an SI form: its key's last part (beam_table).
+const field = (t) => t.key.split('.').pop();
 const tableOf = (key) => TABLES.find((t) => key === t.key || key.startsWith(`${t.key}.`));
 /// Whether `key` (a table's, a column's or a cell's: beam_table.2.ei) is a table's.
 export const owns = (key) => Boolean(key && tableOf(key));
+/// The column of a cell's or a column's key (beam_table.2.ei, beam_table.ei), or null.
+export const columnOf = (key) => tableOf(key)?.columns.find((c) => c.name === key.split('.').pop()) ?? null;
 
 const box = (key) => document.querySelector(`.table-edit[data-table="${key}"]`);
 const body = (key) => box(key).querySelector('tbody');
@@ -25,13 +37,14 @@ const isNumber = (text) => text !== '' && Number.isFinite(num(text));
 const about = (c) => `${plain(c.meaning)} (${plain(c.unit)}); valid ${c.valid}; ` +
   (c.default == null ? 'required' : `default ${c.default}`);
 
-/// Builds each table's editor in #tables (index.html gives the known tables a heading;
-/// any other table of the schema gets one of its key), the section closed: the default
-/// configuration has no rows.
-export function build(tables) {
-  TABLES = tables;
+/// Builds the editor of each table of `set` in #tables (index.html gives the known tables
+/// a heading; any other table of the schema gets one of its key), the section closed:
+/// the default configuration has no rows. Only the set shown (show) is on screen.
+export function build(tables, set = 'table1') {
+  const added = tables.map((t) => ({ ...t, set }));
+  TABLES = [...TABLES.filter((t) => t.set !== set), ...added];
   const section = $('tables');
-  for (const t of TABLES) {
+  for (const t of added) {
     let el = box(t.key);
     if (!el) {
       el = document.createElement('div');
@@ -41,6 +54,8 @@ export function build(tables) {
       el.querySelector('h3').textContent = t.key;
       section.append(el);
     }
+    el.dataset.set = set;
+    el.hidden = set !== shown;
     const h = el.querySelector('h3');
     const limit = document.createElement('span');
     limit.className = 'range';
@@ -157,13 +172,20 @@ function changed(key) {
   box(key).dispatchEvent(new Event('input', { bubbles: true }));
 }
 
-// The section's summary: how many rows each table has.
+// The section's summary: how many rows each table on screen has.
 function summarise() {
-  const counts = TABLES.map((t) => {
+  const counts = list(shown).map((t) => {
     const n = body(t.key).rows.length;
-    return `${t.key}: ${n ? `${n} row${n > 1 ? 's' : ''}` : 'none'}`;
+    return `${field(t)}: ${n ? `${n} row${n > 1 ? 's' : ''}` : 'none'}`;
   });
-  $('tables-count').textContent = counts.join(' · ');
+  $('tables-count').textContent = counts.join(' · ') + (shown === 'si' ? ' (SI)' : '');
+}
+
+/// The tables of `set` on screen, the others' hidden (their rows kept).
+export function show(set) {
+  shown = set;
+  for (const el of document.querySelectorAll('#tables .table-edit')) el.hidden = el.dataset.set !== set;
+  summarise();
 }
 
 /// The cells' texts of table `key`, a row an array in the schema's column order.
@@ -213,13 +235,13 @@ function setRows(key, rows) {
   summarise();
 }
 
-/// The tables the grids describe (a table without rows left out: none) and the cells
-/// that are not numbers ([cell key, message]; an empty cell of a column with a default
-/// takes it).
-export function read() {
+/// The tables the grids of `set` describe, each under its field (beam_table; a table
+/// without rows left out: none), and the cells that are not numbers ([cell key,
+/// message]; an empty cell of a column with a default takes it).
+export function read(set = 'table1') {
   const config = {};
   const bad = [];
-  for (const t of TABLES) {
+  for (const t of list(set)) {
     const rows = texts(t.key).map((cells, i) => {
       const row = {};
       t.columns.forEach((c, j) => {
@@ -230,19 +252,22 @@ export function read() {
       });
       return row;
     });
-    if (rows.length) config[t.key] = rows;
+    if (rows.length) config[field(t)] = rows;
   }
   return { config, bad };
 }
 
-/// The grids from `config`'s tables (a cell the row does not give: empty; a text kept as
-/// it is, as a link may carry one); the section opens when a table has rows.
-export function fill(config) {
+/// The grids of `set` from the tables of `config` (or an SI form), each under its field
+/// (a cell the row does not give: empty; a text kept as it is, as a link may carry one;
+/// a number to `digits` significant digits if given, as a conversion's are shown); the
+/// section opens when a table has rows.
+export function fill(config, set = 'table1', digits = 0) {
   let any = false;
-  for (const t of TABLES) {
-    const rows = config[t.key] ?? [];
+  const text = (v) => (typeof v === 'number' && digits ? String(Number(v.toPrecision(digits))) : String(v));
+  for (const t of list(set)) {
+    const rows = config?.[field(t)] ?? [];
     any ||= rows.length > 0;
-    setRows(t.key, rows.map((r) => t.columns.map((c) => (r[c.name] == null ? '' : String(r[c.name])))));
+    setRows(t.key, rows.map((r) => t.columns.map((c) => (r[c.name] == null ? '' : text(r[c.name])))));
   }
   if (any) $('tables').open = true;
 }
