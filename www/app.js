@@ -49,7 +49,7 @@ function validate() {
   let siOk = true;
   if (units.current() === 'si') {
     const si = units.convert(config);
-    for (const [key, message] of si.bad) marks.mark(`si.${key}`, message);
+    for (const [key, message] of si.bad) marks.mark(tables.owns(key) ? key : `si.${key}`, message);
     if (si.error) marks.markAll(si.error);
     if (si.config) config = si.config;
     else siOk = false;

@@ -3,13 +3,17 @@
 // them (siConfig: the --structure file's conversion and the air's) and, for a kept
 // reference, back (siForm). In SI mode the Table 1 fields the wing sets
 // (siSchema().replaces: σ, a, x_α, μ̃, r_α, the beam's taper, AR, the flap's, V_D) show
-// its values, read-only. (The results in SI units are results.js's.)
+// its values, read-only. The SI form's tables (siSchema().tables: the beam's sections and
+// the point masses in SI) are tables.js's grids, shown in SI mode in place of Table 1's;
+// with a beam table its row 0 is the root section, shown in the root's fields, read-only,
+// and the tip's values are not used. (The results in SI units are results.js's.)
 import { siConfig, siForm } from '../pkg/bemrom.js';
 import { $ } from './dom.js';
 import { fmt } from './format.js';
 import { html, plain } from './markup.js';
 import { control, getPath, readForm } from './form.js';
 import { makeLive } from './live.js';
+import * as tables from './tables.js';
 
 let SI = null; // siSchema()
 let units = 'table1'; // the units shown: 'table1' or 'si'
@@ -28,6 +32,18 @@ export const fieldOf = (key) => SI?.fields.find((f) => f.key === key || `si.${f.
 /// Whether the SI wing sets the Table 1 field `key`.
 export const replaces = (key) => Boolean(SI?.replaces.includes(key));
 export const siControl = (key) => document.querySelector(`.field[data-si-key="${key}"] :is(input, select)`);
+
+// The SI beam table's key (structure.beam_table), and the root's fields its row 0 gives,
+// each with its column and the factor from the column's unit to the field's (the c.g.: a
+// fraction of the chord in the table, % in the form).
+const BEAM = 'structure.beam_table';
+const ROOT = { ei: ['ei', 1], gj: ['gj', 1], mass: ['mass', 1], inertia: ['inertia', 1], centre_of_gravity: ['centre_of_gravity', 100] };
+const TIPS = ['ei_tip', 'gj_tip', 'mass_tip', 'inertia_tip'];
+/// Whether the SI form has a beam table (rows in its grid): its row 0 is then the root.
+export const hasBeamTable = () => tables.texts(BEAM).length > 0;
+/// The SI root field `key` (ei … centre_of_gravity) as its beam table's cell of row 0
+/// (structure.beam_table.0.ei), or null.
+export const rootCell = (key) => (ROOT[key] ? `${BEAM}.0.${ROOT[key][0]}` : null);
 
 /// Builds the SI form from `si` (siSchema()): one fieldset a group, a row a field, as
 /// the Table 1 form's; `onSwitch()` follows a switch of the units (the page validates
@@ -90,12 +106,24 @@ export function init(si, onSwitch) {
   scale.className = 'si-scale';
   scale.id = 'si-scale';
   box.lastElementChild.append(scale);
+  // What a beam table does to the root's and the tip's fields (shown with one).
+  const root = siControl('ei').closest('fieldset');
+  const note = document.createElement('div');
+  note.className = 'si-table-note';
+  note.id = 'si-table-note';
+  note.hidden = true;
+  note.textContent = 'The beam table (Spanwise tables, under the SI form) sets the sections: its row 0 is the root, ' +
+    'shown here (edit it in the table; x_cg there as a fraction of the chord), and the tip values are not used.';
+  root.querySelector('legend').after(note);
+  tables.build(SI.tables ?? [], 'si');
   fill(null);
   for (const r of document.querySelectorAll('input[name="units"]')) r.addEventListener('change', () => switchTo(r.value));
 }
 
-/// The SI form's texts from a form object (siForm's), or the table's defaults (null).
+/// The SI form's texts and tables from a form object (siForm's), or the table's defaults
+/// and no rows (null).
 export function fill(form) {
+  tables.fill(form ?? {}, 'si', 12);
   for (const f of SI.fields) {
     const c = siControl(f.key);
     if (f.kind === 'choice') c.value = form?.[f.key] ?? f.choices[0].value;
@@ -106,6 +134,35 @@ export function fill(form) {
     }
   }
   showChosen();
+  showRoot();
+}
+
+/// With a beam table, the root's fields show its row 0 (a cell that is a number),
+/// read-only, and the tip's are not used (read-only, their texts kept for when the
+/// table is cleared); a note says so. Without one they are the form's own.
+export function showRoot() {
+  const rows = tables.texts(BEAM);
+  const on = rows.length > 0;
+  const cols = tables.list('si').find((t) => t.key === BEAM).columns.map((c) => c.name);
+  for (const [key, [col, factor]] of Object.entries(ROOT)) {
+    const c = siControl(key);
+    const text = on ? rows[0][cols.indexOf(col)].replace('−', '-') : '';
+    if (on && text !== '' && Number.isFinite(Number(text))) c.value = String(Number((Number(text) * factor).toPrecision(12)));
+    readOnly(c, on, 'the beam table\'s row 0 (the root): edit it in the table');
+  }
+  for (const key of TIPS) {
+    readOnly(siControl(key), on, 'not used with a beam table: the table sets the sections');
+    siControl(key).placeholder = on ? 'table' : 'root';
+  }
+  $('si-table-note').hidden = !on;
+}
+
+// A field of the SI form read-only (and why) or not.
+function readOnly(c, on, why) {
+  const row = c.closest('.field');
+  c.disabled = on;
+  row.classList.toggle('derived', on);
+  row.title = on ? why : '';
 }
 
 /// Only the chosen fields of a choice (the air's altitude or density, the flap spring's
@@ -122,8 +179,13 @@ export function showChosen() {
 // the other field of a choice is sent only when it is a number, and so is a flap's field
 // without a flap.
 function read() {
+  showRoot();
   const form = {};
   const bad = [];
+  const table = tables.read('si');
+  form.beam_table = table.config.beam_table ?? null;
+  form.point_masses = table.config.point_masses ?? null;
+  bad.push(...table.bad);
   const hinge = siControl('flap_hinge')?.value.trim() ?? '';
   const flap = hinge !== '' && Number(hinge.replace('−', '-')) !== 0;
   for (const f of SI.fields) {
@@ -132,6 +194,8 @@ function read() {
       form[f.key] = c.value;
       continue;
     }
+    // Beside a beam table the tip's values are not used.
+    if (form.beam_table && TIPS.includes(f.key)) continue;
     const text = c.value.trim();
     const v = Number(text.replace('−', '-'));
     const shown = !c.closest('.field').hidden;
@@ -144,17 +208,25 @@ function read() {
   return { form, bad };
 }
 
+// The Table 1 configuration the SI form applies to: its own tables left out (in SI mode
+// the SI grids are the tables; none there is none).
+const planform = (config) => {
+  const { beam_table: _b, point_masses: _p, ...rest } = config;
+  return rest;
+};
+
 /// The SI form applied to the Table 1 form's `config` (siConfig): the configuration it
-/// gives (null if it gives none), the SI fields that are not numbers ([key, message]) or
-/// the core's error. The Table 1 fields the wing sets show its values, and the speed
-/// scale its sweep.
+/// gives (null if it gives none), the SI fields and tables' cells that are not numbers
+/// ([key, message]: an SI field's key, a cell's structure.beam_table.N.column) or the
+/// core's error. The Table 1 fields the wing sets show its values, and the speed scale
+/// its sweep.
 export function convert(config) {
   applied = null;
   const si = read();
   let out = { config: null, bad: si.bad, error: null };
   if (!si.bad.length) {
     try {
-      applied = siConfig(si.form, config);
+      applied = siConfig(si.form, planform(config));
       showDerived(applied.config);
       out = { config: applied.config, bad: [], error: null };
     } catch (e) {
@@ -190,6 +262,9 @@ export function setView(to) {
   for (const r of document.querySelectorAll('input[name="units"]')) r.checked = r.value === to;
   $('si-groups').hidden = to !== 'si';
   $('inputs').dataset.units = to;
+  // The tables of the units shown, under their form: the SI ones beside the SI wing.
+  tables.show(to);
+  $(to === 'si' ? 'si-groups' : 'groups').after($('tables'));
   for (const key of SI.replaces) {
     const c = control(key);
     c.disabled = to === 'si';
@@ -200,35 +275,50 @@ export function setView(to) {
 }
 
 // The texts of the fields a round trip compares: the Table 1 fields the SI wing sets and
-// those its conversion reads (the planform's taper and sweep set the beam's length).
-const tableTexts = () => [...SI.replaces, ...SI.reads].map((k) => control(k).value.trim());
+// those its conversion reads (the planform's taper and sweep set the beam's length), and
+// the Table 1 tables' cells.
+const gridTexts = (set) => JSON.stringify(tables.list(set).map((t) => tables.texts(t.key)));
+const tableTexts = () => [...[...SI.replaces, ...SI.reads].map((k) => control(k).value.trim()), gridTexts('table1')];
 const siTexts = () => SI.fields.map((f) => siControl(f.key).value);
 
-/// The switch. SI → Table 1: the Table 1 fields keep the values the wing maps to, and the
-/// SI texts are kept with those values and the wing's reference (its chord, ω_θ and air).
+/// The switch. SI → Table 1: the Table 1 fields keep the values the wing maps to (its
+/// tables the SI tables' ratios, to 12 digits), and the SI texts and tables are kept with
+/// those values and the wing's reference (its chord, ω_θ and air).
 /// Table 1 → SI: if those Table 1 fields are as they were left, the kept SI texts come
 /// back as they were (the round trip is exact: the same texts, the same configuration);
 /// else the core's inverse (siForm) gives the wing of the Table 1 values with the kept
-/// reference (or the default wing's, when nothing was kept), shown to 12 digits.
+/// reference (or the default wing's, when nothing was kept), shown to 12 digits, its
+/// tables too (siForm's, in SI).
 export function switchTo(to) {
   if (to === units || !SI) return;
   if (to === 'table1') {
     const si = read();
     let conv = null;
     try {
-      conv = si.bad.length ? null : siConfig(si.form, readForm().config);
+      conv = si.bad.length ? null : siConfig(si.form, planform(readForm().config));
     } catch {
       conv = null;
     }
-    if (conv) showDerived(conv.config);
-    kept = { texts: siTexts(), table: conv ? tableTexts() : null, form: conv ? si.form : null, reference: conv?.reference ?? null };
+    if (conv) {
+      showDerived(conv.config);
+      // The tables' ratios to 12 digits, as the SI form shows the inverse's: the way
+      // back (siForm) gives the SI texts again, and U_F moves by ~1e-12.
+      tables.fill(conv.config, 'table1', 12);
+    }
+    kept = {
+      texts: siTexts(), grids: tables.list('si').map((t) => tables.texts(t.key)),
+      table: conv ? tableTexts() : null, form: conv ? si.form : null, reference: conv?.reference ?? null,
+    };
     setView('table1');
   } else {
     const was = kept;
     setView('si');
     if (was?.table && was.table.every((t, i) => t === tableTexts()[i])) {
       SI.fields.forEach((f, i) => (siControl(f.key).value = was.texts[i]));
+      tables.fill(Object.fromEntries(tables.list('si').map((t, i) => [t.key.split('.').pop(),
+        was.grids[i].map((cells) => Object.fromEntries(t.columns.map((c, j) => [c.name, cells[j]])))])), 'si');
       showChosen();
+      showRoot();
     } else {
       const { config, bad } = readForm();
       let base = was?.form ? was : null;
