@@ -2,7 +2,8 @@
 // the schema's; the counts are read only for a custom mesh; units=si with the SI form's
 // texts as si.<key>; estimate=1 ticks the error-estimate box; a table of rows as its key,
 // e.g. point_masses=1_0.4_-1_0, the cells' texts in the schema's column order, `_`
-// between cells, `*` between rows: characters a URLSearchParams link keeps as they are). The page writes it into
+// between cells, `*` between rows: characters a URLSearchParams link keeps as they are;
+// in SI mode the SI form's tables instead, as si.beam_table and si.point_masses). The page writes it into
 // the address bar as the inputs change and reads it when opened from it (the study's
 // additions to it are studyview.js's).
 import { $ } from './dom.js';
@@ -30,8 +31,17 @@ const tableRows = (text) => (text === '' ? [] : text.split('*').map((r) => r.spl
   }
 })));
 
-/// `config` with the hash's fields set (and the SI form's texts and the units shown,
-/// once the SI form is built).
+// A table's rows from the link's text: a cell a number, or the text (the form shows it
+// and marks it); an empty cell left out.
+const rowsOf = (t, text) => tableRows(text).map((cells) => Object.fromEntries(t.columns
+  .map((c, j) => [c.name, (cells[j] ?? '').trim()])
+  .filter(([, cell]) => cell !== '')
+  .map(([name, cell]) => [name, Number.isFinite(Number(cell)) ? Number(cell) : cell])));
+// A table's field in the link's si.<field> (structure.beam_table: si.beam_table).
+const siField = (t) => `si.${t.key.split('.').pop()}`;
+
+/// `config` with the hash's fields set (and the SI form's texts and tables and the units
+/// shown, once the SI form is built).
 export function fromHash(config) {
   const hash = hashParams();
   const SI = units.table();
@@ -39,24 +49,18 @@ export function fromHash(config) {
     const si = hash.get('units') === 'si';
     if (si) {
       for (const f of SI.fields) if (hash.has(`si.${f.key}`)) units.siControl(f.key).value = hash.get(`si.${f.key}`);
+      tables.fill(Object.fromEntries(tables.list('si').map((t) => [t.key.split('.').pop(), rowsOf(t, hash.get(siField(t)) ?? '')])), 'si');
       units.showChosen();
     }
     units.setView(si ? 'si' : 'table1');
+    if (si) units.showRoot();
   }
   const custom = hash.get('mesh') === 'custom';
   for (const p of params()) {
     if (!hash.has(p.key) || (isCount(p.key) && !custom)) continue;
     setField(config, p.key, hash.get(p.key));
   }
-  // A table's cells as the link has them: a number, or the text (the form shows it and
-  // marks it); an empty cell left out.
-  for (const t of tables.list()) {
-    if (!hash.has(t.key)) continue;
-    config[t.key] = tableRows(hash.get(t.key)).map((cells) => Object.fromEntries(t.columns
-      .map((c, j) => [c.name, (cells[j] ?? '').trim()])
-      .filter(([, text]) => text !== '')
-      .map(([name, text]) => [name, Number.isFinite(Number(text)) ? Number(text) : text])));
-  }
+  for (const t of tables.list()) if (hash.has(t.key)) config[t.key] = rowsOf(t, hash.get(t.key));
   return config;
 }
 
@@ -64,11 +68,13 @@ export function fromHash(config) {
 export function shareUrl() {
   const out = new URLSearchParams();
   for (const p of params()) out.set(p.key, control(p.key).value.trim());
-  for (const t of tables.list()) {
+  // The tables of the units shown (in SI mode Table 1's are the SI ones' conversion).
+  const si = units.current() === 'si';
+  for (const t of tables.list(si ? 'si' : 'table1')) {
     const rows = tables.texts(t.key);
-    if (rows.length) out.set(t.key, tableText(rows));
+    if (rows.length) out.set(si ? siField(t) : t.key, tableText(rows));
   }
-  if (units.current() === 'si') {
+  if (si) {
     out.set('units', 'si');
     for (const f of units.table().fields) out.set(`si.${f.key}`, units.siControl(f.key).value.trim());
   }
