@@ -3,6 +3,7 @@
 // about no one field, and the coarse-mesh warning at the mesh field.
 import { $ } from './dom.js';
 import { paramOf } from './form.js';
+import { plain } from './markup.js';
 import * as tables from './tables.js';
 import * as units from './units.js';
 
@@ -11,6 +12,14 @@ import * as units from './units.js';
 // field.
 function fieldOf(parameter) {
   if (!parameter) return null;
+  if (units.current() === 'si') {
+    // The SI wing's: a Table 1 table's error is the SI table's (row for row), and with a
+    // beam table the root's field is its row 0 (structure.centre_of_gravity: the file's
+    // name of the c.g., siConfig's for the table's root).
+    if (tables.setOf(parameter) === 'table1' && tables.owns(`structure.${parameter}`)) return `structure.${parameter}`;
+    const root = units.hasBeamTable() && units.rootCell(parameter.replace(/^structure\./, ''));
+    if (root) return root;
+  }
   if (paramOf(parameter) || tables.owns(parameter)) return parameter;
   if (units.current() === 'si' && units.fieldOf(parameter)) return `si.${parameter}`;
   if (parameter.startsWith('mesh')) return 'mesh';
@@ -73,7 +82,12 @@ export function mark(key, message) {
 
 /// Every error of `e` (an Error of the core, or the worker's plain copy) at its field.
 export function markAll(e) {
-  for (const { parameter, message } of errorsOf(e)) mark(fieldOf(parameter), message);
+  for (const { parameter, message } of errorsOf(e)) {
+    const key = fieldOf(parameter);
+    if (key === parameter || !tables.owns(key)) mark(key, message);
+    else if (tables.setOf(parameter) === 'table1') mark(key, `from the SI wing: ${message}`);
+    else mark(key, `row 0 (the root), ${plain(tables.columnOf(key).symbol)}: ${message}`);
+  }
 }
 
 /// The coarse-mesh warning at the mesh field (meshWarning: a mesh coarser than the auto
