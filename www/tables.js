@@ -216,6 +216,7 @@ function setRows(key, rows) {
       input.setAttribute('aria-label', `${plain(c.symbol)}, row ${i}`);
       makeLive(input, false);
       input.title = `${c.name}: ${about(c)}; ${input.title}`;
+      widens(input, j === 0);
       td.append(input);
     });
     const td = tr.insertCell();
@@ -233,6 +234,20 @@ function setRows(key, rows) {
   });
   box(key).querySelector('[data-action="add"]').disabled = rows.length >= t.max_rows;
   summarise();
+}
+
+// A cell whose text is longer than it is (an SI stiffness to 12 digits: its ellipsis)
+// widens over its neighbours while it is edited, leftward (the first column's rightward,
+// within the grid).
+function widens(input, first) {
+  const fit = () => {
+    if (!input.classList.contains('wide') && input.scrollWidth > input.clientWidth + 1) {
+      input.classList.add('wide', first ? 'right' : 'left');
+    }
+  };
+  input.addEventListener('focus', fit);
+  input.addEventListener('input', fit);
+  input.addEventListener('blur', () => input.classList.remove('wide', 'left', 'right'));
 }
 
 /// The tables the grids of `set` describe, each under its field (beam_table; a table
