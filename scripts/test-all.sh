@@ -3,8 +3,8 @@
 # is slow unoptimised), the wasm32 build of the library and the binding's tests under
 # Node (`wasm-pack test --node`), the committed pkg/, the npm package as installed from
 # its tarball (tests/e2e/package.test.mjs), and the pages end to end in headless Chromium
-# (tests/e2e/page.test.mjs, flap.test.mjs, tables.test.mjs, embed.test.mjs,
-# study.test.mjs and gust.test.mjs against `bemrom serve`).
+# (tests/e2e/page.test.mjs, flap.test.mjs, tables.test.mjs, si-tables.test.mjs,
+# embed.test.mjs, study.test.mjs and gust.test.mjs against `bemrom serve`).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
@@ -38,6 +38,7 @@ node tests/e2e/package.test.mjs "$bin"
 node tests/e2e/page.test.mjs "$bin"
 node tests/e2e/flap.test.mjs "$bin"
 node tests/e2e/tables.test.mjs "$bin"
+node tests/e2e/si-tables.test.mjs "$bin"
 node tests/e2e/embed.test.mjs "$bin"
 node tests/e2e/study.test.mjs "$bin"
 node tests/e2e/gust.test.mjs "$bin"
