@@ -133,8 +133,10 @@ export interface BemromTable {
 export interface BemromMeshPanels {
     count: number; corners: Float64Array; components: Uint8Array;
     component_names: ["wing", "tip cap", "body"]; chordwise: number; spanwise: number; caption: string;
-    flap: BemromMeshFlap | null;
+    flap: BemromMeshFlap | null; masses?: BemromMeshMass[];
 }
+/** A point mass on the mesh: its c.g. in semichords (z = 0) and its mass in m·b. */
+export interface BemromMeshMass { at: [number, number, number]; mass: number }
 /** A trailing-edge flap on the mesh: the wing aft of the hinge line between its ends'
  *  spans; the line's ends (inboard, outboard) in semichords, z = 0. */
 export interface BemromMeshFlap { hinge: [[number, number, number], [number, number, number]]; locked: boolean }
@@ -454,7 +456,8 @@ export function defaultConfig(): BemromConfig;
  * Draws the panels of `mesh` (what `meshPanels` returns) on `canvas` in an oblique
  * view from upstream, above and the tip side (so the tip cap shows): filled, shaded by
  * their normal, far panels first (painter's order), coloured by component and the flap
- * (`mesh.flap`) in a colour of its own, with a legend and an axis triad.
+ * (`mesh.flap`) in a colour of its own, the point masses (`mesh.masses`) as discs, with a
+ * legend and an axis triad.
  */
 export function drawMesh(canvas: HTMLCanvasElement, mesh: BemromMeshPanels): void;
 

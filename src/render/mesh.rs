@@ -335,9 +335,14 @@ pub fn mesh_figure(
     let mut fig = Figure::new(width, height);
     let flap = marks.flap.as_ref();
     let view = View::new();
-    let Some([xlo, ylo, xhi, yhi]) = extent(&view, corners, components) else {
+    let Some([mut xlo, mut ylo, mut xhi, mut yhi]) = extent(&view, corners, components) else {
         return fig;
     };
+    // A store ahead of the leading edge stays in the picture.
+    for m in marks.masses.iter().filter(|m| m.at.iter().all(|v| v.is_finite())) {
+        let (x, y) = view.project(m.at);
+        (xlo, xhi, ylo, yhi) = (xlo.min(x), xhi.max(x), ylo.min(y), yhi.max(y));
+    }
     let top = header(title);
     if !title.is_empty() {
         fig.text(Text::plain(title, PAD, 0.5 * ROW + 1.0, 13.0, Anchor::Start, INK));
