@@ -137,7 +137,7 @@ impl Structure {
         let x_ea = 1.0 + cfg.a;
         let coupling = Coupling::new(&aero.mesh, &modes, x_ea);
         let loads = PanelLoads::new(aero, &coupling);
-        let damping = vec![cfg.structural_damping; modes.count()];
+        let damping = crate::config::modal_damping::of_modes(&cfg.modal_damping, cfg.structural_damping, modes.count());
         let system = AeroelasticModel::with_parts(aero, steady, &modes, &coupling, &loads, &damping, 1.0);
         let law = crate::aeroelastic::control::feedback(&modes, &cfg.feedback, &cfg.actuator);
         // A lagged actuator's states belong to the plant (the flap command's path), the

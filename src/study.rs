@@ -227,20 +227,25 @@ fn numeric_keys() -> Vec<&'static str> {
     schema::PARAMS.iter().filter(|p| !matches!(p.access, Access::Choice { .. })).map(|p| p.key).collect()
 }
 
-/// What a study varies: a numeric field of the parameter table, or one cell of the
-/// base's point masses (`point_masses.N.column`, a row the base has).
+/// What a study varies: a numeric field of the parameter table, or one cell of one of
+/// the base's tables (`point_masses.N.column`, a row the base has:
+/// [`crate::config::tables`]).
 #[derive(Clone)]
 pub enum Knob {
     /// A field of [`schema::PARAMS`].
     Param(&'static Param),
-    /// Column `column` of point mass `row`.
-    Mass {
-        /// `point_masses.N.column`.
+    /// Cell (`row`, `column`) of `table`.
+    Cell {
+        /// `KEY.N.column`.
         key: String,
+        /// The table.
+        table: &'static dyn crate::config::tables::ConfigTable,
         /// N.
         row: usize,
-        /// The column.
-        column: &'static crate::config::table::Column<crate::config::point_masses::PointMass>,
+        /// The column's name.
+        column: String,
+        /// Its symbol and unit.
+        label: (&'static str, &'static str),
     },
 }
 
@@ -249,21 +254,21 @@ impl Knob {
     pub fn key(&self) -> &str {
         match self {
             Knob::Param(p) => p.key,
-            Knob::Mass { key, .. } => key,
+            Knob::Cell { key, .. } => key,
         }
     }
 
     fn symbol(&self) -> &'static str {
         match self {
             Knob::Param(p) => p.symbol,
-            Knob::Mass { column, .. } => column.symbol,
+            Knob::Cell { label, .. } => label.0,
         }
     }
 
     fn unit(&self) -> &'static str {
         match self {
             Knob::Param(p) => p.unit,
-            Knob::Mass { column, .. } => column.unit,
+            Knob::Cell { label, .. } => label.1,
         }
     }
 
@@ -274,7 +279,7 @@ impl Knob {
     fn rebuilds(&self) -> Rebuilds {
         match self {
             Knob::Param(p) => p.rebuilds(),
-            Knob::Mass { .. } => Rebuilds::Structure,
+            Knob::Cell { .. } => Rebuilds::Structure,
         }
     }
 
@@ -286,11 +291,7 @@ impl Knob {
                 Access::Integer { set, .. } => set(cfg, v as usize),
                 Access::Choice { .. } => {}
             },
-            Knob::Mass { row, column, .. } => {
-                if let Some(m) = cfg.point_masses.get_mut(*row) {
-                    (column.set)(m, v);
-                }
-            }
+            Knob::Cell { table, row, column, .. } => table.set_cell(cfg, *row, column, v),
         }
     }
 
@@ -302,7 +303,7 @@ impl Knob {
                 schema::Value::Integer(v) => v as f64,
                 schema::Value::Choice(_) => f64::NAN,
             },
-            Knob::Mass { row, column, .. } => cfg.point_masses.get(*row).map_or(f64::NAN, |m| (column.get)(m)),
+            Knob::Cell { table, row, column, .. } => table.cell(cfg, *row, column).unwrap_or(f64::NAN),
         }
     }
 }
@@ -311,20 +312,28 @@ impl Knob {
 /// ([`Error::UnknownKey`], the keys listed), a choice or a point mass `base` lacks a
 /// typed error of `field`.
 fn numeric_param(key: &str, field: &'static str, base: &Config) -> Result<Knob> {
-    if let Some(rest) = key.strip_prefix("point_masses.") {
-        let mut parts = rest.splitn(2, '.');
+    if let Some(table) = crate::config::tables::of_key(key) {
+        let rest = &key[table.key().len()..];
+        let mut parts = rest.trim_start_matches('.').splitn(2, '.');
         let (row, name) = (parts.next().unwrap_or(""), parts.next().unwrap_or(""));
-        let column = crate::config::point_masses::COLUMNS.iter().find(|c| c.name == name);
-        return match (row.parse::<usize>().ok().filter(|&r| r < base.point_masses.len()), column) {
-            (Some(row), Some(column)) => Ok(Knob::Mass { key: key.to_string(), row, column }),
-            _ => Err(Error::invalid(
-                field,
-                crate::error::quoted(key),
-                format!(
-                    "point_masses.N.station, .mass, .offset or .inertia with N a row of the configuration's {} point masses",
-                    base.point_masses.len()
-                ),
-            )),
+        let rows = table.len(base);
+        return match (row.parse::<usize>().ok().filter(|&r| r < rows), table.column(name)) {
+            (Some(row), Some(label)) => {
+                Ok(Knob::Cell { key: key.to_string(), table, row, column: name.to_string(), label })
+            }
+            _ => {
+                let names: Vec<String> = table.entry().columns.iter().map(|c| format!(".{}", c.name)).collect();
+                Err(Error::invalid(
+                    field,
+                    crate::error::quoted(key),
+                    format!(
+                        "{}.N{} with N a row of the configuration's {rows} rows of {}",
+                        table.key(),
+                        names.join(", "),
+                        table.key()
+                    ),
+                ))
+            }
         };
     }
     let keys = numeric_keys();

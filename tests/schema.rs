@@ -25,10 +25,8 @@ fn readme_table_is_the_schema() {
     assert_eq!(table, schema::markdown_table().trim(), "run bash scripts/update-readme.sh");
     // One row a parameter, in the table's order.
     let keys: Vec<&str> = table.lines().skip(2).map(|l| l.split('`').nth(1).unwrap()).collect();
-    let columns = bemrom::config::beam_table::COLUMNS
-        .iter()
-        .map(|c| c.key)
-        .chain(bemrom::config::point_masses::COLUMNS.iter().map(|c| c.key));
+    let tables: Vec<_> = bemrom::config::tables::TABLES.iter().map(|t| t.entry()).collect();
+    let columns = tables.iter().flat_map(|t| t.columns.iter().map(|c| c.key));
     let expected: Vec<&str> = schema::GROUPS
         .iter()
         .flat_map(|g| PARAMS.iter().filter(move |p| p.group == *g).map(|p| p.key))
@@ -72,7 +70,10 @@ fn typescript_config_type_is_the_schema() {
     fields.push(("mesh.chordwise".into(), "number".into()));
     fields.push(("mesh.spanwise".into(), "number".into()));
     // The tables are arrays of their row types.
-    for (key, ty) in [("beam_table", "BemromBeamStation[]"), ("point_masses", "BemromPointMass[]")] {
+    let types = [("beam_table", "BemromBeamStation[]"), ("point_masses", "BemromPointMass[]"), ("modal_damping", "BemromModeDamping[]")];
+    let keys: Vec<&str> = bemrom::config::tables::TABLES.iter().map(|t| t.key()).collect();
+    assert_eq!(keys, types.map(|t| t.0), "a row type for every table");
+    for (key, ty) in types {
         let found = fields.iter().position(|(k, _)| k == key).unwrap_or_else(|| panic!("{key} in BemromConfig"));
         assert_eq!(fields.remove(found).1, ty, "{key}");
     }

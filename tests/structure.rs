@@ -318,3 +318,43 @@ fn a_table_s_c_g_shift_is_the_c_g_offset_where_it_is_uniform() {
         assert!(half[m] > lo && half[m] < hi, "mode {m}: {} outside [{lo}, {hi}]", half[m]);
     }
 }
+
+#[test]
+fn modal_damping_damps_its_own_mode() {
+    // Rows equal to γ are the uniform γ bit for bit. A row of 0.05 on mode 2 alone adds
+    // 2γω₂ to that mode's modal damping; in still air the mode also carries the air's
+    // added mass, which lowers its frequency to ω_a (the branch's at U = 0.01, where the
+    // air's own damping is 1e-3 of ω), so for one degree of freedom its Re λ moves by
+    // −γω₂ (m/(m + m_a)) = −γω_a²/ω₂: bound 1 % of the shift (the other modes' coupling
+    // through the air), and the other branches by less than 1e-3 of their frequency.
+    let sweep = |cfg: &Config| {
+        let case = bemrom::case::Case::of(cfg).unwrap();
+        bemrom::analysis::flutter(&case, false, &mut |_| {}).unwrap().sweep
+    };
+    let base = Config { speeds: bemrom::config::SpeedRange { min: 0.01, max: 5.0, count: 50 }, ..Config::default() };
+    let uniform = Config { structural_damping: 0.02, ..base.clone() };
+    let rows = Config {
+        modal_damping: vec![bemrom::config::modal_damping::ModeDamping { damping: 0.02 }; 4],
+        ..uniform.clone()
+    };
+    let (a, b) = (sweep(&uniform), sweep(&rows));
+    assert_eq!(a.flutter.map(|f| f.speed), b.flutter.map(|f| f.speed));
+    let one = Config {
+        modal_damping: vec![
+            bemrom::config::modal_damping::ModeDamping { damping: 0.0 },
+            bemrom::config::modal_damping::ModeDamping { damping: 0.05 },
+        ],
+        ..base.clone()
+    };
+    let (plain, damped) = (sweep(&base), sweep(&one));
+    let omega2 = beam_of(&base).modes(4).unwrap().frequencies[1];
+    for (p, d) in plain.branches.iter().zip(&damped.branches) {
+        let shift = d.damping[0] - p.damping[0];
+        if p.mode == 2 {
+            let want = -0.05 * p.frequency[0].powi(2) / omega2;
+            assert!((shift - want).abs() < 0.01 * want.abs(), "mode 2: {shift} against {want}");
+        } else {
+            assert!(shift.abs() < 1e-3 * p.frequency[0].abs(), "mode {}: {shift}", p.mode);
+        }
+    }
+}

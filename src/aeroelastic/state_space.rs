@@ -550,7 +550,7 @@ pub(crate) mod tests {
         let modes =
             crate::structure::beam::Beam::of_config(cfg, crate::geometry::CHORD).modes(cfg.struct_modes).unwrap();
         let coupling = Coupling::new(&aero.mesh, &modes, 1.0 + cfg.a);
-        let damping = vec![cfg.structural_damping; modes.count()];
+        let damping = crate::config::modal_damping::of_modes(&cfg.modal_damping, cfg.structural_damping, modes.count());
         let model = AeroelasticModel::new(&aero, &modes, &coupling, &damping, 1.0);
         (modes, model)
     }

@@ -13,10 +13,9 @@
 //! positive definite, I_α > m x_cg² (r_α² I_α/I_α,root > (m/m_root)(x_α + Δx_α)²).
 
 use serde::{Deserialize, Serialize};
-use serde_json::Value;
 
 use super::table::{Column, Table};
-use crate::error::{short, Error, Result};
+use crate::error::{short, Error};
 
 /// One station's ratios to the root's properties.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -199,15 +198,7 @@ pub fn check(rows: &[BeamStation], r_alpha: f64, x_alpha: f64, taper_is_uniform:
     errors
 }
 
-/// The type errors of a configuration's `beam_table` JSON value.
-pub fn check_json(v: &Value) -> Vec<Error> {
-    TABLE.check_json(v)
-}
 
-/// `--set beam_table=JSON` or `--set beam_table.N.column=V` ([`Table::set`]).
-pub fn set(rows: &mut Vec<BeamStation>, key: &str, text: &str) -> Result<()> {
-    TABLE.set(rows, key, text)
-}
 
 #[cfg(test)]
 mod tests {

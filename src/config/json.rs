@@ -184,16 +184,12 @@ pub fn keys_hint(key: &str, allowed: &[&str]) -> String {
 fn walk(map: &Map<String, Value>, prefix: &str, errors: &mut Vec<Error>) {
     let mut allowed = members(prefix);
     if prefix.is_empty() {
-        allowed.extend(["beam_table", "point_masses"]); // tables of rows (super::table)
+        allowed.extend(super::tables::TABLES.iter().map(|t| t.key()));
     }
     for (k, v) in map {
         let key = join(prefix, k);
-        if key == "point_masses" {
-            errors.extend(super::point_masses::check_json(v));
-            continue;
-        }
-        if key == "beam_table" {
-            errors.extend(super::beam_table::check_json(v));
+        if let Some(t) = super::tables::TABLES.iter().find(|t| t.key() == key) {
+            errors.extend(t.check_json(v));
             continue;
         }
         if !allowed.contains(&k.as_str()) {

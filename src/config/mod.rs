@@ -19,10 +19,12 @@ use crate::error::{Error, Result};
 
 mod auto_mesh;
 pub mod beam_table;
+pub mod modal_damping;
 mod json;
 pub mod point_masses;
 pub mod schema;
 pub mod table;
+pub mod tables;
 
 pub use auto_mesh::{auto_panels, coarse_mesh_warning};
 pub use json::{field_name, keys_hint, read_file, strip_bom, unrepresentable, FILE_LIMIT};
@@ -242,6 +244,10 @@ pub struct Config {
     /// Concentrated masses on the beam ([`point_masses`]; none by default).
     #[serde(skip_serializing_if = "Vec::is_empty")]
     pub point_masses: Vec<point_masses::PointMass>,
+    /// Structural damping by mode ([`modal_damping`]; none: `structural_damping` for
+    /// every mode).
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub modal_damping: Vec<modal_damping::ModeDamping>,
 }
 
 /// A static output-feedback law for a free flap (docs/method.md §3.10): the flap command
@@ -537,6 +543,7 @@ impl Default for Config {
             actuator: Actuator::default(),
             beam_table: Vec::new(),
             point_masses: Vec::new(),
+            modal_damping: Vec::new(),
         }
     }
 }
@@ -601,13 +608,7 @@ impl Config {
         // A rule is only checked where the field's own range passed.
         let rules: Vec<Error> = active().filter(|p| !bad.contains(&p.key)).filter_map(|p| p.rule_error(self)).collect();
         errors.extend(rules);
-        errors.extend(point_masses::check(&self.point_masses));
-        errors.extend(beam_table::check(
-            &self.beam_table,
-            self.r_alpha,
-            self.x_alpha,
-            self.beam_taper == BeamTaper::default(),
-        ));
+        errors.extend(tables::TABLES.iter().flat_map(|t| t.check(self)));
         errors
     }
 }

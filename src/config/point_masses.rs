@@ -10,9 +10,8 @@
 //! count appends a row). Errors name the column (`point_masses.mass`) and give the row.
 
 use serde::{Deserialize, Serialize};
-use serde_json::Value;
 
-use crate::error::{Error, Result};
+use crate::error::Error;
 
 use super::table::{Column, Table};
 
@@ -105,15 +104,7 @@ pub fn check(rows: &[PointMass]) -> Vec<Error> {
     TABLE.check(rows)
 }
 
-/// The type errors of a configuration's `point_masses` JSON value.
-pub fn check_json(v: &Value) -> Vec<Error> {
-    TABLE.check_json(v)
-}
 
-/// `--set point_masses=JSON` or `--set point_masses.N.column=V` ([`Table::set`]).
-pub fn set(rows: &mut Vec<PointMass>, key: &str, text: &str) -> Result<()> {
-    TABLE.set(rows, key, text)
-}
 
 #[cfg(test)]
 mod tests {

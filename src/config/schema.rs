@@ -446,14 +446,11 @@ pub fn param(key: &str) -> Option<&'static Param> {
 /// `mesh.chordwise` or `mesh.spanwise` makes the mesh custom. The value is parsed, not
 /// range-checked: [`Config::validate_all`] does that.
 pub fn set(cfg: &mut Config, key: &str, text: &str) -> Result<()> {
-    if key == "point_masses" || key.starts_with("point_masses.") {
-        return super::point_masses::set(&mut cfg.point_masses, key, text);
-    }
-    if key == "beam_table" || key.starts_with("beam_table.") {
-        return super::beam_table::set(&mut cfg.beam_table, key, text);
+    if let Some(t) = super::tables::of_key(key) {
+        return t.set(cfg, key, text);
     }
     let Some(p) = param(key) else {
-        let keys: Vec<&str> = PARAMS.iter().map(|p| p.key).chain(["beam_table", "point_masses"]).collect();
+        let keys: Vec<&str> = PARAMS.iter().map(|p| p.key).chain(super::tables::TABLES.iter().map(|t| t.key())).collect();
         return Err(Error::invalid("set", quoted(key), format!("a configuration key: {}", keys.join(", "))));
     };
     let text = text.trim();
@@ -1510,27 +1507,23 @@ pub fn markdown_table() -> String {
             ));
         }
     }
-    // The tables' columns: rows, none by default (super::table).
-    table_rows(&mut out, &super::beam_table::TABLE);
-    table_rows(&mut out, &super::point_masses::TABLE);
-    out
-}
-
-/// The README rows of a table's columns.
-fn table_rows<R: serde::de::DeserializeOwned>(out: &mut String, t: &super::table::Table<R>) {
-    for c in t.columns {
-        out.push_str(&format!(
-            "| `{}` | {} | {} (rows of `{}`, at most {}) | {} | {} | {} |\n",
-            c.key,
-            html(c.symbol),
-            html(c.meaning),
-            t.key,
-            t.max_rows,
-            html(c.unit),
-            c.default.map_or("–".to_string(), short),
-            c.valid(),
-        ));
+    // The tables' columns: rows, none by default (super::tables).
+    for t in super::tables::TABLES.iter().map(|t| t.entry()) {
+        for c in &t.columns {
+            out.push_str(&format!(
+                "| `{}` | {} | {} (rows of `{}`, at most {}) | {} | {} | {} |\n",
+                c.key,
+                html(c.symbol),
+                html(c.meaning),
+                t.key,
+                t.max_rows,
+                html(c.unit),
+                c.default.map_or("–".to_string(), short),
+                c.valid,
+            ));
+        }
     }
+    out
 }
 
 /// A range as the JS API gives it.
@@ -1616,8 +1609,7 @@ pub struct Schema {
 /// What a built model of `old` must redo to become one of `new`: the most that any
 /// changed field asks for ([`Param::rebuilds`]), or `None` when no field differs.
 pub fn rebuilds_between(old: &Config, new: &Config) -> Option<Rebuilds> {
-    let tables =
-        (old.point_masses != new.point_masses || old.beam_table != new.beam_table).then_some(Rebuilds::Structure);
+    let tables = super::tables::TABLES.iter().any(|t| t.differs(old, new)).then_some(Rebuilds::Structure);
     PARAMS.iter().filter(|p| p.get(old) != p.get(new)).map(Param::rebuilds).chain(tables).max()
 }
 
@@ -1668,7 +1660,7 @@ pub fn schema() -> Schema {
             PresetEntry { name: preset.name(), chordwise, spanwise }
         })
         .collect();
-    let tables = vec![super::beam_table::TABLE.entry(), super::point_masses::TABLE.entry()];
+    let tables = super::tables::TABLES.iter().map(|t| t.entry()).collect();
     Schema { groups: GROUPS.to_vec(), params, presets, cases: CASES.to_vec(), tables }
 }
 
