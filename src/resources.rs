@@ -111,7 +111,8 @@ impl Sizes {
             strips,
             aero_modes: cfg.aero_modes,
             struct_modes: cfg.structural_modes(),
-            beam_dofs: 3 * cfg.beam_elements,
+            // The beam's own count: a node at each station of its table.
+            beam_dofs: 3 * crate::structure::beam::Elements::of_config(cfg, 1.0).count(),
             speeds: cfg.speeds.count,
             speed_min: cfg.speeds.min,
             speed_max: cfg.speeds.max,

@@ -5,7 +5,7 @@ use bemrom::config::Config;
 use bemrom::structure::beam::{Beam, Section, BETA1};
 
 fn beam(cfg: &Config, elements: usize) -> Beam {
-    Beam { elements, ..beam_of(cfg) }
+    beam_of(&Config { beam_elements: elements, ..cfg.clone() })
 }
 
 #[test]
@@ -91,7 +91,7 @@ fn shape_interpolation_is_continuous_and_clamped() {
         let root = modes.at(mode, 0.0);
         assert_eq!((root.w, root.slope, root.theta), (0.0, 0.0, 0.0));
         // Continuity across an element boundary.
-        let h = b.length / b.elements as f64;
+        let h = b.length / b.elements.count() as f64;
         let (l, r) = (modes.at(mode, 5.0 * h - 1e-9), modes.at(mode, 5.0 * h + 1e-9));
         assert!((l.w - r.w).abs() < 1e-8 && (l.slope - r.slope).abs() < 1e-6 && (l.theta - r.theta).abs() < 1e-6);
         // The slope is the derivative of the deflection.
@@ -237,16 +237,22 @@ fn station(station: f64, ei: f64, gj: f64, mass: f64, inertia: f64) -> bemrom::c
 
 #[test]
 fn a_uniform_table_is_the_uniform_beam_and_a_linear_one_the_taper() {
-    // Equal rows: the same matrices bit for bit (each lerp of equal sections is the
-    // section). Rows linear in η, one of them inside an element (η = 0.37 of 50): the
-    // root-to-tip taper's frequencies to 1e-9: the Gauss rule is exact on each piece, so
-    // the matrices agree to round-off, and the subspace iteration's stopping test
-    // (1024ε of the Ritz values) leaves 7e-11 (measured).
+    // Equal rows at η = 0, 0.5, 1 of 50 elements: the same matrices bit for bit (the
+    // station 0.5 is the uniform beam's node 25, each half's 25 elements have its length
+    // L/50, and each lerp of equal sections is the section).
     let base = Config::default();
     let mut uniform = base.clone();
     uniform.beam_table =
         vec![station(0.0, 1.0, 1.0, 1.0, 1.0), station(0.5, 1.0, 1.0, 1.0, 1.0), station(1.0, 1.0, 1.0, 1.0, 1.0)];
+    assert_eq!(beam_of(&uniform).elements.count(), 50);
     assert_eq!(beam_of(&uniform).modes(6).unwrap().frequencies, beam_of(&base).modes(6).unwrap().frequencies);
+    // Rows linear in η, one at η = 0.37, off the uniform nodes: it becomes a node, with
+    // ⌈18.5⌉ + ⌈31.5⌉ = 51 elements. On those same nodes the root-to-tip taper's
+    // frequencies agree to 1e-9: the Gauss rule is exact on each element, so the
+    // matrices agree to round-off, and the subspace iteration's stopping test (1024ε of
+    // the Ritz values) leaves 1.2e-10 (measured). Against the taper's own 50 uniform
+    // elements they differ by the discretisation error's change, the 51 elements'
+    // frequencies lower (converging from above) by at most 3.5e-5 (measured, mode 5).
     let mut tapered = base.clone();
     tapered.beam_taper = bemrom::config::BeamTaper { ei: 0.4, gj: 0.5, mass: 0.6, inertia: 0.3 };
     let at = |eta: f64| {
@@ -255,9 +261,19 @@ fn a_uniform_table_is_the_uniform_beam_and_a_linear_one_the_taper() {
     };
     let mut table = base.clone();
     table.beam_table = vec![at(0.0), at(0.37), at(1.0)];
-    let (a, b) = (beam_of(&table).modes(6).unwrap().frequencies, beam_of(&tapered).modes(6).unwrap().frequencies);
+    let tb = beam_of(&table);
+    let nodes = tb.elements.nodes();
+    assert_eq!(nodes.len(), 52);
+    assert_eq!(nodes[19], 0.37 * tb.length);
+    let same = Beam { elements: tb.elements.clone(), ..beam_of(&tapered) };
+    let a = tb.modes(6).unwrap().frequencies;
+    let b = same.modes(6).unwrap().frequencies;
     for (x, y) in a.iter().zip(&b) {
         assert!((x / y - 1.0).abs() < 1e-9, "{a:?} against {b:?}");
+    }
+    let c = beam_of(&tapered).modes(6).unwrap().frequencies;
+    for (x, y) in a.iter().zip(&c) {
+        assert!(x < y && (x / y - 1.0).abs() < 5e-5, "{a:?} against {c:?}");
     }
 }
 

@@ -58,11 +58,11 @@ pub fn aero_matrix(modes: &StructuralModes, k: f64, b: f64, a: f64) -> Mat<c64> 
     let c = theodorsen(k);
     let i = c64::new(0.0, 1.0);
     let pi = std::f64::consts::PI;
-    let h = beam.length / beam.elements as f64;
     let mut out = Mat::<c64>::zeros(nq, nq);
-    for e in 0..beam.elements {
+    for e in 0..beam.elements.count() {
+        let h = beam.elements.length(e);
         for &(xi, wt) in &GAUSS4 {
-            let s = (e as f64 + xi) * h;
+            let s = beam.elements.station(e, xi);
             let shapes: Vec<_> = (0..nq).map(|m| modes.at(m, s)).collect();
             for (j, mj) in shapes.iter().enumerate() {
                 // Mode j's motion at ω = 1: h = −w, α = θ.

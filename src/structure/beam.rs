@@ -58,8 +58,8 @@ pub struct Beam {
     /// Sweep angle Λ_ea of the axis in radians, aft positive: the axis direction is
     /// (sin Λ_ea, cos Λ_ea, 0).
     pub sweep: f64,
-    /// Number of finite elements.
-    pub elements: usize,
+    /// The finite elements: their nodes follow the table's stations ([`Elements`]).
+    pub elements: Elements,
     /// A flap free on its hinge spring: one more degree of freedom, β (`None`: no flap,
     /// or a locked one, which is part of the wing).
     pub flap: Option<BeamFlap>,
@@ -69,6 +69,142 @@ pub struct Beam {
     /// as two rows at one s; empty: linear from `section` to `tip`). The first is at 0
     /// with `section`, the last at L with `tip`.
     pub stations: Vec<(f64, Section)>,
+}
+
+/// The beam's finite elements: uniform runs of elements between the distinct stations of
+/// its table, so that every station is a node and a step in the properties falls on one
+/// (docs/method.md §3.1). Without a table one run: the uniform beam's nodes e L/n_e. The
+/// interval i of length ΔηᵢL gets nᵢ = ⌈n_e Δηᵢ⌉ elements: none longer than the uniform
+/// beam's L/n_e, n_e to n_e + (intervals − 1) in all.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Elements {
+    runs: Vec<Run>,
+}
+
+/// Uniform elements over [`start`, `end`] of the beam.
+///
+/// [`start`]: Run::start
+/// [`end`]: Run::end
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Run {
+    /// The first node's station.
+    start: f64,
+    /// The last node's station.
+    end: f64,
+    /// The elements' length, (`end` − `start`)/`count`.
+    h: f64,
+    /// Elements in the run.
+    count: usize,
+    /// The index of the run's first element.
+    first: usize,
+}
+
+/// A station closer than this fraction of the uniform element L/n_e to the previous node
+/// (or to the tip) is not made a node: integrated inside its element instead ([`Beam`]'s
+/// pieces), it spares the matrices an element orders of magnitude shorter than the rest.
+const NODE_SPACING: f64 = 1e-3;
+
+impl Elements {
+    /// `count` uniform elements on a beam of length `length`: nodes e · (`length`/`count`).
+    pub fn uniform(length: f64, count: usize) -> Self {
+        Elements { runs: vec![Run { start: 0.0, end: length, h: length / count as f64, count, first: 0 }] }
+    }
+
+    /// About `count` elements on a beam of length `length` with a node at each station
+    /// η ∈ (0, 1) of `fractions` (in any order, repeats allowed: a step's two rows), a
+    /// fraction of the length; the interval Δη gets ⌈`count` Δη⌉ elements (the
+    /// [`Elements`] doc). Without stations inside, the [`uniform`] beam.
+    ///
+    /// [`uniform`]: Elements::uniform
+    pub fn at_stations(length: f64, fractions: &[f64], count: usize) -> Self {
+        let gap = NODE_SPACING / count.max(1) as f64;
+        let mut inner: Vec<f64> = fractions.iter().copied().filter(|f| *f > 0.0 && *f < 1.0).collect();
+        inner.sort_by(f64::total_cmp);
+        let mut cuts = vec![0.0];
+        for f in inner {
+            if f - cuts[cuts.len() - 1] >= gap && 1.0 - f >= gap {
+                cuts.push(f);
+            }
+        }
+        if cuts.len() == 1 {
+            return Self::uniform(length, count);
+        }
+        cuts.push(1.0);
+        let mut runs = Vec::with_capacity(cuts.len() - 1);
+        let mut first = 0;
+        for w in cuts.windows(2) {
+            // The 1e-9 keeps an interval of exactly k uniform elements (Δη n_e = k up to
+            // round-off) at k.
+            let n = ((count as f64 * (w[1] - w[0]) - 1e-9).ceil() as usize).max(1);
+            let (start, end) = (w[0] * length, w[1] * length);
+            runs.push(Run { start, end, h: (end - start) / n as f64, count: n, first });
+            first += n;
+        }
+        Elements { runs }
+    }
+
+    /// The elements of a configuration's beam of length `length`: `beam_elements`, with a
+    /// node at each station of `beam_table`.
+    pub fn of_config(cfg: &Config, length: f64) -> Self {
+        let fractions: Vec<f64> = cfg.beam_table.iter().map(|r| r.station).collect();
+        Self::at_stations(length, &fractions, cfg.beam_elements)
+    }
+
+    /// The number of elements.
+    pub fn count(&self) -> usize {
+        let last = self.runs[self.runs.len() - 1];
+        last.first + last.count
+    }
+
+    /// The run holding element `e` (the last for e past the end).
+    fn run_of(&self, e: usize) -> &Run {
+        &self.runs[self.runs.partition_point(|r| r.first <= e).max(1) - 1]
+    }
+
+    /// Node `i`'s station, 0 to L (the uniform beam's i L/n_e as i · h).
+    pub fn node(&self, i: usize) -> f64 {
+        let r = self.run_of(i);
+        r.start + (i - r.first) as f64 * r.h
+    }
+
+    /// The nodes' stations, from 0 to L.
+    pub fn nodes(&self) -> Vec<f64> {
+        (0..=self.count()).map(|i| self.node(i)).collect()
+    }
+
+    /// Element `e`'s length.
+    pub fn length(&self, e: usize) -> f64 {
+        self.run_of(e).h
+    }
+
+    /// The station at ξ ∈ [0, 1] of element `e`.
+    pub fn station(&self, e: usize, xi: f64) -> f64 {
+        let r = self.run_of(e);
+        r.start + ((e - r.first) as f64 + xi) * r.h
+    }
+
+    /// The ξ of station s in element `e`'s coordinates (outside [0, 1] off the element).
+    fn local(&self, e: usize, s: f64) -> f64 {
+        let r = self.run_of(e);
+        (s - r.start) / r.h - (e - r.first) as f64
+    }
+
+    /// The fraction of the beam's length at ξ of element `e` ((e + ξ)/n_e when uniform).
+    fn fraction(&self, e: usize, xi: f64) -> f64 {
+        match self.runs.as_slice() {
+            [r] => (e as f64 + xi) / r.count as f64,
+            runs => self.station(e, xi) / runs[runs.len() - 1].end,
+        }
+    }
+
+    /// The element holding station s and its local ξ (at most 1; the first element's at
+    /// or before the root, the last's at or past the tip): a binary search on the runs'
+    /// first nodes, then the uniform run's own element.
+    fn locate(&self, s: f64) -> (usize, f64) {
+        let r = &self.runs[self.runs.partition_point(|r| r.start <= s).max(1) - 1];
+        let k = (((s - r.start) / (r.end - r.start) * r.count as f64).floor().max(0.0) as usize).min(r.count - 1);
+        (r.first + k, self.local(r.first + k, s).min(1.0))
+    }
 }
 
 /// A concentrated mass at station s of the beam: its mass M, its c.g. x_p aft of the
@@ -220,7 +356,8 @@ impl Beam {
     /// The beam of a configuration's Table 1 parameters for a root chord of `chord`:
     /// clamped at the wing root (y = 0 for the wing alone, the fuselage side y = R = D/2
     /// on a body), along the elastic axis of the planform (at (1 + a) b(y) aft of the
-    /// local leading edge, docs/method.md §2.2), `beam_elements` elements. Table 1
+    /// local leading edge, docs/method.md §2.2), about `beam_elements` elements with a
+    /// node at each station of `beam_table` ([`Elements::at_stations`]). Table 1
     /// describes the root section: ω_θ and σ ω_θ are the uncoupled frequencies of the
     /// uniform beam of its properties and the length L = s/cos Λ_ea; the tip's are the
     /// root's times `beam_taper` (all 1 by default: a uniform beam), linear between.
@@ -296,7 +433,8 @@ impl Beam {
             })
             .collect();
         let tip = stations.last().map_or(tip, |s| s.1);
-        Beam { section, tip, root: plan.root_y, length, sweep, elements: cfg.beam_elements, flap, masses, stations }
+        let elements = Elements::of_config(cfg, length);
+        Beam { section, tip, root: plan.root_y, length, sweep, elements, flap, masses, stations }
     }
 
     /// The section at station `s`, a fraction `t` = s/L of the way to the tip (each
@@ -314,10 +452,11 @@ impl Beam {
     }
 
     /// The parts [ξ_a, ξ_b] of element `e` between the stations inside it, where the
-    /// properties are linear ([(0, 1)] without stations): the Gauss rule on each is exact.
+    /// properties are linear ([(0, 1)] without: the stations are nodes, but for one
+    /// within [`NODE_SPACING`] of another): the Gauss rule on each is exact.
     fn pieces(&self, e: usize) -> Vec<(f64, f64)> {
-        let h = self.h();
-        let (lo, hi) = (e as f64 * h, (e + 1) as f64 * h);
+        let h = self.elements.length(e);
+        let (lo, hi) = (self.elements.node(e), self.elements.node(e + 1));
         let mut cuts = vec![0.0];
         for &(st, _) in &self.stations {
             let xi = (st - lo) / h;
@@ -343,23 +482,23 @@ impl Beam {
 
     /// Degrees of freedom: 3 a free node, and β with a flap.
     pub fn dofs(&self) -> usize {
-        3 * self.elements + usize::from(self.flap.is_some())
+        3 * self.elements.count() + usize::from(self.flap.is_some())
     }
 
     /// Calls `f(section, weight, element, ξ)` at the 4-point Gauss points of each
     /// element's part that the flap covers, the weight the length it stands for: exact
     /// for the flap's integrands (a linear property times a linear arm times a cubic).
     fn over_flap(&self, flap: &BeamFlap, mut f: impl FnMut(&Section, f64, usize, f64)) {
-        let h = self.h();
-        for e in 0..self.elements {
-            let (lo, hi) = ((e as f64 * h).max(flap.start), ((e + 1) as f64 * h).min(flap.end));
+        let el = &self.elements;
+        for e in 0..el.count() {
+            let (lo, hi) = (el.node(e).max(flap.start), el.node(e + 1).min(flap.end));
             if hi <= lo {
                 continue;
             }
             for &(g, wt) in &GAUSS4 {
                 let st = lo + g * (hi - lo);
                 let section = self.section_at(st / self.length, st);
-                f(&section, wt * (hi - lo), e, (st / h - e as f64).clamp(0.0, 1.0));
+                f(&section, wt * (hi - lo), e, el.local(e, st).clamp(0.0, 1.0));
             }
         }
     }
@@ -396,15 +535,18 @@ impl Beam {
         if !(self.sweep.is_finite() && self.sweep.abs() < 1.5) {
             return Err(Error::invalid("beam.sweep", short(self.sweep), "an angle in (−1.5, 1.5) rad"));
         }
-        if !(1..=1000).contains(&self.elements) {
-            return Err(Error::invalid("beam.elements", self.elements, "an integer in [1, 1000]"));
+        // 1000 elements and a node at each station of a table of at most MAX_ROWS rows.
+        let most = 1000 + crate::config::beam_table::MAX_ROWS;
+        let n = self.elements.count();
+        if !(1..=most).contains(&n) {
+            return Err(Error::invalid("beam.elements", n, format!("an integer in [1, {most}]")));
+        }
+        let runs = &self.elements.runs;
+        let end = runs[runs.len() - 1].end;
+        if runs[0].start != 0.0 || (end - self.length).abs() > 1e-12 * self.length {
+            return Err(Error::invalid("beam.elements", short(end), "nodes from 0 to the beam's length"));
         }
         Ok(())
-    }
-
-    /// Element length.
-    fn h(&self) -> f64 {
-        self.length / self.elements as f64
     }
 
     /// Global mass and stiffness matrices at the free degrees of freedom (the root node
@@ -413,9 +555,9 @@ impl Beam {
         let n = self.dofs();
         let mut m = Mat::<f64>::zeros(n, n);
         let mut k = Mat::<f64>::zeros(n, n);
-        let h = self.h();
         let uniform = self.section == self.tip && self.stations.is_empty();
-        for e in 0..self.elements {
+        for e in 0..self.elements.count() {
+            let h = self.elements.length(e);
             // Element dofs [w₁, w′₁, θ₁, w₂, w′₂, θ₂] → global index (node·3 + local) − 3.
             let dofs = [3 * e, 3 * e + 1, 3 * e + 2, 3 * e + 3, 3 * e + 4, 3 * e + 5];
             let mut me = [[0.0; 6]; 6];
@@ -428,7 +570,7 @@ impl Beam {
                     let s = if uniform {
                         &self.section
                     } else {
-                        local = self.section_at((e as f64 + xi) / self.elements as f64, (e as f64 + xi) * h);
+                        local = self.section_at(self.elements.fraction(e, xi), self.elements.station(e, xi));
                         &local
                     };
                     let (nw, _, ddw) = hermite(xi, h);
@@ -473,16 +615,15 @@ impl Beam {
     /// The element and the local ξ ∈ [0, 1] of station s (the last element's end at the
     /// tip).
     fn element_at(&self, s: f64) -> (usize, f64) {
-        let h = self.h();
-        let e = ((s / h).floor().max(0.0) as usize).min(self.elements - 1);
-        (e, (s / h - e as f64).clamp(0.0, 1.0))
+        let (e, xi) = self.elements.locate(s);
+        (e, xi.clamp(0.0, 1.0))
     }
 
     /// A point mass's terms ([`BeamMass`]) through the element's shape functions at its
     /// station (a mass at the clamped root adds nothing).
     fn add_mass(&self, p: &BeamMass, m: &mut Mat<f64>) {
         let (e, xi) = self.element_at(p.station);
-        let (nw, _, _) = hermite(xi, self.h());
+        let (nw, _, _) = hermite(xi, self.elements.length(e));
         let nt = [1.0 - xi, xi];
         // [w₁, w′₁, θ₁, w₂, w′₂, θ₂] of the element: the motion w and θ at the station.
         let w = [nw[0], nw[1], 0.0, nw[2], nw[3], 0.0];
@@ -503,11 +644,10 @@ impl Beam {
     /// The flap's rows and columns (the [`BeamFlap`] doc): M_wβ = −∫S_β N_w, M_θβ =
     /// ∫(I_β + d S_β) N_θ, M_ββ = ∫I_β, K_ββ = ω_β² M_ββ.
     fn add_flap(&self, flap: &BeamFlap, m: &mut Mat<f64>, k: &mut Mat<f64>) {
-        let b = 3 * self.elements;
-        let h = self.h();
+        let b = 3 * self.elements.count();
         let (xb, rb2) = (flap.unbalance, flap.gyration * flap.gyration);
         self.over_flap(flap, |s, wt, e, xi| {
-            let st = (e as f64 + xi) * h;
+            let (st, h) = (self.elements.station(e, xi), self.elements.length(e));
             let t = ((st - flap.start) / (flap.end - flap.start)).clamp(0.0, 1.0);
             let d = flap.arm[0] + t * (flap.arm[1] - flap.arm[0]);
             let (sb, ib) = (s.mass * xb, s.mass * rb2);
@@ -533,12 +673,12 @@ impl Beam {
     pub fn modes(&self, count: usize) -> Result<StructuralModes> {
         self.validate()?;
         let n = self.dofs();
-        let b = 3 * self.elements;
+        let b = 3 * self.elements.count();
         if count == 0 || count > n {
             return Err(Error::invalid(
                 "struct_modes",
                 count,
-                format!("an integer in [1, {n}] for {} beam elements", self.elements),
+                format!("an integer in [1, {n}] for {} beam elements", self.elements.count()),
             ));
         }
         let (m, k) = self.matrices();
@@ -587,7 +727,7 @@ impl StructuralModes {
     /// The flap's rotation β in `mode` (0 without a free flap).
     pub fn flap_rotation(&self, mode: usize) -> f64 {
         match self.beam.flap {
-            Some(_) => self.shapes[(3 * self.beam.elements, mode)],
+            Some(_) => self.shapes[(3 * self.beam.elements.count(), mode)],
             None => 0.0,
         }
     }
@@ -601,13 +741,13 @@ impl StructuralModes {
     /// shear, bending moment and torque from the structure's motion.
     pub fn rigid_participation(&self, mode: usize) -> [f64; 3] {
         let b = &self.beam;
-        let h = b.length / b.elements as f64;
         let mut out = [0.0; 3];
-        for e in 0..b.elements {
+        for e in 0..b.elements.count() {
+            let h = b.elements.length(e);
             for (lo, hi) in b.pieces(e) {
                 for &(g, gw) in &GAUSS4 {
                     let (xi, wt) = (lo + g * (hi - lo), gw * (hi - lo));
-                    let st = (e as f64 + xi) * h;
+                    let st = b.elements.station(e, xi);
                     let sec = b.section_at(st / b.length, st);
                     let m = self.at(mode, st);
                     let vertical = sec.mass * m.w - sec.unbalance * m.theta;
@@ -628,7 +768,7 @@ impl StructuralModes {
             let beta = self.flap_rotation(mode);
             let (xb, rb2) = (flap.unbalance, flap.gyration * flap.gyration);
             b.over_flap(flap, |sec, wt, e, xi| {
-                let st = (e as f64 + xi) * h;
+                let st = b.elements.station(e, xi);
                 let t = ((st - flap.start) / (flap.end - flap.start)).clamp(0.0, 1.0);
                 let d = flap.arm[0] + t * (flap.arm[1] - flap.arm[0]);
                 let (sb, ib) = (sec.mass * xb, sec.mass * rb2);
@@ -650,10 +790,8 @@ impl StructuralModes {
         if t <= 0.0 {
             return SectionMotion::default();
         }
-        let h = b.length / b.elements as f64;
-        let e = ((t * b.elements as f64).floor() as usize).min(b.elements - 1);
-        let xi = (s / h - e as f64).min(1.0);
-        let (nw, dw, _) = hermite(xi, h);
+        let (e, xi) = b.elements.locate(s);
+        let (nw, dw, _) = hermite(xi, b.elements.length(e));
         let dof = |node: usize, local: usize| -> f64 {
             if node == 0 {
                 0.0
@@ -715,6 +853,50 @@ mod tests {
     }
 
     #[test]
+    fn the_nodes_follow_the_stations() {
+        // Without stations inside: the uniform nodes e · (L/n_e), bit for bit.
+        let l = 7.3;
+        let h = l / 50.0;
+        for el in [Elements::uniform(l, 50), Elements::at_stations(l, &[0.0, 1.0, 1.0], 50)] {
+            assert_eq!(el.count(), 50);
+            for (e, x) in el.nodes().iter().enumerate() {
+                assert_eq!(*x, e as f64 * h);
+            }
+        }
+        // Stations at η = 0.2 (a step: twice), 0.53: nodes, ⌈50 Δη⌉ = 10, 17, 24 elements
+        // between them, none longer than L/50.
+        let el = Elements::at_stations(l, &[0.0, 0.2, 0.2, 0.53, 1.0], 50);
+        assert_eq!(el.count(), 51);
+        let nodes = el.nodes();
+        assert_eq!((nodes[0], nodes[10], nodes[27]), (0.0, 0.2 * l, 0.53 * l));
+        assert!((nodes[51] - l).abs() < 1e-12 * l);
+        for (e, w) in nodes.windows(2).enumerate() {
+            assert!(w[1] > w[0] && w[1] - w[0] <= h * (1.0 + 1e-12), "{e}: {w:?}");
+            assert!((el.length(e) - (w[1] - w[0])).abs() < 1e-12 * l);
+            // The lookup finds the element of a station inside it; a node is the end of
+            // one of its two elements (round-off picks which), a station's node the start
+            // of the run after it.
+            let (f, xi) = el.locate(0.5 * (w[0] + w[1]));
+            assert!(f == e && (xi - 0.5).abs() < 1e-9, "{e}: {f} {xi}");
+            let (f, xi) = el.locate(w[0]);
+            assert!((f == e || f + 1 == e) && (el.station(f, xi) - w[0]).abs() < 1e-12 * l, "{e}: {f} {xi}");
+            if e == 10 || e == 27 {
+                assert_eq!((f, xi), (e, 0.0));
+            }
+            assert!((el.station(e, 0.25) - (w[0] + 0.25 * (w[1] - w[0]))).abs() < 1e-12 * l);
+        }
+        assert_eq!(el.locate(-1.0).0, 0);
+        assert_eq!(el.locate(2.0 * l), (50, 1.0));
+        // Bounded: each interval at least one element, n_e + intervals − 1 at most (200
+        // rows of 1000 elements); a station within 1e-3 L/n_e of the last node is not one.
+        let many: Vec<f64> = (0..200).map(|i| i as f64 / 199.0).collect();
+        assert_eq!(Elements::at_stations(l, &many, 2).count(), 199);
+        let most = Elements::at_stations(l, &many, 1000).count();
+        assert!((1000..1000 + 199).contains(&most), "{most}");
+        assert_eq!(Elements::at_stations(l, &[0.0, 0.5, 0.5 + 1e-9, 1.0 - 1e-9, 1.0], 50).count(), 50);
+    }
+
+    #[test]
     fn the_flap_rows_are_its_inertia_in_rigid_motions() {
         // A uniform beam: under a unit rigid plunge (w = 1 at every node, no slope) the
         // flap's row sums to −∫S_β = −m x_β L_f; under a unit rigid twist to
@@ -724,15 +906,15 @@ mod tests {
         let beam = Beam::of_config(&cfg, crate::geometry::CHORD);
         let flap = beam.flap.clone().expect("a free flap");
         let (m, k) = beam.matrices();
-        let b = 3 * beam.elements;
+        let b = 3 * beam.elements.count();
         assert_eq!(m.nrows(), b + 1);
         let mass = beam.section.mass;
         let span = flap.end - flap.start;
         assert!((span - 0.5 * beam.length).abs() < 1e-12);
         let d = (cfg.flap.hinge_position() - cfg.a) * 1.0;
         assert!((flap.arm[0] - d).abs() < 1e-12 && (flap.arm[1] - d).abs() < 1e-12);
-        let plunge: f64 = (0..beam.elements).map(|n| m[(b, 3 * n)]).sum();
-        let twist: f64 = (0..beam.elements).map(|n| m[(b, 3 * n + 2)]).sum();
+        let plunge: f64 = (0..beam.elements.count()).map(|n| m[(b, 3 * n)]).sum();
+        let twist: f64 = (0..beam.elements.count()).map(|n| m[(b, 3 * n + 2)]).sum();
         let (xb, rb2) = (cfg.flap.unbalance, cfg.flap.gyration * cfg.flap.gyration);
         assert!((plunge + mass * xb * span).abs() < 1e-12 * mass * span);
         assert!((twist - mass * (rb2 + d * xb) * span).abs() < 1e-12 * mass * span);
