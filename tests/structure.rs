@@ -279,29 +279,32 @@ fn a_uniform_table_is_the_uniform_beam_and_a_linear_one_the_taper() {
 
 #[test]
 fn a_step_in_the_table_converges_at_the_elements_order() {
-    // EI, GJ, m and I_α step down at η = 0.5 (to 0.3, 0.4, 0.6, 0.5 of the root's). On a
-    // node (even element counts) the frequencies converge as the torsion's linear elements
-    // do, h²: successive changes from 10 to 80 elements fall by 3.5–4.5 in the torsion-led
-    // modes 2–4 (measured 4.0). Inside an element (η = 0.53) the cubic cannot bend at the
-    // step and the order drops to about 1 (measured changes falling 1.6–2.4×): the docs
-    // advise an element count that puts the steps on nodes.
+    // EI, GJ, m and I_α step down at η (to 0.3, 0.4, 0.6, 0.5 of the root's). The step is
+    // a node wherever it lies, so the frequencies converge as the torsion's linear
+    // elements do, h²: successive changes from 10 to 80 elements fall by 3.5–4.5 in the
+    // torsion-led modes 2–4. Measured: 4.00–4.02 with the step at η = 0.5 (10, 20, 40, 80
+    // uniform elements), 3.55–3.89 at η = 0.53 (11, 21, 41, 81 elements, ⌈n_e Δη⌉ on each
+    // side: the halvings are not exact). Before the nodes followed the stations the
+    // step at η = 0.53 sat inside an element and the changes fell by only 1.6–2.4×.
     let freqs = |eta: f64, n: usize| {
         let mut cfg = Config { beam_elements: n, ..Config::default() };
         let (root, tip) = (station(0.0, 1.0, 1.0, 1.0, 1.0), station(1.0, 0.3, 0.4, 0.6, 0.5));
         cfg.beam_table = vec![root, station(eta, 1.0, 1.0, 1.0, 1.0), station(eta, 0.3, 0.4, 0.6, 0.5), tip];
         beam_of(&cfg).modes(4).unwrap().frequencies
     };
-    let w: Vec<Vec<f64>> = [10, 20, 40, 80].iter().map(|&n| freqs(0.5, n)).collect();
-    for mode in 1..4 {
-        for k in 0..2 {
-            let ratio = (w[k][mode] - w[k + 1][mode]) / (w[k + 1][mode] - w[k + 2][mode]);
-            assert!((3.5..=4.5).contains(&ratio), "mode {mode}, step {k}: ratio {ratio}");
+    for eta in [0.5, 0.53] {
+        let w: Vec<Vec<f64>> = [10, 20, 40, 80].iter().map(|&n| freqs(eta, n)).collect();
+        for mode in 1..4 {
+            for k in 0..2 {
+                let ratio = (w[k][mode] - w[k + 1][mode]) / (w[k + 1][mode] - w[k + 2][mode]);
+                assert!((3.5..=4.5).contains(&ratio), "η {eta}, mode {mode}, step {k}: ratio {ratio}");
+            }
         }
+        // A lighter outer part raises the first (bending) frequency above the uniform
+        // beam's (0.4791 at η = 0.5 against 0.3986).
+        let plain = beam_of(&Config::default()).modes(4).unwrap().frequencies;
+        assert!(w[3][0] > plain[0], "{:?} against {plain:?}", w[3]);
     }
-    // A lighter outer half raises the first (bending) frequency above the uniform
-    // beam's (0.4791 against 0.3986).
-    let plain = beam_of(&Config::default()).modes(4).unwrap().frequencies;
-    assert!(w[3][0] > plain[0], "{:?} against {plain:?}", w[3]);
 }
 
 #[test]
