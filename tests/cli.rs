@@ -1658,7 +1658,7 @@ fn the_pazy_wing_is_near_its_published_beam_and_doublet_lattice_results() {
     // in-vacuo frequencies of that beam (03_2023_JA_Riso_Cesnik/01_Modal_Undeformed/
     // 00_Comparisons/GFEM_vs_Beam.xlsx; with the tip mass 01_2022_SciTech_Riso_Cesnik/
     // 01_Modal_Undeformed/frequencies.xlsx), bending 1 and 2, torsion 1, bending 3: within
-    // 1 % (measured +0.05 … +0.90 %: the converted beam leaves out the bend-twist coupling,
+    // 1 % (measured −0.10 … +0.90 %: the converted beam leaves out the bend-twist coupling,
     // the bending rotary inertia and the spanwise c.g. offsets; an independent element
     // model of the same conversion is 0.7 % above in bending 2 and 3 too). The linear
     // flutter point of the shell model with the doublet lattice (03_2023_JA_Riso_Cesnik/
