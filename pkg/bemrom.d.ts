@@ -5,6 +5,8 @@ export type BemromMesh = "auto" | "coarse" | "medium" | "paper" | { chordwise: n
 /** The configuration (every field optional on input; see the README's parameter table). */
 /** A row of `beam_table`. */
 export interface BemromBeamStation { station: number; ei: number; gj: number; mass: number; inertia: number; cg_shift?: number }
+/** A row of `modal_damping`. */
+export interface BemromModeDamping { damping: number }
 /** A row of `point_masses`. */
 export interface BemromPointMass { station: number; mass: number; offset?: number; inertia?: number }
 export interface BemromConfig {
@@ -36,6 +38,8 @@ export interface BemromConfig {
     beam_table?: BemromBeamStation[];
     /** Concentrated masses: station η, mass in m·b, c.g. offset aft of the elastic axis in b, own pitch inertia in m·b³. */
     point_masses?: BemromPointMass[];
+    /** Structural damping by mode (row i: mode i + 1); the modes past the rows take structural_damping. */
+    modal_damping?: BemromModeDamping[];
 }
 /** The flutter margin: U_F/V_D and whether the wing is free of flutter and divergence up to 1.2 V_D (null: the sweep cannot tell). */
 export interface BemromMargin {
@@ -74,6 +78,8 @@ export interface BemromBranch { mode: number; speed: number[]; damping: number[]
 /** What analyze returns (the CLI's `flutter --format json` too); timings are [stage, milliseconds] pairs. */
 export interface BemromAnalysis {
     flutter: BemromFlutterPoint | null; divergence: number | null; frequencies: number[];
+    /** Each mode's modal effective mass over the wing's, in plunge and in pitch about the elastic axis. */
+    mass_shares: { plunge: number; pitch: number }[];
     branches: BemromBranch[]; crossings: BemromFlutterPoint[];
     mesh: { body: number; wake: number; chordwise: number; spanwise: number };
     aero_states: number; timings: [string, number][]; warnings: string[]; config: BemromConfig;

@@ -40,6 +40,9 @@ use crate::structure::beam::StructuralModes;
 pub struct FlutterResult {
     /// In-vacuo frequencies ω_i/ω_θ.
     pub frequencies: Vec<f64>,
+    /// Each mode's shares of the mass in plunge and in pitch
+    /// ([`crate::structure::beam::StructuralModes::mass_shares`]).
+    pub mass_shares: Vec<[f64; 2]>,
     /// The sweep: branches, flutter point, crossings.
     pub sweep: crate::aeroelastic::flutter::Sweep,
     /// Divergence speed, if the static stiffness vanishes at some speed.
@@ -326,6 +329,7 @@ impl Model {
         }
         Ok(FlutterResult {
             frequencies: self.structure.modes.frequencies.clone(),
+            mass_shares: self.structure.modes.mass_shares(),
             sweep,
             open_loop,
             divergence: system.divergence_speed(),

@@ -40,6 +40,15 @@ pub struct MeshSummary {
 /// One stage's wall time.
 pub type Timing = (String, f64);
 
+/// A mode's modal effective mass over the wing's, in plunge and in pitch.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct MassShare {
+    /// (rᵀMφ)²/(rᵀMr) for the rigid translation.
+    pub plunge: f64,
+    /// The same for the rigid twist about the elastic axis.
+    pub pitch: f64,
+}
+
 /// Everything a flutter analysis reports.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Report {
@@ -50,6 +59,11 @@ pub struct Report {
     pub divergence: Option<f64>,
     /// In-vacuo frequencies ω_i/ω_θ of the structural modes.
     pub frequencies: Vec<f64>,
+    /// Each mode's share of the wing's mass in plunge and of its pitch inertia
+    /// ([`crate::structure::beam::StructuralModes::mass_shares`]): which mode a store
+    /// has changed.
+    #[serde(default)]
+    pub mass_shares: Vec<MassShare>,
     /// The structural branches (U-g and U-ω data).
     pub branches: Vec<Branch>,
     /// Every upward crossing of the imaginary axis, by speed.
@@ -279,6 +293,7 @@ impl Report {
             flutter: result.sweep.flutter,
             divergence: result.divergence,
             frequencies: result.frequencies,
+            mass_shares: result.mass_shares.iter().map(|&[plunge, pitch]| MassShare { plunge, pitch }).collect(),
             branches: result.sweep.branches,
             crossings: result.sweep.crossings,
             roots: result.sweep.roots,

@@ -70,7 +70,11 @@ fn typescript_config_type_is_the_schema() {
     fields.push(("mesh.chordwise".into(), "number".into()));
     fields.push(("mesh.spanwise".into(), "number".into()));
     // The tables are arrays of their row types.
-    let types = [("beam_table", "BemromBeamStation[]"), ("point_masses", "BemromPointMass[]"), ("modal_damping", "BemromModeDamping[]")];
+    let types = [
+        ("beam_table", "BemromBeamStation[]"),
+        ("point_masses", "BemromPointMass[]"),
+        ("modal_damping", "BemromModeDamping[]"),
+    ];
     let keys: Vec<&str> = bemrom::config::tables::TABLES.iter().map(|t| t.key()).collect();
     assert_eq!(keys, types.map(|t| t.0), "a row type for every table");
     for (key, ty) in types {

@@ -377,3 +377,34 @@ fn modal_damping_damps_its_own_mode() {
         }
     }
 }
+
+#[test]
+fn a_uniform_cantilever_s_mass_shares_are_the_exact_effective_masses() {
+    // x_α = 0: bending and torsion apart. The clamped–free bending modes' effective mass
+    // over the beam's is (∫φ)²/∫φ² = 4σ_n²/β_n² (σ_n the mode's (cosh + cos)/(sinh + sin)
+    // ratio at β_n): 0.61308, 0.18830; the linear torsion modes' sin((2n − 1)πs/2L) give
+    // 8/((2n − 1)π²): 0.81057, 0.09006. With 50 elements within 1e-6 (measured 8e-9 in
+    // torsion, the linear elements' h², and below 1e-9 in bending);
+    // the coupled default wing's four modes then hold 60–80 % of each.
+    let cfg = Config { x_alpha: 0.0, ..Config::default() };
+    let modes = beam_of(&cfg).modes(6).unwrap();
+    let shares = modes.mass_shares();
+    let bending = |beta: f64| {
+        let sigma = (beta.cosh() + beta.cos()) / (beta.sinh() + beta.sin());
+        4.0 * sigma * sigma / (beta * beta)
+    };
+    let pi = std::f64::consts::PI;
+    let mut plunge: Vec<f64> = shares.iter().map(|s| s[0]).filter(|&s| s > 1e-9).collect();
+    let mut pitch: Vec<f64> = shares.iter().map(|s| s[1]).filter(|&s| s > 1e-9).collect();
+    plunge.sort_by(|a, b| b.total_cmp(a));
+    pitch.sort_by(|a, b| b.total_cmp(a));
+    for (got, want) in plunge.iter().zip([bending(BETA1), bending(4.694_091_132_974_175)]) {
+        assert!((got - want).abs() < 1e-6, "bending {got} against {want} ({plunge:?})");
+    }
+    for (got, want) in pitch.iter().zip([8.0 / (pi * pi), 8.0 / (9.0 * pi * pi)]) {
+        assert!((got - want).abs() < 1e-6, "torsion {got} against {want} ({pitch:?})");
+    }
+    let coupled = beam_of(&Config::default()).modes(4).unwrap().mass_shares();
+    let total = |k: usize| coupled.iter().map(|s| s[k]).sum::<f64>();
+    assert!((0.6..0.9).contains(&total(0)) && (0.6..0.95).contains(&total(1)), "{coupled:?}");
+}

@@ -223,3 +223,32 @@ fn a_store_position_study_keeps_the_rom_and_raises_u_f_as_the_store_moves_forwar
         .unwrap_err();
     assert_eq!(e.parameter(), Some("study.param"));
 }
+
+#[test]
+fn a_study_varies_any_table_s_cell() {
+    // The outer half's bending stiffness of a stepped beam table, and one mode's
+    // damping: each point equals a fresh analysis (1e-12) and rebuilds only the
+    // structure.
+    use bemrom::config::beam_table::BeamStation;
+    let row = |station: f64, ei: f64| BeamStation { station, ei, gj: 1.0, mass: 1.0, inertia: 1.0, cg_shift: 0.0 };
+    let mut base = small();
+    base.beam_table = vec![row(0.0, 1.0), row(0.5, 1.0), row(0.5, 0.5), row(1.0, 0.5)];
+    base.modal_damping = vec![bemrom::config::modal_damping::ModeDamping { damping: 0.01 }];
+    for (key, values) in [("beam_table.2.ei", "0.4:0.8:3"), ("modal_damping.0.damping", "0:0.04:3")] {
+        let plan = bemrom::Case::of(&base).and_then(|case| study::plan(&case, &spec(key, values))).unwrap();
+        let r = study::run_plan(&plan, 1).unwrap();
+        for p in &r.points[1..] {
+            assert_eq!(p.stages, ["structure", "coupling", "sweep"], "{key} {}", p.value);
+        }
+        for p in &r.points {
+            let mut cfg = base.clone();
+            match key {
+                "beam_table.2.ei" => cfg.beam_table[2].ei = p.value,
+                _ => cfg.modal_damping[0].damping = p.value,
+            }
+            assert_single_run(p, &cfg);
+        }
+    }
+    let e = bemrom::Case::of(&base).and_then(|case| study::plan(&case, &spec("beam_table.9.ei", "0:1:2"))).unwrap_err();
+    assert!(e.to_string().contains("beam_table.N.station"), "{e}");
+}

@@ -88,6 +88,8 @@ export function show(graphs = true) {
   $('row-wing').hidden = !wing;
   $('ufwing').textContent = wing?.flutter ? fmt(wing.flutter.speed) : 'none';
   $('freqs').textContent = r.frequencies.map((w) => fmt(w)).join(', ');
+  // Which mode a store has changed: each mode's share of the mass and of the inertia.
+  $('shares').textContent = (r.mass_shares ?? []).map((s) => `${fmt(100 * s.plunge, 1)}/${fmt(100 * s.pitch, 1)}`).join(', ');
   const m = r.mesh;
   $('mesh').textContent = `${m.body} surface + ${m.wake} wake panels (${m.chordwise} × ${m.spanwise} a surface), ${r.aero_states} aerodynamic states`;
   const total = r.timings.reduce((s, [, ms]) => s + ms, 0);

@@ -198,8 +198,6 @@ pub fn check(rows: &[BeamStation], r_alpha: f64, x_alpha: f64, taper_is_uniform:
     errors
 }
 
-
-
 #[cfg(test)]
 mod tests {
     use super::*;

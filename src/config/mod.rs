@@ -19,8 +19,8 @@ use crate::error::{Error, Result};
 
 mod auto_mesh;
 pub mod beam_table;
-pub mod modal_damping;
 mod json;
+pub mod modal_damping;
 pub mod point_masses;
 pub mod schema;
 pub mod table;

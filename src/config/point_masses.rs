@@ -104,8 +104,6 @@ pub fn check(rows: &[PointMass]) -> Vec<Error> {
     TABLE.check(rows)
 }
 
-
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -128,12 +126,12 @@ mod tests {
     #[test]
     fn json_and_cells_set_the_rows() {
         let mut rows = Vec::new();
-        set(&mut rows, "point_masses", r#"[{"station": 1, "mass": 0.4, "offset": -1}]"#).unwrap();
+        TABLE.set(&mut rows, "point_masses", r#"[{"station": 1, "mass": 0.4, "offset": -1}]"#).unwrap();
         assert_eq!(rows, vec![PointMass { station: 1.0, mass: 0.4, offset: -1.0, inertia: 0.0 }]);
-        set(&mut rows, "point_masses.1.mass", "2").unwrap();
-        set(&mut rows, "point_masses.1.station", "0.5").unwrap();
+        TABLE.set(&mut rows, "point_masses.1.mass", "2").unwrap();
+        TABLE.set(&mut rows, "point_masses.1.station", "0.5").unwrap();
         assert_eq!(rows[1], PointMass { station: 0.5, mass: 2.0, offset: 0.0, inertia: 0.0 });
-        let e = set(&mut rows, "point_masses.5.mass", "2").unwrap_err().to_string();
+        let e = TABLE.set(&mut rows, "point_masses.5.mass", "2").unwrap_err().to_string();
         assert!(e.contains("a row index in [0, 2]"), "{e}");
         for (text, key) in [
             (r#"[{"station": 1}]"#, "point_masses.mass"),
@@ -141,7 +139,7 @@ mod tests {
             (r#"[{"station": 1, "mass": 1, "masss": 2}]"#, "did you mean `mass`"),
             (r#"{"station": 1}"#, "an array of objects"),
         ] {
-            let e = set(&mut rows, "point_masses", text).unwrap_err().to_string();
+            let e = TABLE.set(&mut rows, "point_masses", text).unwrap_err().to_string();
             assert!(e.contains(key), "{text}: {e}");
         }
     }

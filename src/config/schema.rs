@@ -450,7 +450,8 @@ pub fn set(cfg: &mut Config, key: &str, text: &str) -> Result<()> {
         return t.set(cfg, key, text);
     }
     let Some(p) = param(key) else {
-        let keys: Vec<&str> = PARAMS.iter().map(|p| p.key).chain(super::tables::TABLES.iter().map(|t| t.key())).collect();
+        let keys: Vec<&str> =
+            PARAMS.iter().map(|p| p.key).chain(super::tables::TABLES.iter().map(|t| t.key())).collect();
         return Err(Error::invalid("set", quoted(key), format!("a configuration key: {}", keys.join(", "))));
     };
     let text = text.trim();

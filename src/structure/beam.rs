@@ -732,6 +732,39 @@ impl StructuralModes {
         }
     }
 
+    /// Each mode's share of the wing's mass in plunge and of its pitch inertia about the
+    /// elastic axis, the modal effective masses over their totals: (rᵀMφ_i)²/(rᵀMr)
+    /// for the rigid translation and twist r of [`StructuralModes::rigid_participation`]
+    /// (the shapes are mass-normalised), rᵀMr = ∫m ds + ΣM_p and ∫I_α ds + Σ(I_p + M_p x_p²).
+    /// Over every mode the shares add up to 1 but for the clamped root element's part
+    /// (the rigid field is not in the elements' space there).
+    pub fn mass_shares(&self) -> Vec<[f64; 2]> {
+        let b = &self.beam;
+        let (mut mass, mut inertia) = (0.0, 0.0);
+        for e in 0..b.elements.count() {
+            let h = b.elements.length(e);
+            for (lo, hi) in b.pieces(e) {
+                for &(g, gw) in &GAUSS4 {
+                    let (xi, wt) = (lo + g * (hi - lo), gw * (hi - lo));
+                    let st = b.elements.station(e, xi);
+                    let sec = b.section_at(st / b.length, st);
+                    mass += wt * h * sec.mass;
+                    inertia += wt * h * sec.inertia;
+                }
+            }
+        }
+        for p in &b.masses {
+            mass += p.mass;
+            inertia += p.inertia + p.mass * p.offset * p.offset;
+        }
+        (0..self.count())
+            .map(|i| {
+                let r = self.rigid_participation(i);
+                [r[0] * r[0] / mass, r[2] * r[2] / inertia]
+            })
+            .collect()
+    }
+
     /// The root's share of a unit acceleration of mode `mode`: rᵀ M φ for the three
     /// rigid motions of the clamped section, the translation w = 1, the rotation about ê_n
     /// (w = s, w′ = 1: tip up) and the twist about ê_s (θ = 1: nose up), by the mass

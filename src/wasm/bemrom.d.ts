@@ -76,6 +76,8 @@ export interface BemromBranch { mode: number; speed: number[]; damping: number[]
 /** What analyze returns (the CLI's `flutter --format json` too); timings are [stage, milliseconds] pairs. */
 export interface BemromAnalysis {
   flutter: BemromFlutterPoint | null; divergence: number | null; frequencies: number[];
+  /** Each mode's modal effective mass over the wing's, in plunge and in pitch about the elastic axis. */
+  mass_shares: { plunge: number; pitch: number }[];
   branches: BemromBranch[]; crossings: BemromFlutterPoint[];
   mesh: { body: number; wake: number; chordwise: number; spanwise: number };
   aero_states: number; timings: [string, number][]; warnings: string[]; config: BemromConfig;

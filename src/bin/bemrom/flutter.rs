@@ -90,6 +90,16 @@ fn write_text(out: &mut dyn Write, case: &Case, report: &Report, unstable_at_sta
         "  in-vacuo frequencies ω/ω_θ: {}",
         report.frequencies.iter().map(|w| format!("{w:.5}")).collect::<Vec<_>>().join(", ")
     )?;
+    writeln!(
+        out,
+        "  mass shares plunge/pitch %: {}",
+        report
+            .mass_shares
+            .iter()
+            .map(|m| format!("{:.1}/{:.1}", 100.0 * m.plunge, 100.0 * m.pitch))
+            .collect::<Vec<_>>()
+            .join(", ")
+    )?;
     writeln!(out, "  flutter    {}", flutter_text(case, report, unstable_at_start))?;
     output::divergence(out, report.divergence)?;
     if let Some(f) = &report.flap {
