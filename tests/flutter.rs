@@ -160,26 +160,29 @@ fn flutter_speed_is_converged_in_modes_and_mesh() {
 }
 
 #[test]
-fn divergence_approaches_the_two_dimensional_value() {
-    // Strip theory on the uniform cantilever diverges at the typical section's
-    // r_α √(μ̃/(1 + 2a)) = 2.8868; a finite wing later, the more so the shorter.
-    let d: Vec<f64> = [2.0, 20.0, 100.0]
-        .iter()
-        .map(|&ar| {
-            bemrom::Case::of(&Config { aspect_ratio: ar, ..Config::default() })
-                .and_then(|case| flutter(&case, false, &mut |_| {}))
-                .unwrap()
-                .divergence
-                .unwrap()
-        })
-        .collect();
-    assert!(d[0] > d[1] && d[1] > d[2] && d[2] > 2.8868, "{d:?}");
-    // AR 100 within 1.5 % of the 2-D value (measured +0.78 %; a 4 % section +1.4 %). The
-    // steady wake runs to infinity (docs/method.md §2: the truncated 10-chord wake gave
-    // +2.6 %); what is left is the span: lifting-line theory's lift loss of a rectangular
-    // wing of AR 100 (1.8 % of C_Lα, growing as ln A / A through the tips, where the
-    // torsion mode twists most) alone raises U_D by 0.9 %.
-    assert!((d[2] - 2.8868) / 2.8868 < 0.015, "{d:?}");
+fn divergence_approaches_the_lifting_line_value() {
+    // Strip theory on the uniform cantilever diverges at the flat-plate typical section's
+    // r_α √(μ̃/(1 + 2a)) = 2.8868; a finite wing later, the more so the shorter. The
+    // reference for the long wings is Prandtl's lifting line with the NACA 0012 section's
+    // lift slope and aerodynamic centre on the same beam (docs/method.md §7): 3.0626 at
+    // AR 20 and 2.9131 at AR 100, above 2.8868 because the tips lose lift where the
+    // torsion mode twists most (+1.7 % at AR 100) less the thick section's larger moment
+    // slope (−0.9 %). On 32 × 20 panels (the spanwise strips converged to 0.06 % at AR
+    // 100: 10, 20, 40 strips 2.9094, 2.9112, 2.9128) within 0.5 % (measured −0.29 %,
+    // −0.06 %; the lifting line's own model error, ±0.3 % near the tips).
+    let d = |ar: f64, mesh: MeshSpec| {
+        bemrom::Case::of(&Config { aspect_ratio: ar, mesh, ..Config::default() })
+            .and_then(|case| flutter(&case, false, &mut |_| {}))
+            .unwrap()
+            .divergence
+            .unwrap()
+    };
+    let auto: Vec<f64> = [2.0, 20.0, 100.0].iter().map(|&ar| d(ar, Config::default().mesh)).collect();
+    assert!(auto[0] > auto[1] && auto[1] > auto[2] && auto[2] > 2.8868, "{auto:?}");
+    for (ar, reference) in bemrom::reference::analytic::LIFTING_LINE_DIVERGENCE {
+        let u = d(ar, MeshSpec::Custom { chordwise: 32, spanwise: 20 });
+        assert!((u / reference - 1.0).abs() < 0.005, "AR {ar}: {u} against {reference}");
+    }
 }
 
 #[test]

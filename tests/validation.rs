@@ -31,10 +31,10 @@ fn flutter_rows() {
     for r in auto {
         assert!(rel(r) < 0.015, "{r:?}");
     }
-    // The long wing: AR 100 within 0.5 % of strip theory, its U_D within 1.5 % of the
-    // 2-D value (tests/flutter.rs says why).
+    // The long wing: AR 100 within 0.5 % of strip theory, its U_D within 0.5 % of the
+    // lifting line with its section (tests/flutter.rs; measured −0.13 % on the auto mesh).
     assert!(rel(row(&rows, "flutter.ar100")) < 0.005);
-    assert!(rel(row(&rows, "divergence.ar100")) < 0.015);
+    assert!(rel(row(&rows, "divergence.ar100")) < 0.005);
     // The wake's length: 10 and 20 chords against 40 within 0.3 % (measured 0.05 %).
     let wake: Vec<&Row> = rows.iter().filter(|r| r.key.starts_with("flutter.wake_length.")).collect();
     assert_eq!(wake.len(), 8);

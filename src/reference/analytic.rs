@@ -46,6 +46,13 @@ pub const THICK_WING_CL_ALPHA: [(f64, f64); 3] = [(1.0, 2.667), (2.0, 3.866), (3
 /// exact, extrapolated in both box counts; ±0.06 %, ±0.11 %, ±0.14 %; docs/method.md §7).
 pub const DLM_FLUTTER_SPEED: [(f64, f64); 3] = [(1.0, 3.3322), (2.0, 2.8677), (7.0, 2.4512)];
 
+/// Divergence speeds U_D/(bω_θ) of the Table 1 cantilever with a NACA 0012 section, by our
+/// aspect ratio: Prandtl's lifting line with the section's inviscid lift slope and
+/// aerodynamic centre (C_lα = 1.1012 · 2π, x_ac = 0.2613 c by a 2-D panel method)
+/// coupled to the beam's St Venant torsion (docs/method.md §7): 20 → 3.0626,
+/// 100 → 2.9131 (the flat-plate typical section's 2.8868 is AR → ∞ with C_lα = 2π).
+pub const LIFTING_LINE_DIVERGENCE: [(f64, f64); 2] = [(20.0, 3.0626), (100.0, 2.9131)];
+
 /// Strip theory with Theodorsen on the Table 1 cantilever: U_F/(bω_θ) as AR → ∞.
 pub const STRIP_THEORY_FLUTTER_SPEED: f64 = 2.2635;
 

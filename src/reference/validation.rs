@@ -16,8 +16,8 @@ use crate::error::{Error, Result};
 use crate::geometry::body::BodySpec;
 use crate::geometry::{Mesh, Vec3};
 use crate::reference::analytic::{
-    ellipsoid_cp, ellipsoid_potential_factor, DLM_FLUTTER_SPEED, NACA0012_CL_ALPHA_2D, NACA0012_CP_MIN_2D,
-    STRIP_THEORY_FLUTTER_SPEED, THICK_WING_CL_ALPHA, THIN_WING_CL_ALPHA,
+    ellipsoid_cp, ellipsoid_potential_factor, DLM_FLUTTER_SPEED, LIFTING_LINE_DIVERGENCE, NACA0012_CL_ALPHA_2D,
+    NACA0012_CP_MIN_2D, STRIP_THEORY_FLUTTER_SPEED, THICK_WING_CL_ALPHA, THIN_WING_CL_ALPHA,
 };
 
 /// One row of the validation table.
@@ -454,8 +454,8 @@ pub fn flutter_table() -> Result<Vec<Row>> {
         key: "divergence.ar100".into(),
         quantity: "AR 100 wing, auto mesh: U_D/(bω_θ)".into(),
         ours: divergence(&long)?,
-        reference: Some(2.8868),
-        source: "the typical section's r_α √(μ̃/(1 + 2a)) (AR → ∞)".into(),
+        reference: Some(LIFTING_LINE_DIVERGENCE[1].1),
+        source: "lifting line with the NACA 0012 section (docs/method.md §7)".into(),
     });
     // The wake's length at the same δ (4 rows a chord): 40 chords the reference.
     for ar in [1.0, 2.0, 7.0, 20.0] {
