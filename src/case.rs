@@ -30,7 +30,7 @@
 
 use crate::config::schema;
 use crate::config::{Config, MeshSpec, SpeedRange};
-use crate::error::{short, Error, Result};
+use crate::error::{rounded, short, Error, Result};
 use crate::geometry::fuselage::FuselageSpec;
 use crate::geometry::wing::WingSpec;
 use crate::geometry::{Component, CHORD};
@@ -259,7 +259,7 @@ impl Case {
         let cfg = &self.config;
         let wing = format!("NACA 00{:02.0} wing{}", 100.0 * cfg.thickness_ratio, self.planform_text());
         if cfg.body_diameter_ratio > 0.0 {
-            format!("{wing} on a D/c {} body", cfg.body_diameter_ratio)
+            format!("{wing} on a D/c {} body", rounded(cfg.body_diameter_ratio, 6))
         } else {
             wing
         }
@@ -269,9 +269,10 @@ impl Case {
     pub fn mesh_caption(&self) -> String {
         let cfg = &self.config;
         if cfg.body_diameter_ratio > 0.0 {
-            format!("wing-body: AR {}{}, D/c {}", cfg.aspect_ratio, self.planform_text(), cfg.body_diameter_ratio)
+            let (ar, dc) = (rounded(cfg.aspect_ratio, 6), rounded(cfg.body_diameter_ratio, 6));
+            format!("wing-body: AR {ar}{}, D/c {dc}", self.planform_text())
         } else {
-            format!("wing alone: AR {}{}", cfg.aspect_ratio, self.planform_text())
+            format!("wing alone: AR {}{}", rounded(cfg.aspect_ratio, 6), self.planform_text())
         }
     }
 
@@ -312,10 +313,10 @@ impl Case {
 fn planform_text(cfg: &Config, taper: &str, sweep: &str) -> String {
     let mut s = String::new();
     if cfg.taper_ratio != 1.0 {
-        s.push_str(&format!(", {taper} {}", cfg.taper_ratio));
+        s.push_str(&format!(", {taper} {}", rounded(cfg.taper_ratio, 6)));
     }
     if cfg.sweep_deg != 0.0 {
-        s.push_str(&format!(", {sweep} {}°", cfg.sweep_deg));
+        s.push_str(&format!(", {sweep} {}°", rounded(cfg.sweep_deg, 6)));
     }
     s
 }

@@ -113,6 +113,17 @@ impl fmt::Display for Error {
 
 impl std::error::Error for Error {}
 
+/// `v` to `digits` significant digits in its shortest form (5.559592800808898 → 5.55959
+/// with 6, 2 → 2, the least subnormal in 13 characters, not 324), for a header or a caption: the value as a person
+/// reads it, not every bit.
+pub fn rounded(v: f64, digits: usize) -> String {
+    if !v.is_finite() || v == 0.0 {
+        return short(v);
+    }
+    let r: f64 = format!("{:.*e}", digits.saturating_sub(1), v).parse().unwrap_or(v);
+    short(r)
+}
+
 /// A number as a message shows it: Rust's shortest round-trip form while that is short
 /// (`0.1`, `2000`, `-1`, `NaN`), else seven significant digits in exponent form
 /// (`1e-308`, `1.797693e308`), so that a message never echoes a 309-digit input.
@@ -147,3 +158,17 @@ pub fn quoted(text: &str) -> String {
 
 /// The crate's result type.
 pub type Result<T> = std::result::Result<T, Error>;
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn rounded_keeps_the_digits_a_person_reads() {
+        assert_eq!(rounded(5.559592800808898, 6), "5.55959");
+        assert_eq!(rounded(2.0, 6), "2");
+        assert_eq!(rounded(0.1 + 0.2, 6), "0.3");
+        assert_eq!(rounded(5e-324, 6), "4.940656e-324");
+        assert_eq!(rounded(-1234567.0, 3), "-1230000");
+    }
+}

@@ -57,7 +57,13 @@ pub fn run(flags: Flags, out: &mut dyn Write) -> Result<(), Errors> {
 fn svg(case: &Case, r: &FlutterResult) -> String {
     let cfg = case.config();
     let (nc, ns) = case.panels();
-    let title = format!("{}, aspect ratio {}, {} × {} panels", case.describe(), cfg.aspect_ratio, nc, ns);
+    let title = format!(
+        "{}, aspect ratio {}, {} × {} panels",
+        case.describe(),
+        bemrom::error::rounded(cfg.aspect_ratio, 6),
+        nc,
+        ns
+    );
     let vd = Some(cfg.design_dive_speed);
     let curves = bemrom::render::Curves::sweep(&r.sweep.branches, r.sweep.flutter.as_ref())
         .with_frequencies(&r.frequencies)
@@ -78,7 +84,7 @@ fn write_text(out: &mut dyn Write, case: &Case, report: &Report, unstable_at_sta
         out,
         "bemrom flutter: {}, aspect ratio {}, {} × {} panels a surface ({} body, {} wake), {} aerodynamic states",
         case.describe(),
-        case.config().aspect_ratio,
+        bemrom::error::rounded(case.config().aspect_ratio, 6),
         nc,
         ns,
         report.mesh.body,

@@ -70,7 +70,12 @@ fn write_text(
     timings: &[Timing],
 ) -> io::Result<()> {
     let (nc, ns) = case.panels();
-    writeln!(out, "bemrom steady: {}, aspect ratio {} (semispan/chord)", case.describe(), case.config().aspect_ratio)?;
+    writeln!(
+        out,
+        "bemrom steady: {}, aspect ratio {} (semispan/chord)",
+        case.describe(),
+        bemrom::error::rounded(case.config().aspect_ratio, 6)
+    )?;
     let fuselage = match r.mesh.body_panels() - (2 * nc * ns + nc) {
         0 => String::new(),
         f => format!(" + {f} fuselage"),
