@@ -227,3 +227,76 @@ fn a_real_root_crossing_is_divergence_not_flutter() {
     let f = r.sweep.flutter.expect("flutter in range");
     assert!(f.frequency > 0.1 && f.speed > u_d, "{f:?} with U_D {u_d}");
 }
+
+/// `cfg` with its elastic axis `d` root semichords aft by a `beam_table` (a step at η = 0
+/// to `ea_shift` d), the c.g. held in space (`cg_shift` −d) and I_α and GJ about the new
+/// axis (the inertia and gj ratios q: I_α,new = I_cg + m(x_α − d)², and Table 1's GJ is
+/// I_α (2Lω_θ/π)², so the moved axis's Table 1 section has GJ × q too); and the same wing
+/// with `a` moved by d instead: x_α − d, r_α² − x_α² + (x_α − d)².
+fn shifted_and_moved(cfg: &Config, d: f64) -> (Config, Config) {
+    use bemrom::config::beam_table::BeamStation;
+    let (x, r) = (cfg.x_alpha, cfg.r_alpha);
+    let r2 = r * r - x * x + (x - d) * (x - d);
+    let q = r2 / (r * r);
+    let root = BeamStation { station: 0.0, ei: 1.0, gj: 1.0, mass: 1.0, inertia: 1.0, cg_shift: 0.0, ea_shift: 0.0 };
+    let off = |station: f64| BeamStation { station, gj: q, inertia: q, cg_shift: -d, ea_shift: d, ..root };
+    let shifted = Config { beam_table: vec![root, off(0.0), off(1.0)], ..cfg.clone() };
+    let moved = Config { a: cfg.a + d, x_alpha: x - d, r_alpha: r2.sqrt(), ..cfg.clone() };
+    (shifted, moved)
+}
+
+#[test]
+fn a_shifted_axis_is_the_moved_axis_with_the_cg_held() {
+    // Shifting every section's elastic axis by d (ea_shift) is moving the axis (a + d)
+    // with the c.g. and the inertia about it held: the beams' matrices agree to
+    // round-off (the table's lerp of equal rows is the row; S_α = m x_α − m d against
+    // m (x_α − d); measured 3e-17 and 5e-18 of the largest term, bound 1e-15), and every
+    // collocation point's arm (x − x_ea) − d against x − (x_ea + d). The root torque of a
+    // gust response is about the root's axis line, the straight one through x_ea of the
+    // shifted wing and through x_ea + d of the moved: T_shifted = T_moved − d × shear,
+    // the air's and the inertia's parts alike (rigid_participation's −∫d(m w − S_α θ)).
+    // Measured on the plain wing: frequencies 4e-14, U_F 4e-14, torque 3e-14 (held: the
+    // air's alone, 5e-15); bound 1e-11. With a flap and a store the eigensolve itself
+    // is the floor: x_α × (1 + 1e-15) alone moves that beam's frequencies by 1.4e-8
+    // (measured, the same solver), and the two wings differ by 1.6e-9 (frequencies),
+    // 1.1e-10 (U_F), 2.3e-9 (torque; held 1e-15): bound 1e-7, still orders below any
+    // modelling change (moving the axis without the table's fix of the c.g. changes U_F
+    // by percent).
+    use bemrom::aeroelastic::response::ResponseInput;
+    use bemrom::model::Model;
+    let d = 0.15;
+    let mut flapped = Config::default();
+    flapped.flap.chord_fraction = 0.2;
+    flapped.flap.span_start = 0.5;
+    flapped.flap.frequency_ratio = 1.5;
+    flapped.point_masses =
+        vec![bemrom::config::point_masses::PointMass { station: 0.8, mass: 0.3, offset: -0.4, inertia: 0.01 }];
+    for (base, tol) in [(Config::default(), 1e-11), (flapped, 1e-7)] {
+        let (shifted, moved) = shifted_and_moved(&base, d);
+        let build = |c: &Config| Model::build(&bemrom::Case::of(c).unwrap(), &mut |_| {}).unwrap();
+        let (ma, _) = beam_of(&shifted).matrices();
+        let (mb, _) = beam_of(&moved).matrices();
+        let dm = (&ma - &mb).norm_max() / mb.norm_max();
+        assert!(dm < 1e-15, "the mass matrices differ by {dm:e}");
+        let (a, b) = (build(&shifted), build(&moved));
+        let (fa, fb) = (&a.modes().frequencies, &b.modes().frequencies);
+        let worst = fa.iter().zip(fb).map(|(x, y)| (x / y - 1.0).abs()).fold(0.0, f64::max);
+        let ua = a.analyze(false, &mut |_| {}).unwrap().sweep.flutter.expect("flutter").speed;
+        let ub = b.analyze(false, &mut |_| {}).unwrap().sweep.flutter.expect("flutter").speed;
+        eprintln!("M {dm:e}, frequencies {worst:e}, U_F {ua} against {ub}: {:e}", (ua / ub - 1.0).abs());
+        assert!(worst < tol, "{fa:?} against {fb:?}");
+        assert!((ua / ub - 1.0).abs() < tol, "U_F {ua} against {ub}");
+        let names: Vec<&str> = a.response_model().outputs().iter().map(|o| o.name).collect();
+        let at = |n: &str| names.iter().position(|m| *m == n).unwrap();
+        let (shear, torque) = (at("root_shear"), at("root_torque"));
+        for held in [true, false] {
+            let ra = a.response_model().at(ResponseInput::Gust, 1.5, 0.3, held);
+            let rb = b.response_model().at(ResponseInput::Gust, 1.5, 0.3, held);
+            let expect = rb[torque] - rb[shear] * d;
+            let err = (ra[torque] - expect).norm() / ra[torque].norm();
+            eprintln!("held {held}: torque {:?} against {:?}: {err:e}", ra[torque], expect);
+            assert!(err < if held { 1e-11 } else { tol }, "held {held}: {:?} against {:?}", ra[torque], expect);
+            assert!((ra[shear] - rb[shear]).norm() < tol * rb[shear].norm());
+        }
+    }
+}

@@ -100,6 +100,38 @@ fn typescript_config_type_is_the_schema() {
     }
 }
 
+#[test]
+fn typescript_row_types_are_the_tables_columns() {
+    // The hand-written row interfaces (src/wasm/bemrom.d.ts, which pkg/ copies) list every
+    // column of their table, optional exactly where the column has a default.
+    let dts = root("src/wasm/bemrom.d.ts");
+    let row = |name: &str| -> Vec<(String, String)> {
+        let body = between(&dts, &format!("export interface {name} {{"), "}");
+        let body: String = body.lines().filter(|l| !l.trim_start().starts_with("/**")).collect::<Vec<_>>().join(" ");
+        body.split(';')
+            .filter(|f| !f.trim().is_empty())
+            .map(|f| {
+                let (name, ty) = f.split_once(':').expect("name: type");
+                (name.trim().to_string(), ty.trim().to_string())
+            })
+            .collect()
+    };
+    let expect = |entry: bemrom::config::table::TableEntry| -> Vec<(String, String)> {
+        entry
+            .columns
+            .iter()
+            .map(|c| (format!("{}{}", c.name, if c.default.is_some() { "?" } else { "" }), "number".into()))
+            .collect()
+    };
+    let beam = bemrom::config::tables::TABLES.iter().find(|t| t.key() == "beam_table").unwrap().entry();
+    assert_eq!(row("BemromBeamStation"), expect(beam), "BemromBeamStation");
+    assert_eq!(
+        row("BemromSiBeamStation"),
+        expect(bemrom::structure::dimensional::SI_BEAM_TABLE.entry()),
+        "BemromSiBeamStation"
+    );
+}
+
 fn bemrom(args: &[&str]) -> std::process::Output {
     Command::new(env!("CARGO_BIN_EXE_bemrom")).args(args).output().expect("bemrom runs")
 }

@@ -232,7 +232,7 @@ fn a_mass_forward_of_the_elastic_axis_raises_the_flutter_speed() {
 
 /// A beam_table row.
 fn station(station: f64, ei: f64, gj: f64, mass: f64, inertia: f64) -> bemrom::config::beam_table::BeamStation {
-    bemrom::config::beam_table::BeamStation { station, ei, gj, mass, inertia, cg_shift: 0.0 }
+    bemrom::config::beam_table::BeamStation { station, ei, gj, mass, inertia, cg_shift: 0.0, ea_shift: 0.0 }
 }
 
 #[test]

@@ -230,7 +230,15 @@ fn a_study_varies_any_table_s_cell() {
     // damping: each point equals a fresh analysis (1e-12) and rebuilds only the
     // structure.
     use bemrom::config::beam_table::BeamStation;
-    let row = |station: f64, ei: f64| BeamStation { station, ei, gj: 1.0, mass: 1.0, inertia: 1.0, cg_shift: 0.0 };
+    let row = |station: f64, ei: f64| BeamStation {
+        station,
+        ei,
+        gj: 1.0,
+        mass: 1.0,
+        inertia: 1.0,
+        cg_shift: 0.0,
+        ea_shift: 0.0,
+    };
     let mut base = small();
     base.beam_table = vec![row(0.0, 1.0), row(0.5, 1.0), row(0.5, 0.5), row(1.0, 0.5)];
     base.modal_damping = vec![bemrom::config::modal_damping::ModeDamping { damping: 0.01 }];

@@ -11,7 +11,10 @@
 //! ê_n and twist θ about ê_s, so the rotation is e_θ = w′ ê_n + θ ê_s, and
 //! e_r = w ẑ + e_θ × (r − r_b), r_b = r₀ + s_c ê_s the section's point on the axis. For
 //! Λ_ea = 0 this is e_θ = (w′, θ, 0), e_r = (θΔz, −w′Δz, w − θΔx), Δx = x − x_ea,
-//! Δz = z, exactly (in floating point) as for the straight wing. A point on a free
+//! Δz = z, exactly (in floating point) as for the straight wing. With a spanwise table's
+//! `ea_shift` the section's axis (w and θ are its) lies d(s) aft of the straight one,
+//! r_b = r₀ + s_c ê_s + d(s_c) ê_n: the point's arm is n − d (the beam itself stays
+//! straight along ê_s; docs/method.md §3.1). A point on a free
 //! flap turns by the mode's β about the hinge line as well (docs/method.md §2.3). Body
 //! panels (fuselage) do not move.
 //!
@@ -40,9 +43,10 @@ pub struct Coupling {
     pub w0: Vec<f64>,
 }
 
-/// The beam station s of a point r (its projection on the axis from the root point
-/// (x_ea, y_root, 0)), and its arm from the axis: the components along ê_n and ê_s
-/// (the latter nonzero only beyond the beam's ends, where s is clamped to [0, L]).
+/// The beam station s of a point r (its projection on the straight axis from the root
+/// point (x_ea, y_root, 0)), and its arm from the section's axis: the components along
+/// ê_n (n − d(s), d the local axis's shift, [`crate::structure::beam::Beam::axis_shift`])
+/// and ê_s (nonzero only beyond the beam's ends, where s is clamped to [0, L]).
 pub fn beam_station(modes: &StructuralModes, x_ea: f64, r: &Vec3) -> (f64, f64, f64) {
     let b = &modes.beam;
     let (es, en) = b.axes();
@@ -50,13 +54,14 @@ pub fn beam_station(modes: &StructuralModes, x_ea: f64, r: &Vec3) -> (f64, f64, 
     let s = dx * es[0] + dy * es[1];
     let n = dx * en[0] + dy * en[1];
     let clamped = s.clamp(0.0, b.length);
-    (clamped, n, s - clamped)
+    (clamped, n - b.axis_shift(clamped), s - clamped)
 }
 
 /// Displacement e_r and rotation e_θ of a point r of the wing in one structural mode:
 /// it moves rigidly with the beam section through it (Eq. 21, the module's doc),
 /// e_θ = w′ ê_n + θ ê_s, e_r = w ẑ + e_θ × (r − r_b); the elastic axis at x = `x_ea` at
-/// the beam's root, z = 0 (mesh units). Unswept: e_θ = (w′, θ, 0),
+/// the beam's root, z = 0 (mesh units), r_b on the section's own axis (d(s) aft of the
+/// straight one with a table's `ea_shift`). Unswept: e_θ = (w′, θ, 0),
 /// e_r = (0, 0, w) + e_θ × (r − r_ea).
 pub fn point_motion(modes: &StructuralModes, mode: usize, r: &Vec3, x_ea: f64) -> (Vec3, Vec3) {
     let (es, en) = modes.beam.axes();

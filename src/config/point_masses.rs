@@ -23,7 +23,8 @@ pub struct PointMass {
     pub station: f64,
     /// M in m·b (m the root's mass per length).
     pub mass: f64,
-    /// x_p, the c.g. aft of the elastic axis, b (normal to the axis, in the wing plane).
+    /// x_p, the c.g. aft of the elastic axis (the local one with a `beam_table` shift), b
+    /// (normal to the axis, in the wing plane).
     #[serde(default)]
     pub offset: f64,
     /// I_p, the pitch inertia about its own c.g., m·b³.
@@ -66,7 +67,7 @@ pub const COLUMNS: [Column<PointMass>; 4] = [
         name: "offset",
         key: "point_masses.offset",
         symbol: "x_p",
-        meaning: "a point mass's c.g. aft of the elastic axis",
+        meaning: "a point mass's c.g. aft of the elastic axis (the local one where the beam's table shifts it)",
         unit: "b",
         lo: -10.0,
         hi: 10.0,

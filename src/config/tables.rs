@@ -93,7 +93,16 @@ pub static TABLES: [&dyn ConfigTable; 3] = [
         table: &beam_table::TABLE,
         rows: |c| &c.beam_table,
         rows_mut: |c| &mut c.beam_table,
-        check: |c| beam_table::check(&c.beam_table, c.r_alpha, c.x_alpha, c.beam_taper == BeamTaper::default()),
+        check: |c| {
+            let root = beam_table::Root {
+                r_alpha: c.r_alpha,
+                x_alpha: c.x_alpha,
+                a: c.a,
+                taper_ratio: c.taper_ratio,
+                taper_is_uniform: c.beam_taper == BeamTaper::default(),
+            };
+            beam_table::check(&c.beam_table, root)
+        },
     },
     &Bound {
         table: &point_masses::TABLE,

@@ -137,14 +137,18 @@ impl MeshMarks {
         let beam = crate::model::beam_of(cfg);
         let (sn, cs) = beam.sweep.sin_cos();
         // The axis through (x_ea, y_root) at the root (chord 2, b = 1): a mass at s along
-        // it, x_p along ê_n = (cos Λ, −sin Λ), as the beam's arms are measured.
+        // it, x_p along ê_n = (cos Λ, −sin Λ) from the local axis, d(s) aft of the straight
+        // one, as the beam's arms are measured.
         let x_ea = 1.0 + cfg.a;
         let masses = beam
             .masses
             .iter()
-            .map(|m| MeshMass {
-                at: [x_ea + m.station * sn + m.offset * cs, beam.root + m.station * cs - m.offset * sn, 0.0],
-                mass: m.mass,
+            .map(|m| {
+                let n = m.offset + beam.axis_shift(m.station);
+                MeshMass {
+                    at: [x_ea + m.station * sn + n * cs, beam.root + m.station * cs - n * sn, 0.0],
+                    mass: m.mass,
+                }
             })
             .collect();
         MeshMarks { flap: MeshFlap::of_config(cfg), masses }
@@ -869,6 +873,24 @@ mod tests {
         let marks = MeshMarks::of_config(&cfg);
         let tip = [1.0 + cfg.a - 1.0, 2.0 * cfg.aspect_ratio, 0.0];
         assert!(marks.masses[0].at.iter().zip(tip).all(|(a, b)| (a - b).abs() < 1e-12), "{:?}", marks.masses);
+        // A table shifting the axis 0.3 b aft from η = 0.5 on: the tip store's offset is
+        // from the local axis, so its mark moves 0.3 aft.
+        {
+            use crate::config::beam_table::BeamStation;
+            let row = |station: f64, ea_shift: f64| BeamStation {
+                station,
+                ei: 1.0,
+                gj: 1.0,
+                mass: 1.0,
+                inertia: 1.0,
+                cg_shift: 0.0,
+                ea_shift,
+            };
+            let shifted =
+                Config { beam_table: vec![row(0.0, 0.0), row(0.5, 0.0), row(0.5, 0.3), row(1.0, 0.3)], ..cfg.clone() };
+            let at = MeshMarks::of_config(&shifted).masses[0].at;
+            assert!((at[0] - (tip[0] + 0.3)).abs() < 1e-12 && (at[1] - tip[1]).abs() < 1e-12, "{at:?}");
+        }
         let case = crate::case::Case::of(&cfg).unwrap();
         let (c, k) = mesh_arrays(&case.wing().mesh());
         let fig = mesh_figure(&c, &k, &marks, 900.0, fitted_height(&c, &k, 900.0, ""), "");

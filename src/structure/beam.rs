@@ -8,7 +8,11 @@
 //! (nose-up, about the axis). Bending uses Hermite cubics, torsion linear elements;
 //! the consistent mass couples them through the static unbalance: the kinetic energy per
 //! unit length is ½(m ẇ² − 2 S_α ẇ θ̇ + I_α θ̇²), because a point Δn aft of the elastic
-//! axis (normal to it, in the wing plane) moves by w − θ Δn. The section properties vary
+//! axis (normal to it, in the wing plane) moves by w − θ Δn. A spanwise table's
+//! `ea_shift` moves each section's elastic axis d(s) aft of the straight line
+//! ([`Beam::axis_shift`]): w and θ are then the local axis's and Δn is measured from it,
+//! while the beam stays straight for its integrals (a crooked axis's curvature coupling
+//! is neglected; docs/method.md §3.1). The section properties vary
 //! linearly from the root's to the tip's (equal for a uniform beam); the element
 //! integrals are exact for that (4-point Gauss integrates degree 7 exactly: the mass
 //! integrand m·N_i·N_j, a linear property times two cubics, is of degree 7).
@@ -69,6 +73,11 @@ pub struct Beam {
     /// as two rows at one s; empty: linear from `section` to `tip`). The first is at 0
     /// with `section`, the last at L with `tip`.
     pub stations: Vec<(f64, Section)>,
+    /// The local elastic axis's distance d aft of the straight axis (along ê_n) at each of
+    /// `stations` (empty: 0 everywhere, as without a table): the beam's w and θ are the
+    /// local axis's, and the section properties and point masses' offsets are measured
+    /// from it ([`Beam::axis_shift`]).
+    pub shifts: Vec<f64>,
 }
 
 /// The beam's finite elements: uniform runs of elements between the distinct stations of
@@ -225,7 +234,8 @@ pub struct BeamMass {
 
 /// A trailing-edge flap on the beam (docs/method.md §2.3): a rigid surface over beam
 /// stations [`start`, `end`] rotating by β (trailing edge down) about its hinge line, a
-/// distance d aft of the elastic axis (linear between the two ends). Its static unbalance
+/// distance d aft of the elastic axis (linear between the two ends, less the change of
+/// the axis's shift from that line where a table shifts it: [`Beam::flap_arm`]). Its static unbalance
 /// and inertia about the hinge per unit length follow the beam's mass, S_β = m x_β and
 /// I_β = m r_β² (as S_α = m x_α). A point of the flap Δn aft of the elastic axis moves by
 /// w − θΔn − β(Δn − d), so the kinetic energy per unit length gains
@@ -240,7 +250,8 @@ pub struct BeamFlap {
     pub start: f64,
     /// Beam station of the outboard end.
     pub end: f64,
-    /// The hinge's distance aft of the elastic axis, d, at the two ends.
+    /// The hinge's distance aft of the elastic axis, d, at the two ends (the local axis
+    /// there with a table's `ea_shift`).
     pub arm: [f64; 2],
     /// x_β = S_β/m.
     pub unbalance: f64,
@@ -352,6 +363,18 @@ pub struct SectionMotion {
     pub theta: f64,
 }
 
+/// d(s) of shifts `shifts` at stations `at` ([`Beam::axis_shift`]; 0 when `shifts` is
+/// empty).
+fn axis_shift_of(at: &[f64], shifts: &[f64], s: f64) -> f64 {
+    if shifts.len() < 2 || at.len() != shifts.len() {
+        return shifts.first().copied().unwrap_or(0.0);
+    }
+    let i = at.windows(2).position(|w| s <= w[1] && w[1] > w[0]).unwrap_or(at.len() - 2);
+    let (s0, s1) = (at[i], at[i + 1]);
+    let t = ((s - s0) / (s1 - s0)).clamp(0.0, 1.0);
+    shifts[i] + (shifts[i + 1] - shifts[i]) * t
+}
+
 impl Beam {
     /// The beam of a configuration's Table 1 parameters for a root chord of `chord`:
     /// clamped at the wing root (y = 0 for the wing alone, the fuselage side y = R = D/2
@@ -382,6 +405,14 @@ impl Beam {
             gj: section.gj * t.gj,
         };
         let sweep = tan.atan();
+        // The local axis's shift at the table's stations (Δa in b = 1; none without one).
+        let shifts: Vec<f64> = if cfg.beam_table.iter().any(|r| r.ea_shift != 0.0) {
+            cfg.beam_table.iter().map(|r| r.ea_shift).collect()
+        } else {
+            Vec::new()
+        };
+        let station_at: Vec<f64> = cfg.beam_table.iter().map(|r| r.station * length).collect();
+        let shift_at = |s: f64| axis_shift_of(&station_at, &shifts, s);
         let flap = cfg.flap.is_free().then(|| {
             let f = &cfg.flap;
             let (sn, cs) = sweep.sin_cos();
@@ -394,10 +425,12 @@ impl Beam {
             // the component along ê_n (as the coupling's beam_station).
             let along = |p: &[f64; 3]| (p[0] - x_ea) * sn + (p[1] - plan.root_y) * cs;
             let arm = |p: &[f64; 3]| (p[0] - x_ea) * cs - (p[1] - plan.root_y) * sn;
+            let (start, end) = (along(&h[0]).clamp(0.0, length), along(&h[1]).clamp(0.0, length));
             BeamFlap {
-                start: along(&h[0]).clamp(0.0, length),
-                end: along(&h[1]).clamp(0.0, length),
-                arm: [arm(&h[0]), arm(&h[1])],
+                start,
+                end,
+                // From the local axis at the flap's ends ([`Beam::flap_arm`] between them).
+                arm: [arm(&h[0]) - shift_at(start), arm(&h[1]) - shift_at(end)],
                 unbalance: f.unbalance,
                 gyration: f.gyration,
                 frequency: f.frequency_ratio,
@@ -434,7 +467,34 @@ impl Beam {
             .collect();
         let tip = stations.last().map_or(tip, |s| s.1);
         let elements = Elements::of_config(cfg, length);
-        Beam { section, tip, root: plan.root_y, length, sweep, elements, flap, masses, stations }
+        Beam { section, tip, root: plan.root_y, length, sweep, elements, flap, masses, stations, shifts }
+    }
+
+    /// The local elastic axis's distance d aft of the straight axis at station `s` (along
+    /// ê_n, b): linear between the table's stations, a step's two rows as `section_at`
+    /// takes them (the inboard row's value at the step itself), 0 without shifts. A point
+    /// r at arm n from the straight axis is n − d(s) aft of the section's axis
+    /// ([`crate::aeroelastic::coupling::point_motion`]).
+    pub fn axis_shift(&self, s: f64) -> f64 {
+        if self.shifts.is_empty() {
+            return 0.0;
+        }
+        let at: Vec<f64> = self.stations.iter().map(|r| r.0).collect();
+        axis_shift_of(&at, &self.shifts, s)
+    }
+
+    /// The hinge's distance aft of the local elastic axis at station `s` on `flap`: the
+    /// hinge's arm from the straight axis (linear in s: both lines are straight) less
+    /// d(s), exact where d is not linear over the flap (the ends' `arm` alone would take
+    /// d linear between them).
+    pub fn flap_arm(&self, flap: &BeamFlap, s: f64) -> f64 {
+        let t = ((s - flap.start) / (flap.end - flap.start)).clamp(0.0, 1.0);
+        let d = flap.arm[0] + t * (flap.arm[1] - flap.arm[0]);
+        if self.shifts.is_empty() {
+            return d;
+        }
+        let ends = self.axis_shift(flap.start) + t * (self.axis_shift(flap.end) - self.axis_shift(flap.start));
+        d + ends - self.axis_shift(s)
     }
 
     /// The section at station `s`, a fraction `t` = s/L of the way to the tip (each
@@ -648,8 +708,7 @@ impl Beam {
         let (xb, rb2) = (flap.unbalance, flap.gyration * flap.gyration);
         self.over_flap(flap, |s, wt, e, xi| {
             let (st, h) = (self.elements.station(e, xi), self.elements.length(e));
-            let t = ((st - flap.start) / (flap.end - flap.start)).clamp(0.0, 1.0);
-            let d = flap.arm[0] + t * (flap.arm[1] - flap.arm[0]);
+            let d = self.flap_arm(flap, st);
             let (sb, ib) = (s.mass * xb, s.mass * rb2);
             let (nw, _, _) = hermite(xi, h);
             let nt = [1.0 - xi, xi];
@@ -737,7 +796,10 @@ impl StructuralModes {
     /// for the rigid translation and twist r of [`StructuralModes::rigid_participation`]
     /// (the shapes are mass-normalised), rᵀMr = ∫m ds + ΣM_p and ∫I_α ds + Σ(I_p + M_p x_p²).
     /// Over every mode the shares add up to 1 but for the clamped root element's part
-    /// (the rigid field is not in the elements' space there).
+    /// (the rigid field is not in the elements' space there). With a shifted axis
+    /// (`ea_shift`) the twist is θ = 1 about each section's own axis, a field of the
+    /// elements' space (the rigid twist about the straight axis, w = −d(s), is not where
+    /// d steps), and I_α is about that axis.
     pub fn mass_shares(&self) -> Vec<[f64; 2]> {
         let b = &self.beam;
         let (mut mass, mut inertia) = (0.0, 0.0);
@@ -759,7 +821,7 @@ impl StructuralModes {
         }
         (0..self.count())
             .map(|i| {
-                let r = self.rigid_participation(i);
+                let (r, _) = self.participation(i);
                 [r[0] * r[0] / mass, r[2] * r[2] / inertia]
             })
             .collect()
@@ -767,14 +829,30 @@ impl StructuralModes {
 
     /// The root's share of a unit acceleration of mode `mode`: rᵀ M φ for the three
     /// rigid motions of the clamped section, the translation w = 1, the rotation about ê_n
-    /// (w = s, w′ = 1: tip up) and the twist about ê_s (θ = 1: nose up), by the mass
+    /// (w = s, w′ = 1: tip up) and the twist about the straight axis ê_s through the root
+    /// (θ = 1: nose up; w = −d(s) at a section whose axis is d aft of it), by the mass
     /// matrix's own terms and quadrature ([`Beam::matrices`]): [∫(m w − S_α θ − S_β β),
-    /// ∫(m w − S_α θ − S_β β) s, ∫(I_α θ − S_α w + (I_β + d S_β) β)], the β terms over
-    /// the flap. The inertia force of q̈ on the root is then −(rᵀ M φ) q̈: the root's
-    /// shear, bending moment and torque from the structure's motion.
+    /// ∫(m w − S_α θ − S_β β) s, ∫(I_α θ − S_α w + (I_β + d_h S_β) β) − ∫d (m w − S_α θ −
+    /// S_β β)], the β terms over the flap (d_h the hinge aft of the local axis), point
+    /// masses alike. The inertia force of q̈ on the root is then −(rᵀ M φ) q̈: the root's
+    /// shear, bending moment and torque (about the root's axis line, as the air's) from
+    /// the structure's motion.
     pub fn rigid_participation(&self, mode: usize) -> [f64; 3] {
+        let (out, moment) = self.participation(mode);
+        if self.beam.shifts.is_empty() {
+            return out;
+        }
+        [out[0], out[1], out[2] - moment]
+    }
+
+    /// [`StructuralModes::rigid_participation`] with the twist about each section's own
+    /// axis, and ∫d (m w − S_α θ − S_β β) (+ Σ d M_p (w − x_p θ)): the vertical inertia's
+    /// moment about the straight axis from the local axes' shift (0 without one).
+    fn participation(&self, mode: usize) -> ([f64; 3], f64) {
         let b = &self.beam;
+        let shifted = !b.shifts.is_empty();
         let mut out = [0.0; 3];
+        let mut moment = 0.0;
         for e in 0..b.elements.count() {
             let h = b.elements.length(e);
             for (lo, hi) in b.pieces(e) {
@@ -787,6 +865,9 @@ impl StructuralModes {
                     out[0] += wt * h * vertical;
                     out[1] += wt * h * vertical * st;
                     out[2] += wt * h * (sec.inertia * m.theta - sec.unbalance * m.w);
+                    if shifted {
+                        moment += wt * h * b.axis_shift(st) * vertical;
+                    }
                 }
             }
         }
@@ -796,21 +877,26 @@ impl StructuralModes {
             out[0] += vertical;
             out[1] += vertical * p.station;
             out[2] += (p.inertia + p.mass * p.offset * p.offset) * m.theta - p.mass * p.offset * m.w;
+            if shifted {
+                moment += b.axis_shift(p.station) * vertical;
+            }
         }
         if let Some(flap) = &b.flap {
             let beta = self.flap_rotation(mode);
             let (xb, rb2) = (flap.unbalance, flap.gyration * flap.gyration);
             b.over_flap(flap, |sec, wt, e, xi| {
                 let st = b.elements.station(e, xi);
-                let t = ((st - flap.start) / (flap.end - flap.start)).clamp(0.0, 1.0);
-                let d = flap.arm[0] + t * (flap.arm[1] - flap.arm[0]);
+                let d = b.flap_arm(flap, st);
                 let (sb, ib) = (sec.mass * xb, sec.mass * rb2);
                 out[0] -= wt * sb * beta;
                 out[1] -= wt * sb * beta * st;
                 out[2] += wt * (ib + d * sb) * beta;
+                if shifted {
+                    moment -= wt * b.axis_shift(st) * sb * beta;
+                }
             });
         }
-        out
+        (out, moment)
     }
 
     /// w, w′ and θ of `mode` at station s along the beam from its root (s = y − y_root

@@ -45,7 +45,7 @@ pub struct SiPointMass {
 }
 
 /// A station of a spanwise table in SI units ([`crate::config::beam_table`] in Table 1's
-/// ratios). Every field is needed.
+/// ratios). Every field is needed but `elastic_axis` (absent or 0: the structure's).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct SiBeamStation {
@@ -57,10 +57,20 @@ pub struct SiBeamStation {
     pub gj: f64,
     /// Mass per length, kg/m.
     pub mass: f64,
-    /// I_α about the elastic axis per length, kg·m²/m.
+    /// I_α about the (local) elastic axis per length, kg·m²/m.
     pub inertia: f64,
     /// Centre of gravity, fraction of the local chord from the leading edge.
     pub centre_of_gravity: f64,
+    /// The local elastic axis, fraction of the local chord from the leading edge (0, the
+    /// default: the structure's `elastic_axis`, the straight axis through the root's).
+    /// A leading-edge axis is no section's, so 0 is free to mean "not given": the SI
+    /// table's column default is a number (the page's editor fills it in).
+    #[serde(default, skip_serializing_if = "is_zero")]
+    pub elastic_axis: f64,
+}
+
+fn is_zero(v: &f64) -> bool {
+    *v == 0.0
 }
 
 /// The section fields a `beam_table`'s first row gives (absent beside a table, they are
@@ -99,9 +109,10 @@ pub const SI_BEAM_TABLE: Table<SiBeamStation> = Table {
         si_column("mass", "structure.beam_table.mass", "m", "mass per length", "kg/m", POSITIVE, None, (|r| r.mass, |r, v| r.mass = v)),
         si_column("inertia", "structure.beam_table.inertia", "I_α", "pitch inertia per length about the elastic axis", "kg·m²/m", POSITIVE, None, (|r| r.inertia, |r, v| r.inertia = v)),
         si_column("centre_of_gravity", "structure.beam_table.centre_of_gravity", "x_{cg}/c", "centre of gravity as a fraction of the local chord from the leading edge", "–", (0.0, 1.0, true), None, (|r| r.centre_of_gravity, |r, v| r.centre_of_gravity = v)),
+        si_column("elastic_axis", "structure.beam_table.elastic_axis", "x_{ea}/c", "the local elastic axis as a fraction of the local chord from the leading edge (0: the structure's elastic_axis; I_α and the c.g.'s arm are about it)", "–", (0.0, 1.0, false), Some(0.0), (|r| r.elastic_axis, |r, v| r.elastic_axis = v)),
     ],
     example: "[{\"station\": 0, \"ei\": 6450, \"gj\": 1560, \"mass\": 6, \"inertia\": 0.12, \"centre_of_gravity\": 0.42}, {\"station\": 1.6, \"ei\": 3000, \"gj\": 800, \"mass\": 4, \"inertia\": 0.06, \"centre_of_gravity\": 0.42}]",
-    blank: || SiBeamStation { station: 0.0, ei: 0.0, gj: 0.0, mass: 0.0, inertia: 0.0, centre_of_gravity: 0.0 },
+    blank: || SiBeamStation { station: 0.0, ei: 0.0, gj: 0.0, mass: 0.0, inertia: 0.0, centre_of_gravity: 0.0, elastic_axis: 0.0 },
 };
 
 /// A structure file's concentrated masses.
@@ -502,10 +513,13 @@ impl Dimensional {
     }
 
     /// The rows in Table 1's ratios: η = y/s (the last row's within 1e-9 of s taken as
-    /// the tip), each property over the first row's, and the c.g. shift in root
-    /// semichords Δx_α = ((x_cg − x_ea)c(η) − (x_cg,root − x_ea)c_r)/b (c(η) the local
-    /// chord of the taper, the axis at the same fraction of every chord); each value
-    /// checked, the error naming the row. The tip fields cannot stand beside a table.
+    /// the tip), each property over the first row's, the axis shift in root semichords
+    /// Δa = (x_ea,row − x_ea)c(η)/b (the straight reference line at the structure's
+    /// `elastic_axis` x_ea of every chord, as the swept axis of a linear taper is) and
+    /// the c.g. shift Δx_α = ((x_cg − x_ea,row)c(η) − (x_cg,root − x_ea)c_r)/b (c(η) the
+    /// local chord of the taper; x_ea,row the row's `elastic_axis`, x_ea without one);
+    /// each value checked, the error naming the row. The first row's axis is the
+    /// structure's. The tip fields cannot stand beside a table.
     fn beam_table_of(
         &self,
         rows: &[SiBeamStation],
@@ -563,17 +577,33 @@ impl Dimensional {
                     "a fraction of the local chord in (0, 1)".into(),
                 ));
             }
+            if !(r.elastic_axis.is_finite() && (0.0..1.0).contains(&r.elastic_axis)) {
+                return Err(bad(
+                    "structure.beam_table.elastic_axis",
+                    r.elastic_axis,
+                    "a fraction of the local chord in (0, 1), or 0 for the structure's elastic_axis".into(),
+                ));
+            }
+            let ea = if r.elastic_axis == 0.0 { self.elastic_axis } else { r.elastic_axis };
+            if i == 0 && ea != self.elastic_axis {
+                return Err(bad(
+                    "structure.beam_table.elastic_axis",
+                    r.elastic_axis,
+                    format!("the structure's elastic_axis {} (or left out) at the root", short(self.elastic_axis)),
+                ));
+            }
             let eta = r.station / self.semispan;
             let eta = if (eta - 1.0).abs() <= 1e-9 { 1.0 } else { eta };
             let local = 1.0 - (1.0 - cfg.taper_ratio) * eta;
-            let arm = |cg: f64, c: f64| (cg - self.elastic_axis) * c * self.chord / b;
+            let arm = |x: f64, from: f64, c: f64| (x - from) * c * self.chord / b;
             out.push(BeamStation {
                 station: eta,
                 ei: r.ei / first.ei,
                 gj: r.gj / first.gj,
                 mass: r.mass / first.mass,
                 inertia: r.inertia / first.inertia,
-                cg_shift: arm(r.centre_of_gravity, local) - arm(first.centre_of_gravity, 1.0),
+                cg_shift: arm(r.centre_of_gravity, ea, local) - arm(first.centre_of_gravity, self.elastic_axis, 1.0),
+                ea_shift: arm(ea, self.elastic_axis, local),
             });
         }
         Ok(out)
@@ -830,13 +860,16 @@ impl Dimensional {
                     .iter()
                     .map(|r| {
                         let local = chord * (1.0 - (1.0 - cfg.taper_ratio) * r.station);
+                        // The row's axis Δa b aft of the reference line at ea of the chord.
+                        let axis = ea + r.ea_shift * b / local;
                         SiBeamStation {
                             station: r.station * semispan,
                             ei: r.ei * ei,
                             gj: r.gj * gj,
                             mass: r.mass * mass,
                             inertia: r.inertia * inertia,
-                            centre_of_gravity: ea + (x_root + r.cg_shift * b) / local,
+                            centre_of_gravity: axis + (x_root + r.cg_shift * b) / local,
+                            elastic_axis: if r.ea_shift == 0.0 { 0.0 } else { axis },
                         }
                     })
                     .collect()
@@ -1162,8 +1195,15 @@ mod tests {
         // SI rows (the c.g. as a fraction of the local chord), convert reads them back to
         // the same rows to round-off.
         use crate::config::beam_table::BeamStation;
-        let row =
-            |station: f64, r: f64, cg_shift: f64| BeamStation { station, ei: r, gj: r, mass: r, inertia: r, cg_shift };
+        let row = |station: f64, r: f64, cg_shift: f64| BeamStation {
+            station,
+            ei: r,
+            gj: r,
+            mass: r,
+            inertia: r,
+            cg_shift,
+            ea_shift: 0.0,
+        };
         let cfg = Config {
             taper_ratio: 0.5,
             x_alpha: 0.1,
@@ -1186,5 +1226,64 @@ mod tests {
             }
         }
         assert!((back.x_alpha - cfg.x_alpha).abs() < 1e-12);
+    }
+
+    #[test]
+    fn a_shifted_axis_goes_to_si_and_back() {
+        // λ 0.5, a = −0.2 (the axis at 0.4 of every chord): rows whose axis lies 0.1 b
+        // ahead and 0.15 b aft of that line, c.g. shifts about the local axis. from_config
+        // writes each shifted row's axis as a fraction of its chord, 0.4 + Δa b/c(η),
+        // leaves the unshifted rows' out (0), and convert reads them back to round-off
+        // (1e-12: a few operations on numbers of order 1).
+        use crate::config::beam_table::BeamStation;
+        let row = |station: f64, r: f64, cg_shift: f64, ea_shift: f64| BeamStation {
+            station,
+            ei: r,
+            gj: r,
+            mass: r,
+            inertia: r,
+            cg_shift,
+            ea_shift,
+        };
+        let cfg = Config {
+            taper_ratio: 0.5,
+            x_alpha: 0.1,
+            beam_table: vec![
+                row(0.0, 1.0, 0.0, 0.0),
+                row(0.4, 0.9, 0.05, 0.0),
+                row(0.4, 0.6, 0.1, -0.1),
+                row(1.0, 0.5, -0.05, 0.15),
+            ],
+            ..Config::default()
+        };
+        let (chord, b) = (0.8, 0.4);
+        let si = Dimensional::from_config(&cfg, chord, 40.0, 1.1);
+        let table = si.beam_table.clone().expect("the SI rows");
+        assert_eq!([table[0].elastic_axis, table[1].elastic_axis], [0.0, 0.0]);
+        // Row 2 at η 0.4: c = 0.8 · 0.8 = 0.64 m, 0.4 − 0.1 · 0.4/0.64; row 3 at the tip.
+        assert!((table[2].elastic_axis - (0.4 - 0.1 * b / 0.64)).abs() < 1e-12, "{:?}", table[2]);
+        assert!((table[3].elastic_axis - (0.4 + 0.15 * b / 0.4)).abs() < 1e-12, "{:?}", table[3]);
+        // The c.g. stays x_α + Δx_α b aft of the local axis: row 3's 0.05 b.
+        assert!((table[3].centre_of_gravity - table[3].elastic_axis - 0.05 * b / 0.4).abs() < 1e-12);
+        let text = serde_json::to_string(&si).unwrap();
+        assert_eq!(text.matches("\"elastic_axis\"").count(), 3, "the structure's and rows 2 and 3: {text}");
+        let (back, _) = si.convert(&Config { beam_table: Vec::new(), ..cfg.clone() }).unwrap();
+        for (a, b) in back.beam_table.iter().zip(&cfg.beam_table) {
+            for (x, y) in
+                [(a.station, b.station), (a.inertia, b.inertia), (a.cg_shift, b.cg_shift), (a.ea_shift, b.ea_shift)]
+            {
+                assert!((x - y).abs() < 1e-12, "{a:?} against {b:?}");
+            }
+        }
+        // The root's axis is the structure's; a row's is a fraction of its chord.
+        let mut root = table.clone();
+        root[0].elastic_axis = 0.45;
+        let e = Dimensional { beam_table: Some(root), ..si.clone() }.convert(&cfg).unwrap_err();
+        assert_eq!(e.parameter(), Some("structure.beam_table.elastic_axis"));
+        assert!(e.to_string().contains("0.45 in row 0"), "{e}");
+        let mut far = table.clone();
+        far[2].elastic_axis = 1.2;
+        let e = Dimensional { beam_table: Some(far), ..si.clone() }.convert(&cfg).unwrap_err();
+        assert!(e.to_string().contains("1.2 in row 2"), "{e}");
     }
 }
