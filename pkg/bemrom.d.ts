@@ -4,7 +4,7 @@
 export type BemromMesh = "auto" | "coarse" | "medium" | "paper" | { chordwise: number; spanwise: number };
 /** The configuration (every field optional on input; see the README's parameter table). */
 /** A row of `beam_table`. */
-export interface BemromBeamStation { station: number; ei: number; gj: number; mass: number; inertia: number; cg_shift?: number }
+export interface BemromBeamStation { station: number; ei: number; gj: number; mass: number; inertia: number; cg_shift?: number; ea_shift?: number }
 /** A row of `modal_damping`. */
 export interface BemromModeDamping { damping: number }
 /** A row of `point_masses`. */
@@ -275,6 +275,8 @@ export interface BemromSiSchema {
  *  c.g. as a fraction of the local chord. */
 export interface BemromSiBeamStation {
     station: number; ei: number; gj: number; mass: number; inertia: number; centre_of_gravity: number;
+    /** The local elastic axis, fraction of the local chord (absent or 0: the structure's elastic_axis). */
+    elastic_axis?: number;
 }
 /** A row of the SI form's (and a structure file's) `point_masses`: m, kg, m aft of the
  *  elastic axis, kg·m² about its own c.g. */
