@@ -303,3 +303,31 @@ fn a_shifted_axis_is_the_moved_axis_with_the_cg_held() {
         }
     }
 }
+
+#[test]
+fn the_thin_section_limit_is_the_flat_plate_doublet_lattice() {
+    // U_F falls with thickness faster the thinner the section (the aerodynamic centre
+    // moves forward fastest there): converged, AR 1 gives 3.286, 3.250, 3.204 at t/c
+    // 0.01, 0.02, 0.04 (a slope of −3.7 between the first two, −1.25 from 8 % to 12 %), so
+    // a line through the 4 % and 12 % wings misses the flat plate by 1.7 % at AR 1. A
+    // quadratic in t/c through 1, 2 and 4 % reaches the independent flat-plate doublet
+    // lattice (src/reference/analytic.rs, ±0.06–0.14 %): on 64 × 20 panels within 1.5 %
+    // at AR 1, 2 and 7 (measured +0.21, +0.16, +0.44 %; the converged values' quadratic
+    // gives 3.332 at AR 1, 0.0 %, docs/validation.md).
+    let u = |ar: f64, t: f64| {
+        let cfg = Config {
+            aspect_ratio: ar,
+            thickness_ratio: t,
+            mesh: MeshSpec::Custom { chordwise: 64, spanwise: 20 },
+            ..Config::default()
+        };
+        flutter(&bemrom::Case::of(&cfg).unwrap(), false, &mut |_| {}).unwrap().sweep.flutter.unwrap().speed
+    };
+    for (ar, dlm) in bemrom::reference::analytic::DLM_FLUTTER_SPEED {
+        let (u1, u2, u4) = (u(ar, 0.01), u(ar, 0.02), u(ar, 0.04));
+        // The quadratic through (0.01, u1), (0.02, u2), (0.04, u4) at t/c = 0.
+        let limit = (8.0 * u1 - 6.0 * u2 + u4) / 3.0;
+        assert!((limit / dlm - 1.0).abs() < 0.015, "AR {ar}: {limit} against {dlm} ({u1}, {u2}, {u4})");
+        assert!(u1 > u2 && u2 > u4, "AR {ar}: thickness lowers U_F");
+    }
+}
