@@ -273,7 +273,8 @@ export function read(set = 'table1') {
 }
 
 /// The grids of `set` from the tables of `config` (or an SI form), each under its field
-/// (a cell the row does not give: empty; a text kept as it is, as a link may carry one;
+/// (a cell the row does not give: its column's default, or empty without one; a text kept
+/// as it is, as a link may carry one;
 /// a number to `digits` significant digits if given, as a conversion's are shown); the
 /// section opens when a table has rows.
 export function fill(config, set = 'table1', digits = 0) {
@@ -282,7 +283,8 @@ export function fill(config, set = 'table1', digits = 0) {
   for (const t of list(set)) {
     const rows = config?.[field(t)] ?? [];
     any ||= rows.length > 0;
-    setRows(t.key, rows.map((r) => t.columns.map((c) => (r[c.name] == null ? '' : text(r[c.name])))));
+    const cell = (r, c) => r[c.name] ?? c.default;
+    setRows(t.key, rows.map((r) => t.columns.map((c) => (cell(r, c) == null ? '' : text(cell(r, c))))));
   }
   if (any) $('tables').open = true;
 }

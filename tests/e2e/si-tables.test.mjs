@@ -106,7 +106,8 @@ try {
   assert.equal(await page.inputValue('#si-air'), 'altitude', 'the default air is an altitude');
   const r12 = (v) => Number(v.toPrecision(12));
   const section = (station, [ei, gj, mass, inertia], aft) => ({ station, ei: r12(si.ei * ei), gj: r12(si.gj * gj),
-    mass: r12(si.mass * mass), inertia: r12(si.inertia * inertia), centre_of_gravity: r12(si.centre_of_gravity / 100 + aft) });
+    mass: r12(si.mass * mass), inertia: r12(si.inertia * inertia), centre_of_gravity: r12(si.centre_of_gravity / 100 + aft),
+    elastic_axis: 0 });
   const half = si.semispan / 2;
   const step = [0.6, 0.7, 0.8, 0.75];
   const beam = [section(0, [1, 1, 1, 1], 0), section(half, [1, 1, 1, 1], 0), section(half, step, 0.05), section(si.semispan, step, 0.05)];
@@ -158,7 +159,9 @@ try {
   // The run: the CLI's numbers, to the digits shown.
   await run();
   const form = await page.evaluate(() => window.bemromPage.si);
-  assert.deepEqual(form.structure.beam_table, beam, 'the page\'s structure has the beam table typed');
+  // (The structure file leaves a row's elastic_axis out where it is 0, the structure's.)
+  const filed = beam.map(({ elastic_axis: ea, ...r }) => (ea ? { ...r, elastic_axis: ea } : r));
+  assert.deepEqual(form.structure.beam_table, filed, 'the page\'s structure has the beam table typed');
   assert.deepEqual(form.structure.point_masses, [mass], 'and the point mass');
   const last = await page.evaluate(() => window.bemromPage.last.config);
   for (const key of ['beam_table', 'point_masses']) {

@@ -105,8 +105,8 @@ try {
   await page.fill(`${box('beam_table')} textarea`,
     'station\tmass\tei\tgj\tinertia\n0\t1\t1\t1\t1\n0.5\t1\t1\t1\t1\n0.5\t0.8\t0.6\t0.7\t0.8\n');
   await page.click(`${box('beam_table')} [data-action="replace"]`);
-  assert.deepEqual(await texts(page, 'beam_table'), [['0', '1', '1', '1', '1', '0'], ['0.5', '1', '1', '1', '1', '0'],
-    ['0.5', '0.6', '0.7', '0.8', '0.8', '0']], 'the paste, in the columns\' order, the shift 0');
+  assert.deepEqual(await texts(page, 'beam_table'), [['0', '1', '1', '1', '1', '0', '0'], ['0.5', '1', '1', '1', '1', '0', '0'],
+    ['0.5', '0.6', '0.7', '0.8', '0.8', '0', '0']], 'the paste, in the columns\' order, the shifts 0');
   assert.equal(await page.isVisible(`${box('beam_table')} textarea`), false, 'the paste panel closes once taken');
   await page.fill(cell('beam_table', 2, 'cg_shift'), '0.1');
   await page.click(`${box('beam_table')} [data-action="add"]`);
@@ -139,7 +139,7 @@ try {
   await page.waitForFunction(() => new URLSearchParams(location.hash.slice(1)).get('point_masses') === '1_0.4_1_0', null, { timeout: 5000 });
   const before = [await texts(page, 'beam_table'), await texts(page, 'point_masses')];
   const hash = await page.evaluate(() => location.hash);
-  assert.match(hash, /beam_table=0_1_1_1_1_0\*0\.5_1_1_1_1_0\*0\.5_0\.6_0\.7_0\.8_0\.8_0\.1\*1_0\.6_0\.7_0\.8_0\.8_0\.1/, `the link: ${hash}`);
+  assert.match(hash, /beam_table=0_1_1_1_1_0_0\*0\.5_1_1_1_1_0_0\*0\.5_0\.6_0\.7_0\.8_0\.8_0\.1_0\*1_0\.6_0\.7_0\.8_0\.8_0\.1_0/, `the link: ${hash}`);
   await page.reload();
   await page.waitForSelector('#status[data-state="ready"]', { timeout: 30000 });
   assert.deepEqual([await texts(page, 'beam_table'), await texts(page, 'point_masses')], before, 'the reload restores the tables');
