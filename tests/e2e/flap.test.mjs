@@ -16,6 +16,7 @@ import { mkdirSync, existsSync } from 'node:fs';
 import { dirname, join, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import assert from 'node:assert/strict';
+import { shown } from './checks.mjs';
 import { serve } from './serve.mjs';
 import { launch } from './browser.mjs';
 
@@ -35,14 +36,6 @@ const native = JSON.parse(execFileSync(bin, ['flutter', ...SETTINGS.flatMap(([k,
   '--format', 'json'], { encoding: 'utf8' }));
 assert.ok(native.flap && native.open_loop, 'the CLI reports the flap and the open loop');
 const hash = new URLSearchParams(SETTINGS).toString();
-
-// A number shown on the page against the CLI's: equal to the digits shown (half a unit
-// of the last one; wasm and native agree far better than that).
-function shown(text, value, what) {
-  assert.match(text, /^-?\d+(\.\d+)?$/, `${what}: a number is shown (${text})`);
-  const digits = (text.split('.')[1] ?? '').length;
-  assert.ok(Math.abs(Number(text) - value) <= 0.5 * 10 ** -digits + 1e-12, `${what}: shown ${text}, the CLI's ${value}`);
-}
 
 // Pixels of the flap's colour (src/render/plot.rs, FLAP: a green, lit or shaded) on a
 // canvas: green well above red and blue, which no component's colour is.

@@ -26,6 +26,7 @@ import { tmpdir } from 'node:os';
 import { dirname, join, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import assert from 'node:assert/strict';
+import { shown, cell, box, texts } from './checks.mjs';
 import { serve } from './serve.mjs';
 import { launch } from './browser.mjs';
 
@@ -38,18 +39,9 @@ const log = (...a) => console.log('e2e si-tables:', ...a);
 const BEAM = 'structure.beam_table';
 const MASSES = 'structure.point_masses';
 
-// A number shown on the page against the CLI's: equal to the digits shown.
-function shown(text, value, what) {
-  assert.match(text, /^-?\d+(\.\d+)?$/, `${what}: a number is shown (${text})`);
-  const digits = (text.split('.')[1] ?? '').length;
-  assert.ok(Math.abs(Number(text) - value) <= 0.5 * 10 ** -digits + 1e-12, `${what}: shown ${text}, the CLI's ${value}`);
-}
 const close = (a, b, rel, what) =>
   assert.ok(Math.abs(a - b) <= rel * Math.max(Math.abs(a), Math.abs(b), 1e-300), `${what}: ${a} vs ${b} (rel ${rel})`);
 
-const cell = (key, row, col) => `input[name="${key}.${row}.${col}"]`;
-const box = (key) => `.table-edit[data-table="${key}"]`;
-const texts = (page, key) => page.$$eval(`${box(key)} tbody tr`, (trs) => trs.map((tr) => [...tr.querySelectorAll('input')].map((c) => c.value)));
 // The SI results shown: U_F in m/s TAS and EAS (the text's first two numbers) and f_F in Hz.
 async function siShown(page) {
   const m = (await page.textContent('#uf-si')).match(/^(\d+\.\d+) m\/s TAS, (\d+\.\d+) m\/s EAS/);

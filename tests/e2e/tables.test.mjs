@@ -23,6 +23,7 @@ import { mkdirSync, existsSync } from 'node:fs';
 import { dirname, join, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import assert from 'node:assert/strict';
+import { shown, cell, box, texts } from './checks.mjs';
 import { serve } from './serve.mjs';
 import { launch } from './browser.mjs';
 
@@ -46,17 +47,7 @@ const native = cli([MASS]);
 const aft = cli([{ ...MASS, offset: 1 }]);
 assert.ok(native.flutter && aft.flutter, 'the CLI finds both flutter points');
 
-// A number shown on the page against the CLI's: equal to the digits shown.
-function shown(text, value, what) {
-  assert.match(text, /^-?\d+(\.\d+)?$/, `${what}: a number is shown (${text})`);
-  const digits = (text.split('.')[1] ?? '').length;
-  assert.ok(Math.abs(Number(text) - value) <= 0.5 * 10 ** -digits + 1e-12, `${what}: shown ${text}, the CLI's ${value}`);
-}
 
-const cell = (key, row, col) => `input[name="${key}.${row}.${col}"]`;
-const box = (key) => `.table-edit[data-table="${key}"]`;
-// A grid's texts, a row an array in the schema's column order.
-const texts = (page, key) => page.$$eval(`${box(key)} tbody tr`, (trs) => trs.map((tr) => [...tr.querySelectorAll('input')].map((c) => c.value)));
 // Text pasted into a cell, as a spreadsheet's copy arrives (a paste event's clipboard).
 const pasteInto = (page, selector, text) => page.$eval(selector, (el, text) => {
   const data = new DataTransfer();
