@@ -545,6 +545,23 @@ impl Beam {
         3 * self.elements.count() + usize::from(self.flap.is_some())
     }
 
+    /// Calls `f(section, weight, s)` at the 4-point Gauss points of every piece of every
+    /// element between the table's stations ([`Beam::pieces`]), the weight the length it
+    /// stands for, s the station: the whole span's integrals, exact for a linear property
+    /// times a cubic on each piece.
+    fn over_span(&self, mut f: impl FnMut(&Section, f64, f64)) {
+        for e in 0..self.elements.count() {
+            let h = self.elements.length(e);
+            for (lo, hi) in self.pieces(e) {
+                for &(g, gw) in &GAUSS4 {
+                    let (xi, wt) = (lo + g * (hi - lo), gw * (hi - lo));
+                    let st = self.elements.station(e, xi);
+                    f(&self.section_at(st / self.length, st), wt * h, st);
+                }
+            }
+        }
+    }
+
     /// Calls `f(section, weight, element, ξ)` at the 4-point Gauss points of each
     /// element's part that the flap covers, the weight the length it stands for: exact
     /// for the flap's integrands (a linear property times a linear arm times a cubic).
@@ -803,18 +820,10 @@ impl StructuralModes {
     pub fn mass_shares(&self) -> Vec<[f64; 2]> {
         let b = &self.beam;
         let (mut mass, mut inertia) = (0.0, 0.0);
-        for e in 0..b.elements.count() {
-            let h = b.elements.length(e);
-            for (lo, hi) in b.pieces(e) {
-                for &(g, gw) in &GAUSS4 {
-                    let (xi, wt) = (lo + g * (hi - lo), gw * (hi - lo));
-                    let st = b.elements.station(e, xi);
-                    let sec = b.section_at(st / b.length, st);
-                    mass += wt * h * sec.mass;
-                    inertia += wt * h * sec.inertia;
-                }
-            }
-        }
+        b.over_span(|sec, w, _| {
+            mass += w * sec.mass;
+            inertia += w * sec.inertia;
+        });
         for p in &b.masses {
             mass += p.mass;
             inertia += p.inertia + p.mass * p.offset * p.offset;
@@ -853,24 +862,16 @@ impl StructuralModes {
         let shifted = !b.shifts.is_empty();
         let mut out = [0.0; 3];
         let mut moment = 0.0;
-        for e in 0..b.elements.count() {
-            let h = b.elements.length(e);
-            for (lo, hi) in b.pieces(e) {
-                for &(g, gw) in &GAUSS4 {
-                    let (xi, wt) = (lo + g * (hi - lo), gw * (hi - lo));
-                    let st = b.elements.station(e, xi);
-                    let sec = b.section_at(st / b.length, st);
-                    let m = self.at(mode, st);
-                    let vertical = sec.mass * m.w - sec.unbalance * m.theta;
-                    out[0] += wt * h * vertical;
-                    out[1] += wt * h * vertical * st;
-                    out[2] += wt * h * (sec.inertia * m.theta - sec.unbalance * m.w);
-                    if shifted {
-                        moment += wt * h * b.axis_shift(st) * vertical;
-                    }
-                }
+        b.over_span(|sec, w, st| {
+            let m = self.at(mode, st);
+            let vertical = sec.mass * m.w - sec.unbalance * m.theta;
+            out[0] += w * vertical;
+            out[1] += w * vertical * st;
+            out[2] += w * (sec.inertia * m.theta - sec.unbalance * m.w);
+            if shifted {
+                moment += w * b.axis_shift(st) * vertical;
             }
-        }
+        });
         for p in &b.masses {
             let m = self.at(mode, p.station);
             let vertical = p.mass * (m.w - p.offset * m.theta);
